@@ -1,0 +1,28 @@
+"""pyshade: the classic illumination model in GLSL, headless, checked against NumPy.
+
+>>> import pyshade
+>>> scene = pyshade.load_scene("scenes/showcase.toml")
+>>> pyshade.render(scene, size=(32, 32)).shape
+(32, 32, 4)
+"""
+
+from .context import available_backends, get_context
+from .errors import (
+    BackendError,
+    MeshError,
+    PyshadeError,
+    RenderError,
+    SceneError,
+    ShaderCompileError,
+)
+from .meshes import Mesh, load_mesh
+from .render import Frame, Renderer, get_renderer, render, render_frame, save_png
+from .scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene, scene_from_dict
+
+__all__ = [
+    "BackendError", "Camera", "Frame", "Light", "Material", "Mesh", "MeshError",
+    "PyshadeError", "RenderError", "Renderer", "Scene", "SceneError", "SceneObject",
+    "ShaderCompileError", "Transform", "available_backends", "get_context", "get_renderer",
+    "load_mesh", "load_scene", "render", "render_frame", "save_png", "scene_from_dict",
+]
+__version__ = "0.1.0"

@@ -1,0 +1,109 @@
+"""Headless OpenGL contexts: EGL through moderngl first, OSMesa as the fallback.
+
+The backend is chosen by the ``backend`` argument, else ``PYSHADE_BACKEND`` (``egl``,
+``osmesa`` or ``auto``), else ``auto``: EGL, then OSMesa. Contexts are created once per
+backend and process and reused by every render.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Literal, cast
+
+import moderngl
+
+from .errors import BackendError
+
+Backend = Literal["egl", "osmesa"]
+BACKENDS: tuple[Backend, ...] = ("egl", "osmesa")
+REQUIRED_GL = 330
+
+_DEBIAN_HINT = (
+    "install a headless Mesa driver: on Debian/Ubuntu `apt-get install libegl1 libegl-mesa0 "
+    "libgl1-mesa-dri` for EGL, or `apt-get install libosmesa6` for OSMesa"
+)
+
+_contexts: dict[Backend, moderngl.Context] = {}
+
+
+def _create_egl() -> moderngl.Context:
+    return moderngl.create_standalone_context(backend="egl", require=REQUIRED_GL)
+
+
+def _create_osmesa() -> moderngl.Context:
+    from .osmesa import OSMesaLoader
+
+    loader = OSMesaLoader(major=REQUIRED_GL // 100, minor=(REQUIRED_GL // 10) % 10)
+    previous = moderngl._store.default_context
+    try:
+        moderngl.init_context(loader=loader)
+        ctx = moderngl.get_context()
+    finally:
+        # init_context registers the context as moderngl's process default; pyshade's
+        # contexts are private, so leave whatever default the host app had.
+        moderngl._store.default_context = previous
+    if ctx.version_code < REQUIRED_GL:
+        ctx.release()
+        raise BackendError(f"OSMesa gave OpenGL {ctx.version_code}, pyshade needs {REQUIRED_GL}")
+    return cast(moderngl.Context, ctx)
+
+
+_CREATORS = {"egl": _create_egl, "osmesa": _create_osmesa}
+
+
+def resolve_backend(backend: str | None) -> list[Backend]:
+    """The backends to try, in order, for an argument or ``PYSHADE_BACKEND``."""
+    choice = backend if backend is not None else os.environ.get("PYSHADE_BACKEND", "auto")
+    choice = choice.strip().lower()
+    if choice == "auto" or choice == "":
+        return list(BACKENDS)
+    if choice not in BACKENDS:
+        source = "backend argument" if backend is not None else "PYSHADE_BACKEND"
+        raise BackendError(
+            f"{source} is {choice!r}; use one of 'egl', 'osmesa' or 'auto' (EGL, then OSMesa)"
+        )
+    return [cast(Backend, choice)]
+
+
+def get_context(backend: str | None = None) -> tuple[moderngl.Context, Backend]:
+    """Return the process's shared context for ``backend`` and the backend's name.
+
+    Raises :class:`BackendError` naming every attempt and why it failed, plus the Debian
+    packages that provide the drivers.
+    """
+    attempts = resolve_backend(backend)
+    failures = []
+    for name in attempts:
+        if name in _contexts:
+            return _contexts[name], name
+        try:
+            ctx = _CREATORS[name]()
+        except Exception as exc:  # every driver failure is reported, none is fatal alone
+            failures.append(f"{name}: {type(exc).__name__}: {str(exc).strip() or 'no message'}")
+            continue
+        _contexts[name] = ctx
+        return ctx, name
+    raise BackendError(
+        "no headless OpenGL context could be created. Tried "
+        + "; ".join(failures)
+        + f". Fix: {_DEBIAN_HINT}, or pick another backend with PYSHADE_BACKEND=egl|osmesa."
+    )
+
+
+def release_contexts() -> None:
+    """Release every context this process created (they are re-created on next use)."""
+    for ctx in _contexts.values():
+        ctx.release()
+    _contexts.clear()
+
+
+def available_backends() -> list[Backend]:
+    """The backends that can create a context here (creating and caching them)."""
+    found = []
+    for name in BACKENDS:
+        try:
+            get_context(name)
+        except BackendError:
+            continue
+        found.append(name)
+    return found

@@ -1,0 +1,37 @@
+"""The errors pyshade raises: one class per kind of mistake, each message naming the fix."""
+
+from __future__ import annotations
+
+
+class PyshadeError(Exception):
+    """Base class of every error pyshade raises on purpose."""
+
+
+class SceneError(PyshadeError, ValueError):
+    """A scene (file or dict) is malformed: the message names the file, the key and the fix."""
+
+    def __init__(self, source: str, key: str, problem: str, allowed: str | None = None) -> None:
+        self.source = source
+        self.key = key
+        self.problem = problem
+        self.allowed = allowed
+        text = f"{source}: {key}: {problem}"
+        if allowed:
+            text += f" (allowed: {allowed})"
+        super().__init__(text)
+
+
+class MeshError(PyshadeError, ValueError):
+    """A mesh cannot be used: missing file, unreadable, empty, or NaN/Inf coordinates."""
+
+
+class BackendError(PyshadeError, RuntimeError):
+    """No headless OpenGL context could be created; the message lists each attempt."""
+
+
+class RenderError(PyshadeError, ValueError):
+    """A render request the GL driver cannot honour (for example an impossible image size)."""
+
+
+class ShaderCompileError(PyshadeError, RuntimeError):
+    """GLSL failed to compile; lines are reported in the original shader files."""

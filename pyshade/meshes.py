@@ -1,0 +1,167 @@
+"""Triangle meshes: the built-in shapes and files loaded with trimesh, validated.
+
+Built-in shapes carry their exact normals (the sphere's normal is its position over the
+radius, the torus's points away from the tube's centre line) so shading errors measure
+the renderer, not the normal estimate. Flat-sided shapes (cube, plane) have unshared
+vertices so each face keeps its own normal.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import numpy.typing as npt
+import trimesh
+
+from .errors import MeshError
+
+BUILTIN_SHAPES = ("sphere", "cube", "plane", "torus")
+MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off")
+
+
+@dataclass(frozen=True, eq=False)
+class Mesh:
+    """Vertex positions and normals (float32, (N, 3)) and triangles (uint32, (M, 3))."""
+
+    positions: npt.NDArray[np.float32]
+    normals: npt.NDArray[np.float32]
+    faces: npt.NDArray[np.uint32]
+    name: str = "mesh"
+    key: str = field(init=False)
+
+    def __post_init__(self) -> None:
+        positions = np.ascontiguousarray(self.positions, dtype=np.float32)
+        normals = np.ascontiguousarray(self.normals, dtype=np.float32)
+        faces = np.ascontiguousarray(self.faces, dtype=np.uint32)
+        validate_arrays(positions, normals, faces, self.name)
+        for array in (positions, normals, faces):
+            array.flags.writeable = False
+        object.__setattr__(self, "positions", positions)
+        object.__setattr__(self, "normals", normals)
+        object.__setattr__(self, "faces", faces)
+        digest = hashlib.blake2b(digest_size=16)
+        for array in (positions, normals, faces):
+            digest.update(array.tobytes())
+        object.__setattr__(self, "key", digest.hexdigest())
+
+    @property
+    def triangle_count(self) -> int:
+        return int(self.faces.shape[0])
+
+
+def validate_arrays(
+    positions: npt.NDArray[np.float32],
+    normals: npt.NDArray[np.float32],
+    faces: npt.NDArray[np.uint32],
+    name: str,
+) -> None:
+    """Raise :class:`MeshError` for shapes that do not fit or values that are not finite."""
+    if positions.ndim != 2 or positions.shape[1] != 3 or positions.shape[0] == 0:
+        raise MeshError(f"mesh {name!r}: positions must be a non-empty (N, 3) array, "
+                        f"got shape {positions.shape}")
+    if normals.shape != positions.shape:
+        raise MeshError(f"mesh {name!r}: normals have shape {normals.shape}, positions "
+                        f"{positions.shape}; give one normal per vertex")
+    if faces.ndim != 2 or faces.shape[1] != 3 or faces.shape[0] == 0:
+        raise MeshError(f"mesh {name!r}: faces must be a non-empty (M, 3) array of triangles, "
+                        f"got shape {faces.shape}")
+    for label, array in (("position", positions), ("normal", normals)):
+        bad = np.flatnonzero(~np.isfinite(array).all(axis=1))
+        if bad.size:
+            raise MeshError(
+                f"mesh {name!r}: {bad.size} vertex {label}(s) are NaN or infinite "
+                f"(first at vertex {int(bad[0])}: {array[bad[0]].tolist()}); "
+                "repair or remove those vertices before rendering"
+            )
+    if int(faces.max()) >= positions.shape[0]:
+        raise MeshError(f"mesh {name!r}: a face refers to vertex {int(faces.max())} but the "
+                        f"mesh has {positions.shape[0]} vertices")
+
+
+def _from_trimesh(mesh: trimesh.Trimesh, name: str) -> Mesh:
+    return Mesh(np.asarray(mesh.vertices), np.asarray(mesh.vertex_normals),
+                np.asarray(mesh.faces), name)
+
+
+def _faceted(mesh: trimesh.Trimesh, name: str) -> Mesh:
+    """Give every triangle its own vertices so each keeps the exact face normal."""
+    faces = np.asarray(mesh.faces)
+    positions = np.asarray(mesh.vertices)[faces.reshape(-1)]
+    normals = np.repeat(np.asarray(mesh.face_normals), 3, axis=0)
+    return Mesh(positions, normals, np.arange(faces.size).reshape(-1, 3), name)
+
+
+@lru_cache(maxsize=64)
+def sphere(radius: float = 1.0, segments: tuple[int, int] = (64, 32)) -> Mesh:
+    """A UV sphere at the origin; normals are exact (position / radius)."""
+    mesh = trimesh.creation.uv_sphere(radius=radius, count=list(segments))
+    positions = np.asarray(mesh.vertices)
+    return Mesh(positions, positions / radius, np.asarray(mesh.faces),
+                f"sphere(r={radius}, {segments[0]}x{segments[1]})")
+
+
+@lru_cache(maxsize=64)
+def torus(major_radius: float = 1.0, minor_radius: float = 0.35,
+          segments: tuple[int, int] = (64, 32)) -> Mesh:
+    """A torus around the y axis; normals are exact (away from the tube's centre line)."""
+    mesh = trimesh.creation.torus(major_radius, minor_radius,
+                                  major_sections=segments[0], minor_sections=segments[1])
+    positions = np.asarray(mesh.vertices)
+    # trimesh builds the torus around z; the ring's centre line is in the xy plane.
+    ring = positions.copy()
+    ring[:, 2] = 0.0
+    ring *= major_radius / np.linalg.norm(ring, axis=1, keepdims=True)
+    # Turn the z-axis torus into a y-axis one: (x, y, z) -> (x, z, -y) keeps it right-handed.
+    to_y_up = np.array([[1.0, 0, 0], [0, 0, 1.0], [0, -1.0, 0]])
+    return Mesh(positions @ to_y_up.T, (positions - ring) @ to_y_up.T / minor_radius,
+                np.asarray(mesh.faces), f"torus(R={major_radius}, r={minor_radius})")
+
+
+@lru_cache(maxsize=64)
+def cube(size: float = 1.0) -> Mesh:
+    """An axis-aligned cube of edge ``size`` centred at the origin, one normal per face."""
+    return _faceted(trimesh.creation.box(extents=[size, size, size]), f"cube({size})")
+
+
+@lru_cache(maxsize=64)
+def plane(size: tuple[float, float] = (2.0, 2.0), segments: tuple[int, int] = (1, 1)) -> Mesh:
+    """A plane in xz facing +y, ``size`` = (x extent, z extent), split into a grid."""
+    nx, nz = segments
+    xs = np.linspace(-size[0] / 2, size[0] / 2, nx + 1)
+    zs = np.linspace(-size[1] / 2, size[1] / 2, nz + 1)
+    gx, gz = np.meshgrid(xs, zs, indexing="xy")
+    positions = np.stack([gx.ravel(), np.zeros(gx.size), gz.ravel()], axis=1)
+    normals = np.tile([0.0, 1.0, 0.0], (positions.shape[0], 1))
+    index = np.arange((nx + 1) * (nz + 1)).reshape(nz + 1, nx + 1)
+    a, b = index[:-1, :-1].ravel(), index[:-1, 1:].ravel()
+    c, d = index[1:, :-1].ravel(), index[1:, 1:].ravel()
+    # Counter-clockwise seen from +y: (a, c, b) and (b, c, d) with z growing toward the viewer.
+    faces = np.concatenate([np.stack([a, c, b], 1), np.stack([b, c, d], 1)])
+    return Mesh(positions, normals, faces, f"plane({size[0]}x{size[1]})")
+
+
+def load_mesh(path: str | Path) -> Mesh:
+    """Load an OBJ/PLY/STL/GLB/... file with trimesh (a scene is merged into one mesh)."""
+    path = Path(path)
+    if not path.is_file():
+        raise MeshError(f"mesh file {str(path)!r} does not exist; check the path (relative "
+                        "paths in a scene file are relative to that file)")
+    try:
+        loaded = trimesh.load(str(path), force="mesh", process=False)
+    except Exception as exc:  # trimesh raises many kinds; each means "cannot read this file"
+        raise MeshError(f"mesh file {str(path)!r} could not be read by trimesh: "
+                        f"{type(exc).__name__}: {exc}") from None
+    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
+        raise MeshError(f"mesh file {str(path)!r} holds no triangles; export a triangle mesh")
+    positions = np.asarray(loaded.vertices, dtype=np.float64)
+    bad = np.flatnonzero(~np.isfinite(positions).all(axis=1))
+    if bad.size:
+        raise MeshError(
+            f"mesh file {str(path)!r}: {bad.size} vertex position(s) are NaN or infinite "
+            f"(first at vertex {int(bad[0])}); repair the file before rendering"
+        )
+    return _from_trimesh(loaded, path.name)

@@ -1,0 +1,1 @@
+"""The NumPy twin of pyshade's GLSL, in float64, vectorised over points."""

@@ -1,0 +1,202 @@
+"""The lighting equation in NumPy, one function per GLSL file in ``shaders/lighting/``.
+
+Each function has its GLSL twin's name, argument order and comments, so the two read side
+by side. Vectors are arrays of shape (..., 3) in float64; scalars per point have shape
+(...). Where GLSL tests a ``#define`` the twin takes a keyword argument of the same
+meaning. Light and material structs are the dataclasses of :mod:`pyshade.scene`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from ..scene import Light, Material
+
+Array = npt.NDArray[np.float64]
+ArrayLike = npt.ArrayLike
+
+LIGHT_DIRECTIONAL = 0
+LIGHT_POINT = 1
+LIGHT_SPOT = 2
+_LIGHT_TYPES = {"directional": LIGHT_DIRECTIONAL, "point": LIGHT_POINT, "spot": LIGHT_SPOT}
+
+
+def _vec(a: ArrayLike) -> Array:
+    return np.asarray(a, dtype=np.float64)
+
+
+def _dot(a: Array, b: Array) -> Array:
+    return np.einsum("...i,...i->...", a, b)
+
+
+def _length(a: Array) -> Array:
+    return np.sqrt(_dot(a, a))
+
+
+def safe_normalize(a: ArrayLike) -> Array:
+    """a / |a|, and the zero vector for a zero vector (no direction, no light)."""
+    a = _vec(a)
+    length_a = _length(a)[..., None]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(length_a == 0.0, 0.0, a / length_a)
+
+
+def safe_cosine(a: ArrayLike, b: ArrayLike) -> Array:
+    """dot(a, b) / (|a| |b|) clamped to [-1, 1]; 0 where either vector is zero."""
+    a, b = _vec(a), _vec(b)
+    length_a = _length(a)
+    length_b = _length(b)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cosine = np.clip(_dot(a, b) / (length_a * length_b), -1.0, 1.0)
+    return np.where((length_a == 0.0) | (length_b == 0.0), 0.0, cosine)
+
+
+def safe_pow(c: ArrayLike, f: ArrayLike) -> Array:
+    """c^f for c >= 0, f >= 0: 0^f = 0 for f > 0, and x^0 = 1 ("no falloff")."""
+    c, f = np.broadcast_arrays(_vec(c), _vec(f))
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        powered = np.power(np.where(c > 0.0, c, 1.0), f)
+    return np.where(f == 0.0, 1.0, np.where(c <= 0.0, 0.0, powered))
+
+
+def lambert(s: ArrayLike, m: ArrayLike) -> Array:
+    """Lambert's diffuse factor, max(dot(s, m) / (|s| |m|), 0)."""
+    return np.maximum(safe_cosine(s, m), 0.0)
+
+
+def mirror(s: ArrayLike, m: ArrayLike) -> Array:
+    """Mirror reflection of s about m, r = -s + 2 m dot(s, m) / |m|^2; 0 for a zero normal."""
+    s, m = _vec(s), _vec(m)
+    m_squared = _dot(m, m)[..., None]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = -s + 2.0 * m * (_dot(s, m)[..., None] / m_squared)
+    return np.where(m_squared == 0.0, 0.0, r)
+
+
+def phong(s: ArrayLike, m: ArrayLike, v: ArrayLike, f: ArrayLike) -> Array:
+    """Phong's specular factor, max(dot(r, v) / (|r| |v|), 0)^f with r = mirror(s, m)."""
+    return safe_pow(np.maximum(safe_cosine(mirror(s, m), v), 0.0), f)
+
+
+def halfway(s: ArrayLike, v: ArrayLike) -> Array:
+    """Blinn's halfway vector h = s / |s| + v / |v| (zero where s and v are opposite)."""
+    return safe_normalize(s) + safe_normalize(v)
+
+
+def blinn(s: ArrayLike, m: ArrayLike, v: ArrayLike, f: ArrayLike) -> Array:
+    """Blinn's specular factor, max(dot(h, m) / (|h| |m|), 0)^f with h = halfway(s, v)."""
+    return safe_pow(np.maximum(safe_cosine(halfway(s, v), m), 0.0), f)
+
+
+def light_type(light: Light) -> int:
+    """The GLSL LIGHT_* constant of a light."""
+    return _LIGHT_TYPES[light.type]
+
+
+def light_vector(light: Light, P: ArrayLike) -> Array:
+    """s, from P toward the light: position - P (point, spot), the direction (directional)."""
+    P = _vec(P)
+    if light_type(light) == LIGHT_DIRECTIONAL:
+        return np.broadcast_to(_vec(light.direction), P.shape).copy()
+    return _vec(light.position) - P
+
+
+def attenuation(light: Light, d: ArrayLike) -> Array:
+    """1 / (kc + kl d + kq d^2), the denominator held at >= 1e-6; 1 for directional."""
+    d = _vec(d)
+    if light_type(light) == LIGHT_DIRECTIONAL:
+        return np.ones_like(d)
+    kc, kl, kq = light.attenuation
+    return 1.0 / np.maximum(kc + kl * d + kq * d * d, 1e-6)
+
+
+def spot_factor(light: Light, s: ArrayLike) -> Array:
+    """max(dot(-s/|s|, spot_dir), 0)^exponent inside the cone, 0 outside; 1 for non-spots."""
+    s = _vec(s)
+    if light_type(light) != LIGHT_SPOT:
+        return np.ones(s.shape[:-1])
+    c = safe_cosine(-s, _vec(light.direction))
+    inside = c >= light.spot_cos_cutoff
+    return np.where(inside, safe_pow(np.maximum(c, 0.0), light.spot_exponent), 0.0)
+
+
+def light_contribution(
+    light: Light,
+    P: ArrayLike,
+    m: ArrayLike,
+    v: ArrayLike,
+    facing: ArrayLike,
+    material: Material,
+    *,
+    specular_model: str = "blinn",
+    gated_specular: bool = True,
+) -> Array:
+    """atten * spot * (La rho_a + Ld rho_d lambert + Ls rho_s spec), RGB per point.
+
+    ``specular_model`` is GLSL's PYSHADE_SPECULAR_PHONG, ``gated_specular=False`` its
+    PYSHADE_UNGATED_SPECULAR. Diffuse and specular are 0 where ``facing`` is False.
+    """
+    m, v = _vec(m), _vec(v)
+    facing = np.asarray(facing, dtype=bool)
+    s = light_vector(light, P)
+    factor = attenuation(light, _length(s)) * spot_factor(light, s)
+    diffuse = np.where(facing, lambert(s, m), 0.0)
+    spec_function = phong if specular_model == "phong" else blinn
+    specular = np.where(facing, spec_function(s, m, v, material.shininess), 0.0)
+    if gated_specular:
+        # No highlight from a light behind the surface.
+        specular = np.where(diffuse == 0.0, 0.0, specular)
+    return factor[..., None] * (
+        _vec(light.ambient) * _vec(material.ambient)
+        + _vec(light.diffuse) * _vec(material.diffuse) * diffuse[..., None]
+        + _vec(light.specular) * _vec(material.specular) * specular[..., None]
+    )
+
+
+def illumination(
+    P: ArrayLike,
+    m: ArrayLike,
+    v: ArrayLike,
+    material: Material,
+    global_ambient: ArrayLike,
+    lights: Sequence[Light],
+    *,
+    two_sided: bool = False,
+    **options: Any,
+) -> Array:
+    """I = emission + global_ambient rho_a + sum_j light_contribution(light_j, ...), RGB.
+
+    Where dot(v, m) < 0 the face turns away from the eye: diffuse and specular are 0,
+    unless ``two_sided`` (GLSL's PYSHADE_TWO_SIDED) flips m toward the eye. ``options``
+    go to :func:`light_contribution`.
+    """
+    P, m, v = _vec(P), _vec(m), _vec(v)
+    facing = _dot(v, m) >= 0.0
+    if two_sided:
+        m = np.where(facing[..., None], m, -m)
+        facing = np.ones_like(facing)
+    color = np.broadcast_to(
+        _vec(material.emission) + _vec(global_ambient) * _vec(material.ambient), P.shape
+    ).copy()
+    for light in lights:
+        color += light_contribution(light, P, m, v, facing, material, **options)
+    return color
+
+
+def view_vector(
+    P: ArrayLike, eye: ArrayLike, view_direction: ArrayLike, *, infinite_viewer: bool = False
+) -> Array:
+    """v, from P toward the eye: eye - P (local viewer), view_direction (infinite viewer)."""
+    P = _vec(P)
+    if infinite_viewer:
+        return np.broadcast_to(_vec(view_direction), P.shape).copy()
+    return _vec(eye) - P
+
+
+def to_unorm8(color: ArrayLike) -> npt.NDArray[np.uint8]:
+    """8-bit output: round(clamp(I, 0, 1) * 255)."""
+    return np.round(np.clip(_vec(color), 0.0, 1.0) * 255.0).astype(np.uint8)

@@ -1,0 +1,405 @@
+"""The GPU renderer: a scene in, an (H, W, 4) NumPy image out.
+
+One :class:`Renderer` per backend and process holds the GL context's long-lived
+resources: compiled programs (one per :class:`~pyshade.shaders.ShaderFeatures`), vertex
+and index buffers (one per mesh, least recently used evicted past a limit) and render
+targets (one per size and format, the same). A frame sets uniforms, draws and reads back
+into preallocated arrays; nothing per frame is proportional to the mesh size.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections import OrderedDict
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal, cast
+
+import moderngl
+import numpy as np
+import numpy.typing as npt
+from PIL import Image
+
+from .context import get_context, resolve_backend
+from .errors import RenderError
+from .meshes import Mesh
+from .scene import MAX_IMAGE_SIDE, Light, Material, Scene, SceneObject, load_scene
+from .shaders import ShaderFeatures, compile_program, variant_sources
+
+OutputType = Literal["uint8", "float32"]
+PROGRAM = "phong_shading"
+_LIGHT_TYPE_IDS = {"directional": 0, "point": 1, "spot": 2}
+# A scene lit only by ambient light still compiles a one-light variant: this light adds 0.
+_DARK_LIGHT = Light(type="directional", diffuse=(0, 0, 0), specular=(0, 0, 0))
+
+
+@dataclass(frozen=True)
+class Frame:
+    """A rendered image and, on request, the per-pixel inputs the shader lit with.
+
+    ``color`` is (H, W, 4), uint8 or float32, row 0 at the top. With surface outputs,
+    ``position`` and ``normal`` are (H, W, 3) float32 world-space values (the normal as
+    interpolated, before re-normalisation) and ``object_id`` is (H, W) with 0 for the
+    background and i + 1 for ``scene.objects[i]``.
+    """
+
+    color: npt.NDArray[np.uint8] | npt.NDArray[np.float32]
+    backend: str
+    position: npt.NDArray[np.float32] | None = None
+    normal: npt.NDArray[np.float32] | None = None
+    object_id: npt.NDArray[np.int32] | None = None
+
+
+@dataclass
+class _GpuMesh:
+    vbo: moderngl.Buffer
+    ibo: moderngl.Buffer
+    vertex_arrays: dict[int, moderngl.VertexArray]
+
+    def release(self) -> None:
+        for vao in self.vertex_arrays.values():
+            vao.release()
+        self.vbo.release()
+        self.ibo.release()
+
+
+@dataclass
+class _Target:
+    framebuffer: moderngl.Framebuffer
+    attachments: list[moderngl.Renderbuffer]
+    color: npt.NDArray[np.uint8] | npt.NDArray[np.float32]
+    surface: list[npt.NDArray[np.float32]]
+
+    def release(self) -> None:
+        self.framebuffer.release()
+        for attachment in self.attachments:
+            attachment.release()
+
+
+def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> ShaderFeatures:
+    """The shader variant an object of a scene needs."""
+    return ShaderFeatures(
+        num_lights=max(len(scene.directed_lights()), 1),
+        specular_model=obj.material.specular_model,
+        infinite_viewer=scene.viewer == "infinite",
+        two_sided=scene.two_sided,
+        gated_specular=scene.gated_specular,
+        surface_outputs=surface_outputs,
+    )
+
+
+class Renderer:
+    """Renders scenes on one headless context, keeping GPU resources across frames."""
+
+    max_meshes = 32
+    max_targets = 4
+
+    def __init__(self, backend: str | None = None) -> None:
+        self.ctx, self.backend = get_context(backend)
+        self._programs: dict[ShaderFeatures, moderngl.Program] = {}
+        self._meshes: OrderedDict[str, _GpuMesh] = OrderedDict()
+        self._targets: OrderedDict[tuple[int, int, str, bool], _Target] = OrderedDict()
+        self._depth = 0
+        with self.current():
+            self._max_side = min(
+                int(self.ctx.info["GL_MAX_RENDERBUFFER_SIZE"]),
+                *(int(v) for v in self.ctx.info["GL_MAX_VIEWPORT_DIMS"]),
+            )
+
+    @contextmanager
+    def current(self) -> Iterator[None]:
+        """Make the context current for the block; re-entrant.
+
+        moderngl's ``with ctx:`` makes the context current and, on leaving, restores the
+        previous one (none): nesting it would leave the outer block without a context.
+        """
+        if self._depth:
+            self._depth += 1
+            try:
+                yield
+            finally:
+                self._depth -= 1
+            return
+        with self.ctx:
+            self._depth = 1
+            try:
+                yield
+            finally:
+                self._depth = 0
+
+    # ------------------------------------------------------------------ resources
+    def program(self, features: ShaderFeatures) -> moderngl.Program:
+        """The compiled program for a variant, compiled on first use only."""
+        program = self._programs.get(features)
+        if program is None:
+            vertex, fragment = variant_sources(PROGRAM, features)
+            with self.current():
+                program = compile_program(self.ctx, vertex, fragment)
+            self._programs[features] = program
+        return program
+
+    def _mesh(self, mesh: Mesh) -> _GpuMesh:
+        gpu = self._meshes.get(mesh.key)
+        if gpu is not None:
+            self._meshes.move_to_end(mesh.key)
+            return gpu
+        interleaved = np.hstack([mesh.positions, mesh.normals]).astype(np.float32)
+        gpu = _GpuMesh(self.ctx.buffer(interleaved.tobytes()),
+                       self.ctx.buffer(mesh.faces.tobytes()), {})
+        self._meshes[mesh.key] = gpu
+        while len(self._meshes) > self.max_meshes:
+            self._meshes.popitem(last=False)[1].release()
+        return gpu
+
+    def _vertex_array(self, gpu: _GpuMesh, program: moderngl.Program) -> moderngl.VertexArray:
+        vao = gpu.vertex_arrays.get(program.glo)
+        if vao is None:
+            vao = self.ctx.vertex_array(
+                program, [(gpu.vbo, "3f 3f", "in_position", "in_normal")],
+                index_buffer=gpu.ibo, index_element_size=4,
+            )
+            gpu.vertex_arrays[program.glo] = vao
+        return vao
+
+    def _target(self, size: tuple[int, int], dtype: OutputType, surface: bool) -> _Target:
+        key = (size[0], size[1], dtype, surface)
+        target = self._targets.get(key)
+        if target is not None:
+            self._targets.move_to_end(key)
+            return target
+        width, height = size
+        if not (0 < width <= self._max_side and 0 < height <= self._max_side):
+            raise RenderError(
+                f"image size {width}x{height} is impossible on this GL driver ({self.backend}: "
+                f"at most {self._max_side} pixels a side); choose a smaller size"
+            )
+        gl_dtype = "f1" if dtype == "uint8" else "f4"
+        try:
+            attachments = [self.ctx.renderbuffer(size, 4, dtype=gl_dtype)]
+            if surface:
+                attachments += [self.ctx.renderbuffer(size, 4, dtype="f4") for _ in range(2)]
+            depth = self.ctx.depth_renderbuffer(size)
+            framebuffer = self.ctx.framebuffer(color_attachments=attachments,
+                                               depth_attachment=depth)
+        except moderngl.Error as exc:
+            raise RenderError(f"could not allocate a {width}x{height} render target: {exc}; "
+                              "choose a smaller size") from None
+        attachments.append(depth)
+        color: npt.NDArray[np.uint8] | npt.NDArray[np.float32] = np.empty(
+            (height, width, 4), dtype=np.uint8 if dtype == "uint8" else np.float32)
+        planes = [np.empty((height, width, 4), np.float32) for _ in range(2 if surface else 0)]
+        target = _Target(framebuffer, attachments, color, planes)
+        self._targets[key] = target
+        while len(self._targets) > self.max_targets:
+            self._targets.popitem(last=False)[1].release()
+        return target
+
+    def live_objects(self) -> int:
+        """The number of GL objects this renderer holds (programs, buffers, targets)."""
+        meshes = sum(2 + len(gpu.vertex_arrays) for gpu in self._meshes.values())
+        targets = sum(1 + len(t.attachments) for t in self._targets.values())
+        return len(self._programs) + meshes + targets
+
+    def release(self) -> None:
+        """Release every GL object this renderer created (the context stays)."""
+        with self.current():
+            for gpu in self._meshes.values():
+                gpu.release()
+            for target in self._targets.values():
+                target.release()
+            for program in self._programs.values():
+                program.release()
+        self._meshes.clear()
+        self._targets.clear()
+        self._programs.clear()
+
+    # ------------------------------------------------------------------ drawing
+    def render(self, scene: Scene, *, size: tuple[int, int] | None = None,
+               dtype: OutputType = "uint8", surface_outputs: bool = False) -> Frame:
+        """Render ``scene``; ``size`` (width, height) overrides the camera's size."""
+        if dtype not in ("uint8", "float32"):
+            raise RenderError(f"dtype {dtype!r} is not supported; use 'uint8' or 'float32'")
+        size = _check_size(size or scene.camera.size)
+        with self.current():
+            target = self._target(size, dtype, surface_outputs)
+            self._draw(scene, size, target, surface_outputs)
+            return self._read(target, surface_outputs)
+
+    def _draw(self, scene: Scene, size: tuple[int, int], target: _Target, surface: bool) -> None:
+        ctx = self.ctx
+        fbo = target.framebuffer
+        fbo.use()
+        fbo.viewport = (0, 0, *size)
+        if surface:
+            # Surface planes clear to 0 (object id 0 = background), colour to the background.
+            fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+            fbo.color_mask = [(True, True, True, True), *[(False,) * 4] * 2]
+            fbo.clear(*scene.background)
+            fbo.color_mask = [(True, True, True, True)] * 3
+        else:
+            fbo.clear(*scene.background, depth=1.0)
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
+        ctx.depth_func = "<"
+        camera = scene.camera
+        view_projection = camera.projection_matrix(size) @ camera.view_matrix()
+        lights = scene.directed_lights() or (_DARK_LIGHT,)
+        global_ambient = scene.total_global_ambient()
+        for index, obj in enumerate(scene.objects):
+            program = self.program(features_for(scene, obj, surface))
+            model = obj.transform.matrix()
+            normal_matrix = np.linalg.inv(model[:3, :3]).T
+            _set(program, "u_view_projection", _matrix_bytes(view_projection))
+            _set(program, "u_model", _matrix_bytes(model))
+            _set(program, "u_normal_matrix", _matrix_bytes(normal_matrix))
+            _set(program, "u_eye", tuple(camera.eye))
+            _set(program, "u_view_direction", tuple(camera.view_direction()))
+            _set(program, "u_global_ambient", tuple(global_ambient))
+            _set(program, "u_alpha", 1.0)
+            _set(program, "u_object_id", index)
+            _set_material(program, obj.material)
+            for j, light in enumerate(lights):
+                _set_light(program, j, light)
+            self._vertex_array(self._mesh(obj.mesh), program).render(moderngl.TRIANGLES)
+
+    def _read(self, target: _Target, surface: bool) -> Frame:
+        fbo = target.framebuffer
+        dtype = "f1" if target.color.dtype == np.uint8 else "f4"
+        fbo.read_into(target.color, components=4, attachment=0, dtype=dtype)
+        color = np.flipud(target.color).copy()
+        if not surface:
+            return Frame(color=color, backend=self.backend)
+        for index, plane in enumerate(target.surface, start=1):
+            fbo.read_into(plane, components=4, attachment=index, dtype="f4")
+        position = np.flipud(target.surface[0])
+        normal = np.flipud(target.surface[1])
+        return Frame(
+            color=color,
+            backend=self.backend,
+            position=position[..., :3].copy(),
+            normal=normal[..., :3].copy(),
+            object_id=np.rint(position[..., 3]).astype(np.int32),
+        )
+
+
+def _check_size(size: tuple[int, int]) -> tuple[int, int]:
+    ok = (isinstance(size, tuple | list) and len(size) == 2
+          and all(isinstance(v, int | np.integer) and not isinstance(v, bool) for v in size))
+    if not ok:
+        raise RenderError(f"size must be (width, height) in whole pixels, got {size!r}")
+    width, height = int(size[0]), int(size[1])
+    if not (1 <= width <= MAX_IMAGE_SIDE and 1 <= height <= MAX_IMAGE_SIDE):
+        raise RenderError(f"size {width}x{height} is impossible: each side must be 1.."
+                          f"{MAX_IMAGE_SIDE} pixels")
+    return (width, height)
+
+
+def _matrix_bytes(matrix: npt.NDArray[np.float64]) -> bytes:
+    # GLSL matrices are column-major: write the transpose's rows.
+    return np.ascontiguousarray(matrix.T, dtype=np.float32).tobytes()
+
+
+def _set(program: moderngl.Program, name: str, value: object) -> None:
+    # The GLSL compiler drops unused uniforms (u_view_direction for a local viewer, ...).
+    member = program.get(name, None)
+    if member is None:
+        return
+    if isinstance(value, bytes):
+        member.write(value)
+    else:
+        member.value = value
+
+
+def _set_material(program: moderngl.Program, material: Material) -> None:
+    _set(program, "u_material.ambient", tuple(material.ambient or material.diffuse))
+    _set(program, "u_material.diffuse", tuple(material.diffuse))
+    _set(program, "u_material.specular", tuple(material.specular))
+    _set(program, "u_material.emission", tuple(material.emission))
+    _set(program, "u_material.shininess", float(material.shininess))
+
+
+def _set_light(program: moderngl.Program, index: int, light: Light) -> None:
+    prefix = f"u_lights[{index}]."
+    _set(program, prefix + "type", _LIGHT_TYPE_IDS[light.type])
+    _set(program, prefix + "position", tuple(light.position))
+    _set(program, prefix + "direction", tuple(light.direction))
+    _set(program, prefix + "ambient", tuple(light.ambient))
+    _set(program, prefix + "diffuse", tuple(light.diffuse))
+    _set(program, prefix + "specular", tuple(light.specular))
+    _set(program, prefix + "attenuation", tuple(light.attenuation))
+    _set(program, prefix + "spot_cos_cutoff", light.spot_cos_cutoff)
+    _set(program, prefix + "spot_exponent", float(light.spot_exponent))
+
+
+_renderers: dict[str, Renderer] = {}
+
+
+def get_renderer(backend: str | None = None) -> Renderer:
+    """The process's shared renderer for a backend (``None``: PYSHADE_BACKEND, then auto)."""
+    for name in resolve_backend(backend):
+        if name in _renderers:
+            return _renderers[name]
+    renderer = Renderer(backend)
+    _renderers[renderer.backend] = renderer
+    return renderer
+
+
+def release_renderers() -> None:
+    """Release every shared renderer's GL objects."""
+    for renderer in _renderers.values():
+        renderer.release()
+    _renderers.clear()
+
+
+def _as_scene(scene: Scene | str | os.PathLike[str]) -> Scene:
+    return scene if isinstance(scene, Scene) else load_scene(scene)
+
+
+def render_frame(scene: Scene | str | os.PathLike[str], *, size: tuple[int, int] | None = None,
+                 backend: str | None = None, dtype: OutputType = "uint8",
+                 surface_outputs: bool = False) -> Frame:
+    """Render a scene (or a TOML file) and return the :class:`Frame`."""
+    return get_renderer(backend).render(_as_scene(scene), size=size, dtype=dtype,
+                                        surface_outputs=surface_outputs)
+
+
+def render(scene: Scene | str | os.PathLike[str], *, size: tuple[int, int] | None = None,
+           backend: str | None = None,
+           dtype: OutputType = "uint8") -> npt.NDArray[np.uint8] | npt.NDArray[np.float32]:
+    """Render a scene and return its colour image, (H, W, 4), row 0 at the top.
+
+    8-bit output is ``round(clamp(I, 0, 1) * 255)``; ``dtype="float32"`` keeps the
+    unclamped intensities.
+
+    >>> import pyshade
+    >>> image = pyshade.render("scenes/showcase.toml", size=(64, 48))
+    >>> image.shape, image.dtype
+    ((48, 64, 4), dtype('uint8'))
+    """
+    return render_frame(scene, size=size, backend=backend, dtype=dtype).color
+
+
+def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.float32], path: str | Path) -> Path:
+    """Write an (H, W, 4) image to a PNG atomically (a temporary name, then a rename).
+
+    Float images are clamped to [0, 1] and rounded to 8 bits.
+    """
+    path = Path(path)
+    array = np.asarray(image)
+    if array.ndim != 3 or array.shape[2] not in (3, 4):
+        raise RenderError(f"an image to save must be (H, W, 3|4), got shape {array.shape}")
+    if array.dtype != np.uint8:
+        array = np.round(np.clip(array, 0.0, 1.0) * 255.0).astype(np.uint8)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(handle, "wb") as stream:
+            Image.fromarray(cast(npt.NDArray[np.uint8], array)).save(stream, format="PNG")
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
+    return path

@@ -1,0 +1,503 @@
+"""Camera, Light, Material, SceneObject and Scene, and the TOML scene loader.
+
+Scenes are TOML files read with :mod:`tomllib` and validated field by field: every bad
+field raises :class:`~pyshade.errors.SceneError` naming the file, the key and the
+allowed values. The dataclasses can also be built directly from Python.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import tomllib
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any, Literal, TypeVar
+
+import numpy as np
+import numpy.typing as npt
+import pyrr
+import trimesh.transformations as tf
+
+from . import meshes
+from .errors import MeshError, SceneError
+from .meshes import Mesh
+
+Vec3 = tuple[float, float, float]
+Matrix = npt.NDArray[np.float64]
+LightType = Literal["directional", "point", "spot", "ambient"]
+SpecularModel = Literal["phong", "blinn"]
+Shading = Literal["phong"]
+
+LIGHT_TYPES: tuple[str, ...] = ("directional", "point", "spot", "ambient")
+SPECULAR_MODELS: tuple[str, ...] = ("phong", "blinn")
+SHADING_MODELS: tuple[str, ...] = ("phong",)
+VIEWERS: tuple[str, ...] = ("local", "infinite")
+MAX_IMAGE_SIDE = 16384
+
+
+@dataclass(frozen=True)
+class Camera:
+    """A perspective camera looking from ``eye`` at ``target``; ``fov_y`` in degrees."""
+
+    eye: Vec3 = (0.0, 0.0, 3.0)
+    target: Vec3 = (0.0, 0.0, 0.0)
+    up: Vec3 = (0.0, 1.0, 0.0)
+    fov_y: float = 45.0
+    near: float = 0.1
+    far: float = 100.0
+    size: tuple[int, int] = (256, 256)  # width, height in pixels
+
+    def view_matrix(self) -> Matrix:
+        """World to eye space, for column vectors (pyrr's row-vector matrix, transposed)."""
+        look = pyrr.matrix44.create_look_at(
+            np.array(self.eye, float), np.array(self.target, float), np.array(self.up, float)
+        )
+        return np.asarray(look, dtype=np.float64).T
+
+    def projection_matrix(self, size: tuple[int, int] | None = None) -> Matrix:
+        """Eye to clip space (OpenGL's perspective), for column vectors."""
+        width, height = size or self.size
+        projection = pyrr.matrix44.create_perspective_projection(
+            self.fov_y, width / height, self.near, self.far
+        )
+        return np.asarray(projection, dtype=np.float64).T
+
+    def view_direction(self) -> npt.NDArray[np.float64]:
+        """The unit vector from the target toward the eye (the infinite viewer's v)."""
+        d = np.subtract(self.eye, self.target, dtype=np.float64)
+        return d / np.linalg.norm(d)
+
+
+@dataclass(frozen=True)
+class Light:
+    """A light with its own RGB ambient (La), diffuse (Ld) and specular (Ls) intensity.
+
+    ``direction`` points toward the light for a directional light and along the cone's
+    axis (away from the light) for a spot. Ambient lights add ``La * rho_a`` everywhere.
+    """
+
+    type: LightType = "directional"
+    ambient: Vec3 = (0.0, 0.0, 0.0)
+    diffuse: Vec3 = (1.0, 1.0, 1.0)
+    specular: Vec3 = (1.0, 1.0, 1.0)
+    position: Vec3 = (0.0, 0.0, 0.0)
+    direction: Vec3 = (0.0, 0.0, 1.0)
+    attenuation: Vec3 = (1.0, 0.0, 0.0)  # kc, kl, kq
+    spot_cutoff: float = 30.0  # degrees, half-angle of the cone
+    spot_exponent: float = 0.0
+
+    @property
+    def spot_cos_cutoff(self) -> float:
+        return math.cos(math.radians(self.spot_cutoff))
+
+
+@dataclass(frozen=True)
+class Material:
+    """Reflection coefficients rho_a, rho_d, rho_s (RGB), emission and exponent f.
+
+    ``ambient`` defaults to ``diffuse`` (rho_a = rho_d, as in the seed).
+    """
+
+    diffuse: Vec3 = (0.8, 0.8, 0.8)
+    ambient: Vec3 | None = None
+    specular: Vec3 = (0.5, 0.5, 0.5)
+    emission: Vec3 = (0.0, 0.0, 0.0)
+    shininess: float = 32.0
+    specular_model: SpecularModel = "blinn"
+
+    def __post_init__(self) -> None:
+        if self.ambient is None:
+            object.__setattr__(self, "ambient", self.diffuse)
+
+
+@dataclass(frozen=True)
+class Transform:
+    """Scale, then rotate (degrees about x, then y, then z), then translate."""
+
+    translate: Vec3 = (0.0, 0.0, 0.0)
+    rotate: Vec3 = (0.0, 0.0, 0.0)
+    scale: Vec3 = (1.0, 1.0, 1.0)
+
+    def matrix(self) -> Matrix:
+        rx, ry, rz = (math.radians(a) for a in self.rotate)
+        rotation = tf.euler_matrix(rx, ry, rz, axes="sxyz")
+        scale = np.diag([*self.scale, 1.0])
+        return np.asarray(tf.translation_matrix(self.translate) @ rotation @ scale, float)
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """A mesh drawn with a material, a transform and a shading model."""
+
+    mesh: Mesh
+    material: Material = field(default_factory=Material)
+    transform: Transform = field(default_factory=Transform)
+    shading: Shading = "phong"
+    name: str = "object"
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Everything one image needs. ``background`` is RGBA; colours are linear."""
+
+    camera: Camera = field(default_factory=Camera)
+    lights: tuple[Light, ...] = ()
+    objects: tuple[SceneObject, ...] = ()
+    global_ambient: Vec3 = (0.0, 0.0, 0.0)
+    background: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    viewer: Literal["local", "infinite"] = "local"
+    two_sided: bool = False
+    gated_specular: bool = True
+    source: str = "<scene>"
+
+    def with_size(self, size: tuple[int, int]) -> Scene:
+        return replace(self, camera=replace(self.camera, size=size))
+
+    def total_global_ambient(self) -> npt.NDArray[np.float64]:
+        """global_ambient plus the La of every ambient-type light."""
+        total = np.array(self.global_ambient, dtype=np.float64)
+        for light in self.lights:
+            if light.type == "ambient":
+                total += light.ambient
+        return total
+
+    def directed_lights(self) -> tuple[Light, ...]:
+        """The lights with a direction or position (all but ambient-type lights)."""
+        return tuple(light for light in self.lights if light.type != "ambient")
+
+
+# --------------------------------------------------------------------------- loading
+
+T = TypeVar("T")
+
+
+class _Table:
+    """One TOML table being read: takes keys, checks them, reports leftovers as unknown."""
+
+    def __init__(self, source: str, prefix: str, data: Any) -> None:
+        self.source = source
+        self.prefix = prefix
+        if not isinstance(data, Mapping):
+            raise SceneError(source, prefix or "<top>", f"must be a table, got {_kind(data)}")
+        self.data = dict(data)
+        self.used: set[str] = set()
+
+    def key(self, name: str) -> str:
+        return f"{self.prefix}.{name}" if self.prefix else name
+
+    def has(self, name: str) -> bool:
+        return name in self.data
+
+    def get(self, name: str, parse: Callable[[str, str, Any], T], default: T) -> T:
+        self.used.add(name)
+        if name not in self.data:
+            return default
+        return parse(self.source, self.key(name), self.data[name])
+
+    def finish(self, allowed_extra: tuple[str, ...] = ()) -> None:
+        known = self.used | set(allowed_extra)
+        for name in self.data:
+            if name not in known:
+                close = difflib.get_close_matches(name, sorted(known), n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                raise SceneError(self.source, self.key(name), f"unknown key{hint}",
+                                 ", ".join(sorted(known)))
+
+
+def _kind(value: Any) -> str:
+    return {bool: "a boolean", int: "an integer", float: "a float", str: "a string",
+            list: "an array", dict: "a table"}.get(type(value), type(value).__name__)
+
+
+def _number(source: str, key: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise SceneError(source, key, f"must be a number, got {_kind(value)} {value!r}")
+    if not math.isfinite(value):
+        raise SceneError(source, key, f"must be finite, got {value!r}")
+    return float(value)
+
+
+def _ranged(low: float | None = None, high: float | None = None, *, low_open: bool = False,
+            high_open: bool = False) -> Callable[[str, str, Any], float]:
+    def parse(source: str, key: str, value: Any) -> float:
+        number = _number(source, key, value)
+        too_low = low is not None and (number <= low if low_open else number < low)
+        too_high = high is not None and (number >= high if high_open else number > high)
+        if too_low or too_high:
+            left = "(" if low_open else "["
+            right = ")" if high_open else "]"
+            span = f"{left}{'-inf' if low is None else low}, {'inf' if high is None else high}{right}"
+            raise SceneError(source, key, f"{number!r} is out of range", span)
+        return number
+    return parse
+
+
+def _vector(length: int, *, non_negative: bool = False) -> Callable[[str, str, Any], Any]:
+    def parse(source: str, key: str, value: Any) -> tuple[float, ...]:
+        if not isinstance(value, list) or len(value) != length:
+            raise SceneError(source, key, f"must be an array of {length} numbers, got "
+                             f"{_kind(value)} {value!r}")
+        numbers = tuple(_number(source, f"{key}[{i}]", v) for i, v in enumerate(value))
+        if non_negative and any(n < 0 for n in numbers):
+            raise SceneError(source, key, f"must not be negative, got {list(numbers)}",
+                             "numbers >= 0")
+        return numbers
+    return parse
+
+
+_vec3 = _vector(3)
+_color = _vector(3, non_negative=True)
+
+
+def _rgba(source: str, key: str, value: Any) -> tuple[float, float, float, float]:
+    numbers = _vector(4, non_negative=True)(source, key, value)
+    if any(n > 1 for n in numbers):
+        raise SceneError(source, key, f"must lie in [0, 1], got {list(numbers)}")
+    return numbers  # type: ignore[no-any-return]
+
+
+def _choice(choices: tuple[str, ...]) -> Callable[[str, str, Any], Any]:
+    def parse(source: str, key: str, value: Any) -> str:
+        if not isinstance(value, str) or value not in choices:
+            raise SceneError(source, key, f"unknown value {value!r}", ", ".join(choices))
+        return value
+    return parse
+
+
+def _boolean(source: str, key: str, value: Any) -> bool:
+    if not isinstance(value, bool):
+        raise SceneError(source, key, f"must be true or false, got {_kind(value)} {value!r}")
+    return value
+
+
+def _string(source: str, key: str, value: Any) -> str:
+    if not isinstance(value, str) or not value:
+        raise SceneError(source, key, f"must be a non-empty string, got {_kind(value)} {value!r}")
+    return value
+
+
+def _int_pair(low: int, high: int) -> Callable[[str, str, Any], tuple[int, int]]:
+    def parse(source: str, key: str, value: Any) -> tuple[int, int]:
+        ok = (isinstance(value, list) and len(value) == 2
+              and all(isinstance(v, int) and not isinstance(v, bool) for v in value))
+        if not ok:
+            raise SceneError(source, key, f"must be an array of 2 integers, got {value!r}")
+        if not all(low <= v <= high for v in value):
+            raise SceneError(source, key, f"{value!r} is out of range", f"integers {low}..{high}")
+        return (value[0], value[1])
+    return parse
+
+
+def parse_size(source: str, key: str, value: Any) -> tuple[int, int]:
+    """An image size [width, height], each 1..16384 pixels."""
+    return _int_pair(1, MAX_IMAGE_SIDE)(source, key, value)
+
+
+def _not_degenerate(source: str, key: str, vector: tuple[float, ...]) -> None:
+    if not any(vector):
+        raise SceneError(source, key, "must not be the zero vector (it has no direction)")
+
+
+def _camera(source: str, data: Any) -> Camera:
+    table = _Table(source, "camera", data)
+    d = Camera()
+    camera = Camera(
+        eye=table.get("eye", _vec3, d.eye),
+        target=table.get("target", _vec3, d.target),
+        up=table.get("up", _vec3, d.up),
+        fov_y=table.get("fov_y", _ranged(0, 180, low_open=True, high_open=True), d.fov_y),
+        near=table.get("near", _ranged(0, None, low_open=True), d.near),
+        far=table.get("far", _ranged(0, None, low_open=True), d.far),
+        size=table.get("size", parse_size, d.size),
+    )
+    table.finish()
+    if camera.far <= camera.near:
+        raise SceneError(source, "camera.far", f"must be greater than camera.near "
+                         f"({camera.near}), got {camera.far}")
+    view = np.subtract(camera.target, camera.eye)
+    if not np.any(view):
+        raise SceneError(source, "camera.target", "equals camera.eye; the camera has no "
+                         "view direction")
+    _not_degenerate(source, "camera.up", camera.up)
+    if np.linalg.norm(np.cross(view, camera.up)) <= 1e-9 * np.linalg.norm(view) * np.linalg.norm(
+            camera.up):
+        raise SceneError(source, "camera.up", "is parallel to the view direction; pick an up "
+                         "vector that is not")
+    return camera
+
+
+def _light(source: str, index: int, data: Any) -> Light:
+    table = _Table(source, f"lights[{index}]", data)
+    kind = table.get("type", _choice(LIGHT_TYPES), None)
+    if kind is None:
+        raise SceneError(source, table.key("type"), "is missing", ", ".join(LIGHT_TYPES))
+    d = Light()
+    common: dict[str, Any] = {
+        "ambient": table.get("ambient", _color, d.ambient),
+    }
+    if kind != "ambient":
+        common["diffuse"] = table.get("diffuse", _color, d.diffuse)
+        common["specular"] = table.get("specular", _color, d.specular)
+    if kind in ("point", "spot"):
+        if not table.has("position"):
+            raise SceneError(source, table.key("position"), f"is required for a {kind} light")
+        common["position"] = table.get("position", _vec3, d.position)
+        common["attenuation"] = table.get("attenuation", _color, d.attenuation)
+        if not any(common["attenuation"]):
+            raise SceneError(source, table.key("attenuation"), "must not be all zero "
+                             "(kc + kl d + kq d^2 would be 0 everywhere)")
+    if kind in ("directional", "spot"):
+        if not table.has("direction"):
+            meaning = "toward the light" if kind == "directional" else "the cone's axis"
+            raise SceneError(source, table.key("direction"),
+                             f"is required for a {kind} light ({meaning})")
+        common["direction"] = table.get("direction", _vec3, d.direction)
+        _not_degenerate(source, table.key("direction"), common["direction"])
+    if kind == "spot":
+        common["spot_cutoff"] = table.get("cutoff", _ranged(0, 90), d.spot_cutoff)
+        common["spot_exponent"] = table.get("exponent", _ranged(0, None), d.spot_exponent)
+    table.finish()
+    return Light(type=kind, **common)
+
+
+def _material(source: str, prefix: str, data: Any) -> Material:
+    table = _Table(source, prefix, data)
+    d = Material()
+    diffuse = table.get("diffuse", _color, d.diffuse)
+    material = Material(
+        diffuse=diffuse,
+        ambient=table.get("ambient", _color, diffuse),
+        specular=table.get("specular", _color, d.specular),
+        emission=table.get("emission", _color, d.emission),
+        shininess=table.get("shininess", _ranged(0, None), d.shininess),
+        specular_model=table.get("specular_model", _choice(SPECULAR_MODELS), d.specular_model),
+    )
+    table.finish()
+    return material
+
+
+def _transform(source: str, prefix: str, data: Any) -> Transform:
+    table = _Table(source, prefix, data)
+
+    def scale(src: str, key: str, value: Any) -> Vec3:
+        if isinstance(value, int | float) and not isinstance(value, bool):
+            value = [value] * 3
+        vector: Vec3 = _vec3(src, key, value)
+        if any(v == 0 for v in vector):
+            raise SceneError(src, key, f"must not contain 0 (a flat object has no normal), "
+                             f"got {list(vector)}")
+        return vector
+
+    transform = Transform(
+        translate=table.get("translate", _vec3, (0.0, 0.0, 0.0)),
+        rotate=table.get("rotate", _vec3, (0.0, 0.0, 0.0)),
+        scale=table.get("scale", scale, (1.0, 1.0, 1.0)),
+    )
+    table.finish()
+    return transform
+
+
+def _mesh(source: str, table: _Table, base_dir: Path) -> Mesh:
+    spec = table.get("mesh", _string, None)
+    if spec is None:
+        raise SceneError(source, table.key("mesh"), "is missing",
+                         ", ".join(meshes.BUILTIN_SHAPES) + ", or a mesh file path")
+    positive = _ranged(0, None, low_open=True)
+    if spec == "sphere":
+        return meshes.sphere(table.get("radius", positive, 1.0),
+                             table.get("segments", _int_pair(3, 4096), (64, 32)))
+    if spec == "torus":
+        radii = table.get("radii", _vector(2, non_negative=True), (1.0, 0.35))
+        if not 0 < radii[1] < radii[0]:
+            raise SceneError(source, table.key("radii"), f"need 0 < minor < major, got "
+                             f"{list(radii)}")
+        return meshes.torus(radii[0], radii[1],
+                            table.get("segments", _int_pair(3, 4096), (64, 32)))
+    if spec == "cube":
+        return meshes.cube(table.get("size", positive, 1.0))
+    if spec == "plane":
+        size = table.get("size", _vector(2, non_negative=True), (2.0, 2.0))
+        if not all(size):
+            raise SceneError(source, table.key("size"), f"must be positive, got {list(size)}")
+        return meshes.plane((size[0], size[1]), table.get("segments", _int_pair(1, 4096), (1, 1)))
+    path = Path(spec)
+    if path.suffix.lower() not in meshes.MESH_SUFFIXES:
+        raise SceneError(source, table.key("mesh"), f"{spec!r} is neither a built-in shape nor "
+                         "a mesh file", ", ".join(meshes.BUILTIN_SHAPES) + ", or a path ending "
+                         + "/".join(meshes.MESH_SUFFIXES))
+    if not path.is_absolute():
+        path = base_dir / path
+    try:
+        return meshes.load_mesh(path)
+    except MeshError as exc:
+        raise SceneError(source, table.key("mesh"), str(exc)) from None
+
+
+def _object(source: str, index: int, data: Any, base_dir: Path) -> SceneObject:
+    table = _Table(source, f"objects[{index}]", data)
+    mesh = _mesh(source, table, base_dir)
+    material = _material(source, table.key("material"), table.data.get("material", {}))
+    transform = _transform(source, table.key("transform"), table.data.get("transform", {}))
+    obj = SceneObject(
+        mesh=mesh,
+        material=material,
+        transform=transform,
+        shading=table.get("shading", _choice(SHADING_MODELS), "phong"),
+        name=table.get("name", _string, f"object {index}"),
+    )
+    table.finish(allowed_extra=("material", "transform"))
+    return obj
+
+
+def _array_of_tables(source: str, key: str, value: Any) -> list[Any]:
+    if not isinstance(value, list):
+        raise SceneError(source, key, f"must be an array of tables ([[{key}]]), got "
+                         f"{_kind(value)}")
+    return value
+
+
+def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
+                    base_dir: str | Path = ".") -> Scene:
+    """Build and validate a :class:`Scene` from the TOML structure (a dict)."""
+    top = _Table(source, "", data)
+    base = Path(base_dir)
+    camera = _camera(source, top.data.get("camera", {}))
+    lights = tuple(_light(source, i, item) for i, item in
+                   enumerate(top.get("lights", _array_of_tables, [])))
+    objects = tuple(_object(source, i, item, base) for i, item in
+                    enumerate(top.get("objects", _array_of_tables, [])))
+    if not objects:
+        raise SceneError(source, "objects", "the scene has no objects; add an [[objects]] table")
+    settings = _Table(source, "render", top.data.get("render", {}))
+    scene = Scene(
+        camera=camera,
+        lights=lights,
+        objects=objects,
+        global_ambient=settings.get("global_ambient", _color, (0.0, 0.0, 0.0)),
+        background=settings.get("background", _rgba, (0.0, 0.0, 0.0, 0.0)),
+        viewer=settings.get("viewer", _choice(VIEWERS), "local"),
+        two_sided=settings.get("two_sided", _boolean, False),
+        gated_specular=settings.get("gated_specular", _boolean, True),
+        source=source,
+    )
+    settings.finish()
+    top.finish(allowed_extra=("camera", "render"))
+    return scene
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read and validate a TOML scene file; mesh paths are relative to the file."""
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise SceneError(str(path), "<file>", f"cannot be read: {exc.strerror or exc}") from None
+    try:
+        data = tomllib.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError as exc:
+        raise SceneError(str(path), "<file>", f"is not UTF-8 text ({exc.reason})") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise SceneError(str(path), "<toml>", f"is not valid TOML: {exc}") from None
+    return scene_from_dict(data, source=str(path), base_dir=path.parent)

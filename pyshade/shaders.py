@@ -1,0 +1,155 @@
+"""GLSL sources: finding shaders/, resolving ``#include``, building variants, compiling.
+
+A variant is the program text for one :class:`ShaderFeatures` value: ``#define`` lines
+chosen from the scene, then the program's source with every ``#include "file"`` replaced
+by that file (once; the files carry include guards too). The assembled text keeps a map
+from each of its lines back to (file, line), so a compile error names the line in the
+original file, not in the assembled text.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Literal
+
+import moderngl
+
+from .errors import ShaderCompileError
+
+GLSL_VERSION = "#version 330 core"
+_INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
+# Mesa: "0:12(5): error: ..."; NVIDIA: "0(12) : error ..."
+_MESA_LINE = re.compile(r"^\s*(\d+):(\d+)\((\d+)\):\s*(.*)$")
+_NVIDIA_LINE = re.compile(r"^\s*(\d+)\((\d+)\)\s*:\s*(.*)$")
+
+
+def shader_root() -> Path:
+    """The shaders/ folder: inside the installed package, or at the repository's top."""
+    here = Path(__file__).resolve().parent
+    for candidate in (here / "shaders", here.parent / "shaders"):
+        if (candidate / "lighting").is_dir():
+            return candidate
+    raise FileNotFoundError(
+        f"pyshade's GLSL folder was not found next to {here}; reinstall pyshade "
+        "(`pip install -e .` from the repository or a wheel that contains pyshade/shaders)"
+    )
+
+
+@dataclass(frozen=True)
+class AssembledSource:
+    """GLSL text with its includes resolved and a line map back to the original files."""
+
+    text: str
+    origins: tuple[tuple[str, int], ...]  # for assembled line i (1-based): (file, line)
+
+    def origin(self, line: int) -> tuple[str, int]:
+        if 1 <= line <= len(self.origins):
+            return self.origins[line - 1]
+        return ("<assembled>", line)
+
+
+def assemble(name: str, defines: tuple[str, ...] = (), root: Path | None = None) -> AssembledSource:
+    """Return ``#version``, the defines and the program ``name`` with includes resolved."""
+    root = root or shader_root()
+    lines: list[str] = [GLSL_VERSION]
+    origins: list[tuple[str, int]] = [("<version>", 1)]
+    for index, define in enumerate(defines, start=1):
+        lines.append(f"#define {define}")
+        origins.append(("<defines>", index))
+    included: set[str] = set()
+
+    def visit(relative: str, stack: tuple[str, ...]) -> None:
+        if relative in stack:
+            chain = " -> ".join((*stack, relative))
+            raise ShaderCompileError(f"GLSL include cycle: {chain}")
+        if relative in included:
+            return
+        path = root / relative
+        if not path.is_file():
+            where = f" (included from {stack[-1]})" if stack else ""
+            raise ShaderCompileError(f"GLSL file {relative!r} not found under {root}{where}")
+        included.add(relative)
+        for number, line in enumerate(path.read_text().splitlines(), start=1):
+            match = _INCLUDE.match(line)
+            if match:
+                visit(match.group(1), (*stack, relative))
+            else:
+                lines.append(line)
+                origins.append((relative, number))
+
+    visit(name, ())
+    return AssembledSource("\n".join(lines) + "\n", tuple(origins))
+
+
+def map_compile_log(log: str, source: AssembledSource) -> str:
+    """Rewrite a driver's compile log so each line number names the original file."""
+    out = []
+    for raw in log.splitlines():
+        mesa = _MESA_LINE.match(raw)
+        nvidia = _NVIDIA_LINE.match(raw)
+        if mesa:
+            file, line = source.origin(int(mesa.group(2)))
+            out.append(f"{file}:{line}:{mesa.group(3)}: {mesa.group(4)}")
+        elif nvidia:
+            file, line = source.origin(int(nvidia.group(2)))
+            out.append(f"{file}:{line}: {nvidia.group(3)}")
+        elif raw.strip():
+            out.append(raw.strip())
+    return "\n".join(out)
+
+
+SpecularModel = Literal["phong", "blinn"]
+
+
+@dataclass(frozen=True)
+class ShaderFeatures:
+    """What a variant is compiled for; hashable, so it keys the program cache."""
+
+    num_lights: int = 1
+    specular_model: SpecularModel = "blinn"
+    infinite_viewer: bool = False
+    two_sided: bool = False
+    gated_specular: bool = True
+    surface_outputs: bool = False
+
+    def defines(self) -> tuple[str, ...]:
+        defines = [f"PYSHADE_NUM_LIGHTS {max(self.num_lights, 1)}"]
+        if self.specular_model == "phong":
+            defines.append("PYSHADE_SPECULAR_PHONG")
+        if self.infinite_viewer:
+            defines.append("PYSHADE_INFINITE_VIEWER")
+        if self.two_sided:
+            defines.append("PYSHADE_TWO_SIDED")
+        if not self.gated_specular:
+            defines.append("PYSHADE_UNGATED_SPECULAR")
+        if self.surface_outputs:
+            defines.append("PYSHADE_SURFACE_OUTPUTS")
+        return tuple(defines)
+
+
+@lru_cache(maxsize=256)
+def variant_sources(
+    program: str, features: ShaderFeatures, root: Path | None = None
+) -> tuple[AssembledSource, AssembledSource]:
+    """The (vertex, fragment) sources of ``program`` (for example ``phong_shading``)."""
+    defines = features.defines()
+    return (
+        assemble(f"programs/{program}.vert", defines, root),
+        assemble(f"programs/{program}.frag", defines, root),
+    )
+
+
+def compile_program(
+    ctx: moderngl.Context, vertex: AssembledSource, fragment: AssembledSource
+) -> moderngl.Program:
+    """Compile and link, raising :class:`ShaderCompileError` with original file lines."""
+    try:
+        return ctx.program(vertex_shader=vertex.text, fragment_shader=fragment.text)
+    except moderngl.Error as exc:
+        message = str(exc)
+        stage = fragment if "fragment_shader" in message else vertex
+        mapped = map_compile_log(message, stage)
+        raise ShaderCompileError(f"GLSL compile/link failed:\n{mapped}") from None

@@ -1,0 +1,43 @@
+/*
+light_contribution: what one light adds at a surface point,
+    atten * spot * (La rho_a + Ld rho_d lambert + Ls rho_s spec)
+with spec = phong or blinn (PYSHADE_SPECULAR_PHONG selects the mirror form), spec = 0
+where lambert = 0 unless PYSHADE_UNGATED_SPECULAR, and diffuse and specular 0 where the
+surface faces away from the eye (facing == false).
+Twin: pyshade.reference.lighting.light_contribution.
+*/
+#ifndef PYSHADE_LIGHT_CONTRIBUTION
+#define PYSHADE_LIGHT_CONTRIBUTION
+
+#include "lighting/light.glsl"
+#include "lighting/material.glsl"
+#include "lighting/light_vector.glsl"
+#include "lighting/attenuation.glsl"
+#include "lighting/spot_factor.glsl"
+#include "lighting/lambert.glsl"
+#include "lighting/phong.glsl"
+#include "lighting/blinn.glsl"
+
+vec3 light_contribution(Light light, vec3 P, vec3 m, vec3 v, bool facing, Material material) {
+    vec3 s = light_vector(light, P);
+    float factor = attenuation(light, length(s)) * spot_factor(light, s);
+    float diffuse = 0.0;
+    float specular = 0.0;
+    if (facing) {
+        diffuse = lambert(s, m);
+#ifdef PYSHADE_SPECULAR_PHONG
+        specular = phong(s, m, v, material.shininess);
+#else
+        specular = blinn(s, m, v, material.shininess);
+#endif
+#ifndef PYSHADE_UNGATED_SPECULAR
+        // No highlight from a light behind the surface.
+        if (diffuse == 0.0) specular = 0.0;
+#endif
+    }
+    return factor * (light.ambient * material.ambient
+                     + light.diffuse * material.diffuse * diffuse
+                     + light.specular * material.specular * specular);
+}
+
+#endif

@@ -1,0 +1,17 @@
+/*
+phong: Phong's specular factor with the mirror vector, max(dot(r, v) / (|r| |v|), 0)^f,
+r = mirror(s, m). s toward the light, m the normal, v toward the eye, f the exponent.
+Twin: pyshade.reference.lighting.phong.
+*/
+#ifndef PYSHADE_PHONG
+#define PYSHADE_PHONG
+
+#include "lighting/mirror.glsl"
+#include "lighting/safe_cosine.glsl"
+#include "lighting/safe_pow.glsl"
+
+float phong(vec3 s, vec3 m, vec3 v, float f) {
+    return safe_pow(max(safe_cosine(mirror(s, m), v), 0.0), f);
+}
+
+#endif

@@ -1,0 +1,38 @@
+/*
+Phong shading, fragment stage: the lighting equation once per fragment with the
+interpolated normal, re-normalised (illumination() divides by |m| itself).
+With PYSHADE_SURFACE_OUTPUTS it also writes the exact inputs it lit with, so tests can
+evaluate the NumPy twin on them: world position (w = object id + 1) and the interpolated
+normal before re-normalisation.
+*/
+#include "lighting/light.glsl"
+#include "lighting/material.glsl"
+#include "lighting/view_vector.glsl"
+#include "lighting/illumination.glsl"
+
+in vec3 v_position;
+in vec3 v_normal;
+
+uniform Light u_lights[PYSHADE_NUM_LIGHTS];
+uniform Material u_material;
+uniform vec3 u_global_ambient;
+uniform vec3 u_eye;
+uniform vec3 u_view_direction;
+uniform float u_alpha;
+uniform int u_object_id;
+
+layout(location = 0) out vec4 out_color;
+#ifdef PYSHADE_SURFACE_OUTPUTS
+layout(location = 1) out vec4 out_position;
+layout(location = 2) out vec4 out_normal;
+#endif
+
+void main() {
+    vec3 v = view_vector(v_position, u_eye, u_view_direction);
+    vec3 color = illumination(v_position, v_normal, v, u_material, u_global_ambient, u_lights);
+    out_color = vec4(color, u_alpha);
+#ifdef PYSHADE_SURFACE_OUTPUTS
+    out_position = vec4(v_position, float(u_object_id + 1));
+    out_normal = vec4(v_normal, 0.0);
+#endif
+}

@@ -1,0 +1,20 @@
+/*
+Phong shading, vertex stage: transforms to world space and hands the fragment stage the
+world position and the (unnormalised) world normal to interpolate.
+*/
+in vec3 in_position;
+in vec3 in_normal;
+
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;   // inverse transpose of u_model's upper 3x3
+uniform mat4 u_view_projection;
+
+out vec3 v_position;
+out vec3 v_normal;
+
+void main() {
+    vec4 world = u_model * vec4(in_position, 1.0);
+    v_position = world.xyz;
+    v_normal = u_normal_matrix * in_normal;
+    gl_Position = u_view_projection * world;
+}
