@@ -1,0 +1,113 @@
+"""Run one GLSL function over arrays of inputs on the GPU and get a NumPy array back.
+
+Each argument array is uploaded as a float32 texture, one element per texel; a full-screen
+triangle runs a fragment shader that fetches the arguments for its pixel, calls the
+function and writes the result to a float32 render target. The values are the GPU's own
+float32 results, untouched by blending or 8-bit conversion.
+
+>>> import numpy as np
+>>> from pyshade.glsl_eval import run_glsl_function
+>>> run_glsl_function("lighting/lambert.glsl", "lambert", "float",
+...                   {"s": ("vec3", [[0.0, 1, 0]]), "m": ("vec3", [[0.0, 2, 0]])})
+array([1.], dtype=float32)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import moderngl
+import numpy as np
+import numpy.typing as npt
+
+from .render import get_renderer
+from .shaders import AssembledSource, assemble, compile_program
+
+_COMPONENTS = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4}
+_SWIZZLE = {1: ".x", 2: ".xy", 3: ".xyz", 4: ""}
+_VERTEX = """#version 330 core
+void main() {
+    // One triangle that covers the whole viewport.
+    vec2 corner = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+    gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+"""
+
+
+def run_glsl_function(
+    include: str,
+    function: str,
+    returns: str,
+    arguments: Mapping[str, tuple[str, npt.ArrayLike]],
+    *,
+    defines: tuple[str, ...] = (),
+    backend: str | None = None,
+) -> npt.NDArray[np.float32]:
+    """Evaluate ``function(arguments...)`` from the shader file ``include`` per input row.
+
+    ``arguments`` maps each parameter, in the function's order, to (GLSL type, array);
+    arrays have shape (N,) for float or (N, k) for veck. Returns (N,) or (N, k) float32.
+    """
+    if returns not in _COMPONENTS:
+        raise ValueError(f"returns must be one of {sorted(_COMPONENTS)}, got {returns!r}")
+    columns: list[npt.NDArray[np.float32]] = []
+    for name, (glsl_type, values) in arguments.items():
+        if glsl_type not in _COMPONENTS:
+            raise ValueError(f"argument {name!r}: type must be one of {sorted(_COMPONENTS)}")
+        array = np.asarray(values, dtype=np.float32).reshape(-1, _COMPONENTS[glsl_type])
+        if columns and array.shape[0] != columns[0].shape[0]:
+            raise ValueError(f"argument {name!r} has {array.shape[0]} rows, expected "
+                             f"{columns[0].shape[0]}")
+        columns.append(array)
+    if not columns or columns[0].shape[0] == 0:
+        raise ValueError("give at least one argument with at least one row")
+    count = columns[0].shape[0]
+    width = min(count, 1024)
+    height = math.ceil(count / width)
+
+    samplers = "\n".join(f"uniform sampler2D u_arg_{name};" for name in arguments)
+    fetches = ", ".join(
+        f"texelFetch(u_arg_{name}, texel, 0){_SWIZZLE[_COMPONENTS[t]]}"
+        for name, (t, _) in arguments.items()
+    )
+    widen = {"float": "vec4({}, 0.0, 0.0, 0.0)", "vec2": "vec4({}, 0.0, 0.0)",
+             "vec3": "vec4({}, 0.0)", "vec4": "{}"}[returns]
+    main = (f"{samplers}\nlayout(location = 0) out vec4 out_value;\n"
+            "void main() {\n    ivec2 texel = ivec2(gl_FragCoord.xy);\n"
+            f"    out_value = {widen.format(f'{function}({fetches})')};\n}}\n")
+    library = assemble(include, defines)
+    fragment = AssembledSource(library.text + main, library.origins)
+
+    renderer = get_renderer(backend)
+    with renderer.current():
+        ctx = renderer.ctx
+        vertex = AssembledSource(_VERTEX, ())
+        program = compile_program(ctx, vertex, fragment)
+        resources: list[moderngl.Texture | moderngl.Framebuffer | moderngl.Program |
+                        moderngl.VertexArray] = [program]
+        try:
+            for unit, (name, array) in enumerate(zip(arguments, columns, strict=True)):
+                padded = np.zeros((width * height, 4), np.float32)
+                padded[:count, : array.shape[1]] = array
+                texture = ctx.texture((width, height), 4, padded.tobytes(), dtype="f4")
+                texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+                resources.append(texture)
+                texture.use(unit)
+                member = program.get(f"u_arg_{name}", None)
+                if member is not None:
+                    member.value = unit
+            target = ctx.texture((width, height), 4, dtype="f4")
+            framebuffer = ctx.framebuffer(color_attachments=[target])
+            vao = ctx.vertex_array(program, [])
+            resources += [target, framebuffer, vao]
+            framebuffer.use()
+            framebuffer.viewport = (0, 0, width, height)
+            ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
+            vao.render(moderngl.TRIANGLES, vertices=3)
+            out = np.frombuffer(framebuffer.read(components=4, dtype="f4"), np.float32)
+        finally:
+            for resource in reversed(resources):
+                resource.release()
+    values = out.reshape(-1, 4)[:count, : _COMPONENTS[returns]].copy()
+    return values[:, 0] if returns == "float" else values

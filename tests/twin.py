@@ -1,0 +1,36 @@
+"""Shading-only comparison: the NumPy twin evaluated on the GPU's own per-pixel inputs."""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+
+from pyshade.reference import lighting as ref
+from pyshade.render import Frame
+from pyshade.scene import Scene
+
+
+def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
+    """Float64 RGBA image: the lighting equation at each covered pixel's P and m."""
+    assert frame.position is not None and frame.normal is not None
+    assert frame.object_id is not None
+    height, width = frame.object_id.shape
+    image = np.zeros((height, width, 4), np.float64)
+    image[...] = scene.background
+    camera = scene.camera
+    for index, obj in enumerate(scene.objects):
+        covered = frame.object_id == index + 1
+        if not covered.any():
+            continue
+        P = frame.position[covered].astype(np.float64)
+        m = frame.normal[covered].astype(np.float64)
+        v = ref.view_vector(P, camera.eye, camera.view_direction(),
+                            infinite_viewer=scene.viewer == "infinite")
+        color = ref.illumination(
+            P, m, v, obj.material, scene.total_global_ambient(), scene.directed_lights(),
+            two_sided=scene.two_sided, specular_model=obj.material.specular_model,
+            gated_specular=scene.gated_specular,
+        )
+        image[covered, :3] = color
+        image[covered, 3] = 1.0
+    return image
