@@ -8,11 +8,14 @@ backend and process and reused by every render.
 from __future__ import annotations
 
 import os
-from typing import Literal, cast
+from typing import TYPE_CHECKING, Literal, cast
 
 import moderngl
 
 from .errors import BackendError
+
+if TYPE_CHECKING:
+    from .osmesa import OSMesaLoader
 
 Backend = Literal["egl", "osmesa"]
 BACKENDS: tuple[Backend, ...] = ("egl", "osmesa")
@@ -24,6 +27,7 @@ _DEBIAN_HINT = (
 )
 
 _contexts: dict[Backend, moderngl.Context] = {}
+_osmesa_loader: OSMesaLoader | None = None
 
 
 def _create_egl() -> moderngl.Context:
@@ -31,9 +35,11 @@ def _create_egl() -> moderngl.Context:
 
 
 def _create_osmesa() -> moderngl.Context:
+    global _osmesa_loader
     from .osmesa import OSMesaLoader
 
     loader = OSMesaLoader(major=REQUIRED_GL // 100, minor=(REQUIRED_GL // 10) % 10)
+    _osmesa_loader = loader
     previous = moderngl._store.default_context
     try:
         moderngl.init_context(loader=loader)
@@ -88,6 +94,14 @@ def get_context(backend: str | None = None) -> tuple[moderngl.Context, Backend]:
         + "; ".join(failures)
         + f". Fix: {_DEBIAN_HINT}, or pick another backend with PYSHADE_BACKEND=egl|osmesa."
     )
+
+
+def osmesa_loader() -> OSMesaLoader:
+    """The loader of this process's OSMesa context (for GL calls moderngl does not wrap)."""
+    if _osmesa_loader is None:
+        get_context("osmesa")
+    assert _osmesa_loader is not None
+    return _osmesa_loader
 
 
 def release_contexts() -> None:

@@ -97,11 +97,19 @@ def _faceted(mesh: trimesh.Trimesh, name: str) -> Mesh:
 
 @lru_cache(maxsize=64)
 def sphere(radius: float = 1.0, segments: tuple[int, int] = (64, 32)) -> Mesh:
-    """A UV sphere at the origin; normals are exact (position / radius)."""
-    mesh = trimesh.creation.uv_sphere(radius=radius, count=list(segments))
+    """A UV sphere at the origin with ``segments`` = (longitude sections, latitude bands).
+
+    It has 2 * lon * (lat - 1) triangles (the pole bands are fans); normals are exact
+    (position / radius). Built with trimesh's revolve, which (unlike
+    ``trimesh.creation.uv_sphere``) keeps the counts as given.
+    """
+    longitude, latitude = segments
+    theta = np.linspace(0.0, np.pi, num=latitude + 1)
+    profile = np.column_stack((np.sin(theta), -np.cos(theta))) * radius
+    mesh = trimesh.creation.revolve(linestring=profile, sections=longitude)
     positions = np.asarray(mesh.vertices)
     return Mesh(positions, positions / radius, np.asarray(mesh.faces),
-                f"sphere(r={radius}, {segments[0]}x{segments[1]})")
+                f"sphere(r={radius}, {longitude}x{latitude})")
 
 
 @lru_cache(maxsize=64)

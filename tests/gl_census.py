@@ -1,0 +1,39 @@
+"""Count the GL objects alive in a context by asking the driver (glIsBuffer and friends).
+
+pyshade's own bookkeeping could be wrong in the same way as the code it checks, so the
+leak test asks the driver: every name up to the highest handed out so far is tested.
+"""
+
+from __future__ import annotations
+
+import ctypes
+
+from pyshade import context
+from pyshade.render import Renderer
+
+_KINDS = ("Buffer", "Renderbuffer", "Framebuffer", "VertexArray", "Program", "Texture")
+
+
+def _function(renderer: Renderer, name: str) -> ctypes._CFuncPtr:
+    if renderer.backend == "osmesa":
+        address = context.osmesa_loader().load_opengl_function(name)
+    else:
+        egl = ctypes.CDLL("libEGL.so.1")
+        egl.eglGetProcAddress.restype = ctypes.c_void_p
+        egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+        address = egl.eglGetProcAddress(name.encode())
+    assert address, f"no address for {name}"
+    return ctypes.CFUNCTYPE(ctypes.c_ubyte, ctypes.c_uint)(address)
+
+
+def live_gl_objects(renderer: Renderer) -> dict[str, int]:
+    """How many names of each kind the driver says are live objects."""
+    with renderer.current():
+        probe = renderer.ctx.buffer(reserve=4)
+        top = probe.glo + 64  # names are small integers handed out upward; leave slack
+        probe.release()
+        counts = {}
+        for kind in _KINDS:
+            is_object = _function(renderer, f"glIs{kind}")
+            counts[kind] = sum(1 for name in range(1, top) if is_object(name))
+    return counts

@@ -1,0 +1,189 @@
+"""Bad input gets one clear error naming the file, the key and the fix."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+
+from pyshade import meshes
+from pyshade.errors import MeshError, RenderError, SceneError
+from pyshade.render import Renderer
+from pyshade.scene import load_scene, scene_from_dict
+
+GOOD_OBJECT = {"mesh": "sphere", "segments": [8, 4]}
+
+
+def _write(tmp_path: Path, text: str, name: str = "scene.toml") -> Path:
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def test_malformed_toml_names_file_and_position(tmp_path: Path) -> None:
+    path = _write(tmp_path, "[camera]\neye = [0 0 3]\n")
+    with pytest.raises(SceneError) as info:
+        load_scene(path)
+    message = str(info.value)
+    assert str(path) in message and "not valid TOML" in message and "line" in message
+
+
+def test_missing_scene_file(tmp_path: Path) -> None:
+    with pytest.raises(SceneError, match=r"nope\.toml: <file>: cannot be read"):
+        load_scene(tmp_path / "nope.toml")
+
+
+def test_binary_scene_file(tmp_path: Path) -> None:
+    path = tmp_path / "scene.toml"
+    path.write_bytes(b"\xff\xfe\x00garbage")
+    with pytest.raises(SceneError, match="not UTF-8"):
+        load_scene(path)
+
+
+@pytest.mark.parametrize(("data", "key", "fragment"), [
+    ({"camera": {"eyes": [0, 0, 1]}}, "camera.eyes", "did you mean 'eye'"),
+    ({"cameras": {}}, "cameras", "unknown key"),
+    ({"objects": [{**GOOD_OBJECT, "materal": {}}]}, "objects[0].materal", "did you mean"),
+    ({"objects": [{**GOOD_OBJECT, "material": {"shinyness": 3}}]},
+     "objects[0].material.shinyness", "did you mean 'shininess'"),
+    ({"lights": [{"type": "point", "position": [0, 1, 0], "cutoff": 3}]},
+     "lights[0].cutoff", "unknown key"),
+    ({"render": {"backgroud": [0, 0, 0, 1]}}, "render.backgroud", "did you mean 'background'"),
+])
+def test_unknown_keys(data: dict, key: str, fragment: str) -> None:
+    data = {"objects": [GOOD_OBJECT], **data}
+    with pytest.raises(SceneError) as info:
+        scene_from_dict(data, "s.toml")
+    assert info.value.key == key
+    assert fragment in str(info.value)
+    assert str(info.value).startswith("s.toml: ")
+
+
+@pytest.mark.parametrize(("data", "key", "fragment"), [
+    ({"camera": {"eye": "far away"}}, "camera.eye", "array of 3 numbers"),
+    ({"camera": {"eye": [0, 0]}}, "camera.eye", "array of 3 numbers"),
+    ({"camera": {"fov_y": "wide"}}, "camera.fov_y", "must be a number"),
+    ({"camera": {"fov_y": True}}, "camera.fov_y", "must be a number"),
+    ({"camera": {"fov_y": 180}}, "camera.fov_y", "out of range"),
+    ({"camera": {"near": 0}}, "camera.near", "out of range"),
+    ({"camera": {"near": 2, "far": 1}}, "camera.far", "greater than camera.near"),
+    ({"camera": {"eye": [0, 0, 0], "target": [0, 0, 0]}}, "camera.target", "equals camera.eye"),
+    ({"camera": {"up": [0, 0, -1]}}, "camera.up", "parallel"),
+    ({"camera": {"eye": [0, 0, math.nan]}}, "camera.eye[2]", "finite"),
+    ({"lights": [{"type": "laser"}]}, "lights[0].type", "unknown value 'laser'"),
+    ({"lights": [{"diffuse": [1, 1, 1]}]}, "lights[0].type", "is missing"),
+    ({"lights": [{"type": "directional"}]}, "lights[0].direction", "required"),
+    ({"lights": [{"type": "directional", "direction": [0, 0, 0]}]},
+     "lights[0].direction", "zero vector"),
+    ({"lights": [{"type": "directional", "direction": [0, 1, 0], "diffuse": [-1, 0, 0]}]},
+     "lights[0].diffuse", "must not be negative"),
+    ({"lights": [{"type": "point", "position": [0, 1, 0], "attenuation": [0, 0, 0]}]},
+     "lights[0].attenuation", "all zero"),
+    ({"lights": [{"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0],
+                  "cutoff": 120}]}, "lights[0].cutoff", "out of range"),
+    ({"lights": {"type": "point"}}, "lights", "array of tables"),
+    ({"objects": [{"mesh": "sphere", "shading": "toon"}]}, "objects[0].shading",
+     "unknown value 'toon'"),
+    ({"objects": [{"mesh": "sphere", "material": {"specular_model": "cook"}}]},
+     "objects[0].material.specular_model", "allowed: phong, blinn"),
+    ({"objects": [{"mesh": "sphere", "material": {"shininess": -1}}]},
+     "objects[0].material.shininess", "out of range"),
+    ({"objects": [{"mesh": "sphere", "segments": [2, 2]}]}, "objects[0].segments", "range"),
+    ({"objects": [{"mesh": "torus", "radii": [0.2, 1.0]}]}, "objects[0].radii", "minor < major"),
+    ({"objects": [{"mesh": "cube", "transform": {"scale": 0}}]},
+     "objects[0].transform.scale", "must not contain 0"),
+    ({"objects": [{"mesh": "teapot"}]}, "objects[0].mesh", "neither a built-in shape"),
+    ({"objects": [{"material": {}}]}, "objects[0].mesh", "is missing"),
+    ({"objects": []}, "objects", "no objects"),
+    ({"render": {"background": [0, 0, 0, 2]}}, "render.background", "[0, 1]"),
+    ({"render": {"viewer": "orthographic"}}, "render.viewer", "allowed: local, infinite"),
+    ({"render": {"two_sided": "yes"}}, "render.two_sided", "true or false"),
+])
+def test_wrong_values(data: dict, key: str, fragment: str) -> None:
+    data = {"objects": [GOOD_OBJECT], **data}
+    with pytest.raises(SceneError) as info:
+        scene_from_dict(data, "s.toml")
+    assert info.value.key == key, str(info.value)
+    assert fragment in str(info.value)
+
+
+@pytest.mark.parametrize("size", [[-1, 64], [0, 64], [64, 100000], [64.5, 64], [64]])
+def test_impossible_sizes_in_scene(size: list) -> None:
+    with pytest.raises(SceneError) as info:
+        scene_from_dict({"camera": {"size": size}, "objects": [GOOD_OBJECT]}, "s.toml")
+    assert info.value.key == "camera.size"
+
+
+@pytest.mark.parametrize("size", [(-4, 4), (0, 0), (4, 20000), (4.0, 4), ("4", 4), (4,)])
+def test_impossible_sizes_at_render(renderer: Renderer, size: tuple) -> None:
+    scene = scene_from_dict({"objects": [GOOD_OBJECT]})
+    with pytest.raises(RenderError, match="size"):
+        renderer.render(scene, size=size)
+
+
+def test_size_beyond_the_driver_limit(renderer: Renderer, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(renderer, "_max_side", 64)
+    scene = scene_from_dict({"objects": [GOOD_OBJECT]})
+    with pytest.raises(RenderError, match=r"65x8 is impossible on this GL driver.*at most 64"):
+        renderer.render(scene, size=(65, 8))
+
+
+def test_unknown_output_dtype(renderer: Renderer) -> None:
+    with pytest.raises(RenderError, match="dtype 'float16'"):
+        renderer.render(scene_from_dict({"objects": [GOOD_OBJECT]}), dtype="float16")  # type: ignore[arg-type]
+
+
+def test_missing_mesh_file_is_named_relative_to_the_scene(tmp_path: Path) -> None:
+    path = _write(tmp_path, '[[objects]]\nmesh = "models/bunny.obj"\n')
+    with pytest.raises(SceneError) as info:
+        load_scene(path)
+    message = str(info.value)
+    assert info.value.key == "objects[0].mesh"
+    assert str(tmp_path / "models" / "bunny.obj") in message and "does not exist" in message
+
+
+def test_nan_vertex_in_mesh_file(tmp_path: Path) -> None:
+    (tmp_path / "bad.obj").write_text("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n")
+    path = _write(tmp_path, '[[objects]]\nmesh = "bad.obj"\n')
+    with pytest.raises(SceneError, match=r"NaN or infinite \(first at vertex 1\)"):
+        load_scene(path)
+
+
+def test_unreadable_mesh_file(tmp_path: Path) -> None:
+    (tmp_path / "broken.glb").write_bytes(b"glTF\x02\x00\x00\x00garbage")
+    with pytest.raises(MeshError, match="could not be read by trimesh"):
+        meshes.load_mesh(tmp_path / "broken.glb")
+
+
+def test_mesh_without_triangles(tmp_path: Path) -> None:
+    (tmp_path / "points.obj").write_text("v 0 0 0\nv 1 0 0\n")
+    with pytest.raises(MeshError, match="no triangles"):
+        meshes.load_mesh(tmp_path / "points.obj")
+
+
+def test_nan_in_mesh_built_from_arrays() -> None:
+    positions = np.zeros((3, 3))
+    positions[2, 1] = np.inf
+    with pytest.raises(MeshError, match="vertex position.*first at vertex 2"):
+        meshes.Mesh(positions, np.ones((3, 3)), np.array([[0, 1, 2]]), "arrays")
+    with pytest.raises(MeshError, match="normal"):
+        meshes.Mesh(np.zeros((3, 3)), np.full((3, 3), np.nan), np.array([[0, 1, 2]]))
+    with pytest.raises(MeshError, match="refers to vertex 7"):
+        meshes.Mesh(np.zeros((3, 3)), np.ones((3, 3)), np.array([[0, 1, 7]]))
+
+
+@pytest.mark.parametrize("suffix", [".obj", ".ply", ".stl", ".glb"])
+def test_mesh_files_load_through_trimesh(tmp_path: Path, suffix: str,
+                                         renderer: Renderer) -> None:
+    source = trimesh.creation.icosphere(subdivisions=1)
+    path = tmp_path / f"ico{suffix}"
+    source.export(path)
+    mesh = meshes.load_mesh(path)
+    assert mesh.triangle_count == len(source.faces)
+    scene_path = _write(tmp_path, f'[camera]\nsize = [32, 32]\n[[lights]]\ntype = "directional"\n'
+                        f'direction = [0, 0, 1]\n[[objects]]\nmesh = "ico{suffix}"\n')
+    image = renderer.render(load_scene(scene_path)).color
+    assert image[16, 16, 3] == 255 and image[16, 16, :3].max() > 0

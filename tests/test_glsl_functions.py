@@ -1,0 +1,106 @@
+"""Each GLSL lighting function against its NumPy twin, over random and degenerate inputs.
+
+The GPU evaluates the function itself (pyshade.glsl_eval); the twin gets the same
+float32 inputs promoted to float64. Degenerate rows (zero vectors, s = -v, f = 0,
+grazing angles) must give the documented value on both sides and never NaN.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pyshade.glsl_eval import run_glsl_function
+from pyshade.reference import lighting as ref
+
+
+def _vectors(rng: np.random.Generator, n: int) -> np.ndarray:
+    return rng.normal(size=(n, 3)).astype(np.float32)
+
+
+def _degenerate(n: int) -> dict[str, np.ndarray]:
+    zero = np.zeros((n, 3), np.float32)
+    up = np.tile(np.float32([0, 1, 0]), (n, 1))
+    return {"zero": zero, "up": up, "down": -up}
+
+
+def _gpu(backend: str, name: str, returns: str, **args: tuple[str, np.ndarray]) -> np.ndarray:
+    return run_glsl_function(f"lighting/{name}.glsl", name, returns, args, backend=backend)
+
+
+N = 2000
+
+
+def test_safe_cosine_and_lambert(backend: str, rng: np.random.Generator) -> None:
+    a, b = _vectors(rng, N), _vectors(rng, N)
+    a[:10] = 0.0  # zero vectors: cosine 0
+    b[10:20] = a[10:20] * 3.5  # parallel: cosine 1
+    for name, twin in (("safe_cosine", ref.safe_cosine), ("lambert", ref.lambert)):
+        argument_names = ("a", "b") if name == "safe_cosine" else ("s", "m")
+        gpu = _gpu(backend, name, "float", **{argument_names[0]: ("vec3", a),
+                                                argument_names[1]: ("vec3", b)})
+        expected = twin(a.astype(np.float64), b.astype(np.float64))
+        assert np.isfinite(gpu).all()
+        np.testing.assert_allclose(gpu, expected, atol=2e-6)
+        np.testing.assert_array_equal(gpu[:10], 0.0)
+    np.testing.assert_allclose(expected[10:20], 1.0, atol=1e-12)
+
+
+def test_safe_normalize_and_halfway(backend: str, rng: np.random.Generator) -> None:
+    s, v = _vectors(rng, N), _vectors(rng, N)
+    s[:10] = 0.0
+    v[10:20] = -s[10:20] * 2.0  # s = -v direction: zero halfway vector
+    gpu = _gpu(backend, "safe_normalize", "vec3", a=("vec3", s))
+    np.testing.assert_allclose(gpu, ref.safe_normalize(s.astype(np.float64)), atol=1e-6)
+    np.testing.assert_array_equal(gpu[:10], 0.0)
+    gpu = _gpu(backend, "halfway", "vec3", s=("vec3", s), v=("vec3", v))
+    expected = ref.halfway(s.astype(np.float64), v.astype(np.float64))
+    np.testing.assert_allclose(gpu, expected, atol=2e-6)
+    np.testing.assert_allclose(gpu[10:20], 0.0, atol=2e-7)
+
+
+def test_mirror(backend: str, rng: np.random.Generator) -> None:
+    s, m = _vectors(rng, N), _vectors(rng, N)
+    m[:10] = 0.0
+    gpu = _gpu(backend, "mirror", "vec3", s=("vec3", s), m=("vec3", m))
+    expected = ref.mirror(s.astype(np.float64), m.astype(np.float64))
+    np.testing.assert_allclose(gpu, expected, atol=1e-5, rtol=1e-5)
+    np.testing.assert_array_equal(gpu[:10], 0.0)
+    # |r| = |s| and the angle to m is kept: a real mirror.
+    keep = slice(10, None)
+    np.testing.assert_allclose(np.linalg.norm(expected[keep], axis=1),
+                               np.linalg.norm(s[keep], axis=1), rtol=1e-6)
+
+
+@pytest.mark.parametrize("f", [0.0, 1.0, 8.0, 64.0, 200.0])
+def test_phong_and_blinn(backend: str, rng: np.random.Generator, f: float) -> None:
+    s, m, v = _vectors(rng, N), _vectors(rng, N), _vectors(rng, N)
+    m[:5] = 0.0          # no normal
+    s[5:10] = -v[5:10]   # zero halfway vector
+    s[10:15] = 0.0       # light at the point
+    exponent = np.full(N, f, np.float32)
+    for name, twin in (("phong", ref.phong), ("blinn", ref.blinn)):
+        gpu = _gpu(backend, name, "float", s=("vec3", s), m=("vec3", m), v=("vec3", v),
+                   f=("float", exponent))
+        expected = twin(s.astype(np.float64), m.astype(np.float64), v.astype(np.float64),
+                        exponent.astype(np.float64))
+        assert np.isfinite(gpu).all()
+        # float32 cosines are good to ~1e-7; the exponent amplifies that by f.
+        np.testing.assert_allclose(gpu, expected, atol=2e-6 * max(f, 1.0))
+        if f == 0.0:
+            np.testing.assert_array_equal(gpu, 1.0)  # x^0 = 1, even 0^0
+        else:
+            assert (gpu[:5] == 0).all()
+    if f > 0:
+        blinn = _gpu(backend, "blinn", "float", s=("vec3", s), m=("vec3", m), v=("vec3", v),
+                     f=("float", exponent))
+        assert (blinn[5:10] == 0).all()
+
+
+def test_safe_pow_edges(backend: str) -> None:
+    c = np.float32([0.0, 0.0, 1.0, 0.5, 0.5, 1e-30, 1.0])
+    f = np.float32([0.0, 3.0, 1e6, 1.0, 0.0, 2.0, 0.0])
+    gpu = _gpu(backend, "safe_pow", "float", c=("float", c), f=("float", f))
+    expected = ref.safe_pow(c.astype(np.float64), f.astype(np.float64))
+    np.testing.assert_allclose(gpu, expected, atol=1e-7)
+    np.testing.assert_allclose(expected, [1.0, 0.0, 1.0, 0.5, 1.0, 1e-60, 1.0], rtol=1e-7)
