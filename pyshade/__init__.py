@@ -17,7 +17,16 @@ from .errors import (
 )
 from .meshes import Mesh, load_mesh
 from .render import Frame, Renderer, get_renderer, render, render_frame, save_png
-from .scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene, scene_from_dict
+from .scene import (
+    Camera,
+    Light,
+    Material,
+    Scene,
+    SceneObject,
+    Transform,
+    load_scene,
+    scene_from_dict,
+)
 
 __all__ = [
     "BackendError", "Camera", "Frame", "Light", "Material", "Mesh", "MeshError",

@@ -14,7 +14,7 @@ import numpy.typing as npt
 
 from .render import save_png
 
-Image = npt.NDArray[np.generic]
+Image = npt.NDArray[np.uint8] | npt.NDArray[np.float32] | npt.NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -56,12 +56,10 @@ class Comparison:
 def compare_images(actual: Image, expected: Image, threshold: float = 1.0,
                    mask: npt.NDArray[np.bool_] | None = None, channels: int = 3) -> Comparison:
     """Compare the first ``channels`` channels of two (H, W, C) images of the same shape."""
-    actual = np.asarray(actual)
-    expected = np.asarray(expected)
-    if actual.shape[:2] != expected.shape[:2]:
-        raise ValueError(f"images differ in size: {actual.shape[:2]} vs {expected.shape[:2]}")
-    a = actual[..., :channels].astype(np.float64)
-    e = expected[..., :channels].astype(np.float64)
+    a = np.asarray(actual)[..., :channels].astype(np.float64)
+    e = np.asarray(expected)[..., :channels].astype(np.float64)
+    if a.shape[:2] != e.shape[:2]:
+        raise ValueError(f"images differ in size: {a.shape[:2]} vs {e.shape[:2]}")
     difference = np.abs(a - e).max(axis=-1)
     compared = np.ones(difference.shape, bool) if mask is None else np.asarray(mask, bool)
     return Comparison(difference, threshold, compared)
@@ -83,12 +81,19 @@ def diff_heatmap(comparison: Comparison, scale: float | None = None) -> npt.NDAr
     return np.round(image * 255).astype(np.uint8)
 
 
+def _displayable(image: Image) -> npt.NDArray[np.uint8] | npt.NDArray[np.float32]:
+    array = np.asarray(image)
+    if array.dtype == np.uint8:
+        return array.astype(np.uint8)
+    return array.astype(np.float32)
+
+
 def write_failure_images(directory: str | Path, name: str, actual: Image, expected: Image,
                          comparison: Comparison) -> list[Path]:
     """Write ``name``-actual.png, -expected.png and -diff.png for a person to look at."""
     directory = Path(directory)
     return [
-        save_png(np.asarray(actual), directory / f"{name}-actual.png"),
-        save_png(np.asarray(expected), directory / f"{name}-expected.png"),
+        save_png(_displayable(actual), directory / f"{name}-actual.png"),
+        save_png(_displayable(expected), directory / f"{name}-expected.png"),
         save_png(diff_heatmap(comparison), directory / f"{name}-diff.png"),
     ]

@@ -8,7 +8,7 @@ backend and process and reused by every render.
 from __future__ import annotations
 
 import os
-from typing import TYPE_CHECKING, Literal, cast
+from typing import TYPE_CHECKING, Literal
 
 import moderngl
 
@@ -31,7 +31,8 @@ _osmesa_loader: OSMesaLoader | None = None
 
 
 def _create_egl() -> moderngl.Context:
-    return moderngl.create_standalone_context(backend="egl", require=REQUIRED_GL)
+    # moderngl's stub types **settings as a dict; "backend" is glcontext's keyword.
+    return moderngl.create_standalone_context(backend="egl", require=REQUIRED_GL)  # type: ignore[arg-type]
 
 
 def _create_osmesa() -> moderngl.Context:
@@ -40,18 +41,19 @@ def _create_osmesa() -> moderngl.Context:
 
     loader = OSMesaLoader(major=REQUIRED_GL // 100, minor=(REQUIRED_GL // 10) % 10)
     _osmesa_loader = loader
-    previous = moderngl._store.default_context
+    store = moderngl._store  # type: ignore[attr-defined]
+    previous = store.default_context
     try:
         moderngl.init_context(loader=loader)
         ctx = moderngl.get_context()
     finally:
         # init_context registers the context as moderngl's process default; pyshade's
         # contexts are private, so leave whatever default the host app had.
-        moderngl._store.default_context = previous
+        store.default_context = previous
     if ctx.version_code < REQUIRED_GL:
         ctx.release()
         raise BackendError(f"OSMesa gave OpenGL {ctx.version_code}, pyshade needs {REQUIRED_GL}")
-    return cast(moderngl.Context, ctx)
+    return ctx
 
 
 _CREATORS = {"egl": _create_egl, "osmesa": _create_osmesa}
@@ -68,7 +70,7 @@ def resolve_backend(backend: str | None) -> list[Backend]:
         raise BackendError(
             f"{source} is {choice!r}; use one of 'egl', 'osmesa' or 'auto' (EGL, then OSMesa)"
         )
-    return [cast(Backend, choice)]
+    return [choice]  # type: ignore[list-item]
 
 
 def get_context(backend: str | None = None) -> tuple[moderngl.Context, Backend]:

@@ -95,7 +95,7 @@ def run_glsl_function(
                 resources.append(texture)
                 texture.use(unit)
                 member = program.get(f"u_arg_{name}", None)
-                if member is not None:
+                if isinstance(member, moderngl.Uniform):
                     member.value = unit
             target = ctx.texture((width, height), 4, dtype="f4")
             framebuffer = ctx.framebuffer(color_attachments=[target])

@@ -9,7 +9,6 @@ vertices so each face keeps its own normal.
 from __future__ import annotations
 
 import hashlib
-from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
@@ -23,30 +22,31 @@ BUILTIN_SHAPES = ("sphere", "cube", "plane", "torus")
 MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off")
 
 
-@dataclass(frozen=True, eq=False)
 class Mesh:
-    """Vertex positions and normals (float32, (N, 3)) and triangles (uint32, (M, 3))."""
+    """Vertex positions and normals (float32, (N, 3)) and triangles (uint32, (M, 3)).
 
-    positions: npt.NDArray[np.float32]
-    normals: npt.NDArray[np.float32]
-    faces: npt.NDArray[np.uint32]
-    name: str = "mesh"
-    key: str = field(init=False)
+    The arrays are copied, validated (finite, in range) and made read-only; ``key`` is a
+    digest of their contents, so equal meshes share GPU buffers.
+    """
 
-    def __post_init__(self) -> None:
-        positions = np.ascontiguousarray(self.positions, dtype=np.float32)
-        normals = np.ascontiguousarray(self.normals, dtype=np.float32)
-        faces = np.ascontiguousarray(self.faces, dtype=np.uint32)
-        validate_arrays(positions, normals, faces, self.name)
-        for array in (positions, normals, faces):
-            array.flags.writeable = False
-        object.__setattr__(self, "positions", positions)
-        object.__setattr__(self, "normals", normals)
-        object.__setattr__(self, "faces", faces)
+    __slots__ = ("faces", "key", "name", "normals", "positions")
+
+    def __init__(self, positions: npt.ArrayLike, normals: npt.ArrayLike, faces: npt.ArrayLike,
+                 name: str = "mesh") -> None:
+        self.name = name
+        self.positions: npt.NDArray[np.float32] = np.array(positions, dtype=np.float32)
+        self.normals: npt.NDArray[np.float32] = np.array(normals, dtype=np.float32)
+        self.faces: npt.NDArray[np.uint32] = np.array(faces, dtype=np.uint32)
+        validate_arrays(self.positions, self.normals, self.faces, name)
         digest = hashlib.blake2b(digest_size=16)
-        for array in (positions, normals, faces):
+        for array in (self.positions, self.normals, self.faces):
+            array.flags.writeable = False
             digest.update(array.tobytes())
-        object.__setattr__(self, "key", digest.hexdigest())
+        self.key: str = digest.hexdigest()
+
+    def __repr__(self) -> str:
+        return (f"Mesh({self.name!r}, {self.positions.shape[0]} vertices, "
+                f"{self.triangle_count} triangles)")
 
     @property
     def triangle_count(self) -> int:

@@ -188,8 +188,11 @@ class Renderer:
             raise RenderError(f"could not allocate a {width}x{height} render target: {exc}; "
                               "choose a smaller size") from None
         attachments.append(depth)
-        color: npt.NDArray[np.uint8] | npt.NDArray[np.float32] = np.empty(
-            (height, width, 4), dtype=np.uint8 if dtype == "uint8" else np.float32)
+        color: npt.NDArray[np.uint8] | npt.NDArray[np.float32]
+        if dtype == "uint8":
+            color = np.empty((height, width, 4), np.uint8)
+        else:
+            color = np.empty((height, width, 4), np.float32)
         planes = [np.empty((height, width, 4), np.float32) for _ in range(2 if surface else 0)]
         target = _Target(framebuffer, attachments, color, planes)
         self._targets[key] = target
@@ -236,9 +239,10 @@ class Renderer:
         if surface:
             # Surface planes clear to 0 (object id 0 = background), colour to the background.
             fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-            fbo.color_mask = [(True, True, True, True), *[(False,) * 4] * 2]
+            # moderngl takes one mask per attachment, though its stub types a single mask.
+            fbo.color_mask = [(True,) * 4, (False,) * 4, (False,) * 4]  # type: ignore[assignment]
             fbo.clear(*scene.background)
-            fbo.color_mask = [(True, True, True, True)] * 3
+            fbo.color_mask = [(True,) * 4] * 3  # type: ignore[assignment]
         else:
             fbo.clear(*scene.background, depth=1.0)
         ctx.enable(moderngl.DEPTH_TEST)
@@ -251,7 +255,7 @@ class Renderer:
         for index, obj in enumerate(scene.objects):
             program = self.program(features_for(scene, obj, surface))
             model = obj.transform.matrix()
-            normal_matrix = np.linalg.inv(model[:3, :3]).T
+            normal_matrix = np.linalg.inv(model[:3, :3]).T.astype(np.float64)
             _set(program, "u_view_projection", _matrix_bytes(view_projection))
             _set(program, "u_model", _matrix_bytes(model))
             _set(program, "u_normal_matrix", _matrix_bytes(normal_matrix))
@@ -305,7 +309,7 @@ def _matrix_bytes(matrix: npt.NDArray[np.float64]) -> bytes:
 def _set(program: moderngl.Program, name: str, value: object) -> None:
     # The GLSL compiler drops unused uniforms (u_view_direction for a local viewer, ...).
     member = program.get(name, None)
-    if member is None:
+    if not isinstance(member, moderngl.Uniform):
         return
     if isinstance(value, bytes):
         member.write(value)
@@ -314,7 +318,7 @@ def _set(program: moderngl.Program, name: str, value: object) -> None:
 
 
 def _set_material(program: moderngl.Program, material: Material) -> None:
-    _set(program, "u_material.ambient", tuple(material.ambient or material.diffuse))
+    _set(program, "u_material.ambient", tuple(material.rho_a))
     _set(program, "u_material.diffuse", tuple(material.diffuse))
     _set(program, "u_material.specular", tuple(material.specular))
     _set(program, "u_material.emission", tuple(material.emission))
@@ -355,7 +359,7 @@ def release_renderers() -> None:
 
 
 def _as_scene(scene: Scene | str | os.PathLike[str]) -> Scene:
-    return scene if isinstance(scene, Scene) else load_scene(scene)
+    return scene if isinstance(scene, Scene) else load_scene(Path(scene))
 
 
 def render_frame(scene: Scene | str | os.PathLike[str], *, size: tuple[int, int] | None = None,

@@ -54,7 +54,7 @@ class Camera:
         look = pyrr.matrix44.create_look_at(
             np.array(self.eye, float), np.array(self.target, float), np.array(self.up, float)
         )
-        return np.asarray(look, dtype=np.float64).T
+        return np.asarray(look, dtype=np.float64).T.copy()
 
     def projection_matrix(self, size: tuple[int, int] | None = None) -> Matrix:
         """Eye to clip space (OpenGL's perspective), for column vectors."""
@@ -62,12 +62,13 @@ class Camera:
         projection = pyrr.matrix44.create_perspective_projection(
             self.fov_y, width / height, self.near, self.far
         )
-        return np.asarray(projection, dtype=np.float64).T
+        return np.asarray(projection, dtype=np.float64).T.copy()
 
     def view_direction(self) -> npt.NDArray[np.float64]:
         """The unit vector from the target toward the eye (the infinite viewer's v)."""
         d = np.subtract(self.eye, self.target, dtype=np.float64)
-        return d / np.linalg.norm(d)
+        unit: npt.NDArray[np.float64] = d / np.linalg.norm(d)
+        return unit
 
 
 @dataclass(frozen=True)
@@ -107,9 +108,10 @@ class Material:
     shininess: float = 32.0
     specular_model: SpecularModel = "blinn"
 
-    def __post_init__(self) -> None:
-        if self.ambient is None:
-            object.__setattr__(self, "ambient", self.diffuse)
+    @property
+    def rho_a(self) -> Vec3:
+        """The ambient coefficient in effect: ``ambient``, else ``diffuse``."""
+        return self.diffuse if self.ambient is None else self.ambient
 
 
 @dataclass(frozen=True)
@@ -122,9 +124,9 @@ class Transform:
 
     def matrix(self) -> Matrix:
         rx, ry, rz = (math.radians(a) for a in self.rotate)
-        rotation = tf.euler_matrix(rx, ry, rz, axes="sxyz")
-        scale = np.diag([*self.scale, 1.0])
-        return np.asarray(tf.translation_matrix(self.translate) @ rotation @ scale, float)
+        rotation = np.asarray(tf.euler_matrix(rx, ry, rz, axes="sxyz"), np.float64)  # type: ignore[no-untyped-call]
+        translation = np.asarray(tf.translation_matrix(self.translate), np.float64)  # type: ignore[no-untyped-call]
+        return translation @ rotation @ np.diag([*self.scale, 1.0])
 
 
 @dataclass(frozen=True)
@@ -228,7 +230,9 @@ def _ranged(low: float | None = None, high: float | None = None, *, low_open: bo
         if too_low or too_high:
             left = "(" if low_open else "["
             right = ")" if high_open else "]"
-            span = f"{left}{'-inf' if low is None else low}, {'inf' if high is None else high}{right}"
+            lowest = "-inf" if low is None else low
+            highest = "inf" if high is None else high
+            span = f"{left}{lowest}, {highest}{right}"
             raise SceneError(source, key, f"{number!r} is out of range", span)
         return number
     return parse
@@ -464,10 +468,11 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
     top = _Table(source, "", data)
     base = Path(base_dir)
     camera = _camera(source, top.data.get("camera", {}))
+    no_tables: list[Any] = []
     lights = tuple(_light(source, i, item) for i, item in
-                   enumerate(top.get("lights", _array_of_tables, [])))
+                   enumerate(top.get("lights", _array_of_tables, no_tables)))
     objects = tuple(_object(source, i, item, base) for i, item in
-                    enumerate(top.get("objects", _array_of_tables, [])))
+                    enumerate(top.get("objects", _array_of_tables, no_tables)))
     if not objects:
         raise SceneError(source, "objects", "the scene has no objects; add an [[objects]] table")
     settings = _Table(source, "render", top.data.get("render", {}))

@@ -167,7 +167,7 @@ def test_mesh_without_triangles(tmp_path: Path) -> None:
 def test_nan_in_mesh_built_from_arrays() -> None:
     positions = np.zeros((3, 3))
     positions[2, 1] = np.inf
-    with pytest.raises(MeshError, match="vertex position.*first at vertex 2"):
+    with pytest.raises(MeshError, match=r"vertex position.*first at vertex 2"):
         meshes.Mesh(positions, np.ones((3, 3)), np.array([[0, 1, 2]]), "arrays")
     with pytest.raises(MeshError, match="normal"):
         meshes.Mesh(np.zeros((3, 3)), np.full((3, 3), np.nan), np.array([[0, 1, 2]]))

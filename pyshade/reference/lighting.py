@@ -26,11 +26,13 @@ _LIGHT_TYPES = {"directional": LIGHT_DIRECTIONAL, "point": LIGHT_POINT, "spot": 
 
 
 def _vec(a: ArrayLike) -> Array:
-    return np.asarray(a, dtype=np.float64)
+    array: Array = np.asarray(a, dtype=np.float64)
+    return array
 
 
 def _dot(a: Array, b: Array) -> Array:
-    return np.einsum("...i,...i->...", a, b)
+    product: Array = np.einsum("...i,...i->...", a, b)
+    return product
 
 
 def _length(a: Array) -> Array:
@@ -151,7 +153,7 @@ def light_contribution(
         # No highlight from a light behind the surface.
         specular = np.where(diffuse == 0.0, 0.0, specular)
     return factor[..., None] * (
-        _vec(light.ambient) * _vec(material.ambient)
+        _vec(light.ambient) * _vec(material.rho_a)
         + _vec(light.diffuse) * _vec(material.diffuse) * diffuse[..., None]
         + _vec(light.specular) * _vec(material.specular) * specular[..., None]
     )
@@ -180,7 +182,7 @@ def illumination(
         m = np.where(facing[..., None], m, -m)
         facing = np.ones_like(facing)
     color = np.broadcast_to(
-        _vec(material.emission) + _vec(global_ambient) * _vec(material.ambient), P.shape
+        _vec(material.emission) + _vec(global_ambient) * _vec(material.rho_a), P.shape
     ).copy()
     for light in lights:
         color += light_contribution(light, P, m, v, facing, material, **options)

@@ -1,0 +1,55 @@
+"""The command line: renders a PNG, reports errors in one line, writes nothing on error."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from pyshade.cli import main
+
+from .conftest import SCENES
+
+
+def test_render_writes_png_of_requested_size(tmp_path: Path, backend: str,
+                                             capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "nested" / "out.png"
+    code = main(["render", str(SCENES / "showcase.toml"), "-o", str(out), "--size", "80x60",
+                 "--backend", backend])
+    assert code == 0
+    assert f"wrote {out} (80x60, {backend}" in capsys.readouterr().out
+    image = np.asarray(Image.open(out))
+    assert image.shape == (60, 80, 4) and image[..., :3].max() > 0
+    assert [p.name for p in out.parent.iterdir()] == ["out.png"]  # no temporary left
+
+
+def test_bad_scene_is_one_line_and_nothing_is_written(tmp_path: Path,
+                                                      capsys: pytest.CaptureFixture[str]) -> None:
+    scene = tmp_path / "bad.toml"
+    scene.write_text('[[objects]]\nmesh = "sphere"\nshading = "toon"\n')
+    out = tmp_path / "out.png"
+    assert main(["render", str(scene), "-o", str(out)]) == 2
+    error = capsys.readouterr().err
+    assert error.startswith("pyshade: error: ") and error.count("\n") == 1
+    assert "objects[0].shading" in error and "toon" in error
+    assert not out.exists() and list(tmp_path.iterdir()) == [scene]
+
+
+def test_bad_size_argument(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit):
+        main(["render", "x.toml", "-o", "y.png", "--size", "big"])
+    assert "WIDTHxHEIGHT" in capsys.readouterr().err
+
+
+def test_module_entry_point_runs(tmp_path: Path) -> None:
+    out = tmp_path / "m.png"
+    result = subprocess.run(
+        [sys.executable, "-m", "pyshade", "render", str(SCENES / "spot.toml"), "-o", str(out)],
+        capture_output=True, text=True, check=False,
+    )
+    assert result.returncode == 0, result.stderr
+    assert out.is_file()

@@ -1,0 +1,83 @@
+"""The include resolver, variant defines, and compile errors named in the original files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from pyshade.errors import ShaderCompileError
+from pyshade.render import Renderer
+from pyshade.shaders import ShaderFeatures, assemble, compile_program, shader_root
+
+
+def _tree(tmp_path: Path, files: dict[str, str]) -> Path:
+    for name, text in files.items():
+        path = tmp_path / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+    return tmp_path
+
+
+def test_includes_are_resolved_once_with_line_origins(tmp_path: Path) -> None:
+    root = _tree(tmp_path, {
+        "lib/a.glsl": "float a() { return 1.0; }\n",
+        "lib/b.glsl": '#include "lib/a.glsl"\nfloat b() { return a(); }\n',
+        "programs/p.frag": '#include "lib/a.glsl"\n#include "lib/b.glsl"\nvoid main() {}\n',
+    })
+    source = assemble("programs/p.frag", ("X 1",), root)
+    lines = source.text.splitlines()
+    assert lines[0] == "#version 330 core" and lines[1] == "#define X 1"
+    assert source.text.count("float a()") == 1
+    assert source.origin(lines.index("float b() { return a(); }") + 1) == ("lib/b.glsl", 2)
+    assert source.origin(lines.index("void main() {}") + 1) == ("programs/p.frag", 3)
+
+
+def test_include_cycle_and_missing_file_are_reported(tmp_path: Path) -> None:
+    root = _tree(tmp_path, {"x.glsl": '#include "y.glsl"\n', "y.glsl": '#include "x.glsl"\n',
+                            "z.glsl": '#include "gone.glsl"\n'})
+    with pytest.raises(ShaderCompileError, match=r"cycle: x.glsl -> y.glsl -> x.glsl"):
+        assemble("x.glsl", (), root)
+    with pytest.raises(ShaderCompileError, match=r"'gone.glsl' not found.*included from z.glsl"):
+        assemble("z.glsl", (), root)
+
+
+def test_compile_error_names_the_included_file_and_line(renderer: Renderer,
+                                                        tmp_path: Path) -> None:
+    root = _tree(tmp_path, {
+        "lib/good.glsl": "float good() { return 1.0; }\n",
+        "lib/broken.glsl": "// a comment line\nfloat broken() {\n    return undefined_name;\n}\n",
+        "programs/p.vert": "void main() { gl_Position = vec4(0.0); }\n",
+        "programs/p.frag": ('#include "lib/good.glsl"\n#include "lib/broken.glsl"\n'
+                            "out vec4 color;\nvoid main() { color = vec4(broken()); }\n"),
+    })
+    vertex = assemble("programs/p.vert", (), root)
+    fragment = assemble("programs/p.frag", (), root)
+    with renderer.current(), pytest.raises(ShaderCompileError) as info:
+        compile_program(renderer.ctx, vertex, fragment)
+    assert "lib/broken.glsl:3:" in str(info.value)
+    assert "undefined_name" in str(info.value)
+
+
+@pytest.mark.parametrize("features", [
+    ShaderFeatures(),
+    ShaderFeatures(num_lights=8, specular_model="phong", infinite_viewer=True,
+                   two_sided=True, gated_specular=False, surface_outputs=True),
+])
+def test_every_variant_compiles(renderer: Renderer, features: ShaderFeatures) -> None:
+    program = renderer.program(features)
+    assert program is renderer.program(features)  # cached
+
+
+def test_defines_follow_features() -> None:
+    assert ShaderFeatures(num_lights=0).defines() == ("PYSHADE_NUM_LIGHTS 1",)
+    defines = ShaderFeatures(num_lights=3, specular_model="phong", two_sided=True).defines()
+    assert defines == ("PYSHADE_NUM_LIGHTS 3", "PYSHADE_SPECULAR_PHONG", "PYSHADE_TWO_SIDED")
+
+
+def test_every_library_file_has_an_include_guard_and_header() -> None:
+    for path in sorted((shader_root() / "lighting").glob("*.glsl")):
+        text = path.read_text()
+        assert text.startswith("/*"), f"{path.name}: start with a header comment"
+        guard = f"PYSHADE_{path.stem.upper()}"
+        assert f"#ifndef {guard}\n#define {guard}" in text, f"{path.name}: include guard"
