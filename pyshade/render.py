@@ -386,6 +386,12 @@ def render(scene: Scene | str | os.PathLike[str], *, size: tuple[int, int] | Non
     return render_frame(scene, size=size, backend=backend, dtype=dtype).color
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.float32], path: str | Path) -> Path:
     """Write an (H, W, 4) image to a PNG atomically (a temporary name, then a rename).
 
@@ -400,6 +406,7 @@ def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.float32], path: str |
     path.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        os.chmod(temporary, 0o666 & ~_umask())  # mkstemp makes 0600; a PNG is for sharing
         with os.fdopen(handle, "wb") as stream:
             Image.fromarray(cast(npt.NDArray[np.uint8], array)).save(stream, format="PNG")
         os.replace(temporary, path)
