@@ -97,3 +97,118 @@ def write_failure_images(directory: str | Path, name: str, actual: Image, expect
         save_png(_displayable(expected), directory / f"{name}-expected.png"),
         save_png(diff_heatmap(comparison), directory / f"{name}-diff.png"),
     ]
+
+
+def _neighbourhood(mask: npt.NDArray[np.bool_], radius: int = 1) -> npt.NDArray[np.bool_]:
+    """Dilate a mask by ``radius`` pixels (8-connected)."""
+    grown = mask.copy()
+    height, width = mask.shape
+    for dy in range(-radius, radius + 1):
+        for dx in range(-radius, radius + 1):
+            if dx == 0 and dy == 0:
+                continue
+            src = mask[max(0, -dy):height - max(0, dy), max(0, -dx):width - max(0, dx)]
+            grown[max(0, dy):height - max(0, -dy), max(0, dx):width - max(0, -dx)] |= src
+    return grown
+
+
+def _differs_from_a_neighbour(values: npt.NDArray[np.generic]) -> npt.NDArray[np.bool_]:
+    height, width = values.shape
+    edge = np.zeros((height, width), bool)
+    horizontal = values[:, 1:] != values[:, :-1]
+    vertical = values[1:, :] != values[:-1, :]
+    edge[:, 1:] |= horizontal
+    edge[:, :-1] |= horizontal
+    edge[1:, :] |= vertical
+    edge[:-1, :] |= vertical
+    return edge
+
+
+def edge_pixels(object_id: npt.NDArray[np.integer], depth: npt.NDArray[np.floating], *,
+                near: float, far: float, primitive_id: npt.NDArray[np.integer] | None = None,
+                relative_depth_step: float = 0.05, radius: int = 1) -> npt.NDArray[np.bool_]:
+    """Pixels within ``radius`` of a silhouette, a depth edge or (optionally) a face edge.
+
+    A silhouette is a change of object id (background included); a depth edge is a step
+    in eye-space distance larger than ``relative_depth_step`` of the distance; with
+    ``primitive_id``, a change of triangle counts too (flat shading's colour edges).
+    """
+    window = np.asarray(depth, np.float64)
+    distance = near * far / (far - window * (far - near))
+    edge = _differs_from_a_neighbour(np.asarray(object_id))
+    if primitive_id is not None:
+        edge |= _differs_from_a_neighbour(np.asarray(primitive_id))
+    step_x = np.abs(np.diff(distance, axis=1)) > relative_depth_step * distance[:, 1:]
+    step_y = np.abs(np.diff(distance, axis=0)) > relative_depth_step * distance[1:, :]
+    edge[:, 1:] |= step_x
+    edge[:, :-1] |= step_x
+    edge[1:, :] |= step_y
+    edge[:-1, :] |= step_y
+    return _neighbourhood(edge, radius - 1) if radius > 1 else edge
+
+
+@dataclass(frozen=True)
+class EdgeTolerantComparison:
+    """A comparison that counts mismatches on edge pixels apart from interior ones."""
+
+    comparison: Comparison
+    edges: npt.NDArray[np.bool_]
+    covered: npt.NDArray[np.bool_]
+
+    @property
+    def interior_mismatches(self) -> int:
+        return int((self.comparison.mismatched & ~self.edges).sum())
+
+    @property
+    def edge_mismatches(self) -> int:
+        return int((self.comparison.mismatched & self.edges).sum())
+
+    @property
+    def edge_mismatch_fraction(self) -> float:
+        """Edge mismatches as a share of the covered (non-background) pixels."""
+        return self.edge_mismatches / max(int(self.covered.sum()), 1)
+
+    def ok(self, max_edge_fraction: float) -> bool:
+        return self.interior_mismatches == 0 and self.edge_mismatch_fraction <= max_edge_fraction
+
+    def summary(self) -> str:
+        interior = int((~self.edges & self.comparison.compared).sum())
+        return (f"interior: {self.interior_mismatches} of {interior} pixels off by more than "
+                f"{self.comparison.threshold:g}; edges: {self.edge_mismatches} of "
+                f"{int(self.edges.sum())} edge pixels off "
+                f"({100 * self.edge_mismatch_fraction:.3f} % of {int(self.covered.sum())} "
+                f"covered pixels); max {self.comparison.max_difference:.4g}")
+
+
+def compare_edge_tolerant(actual: Image, expected: Image, edges: npt.NDArray[np.bool_],
+                          covered: npt.NDArray[np.bool_], threshold: float = 1.0,
+                          channels: int = 4) -> EdgeTolerantComparison:
+    """Compare two images; mismatches on ``edges`` are counted, not failed."""
+    return EdgeTolerantComparison(compare_images(actual, expected, threshold, channels=channels),
+                                  np.asarray(edges, bool), np.asarray(covered, bool))
+
+
+def neighbourhood_mismatches(actual: Image, expected: Image, threshold: float = 1.0,
+                             radius: int = 1, channels: int = 4) -> npt.NDArray[np.bool_]:
+    """Pixels that differ and have no match within ``radius`` in the other image.
+
+    The position-deviation tolerance of the Khronos conformance tests: a pixel passes if
+    the other image has a pixel within ``threshold`` at most ``radius`` pixels away.
+    Used for lines (wireframes) and for comparing two PNGs without depth buffers.
+    """
+    a = np.asarray(actual)[..., :channels].astype(np.float64)
+    e = np.asarray(expected)[..., :channels].astype(np.float64)
+    if a.shape != e.shape:
+        raise ValueError(f"images differ in shape: {a.shape} vs {e.shape}")
+    height, width = a.shape[:2]
+
+    def unmatched(x: npt.NDArray[np.float64], y: npt.NDArray[np.float64]) -> npt.NDArray[np.bool_]:
+        matched = np.zeros((height, width), bool)
+        padded = np.pad(y, ((radius, radius), (radius, radius), (0, 0)), mode="edge")
+        for dy in range(2 * radius + 1):
+            for dx in range(2 * radius + 1):
+                shifted = padded[dy:dy + height, dx:dx + width]
+                matched |= np.abs(x - shifted).max(axis=-1) <= threshold
+        return ~matched
+
+    return unmatched(a, e) | unmatched(e, a)

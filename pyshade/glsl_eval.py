@@ -83,7 +83,7 @@ def run_glsl_function(
     with renderer.current():
         ctx = renderer.ctx
         vertex = AssembledSource(_VERTEX, ())
-        program = compile_program(ctx, vertex, fragment)
+        program = compile_program(ctx, {"vertex_shader": vertex, "fragment_shader": fragment})
         resources: list[moderngl.Texture | moderngl.Framebuffer | moderngl.Program |
                         moderngl.VertexArray] = [program]
         try:

@@ -19,6 +19,9 @@ import trimesh
 from .errors import MeshError
 
 BUILTIN_SHAPES = ("sphere", "cube", "plane", "torus")
+# trimesh revolves about z; pyshade's world is y-up: (x, y, z) -> (x, z, -y) is a rotation
+# (determinant 1), so windings and outward normals are kept.
+_Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
 MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off")
 
 
@@ -107,7 +110,7 @@ def sphere(radius: float = 1.0, segments: tuple[int, int] = (64, 32)) -> Mesh:
     theta = np.linspace(0.0, np.pi, num=latitude + 1)
     profile = np.column_stack((np.sin(theta), -np.cos(theta))) * radius
     mesh = trimesh.creation.revolve(linestring=profile, sections=longitude)
-    positions = np.asarray(mesh.vertices)
+    positions = np.asarray(mesh.vertices) @ _Z_UP_TO_Y_UP.T  # poles on the y axis
     return Mesh(positions, positions / radius, np.asarray(mesh.faces),
                 f"sphere(r={radius}, {longitude}x{latitude})")
 
@@ -123,9 +126,7 @@ def torus(major_radius: float = 1.0, minor_radius: float = 0.35,
     ring = positions.copy()
     ring[:, 2] = 0.0
     ring *= major_radius / np.linalg.norm(ring, axis=1, keepdims=True)
-    # Turn the z-axis torus into a y-axis one: (x, y, z) -> (x, z, -y) keeps it right-handed.
-    to_y_up = np.array([[1.0, 0, 0], [0, 0, 1.0], [0, -1.0, 0]])
-    return Mesh(positions @ to_y_up.T, (positions - ring) @ to_y_up.T / minor_radius,
+    return Mesh(positions @ _Z_UP_TO_Y_UP.T, (positions - ring) @ _Z_UP_TO_Y_UP.T / minor_radius,
                 np.asarray(mesh.faces), f"torus(R={major_radius}, r={minor_radius})")
 
 

@@ -30,7 +30,6 @@ from .scene import MAX_IMAGE_SIDE, Light, Material, Scene, SceneObject, load_sce
 from .shaders import ShaderFeatures, compile_program, variant_sources
 
 OutputType = Literal["uint8", "float32"]
-PROGRAM = "phong_shading"
 _LIGHT_TYPE_IDS = {"directional": 0, "point": 1, "spot": 2}
 # A scene lit only by ambient light still compiles a one-light variant: this light adds 0.
 _DARK_LIGHT = Light(type="directional", diffuse=(0, 0, 0), specular=(0, 0, 0))
@@ -82,6 +81,8 @@ class _Target:
 def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> ShaderFeatures:
     """The shader variant an object of a scene needs."""
     return ShaderFeatures(
+        shading=obj.shading,
+        lit_edges=obj.lit_edges,
         num_lights=max(len(scene.directed_lights()), 1),
         specular_model=obj.material.specular_model,
         infinite_viewer=scene.viewer == "infinite",
@@ -135,9 +136,8 @@ class Renderer:
         """The compiled program for a variant, compiled on first use only."""
         program = self._programs.get(features)
         if program is None:
-            vertex, fragment = variant_sources(PROGRAM, features)
             with self.current():
-                program = compile_program(self.ctx, vertex, fragment)
+                program = compile_program(self.ctx, variant_sources(features))
             self._programs[features] = program
         return program
 
@@ -157,10 +157,11 @@ class Renderer:
     def _vertex_array(self, gpu: _GpuMesh, program: moderngl.Program) -> moderngl.VertexArray:
         vao = gpu.vertex_arrays.get(program.glo)
         if vao is None:
-            vao = self.ctx.vertex_array(
-                program, [(gpu.vbo, "3f 3f", "in_position", "in_normal")],
-                index_buffer=gpu.ibo, index_element_size=4,
-            )
+            # Flat shading takes face normals: its compiler drops in_normal, so skip it.
+            layout = ((gpu.vbo, "3f 3f", "in_position", "in_normal") if "in_normal" in program
+                      else (gpu.vbo, "3f 3x4", "in_position"))
+            vao = self.ctx.vertex_array(program, [layout], index_buffer=gpu.ibo,
+                                        index_element_size=4)
             gpu.vertex_arrays[program.glo] = vao
         return vao
 
@@ -239,10 +240,9 @@ class Renderer:
         if surface:
             # Surface planes clear to 0 (object id 0 = background), colour to the background.
             fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-            # moderngl takes one mask per attachment, though its stub types a single mask.
-            fbo.color_mask = [(True,) * 4, (False,) * 4, (False,) * 4]  # type: ignore[assignment]
+            _color_mask(fbo, [True, False, False])
             fbo.clear(*scene.background)
-            fbo.color_mask = [(True,) * 4] * 3  # type: ignore[assignment]
+            _color_mask(fbo, [True, True, True])
         else:
             fbo.clear(*scene.background, depth=1.0)
         ctx.enable(moderngl.DEPTH_TEST)
@@ -252,10 +252,13 @@ class Renderer:
         view_projection = camera.projection_matrix(size) @ camera.view_matrix()
         lights = scene.directed_lights() or (_DARK_LIGHT,)
         global_ambient = scene.total_global_ambient()
+        attachments = 3 if surface else 1
         for index, obj in enumerate(scene.objects):
             program = self.program(features_for(scene, obj, surface))
             model = obj.transform.matrix()
             normal_matrix = np.linalg.inv(model[:3, :3]).T.astype(np.float64)
+            _set(program, "u_winding_sign", float(np.sign(np.linalg.det(model[:3, :3]))))
+            _set(program, "u_edge_color", tuple(obj.wire_color))
             _set(program, "u_view_projection", _matrix_bytes(view_projection))
             _set(program, "u_model", _matrix_bytes(model))
             _set(program, "u_normal_matrix", _matrix_bytes(normal_matrix))
@@ -267,7 +270,29 @@ class Renderer:
             _set_material(program, obj.material)
             for j, light in enumerate(lights):
                 _set_light(program, j, light)
-            self._vertex_array(self._mesh(obj.mesh), program).render(moderngl.TRIANGLES)
+            vao = self._vertex_array(self._mesh(obj.mesh), program)
+            if obj.shading == "wireframe":
+                self._draw_wireframe(vao, fbo, attachments)
+            else:
+                vao.render(moderngl.TRIANGLES)
+
+    def _draw_wireframe(self, vao: moderngl.VertexArray, fbo: moderngl.Framebuffer,
+                        attachments: int) -> None:
+        ctx = self.ctx
+        # Hidden lines: fill the depth buffer first, pushed back by polygon offset so the
+        # mesh's own visible edges pass, then draw the edges with depth test <=.
+        _color_mask(fbo, [False] * attachments)
+        ctx.polygon_offset = (1.0, 1.0)
+        vao.render(moderngl.TRIANGLES)
+        ctx.polygon_offset = (0.0, 0.0)
+        _color_mask(fbo, [True] * attachments)
+        ctx.wireframe = True
+        ctx.depth_func = "<="
+        try:
+            vao.render(moderngl.TRIANGLES)
+        finally:
+            ctx.wireframe = False
+            ctx.depth_func = "<"
 
     def _read(self, target: _Target, surface: bool) -> Frame:
         fbo = target.framebuffer
@@ -287,6 +312,15 @@ class Renderer:
             normal=normal[..., :3].copy(),
             object_id=np.rint(position[..., 3]).astype(np.int32),
         )
+
+
+def _color_mask(fbo: moderngl.Framebuffer, writes: list[bool]) -> None:
+    """Enable or disable writes per colour attachment."""
+    masks = [(write,) * 4 for write in writes]
+    # moderngl wants one tuple for one attachment and a list of tuples for several (its
+    # stub only knows the first form).
+    fbo.color_mask = masks[0] if len(masks) == 1 else masks  # type: ignore[assignment]
+    fbo.use()  # moderngl applies the mask to draw calls when the framebuffer is bound
 
 
 def _check_size(size: tuple[int, int]) -> tuple[int, int]:

@@ -28,11 +28,11 @@ Vec3 = tuple[float, float, float]
 Matrix = npt.NDArray[np.float64]
 LightType = Literal["directional", "point", "spot", "ambient"]
 SpecularModel = Literal["phong", "blinn"]
-Shading = Literal["phong"]
+Shading = Literal["wireframe", "flat", "gouraud", "phong"]
 
 LIGHT_TYPES: tuple[str, ...] = ("directional", "point", "spot", "ambient")
 SPECULAR_MODELS: tuple[str, ...] = ("phong", "blinn")
-SHADING_MODELS: tuple[str, ...] = ("phong",)
+SHADING_MODELS: tuple[str, ...] = ("wireframe", "flat", "gouraud", "phong")
 VIEWERS: tuple[str, ...] = ("local", "infinite")
 MAX_IMAGE_SIDE = 16384
 
@@ -131,13 +131,25 @@ class Transform:
 
 @dataclass(frozen=True)
 class SceneObject:
-    """A mesh drawn with a material, a transform and a shading model."""
+    """A mesh drawn with a material, a transform and a shading model.
+
+    Shading models: ``wireframe`` (edges only, hidden lines removed by depth; in
+    ``edge_color``, default rho_d, or lit per fragment with ``lit_edges``), ``flat``
+    (once per face, true face normal, at the centroid), ``gouraud`` (once per vertex,
+    colours interpolated), ``phong`` (once per fragment, normal re-normalised).
+    """
 
     mesh: Mesh
     material: Material = field(default_factory=Material)
     transform: Transform = field(default_factory=Transform)
     shading: Shading = "phong"
     name: str = "object"
+    edge_color: Vec3 | None = None
+    lit_edges: bool = False
+
+    @property
+    def wire_color(self) -> Vec3:
+        return self.material.diffuse if self.edge_color is None else self.edge_color
 
 
 @dataclass(frozen=True)
@@ -439,7 +451,8 @@ def _mesh(source: str, table: _Table, base_dir: Path) -> Mesh:
         raise SceneError(source, table.key("mesh"), str(exc)) from None
 
 
-def _object(source: str, index: int, data: Any, base_dir: Path) -> SceneObject:
+def _object(source: str, index: int, data: Any, base_dir: Path,
+            default_shading: str) -> SceneObject:
     table = _Table(source, f"objects[{index}]", data)
     mesh = _mesh(source, table, base_dir)
     material = _material(source, table.key("material"), table.data.get("material", {}))
@@ -448,9 +461,15 @@ def _object(source: str, index: int, data: Any, base_dir: Path) -> SceneObject:
         mesh=mesh,
         material=material,
         transform=transform,
-        shading=table.get("shading", _choice(SHADING_MODELS), "phong"),
+        shading=table.get("shading", _choice(SHADING_MODELS), default_shading),
         name=table.get("name", _string, f"object {index}"),
+        edge_color=table.get("edge_color", _color, None),
+        lit_edges=table.get("lit_edges", _boolean, False),
     )
+    if obj.shading != "wireframe" and (table.has("edge_color") or table.has("lit_edges")):
+        key = "edge_color" if table.has("edge_color") else "lit_edges"
+        raise SceneError(source, table.key(key), f"only applies to shading = \"wireframe\" "
+                         f"(this object is {obj.shading!r})")
     table.finish(allowed_extra=("material", "transform"))
     return obj
 
@@ -469,13 +488,14 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
     base = Path(base_dir)
     camera = _camera(source, top.data.get("camera", {}))
     no_tables: list[Any] = []
+    settings = _Table(source, "render", top.data.get("render", {}))
+    default_shading = settings.get("shading", _choice(SHADING_MODELS), "phong")
     lights = tuple(_light(source, i, item) for i, item in
                    enumerate(top.get("lights", _array_of_tables, no_tables)))
-    objects = tuple(_object(source, i, item, base) for i, item in
+    objects = tuple(_object(source, i, item, base, default_shading) for i, item in
                     enumerate(top.get("objects", _array_of_tables, no_tables)))
     if not objects:
         raise SceneError(source, "objects", "the scene has no objects; add an [[objects]] table")
-    settings = _Table(source, "render", top.data.get("render", {}))
     scene = Scene(
         camera=camera,
         lights=lights,

@@ -102,18 +102,31 @@ def map_compile_log(log: str, source: AssembledSource) -> str:
 
 
 SpecularModel = Literal["phong", "blinn"]
+ShadingModel = Literal["wireframe", "flat", "gouraud", "phong"]
+_PROGRAMS = {"phong": "phong_shading", "gouraud": "gouraud_shading", "flat": "flat_shading",
+             "wireframe": "wireframe"}
+STAGES = (("vert", "vertex_shader"), ("geom", "geometry_shader"), ("frag", "fragment_shader"))
 
 
 @dataclass(frozen=True)
 class ShaderFeatures:
     """What a variant is compiled for; hashable, so it keys the program cache."""
 
+    shading: ShadingModel = "phong"
+    lit_edges: bool = False
     num_lights: int = 1
     specular_model: SpecularModel = "blinn"
     infinite_viewer: bool = False
     two_sided: bool = False
     gated_specular: bool = True
     surface_outputs: bool = False
+
+    @property
+    def program(self) -> str:
+        """The program in shaders/programs/ this variant is built from."""
+        if self.shading == "wireframe" and self.lit_edges:
+            return _PROGRAMS["phong"]  # drawn in polygon-line mode
+        return _PROGRAMS[self.shading]
 
     def defines(self) -> tuple[str, ...]:
         defines = [f"PYSHADE_NUM_LIGHTS {max(self.num_lights, 1)}"]
@@ -131,25 +144,26 @@ class ShaderFeatures:
 
 
 @lru_cache(maxsize=256)
-def variant_sources(
-    program: str, features: ShaderFeatures, root: Path | None = None
-) -> tuple[AssembledSource, AssembledSource]:
-    """The (vertex, fragment) sources of ``program`` (for example ``phong_shading``)."""
+def variant_sources(features: ShaderFeatures,
+                    root: Path | None = None) -> dict[str, AssembledSource]:
+    """The stages of a variant: {"vertex_shader": ..., ["geometry_shader": ...,] ...}."""
+    root = root or shader_root()
     defines = features.defines()
-    return (
-        assemble(f"programs/{program}.vert", defines, root),
-        assemble(f"programs/{program}.frag", defines, root),
-    )
+    sources = {}
+    for suffix, stage in STAGES:
+        relative = f"programs/{features.program}.{suffix}"
+        if (root / relative).is_file():
+            sources[stage] = assemble(relative, defines, root)
+    return sources
 
 
-def compile_program(
-    ctx: moderngl.Context, vertex: AssembledSource, fragment: AssembledSource
-) -> moderngl.Program:
+def compile_program(ctx: moderngl.Context, stages: dict[str, AssembledSource]) -> moderngl.Program:
     """Compile and link, raising :class:`ShaderCompileError` with original file lines."""
     try:
-        return ctx.program(vertex_shader=vertex.text, fragment_shader=fragment.text)
+        return ctx.program(**{stage: source.text for stage, source in stages.items()})
     except moderngl.Error as exc:
         message = str(exc)
-        stage = fragment if "fragment_shader" in message else vertex
-        mapped = map_compile_log(message, stage)
+        failed = [stage for stage in stages if stage in message]
+        source = stages[failed[0]] if failed else next(iter(stages.values()))
+        mapped = map_compile_log(message, source)
         raise ShaderCompileError(f"GLSL compile/link failed:\n{mapped}") from None

@@ -54,7 +54,7 @@ def test_compile_error_names_the_included_file_and_line(renderer: Renderer,
     vertex = assemble("programs/p.vert", (), root)
     fragment = assemble("programs/p.frag", (), root)
     with renderer.current(), pytest.raises(ShaderCompileError) as info:
-        compile_program(renderer.ctx, vertex, fragment)
+        compile_program(renderer.ctx, {"vertex_shader": vertex, "fragment_shader": fragment})
     assert "lib/broken.glsl:3:" in str(info.value)
     assert "undefined_name" in str(info.value)
 

@@ -199,6 +199,13 @@ def view_vector(
     return _vec(eye) - P
 
 
+def face_normal(p0: ArrayLike, p1: ArrayLike, p2: ArrayLike, winding_sign: float) -> Array:
+    """The true face normal cross(p1 - p0, p2 - p0), times winding_sign (-1 if mirrored)."""
+    p0 = _vec(p0)
+    normal: Array = winding_sign * np.cross(_vec(p1) - p0, _vec(p2) - p0)
+    return normal
+
+
 def to_unorm8(color: ArrayLike) -> npt.NDArray[np.uint8]:
     """8-bit output: round(clamp(I, 0, 1) * 255)."""
     return np.round(np.clip(_vec(color), 0.0, 1.0) * 255.0).astype(np.uint8)

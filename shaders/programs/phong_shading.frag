@@ -33,6 +33,6 @@ void main() {
     out_color = vec4(color, u_alpha);
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
-    out_normal = vec4(v_normal, 0.0);
+    out_normal = vec4(v_normal, float(gl_PrimitiveID));
 #endif
 }

@@ -1,0 +1,224 @@
+"""Whole images from the NumPy twin: the reference rasteriser plus the lighting twin.
+
+``render_reference(scene)`` draws a scene the way the GPU renderer does, in float64:
+objects in order, depth test LESS, and per shading model
+
+- ``phong``: the equation per pixel at the perspective-correct interpolated position and
+  normal;
+- ``gouraud``: the equation per vertex, colours interpolated perspective-correctly;
+- ``flat``: the equation once per face at its centre with the true face normal;
+- ``wireframe``: a depth-only fill pushed back by polygon offset, then the triangles'
+  edges as one-pixel lines (depth test <=), in the edge colour or lit per fragment.
+
+It returns the colour and the buffers a comparison needs to find silhouettes and depth
+edges (object id, primitive id, window depth), row 0 at the top like the GPU's images.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from ..scene import Scene, SceneObject
+from . import lighting as ref
+from .raster import Coverage, clip_near_far, rasterize, to_window
+
+Array = npt.NDArray[np.float64]
+# GL polygon offset (1, 1) on a 24-bit depth buffer: factor * max slope + units * 2^-24.
+POLYGON_OFFSET = (1.0, 1.0)
+DEPTH_RESOLUTION = 2.0 ** -24
+
+
+@dataclass(frozen=True)
+class ReferenceFrame:
+    """The twin's image (H, W, 4) float64 and its per-pixel buffers, row 0 at the top."""
+
+    color: Array
+    depth: Array                       # window depth, 1.0 for the background
+    object_id: npt.NDArray[np.int32]   # 0 background, i + 1 for scene.objects[i]
+    primitive_id: npt.NDArray[np.int32]  # source triangle, -1 for the background
+
+
+@dataclass(frozen=True)
+class _World:
+    positions: Array  # (N, 3) world
+    normals: Array    # (N, 3) world, unnormalised (normal matrix applied)
+    faces: npt.NDArray[np.int64]
+    winding_sign: float
+
+
+def _world(obj: SceneObject) -> _World:
+    model = obj.transform.matrix()
+    positions = obj.mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
+    normal_matrix = np.linalg.inv(model[:3, :3]).T
+    normals = obj.mesh.normals.astype(np.float64) @ normal_matrix.T
+    return _World(positions, normals, obj.mesh.faces.astype(np.int64),
+                  float(np.sign(np.linalg.det(model[:3, :3]))))
+
+
+def _options(scene: Scene, obj: SceneObject) -> dict[str, object]:
+    return {"two_sided": scene.two_sided, "specular_model": obj.material.specular_model,
+            "gated_specular": scene.gated_specular}
+
+
+def _shade(scene: Scene, obj: SceneObject, P: Array, m: Array) -> Array:
+    camera = scene.camera
+    v = ref.view_vector(P, camera.eye, camera.view_direction(),
+                        infinite_viewer=scene.viewer == "infinite")
+    return ref.illumination(P, m, v, obj.material, scene.total_global_ambient(),
+                            scene.directed_lights(), **_options(scene, obj))  # type: ignore[arg-type]
+
+
+def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> ReferenceFrame:
+    """Render ``scene`` with the reference rasteriser and the lighting twin (float64)."""
+    width, height = size or scene.camera.size
+    camera = scene.camera
+    view_projection = camera.projection_matrix((width, height)) @ camera.view_matrix()
+    color = np.empty((height, width, 4))
+    color[...] = scene.background
+    depth = np.ones((height, width))
+    object_id = np.zeros((height, width), np.int32)
+    primitive_id = np.full((height, width), -1, np.int32)
+
+    for index, obj in enumerate(scene.objects):
+        world = _world(obj)
+        homogeneous = np.hstack([world.positions, np.ones((len(world.positions), 1))])
+        clip = (homogeneous @ view_projection.T)[world.faces]  # (T, 3, 4)
+        clipped = clip_near_far(clip)
+        window = to_window(clipped.clip, (width, height))
+        if obj.shading == "wireframe":
+            depth = _fill_depth(window, (width, height), depth)
+            coverage = _rasterize_edges(window, (width, height), depth)
+        else:
+            coverage = rasterize(window, (width, height), depth_buffer=depth)
+        drawn = coverage.triangle >= 0
+        if not drawn.any():
+            continue
+        triangle = coverage.triangle[drawn]
+        source = clipped.source[triangle]
+        # Weights over the source triangle's vertices: fragment barycentrics through the
+        # clipped corners' own weights.
+        weights = np.einsum("ni,nij->nj", coverage.barycentric[drawn], clipped.weights[triangle])
+        corners = world.faces[source]  # (n, 3) vertex indices
+        color[drawn, :3] = _fragment_colors(scene, obj, world, corners, source, weights)
+        color[drawn, 3] = 1.0
+        depth[drawn] = coverage.depth[drawn]
+        object_id[drawn] = index + 1
+        primitive_id[drawn] = source
+    return ReferenceFrame(np.flipud(color).copy(), np.flipud(depth).copy(),
+                          np.flipud(object_id).copy(), np.flipud(primitive_id).copy())
+
+
+def _interpolate(values: Array, corners: npt.NDArray[np.int64], weights: Array) -> Array:
+    result: Array = np.einsum("nj,njk->nk", weights, values[corners])
+    return result
+
+
+def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
+                     corners: npt.NDArray[np.int64], source: npt.NDArray[np.int64],
+                     weights: Array) -> Array:
+    if obj.shading == "wireframe" and not obj.lit_edges:
+        return np.broadcast_to(np.asarray(obj.wire_color, float), (len(source), 3))
+    if obj.shading in ("phong", "wireframe"):
+        P = _interpolate(world.positions, corners, weights)
+        m = _interpolate(world.normals, corners, weights)
+        return _shade(scene, obj, P, m)
+    if obj.shading == "gouraud":
+        vertex_colors = _shade(scene, obj, world.positions, world.normals)
+        return _interpolate(vertex_colors, corners, weights)
+    # flat: once per face, at its centre, with the true face normal
+    p = world.positions[world.faces]
+    faces_used, inverse = np.unique(source, return_inverse=True)
+    p0, p1, p2 = p[faces_used, 0], p[faces_used, 1], p[faces_used, 2]
+    m = ref.face_normal(p0, p1, p2, world.winding_sign)
+    face_colors = _shade(scene, obj, (p0 + p1 + p2) / 3.0, m)
+    result: Array = face_colors[inverse.reshape(-1)]
+    return result
+
+
+def _depth_slopes(window: Array) -> Array:
+    """max(|dz/dx|, |dz/dy|) per window-space triangle (GL's polygon-offset slope)."""
+    x, y, z = window[..., 0], window[..., 1], window[..., 2]
+    e1x, e1y, e1z = x[:, 1] - x[:, 0], y[:, 1] - y[:, 0], z[:, 1] - z[:, 0]
+    e2x, e2y, e2z = x[:, 2] - x[:, 0], y[:, 2] - y[:, 0], z[:, 2] - z[:, 0]
+    area = e1x * e2y - e2x * e1y
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dzdx = (e1z * e2y - e2z * e1y) / area
+        dzdy = (e2z * e1x - e1z * e2x) / area
+    slopes: Array = np.nan_to_num(np.maximum(np.abs(dzdx), np.abs(dzdy)), posinf=0.0)
+    return slopes
+
+
+def _fill_depth(window: Array, size: tuple[int, int], depth: Array) -> Array:
+    factor, units = POLYGON_OFFSET
+    offset = factor * _depth_slopes(window) + units * DEPTH_RESOLUTION
+    fill = rasterize(window, size, depth_offset=offset, depth_buffer=depth)
+    updated = depth.copy()
+    drawn = fill.triangle >= 0
+    updated[drawn] = np.clip(fill.depth[drawn], 0.0, 1.0)
+    return updated
+
+
+def _rasterize_edges(window: Array, size: tuple[int, int], depth: Array) -> Coverage:
+    """One-pixel lines along every triangle edge, depth test <= against ``depth``.
+
+    For an x-major edge, each pixel column whose centre lies in [x_start, x_end) gets
+    the pixel the line crosses at that centre (y-major likewise): the usual digital
+    differential analyser, close to GL's diamond-exit rule but not identical to it; a
+    comparison of wireframes therefore allows lines to sit one pixel off.
+    """
+    width, height = size
+    best_depth = np.full(height * width, np.inf)
+    best_triangle = np.full(height * width, -1, np.int64)
+    best_bary = np.zeros((height * width, 3))
+    for a, b in ((0, 1), (1, 2), (2, 0)):
+        start, end = window[:, a], window[:, b]
+        dx = end[:, 0] - start[:, 0]
+        dy = end[:, 1] - start[:, 1]
+        x_major = np.abs(dx) >= np.abs(dy)
+        length = np.where(x_major, np.abs(dx), np.abs(dy))
+        major_start = np.where(x_major, start[:, 0], start[:, 1])
+        major_end = np.where(x_major, end[:, 0], end[:, 1])
+        low = np.ceil(np.minimum(major_start, major_end) - 0.5).astype(np.int64)
+        high = np.ceil(np.maximum(major_start, major_end) - 0.5).astype(np.int64)
+        counts = np.maximum(high - low, 0)
+        triangle = np.repeat(np.arange(len(window)), counts)
+        offsets = np.repeat(np.cumsum(counts) - counts, counts)
+        centre = low[triangle] + (np.arange(triangle.size) - offsets) + 0.5
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (centre - major_start[triangle]) / (major_end - major_start)[triangle]
+        t = np.clip(np.nan_to_num(t), 0.0, 1.0)
+        s, e = start[triangle], end[triangle]
+        minor = np.where(x_major[triangle], s[:, 1] + t * (e[:, 1] - s[:, 1]),
+                         s[:, 0] + t * (e[:, 0] - s[:, 0]))
+        px = np.where(x_major[triangle], np.floor(centre), np.floor(minor)).astype(np.int64)
+        py = np.where(x_major[triangle], np.floor(minor), np.floor(centre)).astype(np.int64)
+        keep = (px >= 0) & (px < width) & (py >= 0) & (py < height) & (length[triangle] > 0)
+        px, py, t, triangle = px[keep], py[keep], t[keep], triangle[keep]
+        s, e = start[triangle], end[triangle]
+        z = s[:, 2] + t * (e[:, 2] - s[:, 2])
+        # Perspective-correct position along the edge: weights over corners a and b.
+        inv_w = np.stack([(1 - t) * s[:, 3], t * e[:, 3]], axis=1)
+        inv_w /= inv_w.sum(axis=1, keepdims=True)
+        pixel = py * width + px
+        visible = z <= depth.reshape(-1)[pixel]
+        order = np.lexsort((triangle[visible], z[visible], pixel[visible]))
+        pixel_v = pixel[visible][order]
+        first = np.ones(pixel_v.size, bool)
+        first[1:] = pixel_v[1:] != pixel_v[:-1]
+        chosen = np.flatnonzero(visible)[order][first]
+        pixel_c = pixel[chosen]
+        better = z[chosen] < best_depth[pixel_c]
+        chosen, pixel_c = chosen[better], pixel_c[better]
+        best_depth[pixel_c] = z[chosen]
+        best_triangle[pixel_c] = triangle[chosen]
+        weights = np.zeros((chosen.size, 3))
+        weights[:, a] = inv_w[chosen, 0]
+        weights[:, b] = inv_w[chosen, 1]
+        best_bary[pixel_c] = weights
+    drawn = best_triangle >= 0
+    best_depth[~drawn] = 1.0
+    return Coverage(best_triangle.reshape(height, width), best_bary.reshape(height, width, 3),
+                    best_depth.reshape(height, width), np.ones((height, width), bool))

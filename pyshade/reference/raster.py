@@ -1,0 +1,228 @@
+"""A NumPy reference rasteriser that follows OpenGL's rules.
+
+- Vertices go to clip space in float64 and triangles are clipped against the near and
+  far planes (Sutherland-Hodgman in homogeneous coordinates); with w > 0 afterwards, the
+  side planes need no clipping: pixels outside the viewport are simply not visited.
+- Window coordinates: x_w = (x_ndc + 1) W / 2, y_w = (y_ndc + 1) H / 2 (y up, as GL),
+  z_w = (z_ndc + 1) / 2. Vertex positions are snapped to 1/256 pixel, the sub-pixel
+  precision of Mesa's rasterisers, so coverage decisions match theirs.
+- A pixel is covered when its centre (x + 0.5, y + 0.5) is inside the triangle; centres
+  exactly on an edge belong to the triangle only for top and left edges (top as seen in
+  the image, row 0 at the top, as Mesa does), so a shared edge is drawn exactly once.
+- Attributes are interpolated perspective-correctly (barycentrics divided by w, then
+  renormalised); depth is interpolated linearly in window space, as GL specifies.
+- Depth test LESS in draw order: per pixel the smallest depth wins, ties to the earlier
+  fragment.
+
+Vectorised: the candidate pixels of many triangles (their bounding boxes) are expanded
+into flat arrays, tested at once, and resolved with one sort.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+Array = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+
+SUBPIXEL_STEPS = 256
+_CHUNK_FRAGMENTS = 4_000_000
+
+
+@dataclass(frozen=True)
+class ClippedTriangles:
+    """Triangles after near/far clipping, each tied back to its source triangle.
+
+    ``weights[k]`` (3 x 3) gives, for each of triangle k's corners, its barycentric
+    weights over the source triangle ``source[k]``'s three vertices.
+    """
+
+    clip: Array      # (K, 3, 4) clip-space corners
+    source: IntArray  # (K,) index of the source triangle
+    weights: Array   # (K, 3, 3)
+
+
+def clip_near_far(clip: Array) -> ClippedTriangles:
+    """Clip (T, 3, 4) clip-space triangles against -w <= z <= w."""
+    count = clip.shape[0]
+    z, w = clip[..., 2], clip[..., 3]
+    inside = (z >= -w) & (z <= w)
+    whole = inside.all(axis=1)
+    identity = np.broadcast_to(np.eye(3), (count, 3, 3))
+    kept_clip = [clip[whole]]
+    kept_source = [np.flatnonzero(whole)]
+    kept_weights = [identity[whole]]
+    for index in np.flatnonzero(~whole & (inside.any(axis=1) | _straddles(clip))):
+        polygon = [np.eye(3)[i] for i in range(3)]  # corners as weights
+        for sign in (1.0, -1.0):  # near: z + w >= 0; far: w - z >= 0
+            polygon = _clip_polygon(polygon, clip[index], sign)
+            if len(polygon) < 3:
+                break
+        for k in range(1, len(polygon) - 1):
+            corners = np.array([polygon[0], polygon[k], polygon[k + 1]])
+            kept_clip.append((corners @ clip[index])[None])
+            kept_source.append(np.array([index]))
+            kept_weights.append(corners[None])
+    return ClippedTriangles(np.concatenate(kept_clip), np.concatenate(kept_source),
+                            np.concatenate(kept_weights))
+
+
+def _straddles(clip: Array) -> npt.NDArray[np.bool_]:
+    # A triangle with every corner outside can still cross the slab (one corner in
+    # front of the near plane, one behind the far plane).
+    z, w = clip[..., 2], clip[..., 3]
+    return ((z < -w).any(axis=1)) & ((z > w).any(axis=1))
+
+
+def _clip_polygon(polygon: list[Array], corners: Array, sign: float) -> list[Array]:
+    def distance(weights: Array) -> float:
+        point = weights @ corners
+        return float(point[3] + sign * point[2])
+
+    out: list[Array] = []
+    for i, current in enumerate(polygon):
+        following = polygon[(i + 1) % len(polygon)]
+        d0, d1 = distance(current), distance(following)
+        if d0 >= 0:
+            out.append(current)
+        if (d0 >= 0) != (d1 >= 0):
+            t = d0 / (d0 - d1)
+            out.append(current + t * (following - current))
+    return out
+
+
+def to_window(clip: Array, size: tuple[int, int]) -> Array:
+    """Clip (..., 4) -> window (..., 4) = (x_w, y_w, z_w, 1/w), x and y snapped."""
+    width, height = size
+    w = clip[..., 3]
+    ndc = clip[..., :3] / w[..., None]
+    x = (ndc[..., 0] + 1.0) * 0.5 * width
+    y = (ndc[..., 1] + 1.0) * 0.5 * height
+    x = np.round(x * SUBPIXEL_STEPS) / SUBPIXEL_STEPS
+    y = np.round(y * SUBPIXEL_STEPS) / SUBPIXEL_STEPS
+    return np.stack([x, y, (ndc[..., 2] + 1.0) * 0.5, 1.0 / w], axis=-1)
+
+
+@dataclass(frozen=True)
+class Coverage:
+    """The winning fragment of every pixel (GL's y-up rows: row 0 at the bottom)."""
+
+    triangle: IntArray          # (H, W) index into the rasterised triangles, -1 = none
+    barycentric: Array          # (H, W, 3) perspective-correct weights of the corners
+    depth: Array                # (H, W) window depth, 1.0 where nothing was drawn
+    front_facing: npt.NDArray[np.bool_]  # (H, W) counter-clockwise in window space
+
+
+def rasterize(window: Array, size: tuple[int, int], *, depth_offset: Array | None = None,
+              depth_buffer: Array | None = None) -> Coverage:
+    """Rasterise (K, 3, 4) window-space triangles in order with the depth test LESS.
+
+    ``depth_buffer`` (H, W), when given, is the depth already in the buffer (earlier
+    draws); ``depth_offset`` (K,) is added to each triangle's fragment depths.
+    """
+    width, height = size
+    best_depth = np.full(height * width, 1.0) if depth_buffer is None else \
+        depth_buffer.reshape(-1).astype(np.float64).copy()
+    best_triangle = np.full(height * width, -1, np.int64)
+    best_bary = np.zeros((height * width, 3))
+    best_front = np.zeros(height * width, bool)
+
+    x, y = window[..., 0], window[..., 1]
+    area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
+    x0 = np.clip(np.floor(x.min(axis=1) - 0.5).astype(np.int64), 0, width)
+    x1 = np.clip(np.ceil(x.max(axis=1) - 0.5).astype(np.int64) + 1, 0, width)
+    y0 = np.clip(np.floor(y.min(axis=1) - 0.5).astype(np.int64), 0, height)
+    y1 = np.clip(np.ceil(y.max(axis=1) - 0.5).astype(np.int64) + 1, 0, height)
+    counts = np.where(area != 0, np.maximum(x1 - x0, 0) * np.maximum(y1 - y0, 0), 0)
+
+    start = 0
+    total = counts.size
+    while start < total:
+        stop = start + 1
+        budget = counts[start]
+        while stop < total and budget + counts[stop] <= _CHUNK_FRAGMENTS:
+            budget += counts[stop]
+            stop += 1
+        _rasterize_chunk(window, area, x0, y0, x1, counts, start, stop, size,
+                         depth_offset, best_depth, best_triangle, best_bary, best_front)
+        start = stop
+    return Coverage(best_triangle.reshape(height, width), best_bary.reshape(height, width, 3),
+                    best_depth.reshape(height, width), best_front.reshape(height, width))
+
+
+def _top_left(ax: Array, ay: Array, bx: Array, by: Array) -> npt.NDArray[np.bool_]:
+    # The top-left rule as seen in the image (row 0 at the top, y down), which is what
+    # Mesa applies. In GL's y-up window space, for counter-clockwise corners, that is
+    # a "left" edge running downward (dy < 0) or a horizontal "bottom" edge running
+    # toward +x: the image's top edge.
+    dy = by - ay
+    dx = bx - ax
+    return (dy < 0) | ((dy == 0) & (dx > 0))
+
+
+def _rasterize_chunk(window: Array, area: Array, x0: IntArray, y0: IntArray, x1: IntArray,
+                     counts: IntArray, start: int, stop: int, size: tuple[int, int],
+                     depth_offset: Array | None, best_depth: Array, best_triangle: IntArray,
+                     best_bary: Array, best_front: npt.NDArray[np.bool_]) -> None:
+    width, _ = size
+    chunk_counts = counts[start:stop]
+    if chunk_counts.sum() == 0:
+        return
+    triangle = np.repeat(np.arange(start, stop), chunk_counts)
+    offsets = np.repeat(np.cumsum(chunk_counts) - chunk_counts, chunk_counts)
+    local = np.arange(triangle.size) - offsets
+    span = (x1 - x0)[triangle]
+    px = x0[triangle] + local % span
+    py = y0[triangle] + local // span
+    cx = px + 0.5
+    cy = py + 0.5
+
+    corners = window[triangle]
+    ccw = area[triangle] > 0
+    # Orient every triangle counter-clockwise for the edge tests (GL draws both faces).
+    order = np.where(ccw[:, None], [0, 1, 2], [0, 2, 1])
+    corners = np.take_along_axis(corners, order[:, :, None], axis=1)
+    vx, vy = corners[..., 0], corners[..., 1]
+    edges = []
+    inside = np.ones(triangle.size, bool)
+    for a, b in ((1, 2), (2, 0), (0, 1)):  # edge opposite corner 0, 1, 2
+        e = (vx[:, b] - vx[:, a]) * (cy - vy[:, a]) - (vy[:, b] - vy[:, a]) * (cx - vx[:, a])
+        owned = _top_left(vx[:, a], vy[:, a], vx[:, b], vy[:, b])
+        inside &= (e > 0) | ((e == 0) & owned)
+        edges.append(e)
+    if not inside.any():
+        return
+    keep = np.flatnonzero(inside)
+    lam = np.stack([e[keep] for e in edges], axis=1)
+    lam /= lam.sum(axis=1, keepdims=True)
+    corners = corners[keep]
+    triangle = triangle[keep]
+    depth = (lam * corners[..., 2]).sum(axis=1)
+    if depth_offset is not None:
+        depth = depth + depth_offset[triangle]
+    perspective = lam * corners[..., 3]
+    perspective /= perspective.sum(axis=1, keepdims=True)
+    # Undo the re-ordering so weights refer to the triangle's own corner order.
+    back = np.argsort(order[keep], axis=1)
+    perspective = np.take_along_axis(perspective, back, axis=1)
+    pixel = py[keep] * width + px[keep]
+    # GL clips depth to [0, 1]; a fragment must also beat the buffer (LESS).
+    valid = (depth >= 0.0) & (depth <= 1.0)
+    pixel, depth, triangle = pixel[valid], depth[valid], triangle[valid]
+    perspective, front = perspective[valid], ccw[keep][valid]
+    # Smallest depth per pixel, ties to the earlier triangle; then against the buffer.
+    sort = np.lexsort((triangle, depth, pixel))
+    pixel, depth = pixel[sort], depth[sort]
+    first = np.ones(pixel.size, bool)
+    first[1:] = pixel[1:] != pixel[:-1]
+    chosen = sort[first]
+    pixel, depth = pixel[first], depth[first]
+    wins = depth < best_depth[pixel]
+    chosen, pixel = chosen[wins], pixel[wins]
+    best_depth[pixel] = depth[wins]
+    best_triangle[pixel] = triangle[chosen]
+    best_bary[pixel] = perspective[chosen]
+    best_front[pixel] = front[chosen]

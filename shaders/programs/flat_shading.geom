@@ -1,0 +1,42 @@
+/*
+Flat shading, geometry stage: the lighting equation once per face, at the face's
+centroid, with the true face normal m = cross(p1 - p0, p2 - p0) (counter-clockwise
+front), flipped when the model matrix mirrors (u_winding_sign = sign(det)).
+*/
+#include "lighting/light.glsl"
+#include "lighting/material.glsl"
+#include "lighting/view_vector.glsl"
+#include "lighting/illumination.glsl"
+#include "lighting/face_normal.glsl"
+
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+
+in vec3 v_position[];
+
+uniform Light u_lights[PYSHADE_NUM_LIGHTS];
+uniform Material u_material;
+uniform vec3 u_global_ambient;
+uniform vec3 u_eye;
+uniform vec3 u_view_direction;
+uniform float u_winding_sign;
+
+flat out vec3 g_color;
+flat out vec3 g_normal;
+out vec3 g_position;
+
+void main() {
+    vec3 m = face_normal(v_position[0], v_position[1], v_position[2], u_winding_sign);
+    vec3 face_centre = (v_position[0] + v_position[1] + v_position[2]) / 3.0;
+    vec3 v = view_vector(face_centre, u_eye, u_view_direction);
+    vec3 color = illumination(face_centre, m, v, u_material, u_global_ambient, u_lights);
+    for (int i = 0; i < 3; ++i) {
+        gl_Position = gl_in[i].gl_Position;
+        gl_PrimitiveID = gl_PrimitiveIDIn;
+        g_color = color;
+        g_normal = m;
+        g_position = v_position[i];
+        EmitVertex();
+    }
+    EndPrimitive();
+}

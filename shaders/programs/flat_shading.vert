@@ -1,0 +1,16 @@
+/*
+Flat shading, vertex stage: world position only; the geometry stage lights each face.
+*/
+in vec3 in_position;
+in vec3 in_normal;  // unused: flat shading takes the true face normal, not a vertex's
+
+uniform mat4 u_model;
+uniform mat4 u_view_projection;
+
+out vec3 v_position;
+
+void main() {
+    vec4 world = u_model * vec4(in_position, 1.0);
+    v_position = world.xyz;
+    gl_Position = u_view_projection * world;
+}

@@ -1,0 +1,33 @@
+/*
+Gouraud shading, vertex stage: the lighting equation once per vertex with the vertex
+normal; the fragment stage interpolates the colour (perspective-correct).
+*/
+#include "lighting/light.glsl"
+#include "lighting/material.glsl"
+#include "lighting/view_vector.glsl"
+#include "lighting/illumination.glsl"
+
+in vec3 in_position;
+in vec3 in_normal;
+
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+uniform mat4 u_view_projection;
+uniform Light u_lights[PYSHADE_NUM_LIGHTS];
+uniform Material u_material;
+uniform vec3 u_global_ambient;
+uniform vec3 u_eye;
+uniform vec3 u_view_direction;
+
+out vec3 v_color;
+out vec3 v_position;
+out vec3 v_normal;
+
+void main() {
+    vec4 world = u_model * vec4(in_position, 1.0);
+    v_position = world.xyz;
+    v_normal = u_normal_matrix * in_normal;
+    vec3 v = view_vector(v_position, u_eye, u_view_direction);
+    v_color = illumination(v_position, v_normal, v, u_material, u_global_ambient, u_lights);
+    gl_Position = u_view_projection * world;
+}
