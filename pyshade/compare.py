@@ -99,7 +99,7 @@ def write_failure_images(directory: str | Path, name: str, actual: Image, expect
     ]
 
 
-def _neighbourhood(mask: npt.NDArray[np.bool_], radius: int = 1) -> npt.NDArray[np.bool_]:
+def dilate(mask: npt.NDArray[np.bool_], radius: int = 1) -> npt.NDArray[np.bool_]:
     """Dilate a mask by ``radius`` pixels (8-connected)."""
     grown = mask.copy()
     height, width = mask.shape
@@ -144,7 +144,7 @@ def edge_pixels(object_id: npt.NDArray[np.integer], depth: npt.NDArray[np.floati
     edge[:, :-1] |= step_x
     edge[1:, :] |= step_y
     edge[:-1, :] |= step_y
-    return _neighbourhood(edge, radius - 1) if radius > 1 else edge
+    return dilate(edge, radius - 1) if radius > 1 else edge
 
 
 @dataclass(frozen=True)
@@ -182,10 +182,15 @@ class EdgeTolerantComparison:
 
 def compare_edge_tolerant(actual: Image, expected: Image, edges: npt.NDArray[np.bool_],
                           covered: npt.NDArray[np.bool_], threshold: float = 1.0,
-                          channels: int = 4) -> EdgeTolerantComparison:
-    """Compare two images; mismatches on ``edges`` are counted, not failed."""
-    return EdgeTolerantComparison(compare_images(actual, expected, threshold, channels=channels),
-                                  np.asarray(edges, bool), np.asarray(covered, bool))
+                          channels: int = 4,
+                          mask: npt.NDArray[np.bool_] | None = None) -> EdgeTolerantComparison:
+    """Compare two images; mismatches on ``edges`` are counted, not failed.
+
+    ``covered`` (the non-background pixels) is what the edge share is measured against;
+    ``mask`` limits the comparison to some pixels (default: all).
+    """
+    comparison = compare_images(actual, expected, threshold, mask=mask, channels=channels)
+    return EdgeTolerantComparison(comparison, np.asarray(edges, bool), np.asarray(covered, bool))
 
 
 def neighbourhood_mismatches(actual: Image, expected: Image, threshold: float = 1.0,

@@ -452,7 +452,7 @@ def _mesh(source: str, table: _Table, base_dir: Path) -> Mesh:
 
 
 def _object(source: str, index: int, data: Any, base_dir: Path,
-            default_shading: str) -> SceneObject:
+            default_shading: Shading) -> SceneObject:
     table = _Table(source, f"objects[{index}]", data)
     mesh = _mesh(source, table, base_dir)
     material = _material(source, table.key("material"), table.data.get("material", {}))
@@ -489,7 +489,7 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
     camera = _camera(source, top.data.get("camera", {}))
     no_tables: list[Any] = []
     settings = _Table(source, "render", top.data.get("render", {}))
-    default_shading = settings.get("shading", _choice(SHADING_MODELS), "phong")
+    default_shading: Shading = settings.get("shading", _choice(SHADING_MODELS), "phong")
     lights = tuple(_light(source, i, item) for i, item in
                    enumerate(top.get("lights", _array_of_tables, no_tables)))
     objects = tuple(_object(source, i, item, base, default_shading) for i, item in

@@ -160,7 +160,8 @@ def variant_sources(features: ShaderFeatures,
 def compile_program(ctx: moderngl.Context, stages: dict[str, AssembledSource]) -> moderngl.Program:
     """Compile and link, raising :class:`ShaderCompileError` with original file lines."""
     try:
-        return ctx.program(**{stage: source.text for stage, source in stages.items()})
+        texts = {stage: source.text for stage, source in stages.items()}
+        return ctx.program(**texts)  # type: ignore[arg-type]
     except moderngl.Error as exc:
         message = str(exc)
         failed = [stage for stage in stages if stage in message]

@@ -7,8 +7,10 @@
   z_w = (z_ndc + 1) / 2. Vertex positions are snapped to 1/256 pixel, the sub-pixel
   precision of Mesa's rasterisers, so coverage decisions match theirs.
 - A pixel is covered when its centre (x + 0.5, y + 0.5) is inside the triangle; centres
-  exactly on an edge belong to the triangle only for top and left edges (top as seen in
-  the image, row 0 at the top, as Mesa does), so a shared edge is drawn exactly once.
+  exactly on an edge belong to the triangle only for its left edges and its edges at the
+  smallest window y. That is D3D's top-left rule applied to GL's window coordinates as
+  Mesa does (their "top", y = 0, is the image's bottom row); each shared edge is drawn
+  exactly once.
 - Attributes are interpolated perspective-correctly (barycentrics divided by w, then
   renormalised); depth is interpolated linearly in window space, as GL specifies.
 - Depth test LESS in draw order: per pixel the smallest depth wins, ties to the earlier
@@ -74,7 +76,7 @@ def _straddles(clip: Array) -> npt.NDArray[np.bool_]:
     # A triangle with every corner outside can still cross the slab (one corner in
     # front of the near plane, one behind the far plane).
     z, w = clip[..., 2], clip[..., 3]
-    return ((z < -w).any(axis=1)) & ((z > w).any(axis=1))
+    return np.logical_and((z < -w).any(axis=1), (z > w).any(axis=1))
 
 
 def _clip_polygon(polygon: list[Array], corners: Array, sign: float) -> list[Array]:
@@ -154,13 +156,13 @@ def rasterize(window: Array, size: tuple[int, int], *, depth_offset: Array | Non
 
 
 def _top_left(ax: Array, ay: Array, bx: Array, by: Array) -> npt.NDArray[np.bool_]:
-    # The top-left rule as seen in the image (row 0 at the top, y down), which is what
-    # Mesa applies. In GL's y-up window space, for counter-clockwise corners, that is
-    # a "left" edge running downward (dy < 0) or a horizontal "bottom" edge running
-    # toward +x: the image's top edge.
+    # Mesa's rule: D3D's top-left rule on GL window coordinates, "top" being the smallest
+    # y. For counter-clockwise corners (y up) a left edge runs downward (dy < 0) and the
+    # horizontal edge at the smallest y runs toward +x.
     dy = by - ay
     dx = bx - ax
-    return (dy < 0) | ((dy == 0) & (dx > 0))
+    owned: npt.NDArray[np.bool_] = (dy < 0) | ((dy == 0) & (dx > 0))
+    return owned
 
 
 def _rasterize_chunk(window: Array, area: Array, x0: IntArray, y0: IntArray, x1: IntArray,
