@@ -88,6 +88,7 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
         infinite_viewer=scene.viewer == "infinite",
         two_sided=scene.two_sided,
         gated_specular=scene.gated_specular,
+        fresnel=obj.material.fresnel,
         surface_outputs=surface_outputs,
     )
 
@@ -227,6 +228,7 @@ class Renderer:
         if dtype not in ("uint8", "float32"):
             raise RenderError(f"dtype {dtype!r} is not supported; use 'uint8' or 'float32'")
         size = _check_size(size or scene.camera.size)
+        scene = scene.prepared()
         with self.current():
             target = self._target(size, dtype, surface_outputs)
             self._draw(scene, size, target, surface_outputs)

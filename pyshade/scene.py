@@ -28,10 +28,12 @@ Vec3 = tuple[float, float, float]
 Matrix = npt.NDArray[np.float64]
 LightType = Literal["directional", "point", "spot", "ambient"]
 SpecularModel = Literal["phong", "blinn"]
+MaterialKind = Literal["plastic", "metal"]
 Shading = Literal["wireframe", "flat", "gouraud", "phong"]
 
 LIGHT_TYPES: tuple[str, ...] = ("directional", "point", "spot", "ambient")
 SPECULAR_MODELS: tuple[str, ...] = ("phong", "blinn")
+MATERIAL_KINDS: tuple[str, ...] = ("plastic", "metal")
 SHADING_MODELS: tuple[str, ...] = ("wireframe", "flat", "gouraud", "phong")
 VIEWERS: tuple[str, ...] = ("local", "infinite")
 MAX_IMAGE_SIDE = 16384
@@ -98,7 +100,11 @@ class Light:
 class Material:
     """Reflection coefficients rho_a, rho_d, rho_s (RGB), emission and exponent f.
 
-    ``ambient`` defaults to ``diffuse`` (rho_a = rho_d, as in the seed).
+    ``ambient`` defaults to ``diffuse`` (rho_a = rho_d, as in the seed). ``kind``
+    "plastic" has a grey rho_s (highlights in the light's colour); "metal" a rho_s
+    tinted by the metal (the default for a metal without ``specular`` is rho_d) and,
+    with ``fresnel``, a highlight whose colour varies across it (Schlick's Fresnel,
+    F = rho_s + (1 - rho_s)(1 - cos(h, v))^5, in place of rho_s).
     """
 
     diffuse: Vec3 = (0.8, 0.8, 0.8)
@@ -107,6 +113,8 @@ class Material:
     emission: Vec3 = (0.0, 0.0, 0.0)
     shininess: float = 32.0
     specular_model: SpecularModel = "blinn"
+    kind: MaterialKind = "plastic"
+    fresnel: bool = False
 
     @property
     def rho_a(self) -> Vec3:
@@ -164,7 +172,24 @@ class Scene:
     viewer: Literal["local", "infinite"] = "local"
     two_sided: bool = False
     gated_specular: bool = True
+    achromatic: bool = False
     source: str = "<scene>"
+
+    def prepared(self) -> Scene:
+        """The scene as the renderers draw it: in achromatic mode every colour becomes
+        its luminance, so the equation runs on a single intensity (in all channels)."""
+        if not self.achromatic:
+            return self
+        lights = tuple(replace(light, ambient=_grey(light.ambient), diffuse=_grey(light.diffuse),
+                               specular=_grey(light.specular)) for light in self.lights)
+        objects = tuple(replace(obj, material=replace(
+            obj.material, diffuse=_grey(obj.material.diffuse),
+            ambient=_grey(obj.material.rho_a), specular=_grey(obj.material.specular),
+            emission=_grey(obj.material.emission)),
+            edge_color=None if obj.edge_color is None else _grey(obj.edge_color))
+            for obj in self.objects)
+        return replace(self, lights=lights, objects=objects,
+                       global_ambient=_grey(self.global_ambient), achromatic=False)
 
     def with_size(self, size: tuple[int, int]) -> Scene:
         return replace(self, camera=replace(self.camera, size=size))
@@ -180,6 +205,15 @@ class Scene:
     def directed_lights(self) -> tuple[Light, ...]:
         """The lights with a direction or position (all but ambient-type lights)."""
         return tuple(light for light in self.lights if light.type != "ambient")
+
+
+# Rec. 709 luminance of linear RGB: the single intensity of achromatic mode.
+LUMINANCE = (0.2126, 0.7152, 0.0722)
+
+
+def _grey(color: Vec3) -> Vec3:
+    y = sum(w * c for w, c in zip(LUMINANCE, color, strict=True))
+    return (y, y, y)
 
 
 # --------------------------------------------------------------------------- loading
@@ -264,7 +298,16 @@ def _vector(length: int, *, non_negative: bool = False) -> Callable[[str, str, A
 
 
 _vec3 = _vector(3)
-_color = _vector(3, non_negative=True)
+_rgb = _vector(3, non_negative=True)
+
+
+def _color(source: str, key: str, value: Any) -> Vec3:
+    """An RGB colour [r, g, b] >= 0, or one number for a grey (achromatic) one."""
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        grey = _ranged(0, None)(source, key, value)
+        return (grey, grey, grey)
+    color: Vec3 = _rgb(source, key, value)
+    return color
 
 
 def _rgba(source: str, key: str, value: Any) -> tuple[float, float, float, float]:
@@ -360,7 +403,7 @@ def _light(source: str, index: int, data: Any) -> Light:
         if not table.has("position"):
             raise SceneError(source, table.key("position"), f"is required for a {kind} light")
         common["position"] = table.get("position", _vec3, d.position)
-        common["attenuation"] = table.get("attenuation", _color, d.attenuation)
+        common["attenuation"] = table.get("attenuation", _rgb, d.attenuation)
         if not any(common["attenuation"]):
             raise SceneError(source, table.key("attenuation"), "must not be all zero "
                              "(kc + kl d + kq d^2 would be 0 everywhere)")
@@ -379,18 +422,41 @@ def _light(source: str, index: int, data: Any) -> Light:
 
 
 def _material(source: str, prefix: str, data: Any) -> Material:
+    from .materials import MATERIAL_NAMES, named_material
+
+    if isinstance(data, str):  # material = "gold"
+        data = {"name": data}
     table = _Table(source, prefix, data)
-    d = Material()
-    diffuse = table.get("diffuse", _color, d.diffuse)
+    name = table.get("name", _string, None)
+    if name is None:
+        base = Material()
+    else:
+        try:
+            base = named_material(name)
+        except KeyError:
+            close = difflib.get_close_matches(name.lower(), MATERIAL_NAMES, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise SceneError(source, table.key("name"), f"unknown material {name!r}{hint}",
+                             ", ".join(MATERIAL_NAMES)) from None
+    kind = table.get("kind", _choice(MATERIAL_KINDS), base.kind)
+    diffuse = table.get("diffuse", _color, base.diffuse)
+    # A metal's highlight takes the metal's colour unless its rho_s is given.
+    default_specular = diffuse if kind == "metal" and name is None else base.specular
     material = Material(
         diffuse=diffuse,
-        ambient=table.get("ambient", _color, diffuse),
-        specular=table.get("specular", _color, d.specular),
-        emission=table.get("emission", _color, d.emission),
-        shininess=table.get("shininess", _ranged(0, None), d.shininess),
-        specular_model=table.get("specular_model", _choice(SPECULAR_MODELS), d.specular_model),
+        ambient=table.get("ambient", _color, base.ambient if name else diffuse),
+        specular=table.get("specular", _color, default_specular),
+        emission=table.get("emission", _color, base.emission),
+        shininess=table.get("shininess", _ranged(0, None), base.shininess),
+        specular_model=table.get("specular_model", _choice(SPECULAR_MODELS),
+                                 base.specular_model),
+        kind=kind,
+        fresnel=table.get("fresnel", _boolean, False),
     )
     table.finish()
+    if material.fresnel and material.kind != "metal":
+        raise SceneError(source, table.key("fresnel"), "applies to metals only; set kind = "
+                         "\"metal\" or remove fresnel")
     return material
 
 
@@ -505,6 +571,7 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
         viewer=settings.get("viewer", _choice(VIEWERS), "local"),
         two_sided=settings.get("two_sided", _boolean, False),
         gated_specular=settings.get("gated_specular", _boolean, True),
+        achromatic=settings.get("achromatic", _boolean, False),
         source=source,
     )
     settings.finish()

@@ -119,6 +119,7 @@ class ShaderFeatures:
     infinite_viewer: bool = False
     two_sided: bool = False
     gated_specular: bool = True
+    fresnel: bool = False
     surface_outputs: bool = False
 
     @property
@@ -138,6 +139,8 @@ class ShaderFeatures:
             defines.append("PYSHADE_TWO_SIDED")
         if not self.gated_specular:
             defines.append("PYSHADE_UNGATED_SPECULAR")
+        if self.fresnel:
+            defines.append("PYSHADE_FRESNEL")
         if self.surface_outputs:
             defines.append("PYSHADE_SURFACE_OUTPUTS")
         return tuple(defines)

@@ -15,6 +15,7 @@ def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
     assert frame.position is not None and frame.normal is not None
     assert frame.object_id is not None
     height, width = frame.object_id.shape
+    scene = scene.prepared()
     image = np.zeros((height, width, 4), np.float64)
     image[...] = scene.background
     camera = scene.camera
@@ -29,7 +30,7 @@ def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
         color = ref.illumination(
             P, m, v, obj.material, scene.total_global_ambient(), scene.directed_lights(),
             two_sided=scene.two_sided, specular_model=obj.material.specular_model,
-            gated_specular=scene.gated_specular,
+            gated_specular=scene.gated_specular, fresnel=obj.material.fresnel,
         )
         image[covered, :3] = color
         image[covered, 3] = 1.0

@@ -60,7 +60,7 @@ def _world(obj: SceneObject) -> _World:
 
 def _options(scene: Scene, obj: SceneObject) -> dict[str, object]:
     return {"two_sided": scene.two_sided, "specular_model": obj.material.specular_model,
-            "gated_specular": scene.gated_specular}
+            "gated_specular": scene.gated_specular, "fresnel": obj.material.fresnel}
 
 
 def _shade(scene: Scene, obj: SceneObject, P: Array, m: Array) -> Array:
@@ -74,6 +74,7 @@ def _shade(scene: Scene, obj: SceneObject, P: Array, m: Array) -> Array:
 def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> ReferenceFrame:
     """Render ``scene`` with the reference rasteriser and the lighting twin (float64)."""
     width, height = size or scene.camera.size
+    scene = scene.prepared()
     camera = scene.camera
     view_projection = camera.projection_matrix((width, height)) @ camera.view_matrix()
     color = np.empty((height, width, 4))

@@ -126,6 +126,15 @@ def spot_factor(light: Light, s: ArrayLike) -> Array:
     return np.where(inside, safe_pow(np.maximum(c, 0.0), light.spot_exponent), 0.0)
 
 
+def schlick_fresnel(rho_s: ArrayLike, h: ArrayLike, v: ArrayLike) -> Array:
+    """Schlick's Fresnel F = rho_s + (1 - rho_s)(1 - cos(h, v))^5, cos clamped at 0."""
+    c = np.maximum(safe_cosine(h, v), 0.0)
+    k = 1.0 - c
+    k2 = k * k
+    rho_s = _vec(rho_s)
+    return rho_s + (1.0 - rho_s) * (k2 * k2 * k)[..., None]
+
+
 def light_contribution(
     light: Light,
     P: ArrayLike,
@@ -136,11 +145,13 @@ def light_contribution(
     *,
     specular_model: str = "blinn",
     gated_specular: bool = True,
+    fresnel: bool = False,
 ) -> Array:
     """atten * spot * (La rho_a + Ld rho_d lambert + Ls rho_s spec), RGB per point.
 
     ``specular_model`` is GLSL's PYSHADE_SPECULAR_PHONG, ``gated_specular=False`` its
-    PYSHADE_UNGATED_SPECULAR. Diffuse and specular are 0 where ``facing`` is False.
+    PYSHADE_UNGATED_SPECULAR, ``fresnel`` its PYSHADE_FRESNEL (rho_s replaced by
+    Schlick's F). Diffuse and specular are 0 where ``facing`` is False.
     """
     m, v = _vec(m), _vec(v)
     facing = np.asarray(facing, dtype=bool)
@@ -152,10 +163,14 @@ def light_contribution(
     if gated_specular:
         # No highlight from a light behind the surface.
         specular = np.where(diffuse == 0.0, 0.0, specular)
+    if fresnel:
+        rho_s = schlick_fresnel(material.specular, halfway(s, v), v)
+    else:
+        rho_s = _vec(material.specular)
     return factor[..., None] * (
         _vec(light.ambient) * _vec(material.rho_a)
         + _vec(light.diffuse) * _vec(material.diffuse) * diffuse[..., None]
-        + _vec(light.specular) * _vec(material.specular) * specular[..., None]
+        + _vec(light.specular) * rho_s * specular[..., None]
     )
 
 

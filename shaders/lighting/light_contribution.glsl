@@ -3,7 +3,8 @@ light_contribution: what one light adds at a surface point,
     atten * spot * (La rho_a + Ld rho_d lambert + Ls rho_s spec)
 with spec = phong or blinn (PYSHADE_SPECULAR_PHONG selects the mirror form), spec = 0
 where lambert = 0 unless PYSHADE_UNGATED_SPECULAR, and diffuse and specular 0 where the
-surface faces away from the eye (facing == false).
+surface faces away from the eye (facing == false). With PYSHADE_FRESNEL, rho_s is
+replaced by Schlick's F(rho_s, h, v).
 Twin: pyshade.reference.lighting.light_contribution.
 */
 #ifndef PYSHADE_LIGHT_CONTRIBUTION
@@ -17,6 +18,8 @@ Twin: pyshade.reference.lighting.light_contribution.
 #include "lighting/lambert.glsl"
 #include "lighting/phong.glsl"
 #include "lighting/blinn.glsl"
+#include "lighting/halfway.glsl"
+#include "lighting/schlick_fresnel.glsl"
 
 vec3 light_contribution(Light light, vec3 P, vec3 m, vec3 v, bool facing, Material material) {
     vec3 s = light_vector(light, P);
@@ -35,9 +38,14 @@ vec3 light_contribution(Light light, vec3 P, vec3 m, vec3 v, bool facing, Materi
         if (diffuse == 0.0) specular = 0.0;
 #endif
     }
+#ifdef PYSHADE_FRESNEL
+    vec3 rho_s = schlick_fresnel(material.specular, halfway(s, v), v);
+#else
+    vec3 rho_s = material.specular;
+#endif
     return factor * (light.ambient * material.ambient
                      + light.diffuse * material.diffuse * diffuse
-                     + light.specular * material.specular * specular);
+                     + light.specular * rho_s * specular);
 }
 
 #endif
