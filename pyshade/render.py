@@ -89,6 +89,8 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
         two_sided=scene.two_sided,
         gated_specular=scene.gated_specular,
         fresnel=obj.material.fresnel,
+        gl21=scene.lighting == "gl21",
+        separate_specular=scene.separate_specular,
         surface_outputs=surface_outputs,
     )
 

@@ -36,6 +36,8 @@ SPECULAR_MODELS: tuple[str, ...] = ("phong", "blinn")
 MATERIAL_KINDS: tuple[str, ...] = ("plastic", "metal")
 SHADING_MODELS: tuple[str, ...] = ("wireframe", "flat", "gouraud", "phong")
 VIEWERS: tuple[str, ...] = ("local", "infinite")
+LIGHTING_MODES: tuple[str, ...] = ("pyshade", "gl21")
+Lighting = Literal["pyshade", "gl21"]
 MAX_IMAGE_SIDE = 16384
 
 
@@ -173,6 +175,8 @@ class Scene:
     two_sided: bool = False
     gated_specular: bool = True
     achromatic: bool = False
+    lighting: Lighting = "pyshade"
+    separate_specular: bool = False
     source: str = "<scene>"
 
     def prepared(self) -> Scene:
@@ -421,7 +425,12 @@ def _light(source: str, index: int, data: Any) -> Light:
     return Light(type=kind, **common)
 
 
-def _material(source: str, prefix: str, data: Any) -> Material:
+# glMaterial's defaults, used by lighting = "gl21".
+GL_DEFAULT_MATERIAL = Material(diffuse=(0.8, 0.8, 0.8), ambient=(0.2, 0.2, 0.2),
+                               specular=(0.0, 0.0, 0.0), shininess=0.0)
+
+
+def _material(source: str, prefix: str, data: Any, gl21: bool = False) -> Material:
     from .materials import MATERIAL_NAMES, named_material
 
     if isinstance(data, str):  # material = "gold"
@@ -429,7 +438,7 @@ def _material(source: str, prefix: str, data: Any) -> Material:
     table = _Table(source, prefix, data)
     name = table.get("name", _string, None)
     if name is None:
-        base = Material()
+        base = GL_DEFAULT_MATERIAL if gl21 else Material()
     else:
         try:
             base = named_material(name)
@@ -444,7 +453,7 @@ def _material(source: str, prefix: str, data: Any) -> Material:
     default_specular = diffuse if kind == "metal" and name is None else base.specular
     material = Material(
         diffuse=diffuse,
-        ambient=table.get("ambient", _color, base.ambient if name else diffuse),
+        ambient=table.get("ambient", _color, base.ambient if name or gl21 else diffuse),
         specular=table.get("specular", _color, default_specular),
         emission=table.get("emission", _color, base.emission),
         shininess=table.get("shininess", _ranged(0, None), base.shininess),
@@ -517,11 +526,47 @@ def _mesh(source: str, table: _Table, base_dir: Path) -> Mesh:
         raise SceneError(source, table.key("mesh"), str(exc)) from None
 
 
+def _gl21_light(source: str, index: int, data: Any) -> Light:
+    """A light in glLight terms: GL_POSITION (x, y, z, w), spot cut-off 0..90 or 180.
+
+    Defaults are GL's: light 0 is white, the others black; position (0, 0, 1, 0).
+    """
+    table = _Table(source, f"lights[{index}]", data)
+    white = (1.0, 1.0, 1.0) if index == 0 else (0.0, 0.0, 0.0)
+    position = table.get("position", _vector(4), (0.0, 0.0, 1.0, 0.0))
+    cutoff = table.get("spot_cutoff", _number, 180.0)
+    if not (0 <= cutoff <= 90 or cutoff == 180):
+        raise SceneError(source, table.key("spot_cutoff"), f"{cutoff!r} is out of range",
+                         "[0, 90] or 180 (no cone), as glLight(GL_SPOT_CUTOFF)")
+    light = Light(
+        type="point",
+        ambient=table.get("ambient", _color, (0.0, 0.0, 0.0)),
+        diffuse=table.get("diffuse", _color, white),
+        specular=table.get("specular", _color, white),
+        attenuation=table.get("attenuation", _rgb, (1.0, 0.0, 0.0)),
+        direction=table.get("spot_direction", _vec3, (0.0, 0.0, -1.0)),
+        spot_exponent=table.get("spot_exponent", _ranged(0, 128), 0.0),
+        spot_cutoff=cutoff,
+    )
+    table.finish()
+    x, y, z, w = position
+    if w == 0:
+        _not_degenerate(source, table.key("position"), (x, y, z))
+        return replace(light, type="directional", direction=(x, y, z), spot_cutoff=30.0)
+    if not any(light.attenuation):
+        raise SceneError(source, table.key("attenuation"), "must not be all zero")
+    if cutoff != 180:
+        _not_degenerate(source, table.key("spot_direction"), light.direction)
+    return replace(light, type="point" if cutoff == 180 else "spot",
+                   position=(x / w, y / w, z / w),
+                   spot_cutoff=30.0 if cutoff == 180 else cutoff)
+
+
 def _object(source: str, index: int, data: Any, base_dir: Path,
-            default_shading: Shading) -> SceneObject:
+            default_shading: Shading, gl21: bool = False) -> SceneObject:
     table = _Table(source, f"objects[{index}]", data)
     mesh = _mesh(source, table, base_dir)
-    material = _material(source, table.key("material"), table.data.get("material", {}))
+    material = _material(source, table.key("material"), table.data.get("material", {}), gl21)
     transform = _transform(source, table.key("transform"), table.data.get("transform", {}))
     obj = SceneObject(
         mesh=mesh,
@@ -555,10 +600,14 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
     camera = _camera(source, top.data.get("camera", {}))
     no_tables: list[Any] = []
     settings = _Table(source, "render", top.data.get("render", {}))
-    default_shading: Shading = settings.get("shading", _choice(SHADING_MODELS), "phong")
-    lights = tuple(_light(source, i, item) for i, item in
+    lighting: Lighting = settings.get("lighting", _choice(LIGHTING_MODES), "pyshade")
+    gl21 = lighting == "gl21"
+    default_shading: Shading = settings.get("shading", _choice(SHADING_MODELS),
+                                            "gouraud" if gl21 else "phong")
+    parse_light = _gl21_light if gl21 else _light
+    lights = tuple(parse_light(source, i, item) for i, item in
                    enumerate(top.get("lights", _array_of_tables, no_tables)))
-    objects = tuple(_object(source, i, item, base, default_shading) for i, item in
+    objects = tuple(_object(source, i, item, base, default_shading, gl21) for i, item in
                     enumerate(top.get("objects", _array_of_tables, no_tables)))
     if not objects:
         raise SceneError(source, "objects", "the scene has no objects; add an [[objects]] table")
@@ -566,17 +615,43 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
         camera=camera,
         lights=lights,
         objects=objects,
-        global_ambient=settings.get("global_ambient", _color, (0.0, 0.0, 0.0)),
+        # GL_LIGHT_MODEL_AMBIENT and GL_LIGHT_MODEL_LOCAL_VIEWER default to (0.2, 0.2,
+        # 0.2) and false in GL; pyshade's own lighting defaults to none and local.
+        global_ambient=settings.get("global_ambient", _color,
+                                    (0.2, 0.2, 0.2) if gl21 else (0.0, 0.0, 0.0)),
         background=settings.get("background", _rgba, (0.0, 0.0, 0.0, 0.0)),
-        viewer=settings.get("viewer", _choice(VIEWERS), "local"),
+        viewer=settings.get("viewer", _choice(VIEWERS), "infinite" if gl21 else "local"),
         two_sided=settings.get("two_sided", _boolean, False),
         gated_specular=settings.get("gated_specular", _boolean, True),
         achromatic=settings.get("achromatic", _boolean, False),
+        lighting=lighting,
+        separate_specular=settings.get("separate_specular", _boolean, False),
         source=source,
     )
     settings.finish()
+    if gl21:
+        _check_gl21(scene)
+    elif scene.separate_specular:
+        raise SceneError(source, "render.separate_specular", "applies to lighting = \"gl21\" "
+                         "(GL_SEPARATE_SPECULAR_COLOR) only")
     top.finish(allowed_extra=("camera", "render"))
     return scene
+
+
+def _check_gl21(scene: Scene) -> None:
+    """GL 2.1's own limits, which compatibility mode keeps."""
+    for i, obj in enumerate(scene.objects):
+        if obj.shading != "gouraud":
+            raise SceneError(scene.source, f"objects[{i}].shading", f"is {obj.shading!r}; "
+                             "lighting = \"gl21\" reproduces fixed-function Gouraud shading",
+                             "gouraud")
+        material = obj.material
+        if not 0 <= material.shininess <= 128:
+            raise SceneError(scene.source, f"objects[{i}].material.shininess",
+                             f"{material.shininess} is outside GL_SHININESS's range", "[0, 128]")
+        if material.fresnel:
+            raise SceneError(scene.source, f"objects[{i}].material.fresnel",
+                             "GL 2.1's fixed function has no Fresnel term")
 
 
 def load_scene(path: str | Path) -> Scene:

@@ -120,11 +120,15 @@ class ShaderFeatures:
     two_sided: bool = False
     gated_specular: bool = True
     fresnel: bool = False
+    gl21: bool = False
+    separate_specular: bool = False
     surface_outputs: bool = False
 
     @property
     def program(self) -> str:
         """The program in shaders/programs/ this variant is built from."""
+        if self.gl21:
+            return "gl21_gouraud"
         if self.shading == "wireframe" and self.lit_edges:
             return _PROGRAMS["phong"]  # drawn in polygon-line mode
         return _PROGRAMS[self.shading]
@@ -141,6 +145,8 @@ class ShaderFeatures:
             defines.append("PYSHADE_UNGATED_SPECULAR")
         if self.fresnel:
             defines.append("PYSHADE_FRESNEL")
+        if self.separate_specular:
+            defines.append("PYSHADE_SEPARATE_SPECULAR")
         if self.surface_outputs:
             defines.append("PYSHADE_SURFACE_OUTPUTS")
         return tuple(defines)

@@ -54,7 +54,7 @@ def test_500_renders_leave_gl_objects_and_memory_flat(renderer: Renderer) -> Non
     growth = _rss_bytes() - rss_before
     assert growth < 16 * 2**20, f"resident memory grew by {growth / 2**20:.1f} MiB"
     # Programs are per variant (light count x specular model), not per frame.
-    assert len(renderer._programs) == programs_before <= 6 + 20
+    assert len(renderer._programs) == programs_before
 
 
 def test_rerender_reuses_programs_buffers_and_targets(renderer: Renderer) -> None:

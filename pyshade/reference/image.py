@@ -22,6 +22,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..scene import Scene, SceneObject
+from . import gl21
 from . import lighting as ref
 from .raster import Coverage, clip_near_far, rasterize, to_window
 
@@ -103,7 +104,11 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
         # clipped corners' own weights.
         weights = np.einsum("ni,nij->nj", coverage.barycentric[drawn], clipped.weights[triangle])
         corners = world.faces[source]  # (n, 3) vertex indices
-        color[drawn, :3] = _fragment_colors(scene, obj, world, corners, source, weights)
+        if scene.lighting == "gl21":
+            color[drawn, :3] = _gl21_colors(scene, obj, world, corners, weights,
+                                            coverage.front_facing[drawn])
+        else:
+            color[drawn, :3] = _fragment_colors(scene, obj, world, corners, source, weights)
         color[drawn, 3] = 1.0
         depth[drawn] = coverage.depth[drawn]
         object_id[drawn] = index + 1
@@ -136,6 +141,29 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
     m = ref.face_normal(p0, p1, p2, world.winding_sign)
     face_colors = _shade(scene, obj, (p0 + p1 + p2) / 3.0, m)
     result: Array = face_colors[inverse.reshape(-1)]
+    return result
+
+
+def _gl21_colors(scene: Scene, obj: SceneObject, world: _World,
+                 corners: npt.NDArray[np.int64], weights: Array,
+                 front_facing: npt.NDArray[np.bool_]) -> Array:
+    """GL 2.1 fixed-function Gouraud: per-vertex colours clamped, interpolated, summed."""
+    camera = scene.camera
+    eye = ref.view_vector(world.positions, camera.eye, camera.view_direction(),
+                          infinite_viewer=scene.viewer == "infinite")
+
+    def side(normals: Array) -> Array:
+        primary, secondary = gl21.gl21_light_sum(
+            world.positions, normals, eye, obj.material, scene.total_global_ambient(),
+            scene.directed_lights())
+        primary, secondary = gl21.gl21_vertex_color(
+            primary, secondary, separate_specular=scene.separate_specular)
+        return _interpolate(primary, corners, weights) + _interpolate(secondary, corners,
+                                                                      weights)
+
+    front = side(world.normals)
+    back = side(-world.normals) if scene.two_sided else front
+    result: Array = np.clip(np.where(front_facing[:, None], front, back), 0.0, 1.0)
     return result
 
 
