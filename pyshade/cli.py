@@ -1,4 +1,4 @@
-"""The ``pyshade`` command line: ``pyshade render SCENE.toml -o out.png``."""
+"""The ``pyshade`` command line: render, compare, figure."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from .errors import PyshadeError
 
@@ -32,6 +33,30 @@ def _parser() -> argparse.ArgumentParser:
     render.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None,
                         help="headless GL backend (default: PYSHADE_BACKEND, else auto: EGL "
                         "then OSMesa)")
+    render.add_argument("--reference", action="store_true",
+                        help="render with the NumPy twin (reference rasteriser, float64) "
+                        "instead of the GPU")
+
+    compare = commands.add_parser(
+        "compare", help="compare two PNGs; exit 1 and write a diff heat-map if they differ")
+    compare.add_argument("actual", type=Path)
+    compare.add_argument("expected", type=Path)
+    compare.add_argument("--threshold", type=float, default=1.0,
+                         help="largest allowed per-channel difference in 8-bit levels "
+                         "(default 1)")
+    compare.add_argument("--position-tolerance", type=int, default=0, metavar="PIXELS",
+                         help="forgive a differing pixel if the other image has a match this "
+                         "many pixels away (edges, lines; default 0)")
+    compare.add_argument("--heatmap", type=Path, help="where to write the diff heat-map "
+                         "(default: ACTUAL-diff.png when they differ)")
+
+    figure = commands.add_parser("figure", help="render the README's figures")
+    figure.add_argument("name", choices=("shading-comparison", "twin-heatmaps"))
+    figure.add_argument("-o", "--output", type=Path, required=True)
+    figure.add_argument("--scene", type=Path, default=None,
+                        help="scene to draw (default: scenes/seed_comparison.toml)")
+    figure.add_argument("--size", type=_size, default=(200, 160), help="size of one tile")
+    figure.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None)
     return parser
 
 
@@ -41,12 +66,78 @@ def _render(args: argparse.Namespace) -> int:
 
     started = time.perf_counter()
     scene = load_scene(args.scene)
-    renderer = get_renderer(args.backend)
-    frame = renderer.render(scene, size=args.size)
-    path = save_png(frame.color, args.output)
-    height, width = frame.color.shape[:2]
+    image: Any
+    if args.reference:
+        from .reference.image import render_reference
+
+        image = render_reference(scene.with_size(args.size) if args.size else scene).color
+        how = "NumPy reference"
+    else:
+        renderer = get_renderer(args.backend)
+        image = renderer.render(scene, size=args.size).color
+        how = renderer.backend
+    path = save_png(image, args.output)
+    height, width = image.shape[:2]
     elapsed = time.perf_counter() - started
-    print(f"wrote {path} ({width}x{height}, {renderer.backend}, {elapsed:.2f} s)")
+    print(f"wrote {path} ({width}x{height}, {how}, {elapsed:.2f} s)")
+    return 0
+
+
+def _read_png(path: Path) -> Any:
+    import numpy as np
+    from PIL import Image, UnidentifiedImageError
+
+    from .errors import PyshadeError
+
+    try:
+        with Image.open(path) as image:
+            return np.asarray(image.convert("RGBA"))
+    except (OSError, UnidentifiedImageError) as exc:
+        raise PyshadeError(f"{path}: cannot be read as an image ({exc})") from None
+
+
+def _compare(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from .compare import compare_images, diff_heatmap, neighbourhood_mismatches
+    from .errors import PyshadeError
+    from .render import save_png
+
+    actual, expected = _read_png(args.actual), _read_png(args.expected)
+    if actual.shape != expected.shape:
+        raise PyshadeError(f"{args.actual} is {actual.shape[1]}x{actual.shape[0]} but "
+                           f"{args.expected} is {expected.shape[1]}x{expected.shape[0]}; "
+                           "compare images of one size")
+    result = compare_images(actual, expected, args.threshold, channels=4)
+    if args.position_tolerance > 0:
+        forgiven = ~neighbourhood_mismatches(actual, expected, args.threshold,
+                                             args.position_tolerance)
+        result = compare_images(actual, expected, args.threshold, channels=4,
+                                mask=~(forgiven & result.mismatched))
+    print(result.summary())
+    if result.ok:
+        return 0
+    heatmap = args.heatmap or args.actual.with_name(f"{args.actual.stem}-diff.png")
+    save_png(diff_heatmap(result), heatmap)
+    print(f"wrote {heatmap}")
+    if not np.isfinite(result.max_difference):
+        return 2
+    return 1
+
+
+def _figure(args: argparse.Namespace) -> int:
+    from . import figures
+    from .render import get_renderer, save_png
+    from .scene import load_scene
+
+    scene_path = args.scene or Path(__file__).resolve().parent.parent / "scenes" / \
+        "seed_comparison.toml"
+    scene = load_scene(scene_path)
+    renderer = get_renderer(args.backend)
+    make = figures.shading_comparison if args.name == "shading-comparison" \
+        else figures.twin_heatmaps
+    path = save_png(make(renderer, scene, args.size), args.output)
+    print(f"wrote {path}")
     return 0
 
 
@@ -55,6 +146,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if args.command == "render":
             return _render(args)
+        if args.command == "compare":
+            return _compare(args)
+        if args.command == "figure":
+            return _figure(args)
     except PyshadeError as exc:
         print(f"pyshade: error: {exc}", file=sys.stderr)
         return 2

@@ -16,7 +16,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal, cast
+from typing import Any, Literal, cast
 
 import moderngl
 import numpy as np
@@ -430,7 +430,8 @@ def _umask() -> int:
     return mask
 
 
-def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.float32], path: str | Path) -> Path:
+def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.floating[Any]],
+             path: str | Path) -> Path:
     """Write an (H, W, 4) image to a PNG atomically (a temporary name, then a rename).
 
     Float images are clamped to [0, 1] and rounded to 8 bits.

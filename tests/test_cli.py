@@ -53,3 +53,40 @@ def test_module_entry_point_runs(tmp_path: Path) -> None:
     )
     assert result.returncode == 0, result.stderr
     assert out.is_file()
+
+
+def test_compare_equal_and_different_pngs(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                          backend: str) -> None:
+    gpu, ref, other = tmp_path / "gpu.png", tmp_path / "ref.png", tmp_path / "other.png"
+    scene = str(SCENES / "single_directional.toml")
+    assert main(["render", scene, "-o", str(gpu), "--backend", backend]) == 0
+    assert main(["render", scene, "-o", str(ref), "--reference"]) == 0
+    assert "NumPy reference" in capsys.readouterr().out
+    # GPU vs the twin's whole image: within 1 level but for a few silhouette pixels,
+    # which a one-pixel position tolerance forgives.
+    assert main(["compare", str(gpu), str(ref), "--position-tolerance", "1"]) == 0
+    assert "0 of" in capsys.readouterr().out
+    assert main(["render", str(SCENES / "spot.toml"), "-o", str(other)]) == 0
+    assert main(["compare", str(gpu), str(other)]) == 1
+    out = capsys.readouterr().out
+    assert "differ by more than 1" in out and (tmp_path / "gpu-diff.png").is_file()
+
+
+def test_compare_reports_unreadable_and_mismatched_sizes(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    small, big, junk = tmp_path / "s.png", tmp_path / "b.png", tmp_path / "junk.png"
+    Image.new("RGBA", (4, 4)).save(small)
+    Image.new("RGBA", (8, 4)).save(big)
+    junk.write_bytes(b"not a png")
+    assert main(["compare", str(small), str(big)]) == 2
+    assert "8x4" in capsys.readouterr().err
+    assert main(["compare", str(junk), str(small)]) == 2
+    assert "cannot be read as an image" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name", ["shading-comparison", "twin-heatmaps"])
+def test_figures(tmp_path: Path, name: str, backend: str) -> None:
+    out = tmp_path / f"{name}.png"
+    assert main(["figure", name, "-o", str(out), "--size", "64x48", "--backend", backend]) == 0
+    image = np.asarray(Image.open(out))
+    assert image.shape[0] >= 2 * 48 if name == "shading-comparison" else image.shape[0] >= 48
