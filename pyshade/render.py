@@ -79,11 +79,14 @@ class _Target:
 
 
 def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> ShaderFeatures:
-    """The shader variant an object of a scene needs."""
+    """The shader variant an object of a scene needs (the scene as ``prepared()``)."""
+    lights = scene.directed_lights()
     return ShaderFeatures(
         shading=obj.shading,
         lit_edges=obj.lit_edges,
-        num_lights=max(len(scene.directed_lights()), 1),
+        light_types=tuple(light.type for light in lights),  # type: ignore[misc]
+        attenuation=any(light.type != "directional" and light.attenuation != (1.0, 0.0, 0.0)
+                        for light in lights),
         specular_model=obj.material.specular_model,
         infinite_viewer=scene.viewer == "infinite",
         two_sided=scene.two_sided,

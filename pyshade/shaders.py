@@ -103,18 +103,32 @@ def map_compile_log(log: str, source: AssembledSource) -> str:
 
 SpecularModel = Literal["phong", "blinn"]
 ShadingModel = Literal["wireframe", "flat", "gouraud", "phong"]
+LightType = Literal["directional", "point", "spot"]
 _PROGRAMS = {"phong": "phong_shading", "gouraud": "gouraud_shading", "flat": "flat_shading",
              "wireframe": "wireframe"}
 STAGES = (("vert", "vertex_shader"), ("geom", "geometry_shader"), ("frag", "fragment_shader"))
+LIGHT_TYPE_IDS = {"directional": 0, "point": 1, "spot": 2}
+SHADING_IDS = {"wireframe": 0, "flat": 1, "gouraud": 2, "phong": 3}
+UBER_MAX_LIGHTS = 8
+
+
+def _glsl_bool(value: bool) -> str:
+    return "true" if value else "false"
 
 
 @dataclass(frozen=True)
 class ShaderFeatures:
-    """What a variant is compiled for; hashable, so it keys the program cache."""
+    """What a variant is compiled for; hashable, so it keys the program cache.
+
+    ``light_types`` lists the scene's directional, point and spot lights in upload
+    order: the variant sums exactly those, each light's type a compile-time constant.
+    ``uber`` selects the one program that has every feature behind uniforms instead.
+    """
 
     shading: ShadingModel = "phong"
     lit_edges: bool = False
-    num_lights: int = 1
+    light_types: tuple[LightType, ...] = ("directional",)
+    attenuation: bool = True
     specular_model: SpecularModel = "blinn"
     infinite_viewer: bool = False
     two_sided: bool = False
@@ -123,10 +137,22 @@ class ShaderFeatures:
     gl21: bool = False
     separate_specular: bool = False
     surface_outputs: bool = False
+    uber: bool = False
+
+    @classmethod
+    def uber_program(cls, surface_outputs: bool = False) -> ShaderFeatures:
+        """The uber variant: everything behind uniforms (one per output layout)."""
+        return cls(light_types=(), uber=True, surface_outputs=surface_outputs)
+
+    @property
+    def num_lights(self) -> int:
+        return UBER_MAX_LIGHTS if self.uber else max(len(self.light_types), 1)
 
     @property
     def program(self) -> str:
         """The program in shaders/programs/ this variant is built from."""
+        if self.uber:
+            return "uber"
         if self.gl21:
             return "gl21_gouraud"
         if self.shading == "wireframe" and self.lit_edges:
@@ -134,19 +160,24 @@ class ShaderFeatures:
         return _PROGRAMS[self.shading]
 
     def defines(self) -> tuple[str, ...]:
-        defines = [f"PYSHADE_NUM_LIGHTS {max(self.num_lights, 1)}"]
-        if self.specular_model == "phong":
-            defines.append("PYSHADE_SPECULAR_PHONG")
-        if self.infinite_viewer:
-            defines.append("PYSHADE_INFINITE_VIEWER")
-        if self.two_sided:
-            defines.append("PYSHADE_TWO_SIDED")
-        if not self.gated_specular:
-            defines.append("PYSHADE_UNGATED_SPECULAR")
-        if self.fresnel:
-            defines.append("PYSHADE_FRESNEL")
-        if self.separate_specular:
-            defines.append("PYSHADE_SEPARATE_SPECULAR")
+        if self.uber:
+            defines = ["PYSHADE_UBER", f"PYSHADE_NUM_LIGHTS {UBER_MAX_LIGHTS}"]
+        else:
+            # A scene lit only by ambient light still has one (dark) light slot.
+            types = [LIGHT_TYPE_IDS[t] for t in self.light_types] or [0]
+            listed = ", ".join(str(t) for t in types)
+            defines = [
+                f"PYSHADE_NUM_LIGHTS {len(types)}",
+                f"PYSHADE_LIGHT_TYPE(j, light) int[{len(types)}]({listed})[j]",
+                f"PYSHADE_WITH_ATTENUATION {_glsl_bool(self.attenuation)}",
+                f"PYSHADE_WITH_SPECULAR_PHONG {_glsl_bool(self.specular_model == 'phong')}",
+                f"PYSHADE_WITH_UNGATED_SPECULAR {_glsl_bool(not self.gated_specular)}",
+                f"PYSHADE_WITH_FRESNEL {_glsl_bool(self.fresnel)}",
+                f"PYSHADE_WITH_TWO_SIDED {_glsl_bool(self.two_sided)}",
+                f"PYSHADE_WITH_INFINITE_VIEWER {_glsl_bool(self.infinite_viewer)}",
+            ]
+            if self.separate_specular:
+                defines.append("PYSHADE_SEPARATE_SPECULAR")
         if self.surface_outputs:
             defines.append("PYSHADE_SURFACE_OUTPUTS")
         return tuple(defines)

@@ -61,8 +61,13 @@ def test_compile_error_names_the_included_file_and_line(renderer: Renderer,
 
 @pytest.mark.parametrize("features", [
     ShaderFeatures(),
-    ShaderFeatures(num_lights=8, specular_model="phong", infinite_viewer=True,
-                   two_sided=True, gated_specular=False, surface_outputs=True),
+    ShaderFeatures(light_types=("directional", "point", "spot") * 3, specular_model="phong",
+                   infinite_viewer=True, two_sided=True, gated_specular=False, fresnel=True,
+                   surface_outputs=True),
+    ShaderFeatures(shading="flat", light_types=()),
+    ShaderFeatures(gl21=True, separate_specular=True, two_sided=True),
+    ShaderFeatures.uber_program(),
+    ShaderFeatures.uber_program(surface_outputs=True),
 ])
 def test_every_variant_compiles(renderer: Renderer, features: ShaderFeatures) -> None:
     program = renderer.program(features)
@@ -70,14 +75,28 @@ def test_every_variant_compiles(renderer: Renderer, features: ShaderFeatures) ->
 
 
 def test_defines_follow_features() -> None:
-    assert ShaderFeatures(num_lights=0).defines() == ("PYSHADE_NUM_LIGHTS 1",)
-    defines = ShaderFeatures(num_lights=3, specular_model="phong", two_sided=True).defines()
-    assert defines == ("PYSHADE_NUM_LIGHTS 3", "PYSHADE_SPECULAR_PHONG", "PYSHADE_TWO_SIDED")
+    dark = ShaderFeatures(light_types=()).defines()
+    assert dark[:2] == ("PYSHADE_NUM_LIGHTS 1", "PYSHADE_LIGHT_TYPE(j, light) int[1](0)[j]")
+    defines = ShaderFeatures(light_types=("point", "spot", "directional"),
+                             specular_model="phong", two_sided=True).defines()
+    assert "PYSHADE_NUM_LIGHTS 3" in defines
+    assert "PYSHADE_LIGHT_TYPE(j, light) int[3](1, 2, 0)[j]" in defines
+    assert "PYSHADE_WITH_SPECULAR_PHONG true" in defines and "PYSHADE_WITH_TWO_SIDED true" in defines
+    assert "PYSHADE_WITH_FRESNEL false" in defines
+    uber = ShaderFeatures.uber_program().defines()
+    assert uber == ("PYSHADE_UBER", "PYSHADE_NUM_LIGHTS 8")
 
 
 def test_every_library_file_has_an_include_guard_and_header() -> None:
+    guards = set()
     for path in sorted((shader_root() / "lighting").glob("*.glsl")):
         text = path.read_text()
         assert text.startswith("/*"), f"{path.name}: start with a header comment"
         guard = f"PYSHADE_{path.stem.upper()}"
         assert f"#ifndef {guard}\n#define {guard}" in text, f"{path.name}: include guard"
+        guards.add(guard)
+    # A feature switch named like a guard would silently drop that file.
+    every = ShaderFeatures(light_types=("point",), fresnel=True, two_sided=True,
+                           separate_specular=True, surface_outputs=True)
+    switches = {d.split()[0].split("(")[0] for d in every.defines() + ("PYSHADE_UBER",)}
+    assert not switches & guards

@@ -149,8 +149,8 @@ def light_contribution(
 ) -> Array:
     """atten * spot * (La rho_a + Ld rho_d lambert + Ls rho_s spec), RGB per point.
 
-    ``specular_model`` is GLSL's PYSHADE_SPECULAR_PHONG, ``gated_specular=False`` its
-    PYSHADE_UNGATED_SPECULAR, ``fresnel`` its PYSHADE_FRESNEL (rho_s replaced by
+    ``specular_model`` is GLSL's PYSHADE_WITH_SPECULAR_PHONG, ``gated_specular=False`` its
+    PYSHADE_WITH_UNGATED_SPECULAR, ``fresnel`` its PYSHADE_WITH_FRESNEL (rho_s replaced by
     Schlick's F). Diffuse and specular are 0 where ``facing`` is False.
     """
     m, v = _vec(m), _vec(v)
@@ -188,7 +188,7 @@ def illumination(
     """I = emission + global_ambient rho_a + sum_j light_contribution(light_j, ...), RGB.
 
     Where dot(v, m) < 0 the face turns away from the eye: diffuse and specular are 0,
-    unless ``two_sided`` (GLSL's PYSHADE_TWO_SIDED) flips m toward the eye. ``options``
+    unless ``two_sided`` (GLSL's PYSHADE_WITH_TWO_SIDED) flips m toward the eye. ``options``
     go to :func:`light_contribution`.
     """
     P, m, v = _vec(P), _vec(m), _vec(v)

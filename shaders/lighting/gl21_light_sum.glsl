@@ -17,6 +17,7 @@ colour by the polygon's winding. Twin: pyshade.reference.gl21.gl21_light_sum.
 #ifndef PYSHADE_GL21_LIGHT_SUM
 #define PYSHADE_GL21_LIGHT_SUM
 
+#include "lighting/features.glsl"
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
 #include "lighting/light_vector.glsl"
@@ -32,17 +33,21 @@ void gl21_light_sum(vec3 P, vec3 n, vec3 eye_vector, Material material, vec3 glo
     primary = material.emission + material.ambient * global_ambient;
     secondary = vec3(0.0);
     for (int i = 0; i < PYSHADE_NUM_LIGHTS; ++i) {
-        vec3 s = light_vector(lights[i], P);
+        if (i >= PYSHADE_LIGHT_COUNT) break;
+        Light light = lights[i];
+        light.type = PYSHADE_LIGHT_TYPE(i, light);
+        vec3 s = light_vector(light, P);
         vec3 VP = safe_normalize(s);
-        float factor = attenuation(lights[i], length(s)) * spot_factor(lights[i], s);
+        float factor = spot_factor(light, s);
+        if (PYSHADE_WITH_ATTENUATION) factor *= attenuation(light, length(s));
         float n_dot_VP = max(dot(unit_n, VP), 0.0);
         vec3 h = safe_normalize(VP + VP_e);
         float f = n_dot_VP > 0.0 ? 1.0 : 0.0;
         float n_dot_h = max(dot(unit_n, h), 0.0);
-        primary += factor * (material.ambient * lights[i].ambient
-                             + n_dot_VP * material.diffuse * lights[i].diffuse);
+        primary += factor * (material.ambient * light.ambient
+                             + n_dot_VP * material.diffuse * light.diffuse);
         secondary += factor * f * safe_pow(n_dot_h, material.shininess)
-                     * material.specular * lights[i].specular;
+                     * material.specular * light.specular;
     }
 }
 

@@ -3,12 +3,14 @@ illumination: the whole lighting equation at a surface point P with normal m and
 vector v (toward the eye),
     I = emission + global_ambient rho_a + sum_j light_contribution(light_j, ...)
 per channel. Where dot(v, m) < 0 the face turns away from the eye: diffuse and specular
-are 0, unless PYSHADE_TWO_SIDED flips m toward the eye.
-Needs PYSHADE_NUM_LIGHTS (> 0) defined. Twin: pyshade.reference.lighting.illumination.
+are 0, unless PYSHADE_WITH_TWO_SIDED flips m toward the eye. The loop runs over the
+scene's real light count (features.glsl), each light's type a constant when the
+variant is specialised. Twin: pyshade.reference.lighting.illumination.
 */
 #ifndef PYSHADE_ILLUMINATION
 #define PYSHADE_ILLUMINATION
 
+#include "lighting/features.glsl"
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
 #include "lighting/light_contribution.glsl"
@@ -16,15 +18,16 @@ Needs PYSHADE_NUM_LIGHTS (> 0) defined. Twin: pyshade.reference.lighting.illumin
 vec3 illumination(vec3 P, vec3 m, vec3 v, Material material, vec3 global_ambient,
                   Light lights[PYSHADE_NUM_LIGHTS]) {
     bool facing = dot(v, m) >= 0.0;
-#ifdef PYSHADE_TWO_SIDED
-    if (!facing) {
+    if (PYSHADE_WITH_TWO_SIDED && !facing) {
         m = -m;
         facing = true;
     }
-#endif
     vec3 color = material.emission + global_ambient * material.ambient;
     for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) {
-        color += light_contribution(lights[j], P, m, v, facing, material);
+        if (j >= PYSHADE_LIGHT_COUNT) break;
+        Light light = lights[j];
+        light.type = PYSHADE_LIGHT_TYPE(j, light);
+        color += light_contribution(light, P, m, v, facing, material);
     }
     return color;
 }

@@ -3,7 +3,7 @@ OpenGL 2.1 fixed-function lighting (compatibility mode), vertex stage: the spec'
 equation per vertex in world space (equal to GL's eye space up to the rigid view
 transform), colours clamped to [0, 1] per vertex as GL does before interpolation.
 With PYSHADE_SEPARATE_SPECULAR the specular sum travels as GL's secondary colour;
-with PYSHADE_TWO_SIDED a back colour is lit with -n too, chosen by winding.
+with PYSHADE_WITH_TWO_SIDED a back colour is lit with -n too, chosen by winding.
 */
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
@@ -46,11 +46,11 @@ void main() {
     v_position = world.xyz;
     v_normal = u_normal_matrix * in_normal;
     lit(v_normal, v_front_primary, v_front_secondary);
-#ifdef PYSHADE_TWO_SIDED
-    lit(-v_normal, v_back_primary, v_back_secondary);
-#else
-    v_back_primary = v_front_primary;
-    v_back_secondary = v_front_secondary;
-#endif
+    if (PYSHADE_WITH_TWO_SIDED) {
+        lit(-v_normal, v_back_primary, v_back_secondary);
+    } else {
+        v_back_primary = v_front_primary;
+        v_back_secondary = v_front_secondary;
+    }
     gl_Position = u_view_projection * world;
 }

@@ -1,0 +1,51 @@
+/*
+The uber program, geometry stage: runs for every shading model; lights the face for
+flat shading, passes the vertices through otherwise.
+*/
+#include "lighting/features.glsl"
+#include "lighting/light.glsl"
+#include "lighting/material.glsl"
+#include "lighting/view_vector.glsl"
+#include "lighting/illumination.glsl"
+#include "lighting/face_normal.glsl"
+#include "lighting/shading_models.glsl"
+
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+
+in vec3 v_position[];
+in vec3 v_normal[];
+in vec3 v_color[];
+
+uniform Light u_lights[PYSHADE_NUM_LIGHTS];
+uniform Material u_material;
+uniform vec3 u_global_ambient;
+uniform vec3 u_eye;
+uniform vec3 u_view_direction;
+uniform float u_winding_sign;
+uniform int u_shading;
+
+out vec3 g_position;
+out vec3 g_normal;
+out vec3 g_color;
+flat out vec3 g_face_color;
+
+void main() {
+    vec3 face_color = vec3(0.0);
+    if (u_shading == SHADING_FLAT) {
+        vec3 m = face_normal(v_position[0], v_position[1], v_position[2], u_winding_sign);
+        vec3 face_centre = (v_position[0] + v_position[1] + v_position[2]) / 3.0;
+        vec3 v = view_vector(face_centre, u_eye, u_view_direction);
+        face_color = illumination(face_centre, m, v, u_material, u_global_ambient, u_lights);
+    }
+    for (int i = 0; i < 3; ++i) {
+        gl_Position = gl_in[i].gl_Position;
+        gl_PrimitiveID = gl_PrimitiveIDIn;
+        g_position = v_position[i];
+        g_normal = v_normal[i];
+        g_color = v_color[i];
+        g_face_color = face_color;
+        EmitVertex();
+    }
+    EndPrimitive();
+}

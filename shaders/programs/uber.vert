@@ -1,0 +1,40 @@
+/*
+The uber program, vertex stage: every pyshade shading model and lighting option in one
+program, chosen per draw with uniforms (u_shading, and features.glsl's switches), for
+comparison with the specialised variants. Gouraud lights here; the others pass through.
+*/
+#include "lighting/features.glsl"
+#include "lighting/light.glsl"
+#include "lighting/material.glsl"
+#include "lighting/view_vector.glsl"
+#include "lighting/illumination.glsl"
+#include "lighting/shading_models.glsl"
+
+in vec3 in_position;
+in vec3 in_normal;
+
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+uniform mat4 u_view_projection;
+uniform Light u_lights[PYSHADE_NUM_LIGHTS];
+uniform Material u_material;
+uniform vec3 u_global_ambient;
+uniform vec3 u_eye;
+uniform vec3 u_view_direction;
+uniform int u_shading;
+
+out vec3 v_position;
+out vec3 v_normal;
+out vec3 v_color;
+
+void main() {
+    vec4 world = u_model * vec4(in_position, 1.0);
+    v_position = world.xyz;
+    v_normal = u_normal_matrix * in_normal;
+    v_color = vec3(0.0);
+    if (u_shading == SHADING_GOURAUD) {
+        vec3 v = view_vector(v_position, u_eye, u_view_direction);
+        v_color = illumination(v_position, v_normal, v, u_material, u_global_ambient, u_lights);
+    }
+    gl_Position = u_view_projection * world;
+}
