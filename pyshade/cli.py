@@ -33,6 +33,9 @@ def _parser() -> argparse.ArgumentParser:
     render.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None,
                         help="headless GL backend (default: PYSHADE_BACKEND, else auto: EGL "
                         "then OSMesa)")
+    render.add_argument("--explain", action="store_true",
+                        help="print each object's shader variant: features, defines, source "
+                        "size, and whether it came from the program cache")
     render.add_argument("--reference", action="store_true",
                         help="render with the NumPy twin (reference rasteriser, float64) "
                         "instead of the GPU")
@@ -74,6 +77,9 @@ def _render(args: argparse.Namespace) -> int:
         how = "NumPy reference"
     else:
         renderer = get_renderer(args.backend)
+        if args.explain:
+            for report in renderer.explain(scene):
+                print("\n".join(report.lines()))
         image = renderer.render(scene, size=args.size).color
         how = renderer.backend
     path = save_png(image, args.output)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import tempfile
+import time
 from collections import OrderedDict
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -27,10 +28,16 @@ from .context import get_context, resolve_backend
 from .errors import RenderError
 from .meshes import Mesh
 from .scene import MAX_IMAGE_SIDE, Light, Material, Scene, SceneObject, load_scene
-from .shaders import ShaderFeatures, compile_program, variant_sources
+from .shaders import (
+    LIGHT_TYPE_IDS,
+    SHADING_IDS,
+    UBER_MAX_LIGHTS,
+    ShaderFeatures,
+    compile_program,
+    variant_sources,
+)
 
 OutputType = Literal["uint8", "float32"]
-_LIGHT_TYPE_IDS = {"directional": 0, "point": 1, "spot": 2}
 # A scene lit only by ambient light still compiles a one-light variant: this light adds 0.
 _DARK_LIGHT = Light(type="directional", diffuse=(0, 0, 0), specular=(0, 0, 0))
 
@@ -50,6 +57,36 @@ class Frame:
     position: npt.NDArray[np.float32] | None = None
     normal: npt.NDArray[np.float32] | None = None
     object_id: npt.NDArray[np.int32] | None = None
+
+
+@dataclass(frozen=True)
+class VariantReport:
+    """``Renderer.explain``'s answer for one object."""
+
+    object_name: str
+    features: ShaderFeatures
+    defines: tuple[str, ...]
+    program: str
+    source_bytes: dict[str, int]
+    cached: bool
+    compile_seconds: float
+
+    def lines(self) -> list[str]:
+        f = self.features
+        sizes = ", ".join(f"{stage.split('_')[0]} {size / 1024:.1f} KiB"
+                          for stage, size in self.source_bytes.items())
+        where = "from the in-process cache" if self.cached else \
+            f"compiled now in {1000 * self.compile_seconds:.0f} ms"
+        lights = ", ".join(f.light_types) or "none (one dark slot)"
+        return [
+            f"{self.object_name}: program {self.program} ({sizes}), {where}",
+            f"  features: shading={f.shading} lights=[{lights}] attenuation={f.attenuation} "
+            f"specular={f.specular_model} fresnel={f.fresnel} two_sided={f.two_sided} "
+            f"viewer={'infinite' if f.infinite_viewer else 'local'} "
+            f"gated_specular={f.gated_specular} gl21={f.gl21} "
+            f"surface_outputs={f.surface_outputs}",
+            "  defines: " + "; ".join(self.defines),
+        ]
 
 
 @dataclass
@@ -109,6 +146,7 @@ class Renderer:
         self._programs: dict[ShaderFeatures, moderngl.Program] = {}
         self._meshes: OrderedDict[str, _GpuMesh] = OrderedDict()
         self._targets: OrderedDict[tuple[int, int, str, bool], _Target] = OrderedDict()
+        self._compile_seconds: dict[ShaderFeatures, float] = {}
         self._depth = 0
         with self.current():
             self._max_side = min(
@@ -142,10 +180,51 @@ class Renderer:
         """The compiled program for a variant, compiled on first use only."""
         program = self._programs.get(features)
         if program is None:
+            started = time.perf_counter()
             with self.current():
                 program = compile_program(self.ctx, variant_sources(features))
+            self._compile_seconds[features] = time.perf_counter() - started
             self._programs[features] = program
         return program
+
+    def explain(self, scene: Scene, *, surface_outputs: bool = False) -> list[VariantReport]:
+        """What each object of ``scene`` is drawn with, and whether it was compiled now.
+
+        Call before rendering to see cache state: ``cached`` is true when this process
+        had already compiled the variant.
+        """
+        scene = scene.prepared()
+        reports = []
+        for obj in scene.objects:
+            features = features_for(scene, obj, surface_outputs)
+            cached = features in self._programs
+            self.program(features)
+            sources = variant_sources(features)
+            reports.append(VariantReport(
+                object_name=obj.name, features=features, defines=features.defines(),
+                program=features.program,
+                source_bytes={stage: len(src.text) for stage, src in sources.items()},
+                cached=cached, compile_seconds=self._compile_seconds.get(features, 0.0)))
+        return reports
+
+    def gpu_memory(self, scene: Scene | None = None) -> dict[str, int]:
+        """Bytes of GPU resources: vertex/index buffers and render targets.
+
+        With ``scene``: what that scene's frame uses (its meshes, its target); without:
+        everything this renderer holds now.
+        """
+        if scene is None:
+            meshes = [(gpu.vbo.size, gpu.ibo.size) for gpu in self._meshes.values()]
+            targets = list(self._targets)
+        else:
+            unique = {obj.mesh.key: obj.mesh for obj in scene.objects}.values()
+            meshes = [(m.positions.nbytes + m.normals.nbytes, m.faces.nbytes) for m in unique]
+            targets = [(*scene.camera.size, "uint8", False)]
+        target_bytes = 0
+        for width, height, dtype, surface in targets:
+            color = 4 * (1 if dtype == "uint8" else 4)
+            target_bytes += width * height * (color + (32 if surface else 0) + 4)  # + depth
+        return {"buffers": sum(v + i for v, i in meshes), "render_targets": target_bytes}
 
     def _mesh(self, mesh: Mesh) -> _GpuMesh:
         gpu = self._meshes.get(mesh.key)
@@ -228,18 +307,40 @@ class Renderer:
 
     # ------------------------------------------------------------------ drawing
     def render(self, scene: Scene, *, size: tuple[int, int] | None = None,
-               dtype: OutputType = "uint8", surface_outputs: bool = False) -> Frame:
-        """Render ``scene``; ``size`` (width, height) overrides the camera's size."""
+               dtype: OutputType = "uint8", surface_outputs: bool = False,
+               uber: bool = False) -> Frame:
+        """Render ``scene``; ``size`` (width, height) overrides the camera's size.
+
+        ``uber=True`` draws with the one program that holds every feature behind uniforms
+        instead of the scene's specialised variants (same pixels; for comparison).
+        """
         if dtype not in ("uint8", "float32"):
             raise RenderError(f"dtype {dtype!r} is not supported; use 'uint8' or 'float32'")
         size = _check_size(size or scene.camera.size)
         scene = scene.prepared()
+        if uber:
+            _check_uber(scene)
         with self.current():
             target = self._target(size, dtype, surface_outputs)
-            self._draw(scene, size, target, surface_outputs)
+            self._draw(scene, size, target, surface_outputs, uber)
             return self._read(target, surface_outputs)
 
-    def _draw(self, scene: Scene, size: tuple[int, int], target: _Target, surface: bool) -> None:
+    def draw(self, scene: Scene, *, size: tuple[int, int] | None = None,
+             dtype: OutputType = "uint8", uber: bool = False) -> None:
+        """Draw ``scene`` into its render target and wait for the GPU, without readback.
+
+        For timing the GPU work alone (``render`` = ``draw`` + readback).
+        """
+        size = _check_size(size or scene.camera.size)
+        scene = scene.prepared()
+        if uber:
+            _check_uber(scene)
+        with self.current():
+            self._draw(scene, size, self._target(size, dtype, False), False, uber)
+            self.ctx.finish()
+
+    def _draw(self, scene: Scene, size: tuple[int, int], target: _Target, surface: bool,
+              uber: bool = False) -> None:
         ctx = self.ctx
         fbo = target.framebuffer
         fbo.use()
@@ -261,7 +362,12 @@ class Renderer:
         global_ambient = scene.total_global_ambient()
         attachments = 3 if surface else 1
         for index, obj in enumerate(scene.objects):
-            program = self.program(features_for(scene, obj, surface))
+            features = features_for(scene, obj, surface)
+            if uber:
+                program = self.program(ShaderFeatures.uber_program(surface))
+                _set_switches(program, features, len(scene.directed_lights()))
+            else:
+                program = self.program(features)
             model = obj.transform.matrix()
             normal_matrix = np.linalg.inv(model[:3, :3]).T.astype(np.float64)
             _set(program, "u_winding_sign", float(np.sign(np.linalg.det(model[:3, :3]))))
@@ -366,9 +472,32 @@ def _set_material(program: moderngl.Program, material: Material) -> None:
     _set(program, "u_material.shininess", float(material.shininess))
 
 
+def _check_uber(scene: Scene) -> None:
+    if scene.lighting == "gl21":
+        raise RenderError("the uber program holds pyshade's own lighting; a lighting = "
+                          "\"gl21\" scene always uses its compatibility program")
+    if len(scene.directed_lights()) > UBER_MAX_LIGHTS:
+        raise RenderError(f"the uber program has room for {UBER_MAX_LIGHTS} lights, the scene "
+                          f"has {len(scene.directed_lights())}; render it specialised")
+
+
+def _set_switches(program: moderngl.Program, features: ShaderFeatures, lights: int) -> None:
+    """The uber program's run-time choices for one object: features.glsl's switches."""
+    shading = "phong" if features.shading == "wireframe" and features.lit_edges \
+        else features.shading
+    _set(program, "u_shading", SHADING_IDS[shading])
+    _set(program, "u_light_count", lights)
+    _set(program, "u_attenuation", features.attenuation)
+    _set(program, "u_specular_phong", features.specular_model == "phong")
+    _set(program, "u_ungated_specular", not features.gated_specular)
+    _set(program, "u_fresnel", features.fresnel)
+    _set(program, "u_two_sided", features.two_sided)
+    _set(program, "u_infinite_viewer", features.infinite_viewer)
+
+
 def _set_light(program: moderngl.Program, index: int, light: Light) -> None:
     prefix = f"u_lights[{index}]."
-    _set(program, prefix + "type", _LIGHT_TYPE_IDS[light.type])
+    _set(program, prefix + "type", LIGHT_TYPE_IDS[light.type])
     _set(program, prefix + "position", tuple(light.position))
     _set(program, prefix + "direction", tuple(light.direction))
     _set(program, prefix + "ambient", tuple(light.ambient))

@@ -81,7 +81,8 @@ def test_defines_follow_features() -> None:
                              specular_model="phong", two_sided=True).defines()
     assert "PYSHADE_NUM_LIGHTS 3" in defines
     assert "PYSHADE_LIGHT_TYPE(j, light) int[3](1, 2, 0)[j]" in defines
-    assert "PYSHADE_WITH_SPECULAR_PHONG true" in defines and "PYSHADE_WITH_TWO_SIDED true" in defines
+    assert "PYSHADE_WITH_SPECULAR_PHONG true" in defines
+    assert "PYSHADE_WITH_TWO_SIDED true" in defines
     assert "PYSHADE_WITH_FRESNEL false" in defines
     uber = ShaderFeatures.uber_program().defines()
     assert uber == ("PYSHADE_UBER", "PYSHADE_NUM_LIGHTS 8")
@@ -98,5 +99,5 @@ def test_every_library_file_has_an_include_guard_and_header() -> None:
     # A feature switch named like a guard would silently drop that file.
     every = ShaderFeatures(light_types=("point",), fresnel=True, two_sided=True,
                            separate_specular=True, surface_outputs=True)
-    switches = {d.split()[0].split("(")[0] for d in every.defines() + ("PYSHADE_UBER",)}
+    switches = {d.split()[0].split("(")[0] for d in (*every.defines(), "PYSHADE_UBER")}
     assert not switches & guards

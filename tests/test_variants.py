@@ -1,0 +1,88 @@
+"""Scene-driven variants: what is compiled follows the scene; the uber program agrees."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pyshade.cli import main
+from pyshade.errors import RenderError
+from pyshade.render import Renderer, features_for
+from pyshade.scene import Light, load_scene
+
+from .conftest import SCENES
+
+ALL_SCENES = sorted(p.stem for p in SCENES.glob("*.toml") if not p.stem.startswith("gl21"))
+
+
+@pytest.mark.parametrize("name", ALL_SCENES)
+@pytest.mark.parametrize("shading", ["scene", "wireframe", "flat", "gouraud", "phong"])
+def test_uber_program_gives_the_same_pixels(renderer: Renderer, name: str, shading: str) -> None:
+    scene = load_scene(SCENES / f"{name}.toml").with_size((96, 72))
+    if shading != "scene":
+        scene = replace(scene, objects=tuple(replace(o, shading=shading)
+                                             for o in scene.objects))
+    special = renderer.render(scene).color.astype(int)
+    uber = renderer.render(scene, uber=True).color.astype(int)
+    differing = np.abs(special - uber).max(axis=-1)
+    # Constant-folded and uniform-driven code round float32 differently now and then.
+    assert differing.max() <= 1
+    assert (differing > 0).mean() <= 1e-3
+
+
+def test_features_follow_the_scene() -> None:
+    scene = load_scene(SCENES / "showcase.toml")
+    features = features_for(scene, scene.objects[2], surface_outputs=False)
+    assert features.light_types == ("directional", "directional", "point", "spot")
+    assert features.attenuation  # the point light is attenuated
+    assert features.specular_model == "phong" and not features.fresnel
+    directional_only = replace(scene, lights=tuple(
+        light for light in scene.lights if light.type == "directional"))
+    lean = features_for(directional_only, scene.objects[0], surface_outputs=False)
+    assert lean.light_types == ("directional", "directional") and not lean.attenuation
+    assert "PYSHADE_WITH_ATTENUATION false" in lean.defines()
+    unattenuated_point = replace(scene, lights=(Light("point", position=(0, 1, 0)),))
+    assert not features_for(unattenuated_point, scene.objects[0], False).attenuation
+    materials = load_scene(SCENES / "materials.toml")
+    assert [features_for(materials, o, False).fresnel for o in materials.objects] == [
+        False, False, True, False]
+
+
+def test_resources_exist_only_for_features_in_use(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "spot.toml").with_size((40, 30))
+    renderer.render(scene)
+    assert (40, 30, "uint8", False) in renderer._targets
+    assert len(renderer._targets[(40, 30, "uint8", False)].attachments) == 2  # colour, depth
+    assert (40, 30, "uint8", True) not in renderer._targets
+    renderer.render(scene, surface_outputs=True)
+    assert len(renderer._targets[(40, 30, "uint8", True)].attachments) == 4
+    memory = renderer.gpu_memory(scene)
+    assert memory["render_targets"] == 40 * 30 * 8
+    assert memory["buffers"] == sum(o.mesh.positions.nbytes * 2 + o.mesh.faces.nbytes
+                                    for o in scene.objects)
+
+
+def test_uber_refuses_what_it_does_not_hold(renderer: Renderer) -> None:
+    gl21 = load_scene(SCENES / "gl21_fixed_function.toml")
+    with pytest.raises(RenderError, match="compatibility program"):
+        renderer.render(gl21, uber=True)
+    many = replace(load_scene(SCENES / "spot.toml"),
+                   lights=tuple(Light("directional", direction=(0, 1, i)) for i in range(9)))
+    with pytest.raises(RenderError, match="room for 8 lights"):
+        renderer.render(many, uber=True)
+
+
+def test_explain_reports_features_defines_size_and_cache(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], backend: str) -> None:
+    out = tmp_path / "x.png"
+    assert main(["render", str(SCENES / "materials.toml"), "-o", str(out), "--explain",
+                 "--backend", backend]) == 0
+    text = capsys.readouterr().out
+    assert "program phong_shading" in text and "KiB" in text
+    assert "lights=[directional, point]" in text
+    assert "PYSHADE_WITH_FRESNEL true" in text
+    assert "from the in-process cache" in text  # two objects share a variant
+    assert text.count("defines:") == 4
