@@ -288,7 +288,14 @@ def _ranged(low: float | None = None, high: float | None = None, *, low_open: bo
     return parse
 
 
-def _vector(length: int, *, non_negative: bool = False) -> Callable[[str, str, Any], Any]:
+# Bounds that keep every float32 product in the shaders finite (see the README's table of
+# extremes): coordinates up to 1e12 in magnitude, intensities and coefficients up to 1e6.
+MAX_COORDINATE = 1e12
+MAX_INTENSITY = 1e6
+
+
+def _vector(length: int, *, non_negative: bool = False,
+            limit: float = MAX_COORDINATE) -> Callable[[str, str, Any], Any]:
     def parse(source: str, key: str, value: Any) -> tuple[float, ...]:
         if not isinstance(value, list) or len(value) != length:
             raise SceneError(source, key, f"must be an array of {length} numbers, got "
@@ -297,18 +304,21 @@ def _vector(length: int, *, non_negative: bool = False) -> Callable[[str, str, A
         if non_negative and any(n < 0 for n in numbers):
             raise SceneError(source, key, f"must not be negative, got {list(numbers)}",
                              "numbers >= 0")
+        if any(abs(n) > limit for n in numbers):
+            raise SceneError(source, key, f"{list(numbers)} is too large for float32 "
+                             "shading", f"magnitudes up to {limit:g}")
         return numbers
     return parse
 
 
 _vec3 = _vector(3)
-_rgb = _vector(3, non_negative=True)
+_rgb = _vector(3, non_negative=True, limit=MAX_INTENSITY)
 
 
 def _color(source: str, key: str, value: Any) -> Vec3:
     """An RGB colour [r, g, b] >= 0, or one number for a grey (achromatic) one."""
     if isinstance(value, int | float) and not isinstance(value, bool):
-        grey = _ranged(0, None)(source, key, value)
+        grey = _ranged(0, MAX_INTENSITY)(source, key, value)
         return (grey, grey, grey)
     color: Vec3 = _rgb(source, key, value)
     return color
@@ -371,8 +381,8 @@ def _camera(source: str, data: Any) -> Camera:
         target=table.get("target", _vec3, d.target),
         up=table.get("up", _vec3, d.up),
         fov_y=table.get("fov_y", _ranged(0, 180, low_open=True, high_open=True), d.fov_y),
-        near=table.get("near", _ranged(0, None, low_open=True), d.near),
-        far=table.get("far", _ranged(0, None, low_open=True), d.far),
+        near=table.get("near", _ranged(0, MAX_COORDINATE, low_open=True), d.near),
+        far=table.get("far", _ranged(0, MAX_COORDINATE, low_open=True), d.far),
         size=table.get("size", parse_size, d.size),
     )
     table.finish()
@@ -420,7 +430,8 @@ def _light(source: str, index: int, data: Any) -> Light:
         _not_degenerate(source, table.key("direction"), common["direction"])
     if kind == "spot":
         common["spot_cutoff"] = table.get("cutoff", _ranged(0, 90), d.spot_cutoff)
-        common["spot_exponent"] = table.get("exponent", _ranged(0, None), d.spot_exponent)
+        common["spot_exponent"] = table.get("exponent", _ranged(0, MAX_INTENSITY),
+                                            d.spot_exponent)
     table.finish()
     return Light(type=kind, **common)
 
@@ -456,7 +467,7 @@ def _material(source: str, prefix: str, data: Any, gl21: bool = False) -> Materi
         ambient=table.get("ambient", _color, base.ambient if name or gl21 else diffuse),
         specular=table.get("specular", _color, default_specular),
         emission=table.get("emission", _color, base.emission),
-        shininess=table.get("shininess", _ranged(0, None), base.shininess),
+        shininess=table.get("shininess", _ranged(0, MAX_INTENSITY), base.shininess),
         specular_model=table.get("specular_model", _choice(SPECULAR_MODELS),
                                  base.specular_model),
         kind=kind,

@@ -39,22 +39,28 @@ def _length(a: Array) -> Array:
     return np.sqrt(_dot(a, a))
 
 
+# The GPU flushes float32 subnormals to zero: components below this count as 0 there.
+FLOAT32_TINY = float(np.finfo(np.float32).tiny)
+HALFWAY_EPSILON = 1e-4
+
+
 def safe_normalize(a: ArrayLike) -> Array:
-    """a / |a|, and the zero vector for a zero vector (no direction, no light)."""
+    """a / |a| after dividing by the largest component; 0 for a zero vector.
+
+    Components below float32's smallest normal number count as 0, as on the GPU.
+    """
     a = _vec(a)
-    length_a = _length(a)[..., None]
+    largest = np.abs(a).max(axis=-1, keepdims=True)
+    zero = largest < FLOAT32_TINY
     with np.errstate(invalid="ignore", divide="ignore"):
-        return np.where(length_a == 0.0, 0.0, a / length_a)
+        scaled = a / largest
+        unit = scaled / _length(scaled)[..., None]
+    return np.where(zero, 0.0, unit)
 
 
 def safe_cosine(a: ArrayLike, b: ArrayLike) -> Array:
-    """dot(a, b) / (|a| |b|) clamped to [-1, 1]; 0 where either vector is zero."""
-    a, b = _vec(a), _vec(b)
-    length_a = _length(a)
-    length_b = _length(b)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        cosine = np.clip(_dot(a, b) / (length_a * length_b), -1.0, 1.0)
-    return np.where((length_a == 0.0) | (length_b == 0.0), 0.0, cosine)
+    """dot(a, b) / (|a| |b|) clamped to [-1, 1], any magnitude; 0 where a vector is zero."""
+    return np.clip(_dot(safe_normalize(a), safe_normalize(b)), -1.0, 1.0)
 
 
 def safe_pow(c: ArrayLike, f: ArrayLike) -> Array:
@@ -71,12 +77,11 @@ def lambert(s: ArrayLike, m: ArrayLike) -> Array:
 
 
 def mirror(s: ArrayLike, m: ArrayLike) -> Array:
-    """Mirror reflection of s about m, r = -s + 2 m dot(s, m) / |m|^2; 0 for a zero normal."""
-    s, m = _vec(s), _vec(m)
-    m_squared = _dot(m, m)[..., None]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        r = -s + 2.0 * m * (_dot(s, m)[..., None] / m_squared)
-    return np.where(m_squared == 0.0, 0.0, r)
+    """Mirror reflection of s about m, r = -s + 2 m' dot(s, m') with m' = m / |m|; 0 for m = 0."""
+    s = _vec(s)
+    unit_m = safe_normalize(m)
+    r = -s + 2.0 * unit_m * _dot(s, unit_m)[..., None]
+    return np.where((unit_m == 0.0).all(axis=-1, keepdims=True), 0.0, r)
 
 
 def phong(s: ArrayLike, m: ArrayLike, v: ArrayLike, f: ArrayLike) -> Array:
@@ -85,8 +90,13 @@ def phong(s: ArrayLike, m: ArrayLike, v: ArrayLike, f: ArrayLike) -> Array:
 
 
 def halfway(s: ArrayLike, v: ArrayLike) -> Array:
-    """Blinn's halfway vector h = s / |s| + v / |v| (zero where s and v are opposite)."""
-    return safe_normalize(s) + safe_normalize(v)
+    """Blinn's halfway vector h = s / |s| + v / |v|; 0 where |h| < HALFWAY_EPSILON.
+
+    s and v within 1e-4 radians of opposite give the zero vector: there the direction of
+    h would be float32 rounding noise.
+    """
+    h = safe_normalize(s) + safe_normalize(v)
+    return np.where(_length(h)[..., None] < HALFWAY_EPSILON, 0.0, h)
 
 
 def blinn(s: ArrayLike, m: ArrayLike, v: ArrayLike, f: ArrayLike) -> Array:
