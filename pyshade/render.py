@@ -37,7 +37,11 @@ from .shaders import (
     variant_sources,
 )
 
-OutputType = Literal["uint8", "float32"]
+OutputType = Literal["uint8", "float16", "float32"]
+OUTPUT_TYPES: tuple[str, ...] = ("uint8", "float16", "float32")
+_GL_DTYPES = {"uint8": "f1", "float16": "f2", "float32": "f4"}
+_NUMPY_DTYPES = {"uint8": np.uint8, "float16": np.float16, "float32": np.float32}
+MSAA_SAMPLES: tuple[int, ...] = (0, 2, 4, 8)
 # A scene lit only by ambient light still compiles a one-light variant: this light adds 0.
 _DARK_LIGHT = Light(type="directional", diffuse=(0, 0, 0), specular=(0, 0, 0))
 
@@ -102,17 +106,39 @@ class _GpuMesh:
         self.ibo.release()
 
 
+@dataclass(frozen=True)
+class _TargetKey:
+    width: int
+    height: int
+    dtype: str
+    surface: bool
+    samples: int
+
+
 @dataclass
 class _Target:
-    framebuffer: moderngl.Framebuffer
+    key: _TargetKey
+    framebuffer: moderngl.Framebuffer      # drawn into (multisampled with MSAA)
     attachments: list[moderngl.Renderbuffer]
-    color: npt.NDArray[np.uint8] | npt.NDArray[np.float32]
+    color: npt.NDArray[np.generic]         # readback buffer, preallocated
     surface: list[npt.NDArray[np.float32]]
+    resolve: moderngl.Framebuffer | None = None  # single-sample copy read back with MSAA
 
     def release(self) -> None:
         self.framebuffer.release()
+        if self.resolve is not None:
+            self.resolve.release()
         for attachment in self.attachments:
             attachment.release()
+
+
+def _target_bytes(key: _TargetKey) -> int:
+    """GPU bytes of a render target: colour (+ surface planes) and depth per sample, plus
+    the single-sample resolve buffer with MSAA."""
+    colour = 4 * np.dtype(_NUMPY_DTYPES[key.dtype]).itemsize
+    per_sample = colour + (32 if key.surface else 0) + 4  # 24-bit depth + 8 padding bits
+    resolve = colour if key.samples else 0
+    return key.width * key.height * (per_sample * max(key.samples, 1) + resolve)
 
 
 def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> ShaderFeatures:
@@ -145,7 +171,7 @@ class Renderer:
         self.ctx, self.backend = get_context(backend)
         self._programs: dict[ShaderFeatures, moderngl.Program] = {}
         self._meshes: OrderedDict[str, _GpuMesh] = OrderedDict()
-        self._targets: OrderedDict[tuple[int, int, str, bool], _Target] = OrderedDict()
+        self._targets: OrderedDict[_TargetKey, _Target] = OrderedDict()
         self._compile_seconds: dict[ShaderFeatures, float] = {}
         self._depth = 0
         with self.current():
@@ -153,6 +179,7 @@ class Renderer:
                 int(self.ctx.info["GL_MAX_RENDERBUFFER_SIZE"]),
                 *(int(v) for v in self.ctx.info["GL_MAX_VIEWPORT_DIMS"]),
             )
+            self.max_samples = int(self.ctx.max_samples)
 
     @contextmanager
     def current(self) -> Iterator[None]:
@@ -207,11 +234,12 @@ class Renderer:
                 cached=cached, compile_seconds=self._compile_seconds.get(features, 0.0)))
         return reports
 
-    def gpu_memory(self, scene: Scene | None = None) -> dict[str, int]:
+    def gpu_memory(self, scene: Scene | None = None, *, dtype: OutputType = "uint8",
+                   samples: int = 0) -> dict[str, int]:
         """Bytes of GPU resources: vertex/index buffers and render targets.
 
-        With ``scene``: what that scene's frame uses (its meshes, its target); without:
-        everything this renderer holds now.
+        With ``scene``: what that scene's frame uses (its meshes, its target in ``dtype``
+        with ``samples``); without: everything this renderer holds now.
         """
         if scene is None:
             meshes = [(gpu.vbo.size, gpu.ibo.size) for gpu in self._meshes.values()]
@@ -219,12 +247,9 @@ class Renderer:
         else:
             unique = {obj.mesh.key: obj.mesh for obj in scene.objects}.values()
             meshes = [(m.positions.nbytes + m.normals.nbytes, m.faces.nbytes) for m in unique]
-            targets = [(*scene.camera.size, "uint8", False)]
-        target_bytes = 0
-        for width, height, dtype, surface in targets:
-            color = 4 * (1 if dtype == "uint8" else 4)
-            target_bytes += width * height * (color + (32 if surface else 0) + 4)  # + depth
-        return {"buffers": sum(v + i for v, i in meshes), "render_targets": target_bytes}
+            targets = [_TargetKey(*scene.camera.size, dtype, False, samples)]
+        return {"buffers": sum(v + i for v, i in meshes),
+                "render_targets": sum(_target_bytes(key) for key in targets)}
 
     def _mesh(self, mesh: Mesh) -> _GpuMesh:
         gpu = self._meshes.get(mesh.key)
@@ -250,8 +275,9 @@ class Renderer:
             gpu.vertex_arrays[program.glo] = vao
         return vao
 
-    def _target(self, size: tuple[int, int], dtype: OutputType, surface: bool) -> _Target:
-        key = (size[0], size[1], dtype, surface)
+    def _target(self, size: tuple[int, int], dtype: str, surface: bool,
+                samples: int = 0) -> _Target:
+        key = _TargetKey(size[0], size[1], dtype, surface, samples)
         target = self._targets.get(key)
         if target is not None:
             self._targets.move_to_end(key)
@@ -262,25 +288,30 @@ class Renderer:
                 f"image size {width}x{height} is impossible on this GL driver ({self.backend}: "
                 f"at most {self._max_side} pixels a side); choose a smaller size"
             )
-        gl_dtype = "f1" if dtype == "uint8" else "f4"
+        gl_dtype = _GL_DTYPES[dtype]
+        created: list[moderngl.Renderbuffer] = []
         try:
-            attachments = [self.ctx.renderbuffer(size, 4, dtype=gl_dtype)]
+            colour = [self.ctx.renderbuffer(size, 4, samples=samples, dtype=gl_dtype)]
             if surface:
-                attachments += [self.ctx.renderbuffer(size, 4, dtype="f4") for _ in range(2)]
-            depth = self.ctx.depth_renderbuffer(size)
-            framebuffer = self.ctx.framebuffer(color_attachments=attachments,
-                                               depth_attachment=depth)
+                colour += [self.ctx.renderbuffer(size, 4, samples=samples, dtype="f4")
+                           for _ in range(2)]
+            created += colour
+            depth = self.ctx.depth_renderbuffer(size, samples=samples)
+            created.append(depth)
+            framebuffer = self.ctx.framebuffer(color_attachments=colour, depth_attachment=depth)
+            resolve = None
+            if samples:
+                single = self.ctx.renderbuffer(size, 4, dtype=gl_dtype)
+                created.append(single)
+                resolve = self.ctx.framebuffer(color_attachments=[single])
         except moderngl.Error as exc:
-            raise RenderError(f"could not allocate a {width}x{height} render target: {exc}; "
-                              "choose a smaller size") from None
-        attachments.append(depth)
-        color: npt.NDArray[np.uint8] | npt.NDArray[np.float32]
-        if dtype == "uint8":
-            color = np.empty((height, width, 4), np.uint8)
-        else:
-            color = np.empty((height, width, 4), np.float32)
+            for renderbuffer in created:
+                renderbuffer.release()
+            raise RenderError(f"could not allocate a {width}x{height} render target "
+                              f"({dtype}, {samples} samples): {exc}; choose a smaller size") from None
+        color = np.empty((height, width, 4), _NUMPY_DTYPES[dtype])
         planes = [np.empty((height, width, 4), np.float32) for _ in range(2 if surface else 0)]
-        target = _Target(framebuffer, attachments, color, planes)
+        target = _Target(key, framebuffer, created, color, planes, resolve)
         self._targets[key] = target
         while len(self._targets) > self.max_targets:
             self._targets.popitem(last=False)[1].release()
@@ -308,36 +339,60 @@ class Renderer:
     # ------------------------------------------------------------------ drawing
     def render(self, scene: Scene, *, size: tuple[int, int] | None = None,
                dtype: OutputType = "uint8", surface_outputs: bool = False,
-               uber: bool = False) -> Frame:
+               uber: bool = False, samples: int = 0) -> Frame:
         """Render ``scene``; ``size`` (width, height) overrides the camera's size.
 
-        ``uber=True`` draws with the one program that holds every feature behind uniforms
-        instead of the scene's specialised variants (same pixels; for comparison).
+        ``dtype``: the render target, RGBA8 (``uint8``, clamped), RGBA16F or RGBA32F
+        (returned as float32, unclamped). ``samples``: MSAA samples (0, 2, 4, 8), resolved
+        before readback. ``uber=True`` draws with the one program that holds every feature
+        behind uniforms instead of the scene's specialised variants (same pixels).
         """
-        if dtype not in ("uint8", "float32"):
-            raise RenderError(f"dtype {dtype!r} is not supported; use 'uint8' or 'float32'")
-        size = _check_size(size or scene.camera.size)
-        scene = scene.prepared()
-        if uber:
-            _check_uber(scene)
+        size, scene = self._check(scene, size, dtype, samples, uber)
+        if surface_outputs and samples:
+            raise RenderError("surface outputs are per-sample values and cannot be resolved; "
+                              "render them with samples=0")
         with self.current():
-            target = self._target(size, dtype, surface_outputs)
+            target = self._target(size, dtype, surface_outputs, samples)
             self._draw(scene, size, target, surface_outputs, uber)
             return self._read(target, surface_outputs)
 
     def draw(self, scene: Scene, *, size: tuple[int, int] | None = None,
-             dtype: OutputType = "uint8", uber: bool = False) -> None:
+             dtype: OutputType = "uint8", uber: bool = False, samples: int = 0) -> None:
         """Draw ``scene`` into its render target and wait for the GPU, without readback.
 
-        For timing the GPU work alone (``render`` = ``draw`` + readback).
+        For timing the GPU work alone (``render`` = ``draw`` + ``read_back``).
         """
+        size, scene = self._check(scene, size, dtype, samples, uber)
+        with self.current():
+            target = self._target(size, dtype, False, samples)
+            self._draw(scene, size, target, False, uber)
+            self._resolve(target)
+            self.ctx.finish()
+
+    def read_back(self, *, size: tuple[int, int], dtype: OutputType = "uint8",
+                  samples: int = 0) -> Frame:
+        """Read back the last ``draw`` of that size and format (for timing readback alone)."""
+        with self.current():
+            return self._read(self._target(_check_size(size), dtype, False, samples), False,
+                              resolved=True)
+
+    def _check(self, scene: Scene, size: tuple[int, int] | None, dtype: str, samples: int,
+               uber: bool) -> tuple[tuple[int, int], Scene]:
+        if dtype not in OUTPUT_TYPES:
+            raise RenderError(f"dtype {dtype!r} is not supported; use one of "
+                              + ", ".join(repr(t) for t in OUTPUT_TYPES))
+        if samples not in MSAA_SAMPLES or samples > self.max_samples:
+            raise RenderError(f"samples={samples!r}: MSAA takes 0, 2, 4 or 8 samples (this "
+                              f"driver: at most {self.max_samples})")
         size = _check_size(size or scene.camera.size)
         scene = scene.prepared()
         if uber:
             _check_uber(scene)
-        with self.current():
-            self._draw(scene, size, self._target(size, dtype, False), False, uber)
-            self.ctx.finish()
+        return size, scene
+
+    def _resolve(self, target: _Target) -> None:
+        if target.resolve is not None:
+            self.ctx.copy_framebuffer(target.resolve, target.framebuffer)
 
     def _draw(self, scene: Scene, size: tuple[int, int], target: _Target, surface: bool,
               uber: bool = False) -> None:
@@ -407,11 +462,17 @@ class Renderer:
             ctx.wireframe = False
             ctx.depth_func = "<"
 
-    def _read(self, target: _Target, surface: bool) -> Frame:
+    def _read(self, target: _Target, surface: bool, resolved: bool = False) -> Frame:
         fbo = target.framebuffer
-        dtype = "f1" if target.color.dtype == np.uint8 else "f4"
-        fbo.read_into(target.color, components=4, attachment=0, dtype=dtype)
-        color = np.flipud(target.color).copy()
+        if target.resolve is not None:
+            if not resolved:
+                self._resolve(target)
+            fbo = target.resolve
+        fbo.read_into(target.color, components=4, attachment=0,
+                      dtype=_GL_DTYPES[target.key.dtype])
+        color = np.flipud(target.color)
+        # float16 targets come back as float32, like float32 ones.
+        color = color.astype(np.float32) if color.dtype == np.float16 else color.copy()
         if not surface:
             return Frame(color=color, backend=self.backend)
         for index, plane in enumerate(target.surface, start=1):

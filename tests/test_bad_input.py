@@ -132,8 +132,13 @@ def test_size_beyond_the_driver_limit(renderer: Renderer, monkeypatch: pytest.Mo
 
 
 def test_unknown_output_dtype(renderer: Renderer) -> None:
-    with pytest.raises(RenderError, match="dtype 'float16'"):
-        renderer.render(scene_from_dict({"objects": [GOOD_OBJECT]}), dtype="float16")  # type: ignore[arg-type]
+    scene = scene_from_dict({"objects": [GOOD_OBJECT]})
+    with pytest.raises(RenderError, match="dtype 'float64'"):
+        renderer.render(scene, dtype="float64")  # type: ignore[arg-type]
+    with pytest.raises(RenderError, match="MSAA takes 0, 2, 4 or 8"):
+        renderer.render(scene, samples=3)
+    with pytest.raises(RenderError, match="cannot be resolved"):
+        renderer.render(scene, samples=2, surface_outputs=True)
 
 
 def test_missing_mesh_file_is_named_relative_to_the_scene(tmp_path: Path) -> None:

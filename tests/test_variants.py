@@ -10,7 +10,7 @@ import pytest
 
 from pyshade.cli import main
 from pyshade.errors import RenderError
-from pyshade.render import Renderer, features_for
+from pyshade.render import Renderer, _TargetKey, features_for
 from pyshade.scene import Light, load_scene
 
 from .conftest import SCENES
@@ -54,11 +54,15 @@ def test_features_follow_the_scene() -> None:
 def test_resources_exist_only_for_features_in_use(renderer: Renderer) -> None:
     scene = load_scene(SCENES / "spot.toml").with_size((40, 30))
     renderer.render(scene)
-    assert (40, 30, "uint8", False) in renderer._targets
-    assert len(renderer._targets[(40, 30, "uint8", False)].attachments) == 2  # colour, depth
-    assert (40, 30, "uint8", True) not in renderer._targets
+    plain = _TargetKey(40, 30, "uint8", False, 0)
+    assert plain in renderer._targets
+    assert len(renderer._targets[plain].attachments) == 2  # colour, depth
+    assert _TargetKey(40, 30, "uint8", True, 0) not in renderer._targets
     renderer.render(scene, surface_outputs=True)
-    assert len(renderer._targets[(40, 30, "uint8", True)].attachments) == 4
+    assert len(renderer._targets[_TargetKey(40, 30, "uint8", True, 0)].attachments) == 4
+    renderer.render(scene, samples=4)
+    multisampled = renderer._targets[_TargetKey(40, 30, "uint8", False, 4)]
+    assert len(multisampled.attachments) == 3 and multisampled.resolve is not None
     memory = renderer.gpu_memory(scene)
     assert memory["render_targets"] == 40 * 30 * 8
     assert memory["buffers"] == sum(o.mesh.positions.nbytes * 2 + o.mesh.faces.nbytes
