@@ -6,6 +6,7 @@
 (32, 32, 4)
 """
 
+from .bench import choose_setting, render_within_error
 from .context import available_backends, get_context
 from .errors import (
     BackendError,
@@ -31,7 +32,8 @@ from .scene import (
 __all__ = [
     "BackendError", "Camera", "Frame", "Light", "Material", "Mesh", "MeshError",
     "PyshadeError", "RenderError", "Renderer", "Scene", "SceneError", "SceneObject",
-    "ShaderCompileError", "Transform", "available_backends", "get_context", "get_renderer",
-    "load_mesh", "load_scene", "render", "render_frame", "save_png", "scene_from_dict",
+    "ShaderCompileError", "Transform", "available_backends", "choose_setting", "get_context",
+    "get_renderer", "load_mesh", "load_scene", "render", "render_frame",
+    "render_within_error", "save_png", "scene_from_dict",
 ]
 __version__ = "0.1.0"

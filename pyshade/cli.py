@@ -1,4 +1,4 @@
-"""The ``pyshade`` command line: render, compare, figure."""
+"""The ``pyshade`` command line: render, compare, bench, figure."""
 
 from __future__ import annotations
 
@@ -36,6 +36,11 @@ def _parser() -> argparse.ArgumentParser:
     render.add_argument("--explain", action="store_true",
                         help="print each object's shader variant: features, defines, source "
                         "size, and whether it came from the program cache")
+    render.add_argument("--max-error", type=float, metavar="E",
+                        help="measure settings on this scene and render with the fastest "
+                        "whose error (--metric, against the exact surface) is at most E")
+    render.add_argument("--metric", choices=("mean", "max", "share"), default="mean",
+                        help="error measure for --max-error (default: mean absolute error)")
     render.add_argument("--reference", action="store_true",
                         help="render with the NumPy twin (reference rasteriser, float64) "
                         "instead of the GPU")
@@ -52,6 +57,17 @@ def _parser() -> argparse.ArgumentParser:
                          "many pixels away (edges, lines; default 0)")
     compare.add_argument("--heatmap", type=Path, help="where to write the diff heat-map "
                          "(default: ACTUAL-diff.png when they differ)")
+
+    bench = commands.add_parser(
+        "bench", help="measure every quality knob's frame time and error")
+    bench.add_argument("scenes", type=Path, nargs="*",
+                       help="scene files (default: every scene in ./scenes)")
+    bench.add_argument("--size", type=_size, default=(256, 256))
+    bench.add_argument("--frames", type=int, default=20, help="frames per median")
+    bench.add_argument("--csv", type=Path, help="write the measurements as CSV")
+    bench.add_argument("--markdown", type=Path, help="write the table as Markdown")
+    bench.add_argument("--plot", type=Path, help="write the speed-vs-error plot (matplotlib)")
+    bench.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None)
 
     figure = commands.add_parser("figure", help="render the README's figures")
     figure.add_argument("name", choices=("shading-comparison", "twin-heatmaps"))
@@ -80,7 +96,16 @@ def _render(args: argparse.Namespace) -> int:
         if args.explain:
             for report in renderer.explain(scene):
                 print("\n".join(report.lines()))
-        image = renderer.render(scene, size=args.size).color
+        if args.size:
+            scene = scene.with_size(args.size)
+        if args.max_error is not None:
+            from .bench import render_within_error
+
+            image, choice = render_within_error(renderer, scene, args.max_error,
+                                                metric=args.metric)
+            print(choice.summary())
+        else:
+            image = renderer.render(scene).color
         how = renderer.backend
     path = save_png(image, args.output)
     height, width = image.shape[:2]
@@ -131,6 +156,37 @@ def _compare(args: argparse.Namespace) -> int:
     return 1
 
 
+def _bench(args: argparse.Namespace) -> int:
+    from . import bench
+    from .errors import PyshadeError
+    from .render import get_renderer
+    from .scene import load_scene
+
+    paths = args.scenes or sorted(Path("scenes").glob("*.toml"))
+    if not paths:
+        raise PyshadeError("no scenes given and no ./scenes folder; pass scene files")
+    scenes = []
+    for path in paths:
+        scene = load_scene(path)
+        if scene.lighting == "gl21":
+            print(f"skipped {path}: lighting = gl21 has one shading model (Gouraud)")
+            continue
+        scenes.append((Path(path).stem, scene.with_size(args.size)))
+    renderer = get_renderer(args.backend)
+    results = bench.run_bench(renderer, scenes, frames=args.frames)
+    table = bench.markdown_table(results)
+    print(f"{renderer.backend}, {args.size[0]}x{args.size[1]}, median of {args.frames} "
+          f"frames\n\n{table}")
+    if args.markdown:
+        args.markdown.write_text(table + "\n")
+    if args.csv:
+        bench.write_csv(results, args.csv)
+    if args.plot:
+        bench.plot(results, args.plot)
+        print(f"wrote {args.plot}")
+    return 0
+
+
 def _figure(args: argparse.Namespace) -> int:
     from . import figures
     from .render import get_renderer, save_png
@@ -156,6 +212,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _compare(args)
         if args.command == "figure":
             return _figure(args)
+        if args.command == "bench":
+            return _bench(args)
     except PyshadeError as exc:
         print(f"pyshade: error: {exc}", file=sys.stderr)
         return 2

@@ -9,6 +9,7 @@ vertices so each face keeps its own normal.
 from __future__ import annotations
 
 import hashlib
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
@@ -25,6 +26,30 @@ _Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
 MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off")
 
 
+@dataclass(frozen=True)
+class Shape:
+    """The exact surface behind a built-in mesh, so it can be re-tessellated or ray-cast.
+
+    ``kind``: "sphere" (size = (radius,)), "torus" ((major, minor)), "cube" ((edge,)),
+    "plane" ((x extent, z extent)); ``segments`` as the shape's function takes them.
+    """
+
+    kind: str
+    size: tuple[float, ...]
+    segments: tuple[int, int] | None = None
+
+    def tessellate(self, segments: tuple[int, int] | None = None) -> Mesh:
+        """This shape as a mesh, with ``segments`` (default: its own)."""
+        segments = segments or self.segments
+        if self.kind == "sphere":
+            return sphere(self.size[0], segments or (64, 32))
+        if self.kind == "torus":
+            return torus(self.size[0], self.size[1], segments or (64, 32))
+        if self.kind == "cube":
+            return cube(self.size[0])
+        return plane((self.size[0], self.size[1]), segments or (1, 1))
+
+
 class Mesh:
     """Vertex positions and normals (float32, (N, 3)) and triangles (uint32, (M, 3)).
 
@@ -32,11 +57,13 @@ class Mesh:
     digest of their contents, so equal meshes share GPU buffers.
     """
 
-    __slots__ = ("faces", "key", "name", "normals", "positions")
+    __slots__ = ("faces", "key", "name", "normals", "positions", "shape")
 
     def __init__(self, positions: npt.ArrayLike, normals: npt.ArrayLike, faces: npt.ArrayLike,
-                 name: str = "mesh") -> None:
+                 name: str = "mesh", shape: Shape | None = None) -> None:
         self.name = name
+        # The exact surface a built-in shape tessellates (None for meshes from files).
+        self.shape = shape
         self.positions: npt.NDArray[np.float32] = np.array(positions, dtype=np.float32)
         self.normals: npt.NDArray[np.float32] = np.array(normals, dtype=np.float32)
         self.faces: npt.NDArray[np.uint32] = np.array(faces, dtype=np.uint32)
@@ -90,12 +117,12 @@ def _from_trimesh(mesh: trimesh.Trimesh, name: str) -> Mesh:
                 np.asarray(mesh.faces), name)
 
 
-def _faceted(mesh: trimesh.Trimesh, name: str) -> Mesh:
+def _faceted(mesh: trimesh.Trimesh, name: str, shape: Shape | None = None) -> Mesh:
     """Give every triangle its own vertices so each keeps the exact face normal."""
     faces = np.asarray(mesh.faces)
     positions = np.asarray(mesh.vertices)[faces.reshape(-1)]
     normals = np.repeat(np.asarray(mesh.face_normals), 3, axis=0)
-    return Mesh(positions, normals, np.arange(faces.size).reshape(-1, 3), name)
+    return Mesh(positions, normals, np.arange(faces.size).reshape(-1, 3), name, shape)
 
 
 @lru_cache(maxsize=64)
@@ -112,7 +139,8 @@ def sphere(radius: float = 1.0, segments: tuple[int, int] = (64, 32)) -> Mesh:
     mesh = trimesh.creation.revolve(linestring=profile, sections=longitude)
     positions = np.asarray(mesh.vertices) @ _Z_UP_TO_Y_UP.T  # poles on the y axis
     return Mesh(positions, positions / radius, np.asarray(mesh.faces),
-                f"sphere(r={radius}, {longitude}x{latitude})")
+                f"sphere(r={radius}, {longitude}x{latitude})",
+                Shape("sphere", (radius,), (longitude, latitude)))
 
 
 @lru_cache(maxsize=64)
@@ -127,13 +155,15 @@ def torus(major_radius: float = 1.0, minor_radius: float = 0.35,
     ring[:, 2] = 0.0
     ring *= major_radius / np.linalg.norm(ring, axis=1, keepdims=True)
     return Mesh(positions @ _Z_UP_TO_Y_UP.T, (positions - ring) @ _Z_UP_TO_Y_UP.T / minor_radius,
-                np.asarray(mesh.faces), f"torus(R={major_radius}, r={minor_radius})")
+                np.asarray(mesh.faces), f"torus(R={major_radius}, r={minor_radius})",
+                Shape("torus", (major_radius, minor_radius), segments))
 
 
 @lru_cache(maxsize=64)
 def cube(size: float = 1.0) -> Mesh:
     """An axis-aligned cube of edge ``size`` centred at the origin, one normal per face."""
-    return _faceted(trimesh.creation.box(extents=[size, size, size]), f"cube({size})")
+    return _faceted(trimesh.creation.box(extents=[size, size, size]), f"cube({size})",
+                    Shape("cube", (size,)))
 
 
 @lru_cache(maxsize=64)
@@ -150,7 +180,8 @@ def plane(size: tuple[float, float] = (2.0, 2.0), segments: tuple[int, int] = (1
     c, d = index[1:, :-1].ravel(), index[1:, 1:].ravel()
     # Counter-clockwise seen from +y: (a, c, b) and (b, c, d) with z growing toward the viewer.
     faces = np.concatenate([np.stack([a, c, b], 1), np.stack([b, c, d], 1)])
-    return Mesh(positions, normals, faces, f"plane({size[0]}x{size[1]})")
+    return Mesh(positions, normals, faces, f"plane({size[0]}x{size[1]})",
+                Shape("plane", size, segments))
 
 
 def load_mesh(path: str | Path) -> Mesh:

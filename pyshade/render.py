@@ -308,7 +308,8 @@ class Renderer:
             for renderbuffer in created:
                 renderbuffer.release()
             raise RenderError(f"could not allocate a {width}x{height} render target "
-                              f"({dtype}, {samples} samples): {exc}; choose a smaller size") from None
+                              f"({dtype}, {samples} samples): {exc}; choose a smaller "
+                              "size") from None
         color = np.empty((height, width, 4), _NUMPY_DTYPES[dtype])
         planes = [np.empty((height, width, 4), np.float32) for _ in range(2 if surface else 0)]
         target = _Target(key, framebuffer, created, color, planes, resolve)

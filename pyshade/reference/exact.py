@@ -1,0 +1,183 @@
+"""The float64 reference of the exact surface: ray casting the shapes behind the meshes.
+
+For built-in shapes (sphere, torus, cube, plane; any affine transform) every sample ray
+from the eye is intersected with the exact surface in the object's own space: the
+sphere's quadratic, the cube's slabs, the plane's rectangle, and the torus by sphere
+tracing its signed distance to 1e-12 followed by Newton steps. The lighting twin shades
+the exact point with the exact normal, and ``samples`` x ``samples`` stratified rays per
+pixel are averaged (a box filter): the image an infinitely fine, anti-aliased renderer
+would give. This is what ``pyshade bench`` measures every setting's error against.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+
+from ..errors import RenderError
+from ..scene import Scene
+from . import lighting as ref
+
+Array = npt.NDArray[np.float64]
+
+
+def exact_available(scene: Scene) -> bool:
+    """Whether every object is a built-in shape (with an exact surface to ray-cast)."""
+    return all(obj.mesh.shape is not None for obj in scene.objects)
+
+
+def _rays(scene: Scene, size: tuple[int, int], samples: int) -> tuple[Array, Array]:
+    """Origins (N, 3) and unit directions (N, 3) of every sample, row 0 at the top."""
+    width, height = size
+    camera = scene.camera
+    inverse = np.linalg.inv(camera.projection_matrix(size) @ camera.view_matrix())
+    offsets = (np.arange(samples) + 0.5) / samples
+    x = (np.arange(width)[:, None] + offsets[None, :]).reshape(-1)          # W*s
+    y = (np.arange(height)[:, None] + offsets[None, :]).reshape(-1)         # H*s
+    gx, gy = np.meshgrid(x, y)  # (H*s, W*s), gy grows downward = image rows
+    ndc_x = gx / width * 2 - 1
+    ndc_y = 1 - gy / height * 2
+    far = np.stack([ndc_x, ndc_y, np.ones_like(ndc_x), np.ones_like(ndc_x)], -1) @ inverse.T
+    far = far[..., :3] / far[..., 3:]
+    origin = np.asarray(camera.eye, float)
+    direction = far.reshape(-1, 3) - origin
+    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
+    return np.broadcast_to(origin, direction.shape), direction
+
+
+def _sphere(o: Array, d: Array, radius: float) -> tuple[Array, Array]:
+    a = np.einsum("ij,ij->i", d, d)
+    b = 2 * np.einsum("ij,ij->i", o, d)
+    c = np.einsum("ij,ij->i", o, o) - radius * radius
+    disc = b * b - 4 * a * c
+    root = np.sqrt(np.maximum(disc, 0.0))
+    near = (-b - root) / (2 * a)
+    far = (-b + root) / (2 * a)
+    t = np.where(near > 0, near, far)
+    t = np.where((disc >= 0) & (t > 0), t, np.inf)
+    p = o + np.where(np.isfinite(t), t, 0.0)[:, None] * d
+    return t, p / radius
+
+
+def _plane(o: Array, d: Array, extent: tuple[float, ...]) -> tuple[Array, Array]:
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = -o[:, 1] / d[:, 1]
+    p = o + np.nan_to_num(t, nan=np.inf, posinf=np.inf, neginf=-np.inf)[:, None] * d
+    inside = (np.abs(p[:, 0]) <= extent[0] / 2) & (np.abs(p[:, 2]) <= extent[1] / 2)
+    t = np.where(inside & (t > 0) & np.isfinite(t), t, np.inf)
+    return t, np.broadcast_to([0.0, 1.0, 0.0], o.shape)
+
+
+def _cube(o: Array, d: Array, edge: float) -> tuple[Array, Array]:
+    half = edge / 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1 = (-half - o) / d
+        t2 = (half - o) / d
+    t_min = np.nanmax(np.minimum(t1, t2), axis=1)
+    t_max = np.nanmin(np.maximum(t1, t2), axis=1)
+    t = np.where(t_min > 0, t_min, t_max)
+    hit = (t_max >= t_min) & (t > 0)
+    t = np.where(hit, t, np.inf)
+    p = o + np.where(hit, t, 0.0)[:, None] * d
+    axis = np.argmax(np.abs(p) / half, axis=1)
+    normal = np.zeros_like(p)
+    normal[np.arange(len(p)), axis] = np.sign(p[np.arange(len(p)), axis])
+    return t, normal
+
+
+def _torus_distance(p: Array, major: float, minor: float) -> Array:
+    ring = np.hypot(p[:, 0], p[:, 2]) - major
+    return np.hypot(ring, p[:, 1]) - minor
+
+
+def _torus(o: Array, d: Array, major: float, minor: float) -> tuple[Array, Array]:
+    speed = np.linalg.norm(d, axis=1)  # d is not unit length in object space
+    bound_t, _ = _sphere(o, d, major + minor)
+    inside = np.linalg.norm(o, axis=1) < major + minor
+    t = np.where(inside, 0.0, bound_t)
+    active = np.isfinite(t)
+    t = np.where(active, t, 0.0)
+    hit = np.zeros(len(o), bool)
+    for _ in range(400):
+        p = o + t[:, None] * d
+        distance = _torus_distance(p, major, minor)
+        hit |= active & (distance < 1e-12 * (major + minor))
+        step = np.where(active & ~hit, distance / speed, 0.0)
+        t = t + step
+        active &= t < 1e6
+        if not (active & ~hit).any():
+            break
+    # Newton on the distance along the ray polishes the last digits.
+    for _ in range(3):
+        p = o + t[:, None] * d
+        distance = _torus_distance(p, major, minor)
+        t = np.where(hit, t - distance / speed, t)
+    p = o + t[:, None] * d
+    ring_point = p.copy()
+    ring_point[:, 1] = 0.0
+    ring_point *= major / np.maximum(np.linalg.norm(ring_point, axis=1, keepdims=True), 1e-300)
+    normal = (p - ring_point) / minor
+    return np.where(hit, t, np.inf), normal
+
+
+def render_exact(scene: Scene, size: tuple[int, int] | None = None,
+                 samples: int = 4) -> Array:
+    """The scene's exact surfaces lit by the twin, ``samples``^2 rays per pixel, (H, W, 4).
+
+    Phong-style (per point, exact normal) whatever the objects' shading models: the
+    ideal every setting is measured against. Raises RenderError for meshes from files.
+    """
+    if not exact_available(scene):
+        names = [o.name for o in scene.objects if o.mesh.shape is None]
+        raise RenderError(f"no exact surface for {', '.join(names)} (meshes from files); "
+                          "use the reference rasteriser instead")
+    width, height = size or scene.camera.size
+    scene = scene.prepared()
+    origins, directions = _rays(scene, (width, height), samples)
+    count = len(directions)
+    best_t = np.full(count, np.inf)
+    best_point = np.zeros((count, 3))
+    best_normal = np.zeros((count, 3))
+    best_object = np.full(count, -1)
+    camera = scene.camera
+    forward = -camera.view_direction()
+    for index, obj in enumerate(scene.objects):
+        shape = obj.mesh.shape
+        assert shape is not None
+        model = obj.transform.matrix()
+        inverse = np.linalg.inv(model)
+        o = origins @ inverse[:3, :3].T + inverse[:3, 3]
+        d = directions @ inverse[:3, :3].T
+        if shape.kind == "sphere":
+            t, n = _sphere(o, d, shape.size[0])
+        elif shape.kind == "torus":
+            t, n = _torus(o, d, shape.size[0], shape.size[1])
+        elif shape.kind == "cube":
+            t, n = _cube(o, d, shape.size[0])
+        else:
+            t, n = _plane(o, d, shape.size)
+        # t is a world distance (world directions are unit; the affine map keeps t).
+        depth = t * (directions @ forward)
+        t = np.where((depth >= camera.near) & (depth <= camera.far), t, np.inf)
+        closer = t < best_t
+        best_t[closer] = t[closer]
+        best_point[closer] = origins[closer] + t[closer, None] * directions[closer]
+        best_normal[closer] = n[closer] @ inverse[:3, :3]  # inverse transpose, for normals
+        best_object[closer] = index
+    colour = np.empty((count, 4))
+    colour[:] = scene.background
+    for index, obj in enumerate(scene.objects):
+        hit = best_object == index
+        if not hit.any():
+            continue
+        P, m = best_point[hit], best_normal[hit]
+        v = ref.view_vector(P, camera.eye, camera.view_direction(),
+                            infinite_viewer=scene.viewer == "infinite")
+        colour[hit, :3] = ref.illumination(
+            P, m, v, obj.material, scene.total_global_ambient(), scene.directed_lights(),
+            two_sided=scene.two_sided, specular_model=obj.material.specular_model,
+            gated_specular=scene.gated_specular, fresnel=obj.material.fresnel)
+        colour[hit, 3] = 1.0
+    image = colour.reshape(height, samples, width, samples, 4)
+    result: Array = image.mean(axis=(1, 3))
+    return result
