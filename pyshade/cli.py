@@ -33,6 +33,15 @@ def _parser() -> argparse.ArgumentParser:
     render.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None,
                         help="headless GL backend (default: PYSHADE_BACKEND, else auto: EGL "
                         "then OSMesa)")
+    render.add_argument("--outputs", default="color",
+                        help="comma-separated: color, depth, window_depth, normal, position, "
+                        "mask, alpha; files are named after -o (out.png, out.depth.png, "
+                        "out.depth.npy, out.mask.png, out.npz, ...)")
+    render.add_argument("--dtype", choices=("uint8", "float16", "float32"), default="uint8",
+                        help="render target (default uint8)")
+    render.add_argument("--color-bits", type=int, choices=(8, 16), default=8,
+                        help="colour PNG bit depth (16 needs --dtype float16/float32)")
+    render.add_argument("--samples", type=int, default=0, help="MSAA samples (0, 2, 4, 8)")
     render.add_argument("--explain", action="store_true",
                         help="print each object's shader variant: features, defines, source "
                         "size, and whether it came from the program cache")
@@ -98,19 +107,39 @@ def _render(args: argparse.Namespace) -> int:
                 print("\n".join(report.lines()))
         if args.size:
             scene = scene.with_size(args.size)
+        outputs = tuple(name.strip() for name in args.outputs.split(",") if name.strip())
         if args.max_error is not None:
             from .bench import render_within_error
 
             image, choice = render_within_error(renderer, scene, args.max_error,
                                                 metric=args.metric)
             print(choice.summary())
+        elif outputs != ("color",) or args.color_bits != 8 or len(scene.views()) > 1:
+            return _render_outputs(args, renderer, scene, outputs, started)
         else:
-            image = renderer.render(scene).color
+            image = renderer.render(scene, dtype=args.dtype, samples=args.samples).color
         how = renderer.backend
     path = save_png(image, args.output)
     height, width = image.shape[:2]
     elapsed = time.perf_counter() - started
     print(f"wrote {path} ({width}x{height}, {how}, {elapsed:.2f} s)")
+    return 0
+
+
+def _render_outputs(args: argparse.Namespace, renderer: Any, scene: Any,
+                    outputs: tuple[str, ...], started: float) -> int:
+    from .outputs import save_outputs
+
+    frames = renderer.render_views(scene, outputs=outputs, dtype=args.dtype,
+                                   samples=args.samples)
+    stem = args.output.with_suffix("")
+    for name, frame in frames.items():
+        view_stem = stem if len(frames) == 1 else stem.with_name(f"{stem.name}.{name}")
+        for path in save_outputs(frame, view_stem, color_bits=args.color_bits):
+            print(f"wrote {path}")
+    elapsed = time.perf_counter() - started
+    print(f"{len(frames)} view(s), outputs {', '.join(outputs)}, {renderer.backend}, "
+          f"{elapsed:.2f} s")
     return 0
 
 

@@ -15,7 +15,7 @@ import time
 from collections import OrderedDict
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal, cast
 
@@ -61,7 +61,23 @@ class Frame:
     position: npt.NDArray[np.float32] | None = None
     normal: npt.NDArray[np.float32] | None = None
     object_id: npt.NDArray[np.int32] | None = None
+    # The outputs asked for with ``outputs=`` (see OUTPUTS), by name.
+    outputs: dict[str, npt.NDArray[np.generic]] = field(default_factory=dict)
+    camera: str = "camera"
 
+
+# What ``render(..., outputs=...)`` can return; background values in brackets:
+OUTPUTS: dict[str, str] = {
+    "color": "the lit image, (H, W, 4) [the scene's background colour]",
+    "depth": "distance along the camera's viewing axis in scene units, (H, W) float32 [0]",
+    "window_depth": "the depth buffer's normalised window depth in [0, 1], (H, W) float32 [1]",
+    "normal": "unit world-space surface normal as modelled (the face normal for flat "
+              "shading; not flipped toward the eye), (H, W, 3) float32 [0, 0, 0]",
+    "position": "world-space position, (H, W, 3) float32 [0, 0, 0]",
+    "mask": "object id, i + 1 for scene.objects[i], (H, W) int32 [0]",
+    "alpha": "coverage in [0, 1] (fractional at edges with MSAA), (H, W) float32 [0]",
+}
+_SURFACE_OUTPUTS = {"depth", "normal", "position", "mask"}
 
 @dataclass(frozen=True)
 class VariantReport:
@@ -340,22 +356,37 @@ class Renderer:
     # ------------------------------------------------------------------ drawing
     def render(self, scene: Scene, *, size: tuple[int, int] | None = None,
                dtype: OutputType = "uint8", surface_outputs: bool = False,
-               uber: bool = False, samples: int = 0) -> Frame:
+               uber: bool = False, samples: int = 0,
+               outputs: tuple[str, ...] = ("color",)) -> Frame:
         """Render ``scene``; ``size`` (width, height) overrides the camera's size.
 
         ``dtype``: the render target, RGBA8 (``uint8``, clamped), RGBA16F or RGBA32F
         (returned as float32, unclamped). ``samples``: MSAA samples (0, 2, 4, 8), resolved
-        before readback. ``uber=True`` draws with the one program that holds every feature
-        behind uniforms instead of the scene's specialised variants (same pixels).
+        before readback. ``outputs``: any of OUTPUTS, written by the same pass into
+        several render targets and returned in ``Frame.outputs``. ``uber=True`` draws
+        with the one program that holds every feature behind uniforms (same pixels).
         """
         size, scene = self._check(scene, size, dtype, samples, uber)
-        if surface_outputs and samples:
-            raise RenderError("surface outputs are per-sample values and cannot be resolved; "
-                              "render them with samples=0")
+        wanted = _check_outputs(outputs, samples, scene)
+        surface = surface_outputs or bool(wanted & _SURFACE_OUTPUTS)
+        if surface and samples:
+            raise RenderError("depth, normal, position and mask are per-sample values that "
+                              "cannot be resolved; render them with samples=0")
         with self.current():
-            target = self._target(size, dtype, surface_outputs, samples)
-            self._draw(scene, size, target, surface_outputs, uber)
-            return self._read(target, surface_outputs)
+            target = self._target(size, dtype, surface, samples)
+            self._draw(scene, size, target, surface, uber)
+            frame = self._read(target, surface)
+            window_depth = None
+            if "window_depth" in wanted:
+                raw = target.framebuffer.read(components=1, attachment=-1, dtype="f4")
+                window_depth = np.flipud(np.frombuffer(raw, np.float32).reshape(
+                    size[1], size[0])).copy()
+        return _with_outputs(frame, scene, wanted, window_depth)
+
+    def render_views(self, scene: Scene, **kwargs: object) -> dict[str, Frame]:
+        """Render ``scene`` from each of its cameras (``scene.views()``), by camera name."""
+        return {camera.name: self.render(scene.seen_by(camera), **kwargs)  # type: ignore[arg-type]
+                for camera in scene.views()}
 
     def draw(self, scene: Scene, *, size: tuple[int, int] | None = None,
              dtype: OutputType = "uint8", uber: bool = False, samples: int = 0) -> None:
@@ -532,6 +563,57 @@ def _set_material(program: moderngl.Program, material: Material) -> None:
     _set(program, "u_material.specular", tuple(material.specular))
     _set(program, "u_material.emission", tuple(material.emission))
     _set(program, "u_material.shininess", float(material.shininess))
+
+
+def _check_outputs(outputs: tuple[str, ...], samples: int, scene: Scene) -> set[str]:
+    if isinstance(outputs, str):
+        outputs = (outputs,)
+    unknown = [name for name in outputs if name not in OUTPUTS]
+    if unknown:
+        raise RenderError(f"unknown output {unknown[0]!r}; outputs are "
+                          + ", ".join(OUTPUTS))
+    wanted = set(outputs)
+    if "window_depth" in wanted and samples:
+        raise RenderError("window_depth reads the depth buffer, which MSAA keeps per sample; "
+                          "render it with samples=0")
+    if "alpha" in wanted and scene.background[3] >= 1.0:
+        raise RenderError("alpha coverage is read from the colour's alpha, which an opaque "
+                          "background (alpha 1) hides; set render.background's alpha below 1")
+    return wanted
+
+
+def _with_outputs(frame: Frame, scene: Scene, wanted: set[str],
+                  window_depth: npt.NDArray[np.float32] | None) -> Frame:
+    """Frame.outputs from the read-back planes: everything in float32, background defined."""
+    outputs: dict[str, npt.NDArray[np.generic]] = {}
+    if "color" in wanted:
+        outputs["color"] = frame.color
+    covered = frame.object_id > 0 if frame.object_id is not None else None
+    if "mask" in wanted and frame.object_id is not None:
+        outputs["mask"] = frame.object_id
+    if "position" in wanted and frame.position is not None and covered is not None:
+        outputs["position"] = np.where(covered[..., None], frame.position, 0.0).astype(
+            np.float32)
+    if "normal" in wanted and frame.normal is not None and covered is not None:
+        n = frame.normal.astype(np.float64)
+        length = np.linalg.norm(n, axis=-1, keepdims=True)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            unit = np.where(covered[..., None] & (length > 0), n / length, 0.0)
+        outputs["normal"] = unit.astype(np.float32)
+    if "depth" in wanted and frame.position is not None and covered is not None:
+        camera = scene.camera
+        along = (frame.position.astype(np.float64) - camera.eye) @ camera.forward()
+        outputs["depth"] = np.where(covered, along, 0.0).astype(np.float32)
+    if window_depth is not None:
+        outputs["window_depth"] = window_depth
+    if "alpha" in wanted:
+        alpha = frame.color[..., 3].astype(np.float64)
+        if frame.color.dtype == np.uint8:
+            alpha /= 255.0
+        background = scene.background[3]
+        outputs["alpha"] = np.clip((alpha - background) / (1.0 - background), 0.0, 1.0).astype(
+            np.float32)
+    return replace(frame, outputs=outputs, camera=scene.camera.name)
 
 
 def _check_uber(scene: Scene) -> None:

@@ -41,9 +41,40 @@ Lighting = Literal["pyshade", "gl21"]
 MAX_IMAGE_SIDE = 16384
 
 
+Projection = Literal["perspective", "orthographic"]
+PROJECTIONS: tuple[str, ...] = ("perspective", "orthographic")
+
+
+@dataclass(frozen=True)
+class Intrinsics:
+    """Pinhole intrinsics in OpenCV's convention: pixel (u, v), u right, v down, the centre
+    of the top-left pixel at (0, 0); a camera-space point (X, Y, Z), Y down, Z forward,
+    lands at u = fx X / Z + cx, v = fy Y / Z + cy."""
+
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+
+    def matrix(self) -> Matrix:
+        """K = [[fx, 0, cx], [0, fy, cy], [0, 0, 1]]."""
+        return np.array([[self.fx, 0.0, self.cx], [0.0, self.fy, self.cy], [0.0, 0.0, 1.0]])
+
+    def scaled(self, from_size: tuple[int, int], to_size: tuple[int, int]) -> Intrinsics:
+        """The same camera at another image size (pixel centres map to pixel centres)."""
+        sx, sy = to_size[0] / from_size[0], to_size[1] / from_size[1]
+        return Intrinsics(self.fx * sx, self.fy * sy, (self.cx + 0.5) * sx - 0.5,
+                          (self.cy + 0.5) * sy - 0.5)
+
+
 @dataclass(frozen=True)
 class Camera:
-    """A perspective camera looking from ``eye`` at ``target``; ``fov_y`` in degrees."""
+    """A camera looking from ``eye`` at ``target``, ``up`` toward the image's top.
+
+    Perspective by vertical field of view ``fov_y`` (degrees), or by pinhole
+    ``intrinsics`` (OpenCV convention; they replace ``fov_y``), or orthographic with
+    ``ortho_height`` world units from the image's bottom to its top.
+    """
 
     eye: Vec3 = (0.0, 0.0, 3.0)
     target: Vec3 = (0.0, 0.0, 0.0)
@@ -52,6 +83,10 @@ class Camera:
     near: float = 0.1
     far: float = 100.0
     size: tuple[int, int] = (256, 256)  # width, height in pixels
+    projection: Projection = "perspective"
+    ortho_height: float = 2.0
+    intrinsics: Intrinsics | None = None
+    name: str = "camera"
 
     def view_matrix(self) -> Matrix:
         """World to eye space, for column vectors (pyrr's row-vector matrix, transposed)."""
@@ -61,11 +96,27 @@ class Camera:
         return np.asarray(look, dtype=np.float64).T.copy()
 
     def projection_matrix(self, size: tuple[int, int] | None = None) -> Matrix:
-        """Eye to clip space (OpenGL's perspective), for column vectors."""
+        """Eye to clip space, for column vectors: OpenGL's perspective or orthographic
+        matrix, or the off-centre frustum of the intrinsics (the y flip from OpenCV's
+        y-down image to GL's y-up window happens here, once)."""
         width, height = size or self.size
+        near, far = self.near, self.far
+        if self.projection == "orthographic":
+            top = self.ortho_height / 2
+            right = top * width / height
+            projection = pyrr.matrix44.create_orthogonal_projection(
+                -right, right, -top, top, near, far)
+            return np.asarray(projection, dtype=np.float64).T.copy()
+        if self.intrinsics is not None:
+            k = self.intrinsics.scaled(self.size, (width, height))
+            return np.array([
+                [2 * k.fx / width, 0.0, 1 - 2 * (k.cx + 0.5) / width, 0.0],
+                [0.0, 2 * k.fy / height, 2 * (k.cy + 0.5) / height - 1, 0.0],
+                [0.0, 0.0, (far + near) / (near - far), 2 * far * near / (near - far)],
+                [0.0, 0.0, -1.0, 0.0],
+            ])
         projection = pyrr.matrix44.create_perspective_projection(
-            self.fov_y, width / height, self.near, self.far
-        )
+            self.fov_y, width / height, near, far)
         return np.asarray(projection, dtype=np.float64).T.copy()
 
     def view_direction(self) -> npt.NDArray[np.float64]:
@@ -73,6 +124,39 @@ class Camera:
         d = np.subtract(self.eye, self.target, dtype=np.float64)
         unit: npt.NDArray[np.float64] = d / np.linalg.norm(d)
         return unit
+
+    def forward(self) -> npt.NDArray[np.float64]:
+        """The unit viewing direction (eye toward target): depth is measured along it."""
+        return -self.view_direction()
+
+    def intrinsics_matrix(self, size: tuple[int, int] | None = None) -> Matrix:
+        """OpenCV's K for this perspective camera (from ``fov_y`` or its intrinsics)."""
+        width, height = size or self.size
+        if self.projection != "perspective":
+            raise ValueError("an orthographic camera has no pinhole intrinsics")
+        if self.intrinsics is not None:
+            return self.intrinsics.scaled(self.size, (width, height)).matrix()
+        f = height / (2 * math.tan(math.radians(self.fov_y) / 2))
+        return Intrinsics(f, f, (width - 1) / 2, (height - 1) / 2).matrix()
+
+    def opencv_extrinsics(self) -> tuple[Matrix, npt.NDArray[np.float64]]:
+        """(R, t) with X_camera = R X_world + t, OpenCV's axes (x right, y down, z forward)."""
+        view = self.view_matrix()  # GL eye axes: x right, y up, z backward
+        flip = np.diag([1.0, -1.0, -1.0])
+        return flip @ view[:3, :3], flip @ view[:3, 3]
+
+    @classmethod
+    def from_opencv(cls, K: npt.ArrayLike, R: npt.ArrayLike, t: npt.ArrayLike,
+                    size: tuple[int, int], near: float = 0.1, far: float = 100.0,
+                    name: str = "camera") -> Camera:
+        """A camera from OpenCV's K (3 x 3), R (3 x 3) and t (3,): X_cam = R X_world + t."""
+        K, R, t = np.asarray(K, float), np.asarray(R, float), np.asarray(t, float).reshape(3)
+        eye = -R.T @ t
+        forward = R.T @ np.array([0.0, 0.0, 1.0])
+        up = -(R.T @ np.array([0.0, 1.0, 0.0]))
+        intrinsics = Intrinsics(float(K[0, 0]), float(K[1, 1]), float(K[0, 2]), float(K[1, 2]))
+        return cls(eye=tuple(eye), target=tuple(eye + forward), up=tuple(up),  # type: ignore[arg-type]
+                   near=near, far=far, size=size, intrinsics=intrinsics, name=name)
 
 
 @dataclass(frozen=True)
@@ -178,6 +262,15 @@ class Scene:
     lighting: Lighting = "pyshade"
     separate_specular: bool = False
     source: str = "<scene>"
+    cameras: tuple[Camera, ...] = ()  # more views of the scene, besides ``camera``
+
+    def views(self) -> tuple[Camera, ...]:
+        """Every camera of the scene, ``camera`` first."""
+        return (self.camera, *self.cameras)
+
+    def seen_by(self, camera: Camera) -> Scene:
+        """The scene drawn from ``camera``."""
+        return replace(self, camera=camera, cameras=())
 
     def prepared(self) -> Scene:
         """The scene as the renderers draw it: in achromatic mode every colour becomes
@@ -373,8 +466,22 @@ def _not_degenerate(source: str, key: str, vector: tuple[float, ...]) -> None:
         raise SceneError(source, key, "must not be the zero vector (it has no direction)")
 
 
-def _camera(source: str, data: Any) -> Camera:
-    table = _Table(source, "camera", data)
+def _intrinsics(source: str, key: str, value: Any) -> Intrinsics:
+    if isinstance(value, Mapping):
+        table = _Table(source, key, value)
+        numbers = [table.get(name, _number, None) for name in ("fx", "fy", "cx", "cy")]
+        table.finish()
+        if any(n is None for n in numbers):
+            raise SceneError(source, key, "needs fx, fy, cx and cy")
+    else:
+        numbers = list(_vector(4)(source, key, value))
+    fx, fy, cx, cy = (float(n) for n in numbers)  # type: ignore[arg-type]
+    return Intrinsics(fx, fy, cx, cy)
+
+
+def _camera(source: str, data: Any, prefix: str = "camera",
+            name: str = "camera") -> Camera:
+    table = _Table(source, prefix, data)
     d = Camera()
     camera = Camera(
         eye=table.get("eye", _vec3, d.eye),
@@ -384,21 +491,60 @@ def _camera(source: str, data: Any) -> Camera:
         near=table.get("near", _ranged(0, MAX_COORDINATE, low_open=True), d.near),
         far=table.get("far", _ranged(0, MAX_COORDINATE, low_open=True), d.far),
         size=table.get("size", parse_size, d.size),
+        projection=table.get("projection", _choice(PROJECTIONS), d.projection),
+        ortho_height=table.get("ortho_height", _ranged(0, MAX_COORDINATE, low_open=True),
+                               d.ortho_height),
+        intrinsics=table.get("intrinsics", _intrinsics, None),
+        name=table.get("name", _string, name),
     )
     table.finish()
+    if camera.intrinsics is not None:
+        k, (width, height) = camera.intrinsics, camera.size
+        where = table.key("intrinsics")
+        if camera.projection == "orthographic":
+            raise SceneError(source, where, "an orthographic camera has no pinhole intrinsics")
+        if table.has("fov_y"):
+            raise SceneError(source, table.key("fov_y"), "conflicts with intrinsics (they fix "
+                             "the field of view); give one of them")
+        if not (k.fx > 0 and k.fy > 0):
+            raise SceneError(source, where, f"fx and fy must be positive, got {k.fx}, {k.fy}")
+        if not (-0.5 <= k.cx <= width - 0.5 and -0.5 <= k.cy <= height - 0.5):
+            raise SceneError(source, where, f"principal point ({k.cx}, {k.cy}) lies outside "
+                             f"the {width}x{height} image; intrinsics and size disagree",
+                             f"cx in [-0.5, {width - 0.5}], cy in [-0.5, {height - 0.5}]")
     if camera.far <= camera.near:
-        raise SceneError(source, "camera.far", f"must be greater than camera.near "
+        raise SceneError(source, f"{prefix}.far", f"must be greater than {prefix}.near "
                          f"({camera.near}), got {camera.far}")
     view = np.subtract(camera.target, camera.eye)
     if not np.any(view):
-        raise SceneError(source, "camera.target", "equals camera.eye; the camera has no "
+        raise SceneError(source, f"{prefix}.target", f"equals {prefix}.eye; the camera has no "
                          "view direction")
-    _not_degenerate(source, "camera.up", camera.up)
+    _not_degenerate(source, f"{prefix}.up", camera.up)
     if np.linalg.norm(np.cross(view, camera.up)) <= 1e-9 * np.linalg.norm(view) * np.linalg.norm(
             camera.up):
-        raise SceneError(source, "camera.up", "is parallel to the view direction; pick an up "
-                         "vector that is not")
+        raise SceneError(source, f"{prefix}.up", "is parallel to the view direction; pick an "
+                         "up vector that is not")
     return camera
+
+
+def _cameras(source: str, top: _Table) -> tuple[Camera, tuple[Camera, ...]]:
+    """[camera], or [[cameras]] (several views of one scene, the first the main one)."""
+    if top.has("camera") and top.has("cameras"):
+        raise SceneError(source, "cameras", "give either [camera] or [[cameras]], not both")
+    if not top.has("cameras"):
+        return _camera(source, top.data.get("camera", {})), ()
+    nothing: list[Any] = []
+    listed = top.get("cameras", _array_of_tables, nothing)
+    if not listed:
+        raise SceneError(source, "cameras", "is empty; add a [[cameras]] table")
+    cameras = [_camera(source, item, f"cameras[{i}]", f"camera{i}")
+               for i, item in enumerate(listed)]
+    names = [c.name for c in cameras]
+    for i, name in enumerate(names):
+        if names.index(name) != i:
+            raise SceneError(source, f"cameras[{i}].name", f"{name!r} is used twice; camera "
+                             "names must be unique (they name the output files)")
+    return cameras[0], tuple(cameras[1:])
 
 
 def _light(source: str, index: int, data: Any) -> Light:
@@ -608,7 +754,7 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
     """Build and validate a :class:`Scene` from the TOML structure (a dict)."""
     top = _Table(source, "", data)
     base = Path(base_dir)
-    camera = _camera(source, top.data.get("camera", {}))
+    camera, more_cameras = _cameras(source, top)
     no_tables: list[Any] = []
     settings = _Table(source, "render", top.data.get("render", {}))
     lighting: Lighting = settings.get("lighting", _choice(LIGHTING_MODES), "pyshade")
@@ -624,6 +770,7 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
         raise SceneError(source, "objects", "the scene has no objects; add an [[objects]] table")
     scene = Scene(
         camera=camera,
+        cameras=more_cameras,
         lights=lights,
         objects=objects,
         # GL_LIGHT_MODEL_AMBIENT and GL_LIGHT_MODEL_LOCAL_VIEWER default to (0.2, 0.2,
@@ -645,7 +792,7 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
     elif scene.separate_specular:
         raise SceneError(source, "render.separate_specular", "applies to lighting = \"gl21\" "
                          "(GL_SEPARATE_SPECULAR_COLOR) only")
-    top.finish(allowed_extra=("camera", "render"))
+    top.finish(allowed_extra=("camera", "cameras", "render"))
     return scene
 
 

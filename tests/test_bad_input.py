@@ -45,7 +45,7 @@ def test_binary_scene_file(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("data", "key", "fragment"), [
     ({"camera": {"eyes": [0, 0, 1]}}, "camera.eyes", "did you mean 'eye'"),
-    ({"cameras": {}}, "cameras", "unknown key"),
+    ({"lamps": []}, "lamps", "unknown key"),
     ({"objects": [{**GOOD_OBJECT, "materal": {}}]}, "objects[0].materal", "did you mean"),
     ({"objects": [{**GOOD_OBJECT, "material": {"shinyness": 3}}]},
      "objects[0].material.shinyness", "did you mean 'shininess'"),

@@ -27,7 +27,9 @@ def exact_available(scene: Scene) -> bool:
 
 
 def _rays(scene: Scene, size: tuple[int, int], samples: int) -> tuple[Array, Array]:
-    """Origins (N, 3) and unit directions (N, 3) of every sample, row 0 at the top."""
+    """Origins (N, 3) on the near plane and unit directions (N, 3) of every sample, row 0
+    at the top: through the inverse view-projection, so perspective, intrinsics and
+    orthographic cameras are all handled by their own matrices."""
     width, height = size
     camera = scene.camera
     inverse = np.linalg.inv(camera.projection_matrix(size) @ camera.view_matrix())
@@ -37,12 +39,16 @@ def _rays(scene: Scene, size: tuple[int, int], samples: int) -> tuple[Array, Arr
     gx, gy = np.meshgrid(x, y)  # (H*s, W*s), gy grows downward = image rows
     ndc_x = gx / width * 2 - 1
     ndc_y = 1 - gy / height * 2
-    far = np.stack([ndc_x, ndc_y, np.ones_like(ndc_x), np.ones_like(ndc_x)], -1) @ inverse.T
-    far = far[..., :3] / far[..., 3:]
-    origin = np.asarray(camera.eye, float)
-    direction = far.reshape(-1, 3) - origin
+
+    def unproject(z: float) -> Array:
+        clip = np.stack([ndc_x, ndc_y, np.full_like(ndc_x, z), np.ones_like(ndc_x)], -1)
+        world = clip @ inverse.T
+        return (world[..., :3] / world[..., 3:]).reshape(-1, 3)
+
+    origin, far = unproject(-1.0), unproject(1.0)
+    direction = far - origin
     direction /= np.linalg.norm(direction, axis=1, keepdims=True)
-    return np.broadcast_to(origin, direction.shape), direction
+    return origin, direction
 
 
 def _sphere(o: Array, d: Array, radius: float) -> tuple[Array, Array]:
@@ -120,20 +126,14 @@ def _torus(o: Array, d: Array, major: float, minor: float) -> tuple[Array, Array
     return np.where(hit, t, np.inf), normal
 
 
-def render_exact(scene: Scene, size: tuple[int, int] | None = None,
-                 samples: int = 4) -> Array:
-    """The scene's exact surfaces lit by the twin, ``samples``^2 rays per pixel, (H, W, 4).
-
-    Phong-style (per point, exact normal) whatever the objects' shading models: the
-    ideal every setting is measured against. Raises RenderError for meshes from files.
-    """
+def _cast(scene: Scene, size: tuple[int, int],
+          samples: int) -> tuple[Array, Array, Array, npt.NDArray[np.int64]]:
+    """Nearest exact hits of every sample ray: (point, normal, view depth, object index)."""
     if not exact_available(scene):
         names = [o.name for o in scene.objects if o.mesh.shape is None]
         raise RenderError(f"no exact surface for {', '.join(names)} (meshes from files); "
                           "use the reference rasteriser instead")
-    width, height = size or scene.camera.size
-    scene = scene.prepared()
-    origins, directions = _rays(scene, (width, height), samples)
+    origins, directions = _rays(scene, size, samples)
     count = len(directions)
     best_t = np.full(count, np.inf)
     best_point = np.zeros((count, 3))
@@ -157,14 +157,38 @@ def render_exact(scene: Scene, size: tuple[int, int] | None = None,
         else:
             t, n = _plane(o, d, shape.size)
         # t is a world distance (world directions are unit; the affine map keeps t).
-        depth = t * (directions @ forward)
+        # Rays start on the near plane: depth = the origin's depth + the distance's share.
+        depth = (origins - np.asarray(camera.eye)) @ forward + t * (directions @ forward)
         t = np.where((depth >= camera.near) & (depth <= camera.far), t, np.inf)
         closer = t < best_t
         best_t[closer] = t[closer]
         best_point[closer] = origins[closer] + t[closer, None] * directions[closer]
         best_normal[closer] = n[closer] @ inverse[:3, :3]  # inverse transpose, for normals
         best_object[closer] = index
-    colour = np.empty((count, 4))
+    view_depth = np.where(best_object >= 0, (best_point - camera.eye) @ forward, 0.0)
+    return best_point, best_normal, view_depth, best_object
+
+
+def exact_depth(scene: Scene, size: tuple[int, int] | None = None) -> Array:
+    """Analytic distance along the viewing axis at each pixel centre, 0 where no surface."""
+    width, height = size or scene.camera.size
+    _, _, depth, _ = _cast(scene, (width, height), 1)
+    result: Array = depth.reshape(height, width)
+    return result
+
+
+def render_exact(scene: Scene, size: tuple[int, int] | None = None,
+                 samples: int = 4) -> Array:
+    """The scene's exact surfaces lit by the twin, ``samples``^2 rays per pixel, (H, W, 4).
+
+    Phong-style (per point, exact normal) whatever the objects' shading models: the
+    ideal every setting is measured against. Raises RenderError for meshes from files.
+    """
+    width, height = size or scene.camera.size
+    scene = scene.prepared()
+    best_point, best_normal, _, best_object = _cast(scene, (width, height), samples)
+    camera = scene.camera
+    colour = np.empty((len(best_object), 4))
     colour[:] = scene.background
     for index, obj in enumerate(scene.objects):
         hit = best_object == index

@@ -40,6 +40,9 @@ class ReferenceFrame:
     depth: Array                       # window depth, 1.0 for the background
     object_id: npt.NDArray[np.int32]   # 0 background, i + 1 for scene.objects[i]
     primitive_id: npt.NDArray[np.int32]  # source triangle, -1 for the background
+    position: Array                    # (H, W, 3) world position, 0 for the background
+    normal: Array                      # (H, W, 3) unit normal as modelled, 0 background
+    view_depth: Array                  # distance along the viewing axis, 0 background
 
 
 @dataclass(frozen=True)
@@ -83,6 +86,8 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
     depth = np.ones((height, width))
     object_id = np.zeros((height, width), np.int32)
     primitive_id = np.full((height, width), -1, np.int32)
+    position = np.zeros((height, width, 3))
+    normal = np.zeros((height, width, 3))
 
     for index, obj in enumerate(scene.objects):
         world = _world(obj)
@@ -113,8 +118,22 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
         depth[drawn] = coverage.depth[drawn]
         object_id[drawn] = index + 1
         primitive_id[drawn] = source
-    return ReferenceFrame(np.flipud(color).copy(), np.flipud(depth).copy(),
-                          np.flipud(object_id).copy(), np.flipud(primitive_id).copy())
+        position[drawn] = _interpolate(world.positions, corners, weights)
+        if obj.shading == "flat":
+            p = world.positions[world.faces[source]]
+            m = ref.face_normal(p[:, 0], p[:, 1], p[:, 2], world.winding_sign)
+        else:
+            m = _interpolate(world.normals, corners, weights)
+        normal[drawn] = ref.safe_normalize(m)
+    covered = object_id > 0
+    view_depth = np.where(covered, (position - camera.eye) @ camera.forward(), 0.0)
+
+    def top_down(a: npt.NDArray[np.generic]) -> npt.NDArray[np.generic]:
+        return np.flipud(a).copy()
+
+    return ReferenceFrame(top_down(color), top_down(depth), top_down(object_id),  # type: ignore[arg-type]
+                          top_down(primitive_id), top_down(position),  # type: ignore[arg-type]
+                          top_down(normal), top_down(view_depth))  # type: ignore[arg-type]
 
 
 def _interpolate(values: Array, corners: npt.NDArray[np.int64], weights: Array) -> Array:
