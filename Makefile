@@ -20,7 +20,7 @@ demo: $(STAMP) system-deps
 	$(BIN)/pyshade render scenes/showcase.toml -o out/showcase.png
 
 lint: $(STAMP)
-	$(BIN)/ruff check pyshade tests benchmarks
+	$(BIN)/ruff check pyshade tests benchmarks examples
 	$(BIN)/mypy
 
 test: lint system-deps

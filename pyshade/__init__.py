@@ -8,6 +8,7 @@
 
 from .bench import choose_setting, render_within_error
 from .context import available_backends, get_context
+from .embedding import shader_source
 from .errors import (
     BackendError,
     MeshError,
@@ -28,12 +29,14 @@ from .scene import (
     load_scene,
     scene_from_dict,
 )
+from .trimesh_scene import scene_from_trimesh
 
 __all__ = [
     "BackendError", "Camera", "Frame", "Light", "Material", "Mesh", "MeshError",
     "PyshadeError", "RenderError", "Renderer", "Scene", "SceneError", "SceneObject",
     "ShaderCompileError", "Transform", "available_backends", "choose_setting", "get_context",
     "get_renderer", "load_mesh", "load_scene", "render", "render_frame",
-    "render_within_error", "save_png", "scene_from_dict",
+    "render_within_error", "save_png", "scene_from_dict", "scene_from_trimesh",
+    "shader_source",
 ]
 __version__ = "0.1.0"

@@ -106,6 +106,19 @@ def osmesa_loader() -> OSMesaLoader:
     return _osmesa_loader
 
 
+def gl_function_address(backend: Backend, name: str) -> int:
+    """The address of GL function ``name`` for ``backend``'s context (for calls moderngl
+    does not wrap, such as glGetActiveUniformsiv); 0 if the driver has none."""
+    if backend == "osmesa":
+        return osmesa_loader().load_opengl_function(name)
+    import ctypes
+
+    egl = ctypes.CDLL("libEGL.so.1")
+    egl.eglGetProcAddress.restype = ctypes.c_void_p
+    egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+    return int(egl.eglGetProcAddress(name.encode("ascii")) or 0)
+
+
 def release_contexts() -> None:
     """Release every context this process created (they are re-created on next use)."""
     for ctx in _contexts.values():

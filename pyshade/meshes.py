@@ -112,9 +112,29 @@ def validate_arrays(
                         f"mesh has {positions.shape[0]} vertices")
 
 
-def _from_trimesh(mesh: trimesh.Trimesh, name: str) -> Mesh:
-    return Mesh(np.asarray(mesh.vertices), np.asarray(mesh.vertex_normals),
-                np.asarray(mesh.faces), name)
+def vertex_normals(mesh: trimesh.Trimesh) -> npt.NDArray[np.float64]:
+    """The normals stored with the mesh (an OBJ's vn, a PLY's nx ny nz), else area-weighted
+    face normals summed per vertex. Computed here rather than by trimesh, whose fast path
+    needs SciPy (not a pyshade dependency)."""
+    stored = mesh._cache.cache.get("vertex_normals")  # set by loaders that read normals
+    if stored is not None and len(stored) == len(mesh.vertices):
+        return np.asarray(stored, np.float64)
+    vertices = np.asarray(mesh.vertices, np.float64)
+    faces = np.asarray(mesh.faces)
+    p = vertices[faces]
+    weighted = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])  # |cross| = 2 x area
+    normals = np.zeros_like(vertices)
+    for corner in range(3):
+        np.add.at(normals, faces[:, corner], weighted)
+    length = np.linalg.norm(normals, axis=1, keepdims=True)
+    unit: npt.NDArray[np.float64] = np.divide(normals, length, out=np.zeros_like(normals),
+                                              where=length > 0)
+    return unit
+
+
+def from_trimesh(mesh: trimesh.Trimesh, name: str) -> Mesh:
+    """A pyshade mesh of a trimesh mesh (its normals as :func:`vertex_normals` finds them)."""
+    return Mesh(np.asarray(mesh.vertices), vertex_normals(mesh), np.asarray(mesh.faces), name)
 
 
 def _faceted(mesh: trimesh.Trimesh, name: str, shape: Shape | None = None) -> Mesh:
@@ -204,4 +224,4 @@ def load_mesh(path: str | Path) -> Mesh:
             f"mesh file {str(path)!r}: {bad.size} vertex position(s) are NaN or infinite "
             f"(first at vertex {int(bad[0])}); repair the file before rendering"
         )
-    return _from_trimesh(loaded, path.name)
+    return from_trimesh(loaded, path.name)

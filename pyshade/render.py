@@ -24,12 +24,12 @@ import numpy as np
 import numpy.typing as npt
 from PIL import Image
 
+from .blocks import BINDINGS, pack_frame, pack_lights, pack_material
 from .context import get_context, resolve_backend
 from .errors import RenderError
 from .meshes import Mesh
-from .scene import MAX_IMAGE_SIDE, Light, Material, Scene, SceneObject, load_scene
+from .scene import MAX_IMAGE_SIDE, Scene, SceneObject, load_scene
 from .shaders import (
-    LIGHT_TYPE_IDS,
     SHADING_IDS,
     UBER_MAX_LIGHTS,
     ShaderFeatures,
@@ -42,8 +42,6 @@ OUTPUT_TYPES: tuple[str, ...] = ("uint8", "float16", "float32")
 _GL_DTYPES = {"uint8": "f1", "float16": "f2", "float32": "f4"}
 _NUMPY_DTYPES = {"uint8": np.uint8, "float16": np.float16, "float32": np.float32}
 MSAA_SAMPLES: tuple[int, ...] = (0, 2, 4, 8)
-# A scene lit only by ambient light still compiles a one-light variant: this light adds 0.
-_DARK_LIGHT = Light(type="directional", diffuse=(0, 0, 0), specular=(0, 0, 0))
 
 
 @dataclass(frozen=True)
@@ -189,6 +187,7 @@ class Renderer:
         self._meshes: OrderedDict[str, _GpuMesh] = OrderedDict()
         self._targets: OrderedDict[_TargetKey, _Target] = OrderedDict()
         self._compile_seconds: dict[ShaderFeatures, float] = {}
+        self._blocks: dict[str, moderngl.Buffer] = {}
         self._depth = 0
         with self.current():
             self._max_side = min(
@@ -226,6 +225,10 @@ class Renderer:
             started = time.perf_counter()
             with self.current():
                 program = compile_program(self.ctx, variant_sources(features))
+                for name, binding in BINDINGS.items():
+                    block = program.get(name, None)
+                    if isinstance(block, moderngl.UniformBlock):
+                        block.binding = binding
             self._compile_seconds[features] = time.perf_counter() - started
             self._programs[features] = program
         return program
@@ -337,8 +340,9 @@ class Renderer:
     def live_objects(self) -> int:
         """The number of GL objects this renderer holds (programs, buffers, targets)."""
         meshes = sum(2 + len(gpu.vertex_arrays) for gpu in self._meshes.values())
-        targets = sum(1 + len(t.attachments) for t in self._targets.values())
-        return len(self._programs) + meshes + targets
+        targets = sum(1 + len(t.attachments) + (t.resolve is not None)
+                      for t in self._targets.values())
+        return len(self._programs) + meshes + targets + len(self._blocks)
 
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""
@@ -349,6 +353,9 @@ class Renderer:
                 target.release()
             for program in self._programs.values():
                 program.release()
+            for buffer in self._blocks.values():
+                buffer.release()
+        self._blocks.clear()
         self._meshes.clear()
         self._targets.clear()
         self._programs.clear()
@@ -445,8 +452,12 @@ class Renderer:
         ctx.depth_func = "<"
         camera = scene.camera
         view_projection = camera.projection_matrix(size) @ camera.view_matrix()
-        lights = scene.directed_lights() or (_DARK_LIGHT,)
-        global_ambient = scene.total_global_ambient()
+        # Uniform buffers: the lights and the frame once per frame, the material per object.
+        lights = scene.directed_lights()
+        slots = max(len(lights), 1, UBER_MAX_LIGHTS if uber else 1)
+        self._write_block("PyshadeLights", pack_lights(lights, slots))
+        self._write_block("PyshadeFrame", pack_frame(camera.eye, camera.view_direction(),
+                                                     scene.total_global_ambient()))
         attachments = 3 if surface else 1
         for index, obj in enumerate(scene.objects):
             features = features_for(scene, obj, surface)
@@ -462,19 +473,25 @@ class Renderer:
             _set(program, "u_view_projection", _matrix_bytes(view_projection))
             _set(program, "u_model", _matrix_bytes(model))
             _set(program, "u_normal_matrix", _matrix_bytes(normal_matrix))
-            _set(program, "u_eye", tuple(camera.eye))
-            _set(program, "u_view_direction", tuple(camera.view_direction()))
-            _set(program, "u_global_ambient", tuple(global_ambient))
             _set(program, "u_alpha", 1.0)
             _set(program, "u_object_id", index)
-            _set_material(program, obj.material)
-            for j, light in enumerate(lights):
-                _set_light(program, j, light)
+            self._write_block("PyshadeMaterial", pack_material(obj.material))
             vao = self._vertex_array(self._mesh(obj.mesh), program)
             if obj.shading == "wireframe":
                 self._draw_wireframe(vao, fbo, attachments)
             else:
                 vao.render(moderngl.TRIANGLES)
+
+    def _write_block(self, name: str, data: bytes) -> None:
+        """Fill uniform buffer ``name`` (grown when needed) and bind it to its binding."""
+        buffer = self._blocks.get(name)
+        if buffer is None or buffer.size < len(data):
+            if buffer is not None:
+                buffer.release()
+            buffer = self.ctx.buffer(reserve=max(len(data), 256), dynamic=True)
+            self._blocks[name] = buffer
+        buffer.write(data)
+        buffer.bind_to_uniform_block(BINDINGS[name])
 
     def _draw_wireframe(self, vao: moderngl.VertexArray, fbo: moderngl.Framebuffer,
                         attachments: int) -> None:
@@ -557,14 +574,6 @@ def _set(program: moderngl.Program, name: str, value: object) -> None:
         member.value = value
 
 
-def _set_material(program: moderngl.Program, material: Material) -> None:
-    _set(program, "u_material.ambient", tuple(material.rho_a))
-    _set(program, "u_material.diffuse", tuple(material.diffuse))
-    _set(program, "u_material.specular", tuple(material.specular))
-    _set(program, "u_material.emission", tuple(material.emission))
-    _set(program, "u_material.shininess", float(material.shininess))
-
-
 def _check_outputs(outputs: tuple[str, ...], samples: int, scene: Scene) -> set[str]:
     if isinstance(outputs, str):
         outputs = (outputs,)
@@ -639,19 +648,6 @@ def _set_switches(program: moderngl.Program, features: ShaderFeatures, lights: i
     _set(program, "u_infinite_viewer", features.infinite_viewer)
 
 
-def _set_light(program: moderngl.Program, index: int, light: Light) -> None:
-    prefix = f"u_lights[{index}]."
-    _set(program, prefix + "type", LIGHT_TYPE_IDS[light.type])
-    _set(program, prefix + "position", tuple(light.position))
-    _set(program, prefix + "direction", tuple(light.direction))
-    _set(program, prefix + "ambient", tuple(light.ambient))
-    _set(program, prefix + "diffuse", tuple(light.diffuse))
-    _set(program, prefix + "specular", tuple(light.specular))
-    _set(program, prefix + "attenuation", tuple(light.attenuation))
-    _set(program, prefix + "spot_cos_cutoff", light.spot_cos_cutoff)
-    _set(program, prefix + "spot_exponent", float(light.spot_exponent))
-
-
 _renderers: dict[str, Renderer] = {}
 
 
@@ -672,8 +668,20 @@ def release_renderers() -> None:
     _renderers.clear()
 
 
-def _as_scene(scene: Scene | str | os.PathLike[str]) -> Scene:
-    return scene if isinstance(scene, Scene) else load_scene(Path(scene))
+def _as_scene(scene: Any) -> Scene:
+    """A Scene, a TOML scene file, or a trimesh.Scene / trimesh.Trimesh."""
+    if isinstance(scene, Scene):
+        return scene
+    if isinstance(scene, str | os.PathLike):
+        return load_scene(Path(scene))
+    import trimesh
+
+    if isinstance(scene, trimesh.Scene | trimesh.Trimesh):
+        from .trimesh_scene import scene_from_trimesh
+
+        return scene_from_trimesh(scene)
+    raise RenderError(f"cannot render a {type(scene).__name__}; give a pyshade Scene, a TOML "
+                      "scene file, or a trimesh Scene or Trimesh")
 
 
 def render_frame(scene: Scene | str | os.PathLike[str], *, size: tuple[int, int] | None = None,

@@ -210,13 +210,27 @@ class Material:
 
 @dataclass(frozen=True)
 class Transform:
-    """Scale, then rotate (degrees about x, then y, then z), then translate."""
+    """Scale, then rotate (degrees about x, then y, then z), then translate; or a whole
+    4 x 4 ``model`` matrix (row-major, column vectors), as a scene graph gives it."""
 
     translate: Vec3 = (0.0, 0.0, 0.0)
     rotate: Vec3 = (0.0, 0.0, 0.0)
     scale: Vec3 = (1.0, 1.0, 1.0)
+    model: tuple[tuple[float, float, float, float], ...] | None = None
+
+    @classmethod
+    def from_matrix(cls, matrix: npt.ArrayLike) -> Transform:
+        m = np.asarray(matrix, np.float64)
+        if m.shape != (4, 4) or not np.isfinite(m).all():
+            raise ValueError(f"a model matrix must be a finite 4 x 4 array, got {m.shape}")
+        if abs(np.linalg.det(m[:3, :3])) < 1e-300:
+            raise ValueError("the model matrix is singular (it flattens the object)")
+        rows = [(float(r[0]), float(r[1]), float(r[2]), float(r[3])) for r in m]
+        return cls(model=tuple(rows))
 
     def matrix(self) -> Matrix:
+        if self.model is not None:
+            return np.array(self.model, np.float64)
         rx, ry, rz = (math.radians(a) for a in self.rotate)
         rotation = np.asarray(tf.euler_matrix(rx, ry, rz, axes="sxyz"), np.float64)  # type: ignore[no-untyped-call]
         translation = np.asarray(tf.translation_matrix(self.translate), np.float64)  # type: ignore[no-untyped-call]

@@ -2,7 +2,8 @@
 # Installs the Debian packages pyshade's headless backends need (EGL and OSMesa from
 # Mesa), when they are missing. Needs root (CI runs as root); otherwise prints the command.
 set -euo pipefail
-packages=(libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libosmesa6)
+# xvfb: a virtual screen for the example viewer's window test.
+packages=(libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libglx-mesa0 libosmesa6 xvfb)
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" \

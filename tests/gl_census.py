@@ -15,13 +15,7 @@ _KINDS = ("Buffer", "Renderbuffer", "Framebuffer", "VertexArray", "Program", "Te
 
 
 def _function(renderer: Renderer, name: str) -> ctypes._CFuncPtr:
-    if renderer.backend == "osmesa":
-        address = context.osmesa_loader().load_opengl_function(name)
-    else:
-        egl = ctypes.CDLL("libEGL.so.1")
-        egl.eglGetProcAddress.restype = ctypes.c_void_p
-        egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
-        address = egl.eglGetProcAddress(name.encode())
+    address = context.gl_function_address(renderer.backend, name)  # type: ignore[arg-type]
     assert address, f"no address for {name}"
     return ctypes.CFUNCTYPE(ctypes.c_ubyte, ctypes.c_uint)(address)
 

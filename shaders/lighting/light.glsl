@@ -1,7 +1,9 @@
 /*
 Light: one light source, each with its own RGB ambient, diffuse and specular intensity.
 Ambient-only lights are folded into the global ambient term on the Python side.
-Mirrored by pyshade.scene.Light and pyshade.render's uniform packing.
+The members are ordered for std140 (pyshade.blocks packs them; stride 96 bytes):
+position 0, type 12, direction 16, spot_cos_cutoff 28, ambient 32, spot_exponent 44,
+diffuse 48, specular 64, attenuation 80.
 */
 #ifndef PYSHADE_LIGHT
 #define PYSHADE_LIGHT
@@ -11,15 +13,15 @@ Mirrored by pyshade.scene.Light and pyshade.render's uniform packing.
 #define LIGHT_SPOT 2
 
 struct Light {
-    int type;
     vec3 position;         // point and spot lights, world space
+    int type;              // LIGHT_DIRECTIONAL, LIGHT_POINT or LIGHT_SPOT
     vec3 direction;        // directional: toward the light; spot: the cone's axis, from the light
+    float spot_cos_cutoff; // cos(cut-off angle)
     vec3 ambient;          // La
+    float spot_exponent;
     vec3 diffuse;          // Ld
     vec3 specular;         // Ls
     vec3 attenuation;      // kc, kl, kq
-    float spot_cos_cutoff; // cos(cut-off angle); -1 for no cone
-    float spot_exponent;
 };
 
 #endif

@@ -8,17 +8,13 @@ front), flipped when the model matrix mirrors (u_winding_sign = sign(det)).
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
 #include "lighting/face_normal.glsl"
+#include "lighting/uniform_blocks.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 
 in vec3 v_position[];
 
-uniform Light u_lights[PYSHADE_NUM_LIGHTS];
-uniform Material u_material;
-uniform vec3 u_global_ambient;
-uniform vec3 u_eye;
-uniform vec3 u_view_direction;
 uniform float u_winding_sign;
 
 flat out vec3 g_color;

@@ -9,6 +9,7 @@ with PYSHADE_WITH_TWO_SIDED a back colour is lit with -n too, chosen by winding.
 #include "lighting/material.glsl"
 #include "lighting/view_vector.glsl"
 #include "lighting/gl21_light_sum.glsl"
+#include "lighting/uniform_blocks.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -16,11 +17,6 @@ in vec3 in_normal;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
-uniform Light u_lights[PYSHADE_NUM_LIGHTS];
-uniform Material u_material;
-uniform vec3 u_global_ambient;
-uniform vec3 u_eye;
-uniform vec3 u_view_direction;
 
 out vec3 v_front_primary;
 out vec3 v_front_secondary;

@@ -6,6 +6,7 @@ normal; the fragment stage interpolates the colour (perspective-correct).
 #include "lighting/material.glsl"
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
+#include "lighting/uniform_blocks.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -13,11 +14,6 @@ in vec3 in_normal;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
-uniform Light u_lights[PYSHADE_NUM_LIGHTS];
-uniform Material u_material;
-uniform vec3 u_global_ambient;
-uniform vec3 u_eye;
-uniform vec3 u_view_direction;
 
 out vec3 v_color;
 out vec3 v_position;

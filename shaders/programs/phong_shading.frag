@@ -9,15 +9,11 @@ normal before re-normalisation.
 #include "lighting/material.glsl"
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
+#include "lighting/uniform_blocks.glsl"
 
 in vec3 v_position;
 in vec3 v_normal;
 
-uniform Light u_lights[PYSHADE_NUM_LIGHTS];
-uniform Material u_material;
-uniform vec3 u_global_ambient;
-uniform vec3 u_eye;
-uniform vec3 u_view_direction;
 uniform float u_alpha;
 uniform int u_object_id;
 

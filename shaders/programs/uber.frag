@@ -8,17 +8,13 @@ colours; unlit wireframe edges their edge colour.
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
 #include "lighting/shading_models.glsl"
+#include "lighting/uniform_blocks.glsl"
 
 in vec3 g_position;
 in vec3 g_normal;
 in vec3 g_color;
 flat in vec3 g_face_color;
 
-uniform Light u_lights[PYSHADE_NUM_LIGHTS];
-uniform Material u_material;
-uniform vec3 u_global_ambient;
-uniform vec3 u_eye;
-uniform vec3 u_view_direction;
 uniform vec3 u_edge_color;
 uniform float u_alpha;
 uniform int u_object_id;

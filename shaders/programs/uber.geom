@@ -9,6 +9,7 @@ flat shading, passes the vertices through otherwise.
 #include "lighting/illumination.glsl"
 #include "lighting/face_normal.glsl"
 #include "lighting/shading_models.glsl"
+#include "lighting/uniform_blocks.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
@@ -17,11 +18,6 @@ in vec3 v_position[];
 in vec3 v_normal[];
 in vec3 v_color[];
 
-uniform Light u_lights[PYSHADE_NUM_LIGHTS];
-uniform Material u_material;
-uniform vec3 u_global_ambient;
-uniform vec3 u_eye;
-uniform vec3 u_view_direction;
 uniform float u_winding_sign;
 uniform int u_shading;
 

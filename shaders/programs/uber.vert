@@ -9,6 +9,7 @@ comparison with the specialised variants. Gouraud lights here; the others pass t
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
 #include "lighting/shading_models.glsl"
+#include "lighting/uniform_blocks.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -16,11 +17,6 @@ in vec3 in_normal;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
-uniform Light u_lights[PYSHADE_NUM_LIGHTS];
-uniform Material u_material;
-uniform vec3 u_global_ambient;
-uniform vec3 u_eye;
-uniform vec3 u_view_direction;
 uniform int u_shading;
 
 out vec3 v_position;

@@ -1,0 +1,85 @@
+"""std140 packing of pyshade's uniform blocks (``shaders/lighting/uniform_blocks.glsl``).
+
+A host app that embeds pyshade's shaders fills three uniform buffers and binds them:
+
+==================  =======  =====================================================
+block               binding  contents (byte offsets)
+==================  =======  =====================================================
+``PyshadeLights``   0        ``Light u_lights[N]``, stride 96: position 0, type 12
+                             (int), direction 16, spot_cos_cutoff 28, ambient 32,
+                             spot_exponent 44, diffuse 48, specular 64, attenuation 80
+``PyshadeMaterial`` 1        ``Material u_material``, 64 bytes: ambient (rho_a) 0,
+                             shininess 12, diffuse 16, specular 32, emission 48
+``PyshadeFrame``    2        ``u_eye`` 0, ``u_view_direction`` 16, ``u_global_ambient``
+                             32; 48 bytes
+==================  =======  =====================================================
+
+The numbers are the std140 rules applied to the structs (vec3 aligned to 16 bytes, a
+scalar packed into the vec3's last 4); ``tests/test_embedding.py`` checks them against
+the offsets the GL driver reports.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+from .scene import Light, Material
+from .shaders import LIGHT_TYPE_IDS
+
+BINDINGS = {"PyshadeLights": 0, "PyshadeMaterial": 1, "PyshadeFrame": 2}
+
+LIGHT_DTYPE = np.dtype({
+    "names": ["position", "type", "direction", "spot_cos_cutoff", "ambient", "spot_exponent",
+              "diffuse", "specular", "attenuation"],
+    "formats": ["3<f4", "<i4", "3<f4", "<f4", "3<f4", "<f4", "3<f4", "3<f4", "3<f4"],
+    "offsets": [0, 12, 16, 28, 32, 44, 48, 64, 80],
+    "itemsize": 96,
+})
+MATERIAL_DTYPE = np.dtype({
+    "names": ["ambient", "shininess", "diffuse", "specular", "emission"],
+    "formats": ["3<f4", "<f4", "3<f4", "3<f4", "3<f4"],
+    "offsets": [0, 12, 16, 32, 48],
+    "itemsize": 64,
+})
+FRAME_DTYPE = np.dtype({
+    "names": ["eye", "view_direction", "global_ambient"],
+    "formats": ["3<f4", "3<f4", "3<f4"],
+    "offsets": [0, 16, 32],
+    "itemsize": 48,
+})
+
+
+def pack_lights(lights: Sequence[Light], count: int | None = None) -> bytes:
+    """``PyshadeLights`` for ``lights`` (directional, point, spot), padded with zeroed
+    (dark) lights to ``count`` entries, the block's array size."""
+    count = len(lights) if count is None else count
+    if len(lights) > count:
+        raise ValueError(f"{len(lights)} lights do not fit a block of {count}")
+    packed: npt.NDArray[np.void] = np.zeros(count, LIGHT_DTYPE)
+    for i, light in enumerate(lights):
+        if light.type == "ambient":
+            raise ValueError("ambient lights go into PyshadeFrame's u_global_ambient")
+        packed[i] = (light.position, LIGHT_TYPE_IDS[light.type], light.direction,
+                     light.spot_cos_cutoff, light.ambient, light.spot_exponent,
+                     light.diffuse, light.specular, light.attenuation)
+    return packed.tobytes()
+
+
+def pack_material(material: Material) -> bytes:
+    """``PyshadeMaterial`` for ``material`` (rho_a resolved: ambient, else diffuse)."""
+    packed = np.zeros(1, MATERIAL_DTYPE)
+    packed[0] = (material.rho_a, material.shininess, material.diffuse, material.specular,
+                 material.emission)
+    return packed.tobytes()
+
+
+def pack_frame(eye: npt.ArrayLike, view_direction: npt.ArrayLike,
+               global_ambient: npt.ArrayLike) -> bytes:
+    """``PyshadeFrame``: the eye, the unit direction toward it, the global ambient."""
+    packed = np.zeros(1, FRAME_DTYPE)
+    packed[0] = (np.asarray(eye, np.float32), np.asarray(view_direction, np.float32),
+                 np.asarray(global_ambient, np.float32))
+    return packed.tobytes()

@@ -1,0 +1,86 @@
+"""Rendering trimesh scenes and meshes directly, visuals mapped to materials."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+import pyshade
+from pyshade.errors import MeshError, RenderError
+from pyshade.render import Renderer
+from pyshade.scene import Camera, Scene, SceneObject, Transform
+from pyshade.trimesh_scene import material_from_visual, scene_from_trimesh
+
+
+def _box(colour: list[int]) -> trimesh.Trimesh:
+    box = trimesh.creation.box(extents=[1.0, 1.0, 1.0])
+    box.visual.face_colors = colour
+    return box
+
+
+def test_visuals_map_to_materials() -> None:
+    assert material_from_visual(_box([255, 0, 0, 255]).visual).diffuse == (1.0, 0.0, 0.0)
+    pbr = trimesh.visual.TextureVisuals(material=trimesh.visual.material.PBRMaterial(
+        baseColorFactor=[0.9, 0.6, 0.2, 1.0], metallicFactor=1.0, roughnessFactor=0.2))
+    metal = material_from_visual(pbr)
+    assert metal.kind == "metal" and metal.specular == metal.diffuse
+    assert metal.diffuse == pytest.approx((0.9, 0.6, 0.2), abs=1 / 255)  # trimesh keeps 8 bits
+    simple = trimesh.visual.TextureVisuals(material=trimesh.visual.material.SimpleMaterial(
+        diffuse=[0.2, 0.4, 0.6], ambient=[0.1, 0.1, 0.1], specular=[0.5, 0.5, 0.5],
+        glossiness=40))
+    plastic = material_from_visual(simple)
+    assert plastic.shininess == 40
+    assert plastic.ambient == pytest.approx((0.1, 0.1, 0.1), abs=1 / 255)
+
+
+def test_a_trimesh_scene_renders_like_the_same_pyshade_scene(renderer: Renderer) -> None:
+    red, blue = _box([200, 30, 30, 255]), _box([30, 30, 200, 255])
+    placed = trimesh.Scene()
+    left = trimesh.transformations.translation_matrix([-0.8, 0.0, 0.0])
+    right = trimesh.transformations.rotation_matrix(0.5, [0, 1, 0]) @ \
+        trimesh.transformations.translation_matrix([0.9, 0.2, 0.0])
+    placed.add_geometry(red, transform=left)
+    placed.add_geometry(blue, transform=right)
+    scene = scene_from_trimesh(placed, size=(64, 48))
+    assert len(scene.objects) == 2
+    np.testing.assert_allclose(scene.objects[1].transform.matrix(), right)
+    same = Scene(camera=scene.camera, lights=scene.lights, objects=tuple(
+        SceneObject(o.mesh, o.material, Transform.from_matrix(m), name=o.name)
+        for o, m in zip(scene.objects, (left, right), strict=True)))
+    np.testing.assert_array_equal(renderer.render(scene).color, renderer.render(same).color)
+    image = pyshade.render(placed, backend=renderer.backend)
+    covered = image[..., 3] > 0
+    assert 0.05 < covered.mean() < 0.9  # framed: in view, not filling it
+    assert image[..., 0][covered].max() > 100 and image[..., 2][covered].max() > 100
+
+
+def test_scene_camera_and_lights_are_used() -> None:
+    placed = trimesh.Scene(_box([255, 255, 255, 255]))
+    placed.set_camera(angles=[0.3, 0.2, 0.0], distance=4.0, fov=[50.0, 40.0])
+    light = trimesh.scene.lighting.DirectionalLight(color=[255, 128, 0, 255], intensity=2.0)
+    placed.lights = [light]
+    placed.graph.update(frame_to=light.name, matrix=np.eye(4))
+    scene = scene_from_trimesh(placed, size=(32, 32))
+    assert scene.camera.fov_y == pytest.approx(40.0)
+    assert [light.type for light in scene.lights] == ["directional"]
+    assert scene.lights[0].diffuse == pytest.approx((2.0, 128 / 255 * 2, 0.0))
+    assert np.allclose(scene.lights[0].direction, [0, 0, 1])
+
+
+def test_bad_inputs() -> None:
+    with pytest.raises(MeshError, match="no geometry"):
+        scene_from_trimesh(trimesh.Scene())
+    with pytest.raises(RenderError, match="cannot render a dict"):
+        pyshade.render({"objects": []})  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="singular"):
+        Transform.from_matrix(np.zeros((4, 4)))
+
+
+def test_camera_fits_the_whole_scene() -> None:
+    big = trimesh.creation.box(extents=[10.0, 2.0, 2.0])
+    scene = scene_from_trimesh(big, size=(40, 40))
+    camera: Camera = scene.camera
+    assert camera.near < np.linalg.norm(np.subtract(camera.eye, camera.target)) - 5
+    image = pyshade.render(scene)
+    assert image[..., 3].any() and not image[0, :, 3].any()  # the edges of the view are empty
