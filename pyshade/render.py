@@ -16,6 +16,7 @@ from collections import OrderedDict
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal, cast
 
@@ -28,7 +29,7 @@ from .blocks import BINDINGS, pack_frame, pack_lights, pack_material
 from .context import get_context, resolve_backend
 from .errors import RenderError
 from .meshes import Mesh
-from .scene import MAX_IMAGE_SIDE, Scene, SceneObject, load_scene
+from .scene import MAX_IMAGE_SIDE, Camera, Scene, SceneObject, Transform, load_scene
 from .shaders import (
     SHADING_IDS,
     UBER_MAX_LIGHTS,
@@ -451,12 +452,12 @@ class Renderer:
         ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
         ctx.depth_func = "<"
         camera = scene.camera
-        view_projection = camera.projection_matrix(size) @ camera.view_matrix()
+        view_projection, view_direction = _camera_matrices(camera, size)
         # Uniform buffers: the lights and the frame once per frame, the material per object.
         lights = scene.directed_lights()
         slots = max(len(lights), 1, UBER_MAX_LIGHTS if uber else 1)
         self._write_block("PyshadeLights", pack_lights(lights, slots))
-        self._write_block("PyshadeFrame", pack_frame(camera.eye, camera.view_direction(),
+        self._write_block("PyshadeFrame", pack_frame(camera.eye, view_direction,
                                                      scene.total_global_ambient()))
         attachments = 3 if surface else 1
         for index, obj in enumerate(scene.objects):
@@ -466,13 +467,12 @@ class Renderer:
                 _set_switches(program, features, len(scene.directed_lights()))
             else:
                 program = self.program(features)
-            model = obj.transform.matrix()
-            normal_matrix = np.linalg.inv(model[:3, :3]).T.astype(np.float64)
-            _set(program, "u_winding_sign", float(np.sign(np.linalg.det(model[:3, :3]))))
+            model, normal_matrix, winding = _model_matrices(obj.transform)
+            _set(program, "u_winding_sign", winding)
             _set(program, "u_edge_color", tuple(obj.wire_color))
-            _set(program, "u_view_projection", _matrix_bytes(view_projection))
-            _set(program, "u_model", _matrix_bytes(model))
-            _set(program, "u_normal_matrix", _matrix_bytes(normal_matrix))
+            _set(program, "u_view_projection", view_projection)
+            _set(program, "u_model", model)
+            _set(program, "u_normal_matrix", normal_matrix)
             _set(program, "u_alpha", 1.0)
             _set(program, "u_object_id", index)
             self._write_block("PyshadeMaterial", pack_material(obj.material))
@@ -556,6 +556,23 @@ def _check_size(size: tuple[int, int]) -> tuple[int, int]:
         raise RenderError(f"size {width}x{height} is impossible: each side must be 1.."
                           f"{MAX_IMAGE_SIDE} pixels")
     return (width, height)
+
+
+@lru_cache(maxsize=256)
+def _camera_matrices(camera: Camera, size: tuple[int, int]) -> tuple[bytes, tuple[float, ...]]:
+    """The view-projection uniform (bytes) and the view direction, computed once per camera
+    (cameras are frozen; a turntable's are each used once, a re-render's again)."""
+    view_projection = camera.projection_matrix(size) @ camera.view_matrix()
+    return _matrix_bytes(view_projection), tuple(float(v) for v in camera.view_direction())
+
+
+@lru_cache(maxsize=1024)
+def _model_matrices(transform: Transform) -> tuple[bytes, bytes, float]:
+    """u_model, u_normal_matrix (bytes) and the winding sign of a (frozen) transform."""
+    model = transform.matrix()
+    normal_matrix = np.linalg.inv(model[:3, :3]).T.astype(np.float64)
+    winding = float(np.sign(np.linalg.det(model[:3, :3])))
+    return _matrix_bytes(model), _matrix_bytes(normal_matrix), winding
 
 
 def _matrix_bytes(matrix: npt.NDArray[np.float64]) -> bytes:
