@@ -78,6 +78,14 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--plot", type=Path, help="write the speed-vs-error plot (matplotlib)")
     bench.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None)
 
+    spin = commands.add_parser("turntable", help="render a camera orbit to numbered PNGs")
+    spin.add_argument("scene", type=Path)
+    spin.add_argument("-o", "--output", type=Path, required=True, help="folder for the PNGs")
+    spin.add_argument("--frames", type=int, default=120)
+    spin.add_argument("--turns", type=float, default=1.0)
+    spin.add_argument("--size", type=_size, default=None)
+    spin.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None)
+
     figure = commands.add_parser("figure", help="render the README's figures")
     figure.add_argument("name", choices=("shading-comparison", "twin-heatmaps"))
     figure.add_argument("-o", "--output", type=Path, required=True)
@@ -216,6 +224,23 @@ def _bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _turntable(args: argparse.Namespace) -> int:
+    from .batch import render_batch, turntable
+    from .errors import PyshadeError
+    from .render import get_renderer
+    from .scene import load_scene
+
+    if args.frames < 1:
+        raise PyshadeError(f"--frames must be at least 1, got {args.frames}")
+    scene = load_scene(args.scene)
+    if args.size:
+        scene = scene.with_size(args.size)
+    result = render_batch(get_renderer(args.backend), turntable(scene, args.frames, args.turns),
+                          args.output, total=args.frames)
+    print(f"wrote {result.frames} PNGs to {args.output}: {result.summary()}")
+    return 0
+
+
 def _figure(args: argparse.Namespace) -> int:
     from . import figures
     from .render import get_renderer, save_png
@@ -243,6 +268,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _figure(args)
         if args.command == "bench":
             return _bench(args)
+        if args.command == "turntable":
+            return _turntable(args)
     except PyshadeError as exc:
         print(f"pyshade: error: {exc}", file=sys.stderr)
         return 2

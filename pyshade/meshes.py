@@ -12,17 +12,17 @@ import hashlib
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
-import trimesh
 
 from .errors import MeshError
 
+if TYPE_CHECKING:
+    import trimesh
+
 BUILTIN_SHAPES = ("sphere", "cube", "plane", "torus")
-# trimesh revolves about z; pyshade's world is y-up: (x, y, z) -> (x, z, -y) is a rotation
-# (determinant 1), so windings and outward normals are kept.
-_Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
 MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off")
 
 
@@ -137,53 +137,85 @@ def from_trimesh(mesh: trimesh.Trimesh, name: str) -> Mesh:
     return Mesh(np.asarray(mesh.vertices), vertex_normals(mesh), np.asarray(mesh.faces), name)
 
 
-def _faceted(mesh: trimesh.Trimesh, name: str, shape: Shape | None = None) -> Mesh:
-    """Give every triangle its own vertices so each keeps the exact face normal."""
-    faces = np.asarray(mesh.faces)
-    positions = np.asarray(mesh.vertices)[faces.reshape(-1)]
-    normals = np.repeat(np.asarray(mesh.face_normals), 3, axis=0)
-    return Mesh(positions, normals, np.arange(faces.size).reshape(-1, 3), name, shape)
+def _grid_faces(rows: int, columns: int, wrap_columns: bool) -> npt.NDArray[np.int64]:
+    """Two triangles per cell of a rows x columns vertex grid (indices row * columns + col),
+    counter-clockwise when rows run along +v and columns along +u of a right-handed (u, v)."""
+    r, c = np.meshgrid(np.arange(rows - 1), np.arange(columns if wrap_columns else columns - 1),
+                       indexing="ij")
+    a = r * columns + c
+    b = r * columns + (c + 1) % columns
+    d = (r + 1) * columns + c
+    e = (r + 1) * columns + (c + 1) % columns
+    return np.concatenate([np.stack([a, b, e], -1).reshape(-1, 3),
+                           np.stack([a, e, d], -1).reshape(-1, 3)])
 
 
 @lru_cache(maxsize=64)
 def sphere(radius: float = 1.0, segments: tuple[int, int] = (64, 32)) -> Mesh:
-    """A UV sphere at the origin with ``segments`` = (longitude sections, latitude bands).
+    """A UV sphere at the origin, poles on the y axis, ``segments`` = (longitude sections,
+    latitude bands).
 
-    It has 2 * lon * (lat - 1) triangles (the pole bands are fans); normals are exact
-    (position / radius). Built with trimesh's revolve, which (unlike
-    ``trimesh.creation.uv_sphere``) keeps the counts as given.
+    2 * lon * (lat - 1) triangles (the pole bands are fans); normals are exact
+    (position / radius). Generated with NumPy (trimesh's generator costs its 0.8 s import
+    on every first frame).
     """
     longitude, latitude = segments
-    theta = np.linspace(0.0, np.pi, num=latitude + 1)
-    profile = np.column_stack((np.sin(theta), -np.cos(theta))) * radius
-    mesh = trimesh.creation.revolve(linestring=profile, sections=longitude)
-    positions = np.asarray(mesh.vertices) @ _Z_UP_TO_Y_UP.T  # poles on the y axis
-    return Mesh(positions, positions / radius, np.asarray(mesh.faces),
-                f"sphere(r={radius}, {longitude}x{latitude})",
+    theta = np.linspace(0.0, np.pi, latitude + 1)[1:-1]          # inner rings, top down
+    phi = np.linspace(0.0, 2 * np.pi, longitude, endpoint=False)
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    rings = np.stack([np.sin(t) * np.sin(p), np.cos(t), np.sin(t) * np.cos(p)], -1).reshape(-1, 3)
+    positions = np.vstack([[0.0, 1.0, 0.0], rings, [0.0, -1.0, 0.0]]) * radius
+    bands = _grid_faces(latitude - 1, longitude, wrap_columns=True) + 1
+    j = np.arange(longitude)
+    top = np.stack([np.zeros_like(j), 1 + j, 1 + (j + 1) % longitude], -1)
+    bottom_pole = len(positions) - 1
+    last = 1 + (latitude - 2) * longitude
+    bottom = np.stack([np.full_like(j, bottom_pole), last + (j + 1) % longitude, last + j], -1)
+    # Counter-clockwise seen from outside (the grid's cells run the other way round).
+    faces = np.concatenate([top, bands[:, [0, 2, 1]], bottom])
+    return Mesh(positions, positions / radius, faces, f"sphere(r={radius}, {longitude}x{latitude})",
                 Shape("sphere", (radius,), (longitude, latitude)))
 
 
 @lru_cache(maxsize=64)
 def torus(major_radius: float = 1.0, minor_radius: float = 0.35,
           segments: tuple[int, int] = (64, 32)) -> Mesh:
-    """A torus around the y axis; normals are exact (away from the tube's centre line)."""
-    mesh = trimesh.creation.torus(major_radius, minor_radius,
-                                  major_sections=segments[0], minor_sections=segments[1])
-    positions = np.asarray(mesh.vertices)
-    # trimesh builds the torus around z; the ring's centre line is in the xy plane.
-    ring = positions.copy()
-    ring[:, 2] = 0.0
-    ring *= major_radius / np.linalg.norm(ring, axis=1, keepdims=True)
-    return Mesh(positions @ _Z_UP_TO_Y_UP.T, (positions - ring) @ _Z_UP_TO_Y_UP.T / minor_radius,
-                np.asarray(mesh.faces), f"torus(R={major_radius}, r={minor_radius})",
+    """A torus around the y axis, ``segments`` = (sections around, sections of the tube);
+    normals are exact (away from the tube's centre line)."""
+    around, tube = segments
+    u = np.linspace(0.0, 2 * np.pi, around, endpoint=False)
+    v = np.linspace(0.0, 2 * np.pi, tube, endpoint=False)
+    uu, vv = np.meshgrid(u, v, indexing="ij")
+    ring = np.stack([np.sin(uu), np.zeros_like(uu), np.cos(uu)], -1)
+    normals = ring * np.cos(vv)[..., None] + np.array([0.0, 1.0, 0.0]) * np.sin(vv)[..., None]
+    positions = major_radius * ring + minor_radius * normals
+    faces = _grid_faces(around + 1, tube, wrap_columns=True)
+    # The last row of cells wraps to the first ring; wound counter-clockwise outside.
+    faces = (faces % (around * tube))[:, [0, 2, 1]]
+    return Mesh(positions.reshape(-1, 3), normals.reshape(-1, 3), faces,
+                f"torus(R={major_radius}, r={minor_radius})",
                 Shape("torus", (major_radius, minor_radius), segments))
 
 
 @lru_cache(maxsize=64)
 def cube(size: float = 1.0) -> Mesh:
     """An axis-aligned cube of edge ``size`` centred at the origin, one normal per face."""
-    return _faceted(trimesh.creation.box(extents=[size, size, size]), f"cube({size})",
-                    Shape("cube", (size,)))
+    corners = []
+    for axis in range(3):
+        for sign in (1.0, -1.0):
+            normal = np.zeros(3)
+            normal[axis] = sign
+            u = np.roll(np.array([0.0, 1.0, 0.0]), axis) * sign
+            w = np.cross(normal, u)
+            quad = [normal + (-u - w), normal + (u - w), normal + (u + w), normal + (-u + w)]
+            # (a, b, c), (a, c, d): counter-clockwise seen from outside (along -normal)
+            order = [0, 1, 2, 0, 2, 3] if np.dot(np.cross(quad[1] - quad[0], quad[2] - quad[0]),
+                                                 normal) > 0 else [0, 2, 1, 0, 3, 2]
+            corners += [(quad[i], normal) for i in order]
+    positions = np.array([c[0] for c in corners]) * size / 2
+    normals = np.array([c[1] for c in corners])
+    return Mesh(positions, normals, np.arange(len(positions)).reshape(-1, 3), f"cube({size})",
+                Shape("cube", (size,)))
 
 
 @lru_cache(maxsize=64)
@@ -210,6 +242,8 @@ def load_mesh(path: str | Path) -> Mesh:
     if not path.is_file():
         raise MeshError(f"mesh file {str(path)!r} does not exist; check the path (relative "
                         "paths in a scene file are relative to that file)")
+    import trimesh  # here, not at the top: its import costs 0.8 s
+
     try:
         loaded = trimesh.load(str(path), force="mesh", process=False)
     except Exception as exc:  # trimesh raises many kinds; each means "cannot read this file"

@@ -18,7 +18,6 @@ from typing import Any, Literal, TypeVar
 import numpy as np
 import numpy.typing as npt
 import pyrr
-import trimesh.transformations as tf
 
 from . import meshes
 from .errors import MeshError, SceneError
@@ -232,9 +231,15 @@ class Transform:
         if self.model is not None:
             return np.array(self.model, np.float64)
         rx, ry, rz = (math.radians(a) for a in self.rotate)
-        rotation = np.asarray(tf.euler_matrix(rx, ry, rz, axes="sxyz"), np.float64)  # type: ignore[no-untyped-call]
-        translation = np.asarray(tf.translation_matrix(self.translate), np.float64)  # type: ignore[no-untyped-call]
-        return translation @ rotation @ np.diag([*self.scale, 1.0])
+        cx, sx, cy, sy, cz, sz = (math.cos(rx), math.sin(rx), math.cos(ry), math.sin(ry),
+                                  math.cos(rz), math.sin(rz))
+        about_x = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+        about_y = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
+        about_z = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
+        matrix = np.eye(4)
+        matrix[:3, :3] = about_z @ about_y @ about_x @ np.diag(self.scale)  # x first
+        matrix[:3, 3] = self.translate
+        return matrix
 
 
 @dataclass(frozen=True)

@@ -12,15 +12,17 @@ lights are used when it has them; otherwise the camera frames the bounding spher
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import numpy.typing as npt
-import trimesh
 
 from .errors import MeshError
 from .meshes import Mesh, from_trimesh
 from .scene import Camera, Light, Material, Scene, SceneObject, Transform, Vec3
+
+if TYPE_CHECKING:
+    import trimesh
 
 
 def _rgb(color: Any) -> Vec3:
@@ -32,6 +34,7 @@ def _rgb(color: Any) -> Vec3:
 
 def material_from_visual(visual: Any) -> Material:
     """The pyshade material closest to a trimesh visual."""
+    import trimesh
     kind = getattr(visual, "kind", None)
     if kind == "texture":
         material = getattr(visual, "material", None)
@@ -58,6 +61,7 @@ def material_from_visual(visual: Any) -> Material:
 
 
 def _mesh(geometry: trimesh.Trimesh, name: str) -> Mesh:
+    import trimesh
     if not isinstance(geometry, trimesh.Trimesh) or len(geometry.faces) == 0:
         raise MeshError(f"trimesh geometry {name!r} holds no triangles")
     return from_trimesh(geometry, name)
@@ -104,6 +108,7 @@ def _vec(values: npt.ArrayLike) -> Vec3:
 
 
 def _lights(scene: trimesh.Scene) -> tuple[Light, ...]:
+    import trimesh
     lights = []
     # Scene.lights invents two dim point lights when a scene has none; use only real ones.
     for light in scene.__dict__.get("_lights") or []:
@@ -130,6 +135,7 @@ def _lights(scene: trimesh.Scene) -> tuple[Light, ...]:
 def scene_from_trimesh(source: trimesh.Scene | trimesh.Trimesh,
                        size: tuple[int, int] = (256, 256)) -> Scene:
     """A pyshade scene of a trimesh scene or mesh (camera and lights as described above)."""
+    import trimesh
     scene = source if isinstance(source, trimesh.Scene) else trimesh.Scene(source)
     if scene.is_empty:
         raise MeshError("the trimesh scene has no geometry")

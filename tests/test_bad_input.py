@@ -192,3 +192,38 @@ def test_mesh_files_load_through_trimesh(tmp_path: Path, suffix: str,
                         f'direction = [0, 0, 1]\n[[objects]]\nmesh = "ico{suffix}"\n')
     image = renderer.render(load_scene(scene_path)).color
     assert image[16, 16, 3] == 255 and image[16, 16, :3].max() > 0
+
+
+@pytest.mark.parametrize("mesh", [meshes.sphere(1.0, (16, 8)), meshes.sphere(2.0, (7, 5)),
+                                  meshes.torus(1.0, 0.3, (16, 8)), meshes.cube(2.0),
+                                  meshes.plane((2.0, 3.0), (3, 2))], ids=lambda m: m.name)
+def test_built_in_shapes_wind_outward_with_exact_normals(mesh: meshes.Mesh) -> None:
+    p = mesh.positions.astype(np.float64)[mesh.faces]
+    face_normal = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    centre = p.mean(axis=1)
+    if mesh.shape is not None and mesh.shape.kind == "torus":
+        ring = centre.copy()
+        ring[:, 1] = 0
+        ring *= mesh.shape.size[0] / np.linalg.norm(ring, axis=1, keepdims=True)
+        outward = centre - ring
+    elif mesh.shape is not None and mesh.shape.kind == "plane":
+        outward = np.tile([0.0, 1.0, 0.0], (len(centre), 1))
+    else:
+        outward = centre
+    assert (np.einsum("ij,ij->i", face_normal, outward) > 0).all()  # counter-clockwise outside
+    assert (np.linalg.norm(face_normal, axis=1) > 0).all()          # no degenerate triangles
+    assert len(np.unique(mesh.faces)) == len(mesh.positions)         # no unused vertices
+    np.testing.assert_allclose(np.linalg.norm(mesh.normals, axis=1), 1.0, atol=1e-6)
+
+
+def test_euler_rotation_matches_trimesh() -> None:
+    import trimesh.transformations as tf
+
+    from pyshade.scene import Transform
+
+    rng = np.random.default_rng(3)
+    for angles in rng.uniform(-180, 180, size=(10, 3)):
+        ours = Transform(rotate=tuple(angles), translate=(1.0, 2.0, 3.0)).matrix()
+        theirs = tf.translation_matrix([1.0, 2.0, 3.0]) @ tf.euler_matrix(
+            *np.radians(angles), axes="sxyz")
+        np.testing.assert_allclose(ours, theirs, atol=1e-12)
