@@ -2,8 +2,10 @@
 Flat shading, fragment stage: writes the face's colour.
 */
 flat in vec3 g_color;
+#ifdef PYSHADE_SURFACE_OUTPUTS
 flat in vec3 g_normal;
 in vec3 g_position;
+#endif
 
 uniform float u_alpha;
 uniform int u_object_id;

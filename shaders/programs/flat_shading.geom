@@ -18,8 +18,11 @@ in vec3 v_position[];
 uniform float u_winding_sign;
 
 flat out vec3 g_color;
+#ifdef PYSHADE_SURFACE_OUTPUTS
+// Only the surface outputs need these per fragment: every varying costs interpolation.
 flat out vec3 g_normal;
 out vec3 g_position;
+#endif
 
 void main() {
     vec3 m = face_normal(v_position[0], v_position[1], v_position[2], u_winding_sign);
@@ -30,8 +33,10 @@ void main() {
         gl_Position = gl_in[i].gl_Position;
         gl_PrimitiveID = gl_PrimitiveIDIn;
         g_color = color;
+#ifdef PYSHADE_SURFACE_OUTPUTS
         g_normal = m;
         g_position = v_position[i];
+#endif
         EmitVertex();
     }
     EndPrimitive();

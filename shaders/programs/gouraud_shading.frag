@@ -2,8 +2,10 @@
 Gouraud shading, fragment stage: writes the interpolated vertex colour.
 */
 in vec3 v_color;
+#ifdef PYSHADE_SURFACE_OUTPUTS
 in vec3 v_position;
 in vec3 v_normal;
+#endif
 
 uniform float u_alpha;
 uniform int u_object_id;

@@ -16,14 +16,20 @@ uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
 
 out vec3 v_color;
+#ifdef PYSHADE_SURFACE_OUTPUTS
+// Only the surface outputs need these per fragment: every varying costs interpolation.
 out vec3 v_position;
 out vec3 v_normal;
+#endif
 
 void main() {
     vec4 world = u_model * vec4(in_position, 1.0);
+    vec3 normal = u_normal_matrix * in_normal;
+    vec3 v = view_vector(world.xyz, u_eye, u_view_direction);
+    v_color = illumination(world.xyz, normal, v, u_material, u_global_ambient, u_lights);
+#ifdef PYSHADE_SURFACE_OUTPUTS
     v_position = world.xyz;
-    v_normal = u_normal_matrix * in_normal;
-    vec3 v = view_vector(v_position, u_eye, u_view_direction);
-    v_color = illumination(v_position, v_normal, v, u_material, u_global_ambient, u_lights);
+    v_normal = normal;
+#endif
     gl_Position = u_view_projection * world;
 }
