@@ -28,20 +28,19 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")  # before OpenGL is imported anywhere
 os.environ.setdefault("EGL_PLATFORM", "surfaceless")  # no X display for PyOpenGL's EGL
 
-import moderngl  # noqa: E402
-import numpy as np  # noqa: E402
+import moderngl
+import numpy as np
 
-from pyshade import meshes  # noqa: E402
-from pyshade.meshes import Mesh  # noqa: E402
-from pyshade.render import Renderer  # noqa: E402
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject  # noqa: E402
+from pyshade import meshes
+from pyshade.meshes import Mesh
+from pyshade.render import Renderer
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject
 
 ROOT = Path(__file__).resolve().parent.parent
 MATERIAL = Material(diffuse=(0.8, 0.5, 0.3), ambient=(0.8, 0.5, 0.3), specular=(0.5, 0.5, 0.5),
@@ -340,7 +339,7 @@ def pyrender_times(case_index: int, frames: int) -> tuple[list[float], float]:
     return result["draws"], float(result["memory"])
 
 
-def CASES() -> list[Case]:  # noqa: N802 - a constant built on demand
+def CASES() -> list[Case]:
     sphere = meshes.sphere(1.0, (64, 64))
     big = meshes.sphere(1.0, (256, 200))
     return [Case("sphere 8k, 256x256", sphere, (256, 256), 1),
@@ -428,7 +427,8 @@ def main() -> None:
             draws, memory = pyrender_times(case_index, args.frames * args.rounds)
             results["pyrender (child process; readback inside)"] = (draws, [0.0], memory)
 
-        def total(name: str) -> float:
+        def total(name: str, results: dict[str, tuple[list[float], list[float], float]]
+                  = results) -> float:
             draws, reads, _ = results[name]
             return statistics.median(draws) + statistics.median(reads)
 
