@@ -78,6 +78,17 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--plot", type=Path, help="write the speed-vs-error plot (matplotlib)")
     bench.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None)
 
+    batch = commands.add_parser("batch", help="render a job manifest (TOML or JSONL)")
+    batch.add_argument("manifest", type=Path)
+    batch.add_argument("--workers", type=int, default=1,
+                       help="worker processes, each with its own GL context (default 1)")
+    batch.add_argument("--dask", action="store_true",
+                       help="run on a local Dask cluster of --workers processes")
+    batch.add_argument("--scheduler", metavar="ADDRESS",
+                       help="run on the Dask cluster at ADDRESS (tcp://host:8786)")
+    batch.add_argument("--retries", type=int, default=2,
+                       help="times a failing job is retried before it is reported (default 2)")
+
     spin = commands.add_parser("turntable", help="render a camera orbit to numbered PNGs")
     spin.add_argument("scene", type=Path)
     spin.add_argument("-o", "--output", type=Path, required=True, help="folder for the PNGs")
@@ -224,6 +235,19 @@ def _bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _batch(args: argparse.Namespace) -> int:
+    from .errors import PyshadeError
+    from .jobs import load_manifest, run_batch
+
+    if args.workers < 1 or args.retries < 0:
+        raise PyshadeError("--workers must be at least 1 and --retries at least 0")
+    jobs = load_manifest(args.manifest)
+    summary = run_batch(jobs, workers=args.workers, dask=args.dask, scheduler=args.scheduler,
+                        retries=args.retries)
+    print("\n".join(summary.lines()))
+    return 1 if summary.failures else 0
+
+
 def _turntable(args: argparse.Namespace) -> int:
     from .batch import render_batch, turntable
     from .errors import PyshadeError
@@ -270,6 +294,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _bench(args)
         if args.command == "turntable":
             return _turntable(args)
+        if args.command == "batch":
+            return _batch(args)
     except PyshadeError as exc:
         print(f"pyshade: error: {exc}", file=sys.stderr)
         return 2

@@ -20,6 +20,10 @@ class SceneError(PyshadeError, ValueError):
             text += f" (allowed: {allowed})"
         super().__init__(text)
 
+    def __reduce__(self) -> tuple[type, tuple[str, str, str, str | None]]:
+        # Rebuilt from its fields, so it crosses process boundaries (batch workers).
+        return (type(self), (self.source, self.key, self.problem, self.allowed))
+
 
 class MeshError(PyshadeError, ValueError):
     """A mesh cannot be used: missing file, unreadable, empty, or NaN/Inf coordinates."""

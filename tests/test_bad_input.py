@@ -227,3 +227,13 @@ def test_euler_rotation_matches_trimesh() -> None:
         theirs = tf.translation_matrix([1.0, 2.0, 3.0]) @ tf.euler_matrix(
             *np.radians(angles), axes="sxyz")
         np.testing.assert_allclose(ours, theirs, atol=1e-12)
+
+
+def test_errors_survive_pickling() -> None:
+    import pickle
+
+    error = SceneError("s.toml", "camera.fov_y", "out of range", "(0, 180)")
+    again = pickle.loads(pickle.dumps(error))
+    assert str(again) == str(error) and again.key == "camera.fov_y"
+    for other in (MeshError("m"), RenderError("r")):
+        assert str(pickle.loads(pickle.dumps(other))) == str(other)

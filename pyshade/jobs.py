@@ -1,0 +1,383 @@
+"""Batch rendering at dataset scale: a job manifest, local worker processes, or Dask.
+
+A manifest (TOML, or JSONL with one job per line) lists jobs::
+
+    [defaults]                       # optional, applied to every job
+    outputs = ["color", "depth", "mask"]
+    size = [256, 256]
+    dtype = "uint8"                  # render target
+    samples = 0                      # MSAA
+
+    [[jobs]]
+    scene = "scenes/spot.toml"       # relative to the manifest
+    output = "out/spot"              # file stem: out/spot.png, out/spot.depth.png, ...
+
+    [[jobs]]
+    scene = "scenes/materials.toml"
+    output = "out/materials"
+    turntable = 24                   # a camera path: 24 frames, out/materials/frame_00000...
+    camera = { eye = [0, 1, 4] }     # fields overriding the scene's camera
+
+``run_batch`` renders them with a pool of worker processes, each holding its own GL
+context and renderer across jobs, or on a Dask distributed cluster. Nothing is lost or
+half-written: every file is written under a temporary name and renamed when complete; a
+re-run skips jobs whose files all exist (resume after a kill) and removes temporary files
+a killed run left; a failing job is retried a bounded number of times and then reported
+with its error while the rest of the batch goes on; jobs on a worker that dies are
+rescheduled.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import sys
+import time
+import tomllib
+from collections.abc import Callable, Iterable, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass, field, replace
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+from .errors import PyshadeError, SceneError
+from .render import OUTPUT_TYPES, OUTPUTS
+
+_STEM_SUFFIXES = {"color": [".png"], "depth": [".depth.png", ".depth.npy"],
+                  "normal": [".normal.npy", ".normal.png"], "mask": [".mask.png"],
+                  "alpha": [".alpha.png"], "position": [".position.npy"],
+                  "window_depth": [".window_depth.npy"]}
+
+
+@dataclass(frozen=True)
+class Job:
+    """One frame to render: a scene file, a view, outputs, settings, a file stem."""
+
+    id: str
+    scene: Path
+    stem: Path
+    outputs: tuple[str, ...] = ("color",)
+    size: tuple[int, int] | None = None
+    dtype: str = "uint8"
+    samples: int = 0
+    camera: tuple[tuple[str, Any], ...] = ()   # overrides of the scene camera's fields
+    turntable: tuple[int, int] | None = None   # (frame index, frame count)
+    turns: float = 1.0
+
+    def files(self) -> list[Path]:
+        """The files this job writes (as pyshade.outputs.save_outputs names them)."""
+        paths = [self.stem.with_name(self.stem.name + suffix)
+                 for name in self.outputs for suffix in _STEM_SUFFIXES[name]]
+        if any(name != "color" for name in self.outputs):
+            paths.append(self.stem.with_name(self.stem.name + ".npz"))
+        return paths
+
+    def complete(self) -> bool:
+        return all(path.is_file() for path in self.files())
+
+
+@dataclass(frozen=True)
+class JobResult:
+    job: str
+    files: tuple[str, ...]
+    seconds: float
+    worker: int
+
+
+@dataclass
+class BatchSummary:
+    """What a batch did."""
+
+    total: int
+    rendered: int = 0
+    skipped: int = 0
+    failures: dict[str, str] = field(default_factory=dict)
+    retried: int = 0
+    seconds: float = 0.0
+    workers: set[int] = field(default_factory=set)
+
+    @property
+    def frames_per_second(self) -> float:
+        return self.rendered / self.seconds if self.seconds > 0 else 0.0
+
+    def lines(self) -> list[str]:
+        lines = [f"{self.rendered} frames rendered, {self.skipped} already complete, "
+                 f"{len(self.failures)} failed, {self.retried} retries; {self.seconds:.2f} s, "
+                 f"{self.frames_per_second:.1f} frames/s on {len(self.workers)} worker(s)"]
+        lines += [f"failed {job}: {error}" for job, error in self.failures.items()]
+        return lines
+
+
+# ---------------------------------------------------------------------------- manifest
+
+def _bad(source: Path, key: str, problem: str, allowed: str | None = None) -> SceneError:
+    return SceneError(str(source), key, problem, allowed)
+
+
+def _job_fields(source: Path, key: str, table: dict[str, Any], defaults: dict[str, Any],
+                base: Path) -> list[Job]:
+    known = {"scene", "output", "outputs", "size", "dtype", "samples", "camera", "turntable",
+             "turns", "name"}
+    for name in table:
+        if name not in known:
+            raise _bad(source, f"{key}.{name}", "unknown key", ", ".join(sorted(known)))
+    merged = {**defaults, **table}
+    for required in ("scene", "output"):
+        if not isinstance(merged.get(required), str):
+            raise _bad(source, f"{key}.{required}", "is missing or not a string")
+    outputs = merged.get("outputs", ["color"])
+    if isinstance(outputs, str):
+        outputs = [outputs]
+    unknown = [o for o in outputs if o not in OUTPUTS]
+    if unknown or not outputs:
+        raise _bad(source, f"{key}.outputs", f"unknown output {unknown[0]!r}" if unknown
+                   else "is empty", ", ".join(OUTPUTS))
+    size = merged.get("size")
+    if size is not None and not (isinstance(size, list) and len(size) == 2 and all(
+            isinstance(v, int) and v > 0 for v in size)):
+        raise _bad(source, f"{key}.size", f"must be [width, height] in pixels, got {size!r}")
+    dtype = merged.get("dtype", "uint8")
+    if dtype not in OUTPUT_TYPES:
+        raise _bad(source, f"{key}.dtype", f"unknown value {dtype!r}", ", ".join(OUTPUT_TYPES))
+    samples = merged.get("samples", 0)
+    if samples not in (0, 2, 4, 8):
+        raise _bad(source, f"{key}.samples", f"{samples!r}", "0, 2, 4, 8")
+    camera = merged.get("camera", {})
+    if not isinstance(camera, dict):
+        raise _bad(source, f"{key}.camera", "must be a table of camera fields")
+    frames = merged.get("turntable")
+    if frames is not None and not (isinstance(frames, int) and frames > 0):
+        raise _bad(source, f"{key}.turntable", f"must be a positive frame count, got {frames!r}")
+    scene = Path(merged["scene"])
+    stem = Path(merged["output"])
+    scene = scene if scene.is_absolute() else base / scene
+    stem = stem if stem.is_absolute() else base / stem
+    common = {"scene": scene, "outputs": tuple(outputs),
+              "size": tuple(size) if size else None, "dtype": dtype, "samples": samples,
+              "camera": tuple(sorted((k, _frozen(v)) for k, v in camera.items())),
+              "turns": float(merged.get("turns", 1.0))}
+    name = merged.get("name", key)
+    if frames is None:
+        return [Job(id=str(name), stem=stem, **common)]  # type: ignore[arg-type]
+    return [Job(id=f"{name}#{i}", stem=stem / f"frame_{i:05d}", turntable=(i, frames),
+                **common) for i in range(frames)]  # type: ignore[arg-type]
+
+
+def _frozen(value: Any) -> Any:
+    return tuple(_frozen(v) for v in value) if isinstance(value, list) else value
+
+
+def load_manifest(path: str | Path) -> list[Job]:
+    """Read a TOML or JSONL manifest into jobs (a turntable job becomes one per frame)."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise _bad(path, "<file>", f"cannot be read: {exc.strerror or exc}") from None
+    base = path.parent
+    if path.suffix == ".jsonl":
+        tables = []
+        for number, line in enumerate(text.splitlines(), start=1):
+            if not line.strip():
+                continue
+            try:
+                tables.append((f"line {number}", json.loads(line)))
+            except json.JSONDecodeError as exc:
+                raise _bad(path, f"line {number}", f"is not valid JSON: {exc.msg}") from None
+        defaults: dict[str, Any] = {}
+    else:
+        try:
+            data = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as exc:
+            raise _bad(path, "<toml>", f"is not valid TOML: {exc}") from None
+        unknown = set(data) - {"defaults", "jobs"}
+        if unknown:
+            raise _bad(path, sorted(unknown)[0], "unknown key", "defaults, jobs")
+        defaults = data.get("defaults", {})
+        tables = [(f"jobs[{i}]", t) for i, t in enumerate(data.get("jobs", []))]
+    jobs = [job for key, table in tables for job in _job_fields(path, key, table, defaults, base)]
+    if not jobs:
+        raise _bad(path, "jobs", "the manifest has no jobs; add [[jobs]] tables")
+    ids = [job.id for job in jobs]
+    duplicate = next((i for i in ids if ids.count(i) > 1), None)
+    if duplicate:
+        raise _bad(path, duplicate, "two jobs have this name; give each job a unique name")
+    return jobs
+
+
+# ---------------------------------------------------------------------------- one job
+
+@lru_cache(maxsize=32)
+def _scene(path: Path, modified: float) -> Any:
+    from .scene import load_scene
+
+    return load_scene(path)
+
+
+def render_job(job: Job) -> JobResult:
+    """Render one job in this process (its renderer and parsed scenes stay for the next)."""
+    from .batch import turntable
+    from .outputs import save_outputs
+    from .render import get_renderer
+
+    started = time.perf_counter()
+    scene = _scene(job.scene, job.scene.stat().st_mtime if job.scene.exists() else 0.0)
+    if job.camera:
+        overrides = {k: tuple(v) if isinstance(v, tuple) else v for k, v in job.camera}
+        scene = replace(scene, camera=replace(scene.camera, **overrides))
+    if job.size:
+        scene = scene.with_size(job.size)
+    if job.turntable is not None:
+        index, count = job.turntable
+        for i, view in enumerate(turntable(scene, count, job.turns)):
+            if i == index:
+                scene = view
+                break
+    frame = get_renderer().render(scene, outputs=job.outputs, dtype=job.dtype,  # type: ignore[arg-type]
+                                  samples=job.samples)
+    files = save_outputs(frame, job.stem)
+    return JobResult(job.id, tuple(str(f) for f in files), time.perf_counter() - started,
+                     os.getpid())
+
+
+def _warm_up() -> None:
+    """Worker initialiser: create this process's GL context before the first job."""
+    from .render import get_renderer
+
+    get_renderer()
+
+
+def clean_partial_files(jobs: Iterable[Job]) -> int:
+    """Remove temporary files a killed run left beside the jobs' outputs."""
+    removed = 0
+    for folder in {job.stem.parent for job in jobs}:
+        if folder.is_dir():
+            for stale in folder.glob(".*.tmp"):
+                stale.unlink(missing_ok=True)
+                removed += 1
+    return removed
+
+
+# ---------------------------------------------------------------------------- executors
+
+Runner = Callable[[Job], JobResult]
+
+
+def run_batch(jobs: Sequence[Job], *, workers: int = 1, dask: bool = False,
+              scheduler: str | None = None, retries: int = 2, progress: bool = True,
+              runner: Runner = render_job) -> BatchSummary:
+    """Render every job not yet complete; see the module's docstring for the guarantees."""
+    clean_partial_files(jobs)
+    todo = [job for job in jobs if not job.complete()]
+    summary = BatchSummary(total=len(jobs), skipped=len(jobs) - len(todo))
+    started = time.perf_counter()
+    if todo:
+        if dask or scheduler:
+            _run_dask(todo, summary, workers, scheduler, retries, progress, runner)
+        else:
+            _run_local(todo, summary, workers, retries, progress, runner)
+    summary.seconds = time.perf_counter() - started
+    if progress:
+        print(file=sys.stderr)
+    return summary
+
+
+def _report(summary: BatchSummary, progress: bool) -> None:
+    if not progress:
+        return
+    done = summary.rendered + summary.skipped + len(summary.failures)
+    filled = int(30 * done / max(summary.total, 1))
+    print(f"\r[{'#' * filled}{'.' * (30 - filled)}] {done}/{summary.total} "
+          f"({len(summary.failures)} failed)", end="", file=sys.stderr, flush=True)
+
+
+def _error(exc: BaseException) -> str:
+    return f"{type(exc).__name__}: {exc}".strip()
+
+
+def _run_local(todo: list[Job], summary: BatchSummary, workers: int, retries: int,
+               progress: bool, runner: Runner) -> None:
+    attempts: dict[str, int] = {job.id: 0 for job in todo}
+    queue = list(todo)
+    context = multiprocessing.get_context("spawn")  # no GL state crosses a fork
+    while queue:
+        pool = ProcessPoolExecutor(max_workers=max(workers, 1), mp_context=context,
+                                   initializer=_warm_up)
+        running: dict[Future[JobResult], Job] = {}
+        broken = False
+        try:
+            while queue or running:
+                while queue and len(running) < 2 * max(workers, 1):
+                    job = queue.pop(0)
+                    attempts[job.id] += 1
+                    running[pool.submit(runner, job)] = job
+                finished, _ = wait(running, return_when=FIRST_COMPLETED)
+                for future in finished:
+                    job = running.pop(future)
+                    try:
+                        result = future.result()
+                    except BrokenProcessPool:
+                        broken = True
+                        _again(job, attempts, retries, queue, summary, "its worker died")
+                        continue
+                    except Exception as exc:
+                        _again(job, attempts, retries, queue, summary, _error(exc))
+                        continue
+                    summary.rendered += 1
+                    summary.workers.add(result.worker)
+                    _report(summary, progress)
+                if broken:
+                    # Every job in flight on a broken pool is rescheduled on a new one.
+                    for job in running.values():
+                        _again(job, attempts, retries, queue, summary, "its worker died")
+                    running.clear()
+                    break
+        finally:
+            pool.shutdown(wait=not broken, cancel_futures=True)
+
+
+def _again(job: Job, attempts: dict[str, int], retries: int, queue: list[Job],
+           summary: BatchSummary, error: str) -> None:
+    if attempts[job.id] <= retries:
+        summary.retried += 1
+        queue.append(job)
+    else:
+        summary.failures[job.id] = error
+
+
+def _run_dask(todo: list[Job], summary: BatchSummary, workers: int, scheduler: str | None,
+              retries: int, progress: bool, runner: Runner) -> None:
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise PyshadeError("Dask is not installed: pip install 'pyshade[dask]'") from None
+    cluster = None
+    if scheduler:
+        client = Client(scheduler)
+    else:
+        cluster = LocalCluster(n_workers=max(workers, 1), threads_per_worker=1,
+                               processes=True, dashboard_address=None)
+        client = Client(cluster)
+    try:
+        client.run(_warm_up)
+        futures = client.map(runner, todo, retries=retries, pure=False,
+                             key=[f"pyshade-{job.id}-{os.getpid()}" for job in todo])
+        jobs_by_key = {future.key: job for future, job in zip(futures, todo, strict=True)}
+        for future in as_completed(futures):
+            job = jobs_by_key[future.key]
+            try:
+                result = future.result()
+            except Exception as exc:
+                summary.failures[job.id] = _error(exc)
+                continue
+            summary.rendered += 1
+            summary.workers.add(result.worker)
+            _report(summary, progress)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
