@@ -18,9 +18,7 @@ Each file is written to a temporary name and renamed when complete.
 from __future__ import annotations
 
 import io
-import os
 import struct
-import tempfile
 import zlib
 from collections.abc import Callable
 from pathlib import Path
@@ -30,24 +28,8 @@ import numpy.typing as npt
 from PIL import Image
 
 from .errors import RenderError
+from .files import write_atomically
 from .render import Frame, save_png
-
-
-def _atomic(path: Path, write: Callable[[io.BufferedWriter], None]) -> Path:
-    """Write through ``write`` to a temporary file, then rename it to ``path``."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(temporary, 0o666 & ~mask)
-        with os.fdopen(handle, "wb") as stream:
-            write(stream)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-    return path
 
 
 def png16_bytes(array: npt.NDArray[np.uint16]) -> bytes:
@@ -122,28 +104,29 @@ def save_outputs(frame: Frame, stem: str | Path, *, color_bits: int = 8,
                     raise RenderError("a 16-bit colour PNG needs a float target; render with "
                                       "dtype='float16' or 'float32'")
                 data = png16_bytes(np.round(np.clip(array, 0, 1) * 65535).astype(np.uint16))
-                written.append(_atomic(target(".png"), _raw(data)))
+                written.append(write_atomically(target(".png"), _raw(data)))
             else:
                 written.append(save_png(array, target(".png")))  # type: ignore[arg-type]
         elif name == "depth":
             mm = depth_millimetres(array, depth_scale)  # type: ignore[arg-type]
-            written.append(_atomic(target(".depth.png"), _png(Image.fromarray(mm))))
-            written.append(_atomic(target(".depth.npy"), _npy(array)))
+            written.append(write_atomically(target(".depth.png"), _png(Image.fromarray(mm))))
+            written.append(write_atomically(target(".depth.npy"), _npy(array)))
         elif name == "normal":
-            written.append(_atomic(target(".normal.npy"), _npy(array)))
+            written.append(write_atomically(target(".normal.npy"), _npy(array)))
             shown = np.round((np.asarray(array) * 0.5 + 0.5) * 255).astype(np.uint8)
             shown[(np.asarray(array) == 0).all(axis=-1)] = 0
-            written.append(_atomic(target(".normal.png"), _png(Image.fromarray(shown))))
+            written.append(write_atomically(target(".normal.png"), _png(Image.fromarray(shown))))
         elif name == "mask":
             ids = np.asarray(array)
             dtype = np.uint8 if ids.max(initial=0) <= 255 else np.uint16
-            written.append(_atomic(target(".mask.png"), _png(Image.fromarray(ids.astype(dtype)))))
+            mask = Image.fromarray(ids.astype(dtype))
+            written.append(write_atomically(target(".mask.png"), _png(mask)))
         elif name == "alpha":
             shown = np.round(np.clip(array, 0, 1) * 255).astype(np.uint8)
-            written.append(_atomic(target(".alpha.png"), _png(Image.fromarray(shown))))
+            written.append(write_atomically(target(".alpha.png"), _png(Image.fromarray(shown))))
         else:
-            written.append(_atomic(target(f".{name}.npy"), _npy(array)))
+            written.append(write_atomically(target(f".{name}.npy"), _npy(array)))
     data_outputs = {k: v for k, v in outputs.items() if k != "color"}
     if data_outputs:
-        written.append(_atomic(target(".npz"), _npz(data_outputs)))
+        written.append(write_atomically(target(".npz"), _npz(data_outputs)))
     return written

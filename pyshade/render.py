@@ -9,8 +9,8 @@ into preallocated arrays; nothing per frame is proportional to the mesh size.
 
 from __future__ import annotations
 
+import io
 import os
-import tempfile
 import time
 from collections import OrderedDict
 from collections.abc import Iterator
@@ -28,6 +28,7 @@ from PIL import Image
 from .blocks import BINDINGS, pack_frame, pack_lights, pack_material
 from .context import get_context, resolve_backend
 from .errors import RenderError
+from .files import write_atomically
 from .meshes import Mesh
 from .scene import MAX_IMAGE_SIDE, Camera, Scene, SceneObject, Transform, load_scene
 from .shaders import (
@@ -725,12 +726,6 @@ def render(scene: Scene | str | os.PathLike[str], *, size: tuple[int, int] | Non
     return render_frame(scene, size=size, backend=backend, dtype=dtype).color
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
 def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.floating[Any]],
              path: str | Path) -> Path:
     """Write an (H, W, 4) image to a PNG atomically (a temporary name, then a rename).
@@ -743,14 +738,10 @@ def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.floating[Any]],
         raise RenderError(f"an image to save must be (H, W, 3|4), got shape {array.shape}")
     if array.dtype != np.uint8:
         array = np.round(np.clip(array, 0.0, 1.0) * 255.0).astype(np.uint8)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        os.chmod(temporary, 0o666 & ~_umask())  # mkstemp makes 0600; a PNG is for sharing
-        with os.fdopen(handle, "wb") as stream:
-            Image.fromarray(cast(npt.NDArray[np.uint8], array)).save(stream, format="PNG")
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    picture = Image.fromarray(cast(npt.NDArray[np.uint8], array))
+
+    def write(stream: io.BufferedWriter) -> None:
+        picture.save(stream, format="PNG")
+
+    write_atomically(path, write)
     return path
