@@ -702,28 +702,37 @@ def _as_scene(scene: Any) -> Scene:
                       "scene file, or a trimesh Scene or Trimesh")
 
 
-def render_frame(scene: Scene | str | os.PathLike[str], *, size: tuple[int, int] | None = None,
-                 backend: str | None = None, dtype: OutputType = "uint8",
-                 surface_outputs: bool = False) -> Frame:
-    """Render a scene (or a TOML file) and return the :class:`Frame`."""
+def render_frame(scene: Any, *, size: tuple[int, int] | None = None,
+                 backend: str | None = None, dtype: OutputType = "uint8", samples: int = 0,
+                 outputs: tuple[str, ...] = ("color",), surface_outputs: bool = False) -> Frame:
+    """Render a scene (a Scene, a TOML file, or a trimesh Scene / Trimesh) on the shared
+    renderer of ``backend`` and return the :class:`Frame` (``outputs`` in
+    ``Frame.outputs``; see :data:`OUTPUTS`).
+
+    >>> import pyshade
+    >>> frame = pyshade.render_frame("scenes/spot.toml", size=(32, 24), outputs=("depth",))
+    >>> frame.outputs["depth"].shape, float(frame.outputs["depth"].max()) > 0
+    ((24, 32), True)
+    """
     return get_renderer(backend).render(_as_scene(scene), size=size, dtype=dtype,
+                                        samples=samples, outputs=outputs,
                                         surface_outputs=surface_outputs)
 
 
-def render(scene: Scene | str | os.PathLike[str], *, size: tuple[int, int] | None = None,
-           backend: str | None = None,
-           dtype: OutputType = "uint8") -> npt.NDArray[np.uint8] | npt.NDArray[np.float32]:
+def render(scene: Any, *, size: tuple[int, int] | None = None, backend: str | None = None,
+           dtype: OutputType = "uint8",
+           samples: int = 0) -> npt.NDArray[np.uint8] | npt.NDArray[np.float32]:
     """Render a scene and return its colour image, (H, W, 4), row 0 at the top.
 
-    8-bit output is ``round(clamp(I, 0, 1) * 255)``; ``dtype="float32"`` keeps the
-    unclamped intensities.
+    8-bit output is ``round(clamp(I, 0, 1) * 255)``; ``dtype="float16"`` or ``"float32"``
+    keeps the unclamped intensities; ``samples`` is MSAA (0, 2, 4, 8).
 
     >>> import pyshade
     >>> image = pyshade.render("scenes/showcase.toml", size=(64, 48))
     >>> image.shape, image.dtype
     ((48, 64, 4), dtype('uint8'))
     """
-    return render_frame(scene, size=size, backend=backend, dtype=dtype).color
+    return render_frame(scene, size=size, backend=backend, dtype=dtype, samples=samples).color
 
 
 def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.floating[Any]],
