@@ -21,7 +21,7 @@ import moderngl
 import numpy as np
 import numpy.typing as npt
 
-from .render import get_renderer
+from .render import Renderer, get_renderer
 from .shaders import AssembledSource, assemble, compile_program
 
 _COMPONENTS = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4}
@@ -33,6 +33,24 @@ void main() {
     gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
 }
 """
+
+
+# Compiled evaluation programs, per renderer and fragment source (bounded).
+_PROGRAMS: dict[tuple[int, str], moderngl.Program] = {}
+_MAX_PROGRAMS = 64
+
+
+def _program(renderer: Renderer, fragment: AssembledSource) -> moderngl.Program:
+    key = (id(renderer), fragment.text)
+    program = _PROGRAMS.get(key)
+    if program is None:
+        vertex = AssembledSource(_VERTEX, ())
+        program = compile_program(renderer.ctx, {"vertex_shader": vertex,
+                                                 "fragment_shader": fragment})
+        if len(_PROGRAMS) >= _MAX_PROGRAMS:
+            _PROGRAMS.pop(next(iter(_PROGRAMS))).release()
+        _PROGRAMS[key] = program
+    return program
 
 
 def run_glsl_function(
@@ -82,10 +100,8 @@ def run_glsl_function(
     renderer = get_renderer(backend)
     with renderer.current():
         ctx = renderer.ctx
-        vertex = AssembledSource(_VERTEX, ())
-        program = compile_program(ctx, {"vertex_shader": vertex, "fragment_shader": fragment})
-        resources: list[moderngl.Texture | moderngl.Framebuffer | moderngl.Program |
-                        moderngl.VertexArray] = [program]
+        program = _program(renderer, fragment)
+        resources: list[moderngl.Texture | moderngl.Framebuffer | moderngl.VertexArray] = []
         try:
             for unit, (name, array) in enumerate(zip(arguments, columns, strict=True)):
                 padded = np.zeros((width * height, 4), np.float32)

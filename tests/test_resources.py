@@ -33,8 +33,13 @@ def _scene(i: int) -> Scene:
     return Scene(camera=camera, lights=(light,) * (1 + k % 3), objects=(obj,))
 
 
+# _scene(i) repeats every 120 frames (40 meshes x 2 specular models x 3 light counts), so
+# the caches are in the same state at moments a multiple of 120 renders apart.
+CYCLE = 120
+
+
 def test_500_renders_leave_gl_objects_and_memory_flat(renderer: Renderer) -> None:
-    for i in range(300):  # warm up: fill the caches to their bounds
+    for i in range(3 * CYCLE):  # warm up: fill the caches to their bounds
         renderer.render(_scene(i))
     gc.collect()
     objects_before = renderer.live_objects()
@@ -42,15 +47,14 @@ def test_500_renders_leave_gl_objects_and_memory_flat(renderer: Renderer) -> Non
     rss_before = _rss_bytes()
     programs_before = len(renderer._programs)
 
-    for i in range(300, 800):
+    for i in range(3 * CYCLE, 8 * CYCLE):  # 600 renders: new scenes and re-renders
         frame = renderer.render(_scene(i))
         assert frame.color.shape[0] == 24
     gc.collect()
 
-    assert renderer.live_objects() <= objects_before + 4, (objects_before, renderer.live_objects())
+    assert renderer.live_objects() == objects_before
     census_after = live_gl_objects(renderer)
-    for kind, count in census_after.items():
-        assert count <= census_before[kind] + 2, (kind, census_before, census_after)
+    assert census_after == census_before  # the driver's own count: nothing leaked
     growth = _rss_bytes() - rss_before
     assert growth < 16 * 2**20, f"resident memory grew by {growth / 2**20:.1f} MiB"
     # Programs are per variant (light count x specular model), not per frame.
