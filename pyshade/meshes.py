@@ -57,19 +57,30 @@ class Mesh:
     digest of their contents, so equal meshes share GPU buffers.
     """
 
-    __slots__ = ("faces", "key", "name", "normals", "positions", "shape")
+    __slots__ = ("faces", "key", "name", "normals", "positions", "shape", "uvs")
 
     def __init__(self, positions: npt.ArrayLike, normals: npt.ArrayLike, faces: npt.ArrayLike,
-                 name: str = "mesh", shape: Shape | None = None) -> None:
+                 name: str = "mesh", shape: Shape | None = None,
+                 uvs: npt.ArrayLike | None = None) -> None:
         self.name = name
         # The exact surface a built-in shape tessellates (None for meshes from files).
         self.shape = shape
         self.positions: npt.NDArray[np.float32] = np.array(positions, dtype=np.float32)
         self.normals: npt.NDArray[np.float32] = np.array(normals, dtype=np.float32)
         self.faces: npt.NDArray[np.uint32] = np.array(faces, dtype=np.uint32)
+        # Texture coordinates (N, 2), (0, 0) at the texture's bottom left; None if untextured.
+        self.uvs: npt.NDArray[np.float32] | None = (
+            None if uvs is None else np.array(uvs, dtype=np.float32))
         validate_arrays(self.positions, self.normals, self.faces, name)
+        if self.uvs is not None and (self.uvs.shape != (len(self.positions), 2)
+                                     or not np.isfinite(self.uvs).all()):
+            raise MeshError(f"mesh {name!r}: texture coordinates must be finite, one (u, v) per "
+                            f"vertex; got shape {self.uvs.shape}")
         digest = hashlib.blake2b(digest_size=16)
-        for array in (self.positions, self.normals, self.faces):
+        arrays = [self.positions, self.normals, self.faces]
+        if self.uvs is not None:
+            arrays.append(self.uvs)
+        for array in arrays:
             array.flags.writeable = False
             digest.update(array.tobytes())
         self.key: str = digest.hexdigest()
@@ -112,6 +123,56 @@ def validate_arrays(
                         f"mesh has {positions.shape[0]} vertices")
 
 
+@lru_cache(maxsize=64)
+def with_uvs(mesh: Mesh) -> Mesh:
+    """The mesh with texture coordinates: a file's own, or for a built-in shape its natural
+    parameterisation, every triangle with its own three vertices so seams stay sharp.
+
+    sphere: u = longitude / 2 pi (0 on +z, growing toward +x), v = 1 at the north pole;
+    torus: u around the axis as the sphere, v around the tube; cube: each face [0, 1]^2;
+    plane: u along +x, v along -z, each [0, 1] over the plane.
+    """
+    if mesh.uvs is not None:
+        return mesh
+    shape = mesh.shape
+    if shape is None:
+        raise MeshError(f"mesh {mesh.name!r} has no texture coordinates; export it with UVs")
+    corners = mesh.faces.reshape(-1)
+    p = mesh.positions.astype(np.float64)[corners]
+    if shape.kind in ("sphere", "torus"):
+        u = (np.arctan2(p[:, 0], p[:, 2]) / (2 * np.pi)) % 1.0
+        if shape.kind == "sphere":
+            v = 1.0 - np.arccos(np.clip(p[:, 1] / shape.size[0], -1.0, 1.0)) / np.pi
+        else:
+            radial = np.hypot(p[:, 0], p[:, 2]) - shape.size[0]
+            v = (np.arctan2(p[:, 1], radial) / (2 * np.pi)) % 1.0
+        uv = np.stack([u, v], axis=1).reshape(-1, 3, 2)
+        for axis in ((0,) if shape.kind == "sphere" else (0, 1)):
+            values = uv[:, :, axis]
+            seam = values.max(axis=1) - values.min(axis=1) > 0.5
+            values[seam] = np.where(values[seam] < 0.5, values[seam] + 1.0, values[seam])
+        if shape.kind == "sphere":  # a pole corner takes the mean u of its triangle's others
+            at_pole = np.abs(np.abs(p[:, 1]) - shape.size[0]) < 1e-6 * shape.size[0]
+            at_pole = at_pole.reshape(-1, 3)
+            for corner in range(3):
+                others = [c for c in range(3) if c != corner]
+                rows = at_pole[:, corner]
+                uv[rows, corner, 0] = uv[rows][:, others, 0].mean(axis=1)
+        uvs = uv.reshape(-1, 2)
+    elif shape.kind == "cube":
+        n = mesh.normals.astype(np.float64)[corners]
+        axis = np.argmax(np.abs(n), axis=1)
+        half = shape.size[0] / 2
+        a = np.where(axis == 0, p[:, 2] * -np.sign(n[:, 0]), p[:, 0] * np.where(
+            axis == 2, np.sign(n[:, 2]), 1.0))
+        b = np.where(axis == 1, -p[:, 2] * np.sign(n[:, 1]), p[:, 1])
+        uvs = np.stack([a / (2 * half) + 0.5, b / (2 * half) + 0.5], axis=1)
+    else:  # plane
+        uvs = np.stack([p[:, 0] / shape.size[0] + 0.5, 0.5 - p[:, 2] / shape.size[1]], axis=1)
+    return Mesh(p, mesh.normals[corners], np.arange(len(corners)).reshape(-1, 3),
+                f"{mesh.name} with uvs", shape, uvs)
+
+
 def vertex_normals(mesh: trimesh.Trimesh) -> npt.NDArray[np.float64]:
     """The normals stored with the mesh (an OBJ's vn, a PLY's nx ny nz), else area-weighted
     face normals summed per vertex. Computed here rather than by trimesh, whose fast path
@@ -133,8 +194,13 @@ def vertex_normals(mesh: trimesh.Trimesh) -> npt.NDArray[np.float64]:
 
 
 def from_trimesh(mesh: trimesh.Trimesh, name: str) -> Mesh:
-    """A pyshade mesh of a trimesh mesh (its normals as :func:`vertex_normals` finds them)."""
-    return Mesh(np.asarray(mesh.vertices), vertex_normals(mesh), np.asarray(mesh.faces), name)
+    """A pyshade mesh of a trimesh mesh (normals as :func:`vertex_normals` finds them, and
+    the texture coordinates of a textured visual)."""
+    uv = getattr(mesh.visual, "uv", None) if getattr(mesh.visual, "kind", None) == "texture" \
+        else None
+    uvs = np.asarray(uv) if uv is not None and len(uv) == len(mesh.vertices) else None
+    return Mesh(np.asarray(mesh.vertices), vertex_normals(mesh), np.asarray(mesh.faces), name,
+                uvs=uvs)
 
 
 def _grid_faces(rows: int, columns: int, wrap_columns: bool) -> npt.NDArray[np.int64]:

@@ -29,8 +29,8 @@ from .blocks import BINDINGS, pack_frame, pack_lights, pack_material
 from .context import get_context, resolve_backend
 from .errors import RenderError
 from .files import write_atomically
-from .meshes import Mesh
-from .scene import MAX_IMAGE_SIDE, Camera, Scene, SceneObject, Transform, load_scene
+from .meshes import Mesh, with_uvs
+from .scene import MAX_IMAGE_SIDE, Camera, Scene, SceneObject, Texture, Transform, load_scene
 from .shaders import (
     SHADING_IDS,
     UBER_MAX_LIGHTS,
@@ -61,6 +61,7 @@ class Frame:
     position: npt.NDArray[np.float32] | None = None
     normal: npt.NDArray[np.float32] | None = None
     object_id: npt.NDArray[np.int32] | None = None
+    uv: npt.NDArray[np.float32] | None = None  # texture coordinates as the shader sampled
     # The outputs asked for with ``outputs=`` (see OUTPUTS), by name.
     outputs: dict[str, npt.NDArray[np.generic]] = field(default_factory=dict)
     camera: str = "camera"
@@ -78,6 +79,7 @@ OUTPUTS: dict[str, str] = {
     "alpha": "coverage in [0, 1] (fractional at edges with MSAA), (H, W) float32 [0]",
 }
 _SURFACE_OUTPUTS = {"depth", "normal", "position", "mask"}
+SURFACE_PLANES = 3  # position + object id, normal + primitive id, texture coordinates
 
 @dataclass(frozen=True)
 class VariantReport:
@@ -114,6 +116,7 @@ class _GpuMesh:
     vbo: moderngl.Buffer
     ibo: moderngl.Buffer
     vertex_arrays: dict[int, moderngl.VertexArray]
+    has_uvs: bool = False
 
     def release(self) -> None:
         for vao in self.vertex_arrays.values():
@@ -152,7 +155,7 @@ def _target_bytes(key: _TargetKey) -> int:
     """GPU bytes of a render target: colour (+ surface planes) and depth per sample, plus
     the single-sample resolve buffer with MSAA."""
     colour = 4 * np.dtype(_NUMPY_DTYPES[key.dtype]).itemsize
-    per_sample = colour + (32 if key.surface else 0) + 4  # 24-bit depth + 8 padding bits
+    per_sample = colour + (16 * SURFACE_PLANES if key.surface else 0) + 4  # + 24-bit depth
     resolve = colour if key.samples else 0
     return key.width * key.height * (per_sample * max(key.samples, 1) + resolve)
 
@@ -160,6 +163,8 @@ def _target_bytes(key: _TargetKey) -> int:
 def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> ShaderFeatures:
     """The shader variant an object of a scene needs (the scene as ``prepared()``)."""
     lights = scene.directed_lights()
+    # Unlit wireframe edges take no texture.
+    texture = None if obj.shading == "wireframe" and not obj.lit_edges else obj.material.texture
     return ShaderFeatures(
         shading=obj.shading,
         lit_edges=obj.lit_edges,
@@ -173,6 +178,9 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
         fresnel=obj.material.fresnel,
         gl21=scene.lighting == "gl21",
         separate_specular=scene.separate_specular,
+        texture=texture is not None,
+        texture_mirror=texture is not None and texture.wrap == "mirror",
+        textured_specular=texture is not None and texture.modulate_specular,
         surface_outputs=surface_outputs,
     )
 
@@ -182,6 +190,7 @@ class Renderer:
 
     max_meshes = 32
     max_targets = 4
+    max_textures = 16
 
     def __init__(self, backend: str | None = None) -> None:
         self.ctx, self.backend = get_context(backend)
@@ -190,6 +199,7 @@ class Renderer:
         self._targets: OrderedDict[_TargetKey, _Target] = OrderedDict()
         self._compile_seconds: dict[ShaderFeatures, float] = {}
         self._blocks: dict[str, moderngl.Buffer] = {}
+        self._textures: OrderedDict[Texture, moderngl.Texture] = OrderedDict()
         self._depth = 0
         with self.current():
             self._max_side = min(
@@ -277,9 +287,10 @@ class Renderer:
         if gpu is not None:
             self._meshes.move_to_end(mesh.key)
             return gpu
-        interleaved = np.hstack([mesh.positions, mesh.normals]).astype(np.float32)
+        columns = [mesh.positions, mesh.normals] + ([mesh.uvs] if mesh.uvs is not None else [])
+        interleaved = np.hstack(columns).astype(np.float32)
         gpu = _GpuMesh(self.ctx.buffer(interleaved.tobytes()),
-                       self.ctx.buffer(mesh.faces.tobytes()), {})
+                       self.ctx.buffer(mesh.faces.tobytes()), {}, mesh.uvs is not None)
         self._meshes[mesh.key] = gpu
         while len(self._meshes) > self.max_meshes:
             self._meshes.popitem(last=False)[1].release()
@@ -288,11 +299,17 @@ class Renderer:
     def _vertex_array(self, gpu: _GpuMesh, program: moderngl.Program) -> moderngl.VertexArray:
         vao = gpu.vertex_arrays.get(program.glo)
         if vao is None:
-            # Flat shading takes face normals: its compiler drops in_normal, so skip it.
-            layout = ((gpu.vbo, "3f 3f", "in_position", "in_normal") if "in_normal" in program
-                      else (gpu.vbo, "3f 3x4", "in_position"))
-            vao = self.ctx.vertex_array(program, [layout], index_buffer=gpu.ibo,
-                                        index_element_size=4)
+            # Attributes a program's compiler dropped (flat shading's in_normal, an
+            # untextured variant's in_uv) are skipped in the interleaved buffer.
+            formats, names = ["3f"], ["in_position"]
+            for name, width in (("in_normal", 3), ("in_uv", 2))[:2 if gpu.has_uvs else 1]:
+                if name in program:
+                    formats.append(f"{width}f")
+                    names.append(name)
+                else:
+                    formats.append(f"{width}x4")
+            vao = self.ctx.vertex_array(program, [(gpu.vbo, " ".join(formats), *names)],
+                                        index_buffer=gpu.ibo, index_element_size=4)
             gpu.vertex_arrays[program.glo] = vao
         return vao
 
@@ -315,7 +332,7 @@ class Renderer:
             colour = [self.ctx.renderbuffer(size, 4, samples=samples, dtype=gl_dtype)]
             if surface:
                 colour += [self.ctx.renderbuffer(size, 4, samples=samples, dtype="f4")
-                           for _ in range(2)]
+                           for _ in range(SURFACE_PLANES)]
             created += colour
             depth = self.ctx.depth_renderbuffer(size, samples=samples)
             created.append(depth)
@@ -332,7 +349,8 @@ class Renderer:
                               f"({dtype}, {samples} samples): {exc}; choose a smaller "
                               "size") from None
         color = np.empty((height, width, 4), _NUMPY_DTYPES[dtype])
-        planes = [np.empty((height, width, 4), np.float32) for _ in range(2 if surface else 0)]
+        planes = [np.empty((height, width, 4), np.float32)
+                  for _ in range(SURFACE_PLANES if surface else 0)]
         target = _Target(key, framebuffer, created, color, planes, resolve)
         self._targets[key] = target
         while len(self._targets) > self.max_targets:
@@ -344,7 +362,7 @@ class Renderer:
         meshes = sum(2 + len(gpu.vertex_arrays) for gpu in self._meshes.values())
         targets = sum(1 + len(t.attachments) + (t.resolve is not None)
                       for t in self._targets.values())
-        return len(self._programs) + meshes + targets + len(self._blocks)
+        return len(self._programs) + meshes + targets + len(self._blocks) + len(self._textures)
 
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""
@@ -357,7 +375,10 @@ class Renderer:
                 program.release()
             for buffer in self._blocks.values():
                 buffer.release()
+            for texture in self._textures.values():
+                texture.release()
         self._blocks.clear()
+        self._textures.clear()
         self._meshes.clear()
         self._targets.clear()
         self._programs.clear()
@@ -444,9 +465,9 @@ class Renderer:
         if surface:
             # Surface planes clear to 0 (object id 0 = background), colour to the background.
             fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-            _color_mask(fbo, [True, False, False])
+            _color_mask(fbo, [True] + [False] * SURFACE_PLANES)
             fbo.clear(*scene.background)
-            _color_mask(fbo, [True, True, True])
+            _color_mask(fbo, [True] * (1 + SURFACE_PLANES))
         else:
             fbo.clear(*scene.background, depth=1.0)
         ctx.enable(moderngl.DEPTH_TEST)
@@ -460,7 +481,7 @@ class Renderer:
         self._write_block("PyshadeLights", pack_lights(lights, slots))
         self._write_block("PyshadeFrame", pack_frame(camera.eye, view_direction,
                                                      scene.total_global_ambient()))
-        attachments = 3 if surface else 1
+        attachments = 1 + SURFACE_PLANES if surface else 1
         for index, obj in enumerate(scene.objects):
             features = features_for(scene, obj, surface)
             if uber:
@@ -477,11 +498,50 @@ class Renderer:
             _set(program, "u_alpha", 1.0)
             _set(program, "u_object_id", index)
             self._write_block("PyshadeMaterial", pack_material(obj.material))
-            vao = self._vertex_array(self._mesh(obj.mesh), program)
+            mesh = obj.mesh
+            if features.texture:
+                texture = obj.material.texture
+                assert texture is not None
+                self._texture(texture).use(location=0)
+                _set(program, "u_texture", 0)
+                _set(program, "u_texture_scale", tuple(texture.scale))
+                mesh = with_uvs(mesh)
+            vao = self._vertex_array(self._mesh(mesh), program)
             if obj.shading == "wireframe":
                 self._draw_wireframe(vao, fbo, attachments)
             else:
                 vao.render(moderngl.TRIANGLES)
+
+    def _texture(self, texture: Texture) -> moderngl.Texture:
+        """The GPU texture of ``texture`` (created once; least recently used evicted).
+
+        Images go up as their 8-bit texels, in an sRGB format when ``srgb`` so the GPU
+        decodes them (before filtering, as GL specifies); checkers as float32 texels.
+        """
+        gpu = self._textures.get(texture)
+        if gpu is not None:
+            self._textures.move_to_end(texture)
+            return gpu
+        texels = texture.texels()
+        height, width = texels.shape[:2]
+        if texture.image is not None:
+            data = np.round(np.clip(_encoded(texels, texture.srgb), 0, 1) * 255).astype(np.uint8)
+            gpu = self.ctx.texture((width, height), 4, data.tobytes(),
+                                   internal_format=0x8C43 if texture.srgb else None)
+        else:
+            gpu = self.ctx.texture((width, height), 4, texels.tobytes(), dtype="f4")
+        if texture.filter == "trilinear":
+            gpu.build_mipmaps()
+            gpu.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+        elif texture.filter == "bilinear":
+            gpu.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        else:
+            gpu.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        gpu.repeat_x = gpu.repeat_y = texture.wrap == "repeat"  # mirror: folded in GLSL
+        self._textures[texture] = gpu
+        while len(self._textures) > self.max_textures:
+            self._textures.popitem(last=False)[1].release()
+        return gpu
 
     def _write_block(self, name: str, data: bytes) -> None:
         """Fill uniform buffer ``name`` (grown when needed) and bind it to its binding."""
@@ -529,12 +589,14 @@ class Renderer:
             fbo.read_into(plane, components=4, attachment=index, dtype="f4")
         position = np.flipud(target.surface[0])
         normal = np.flipud(target.surface[1])
+        uv = np.flipud(target.surface[2])
         return Frame(
             color=color,
             backend=self.backend,
             position=position[..., :3].copy(),
             normal=normal[..., :3].copy(),
             object_id=np.rint(position[..., 3]).astype(np.int32),
+            uv=uv[..., :2].copy(),
         )
 
 
@@ -643,7 +705,20 @@ def _with_outputs(frame: Frame, scene: Scene, wanted: set[str],
     return replace(frame, outputs=outputs, camera=scene.camera.name)
 
 
+def _encoded(texels: npt.NDArray[np.float32], srgb: bool) -> npt.NDArray[np.float64]:
+    """Linear texels back to the image's encoding (exact inverse of the decode on 8 bits)."""
+    values = texels.astype(np.float64)
+    if srgb:
+        rgb = values[..., :3]
+        values[..., :3] = np.where(rgb <= 0.0031308, rgb * 12.92,
+                                   1.055 * np.power(np.maximum(rgb, 0.0), 1 / 2.4) - 0.055)
+    return values
+
+
 def _check_uber(scene: Scene) -> None:
+    if any(o.material.texture is not None for o in scene.objects):
+        raise RenderError("the uber program has no texture switch yet; render textured scenes "
+                          "specialised")
     if scene.lighting == "gl21":
         raise RenderError("the uber program holds pyshade's own lighting; a lighting = "
                           "\"gl21\" scene always uses its compatibility program")

@@ -12,6 +12,7 @@ import math
 import tomllib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal, TypeVar
 
@@ -181,6 +182,73 @@ class Light:
         return math.cos(math.radians(self.spot_cutoff))
 
 
+TextureFilter = Literal["nearest", "bilinear", "trilinear"]
+TextureWrap = Literal["repeat", "clamp", "mirror"]
+TEXTURE_FILTERS: tuple[str, ...] = ("nearest", "bilinear", "trilinear")
+TEXTURE_WRAPS: tuple[str, ...] = ("repeat", "clamp", "mirror")
+
+
+@dataclass(frozen=True)
+class Texture:
+    """An image (PNG, JPEG, ... read with Pillow) or a procedural checker that modulates
+    rho_d and rho_a (and rho_s with ``modulate_specular``) by the sampled colour.
+
+    ``srgb``: the image's colours are sRGB-encoded (PNG/JPEG photographs and paintings)
+    and are decoded to linear before filtering; False for data textures. A checker's
+    colours are linear. ``scale`` multiplies the texture coordinates (tiling).
+    """
+
+    image: str | None = None
+    checker: tuple[int, int] | None = None   # squares along u and v
+    checker_colors: tuple[Vec3, Vec3] = ((1.0, 1.0, 1.0), (0.2, 0.2, 0.2))
+    filter: TextureFilter = "bilinear"
+    wrap: TextureWrap = "repeat"
+    srgb: bool = True
+    scale: tuple[float, float] = (1.0, 1.0)
+    modulate_specular: bool = False
+
+    def texels(self) -> npt.NDArray[np.float32]:
+        """The texture as linear RGBA float32, (H, W, 4), row 0 at the bottom (t = 0)."""
+        return _texels(self.image, _mtime(self.image), self.checker, self.checker_colors,
+                       self.srgb)
+
+
+def _mtime(path: str | None) -> float:
+    return Path(path).stat().st_mtime if path and Path(path).exists() else 0.0
+
+
+def srgb_to_linear(c: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """The sRGB decoding function (IEC 61966-2-1), as GL applies it to sRGB textures."""
+    linear: npt.NDArray[np.float64] = np.where(c <= 0.04045, c / 12.92,
+                                               ((c + 0.055) / 1.055) ** 2.4)
+    return linear
+
+
+@lru_cache(maxsize=16)
+def _texels(image: str | None, mtime: float, checker: tuple[int, int] | None,
+            colors: tuple[Vec3, Vec3], srgb: bool) -> npt.NDArray[np.float32]:
+    from PIL import Image, UnidentifiedImageError
+
+    if checker is not None:
+        squares_u, squares_v = checker
+        size = 16  # texels per square
+        ii, jj = np.meshgrid(np.arange(squares_v * size), np.arange(squares_u * size),
+                             indexing="ij")
+        odd = ((ii // size) + (jj // size)) % 2 == 1
+        rgb = np.where(odd[..., None], np.asarray(colors[1]), np.asarray(colors[0]))
+        out = np.concatenate([rgb, np.ones((*odd.shape, 1))], axis=-1)
+        return out.astype(np.float32)
+    assert image is not None
+    try:
+        with Image.open(image) as picture:
+            array = np.asarray(picture.convert("RGBA"), dtype=np.float64) / 255.0
+    except (OSError, UnidentifiedImageError) as exc:
+        raise SceneError(image, "<image>", f"cannot be read as an image ({exc})") from None
+    if srgb:
+        array[..., :3] = srgb_to_linear(array[..., :3])
+    return np.flipud(array).astype(np.float32).copy()  # GL's t = 0 is the bottom row
+
+
 @dataclass(frozen=True)
 class Material:
     """Reflection coefficients rho_a, rho_d, rho_s (RGB), emission and exponent f.
@@ -200,6 +268,7 @@ class Material:
     specular_model: SpecularModel = "blinn"
     kind: MaterialKind = "plastic"
     fresnel: bool = False
+    texture: Texture | None = None
 
     @property
     def rho_a(self) -> Vec3:
@@ -606,7 +675,46 @@ GL_DEFAULT_MATERIAL = Material(diffuse=(0.8, 0.8, 0.8), ambient=(0.2, 0.2, 0.2),
                                specular=(0.0, 0.0, 0.0), shininess=0.0)
 
 
-def _material(source: str, prefix: str, data: Any, gl21: bool = False) -> Material:
+def _texture(source: str, key: str, data: Any, base_dir: Path) -> Texture:
+    if isinstance(data, str):  # texture = "wood.png" or "checker"
+        data = {"checker": [8, 8]} if data == "checker" else {"image": data}
+    table = _Table(source, key, data)
+    image = table.get("image", _string, None)
+    checker = table.get("checker", _int_pair(1, 4096), None)
+    if (image is None) == (checker is None):
+        raise SceneError(source, key, "needs either image = \"file\" or checker = [u, v]")
+    if image is not None:
+        path = Path(image) if Path(image).is_absolute() else base_dir / image
+        if not path.is_file():
+            raise SceneError(source, table.key("image"), f"texture file {str(path)!r} does not "
+                             "exist (paths are relative to the scene file)")
+        image = str(path)
+    colors = table.get("checker_colors", _color_pair, ((1.0, 1.0, 1.0), (0.2, 0.2, 0.2)))
+    texture = Texture(
+        image=image, checker=checker, checker_colors=colors,
+        filter=table.get("filter", _choice(TEXTURE_FILTERS), "bilinear"),
+        wrap=table.get("wrap", _choice(TEXTURE_WRAPS), "repeat"),
+        srgb=table.get("srgb", _boolean, image is not None),
+        scale=table.get("scale", _vector(2), (1.0, 1.0)),
+        modulate_specular=table.get("modulate_specular", _boolean, False),
+    )
+    table.finish()
+    if texture.image is not None:
+        try:
+            texture.texels()
+        except SceneError as exc:
+            raise SceneError(source, table.key("image"), exc.problem) from None
+    return texture
+
+
+def _color_pair(source: str, key: str, value: Any) -> tuple[Vec3, Vec3]:
+    if not isinstance(value, list) or len(value) != 2:
+        raise SceneError(source, key, f"must be two colours, got {value!r}")
+    return (_color(source, f"{key}[0]", value[0]), _color(source, f"{key}[1]", value[1]))
+
+
+def _material(source: str, prefix: str, data: Any, gl21: bool = False,
+              base_dir: Path = Path(".")) -> Material:
     from .materials import MATERIAL_NAMES, named_material
 
     if isinstance(data, str):  # material = "gold"
@@ -637,7 +745,10 @@ def _material(source: str, prefix: str, data: Any, gl21: bool = False) -> Materi
                                  base.specular_model),
         kind=kind,
         fresnel=table.get("fresnel", _boolean, False),
+        texture=(_texture(source, table.key("texture"), table.data["texture"], base_dir)
+                 if table.has("texture") else None),
     )
+    table.used.add("texture")
     table.finish()
     if material.fresnel and material.kind != "metal":
         raise SceneError(source, table.key("fresnel"), "applies to metals only; set kind = "
@@ -742,7 +853,8 @@ def _object(source: str, index: int, data: Any, base_dir: Path,
             default_shading: Shading, gl21: bool = False) -> SceneObject:
     table = _Table(source, f"objects[{index}]", data)
     mesh = _mesh(source, table, base_dir)
-    material = _material(source, table.key("material"), table.data.get("material", {}), gl21)
+    material = _material(source, table.key("material"), table.data.get("material", {}), gl21,
+                         base_dir)
     transform = _transform(source, table.key("transform"), table.data.get("transform", {}))
     obj = SceneObject(
         mesh=mesh,
@@ -829,6 +941,9 @@ def _check_gl21(scene: Scene) -> None:
         if material.fresnel:
             raise SceneError(scene.source, f"objects[{i}].material.fresnel",
                              "GL 2.1's fixed function has no Fresnel term")
+        if material.texture is not None:
+            raise SceneError(scene.source, f"objects[{i}].material.texture",
+                             "compatibility mode does not texture yet (GL_MODULATE is planned)")
 
 
 def load_scene(path: str | Path) -> Scene:

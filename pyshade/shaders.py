@@ -136,6 +136,9 @@ class ShaderFeatures:
     fresnel: bool = False
     gl21: bool = False
     separate_specular: bool = False
+    texture: bool = False
+    texture_mirror: bool = False
+    textured_specular: bool = False
     surface_outputs: bool = False
     uber: bool = False
 
@@ -178,6 +181,11 @@ class ShaderFeatures:
             ]
             if self.separate_specular:
                 defines.append("PYSHADE_SEPARATE_SPECULAR")
+            if self.texture:
+                defines += ["PYSHADE_WITH_TEXTURE",
+                            f"PYSHADE_WITH_TEXTURE_MIRROR {_glsl_bool(self.texture_mirror)}",
+                            "PYSHADE_WITH_TEXTURED_SPECULAR "
+                            f"{_glsl_bool(self.textured_specular)}"]
         if self.surface_outputs:
             defines.append("PYSHADE_SURFACE_OUTPUTS")
         return tuple(defines)

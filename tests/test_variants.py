@@ -59,12 +59,13 @@ def test_resources_exist_only_for_features_in_use(renderer: Renderer) -> None:
     assert len(renderer._targets[plain].attachments) == 2  # colour, depth
     assert _TargetKey(40, 30, "uint8", True, 0) not in renderer._targets
     renderer.render(scene, surface_outputs=True)
-    assert len(renderer._targets[_TargetKey(40, 30, "uint8", True, 0)].attachments) == 4
+    # colour, position, normal, texture coordinates, depth
+    assert len(renderer._targets[_TargetKey(40, 30, "uint8", True, 0)].attachments) == 5
     renderer.render(scene, samples=4)
     multisampled = renderer._targets[_TargetKey(40, 30, "uint8", False, 4)]
     assert len(multisampled.attachments) == 3 and multisampled.resolve is not None
     memory = renderer.gpu_memory(scene)
-    assert memory["render_targets"] == 40 * 30 * 8
+    assert memory["render_targets"] == 40 * 30 * 8  # RGBA8 + 24-bit depth (padded to 32)
     assert memory["buffers"] == sum(o.mesh.positions.nbytes * 2 + o.mesh.faces.nbytes
                                     for o in scene.objects)
 

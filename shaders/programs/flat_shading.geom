@@ -9,6 +9,7 @@ front), flipped when the model matrix mirrors (u_winding_sign = sign(det)).
 #include "lighting/illumination.glsl"
 #include "lighting/face_normal.glsl"
 #include "lighting/uniform_blocks.glsl"
+#include "lighting/textured.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
@@ -18,6 +19,11 @@ in vec3 v_position[];
 uniform float u_winding_sign;
 
 flat out vec3 g_color;
+#ifdef PYSHADE_WITH_TEXTURE
+in vec2 v_uv[];
+out vec2 g_uv;
+flat out vec3 g_specular;
+#endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
 // Only the surface outputs need these per fragment: every varying costs interpolation.
 flat out vec3 g_normal;
@@ -28,11 +34,22 @@ void main() {
     vec3 m = face_normal(v_position[0], v_position[1], v_position[2], u_winding_sign);
     vec3 face_centre = (v_position[0] + v_position[1] + v_position[2]) / 3.0;
     vec3 v = view_vector(face_centre, u_eye, u_view_direction);
+#ifdef PYSHADE_WITH_TEXTURE
+    vec3 color = illumination(face_centre, m, v, modulated_part(u_material), u_global_ambient,
+                              u_lights);
+    vec3 specular = illumination(face_centre, m, v, unmodulated_part(u_material),
+                                 u_global_ambient, u_lights);
+#else
     vec3 color = illumination(face_centre, m, v, u_material, u_global_ambient, u_lights);
+#endif
     for (int i = 0; i < 3; ++i) {
         gl_Position = gl_in[i].gl_Position;
         gl_PrimitiveID = gl_PrimitiveIDIn;
         g_color = color;
+#ifdef PYSHADE_WITH_TEXTURE
+        g_uv = v_uv[i];
+        g_specular = specular;
+#endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
         g_normal = m;
         g_position = v_position[i];

@@ -8,9 +8,16 @@ uniform mat4 u_model;
 uniform mat4 u_view_projection;
 
 out vec3 v_position;
+#ifdef PYSHADE_WITH_TEXTURE
+in vec2 in_uv;
+out vec2 v_uv;
+#endif
 
 void main() {
     vec4 world = u_model * vec4(in_position, 1.0);
     v_position = world.xyz;
+#ifdef PYSHADE_WITH_TEXTURE
+    v_uv = in_uv;
+#endif
     gl_Position = u_view_projection * world;
 }

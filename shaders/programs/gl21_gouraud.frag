@@ -17,6 +17,7 @@ layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
 layout(location = 1) out vec4 out_position;
 layout(location = 2) out vec4 out_normal;
+layout(location = 3) out vec4 out_uv;
 #endif
 
 void main() {
@@ -26,5 +27,6 @@ void main() {
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
     out_normal = vec4(v_normal, float(gl_PrimitiveID));
+    out_uv = vec4(0.0);
 #endif
 }

@@ -1,7 +1,16 @@
 /*
 Gouraud shading, fragment stage: writes the interpolated vertex colour.
 */
+#include "lighting/uniform_blocks.glsl"
+#include "lighting/textured.glsl"
+
 in vec3 v_color;
+#ifdef PYSHADE_WITH_TEXTURE
+in vec2 v_uv;
+in vec3 v_specular;
+uniform sampler2D u_texture;
+uniform vec2 u_texture_scale;
+#endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
 in vec3 v_position;
 in vec3 v_normal;
@@ -14,12 +23,22 @@ layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
 layout(location = 1) out vec4 out_position;
 layout(location = 2) out vec4 out_normal;
+layout(location = 3) out vec4 out_uv;
 #endif
 
 void main() {
+    vec2 uv = vec2(0.0);
+#ifdef PYSHADE_WITH_TEXTURE
+    uv = v_uv;
+    vec3 texel = sample_texture(u_texture, v_uv, u_texture_scale,
+                                PYSHADE_WITH_TEXTURE_MIRROR).rgb;
+    out_color = vec4(u_material.emission + texel * v_color + v_specular, u_alpha);
+#else
     out_color = vec4(v_color, u_alpha);
+#endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
     out_normal = vec4(v_normal, float(gl_PrimitiveID));
+    out_uv = vec4(uv, 0.0, 0.0);
 #endif
 }

@@ -7,6 +7,7 @@ normal; the fragment stage interpolates the colour (perspective-correct).
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
 #include "lighting/uniform_blocks.glsl"
+#include "lighting/textured.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -16,6 +17,11 @@ uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
 
 out vec3 v_color;
+#ifdef PYSHADE_WITH_TEXTURE
+in vec2 in_uv;
+out vec2 v_uv;
+out vec3 v_specular;
+#endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
 // Only the surface outputs need these per fragment: every varying costs interpolation.
 out vec3 v_position;
@@ -26,7 +32,16 @@ void main() {
     vec4 world = u_model * vec4(in_position, 1.0);
     vec3 normal = u_normal_matrix * in_normal;
     vec3 v = view_vector(world.xyz, u_eye, u_view_direction);
+#ifdef PYSHADE_WITH_TEXTURE
+    // Two sums, so the texel can modulate ambient and diffuse per fragment.
+    v_color = illumination(world.xyz, normal, v, modulated_part(u_material), u_global_ambient,
+                           u_lights);
+    v_specular = illumination(world.xyz, normal, v, unmodulated_part(u_material),
+                              u_global_ambient, u_lights);
+    v_uv = in_uv;
+#else
     v_color = illumination(world.xyz, normal, v, u_material, u_global_ambient, u_lights);
+#endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
     v_position = world.xyz;
     v_normal = normal;

@@ -10,9 +10,15 @@ normal before re-normalisation.
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
 #include "lighting/uniform_blocks.glsl"
+#include "lighting/textured.glsl"
 
 in vec3 v_position;
 in vec3 v_normal;
+#ifdef PYSHADE_WITH_TEXTURE
+in vec2 v_uv;
+uniform sampler2D u_texture;
+uniform vec2 u_texture_scale;
+#endif
 
 uniform float u_alpha;
 uniform int u_object_id;
@@ -21,14 +27,26 @@ layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
 layout(location = 1) out vec4 out_position;
 layout(location = 2) out vec4 out_normal;
+layout(location = 3) out vec4 out_uv;
 #endif
 
 void main() {
     vec3 v = view_vector(v_position, u_eye, u_view_direction);
-    vec3 color = illumination(v_position, v_normal, v, u_material, u_global_ambient, u_lights);
+    Material material = u_material;
+    vec2 uv = vec2(0.0);
+#ifdef PYSHADE_WITH_TEXTURE
+    uv = v_uv;
+    vec3 texel = sample_texture(u_texture, v_uv, u_texture_scale,
+                                PYSHADE_WITH_TEXTURE_MIRROR).rgb;
+    material.ambient *= texel;
+    material.diffuse *= texel;
+    if (PYSHADE_WITH_TEXTURED_SPECULAR) material.specular *= texel;
+#endif
+    vec3 color = illumination(v_position, v_normal, v, material, u_global_ambient, u_lights);
     out_color = vec4(color, u_alpha);
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
     out_normal = vec4(v_normal, float(gl_PrimitiveID));
+    out_uv = vec4(uv, 0.0, 0.0);
 #endif
 }

@@ -11,10 +11,17 @@ uniform mat4 u_view_projection;
 
 out vec3 v_position;
 out vec3 v_normal;
+#ifdef PYSHADE_WITH_TEXTURE
+in vec2 in_uv;
+out vec2 v_uv;
+#endif
 
 void main() {
     vec4 world = u_model * vec4(in_position, 1.0);
     v_position = world.xyz;
     v_normal = u_normal_matrix * in_normal;
+#ifdef PYSHADE_WITH_TEXTURE
+    v_uv = in_uv;
+#endif
     gl_Position = u_view_projection * world;
 }
