@@ -6,6 +6,7 @@ import numpy as np
 import numpy.typing as npt
 
 from pyshade.reference import lighting as ref
+from pyshade.reference import texture as tex
 from pyshade.render import Frame
 from pyshade.scene import Scene
 
@@ -25,10 +26,16 @@ def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
             continue
         P = frame.position[covered].astype(np.float64)
         m = frame.normal[covered].astype(np.float64)
+        material = obj.material
+        if material.texture is not None and frame.uv is not None and obj.shading == "phong":
+            uv = frame.uv.astype(np.float64)
+            lod = tex.level_of_detail(material.texture, uv, covered)[covered]
+            texel = tex.sample_texture(material.texture, uv[covered], lod)
+            material = tex.textured_material(material, texel)
         v = ref.view_vector(P, camera.eye, camera.view_direction(),
                             infinite_viewer=scene.viewer == "infinite")
         color = ref.illumination(
-            P, m, v, obj.material, scene.total_global_ambient(), scene.directed_lights(),
+            P, m, v, material, scene.total_global_ambient(), scene.directed_lights(),
             two_sided=scene.two_sided, specular_model=obj.material.specular_model,
             gated_specular=scene.gated_specular, fresnel=obj.material.fresnel,
         )

@@ -21,9 +21,11 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from ..scene import Scene, SceneObject
+from ..meshes import with_uvs
+from ..scene import Material, Scene, SceneObject
 from . import gl21
 from . import lighting as ref
+from . import texture as tex
 from .raster import Coverage, clip_near_far, rasterize, to_window
 
 Array = npt.NDArray[np.float64]
@@ -51,15 +53,23 @@ class _World:
     normals: Array    # (N, 3) world, unnormalised (normal matrix applied)
     faces: npt.NDArray[np.int64]
     winding_sign: float
+    uvs: Array | None = None
+
+
+def _textured(obj: SceneObject) -> bool:
+    unlit_edges = obj.shading == "wireframe" and not obj.lit_edges
+    return obj.material.texture is not None and not unlit_edges
 
 
 def _world(obj: SceneObject) -> _World:
+    mesh = with_uvs(obj.mesh) if _textured(obj) else obj.mesh  # as the renderer draws it
     model = obj.transform.matrix()
-    positions = obj.mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
+    positions = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
     normal_matrix = np.linalg.inv(model[:3, :3]).T
-    normals = obj.mesh.normals.astype(np.float64) @ normal_matrix.T
-    return _World(positions, normals, obj.mesh.faces.astype(np.int64),
-                  float(np.sign(np.linalg.det(model[:3, :3]))))
+    normals = mesh.normals.astype(np.float64) @ normal_matrix.T
+    uvs = None if mesh.uvs is None else mesh.uvs.astype(np.float64)
+    return _World(positions, normals, mesh.faces.astype(np.int64),
+                  float(np.sign(np.linalg.det(model[:3, :3]))), uvs)
 
 
 def _options(scene: Scene, obj: SceneObject) -> dict[str, object]:
@@ -67,11 +77,12 @@ def _options(scene: Scene, obj: SceneObject) -> dict[str, object]:
             "gated_specular": scene.gated_specular, "fresnel": obj.material.fresnel}
 
 
-def _shade(scene: Scene, obj: SceneObject, P: Array, m: Array) -> Array:
+def _shade(scene: Scene, obj: SceneObject, P: Array, m: Array,
+           material: Material | None = None) -> Array:
     camera = scene.camera
     v = ref.view_vector(P, camera.eye, camera.view_direction(),
                         infinite_viewer=scene.viewer == "infinite")
-    return ref.illumination(P, m, v, obj.material, scene.total_global_ambient(),
+    return ref.illumination(P, m, v, material or obj.material, scene.total_global_ambient(),
                             scene.directed_lights(), **_options(scene, obj))  # type: ignore[arg-type]
 
 
@@ -113,7 +124,17 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
             color[drawn, :3] = _gl21_colors(scene, obj, world, corners, weights,
                                             coverage.front_facing[drawn])
         else:
-            color[drawn, :3] = _fragment_colors(scene, obj, world, corners, source, weights)
+            texel = None
+            if _textured(obj) and world.uvs is not None:
+                texture = obj.material.texture
+                assert texture is not None
+                uv = _interpolate(world.uvs, corners, weights)
+                uv_image = np.zeros((height, width, 2))
+                uv_image[drawn] = uv
+                lod = tex.level_of_detail(texture, uv_image, drawn)[drawn]
+                texel = tex.sample_texture(texture, uv, lod)[:, :3]
+            color[drawn, :3] = _fragment_colors(scene, obj, world, corners, source, weights,
+                                                texel)
         color[drawn, 3] = 1.0
         depth[drawn] = coverage.depth[drawn]
         object_id[drawn] = index + 1
@@ -143,24 +164,43 @@ def _interpolate(values: Array, corners: npt.NDArray[np.int64], weights: Array) 
 
 def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
                      corners: npt.NDArray[np.int64], source: npt.NDArray[np.int64],
-                     weights: Array) -> Array:
+                     weights: Array, texel: Array | None = None) -> Array:
+    """Colours of the drawn fragments; with a texture, ``texel`` (n, 3) modulates rho_a and
+    rho_d per fragment (Gouraud and flat carry the two sums of textured.glsl)."""
+    material = obj.material
     if obj.shading == "wireframe" and not obj.lit_edges:
         return np.broadcast_to(np.asarray(obj.wire_color, float), (len(source), 3))
     if obj.shading in ("phong", "wireframe"):
         P = _interpolate(world.positions, corners, weights)
         m = _interpolate(world.normals, corners, weights)
-        return _shade(scene, obj, P, m)
+        if texel is not None:
+            material = tex.textured_material(material, texel)
+        return _shade(scene, obj, P, m, material)
     if obj.shading == "gouraud":
-        vertex_colors = _shade(scene, obj, world.positions, world.normals)
-        return _interpolate(vertex_colors, corners, weights)
+        if texel is None:
+            vertex_colors = _shade(scene, obj, world.positions, world.normals)
+            return _interpolate(vertex_colors, corners, weights)
+        modulated = _shade(scene, obj, world.positions, world.normals,
+                           tex.modulated_part(material))
+        specular = _shade(scene, obj, world.positions, world.normals,
+                          tex.unmodulated_part(material))
+        result: Array = (np.asarray(material.emission) + texel
+                         * _interpolate(modulated, corners, weights)
+                         + _interpolate(specular, corners, weights))
+        return result
     # flat: once per face, at its centre, with the true face normal
     p = world.positions[world.faces]
     faces_used, inverse = np.unique(source, return_inverse=True)
     p0, p1, p2 = p[faces_used, 0], p[faces_used, 1], p[faces_used, 2]
     m = ref.face_normal(p0, p1, p2, world.winding_sign)
-    face_colors = _shade(scene, obj, (p0 + p1 + p2) / 3.0, m)
-    result: Array = face_colors[inverse.reshape(-1)]
-    return result
+    centre = (p0 + p1 + p2) / 3.0
+    if texel is None:
+        face_colors: Array = _shade(scene, obj, centre, m)[inverse.reshape(-1)]
+        return face_colors
+    modulated = _shade(scene, obj, centre, m, tex.modulated_part(material))[inverse.reshape(-1)]
+    specular = _shade(scene, obj, centre, m, tex.unmodulated_part(material))[inverse.reshape(-1)]
+    flat: Array = np.asarray(material.emission) + texel * modulated + specular
+    return flat
 
 
 def _gl21_colors(scene: Scene, obj: SceneObject, world: _World,
