@@ -153,3 +153,23 @@ def test_untextured_scenes_are_unchanged_by_texturing_code(renderer: Renderer) -
     image = renderer.render(plain).color
     reference = to_unorm8(render_reference(plain).color)
     assert np.abs(image.astype(int) - reference.astype(int)).max(axis=-1).mean() < 0.05
+
+
+def test_texture_coordinates_from_a_mesh_file(tmp_path: Path, renderer: Renderer) -> None:
+    # A quad with its own UVs (vt): the left half of the texture on the whole quad.
+    (tmp_path / "quad.obj").write_text(
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 0.5 0\nvt 0.5 1\nvt 0 1\n"
+        "vn 0 0 1\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n")
+    scene = scene_from_dict({
+        "camera": {"size": [32, 32], "eye": [0, 0, 2.4], "fov_y": 45},
+        "lights": [{"type": "directional", "direction": [0, 0, 1], "specular": 0}],
+        "objects": [{"mesh": "quad.obj", "material": {
+            "diffuse": 1, "ambient": 0, "specular": 0,
+            "texture": {"checker": [2, 1], "filter": "nearest",
+                        "checker_colors": [[1, 0, 0], [0, 0, 1]]}}}]}, "q.toml",
+        base_dir=tmp_path)
+    assert scene.objects[0].mesh.uvs is not None
+    image = renderer.render(scene).color
+    covered = image[..., 3] > 0
+    # u only reaches 0.5: every pixel samples the first (red) square.
+    assert covered.sum() > 100 and (image[covered][:, 2] == 0).all()
