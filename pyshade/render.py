@@ -716,9 +716,6 @@ def _encoded(texels: npt.NDArray[np.float32], srgb: bool) -> npt.NDArray[np.floa
 
 
 def _check_uber(scene: Scene) -> None:
-    if any(o.material.texture is not None for o in scene.objects):
-        raise RenderError("the uber program has no texture switch yet; render textured scenes "
-                          "specialised")
     if scene.lighting == "gl21":
         raise RenderError("the uber program holds pyshade's own lighting; a lighting = "
                           "\"gl21\" scene always uses its compatibility program")
@@ -739,6 +736,9 @@ def _set_switches(program: moderngl.Program, features: ShaderFeatures, lights: i
     _set(program, "u_fresnel", features.fresnel)
     _set(program, "u_two_sided", features.two_sided)
     _set(program, "u_infinite_viewer", features.infinite_viewer)
+    _set(program, "u_with_texture", features.texture)
+    _set(program, "u_texture_mirror", features.texture_mirror)
+    _set(program, "u_textured_specular", features.textured_specular)
 
 
 _renderers: dict[str, Renderer] = {}

@@ -11,7 +11,7 @@ import pytest
 from PIL import Image
 
 from pyshade.compare import compare_edge_tolerant, dilate, edge_pixels
-from pyshade.errors import RenderError, SceneError
+from pyshade.errors import SceneError
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
 from pyshade.render import Renderer
@@ -132,9 +132,6 @@ def test_texture_bad_input(tmp_path: Path, renderer: Renderer) -> None:
     with pytest.raises(SceneError, match="compatibility mode does not texture"):
         scene_from_dict({"render": {"lighting": "gl21"}, "objects": [
             {"mesh": "cube", "material": {"texture": "checker"}}]})
-    textured = _plane({"checker": [2, 2]})
-    with pytest.raises(RenderError, match="no texture switch"):
-        renderer.render(textured, uber=True)
     (tmp_path / "tri.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
     no_uvs = scene_from_dict({"objects": [{"mesh": "tri.obj", "material": {
         "texture": "checker"}}]}, "t.toml", base_dir=tmp_path)

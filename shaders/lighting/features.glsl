@@ -26,6 +26,11 @@ uniform bool u_ungated_specular;
 uniform bool u_fresnel;
 uniform bool u_two_sided;
 uniform bool u_infinite_viewer;
+uniform bool u_with_texture;
+uniform bool u_texture_mirror;
+uniform bool u_textured_specular;
+#define PYSHADE_WITH_TEXTURE_MIRROR u_texture_mirror
+#define PYSHADE_WITH_TEXTURED_SPECULAR u_textured_specular
 #define PYSHADE_LIGHT_COUNT u_light_count
 #define PYSHADE_LIGHT_TYPE(j, light) (light).type
 #define PYSHADE_WITH_ATTENUATION u_attenuation

@@ -9,6 +9,7 @@ flat shading, passes the vertices through otherwise.
 #include "lighting/illumination.glsl"
 #include "lighting/face_normal.glsl"
 #include "lighting/shading_models.glsl"
+#include "lighting/textured.glsl"
 #include "lighting/uniform_blocks.glsl"
 
 layout(triangles) in;
@@ -17,6 +18,8 @@ layout(triangle_strip, max_vertices = 3) out;
 in vec3 v_position[];
 in vec3 v_normal[];
 in vec3 v_color[];
+in vec3 v_specular[];
+in vec2 v_uv[];
 
 uniform float u_winding_sign;
 uniform int u_shading;
@@ -24,15 +27,27 @@ uniform int u_shading;
 out vec3 g_position;
 out vec3 g_normal;
 out vec3 g_color;
+out vec3 g_specular;
+out vec2 g_uv;
 flat out vec3 g_face_color;
+flat out vec3 g_face_specular;
 
 void main() {
     vec3 face_color = vec3(0.0);
+    vec3 face_specular = vec3(0.0);
     if (u_shading == SHADING_FLAT) {
         vec3 m = face_normal(v_position[0], v_position[1], v_position[2], u_winding_sign);
         vec3 face_centre = (v_position[0] + v_position[1] + v_position[2]) / 3.0;
         vec3 v = view_vector(face_centre, u_eye, u_view_direction);
-        face_color = illumination(face_centre, m, v, u_material, u_global_ambient, u_lights);
+        if (u_with_texture) {
+            face_color = illumination(face_centre, m, v, modulated_part(u_material),
+                                      u_global_ambient, u_lights);
+            face_specular = illumination(face_centre, m, v, unmodulated_part(u_material),
+                                         u_global_ambient, u_lights);
+        } else {
+            face_color = illumination(face_centre, m, v, u_material, u_global_ambient,
+                                      u_lights);
+        }
     }
     for (int i = 0; i < 3; ++i) {
         gl_Position = gl_in[i].gl_Position;
@@ -40,7 +55,10 @@ void main() {
         g_position = v_position[i];
         g_normal = v_normal[i];
         g_color = v_color[i];
+        g_specular = v_specular[i];
+        g_uv = v_uv[i];
         g_face_color = face_color;
+        g_face_specular = face_specular;
         EmitVertex();
     }
     EndPrimitive();

@@ -9,10 +9,12 @@ comparison with the specialised variants. Gouraud lights here; the others pass t
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
 #include "lighting/shading_models.glsl"
+#include "lighting/textured.glsl"
 #include "lighting/uniform_blocks.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
+in vec2 in_uv;  // (0, 0) for untextured meshes, which bind no texture coordinates
 
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
@@ -22,15 +24,27 @@ uniform int u_shading;
 out vec3 v_position;
 out vec3 v_normal;
 out vec3 v_color;
+out vec3 v_specular;
+out vec2 v_uv;
 
 void main() {
     vec4 world = u_model * vec4(in_position, 1.0);
     v_position = world.xyz;
     v_normal = u_normal_matrix * in_normal;
     v_color = vec3(0.0);
+    v_specular = vec3(0.0);
+    v_uv = in_uv;
     if (u_shading == SHADING_GOURAUD) {
         vec3 v = view_vector(v_position, u_eye, u_view_direction);
-        v_color = illumination(v_position, v_normal, v, u_material, u_global_ambient, u_lights);
+        if (u_with_texture) {
+            v_color = illumination(v_position, v_normal, v, modulated_part(u_material),
+                                   u_global_ambient, u_lights);
+            v_specular = illumination(v_position, v_normal, v, unmodulated_part(u_material),
+                                      u_global_ambient, u_lights);
+        } else {
+            v_color = illumination(v_position, v_normal, v, u_material, u_global_ambient,
+                                   u_lights);
+        }
     }
     gl_Position = u_view_projection * world;
 }
