@@ -26,7 +26,7 @@ from typing import Literal, TextIO
 import numpy as np
 import numpy.typing as npt
 
-from .errors import PyshadeError
+from .errors import PyshadeError, RenderError, SceneError
 from .reference.exact import exact_available, render_exact
 from .reference.image import render_reference
 from .render import OutputType, Renderer
@@ -182,8 +182,11 @@ def run_bench(renderer: Renderer, scenes: Sequence[tuple[str, Scene]], *, frames
     for name, scene, knob, setting in plans:
         if name not in references:
             references[name] = reference_image(scene)
-        results.append(measure(renderer, scene, setting, references[name], frames=frames,
-                               name=name, knob=knob))
+        try:
+            results.append(measure(renderer, scene, setting, references[name], frames=frames,
+                                   name=name, knob=knob))
+        except (RenderError, SceneError):
+            pass  # a setting this scene cannot take (Gouraud with shadow maps, ...)
         if bar:
             bar.step(f"{name}: {setting.label()}")
     return results
@@ -279,11 +282,17 @@ def choose_setting(renderer: Renderer, scene: Scene, max_error: float, *,
     """The fastest measured setting whose ``metric`` error is at most ``max_error``."""
     if not max_error > 0:
         raise PyshadeError(f"max_error must be positive, got {max_error!r}")
+    if any(light.casts_shadows for light in scene.lights):
+        raise PyshadeError("error budgets are not measured for scenes with shadow maps yet "
+                           "(benchmarks/shadows.py measures the maps against exact shadows)")
     reference = reference_image(scene)
     measured = []
     for setting in choice_grid(scene, renderer.max_samples):
-        measured.append(measure(renderer, scene, setting, reference, frames=frames,
-                                name=scene.source, knob="choice"))
+        try:
+            measured.append(measure(renderer, scene, setting, reference, frames=frames,
+                                    name=scene.source, knob="choice"))
+        except (RenderError, SceneError):
+            continue  # a setting this scene cannot take
         if on_step:
             on_step(setting.label())
     within = [m for m in measured if m.error(metric) <= max_error]

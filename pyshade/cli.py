@@ -219,6 +219,9 @@ def _bench(args: argparse.Namespace) -> int:
         if scene.lighting == "gl21":
             print(f"skipped {path}: lighting = gl21 has one shading model (Gouraud)")
             continue
+        if any(light.casts_shadows for light in scene.lights):
+            print(f"skipped {path}: shadow maps are measured by benchmarks/shadows.py")
+            continue
         scenes.append((Path(path).stem, scene.with_size(args.size)))
     renderer = get_renderer(args.backend)
     results = bench.run_bench(renderer, scenes, frames=args.frames)

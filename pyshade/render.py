@@ -30,7 +30,16 @@ from .context import get_context, resolve_backend
 from .errors import RenderError
 from .files import write_atomically
 from .meshes import Mesh, with_uvs
-from .scene import MAX_IMAGE_SIDE, Camera, Scene, SceneObject, Texture, Transform, load_scene
+from .scene import (
+    MAX_IMAGE_SIDE,
+    Camera,
+    Light,
+    Scene,
+    SceneObject,
+    Texture,
+    Transform,
+    load_scene,
+)
 from .shaders import (
     SHADING_IDS,
     UBER_MAX_LIGHTS,
@@ -62,6 +71,8 @@ class Frame:
     normal: npt.NDArray[np.float32] | None = None
     object_id: npt.NDArray[np.int32] | None = None
     uv: npt.NDArray[np.float32] | None = None  # texture coordinates as the shader sampled
+    # The first shadow-casting light's visibility (Phong shading; 1 without shadows).
+    visibility: npt.NDArray[np.float32] | None = None
     # The outputs asked for with ``outputs=`` (see OUTPUTS), by name.
     outputs: dict[str, npt.NDArray[np.generic]] = field(default_factory=dict)
     camera: str = "camera"
@@ -178,6 +189,9 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
         fresnel=obj.material.fresnel,
         gl21=scene.lighting == "gl21",
         separate_specular=scene.separate_specular,
+        shadows=tuple((j, light.shadow_pcf if light.shadow_filter == "pcf" else 1)
+                      for j, light in enumerate(lights) if light.casts_shadows)
+        if obj.shading == "phong" else (),
         texture=texture is not None,
         texture_mirror=texture is not None and texture.wrap == "mirror",
         textured_specular=texture is not None and texture.modulate_specular,
@@ -200,6 +214,8 @@ class Renderer:
         self._compile_seconds: dict[ShaderFeatures, float] = {}
         self._blocks: dict[str, moderngl.Buffer] = {}
         self._textures: OrderedDict[Texture, moderngl.Texture] = OrderedDict()
+        self._shadow_maps: dict[tuple[int, int], tuple[moderngl.Texture,
+                                                        moderngl.Framebuffer]] = {}
         self._depth = 0
         with self.current():
             self._max_side = min(
@@ -362,7 +378,8 @@ class Renderer:
         meshes = sum(2 + len(gpu.vertex_arrays) for gpu in self._meshes.values())
         targets = sum(1 + len(t.attachments) + (t.resolve is not None)
                       for t in self._targets.values())
-        return len(self._programs) + meshes + targets + len(self._blocks) + len(self._textures)
+        return (len(self._programs) + meshes + targets + len(self._blocks) + len(self._textures)
+                + 2 * len(self._shadow_maps))
 
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""
@@ -377,6 +394,10 @@ class Renderer:
                 buffer.release()
             for texture in self._textures.values():
                 texture.release()
+            for depth_map, framebuffer in self._shadow_maps.values():
+                framebuffer.release()
+                depth_map.release()
+        self._shadow_maps.clear()
         self._blocks.clear()
         self._textures.clear()
         self._meshes.clear()
@@ -456,9 +477,51 @@ class Renderer:
         if target.resolve is not None:
             self.ctx.copy_framebuffer(target.resolve, target.framebuffer)
 
+    def _shadow_pass(self, scene: Scene) -> list[tuple[bytes, moderngl.Texture, float, float]]:
+        """Render each shadow-casting light's depth map; (matrix, map, bias, texel size)."""
+        maps: list[tuple[bytes, moderngl.Texture, float, float]] = []
+        casting = [light for light in scene.directed_lights() if light.casts_shadows]
+        if not casting:
+            return maps  # no shadow resources for a scene without a shadow-casting light
+        flat = [o.name for o in scene.objects if o.shading != "phong"]
+        if flat:
+            raise RenderError(f"shadows are looked up per fragment: {', '.join(flat)} must use "
+                              "shading = 'phong' in a scene with shadow-casting lights")
+        program = self.program(ShaderFeatures(light_types=(), shadow_pass=True))
+        bounds = _scene_bounds(scene)
+        for k, light in enumerate(casting):
+            size = light.shadow_map_size
+            texture, framebuffer = self._shadow_map(k, size)
+            matrix = light_view_projection(light, bounds)
+            framebuffer.use()
+            framebuffer.clear(depth=1.0)
+            self.ctx.enable(moderngl.DEPTH_TEST)
+            self.ctx.depth_func = "<"
+            # Slope-scaled bias against acne: the map's depths pushed back by the slope.
+            self.ctx.polygon_offset = (light.shadow_slope_bias, 1.0)
+            _set(program, "u_light_view_projection", _matrix_bytes(matrix))
+            for obj in scene.objects:
+                model, _, _ = _model_matrices(obj.transform)
+                _set(program, "u_model", model)
+                self._vertex_array(self._mesh(obj.mesh), program).render(moderngl.TRIANGLES)
+            self.ctx.polygon_offset = (0.0, 0.0)
+            maps.append((_matrix_bytes(matrix), texture, light.shadow_bias, 1.0 / size))
+        return maps
+
+    def _shadow_map(self, index: int, size: int) -> tuple[moderngl.Texture, moderngl.Framebuffer]:
+        key = (index, size)
+        if key not in self._shadow_maps:
+            texture = self.ctx.depth_texture((size, size))
+            texture.compare_func = "<="  # a sampler2DShadow: 1 where ref <= stored depth
+            texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+            texture.repeat_x = texture.repeat_y = False
+            self._shadow_maps[key] = (texture, self.ctx.framebuffer(depth_attachment=texture))
+        return self._shadow_maps[key]
+
     def _draw(self, scene: Scene, size: tuple[int, int], target: _Target, surface: bool,
               uber: bool = False) -> None:
         ctx = self.ctx
+        shadow_maps = [] if uber else self._shadow_pass(scene)
         fbo = target.framebuffer
         fbo.use()
         fbo.viewport = (0, 0, *size)
@@ -498,6 +561,22 @@ class Renderer:
             _set(program, "u_alpha", 1.0)
             _set(program, "u_object_id", index)
             self._write_block("PyshadeMaterial", pack_material(obj.material))
+            if features.shadows:
+                member = program.get("u_shadow_matrix", None)
+                if isinstance(member, moderngl.Uniform):
+                    # The compiler keeps only the array elements the shader reads.
+                    matrices = b"".join(m for m, _, _, _ in shadow_maps)
+                    member.write(matrices[:64 * member.array_length])
+                for k, (_, texture_map, _, _) in enumerate(shadow_maps):
+                    texture_map.use(location=1 + k)
+                    _set(program, f"u_shadow_map_{k}", 1 + k)
+                for name, values in (("u_shadow_bias", [b for _, _, b, _ in shadow_maps]),
+                                     ("u_shadow_texel", [t for _, _, _, t in shadow_maps])):
+                    array = program.get(name, None)
+                    if isinstance(array, moderngl.Uniform):  # one member for the whole array
+                        count = max(array.array_length, 1)
+                        padded = (values + [0.0] * count)[:count]
+                        array.value = tuple(padded) if count > 1 else padded[0]
             mesh = obj.mesh
             if features.texture:
                 texture = obj.material.texture
@@ -597,6 +676,7 @@ class Renderer:
             normal=normal[..., :3].copy(),
             object_id=np.rint(position[..., 3]).astype(np.int32),
             uv=uv[..., :2].copy(),
+            visibility=uv[..., 2].copy(),
         )
 
 
@@ -619,6 +699,54 @@ def _check_size(size: tuple[int, int]) -> tuple[int, int]:
         raise RenderError(f"size {width}x{height} is impossible: each side must be 1.."
                           f"{MAX_IMAGE_SIDE} pixels")
     return (width, height)
+
+
+@lru_cache(maxsize=256)
+def _mesh_bounds(mesh: Mesh, transform: Transform) -> npt.NDArray[np.float64]:
+    model = transform.matrix()
+    points = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
+    return np.array([points.min(axis=0), points.max(axis=0)])
+
+
+def _scene_bounds(scene: Scene) -> npt.NDArray[np.float64]:
+    """(2, 3) world-space box around every object (cached per mesh and transform)."""
+    boxes = np.array([_mesh_bounds(o.mesh, o.transform) for o in scene.objects])
+    return np.array([boxes[:, 0].min(axis=0), boxes[:, 1].max(axis=0)])
+
+
+def light_view_projection(light: Light, bounds: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """World to the light's clip space: an orthographic box around the scene's bounding
+    sphere for a directional light, a perspective frustum of the cone for a spot."""
+    import pyrr
+
+    centre = bounds.mean(axis=0)
+    radius = max(float(np.linalg.norm(bounds[1] - bounds[0]) / 2), 1e-6)
+    if light.type == "directional":
+        toward = np.asarray(light.direction, float) / np.linalg.norm(light.direction)
+        eye = centre + toward * 2 * radius
+        target = centre
+        near, far = radius * 0.5, radius * 3.5
+    else:
+        eye = np.asarray(light.position, float)
+        axis = np.asarray(light.direction, float) / np.linalg.norm(light.direction)
+        target = eye + axis
+        reach = float(np.linalg.norm(centre - eye)) + radius
+        # Depth precision goes with far / near: start where the scene can begin.
+        near = max(float(np.linalg.norm(centre - eye)) - radius, reach * 0.02)
+        far = reach
+    forward = target - eye
+    up = np.array([0.0, 1.0, 0.0])
+    if np.linalg.norm(np.cross(forward, up)) < 1e-6 * np.linalg.norm(forward):
+        up = np.array([1.0, 0.0, 0.0])
+    view = np.asarray(pyrr.matrix44.create_look_at(eye, target, up), np.float64).T
+    if light.type == "directional":
+        projection = pyrr.matrix44.create_orthogonal_projection(
+            -radius, radius, -radius, radius, near, far)
+    else:
+        projection = pyrr.matrix44.create_perspective_projection(
+            min(2 * light.spot_cutoff + 2.0, 179.0), 1.0, near, far)
+    result: npt.NDArray[np.float64] = np.asarray(projection, np.float64).T @ view
+    return result
 
 
 @lru_cache(maxsize=256)
@@ -716,6 +844,9 @@ def _encoded(texels: npt.NDArray[np.float32], srgb: bool) -> npt.NDArray[np.floa
 
 
 def _check_uber(scene: Scene) -> None:
+    if any(light.casts_shadows for light in scene.lights):
+        raise RenderError("the uber program has no shadow maps; render scenes with "
+                          "shadow-casting lights specialised")
     if scene.lighting == "gl21":
         raise RenderError("the uber program holds pyshade's own lighting; a lighting = "
                           "\"gl21\" scene always uses its compatibility program")

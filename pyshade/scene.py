@@ -176,6 +176,15 @@ class Light:
     attenuation: Vec3 = (1.0, 0.0, 0.0)  # kc, kl, kq
     spot_cutoff: float = 30.0  # degrees, half-angle of the cone
     spot_exponent: float = 0.0
+    # Shadow maps (directional and spot lights, Phong shading): the map's resolution (a
+    # power of two), "none" or "pcf" filtering with a pcf x pcf kernel, a constant depth
+    # bias and a slope-scaled one (polygon offset factor) against acne.
+    casts_shadows: bool = False
+    shadow_map_size: int = 1024
+    shadow_filter: Literal["none", "pcf"] = "pcf"
+    shadow_pcf: int = 3
+    shadow_bias: float = 0.0005
+    shadow_slope_bias: float = 2.0
 
     @property
     def spot_cos_cutoff(self) -> float:
@@ -635,6 +644,21 @@ def _cameras(source: str, top: _Table) -> tuple[Camera, tuple[Camera, ...]]:
     return cameras[0], tuple(cameras[1:])
 
 
+def _power_of_two(source: str, key: str, value: Any) -> int:
+    ok = isinstance(value, int) and not isinstance(value, bool) and 16 <= value <= 8192 \
+        and value & (value - 1) == 0
+    if not ok:
+        raise SceneError(source, key, f"{value!r} is not a positive power of two",
+                         "16, 32, ..., 8192")
+    return int(value)
+
+
+def _odd_kernel(source: str, key: str, value: Any) -> int:
+    if not (isinstance(value, int) and not isinstance(value, bool) and value in (1, 3, 5, 7, 9)):
+        raise SceneError(source, key, f"{value!r} is not an odd kernel size", "1, 3, 5, 7, 9")
+    return int(value)
+
+
 def _light(source: str, index: int, data: Any) -> Light:
     table = _Table(source, f"lights[{index}]", data)
     kind = table.get("type", _choice(LIGHT_TYPES), None)
@@ -666,6 +690,19 @@ def _light(source: str, index: int, data: Any) -> Light:
         common["spot_cutoff"] = table.get("cutoff", _ranged(0, 90), d.spot_cutoff)
         common["spot_exponent"] = table.get("exponent", _ranged(0, MAX_INTENSITY),
                                             d.spot_exponent)
+    if kind != "ambient":
+        common["casts_shadows"] = table.get("casts_shadows", _boolean, False)
+        if common["casts_shadows"] and kind == "point":
+            raise SceneError(source, table.key("casts_shadows"), "point-light shadows (cube "
+                             "maps) are not supported yet; use a spot or directional light")
+        common["shadow_map_size"] = table.get("shadow_map_size", _power_of_two,
+                                              d.shadow_map_size)
+        common["shadow_filter"] = table.get("shadow_filter", _choice(("none", "pcf")),
+                                            d.shadow_filter)
+        common["shadow_pcf"] = table.get("shadow_pcf", _odd_kernel, d.shadow_pcf)
+        common["shadow_bias"] = table.get("shadow_bias", _ranged(0, 1), d.shadow_bias)
+        common["shadow_slope_bias"] = table.get("shadow_slope_bias", _ranged(0, 100),
+                                                d.shadow_slope_bias)
     table.finish()
     return Light(type=kind, **common)
 
@@ -918,6 +955,17 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
         source=source,
     )
     settings.finish()
+    casting = [i for i, light in enumerate(lights) if light.casts_shadows]
+    if casting:
+        if len(casting) > 4:
+            raise SceneError(source, f"lights[{casting[4]}].casts_shadows", "at most four "
+                             "lights cast shadows in one scene")
+        for i, obj in enumerate(objects):
+            if obj.shading != "phong":
+                raise SceneError(source, f"objects[{i}].shading", f"is {obj.shading!r}; "
+                                 "shadows are looked up per fragment, so objects in a scene "
+                                 "with shadow-casting lights need shading = \"phong\"",
+                                 "phong")
     if gl21:
         _check_gl21(scene)
     elif scene.separate_specular:

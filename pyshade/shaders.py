@@ -136,11 +136,13 @@ class ShaderFeatures:
     fresnel: bool = False
     gl21: bool = False
     separate_specular: bool = False
+    shadows: tuple[tuple[int, int], ...] = ()  # (light index, PCF kernel) per shadow map
     texture: bool = False
     texture_mirror: bool = False
     textured_specular: bool = False
     surface_outputs: bool = False
     uber: bool = False
+    shadow_pass: bool = False  # the depth-only program of the shadow maps
 
     @classmethod
     def uber_program(cls, surface_outputs: bool = False) -> ShaderFeatures:
@@ -154,6 +156,8 @@ class ShaderFeatures:
     @property
     def program(self) -> str:
         """The program in shaders/programs/ this variant is built from."""
+        if self.shadow_pass:
+            return "shadow_depth"
         if self.uber:
             return "uber"
         if self.gl21:
@@ -181,6 +185,11 @@ class ShaderFeatures:
             ]
             if self.separate_specular:
                 defines.append("PYSHADE_SEPARATE_SPECULAR")
+            if self.shadows:
+                defines.append(f"PYSHADE_NUM_SHADOWS {len(self.shadows)}")
+                for k, (light, kernel) in enumerate(self.shadows):
+                    defines += [f"PYSHADE_SHADOW_LIGHT_{k} {light}",
+                                f"PYSHADE_SHADOW_PCF_{k} {kernel}"]
             if self.texture:
                 defines += ["PYSHADE_WITH_TEXTURE",
                             f"PYSHADE_WITH_TEXTURE_MIRROR {_glsl_bool(self.texture_mirror)}",

@@ -34,8 +34,16 @@ def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
             material = tex.textured_material(material, texel)
         v = ref.view_vector(P, camera.eye, camera.view_direction(),
                             infinite_viewer=scene.viewer == "infinite")
+        lights = scene.directed_lights()
+        visibility = None
+        if frame.visibility is not None and any(light.casts_shadows for light in lights):
+            # The GPU's own visibility of the (one) shadow-casting light: the lighting
+            # is checked here, the shadow map against exact shadows elsewhere.
+            first = next(i for i, light in enumerate(lights) if light.casts_shadows)
+            visibility = [1.0] * len(lights)
+            visibility[first] = frame.visibility[covered].astype(np.float64)
         color = ref.illumination(
-            P, m, v, material, scene.total_global_ambient(), scene.directed_lights(),
+            P, m, v, material, scene.total_global_ambient(), lights, visibility=visibility,
             two_sided=scene.two_sided, specular_model=obj.material.specular_model,
             gated_specular=scene.gated_specular, fresnel=obj.material.fresnel,
         )

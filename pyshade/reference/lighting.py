@@ -156,6 +156,7 @@ def light_contribution(
     specular_model: str = "blinn",
     gated_specular: bool = True,
     fresnel: bool = False,
+    visibility: ArrayLike = 1.0,
 ) -> Array:
     """atten * spot * (La rho_a + Ld rho_d lambert + Ls rho_s spec), RGB per point.
 
@@ -177,10 +178,11 @@ def light_contribution(
         rho_s = schlick_fresnel(material.specular, halfway(s, v), v)
     else:
         rho_s = _vec(material.specular)
+    visibility = _vec(visibility)[..., None] if np.ndim(visibility) else _vec(visibility)
     return factor[..., None] * (
         _vec(light.ambient) * _vec(material.rho_a)
-        + _vec(light.diffuse) * _vec(material.diffuse) * diffuse[..., None]
-        + _vec(light.specular) * rho_s * specular[..., None]
+        + visibility * (_vec(light.diffuse) * _vec(material.diffuse) * diffuse[..., None]
+                        + _vec(light.specular) * rho_s * specular[..., None])
     )
 
 
@@ -193,6 +195,7 @@ def illumination(
     lights: Sequence[Light],
     *,
     two_sided: bool = False,
+    visibility: Sequence[ArrayLike] | None = None,
     **options: Any,
 ) -> Array:
     """I = emission + global_ambient rho_a + sum_j light_contribution(light_j, ...), RGB.
@@ -209,8 +212,9 @@ def illumination(
     color = np.broadcast_to(
         _vec(material.emission) + _vec(global_ambient) * _vec(material.rho_a), P.shape
     ).copy()
-    for light in lights:
-        color += light_contribution(light, P, m, v, facing, material, **options)
+    for j, light in enumerate(lights):
+        seen = 1.0 if visibility is None else visibility[j]
+        color += light_contribution(light, P, m, v, facing, material, visibility=seen, **options)
     return color
 
 

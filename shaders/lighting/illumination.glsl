@@ -10,6 +10,11 @@ variant is specialised. Twin: pyshade.reference.lighting.illumination.
 #ifndef PYSHADE_ILLUMINATION
 #define PYSHADE_ILLUMINATION
 
+// Light j's visibility (shadows): a program with shadow maps defines it before this file.
+#ifndef PYSHADE_LIGHT_VISIBILITY
+#define PYSHADE_LIGHT_VISIBILITY(j) 1.0
+#endif
+
 #include "lighting/features.glsl"
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
@@ -27,7 +32,8 @@ vec3 illumination(vec3 P, vec3 m, vec3 v, Material material, vec3 global_ambient
         if (j >= PYSHADE_LIGHT_COUNT) break;
         Light light = lights[j];
         light.type = PYSHADE_LIGHT_TYPE(j, light);
-        color += light_contribution(light, P, m, v, facing, material);
+        color += light_contribution(light, P, m, v, facing, material,
+                                    PYSHADE_LIGHT_VISIBILITY(j));
     }
     return color;
 }

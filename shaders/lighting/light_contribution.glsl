@@ -1,6 +1,7 @@
 /*
 light_contribution: what one light adds at a surface point,
-    atten * spot * (La rho_a + Ld rho_d lambert + Ls rho_s spec)
+    atten * spot * (La rho_a + visibility * (Ld rho_d lambert + Ls rho_s spec))
+(visibility: 1, or the share of the light a shadow map says reaches the point)
 with spec = phong or blinn (PYSHADE_WITH_SPECULAR_PHONG selects the mirror form), spec = 0
 where lambert = 0 unless PYSHADE_WITH_UNGATED_SPECULAR, and diffuse and specular 0 where the
 surface faces away from the eye (facing == false). With PYSHADE_WITH_FRESNEL, rho_s is
@@ -22,7 +23,8 @@ Twin: pyshade.reference.lighting.light_contribution.
 #include "lighting/halfway.glsl"
 #include "lighting/schlick_fresnel.glsl"
 
-vec3 light_contribution(Light light, vec3 P, vec3 m, vec3 v, bool facing, Material material) {
+vec3 light_contribution(Light light, vec3 P, vec3 m, vec3 v, bool facing, Material material,
+                        float visibility) {
     vec3 s = light_vector(light, P);
     float factor = spot_factor(light, s);
     if (PYSHADE_WITH_ATTENUATION) factor *= attenuation(light, length(s));
@@ -41,8 +43,8 @@ vec3 light_contribution(Light light, vec3 P, vec3 m, vec3 v, bool facing, Materi
     vec3 rho_s = material.specular;
     if (PYSHADE_WITH_FRESNEL) rho_s = schlick_fresnel(material.specular, halfway(s, v), v);
     return factor * (light.ambient * material.ambient
-                     + light.diffuse * material.diffuse * diffuse
-                     + light.specular * rho_s * specular);
+                     + visibility * (light.diffuse * material.diffuse * diffuse
+                                     + light.specular * rho_s * specular));
 }
 
 #endif

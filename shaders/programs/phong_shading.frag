@@ -8,6 +8,19 @@ normal before re-normalisation.
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
 #include "lighting/view_vector.glsl"
+#ifdef PYSHADE_NUM_SHADOWS
+#include "lighting/shadow_visibility.glsl"
+// Up to four shadow-casting lights; PYSHADE_SHADOW_LIGHT_k is the light's index.
+float pyshade_visibility[PYSHADE_NUM_LIGHTS];
+#define PYSHADE_LIGHT_VISIBILITY(j) pyshade_visibility[j]
+uniform mat4 u_shadow_matrix[4];
+uniform float u_shadow_bias[4];
+uniform float u_shadow_texel[4];
+uniform sampler2DShadow u_shadow_map_0;
+uniform sampler2DShadow u_shadow_map_1;
+uniform sampler2DShadow u_shadow_map_2;
+uniform sampler2DShadow u_shadow_map_3;
+#endif
 #include "lighting/illumination.glsl"
 #include "lighting/uniform_blocks.glsl"
 #include "lighting/textured.glsl"
@@ -32,6 +45,29 @@ layout(location = 3) out vec4 out_uv;
 
 void main() {
     vec3 v = view_vector(v_position, u_eye, u_view_direction);
+    float shown_visibility = 1.0;
+#ifdef PYSHADE_NUM_SHADOWS
+    for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) pyshade_visibility[j] = 1.0;
+    pyshade_visibility[PYSHADE_SHADOW_LIGHT_0] = shadow_visibility(u_shadow_map_0,
+        u_shadow_matrix[0] * vec4(v_position, 1.0), u_shadow_bias[0],
+        PYSHADE_SHADOW_PCF_0, u_shadow_texel[0]);
+#if PYSHADE_NUM_SHADOWS > 1
+    pyshade_visibility[PYSHADE_SHADOW_LIGHT_1] = shadow_visibility(u_shadow_map_1,
+        u_shadow_matrix[1] * vec4(v_position, 1.0), u_shadow_bias[1],
+        PYSHADE_SHADOW_PCF_1, u_shadow_texel[1]);
+#endif
+#if PYSHADE_NUM_SHADOWS > 2
+    pyshade_visibility[PYSHADE_SHADOW_LIGHT_2] = shadow_visibility(u_shadow_map_2,
+        u_shadow_matrix[2] * vec4(v_position, 1.0), u_shadow_bias[2],
+        PYSHADE_SHADOW_PCF_2, u_shadow_texel[2]);
+#endif
+#if PYSHADE_NUM_SHADOWS > 3
+    pyshade_visibility[PYSHADE_SHADOW_LIGHT_3] = shadow_visibility(u_shadow_map_3,
+        u_shadow_matrix[3] * vec4(v_position, 1.0), u_shadow_bias[3],
+        PYSHADE_SHADOW_PCF_3, u_shadow_texel[3]);
+#endif
+    shown_visibility = pyshade_visibility[PYSHADE_SHADOW_LIGHT_0];
+#endif
     Material material = u_material;
     vec2 uv = vec2(0.0);
 #ifdef PYSHADE_WITH_TEXTURE
@@ -47,6 +83,6 @@ void main() {
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
     out_normal = vec4(v_normal, float(gl_PrimitiveID));
-    out_uv = vec4(uv, 0.0, 0.0);
+    out_uv = vec4(uv, shown_visibility, 0.0);  // z: the first shadowed light's visibility
 #endif
 }

@@ -60,6 +60,6 @@ void main() {
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(g_position, float(u_object_id + 1));
     out_normal = vec4(g_normal, float(gl_PrimitiveID));
-    out_uv = vec4(u_with_texture ? g_uv : vec2(0.0), 0.0, 0.0);
+    out_uv = vec4(u_with_texture ? g_uv : vec2(0.0), 1.0, 0.0);
 #endif
 }

@@ -20,6 +20,6 @@ void main() {
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
     out_normal = vec4(v_normal, float(gl_PrimitiveID));
-    out_uv = vec4(0.0);
+    out_uv = vec4(0.0, 0.0, 1.0, 0.0);  // z: visibility (no shadows here)
 #endif
 }

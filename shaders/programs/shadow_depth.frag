@@ -1,0 +1,4 @@
+/*
+Shadow map pass, fragment stage: nothing to write but depth.
+*/
+void main() {}

@@ -1,0 +1,11 @@
+/*
+Shadow map pass, vertex stage: the scene from the light (depth only).
+*/
+in vec3 in_position;
+
+uniform mat4 u_model;
+uniform mat4 u_light_view_projection;
+
+void main() {
+    gl_Position = u_light_view_projection * u_model * vec4(in_position, 1.0);
+}
