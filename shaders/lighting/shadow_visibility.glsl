@@ -3,8 +3,8 @@ shadow_visibility: the share of a light that reaches a point, from its shadow ma
 point in the light's clip space (light_clip), its depth less the constant bias compared
 with the map (a depth texture compared with <=) at the kernel x kernel texels around it,
 averaged (kernel 1: no filtering; more: percentage-closer filtering). Outside the map
-the point is lit. Twin: pyshade.reference.shadows.shadow_visibility (and exact_visibility,
-the ray-cast truth it is measured against).
+the point is lit. This lookup has no NumPy twin of its own: its result is measured against
+the exact shadows of pyshade.reference.shadows.exact_visibility (a ray per point).
 */
 #ifndef PYSHADE_SHADOW_VISIBILITY
 #define PYSHADE_SHADOW_VISIBILITY
