@@ -33,6 +33,7 @@ from .meshes import Mesh, with_uvs
 from .scene import (
     MAX_IMAGE_SIDE,
     Camera,
+    Environment,
     Light,
     Scene,
     SceneObject,
@@ -192,6 +193,9 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
         shadows=tuple((j, light.shadow_pcf if light.shadow_filter == "pcf" else 1)
                       for j, light in enumerate(lights) if light.casts_shadows)
         if obj.shading == "phong" else (),
+        reflection=obj.shading == "phong" and obj.material.reflectivity > 0
+        and scene.environment is not None,
+        reflect_fresnel=obj.material.reflect_fresnel,
         texture=texture is not None,
         texture_mirror=texture is not None and texture.wrap == "mirror",
         textured_specular=texture is not None and texture.modulate_specular,
@@ -214,6 +218,7 @@ class Renderer:
         self._compile_seconds: dict[ShaderFeatures, float] = {}
         self._blocks: dict[str, moderngl.Buffer] = {}
         self._textures: OrderedDict[Texture, moderngl.Texture] = OrderedDict()
+        self._cubes: OrderedDict[Environment, moderngl.TextureCube] = OrderedDict()
         self._shadow_maps: dict[tuple[int, int], tuple[moderngl.Texture,
                                                         moderngl.Framebuffer]] = {}
         self._depth = 0
@@ -379,7 +384,7 @@ class Renderer:
         targets = sum(1 + len(t.attachments) + (t.resolve is not None)
                       for t in self._targets.values())
         return (len(self._programs) + meshes + targets + len(self._blocks) + len(self._textures)
-                + 2 * len(self._shadow_maps))
+                + 2 * len(self._shadow_maps) + len(self._cubes))
 
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""
@@ -394,9 +399,12 @@ class Renderer:
                 buffer.release()
             for texture in self._textures.values():
                 texture.release()
+            for cube in self._cubes.values():
+                cube.release()
             for depth_map, framebuffer in self._shadow_maps.values():
                 framebuffer.release()
                 depth_map.release()
+        self._cubes.clear()
         self._shadow_maps.clear()
         self._blocks.clear()
         self._textures.clear()
@@ -577,6 +585,11 @@ class Renderer:
                         count = max(array.array_length, 1)
                         padded = (values + [0.0] * count)[:count]
                         array.value = tuple(padded) if count > 1 else padded[0]
+            if features.reflection:
+                assert scene.environment is not None
+                self._environment(scene.environment).use(location=5)
+                _set(program, "u_environment", 5)
+                _set(program, "u_reflectivity", float(obj.material.reflectivity))
             mesh = obj.mesh
             if features.texture:
                 texture = obj.material.texture
@@ -621,6 +634,21 @@ class Renderer:
         while len(self._textures) > self.max_textures:
             self._textures.popitem(last=False)[1].release()
         return gpu
+
+    def _environment(self, environment: Environment) -> moderngl.TextureCube:
+        """The cube map of an environment (created once per environment value)."""
+        cube = self._cubes.get(environment)
+        if cube is None:
+            faces = environment.faces_texels()
+            size = faces.shape[1]
+            cube = self.ctx.texture_cube((size, size), 4, faces.tobytes(), dtype="f4")
+            cube.filter = ((moderngl.NEAREST, moderngl.NEAREST)
+                           if environment.filter == "nearest"
+                           else (moderngl.LINEAR, moderngl.LINEAR))
+            while len(self._cubes) >= 4:
+                self._cubes.popitem(last=False)[1].release()
+            self._cubes[environment] = cube
+        return cube
 
     def _write_block(self, name: str, data: bytes) -> None:
         """Fill uniform buffer ``name`` (grown when needed) and bind it to its binding."""
@@ -844,6 +872,9 @@ def _encoded(texels: npt.NDArray[np.float32], srgb: bool) -> npt.NDArray[np.floa
 
 
 def _check_uber(scene: Scene) -> None:
+    if any(o.material.reflectivity > 0 for o in scene.objects):
+        raise RenderError("the uber program has no environment map; render reflective "
+                          "scenes specialised")
     if any(light.casts_shadows for light in scene.lights):
         raise RenderError("the uber program has no shadow maps; render scenes with "
                           "shadow-casting lights specialised")

@@ -259,6 +259,26 @@ def _texels(image: str | None, mtime: float, checker: tuple[int, int] | None,
 
 
 @dataclass(frozen=True)
+class Environment:
+    """What reflective surfaces reflect: a cube map from six square images (+x, -x, +y,
+    -y, +z, -z, rows top down as GL's cube-map convention has them), one equirectangular
+    image, or a procedural sky (zenith, horizon and ground colours, linear)."""
+
+    faces: tuple[str, ...] | None = None
+    equirect: str | None = None
+    sky: tuple[Vec3, Vec3, Vec3] = ((0.25, 0.45, 0.85), (0.9, 0.9, 0.95), (0.3, 0.25, 0.2))
+    size: int = 128                        # face size for the sky and equirect resampling
+    filter: Literal["nearest", "bilinear"] = "bilinear"
+    srgb: bool = True
+
+    def faces_texels(self) -> npt.NDArray[np.float32]:
+        """(6, N, N, 4) linear texels, face order +x, -x, +y, -y, +z, -z; row = t * N."""
+        from .reference.environment import environment_faces
+
+        return environment_faces(self)
+
+
+@dataclass(frozen=True)
 class Material:
     """Reflection coefficients rho_a, rho_d, rho_s (RGB), emission and exponent f.
 
@@ -278,6 +298,10 @@ class Material:
     kind: MaterialKind = "plastic"
     fresnel: bool = False
     texture: Texture | None = None
+    # Mirror reflection of the scene's environment, mixed in by this weight (or by
+    # Schlick's Fresnel with this weight as F0, with reflect_fresnel); Phong shading.
+    reflectivity: float = 0.0
+    reflect_fresnel: bool = False
 
     @property
     def rho_a(self) -> Vec3:
@@ -360,6 +384,7 @@ class Scene:
     separate_specular: bool = False
     source: str = "<scene>"
     cameras: tuple[Camera, ...] = ()  # more views of the scene, besides ``camera``
+    environment: Environment | None = None
 
     def views(self) -> tuple[Camera, ...]:
         """Every camera of the scene, ``camera`` first."""
@@ -644,6 +669,50 @@ def _cameras(source: str, top: _Table) -> tuple[Camera, tuple[Camera, ...]]:
     return cameras[0], tuple(cameras[1:])
 
 
+def _sky_colours(source: str, key: str, value: Any) -> tuple[Vec3, Vec3, Vec3]:
+    if not isinstance(value, list) or len(value) != 3:
+        raise SceneError(source, key, "must be three colours: zenith, horizon, ground")
+    return (_color(source, f"{key}[0]", value[0]), _color(source, f"{key}[1]", value[1]),
+            _color(source, f"{key}[2]", value[2]))
+
+
+def _environment(base_dir: Path) -> Callable[[str, str, Any], Environment]:
+    def parse(source: str, key: str, value: Any) -> Environment:
+        if value == "sky":
+            value = {}
+        table = _Table(source, key, value)
+
+        def image(src: str, k: str, v: Any) -> str:
+            path = Path(_string(src, k, v))
+            path = path if path.is_absolute() else base_dir / path
+            if not path.is_file():
+                raise SceneError(src, k, f"image {str(path)!r} does not exist")
+            return str(path)
+
+        faces = table.get("faces", lambda s, k, v: v, None)
+        if faces is not None:
+            if not isinstance(faces, list) or len(faces) != 6:
+                raise SceneError(source, table.key("faces"), "must list six images: +x, -x, "
+                                 "+y, -y, +z, -z")
+            faces = tuple(image(source, f"{table.key('faces')}[{i}]", f)
+                          for i, f in enumerate(faces))
+        sky = table.get("sky", _sky_colours, Environment().sky)
+        environment = Environment(
+            faces=faces, equirect=table.get("equirect", image, None), sky=sky,
+            size=table.get("size", _power_of_two, 128),
+            filter=table.get("filter", _choice(("nearest", "bilinear")), "bilinear"),
+            srgb=table.get("srgb", _boolean, True))
+        table.finish()
+        if environment.faces and environment.equirect:
+            raise SceneError(source, key, "give faces or equirect, not both")
+        try:
+            environment.faces_texels()
+        except SceneError as exc:
+            raise SceneError(source, key, f"{exc.key}: {exc.problem}") from None
+        return environment
+    return parse
+
+
 def _power_of_two(source: str, key: str, value: Any) -> int:
     ok = isinstance(value, int) and not isinstance(value, bool) and 16 <= value <= 8192 \
         and value & (value - 1) == 0
@@ -784,6 +853,8 @@ def _material(source: str, prefix: str, data: Any, gl21: bool = False,
         fresnel=table.get("fresnel", _boolean, False),
         texture=(_texture(source, table.key("texture"), table.data["texture"], base_dir)
                  if table.has("texture") else None),
+        reflectivity=table.get("reflectivity", _ranged(0, 1), 0.0),
+        reflect_fresnel=table.get("reflect_fresnel", _boolean, False),
     )
     table.used.add("texture")
     table.finish()
@@ -952,9 +1023,19 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
         achromatic=settings.get("achromatic", _boolean, False),
         lighting=lighting,
         separate_specular=settings.get("separate_specular", _boolean, False),
+        environment=settings.get("environment", _environment(base), None),
         source=source,
     )
     settings.finish()
+    reflective = [i for i, o in enumerate(objects) if o.material.reflectivity > 0]
+    for i in reflective:
+        if objects[i].shading != "phong":
+            raise SceneError(source, f"objects[{i}].material.reflectivity", "reflections are "
+                             "looked up per fragment: this object needs shading = \"phong\"")
+    if reflective and scene.environment is None:
+        raise SceneError(source, "render.environment", "is missing: reflective materials "
+                         "need one", "\"sky\", { sky = [...] }, { faces = [6 images] }, "
+                         "{ equirect = \"image\" }")
     casting = [i for i, light in enumerate(lights) if light.casts_shadows]
     if casting:
         if len(casting) > 4:

@@ -137,6 +137,8 @@ class ShaderFeatures:
     gl21: bool = False
     separate_specular: bool = False
     shadows: tuple[tuple[int, int], ...] = ()  # (light index, PCF kernel) per shadow map
+    reflection: bool = False
+    reflect_fresnel: bool = False
     texture: bool = False
     texture_mirror: bool = False
     textured_specular: bool = False
@@ -190,6 +192,9 @@ class ShaderFeatures:
                 for k, (light, kernel) in enumerate(self.shadows):
                     defines += [f"PYSHADE_SHADOW_LIGHT_{k} {light}",
                                 f"PYSHADE_SHADOW_PCF_{k} {kernel}"]
+            if self.reflection:
+                defines += ["PYSHADE_WITH_ENVIRONMENT",
+                            f"PYSHADE_WITH_REFLECT_FRESNEL {_glsl_bool(self.reflect_fresnel)}"]
             if self.texture:
                 defines += ["PYSHADE_WITH_TEXTURE",
                             f"PYSHADE_WITH_TEXTURE_MIRROR {_glsl_bool(self.texture_mirror)}",

@@ -7,6 +7,7 @@ import numpy.typing as npt
 
 from pyshade.reference import lighting as ref
 from pyshade.reference import texture as tex
+from pyshade.reference.environment import environment_reflection
 from pyshade.render import Frame
 from pyshade.scene import Scene
 
@@ -47,6 +48,11 @@ def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
             two_sided=scene.two_sided, specular_model=obj.material.specular_model,
             gated_specular=scene.gated_specular, fresnel=obj.material.fresnel,
         )
+        if obj.material.reflectivity > 0 and scene.environment is not None:
+            color = environment_reflection(color, scene.environment.faces_texels(),
+                                           scene.environment.filter, v, m,
+                                           obj.material.reflectivity,
+                                           obj.material.reflect_fresnel)
         image[covered, :3] = color
         image[covered, 3] = 1.0
     return image

@@ -26,6 +26,7 @@ from ..scene import Material, Scene, SceneObject
 from . import gl21
 from . import lighting as ref
 from . import texture as tex
+from .environment import environment_reflection
 from .raster import Coverage, clip_near_far, rasterize, to_window
 
 Array = npt.NDArray[np.float64]
@@ -175,7 +176,16 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
         m = _interpolate(world.normals, corners, weights)
         if texel is not None:
             material = tex.textured_material(material, texel)
-        return _shade(scene, obj, P, m, material)
+        colour = _shade(scene, obj, P, m, material)
+        if obj.material.reflectivity > 0 and scene.environment is not None:
+            camera = scene.camera
+            v = ref.view_vector(P, camera.eye, camera.view_direction(),
+                                infinite_viewer=scene.viewer == "infinite")
+            colour = environment_reflection(colour, scene.environment.faces_texels(),
+                                            scene.environment.filter, v, m,
+                                            obj.material.reflectivity,
+                                            obj.material.reflect_fresnel)
+        return colour
     if obj.shading == "gouraud":
         if texel is None:
             vertex_colors = _shade(scene, obj, world.positions, world.normals)

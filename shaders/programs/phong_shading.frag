@@ -22,6 +22,11 @@ uniform sampler2DShadow u_shadow_map_2;
 uniform sampler2DShadow u_shadow_map_3;
 #endif
 #include "lighting/illumination.glsl"
+#ifdef PYSHADE_WITH_ENVIRONMENT
+#include "lighting/environment_reflection.glsl"
+uniform samplerCube u_environment;
+uniform float u_reflectivity;
+#endif
 #include "lighting/uniform_blocks.glsl"
 #include "lighting/textured.glsl"
 
@@ -79,6 +84,9 @@ void main() {
     if (PYSHADE_WITH_TEXTURED_SPECULAR) material.specular *= texel;
 #endif
     vec3 color = illumination(v_position, v_normal, v, material, u_global_ambient, u_lights);
+#ifdef PYSHADE_WITH_ENVIRONMENT
+    color = environment_reflection(color, u_environment, v, v_normal, u_reflectivity);
+#endif
     out_color = vec4(color, u_alpha);
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));

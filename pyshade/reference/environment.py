@@ -1,0 +1,137 @@
+"""Environment maps: building the six cube faces, and the twin of GL's cube-map lookup.
+
+GL picks the face by the direction's largest component and maps the other two to (s, t)
+(OpenGL 3.3, table 3.23):
+
+    +x: s = -z, t = -y    -x: s = +z, t = -y    +y: s = +x, t = +z
+    -y: s = +x, t = -z    +z: s = +x, t = -y    -z: s = -x, t = -y
+    then s = (s / |major| + 1) / 2, t likewise; texel row = t * N.
+
+Faces here are stored in that order (+x, -x, +y, -y, +z, -z), row t * N, so the sky and
+equirectangular faces made here and the lookup agree with the GPU by construction.
+Filtering stays inside a face (GL's default, non-seamless cube maps).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+import numpy.typing as npt
+
+from ..errors import SceneError
+from .lighting import mirror, safe_cosine
+
+if TYPE_CHECKING:
+    from ..scene import Environment
+
+Array = npt.NDArray[np.float64]
+
+
+def face_directions(size: int) -> Array:
+    """(6, N, N, 3) unit directions through every texel centre of every face."""
+    centre = (np.arange(size) + 0.5) / size * 2 - 1
+    tc, sc = np.meshgrid(centre, centre, indexing="ij")  # row = t, column = s
+    one = np.ones_like(sc)
+    faces = [np.stack(d, -1) for d in (
+        (one, -tc, -sc), (-one, -tc, sc), (sc, one, tc),
+        (sc, -one, -tc), (sc, -tc, one), (-sc, -tc, -one))]
+    directions = np.stack(faces)
+    unit: Array = directions / np.linalg.norm(directions, axis=-1, keepdims=True)
+    return unit
+
+
+def sky_colour(directions: Array, zenith: npt.ArrayLike, horizon: npt.ArrayLike,
+               ground: npt.ArrayLike) -> Array:
+    """A procedural sky: horizon to zenith by sqrt(height), quickly to ground below."""
+    y = directions[..., 1:2]
+    up = np.asarray(horizon) + (np.asarray(zenith) - np.asarray(horizon)) * np.sqrt(
+        np.clip(y, 0, 1))
+    down = np.asarray(horizon) + (np.asarray(ground) - np.asarray(horizon)) * np.clip(
+        -y * 5, 0, 1)
+    result: Array = np.where(y >= 0, up, down)
+    return result
+
+
+def _image(path: str, srgb: bool) -> Array:
+    from PIL import Image, UnidentifiedImageError
+
+    from ..scene import srgb_to_linear
+
+    try:
+        with Image.open(path) as picture:
+            array = np.asarray(picture.convert("RGB"), np.float64) / 255.0
+    except (OSError, UnidentifiedImageError) as exc:
+        raise SceneError(path, "<image>", f"cannot be read as an image ({exc})") from None
+    return srgb_to_linear(array) if srgb else array
+
+
+def environment_faces(environment: Environment) -> npt.NDArray[np.float32]:
+    """(6, N, N, 4) linear RGBA faces of an environment."""
+    if environment.faces:
+        images = [_image(f, environment.srgb) for f in environment.faces]
+        shapes = {im.shape[:2] for im in images}
+        if len(shapes) != 1 or images[0].shape[0] != images[0].shape[1]:
+            sizes = ", ".join(f"{im.shape[1]}x{im.shape[0]}" for im in images)
+            raise SceneError(str(environment.faces[0]), "faces", f"cube faces must be square "
+                             f"and of one size, got {sizes}")
+        rgb = np.stack(images)
+    else:
+        directions = face_directions(environment.size)
+        if environment.equirect:
+            picture = _image(environment.equirect, environment.srgb)
+            h, w = picture.shape[:2]
+            u = (np.arctan2(directions[..., 0], -directions[..., 2]) / (2 * np.pi) + 0.5) * w
+            v = np.arccos(np.clip(directions[..., 1], -1, 1)) / np.pi * h
+            rgb = picture[np.clip(v.astype(int), 0, h - 1), np.mod(u.astype(int), w)]
+        else:
+            rgb = sky_colour(directions, *environment.sky)
+    alpha = np.ones((*rgb.shape[:3], 1))
+    return np.concatenate([rgb, alpha], axis=-1).astype(np.float32)
+
+
+def cube_lookup(faces: npt.ArrayLike, directions: npt.ArrayLike, filter_: str) -> Array:
+    """RGBA (N, 4) of cube faces (6, S, S, 4) in directions (N, 3), as GL samples them."""
+    texels = np.asarray(faces, np.float64)
+    d = np.asarray(directions, np.float64)
+    size = texels.shape[1]
+    ax = np.abs(d)
+    major = np.argmax(ax, axis=1)
+    x, y, z = d[:, 0], d[:, 1], d[:, 2]
+    positive = d[np.arange(len(d)), major] > 0
+    face = major * 2 + (~positive)
+    sc = np.select([face == 0, face == 1, face == 2, face == 3, face == 4, face == 5],
+                   [-z, z, x, x, x, -x])
+    tc = np.select([face == 0, face == 1, face == 2, face == 3, face == 4, face == 5],
+                   [-y, -y, z, -z, -y, -y])
+    ma = ax[np.arange(len(d)), major]
+    s = (sc / ma + 1) / 2 * size
+    t = (tc / ma + 1) / 2 * size
+    if filter_ == "nearest":
+        col = np.clip(np.floor(s).astype(np.int64), 0, size - 1)
+        row = np.clip(np.floor(t).astype(np.int64), 0, size - 1)
+        result: Array = texels[face, row, col]
+        return result
+    s0, t0 = np.floor(s - 0.5).astype(np.int64), np.floor(t - 0.5).astype(np.int64)
+    a, b = (s - 0.5 - s0)[:, None], (t - 0.5 - t0)[:, None]
+    c0, c1 = np.clip(s0, 0, size - 1), np.clip(s0 + 1, 0, size - 1)
+    r0, r1 = np.clip(t0, 0, size - 1), np.clip(t0 + 1, 0, size - 1)
+    blended: Array = ((1 - a) * (1 - b) * texels[face, r0, c0] + a * (1 - b) * texels[face, r0, c1]
+                      + (1 - a) * b * texels[face, r1, c0] + a * b * texels[face, r1, c1])
+    return blended
+
+
+def environment_reflection(color: npt.ArrayLike, faces: npt.ArrayLike, filter_: str,
+                           v: npt.ArrayLike, m: npt.ArrayLike, reflectivity: float,
+                           fresnel: bool) -> Array:
+    """mix(color, environment(mirror(v, m)), w): w = reflectivity, or Schlick's Fresnel
+    reflectivity + (1 - reflectivity)(1 - cos(m, v))^5 with ``fresnel``."""
+    r = mirror(v, m)  # = reflect(-v, m): the view ray bounced off the surface
+    weight = np.full(len(r), reflectivity)
+    if fresnel:
+        k = 1.0 - np.maximum(safe_cosine(m, v), 0.0)
+        weight = reflectivity + (1.0 - reflectivity) * k ** 5
+    env = cube_lookup(faces, r, filter_)[:, :3]
+    colour = np.asarray(color, np.float64)
+    mixed: Array = colour * (1 - weight[:, None]) + env * weight[:, None]
+    return mixed

@@ -1,0 +1,28 @@
+/*
+environment_reflection: mix(color, environment(r), w) with r = mirror(v, m), the view ray
+bounced off the surface (GLSL's reflect(-v, m)), and w = reflectivity, or with
+PYSHADE_WITH_REFLECT_FRESNEL Schlick's reflectivity + (1 - reflectivity)(1 - cos(m, v))^5.
+Twin: pyshade.reference.environment.environment_reflection.
+*/
+#ifndef PYSHADE_ENVIRONMENT_REFLECTION
+#define PYSHADE_ENVIRONMENT_REFLECTION
+
+#include "lighting/mirror.glsl"
+#include "lighting/safe_cosine.glsl"
+
+#ifndef PYSHADE_WITH_REFLECT_FRESNEL
+#define PYSHADE_WITH_REFLECT_FRESNEL false
+#endif
+
+vec3 environment_reflection(vec3 color, samplerCube environment, vec3 v, vec3 m,
+                            float reflectivity) {
+    vec3 r = mirror(v, m);
+    float weight = reflectivity;
+    if (PYSHADE_WITH_REFLECT_FRESNEL) {
+        float k = 1.0 - max(safe_cosine(m, v), 0.0);
+        weight = reflectivity + (1.0 - reflectivity) * k * k * k * k * k;
+    }
+    return mix(color, texture(environment, r).rgb, weight);
+}
+
+#endif
