@@ -222,6 +222,10 @@ def _bench(args: argparse.Namespace) -> int:
         if any(light.casts_shadows for light in scene.lights):
             print(f"skipped {path}: shadow maps are measured by benchmarks/shadows.py")
             continue
+        if any(o.material.reflectivity > 0 for o in scene.objects):
+            # The exact ray-cast reference has no environment map, and reflections need Phong.
+            print(f"skipped {path}: reflections are checked by tests/test_reflections.py")
+            continue
         scenes.append((Path(path).stem, scene.with_size(args.size)))
     renderer = get_renderer(args.backend)
     results = bench.run_bench(renderer, scenes, frames=args.frames)

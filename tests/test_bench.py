@@ -123,10 +123,11 @@ def test_cli_bench_and_max_error(tmp_path: Path, capsys: pytest.CaptureFixture[s
                                  backend: str) -> None:
     csv = tmp_path / "b.csv"
     assert main(["bench", str(SCENES / "spot.toml"), str(SCENES / "gl21_fixed_function.toml"),
-                 "--size", "48x32", "--frames", "1", "--csv", str(csv), "--backend",
-                 backend]) == 0
+                 str(SCENES / "reflections.toml"), "--size", "48x32", "--frames", "1",
+                 "--csv", str(csv), "--backend", backend]) == 0
     out = capsys.readouterr().out
     assert "skipped" in out and "gl21" in out and "| spot | MSAA |" in out
+    assert "skipped" in out and "test_reflections.py" in out and "| reflections |" not in out
     assert csv.is_file()
     png = tmp_path / "m.png"
     assert main(["render", str(SCENES / "spot.toml"), "-o", str(png), "--size", "48x32",

@@ -15,9 +15,9 @@ from pyshade.scene import Light, load_scene
 
 from .conftest import SCENES
 
-# The uber program covers pyshade's own lighting without shadow maps.
+# The uber program covers pyshade's own lighting without shadow maps or environment maps.
 ALL_SCENES = sorted(p.stem for p in SCENES.glob("*.toml")
-                    if not p.stem.startswith("gl21") and p.stem != "shadows")
+                    if not p.stem.startswith("gl21") and p.stem not in ("shadows", "reflections"))
 
 
 @pytest.mark.parametrize("name", ALL_SCENES)
@@ -78,6 +78,8 @@ def test_uber_refuses_what_it_does_not_hold(renderer: Renderer) -> None:
         renderer.render(gl21, uber=True)
     with pytest.raises(RenderError, match="no shadow maps"):
         renderer.render(load_scene(SCENES / "shadows.toml"), uber=True)
+    with pytest.raises(RenderError, match="no environment map"):
+        renderer.render(load_scene(SCENES / "reflections.toml"), uber=True)
     many = replace(load_scene(SCENES / "spot.toml"),
                    lights=tuple(Light("directional", direction=(0, 1, i)) for i in range(9)))
     with pytest.raises(RenderError, match="room for 8 lights"):
