@@ -32,6 +32,7 @@ from .files import write_atomically
 from .meshes import Mesh, with_uvs
 from .scene import (
     MAX_IMAGE_SIDE,
+    MAX_SHADOW_LIGHTS,
     Camera,
     Environment,
     Light,
@@ -92,6 +93,11 @@ OUTPUTS: dict[str, str] = {
 }
 _SURFACE_OUTPUTS = {"depth", "normal", "position", "mask"}
 SURFACE_PLANES = 3  # position + object id, normal + primitive id, texture coordinates
+# Texture units: the material's image, then one per shadow-casting light (a scene has at
+# most MAX_SHADOW_LIGHTS), then the environment cube map.
+TEXTURE_UNIT = 0
+FIRST_SHADOW_UNIT = 1
+ENVIRONMENT_UNIT = FIRST_SHADOW_UNIT + MAX_SHADOW_LIGHTS
 
 @dataclass(frozen=True)
 class VariantReport:
@@ -576,8 +582,8 @@ class Renderer:
                     matrices = b"".join(m for m, _, _, _ in shadow_maps)
                     member.write(matrices[:64 * member.array_length])
                 for k, (_, texture_map, _, _) in enumerate(shadow_maps):
-                    texture_map.use(location=1 + k)
-                    _set(program, f"u_shadow_map_{k}", 1 + k)
+                    texture_map.use(location=FIRST_SHADOW_UNIT + k)
+                    _set(program, f"u_shadow_map_{k}", FIRST_SHADOW_UNIT + k)
                 for name, values in (("u_shadow_bias", [b for _, _, b, _ in shadow_maps]),
                                      ("u_shadow_texel", [t for _, _, _, t in shadow_maps])):
                     array = program.get(name, None)
@@ -587,15 +593,15 @@ class Renderer:
                         array.value = tuple(padded) if count > 1 else padded[0]
             if features.reflection:
                 assert scene.environment is not None
-                self._environment(scene.environment).use(location=5)
-                _set(program, "u_environment", 5)
+                self._environment(scene.environment).use(location=ENVIRONMENT_UNIT)
+                _set(program, "u_environment", ENVIRONMENT_UNIT)
                 _set(program, "u_reflectivity", float(obj.material.reflectivity))
             mesh = obj.mesh
             if features.texture:
                 texture = obj.material.texture
                 assert texture is not None
-                self._texture(texture).use(location=0)
-                _set(program, "u_texture", 0)
+                self._texture(texture).use(location=TEXTURE_UNIT)
+                _set(program, "u_texture", TEXTURE_UNIT)
                 _set(program, "u_texture_scale", tuple(texture.scale))
                 mesh = with_uvs(mesh)
             vao = self._vertex_array(self._mesh(mesh), program)

@@ -39,6 +39,7 @@ VIEWERS: tuple[str, ...] = ("local", "infinite")
 LIGHTING_MODES: tuple[str, ...] = ("pyshade", "gl21")
 Lighting = Literal["pyshade", "gl21"]
 MAX_IMAGE_SIDE = 16384
+MAX_SHADOW_LIGHTS = 4  # the Phong program declares this many shadow samplers
 
 
 Projection = Literal["perspective", "orthographic"]
@@ -1038,9 +1039,9 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
                          "{ equirect = \"image\" }")
     casting = [i for i, light in enumerate(lights) if light.casts_shadows]
     if casting:
-        if len(casting) > 4:
-            raise SceneError(source, f"lights[{casting[4]}].casts_shadows", "at most four "
-                             "lights cast shadows in one scene")
+        if len(casting) > MAX_SHADOW_LIGHTS:
+            raise SceneError(source, f"lights[{casting[MAX_SHADOW_LIGHTS]}].casts_shadows",
+                             "at most four lights cast shadows in one scene")
         for i, obj in enumerate(objects):
             if obj.shading != "phong":
                 raise SceneError(source, f"objects[{i}].shading", f"is {obj.shading!r}; "

@@ -20,7 +20,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import SceneError
-from .lighting import mirror, safe_cosine
+from .lighting import mirror, schlick_fresnel
 
 if TYPE_CHECKING:
     from ..scene import Environment
@@ -129,8 +129,7 @@ def environment_reflection(color: npt.ArrayLike, faces: npt.ArrayLike, filter_: 
     r = mirror(v, m)  # = reflect(-v, m): the view ray bounced off the surface
     weight = np.full(len(r), reflectivity)
     if fresnel:
-        k = 1.0 - np.maximum(safe_cosine(m, v), 0.0)
-        weight = reflectivity + (1.0 - reflectivity) * k ** 5
+        weight = schlick_fresnel(np.full((len(r), 3), reflectivity), m, v)[:, 0]  # m for h
     env = cube_lookup(faces, r, filter_)[:, :3]
     colour = np.asarray(color, np.float64)
     mixed: Array = colour * (1 - weight[:, None]) + env * weight[:, None]

@@ -8,7 +8,7 @@ Twin: pyshade.reference.environment.environment_reflection.
 #define PYSHADE_ENVIRONMENT_REFLECTION
 
 #include "lighting/mirror.glsl"
-#include "lighting/safe_cosine.glsl"
+#include "lighting/schlick_fresnel.glsl"
 
 #ifndef PYSHADE_WITH_REFLECT_FRESNEL
 #define PYSHADE_WITH_REFLECT_FRESNEL false
@@ -19,8 +19,7 @@ vec3 environment_reflection(vec3 color, samplerCube environment, vec3 v, vec3 m,
     vec3 r = mirror(v, m);
     float weight = reflectivity;
     if (PYSHADE_WITH_REFLECT_FRESNEL) {
-        float k = 1.0 - max(safe_cosine(m, v), 0.0);
-        weight = reflectivity + (1.0 - reflectivity) * k * k * k * k * k;
+        weight = schlick_fresnel(vec3(reflectivity), m, v).x;  // the normal stands for h
     }
     return mix(color, texture(environment, r).rgb, weight);
 }
