@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -50,6 +51,11 @@ def test_nearest_reflections_match_the_twin(renderer: Renderer, fresnel: bool) -
     # A reflected ray within float32 rounding of a texel or face boundary may pick the
     # neighbouring texel: allowed on 0.5 % of pixels; everywhere else within 1e-4.
     assert (error > 1e-4).mean() <= 0.005, (error > 1e-4).mean()
+    # ... and the environment really shows: without it the twin is far from the frame.
+    plain = replace(scene, objects=tuple(replace(o, material=replace(o.material, reflectivity=0.0))
+                                         for o in scene.objects))
+    unreflected = np.abs(frame.color.astype(np.float64) - twin_image(plain, frame))[covered]
+    assert (unreflected.max(-1) > 0.05).mean() > 0.5
 
 
 def test_bilinear_reflections_match_the_twin(renderer: Renderer) -> None:
