@@ -2,7 +2,8 @@
 
     .venv/bin/python benchmarks/shadows.py [--size 128x96]
 
-For the directional light of scenes/shadows.toml and a spot light over the same objects:
+For the directional light of scenes/shadows.toml, a spot light and a point light (six
+cube faces) over the same objects:
 the pixels the light reaches (lambert > 0, inside the cone) whose shadowing differs
 between the GPU's shadow map (visibility above or below 1/2) and the NumPy twin's exact
 shadows (a ray from the point to the light against every triangle), per resolution and
@@ -35,11 +36,13 @@ def main() -> None:
     base = load_scene(ROOT / "scenes" / "shadows.toml").with_size((width, height))
     spot = Light("spot", position=(-0.5, 2.5, 1.0), direction=(0.25, -1.0, -0.3),
                  spot_cutoff=40, diffuse=(0.9, 0.9, 1.0), casts_shadows=True)
+    lamp = Light("point", position=(0.2, 1.6, 0.6), diffuse=(0.9, 0.9, 1.0),
+                 casts_shadows=True)
     renderer = Renderer()
     print(f"scenes/shadows.toml at {width}x{height}\n")
     print("| light | map | filter | disagreeing pixels | share of lit pixels | frame ms |")
     print("|---|---|---|---|---|---|")
-    for light in (base.lights[0], spot):
+    for light in (base.lights[0], spot, lamp):
         scene = replace(base, lights=(light,))
         frame = renderer.render(scene, surface_outputs=True)
         assert frame.object_id is not None

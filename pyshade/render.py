@@ -18,7 +18,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
-from typing import Any, Literal, cast
+from typing import Any, Literal, NamedTuple, cast
 
 import moderngl
 import numpy as np
@@ -169,6 +169,16 @@ class _Target:
             attachment.release()
 
 
+class _ShadowMap(NamedTuple):
+    """One light's shadow map as the main pass reads it."""
+
+    matrix: bytes  # world to the light's clip space (a point light: to the offset from it)
+    texture: moderngl.Texture
+    bias: float
+    texel: float  # one texel of a face, in texture coordinates of the face
+    depth_range: tuple[float, float]  # a point light's near and far planes (else unused)
+
+
 def _target_bytes(key: _TargetKey) -> int:
     """GPU bytes of a render target: colour (+ surface planes) and depth per sample, plus
     the single-sample resolve buffer with MSAA."""
@@ -196,7 +206,8 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
         fresnel=obj.material.fresnel,
         gl21=scene.lighting == "gl21",
         separate_specular=scene.separate_specular,
-        shadows=tuple((j, light.shadow_pcf if light.shadow_filter == "pcf" else 1)
+        shadows=tuple((j, light.shadow_pcf if light.shadow_filter == "pcf" else 1,
+                       light.type == "point")
                       for j, light in enumerate(lights) if light.casts_shadows)
         if obj.shading == "phong" else (),
         reflection=obj.shading == "phong" and obj.material.reflectivity > 0
@@ -225,8 +236,8 @@ class Renderer:
         self._blocks: dict[str, moderngl.Buffer] = {}
         self._textures: OrderedDict[Texture, moderngl.Texture] = OrderedDict()
         self._cubes: OrderedDict[Environment, moderngl.TextureCube] = OrderedDict()
-        self._shadow_maps: dict[tuple[int, int], tuple[moderngl.Texture,
-                                                        moderngl.Framebuffer]] = {}
+        self._shadow_maps: dict[tuple[int, tuple[int, int]],
+                                tuple[moderngl.Texture, moderngl.Framebuffer]] = {}
         self._depth = 0
         with self.current():
             self._max_side = min(
@@ -234,6 +245,7 @@ class Renderer:
                 *(int(v) for v in self.ctx.info["GL_MAX_VIEWPORT_DIMS"]),
             )
             self.max_samples = int(self.ctx.max_samples)
+            self._max_texture = int(self.ctx.info["GL_MAX_TEXTURE_SIZE"])
 
     @contextmanager
     def current(self) -> Iterator[None]:
@@ -491,9 +503,10 @@ class Renderer:
         if target.resolve is not None:
             self.ctx.copy_framebuffer(target.resolve, target.framebuffer)
 
-    def _shadow_pass(self, scene: Scene) -> list[tuple[bytes, moderngl.Texture, float, float]]:
-        """Render each shadow-casting light's depth map; (matrix, map, bias, texel size)."""
-        maps: list[tuple[bytes, moderngl.Texture, float, float]] = []
+    def _shadow_pass(self, scene: Scene) -> list[_ShadowMap]:
+        """Render each shadow-casting light's depth map (a point light's six cube faces as
+        a 3 x 2 grid of tiles in one texture)."""
+        maps: list[_ShadowMap] = []
         casting = [light for light in scene.directed_lights() if light.casts_shadows]
         if not casting:
             return maps  # no shadow resources for a scene without a shadow-casting light
@@ -505,27 +518,46 @@ class Renderer:
         bounds = _scene_bounds(scene)
         for k, light in enumerate(casting):
             size = light.shadow_map_size
-            texture, framebuffer = self._shadow_map(k, size)
-            matrix = light_view_projection(light, bounds)
+            if light.type == "point":
+                faces, near, far = point_light_faces(light, bounds)
+                views = [(matrix, (size * (f % 3), size * (f // 3))) for f, matrix in
+                         enumerate(faces)]
+                texture, framebuffer = self._shadow_map(k, (3 * size, 2 * size))
+                # The main pass takes points to light space: their offset from the light.
+                lookup = np.eye(4)
+                lookup[:3, 3] = -np.asarray(light.position, np.float64)
+            else:
+                lookup = light_view_projection(light, bounds)
+                views = [(lookup, (0, 0))]
+                near = far = 0.0
+                texture, framebuffer = self._shadow_map(k, (size, size))
             framebuffer.use()
             framebuffer.clear(depth=1.0)
             self.ctx.enable(moderngl.DEPTH_TEST)
             self.ctx.depth_func = "<"
             # Slope-scaled bias against acne: the map's depths pushed back by the slope.
             self.ctx.polygon_offset = (light.shadow_slope_bias, 1.0)
-            _set(program, "u_light_view_projection", _matrix_bytes(matrix))
-            for obj in scene.objects:
-                model, _, _ = _model_matrices(obj.transform)
-                _set(program, "u_model", model)
-                self._vertex_array(self._mesh(obj.mesh), program).render(moderngl.TRIANGLES)
+            for matrix, corner in views:
+                framebuffer.viewport = (*corner, size, size)
+                _set(program, "u_light_view_projection", _matrix_bytes(matrix))
+                for obj in scene.objects:
+                    model, _, _ = _model_matrices(obj.transform)
+                    _set(program, "u_model", model)
+                    self._vertex_array(self._mesh(obj.mesh), program).render(moderngl.TRIANGLES)
             self.ctx.polygon_offset = (0.0, 0.0)
-            maps.append((_matrix_bytes(matrix), texture, light.shadow_bias, 1.0 / size))
+            maps.append(_ShadowMap(_matrix_bytes(lookup), texture, light.shadow_bias,
+                                   1.0 / size, (near, far)))
         return maps
 
-    def _shadow_map(self, index: int, size: int) -> tuple[moderngl.Texture, moderngl.Framebuffer]:
+    def _shadow_map(self, index: int, size: tuple[int, int]
+                    ) -> tuple[moderngl.Texture, moderngl.Framebuffer]:
         key = (index, size)
         if key not in self._shadow_maps:
-            texture = self.ctx.depth_texture((size, size))
+            if max(size) > self._max_texture:
+                raise RenderError(f"a {size[0]} x {size[1]} shadow map exceeds this driver's "
+                                  f"largest texture ({self._max_texture}); lower "
+                                  "shadow_map_size (a point light's map is 3 x 2 faces)")
+            texture = self.ctx.depth_texture(size)
             texture.compare_func = "<="  # a sampler2DShadow: 1 where ref <= stored depth
             texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
             texture.repeat_x = texture.repeat_y = False
@@ -579,13 +611,17 @@ class Renderer:
                 member = program.get("u_shadow_matrix", None)
                 if isinstance(member, moderngl.Uniform):
                     # The compiler keeps only the array elements the shader reads.
-                    matrices = b"".join(m for m, _, _, _ in shadow_maps)
+                    matrices = b"".join(m.matrix for m in shadow_maps)
                     member.write(matrices[:64 * member.array_length])
-                for k, (_, texture_map, _, _) in enumerate(shadow_maps):
-                    texture_map.use(location=FIRST_SHADOW_UNIT + k)
+                for k, shadow_map in enumerate(shadow_maps):
+                    shadow_map.texture.use(location=FIRST_SHADOW_UNIT + k)
                     _set(program, f"u_shadow_map_{k}", FIRST_SHADOW_UNIT + k)
-                for name, values in (("u_shadow_bias", [b for _, _, b, _ in shadow_maps]),
-                                     ("u_shadow_texel", [t for _, _, _, t in shadow_maps])):
+                member = program.get("u_shadow_depth_range", None)
+                if isinstance(member, moderngl.Uniform):
+                    ranges = np.array([m.depth_range for m in shadow_maps], np.float32)
+                    member.write(ranges[:member.array_length].tobytes())
+                for name, values in (("u_shadow_bias", [m.bias for m in shadow_maps]),
+                                     ("u_shadow_texel", [m.texel for m in shadow_maps])):
                     array = program.get(name, None)
                     if isinstance(array, moderngl.Uniform):  # one member for the whole array
                         count = max(array.array_length, 1)
@@ -746,6 +782,43 @@ def _scene_bounds(scene: Scene) -> npt.NDArray[np.float64]:
     """(2, 3) world-space box around every object (cached per mesh and transform)."""
     boxes = np.array([_mesh_bounds(o.mesh, o.transform) for o in scene.objects])
     return np.array([boxes[:, 0].min(axis=0), boxes[:, 1].max(axis=0)])
+
+
+# The six faces of a point light's shadow map, in GL's cube-map order (+x, -x, +y, -y, +z,
+# -z): the axis each looks along and the axes its s and t run along (table 3.23, see
+# lighting/cube_face_coordinates.glsl), so a face's image is that cube face.
+CUBE_FACE_AXES = (
+    ((1, 0, 0), (0, 0, -1), (0, -1, 0)),
+    ((-1, 0, 0), (0, 0, 1), (0, -1, 0)),
+    ((0, 1, 0), (1, 0, 0), (0, 0, 1)),
+    ((0, -1, 0), (1, 0, 0), (0, 0, -1)),
+    ((0, 0, 1), (1, 0, 0), (0, -1, 0)),
+    ((0, 0, -1), (-1, 0, 0), (0, -1, 0)),
+)
+
+
+def point_light_faces(light: Light, bounds: npt.NDArray[np.float64]
+                      ) -> tuple[list[npt.NDArray[np.float64]], float, float]:
+    """World to clip space of the six 90-degree faces around a point light, and their near
+    and far planes (far reaches the scene's bounding sphere; near is where it can begin,
+    at least 2 % of far for depth precision)."""
+    import pyrr
+
+    centre = bounds.mean(axis=0)
+    radius = max(float(np.linalg.norm(bounds[1] - bounds[0]) / 2), 1e-6)
+    eye = np.asarray(light.position, np.float64)
+    distance = float(np.linalg.norm(centre - eye))
+    far = distance + radius
+    near = max(distance - radius, far * 0.02)
+    projection = np.asarray(pyrr.matrix44.create_perspective_projection(90.0, 1.0, near, far),
+                            np.float64).T
+    matrices = []
+    for forward, right, up in CUBE_FACE_AXES:
+        view = np.eye(4)
+        view[0, :3], view[1, :3], view[2, :3] = right, up, -np.asarray(forward, np.float64)
+        view[:3, 3] = -view[:3, :3] @ eye
+        matrices.append(projection @ view)
+    return matrices, near, far
 
 
 def light_view_projection(light: Light, bounds: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:

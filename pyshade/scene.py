@@ -40,6 +40,7 @@ LIGHTING_MODES: tuple[str, ...] = ("pyshade", "gl21")
 Lighting = Literal["pyshade", "gl21"]
 MAX_IMAGE_SIDE = 16384
 MAX_SHADOW_LIGHTS = 4  # the Phong program declares this many shadow samplers
+MAX_POINT_SHADOW_MAP = 4096  # 3 x 4096 wide: within every GL 4.x driver's texture size
 
 
 Projection = Literal["perspective", "orthographic"]
@@ -762,11 +763,13 @@ def _light(source: str, index: int, data: Any) -> Light:
                                             d.spot_exponent)
     if kind != "ambient":
         common["casts_shadows"] = table.get("casts_shadows", _boolean, False)
-        if common["casts_shadows"] and kind == "point":
-            raise SceneError(source, table.key("casts_shadows"), "point-light shadows (cube "
-                             "maps) are not supported yet; use a spot or directional light")
         common["shadow_map_size"] = table.get("shadow_map_size", _power_of_two,
                                               d.shadow_map_size)
+        if kind == "point" and common["shadow_map_size"] > MAX_POINT_SHADOW_MAP:
+            raise SceneError(source, table.key("shadow_map_size"),
+                             f"{common['shadow_map_size']} is too large for a point light: its "
+                             "six faces share one 3 x 2 texture",
+                             f"16, 32, ..., {MAX_POINT_SHADOW_MAP}")
         common["shadow_filter"] = table.get("shadow_filter", _choice(("none", "pcf")),
                                             d.shadow_filter)
         common["shadow_pcf"] = table.get("shadow_pcf", _odd_kernel, d.shadow_pcf)

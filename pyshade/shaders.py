@@ -136,7 +136,8 @@ class ShaderFeatures:
     fresnel: bool = False
     gl21: bool = False
     separate_specular: bool = False
-    shadows: tuple[tuple[int, int], ...] = ()  # (light index, PCF kernel) per shadow map
+    # (light index, PCF kernel, point light's six-face map) per shadow map
+    shadows: tuple[tuple[int, int, bool], ...] = ()
     reflection: bool = False
     reflect_fresnel: bool = False
     texture: bool = False
@@ -189,9 +190,10 @@ class ShaderFeatures:
                 defines.append("PYSHADE_SEPARATE_SPECULAR")
             if self.shadows:
                 defines.append(f"PYSHADE_NUM_SHADOWS {len(self.shadows)}")
-                for k, (light, kernel) in enumerate(self.shadows):
+                for k, (light, kernel, cube) in enumerate(self.shadows):
                     defines += [f"PYSHADE_SHADOW_LIGHT_{k} {light}",
-                                f"PYSHADE_SHADOW_PCF_{k} {kernel}"]
+                                f"PYSHADE_SHADOW_PCF_{k} {kernel}",
+                                f"PYSHADE_SHADOW_CUBE_{k} {_glsl_bool(cube)}"]
             if self.reflection:
                 defines += ["PYSHADE_WITH_ENVIRONMENT",
                             f"PYSHADE_WITH_REFLECT_FRESNEL {_glsl_bool(self.reflect_fresnel)}"]

@@ -9,10 +9,16 @@ import pytest
 
 from pyshade import meshes
 from pyshade.errors import SceneError
+from pyshade.glsl_eval import run_glsl_function
 from pyshade.reference import lighting as ref
+from pyshade.reference.environment import cube_face_coordinates
 from pyshade.reference.lighting import to_unorm8
-from pyshade.reference.shadows import exact_visibility, shadowing_disagreement
-from pyshade.render import Renderer
+from pyshade.reference.shadows import (
+    exact_visibility,
+    point_shadow_coordinates,
+    shadowing_disagreement,
+)
+from pyshade.render import Renderer, point_light_faces
 from pyshade.scene import Light, Scene, SceneObject, Transform, load_scene, scene_from_dict
 
 from .conftest import SCENES
@@ -62,8 +68,63 @@ def test_spot_light_shadows(renderer: Renderer) -> None:
     assert share <= DEFAULT_BOUND, f"{count} pixels ({100 * share:.2f} %)"
 
 
-def test_lighting_with_the_gpus_visibility_matches_the_twin(renderer: Renderer) -> None:
-    scene = _scene()
+LAMP = Light("point", position=(0.2, 1.6, 0.6), diffuse=(0.9, 0.9, 1.0), casts_shadows=True)
+
+
+def test_point_light_shadows(renderer: Renderer) -> None:
+    # Measured at 96 x 72: 0.14 % with the default 1024 faces, 0.42 % at 128.
+    count, share = _disagreement(renderer, _scene(LAMP))
+    assert share <= DEFAULT_BOUND, f"{count} pixels ({100 * share:.2f} %)"
+
+
+def test_point_light_shadows_on_every_side(renderer: Renderer) -> None:
+    # scenes/lantern.toml: the lamp among pillars; measured 0.10 % at 128 x 96, shadows on
+    # five faces (all but +y: nothing hangs above the lamp).
+    scene = load_scene(SCENES / "lantern.toml")
+    count, share = _disagreement(renderer, scene)
+    assert share <= DEFAULT_BOUND, f"{count} pixels ({100 * share:.2f} %)"
+    frame = renderer.render(scene, surface_outputs=True)
+    assert frame.visibility is not None
+    covered = frame.object_id > 0
+    lamp = scene.lights[0]
+    faces = point_shadow_coordinates(frame.position[covered] - np.asarray(lamp.position),
+                                     0.1, 10.0)[:, 2]
+    assert set(faces[frame.visibility[covered] < 0.5].tolist()) == {0, 1, 3, 4, 5}
+
+
+def test_point_light_faces_project_where_the_lookup_reads() -> None:
+    # Each face's view-projection (the shadow pass) and the lookup's own face choice and
+    # depth formula (lighting/point_shadow_visibility.glsl) must name the same texel.
+    rng = np.random.default_rng(7)
+    bounds = np.array([[-2.0, -1.0, -2.0], [2.0, 1.5, 2.0]])
+    faces, near, far = point_light_faces(LAMP, bounds)
+    from_light = rng.normal(size=(4000, 3))
+    points = from_light + np.asarray(LAMP.position)
+    expected = point_shadow_coordinates(from_light, near, far)
+    inside = (np.abs(from_light).max(axis=1) > near) & (np.abs(from_light).max(axis=1) < far)
+    for f, matrix in enumerate(faces):
+        on_face = inside & (expected[:, 2] == f)
+        clip = np.c_[points[on_face], np.ones(on_face.sum())] @ matrix.T
+        window = clip[:, :3] / clip[:, 3:] * 0.5 + 0.5
+        np.testing.assert_allclose(window, expected[on_face][:, [0, 1, 3]], atol=1e-9)
+        assert on_face.sum() > 100
+
+
+def test_cube_face_coordinates_match_the_twin(backend: str) -> None:
+    rng = np.random.default_rng(3)
+    d = rng.normal(size=(3000, 3)).astype(np.float32)
+    d[:6] = [[1, 1, 0], [-1, 1, 1], [0, 1, 1], [0, -2, -2], [3, -3, 3], [0, 0, -1]]  # ties
+    gpu = run_glsl_function("lighting/cube_face_coordinates.glsl", "cube_face_coordinates",
+                            "vec3", {"d": ("vec3", d)}, backend=backend)
+    expected = cube_face_coordinates(d.astype(np.float64))
+    np.testing.assert_array_equal(gpu[:, 2], expected[:, 2])
+    np.testing.assert_allclose(gpu[:, :2], expected[:, :2], atol=2e-7)
+
+
+@pytest.mark.parametrize("light", [None, LAMP], ids=["directional", "point"])
+def test_lighting_with_the_gpus_visibility_matches_the_twin(renderer: Renderer,
+                                                            light: Light | None) -> None:
+    scene = _scene(light)
     frame = renderer.render(scene, surface_outputs=True)
     expected = to_unorm8(twin_image(scene, frame))
     assert np.abs(frame.color.astype(int) - expected.astype(int)).max() <= 1
@@ -86,7 +147,9 @@ def test_no_shadow_resources_without_a_casting_light(renderer: Renderer) -> None
     renderer.render(plain)
     assert len(renderer._shadow_maps) == before
     renderer.render(_scene(replace(_scene().lights[0], shadow_map_size=64)))
-    assert (0, 64) in renderer._shadow_maps
+    assert (0, (64, 64)) in renderer._shadow_maps
+    renderer.render(_scene(replace(LAMP, shadow_map_size=32)))
+    assert (0, (96, 64)) in renderer._shadow_maps  # six faces, 3 x 2
 
 
 @pytest.mark.parametrize(("light", "fragment"), [
@@ -94,7 +157,8 @@ def test_no_shadow_resources_without_a_casting_light(renderer: Renderer) -> None
       "shadow_map_size": 1000}, "not a positive power of two"),
     ({"type": "directional", "direction": [0, 1, 0], "casts_shadows": True,
       "shadow_map_size": 0}, "not a positive power of two"),
-    ({"type": "point", "position": [0, 1, 0], "casts_shadows": True}, "cube maps"),
+    ({"type": "point", "position": [0, 1, 0], "casts_shadows": True,
+      "shadow_map_size": 8192}, "too large for a point light"),
     ({"type": "directional", "direction": [0, 1, 0], "shadow_pcf": 4}, "odd kernel"),
     ({"type": "directional", "direction": [0, 1, 0], "shadow_filter": "vsm"},
      "allowed: none, pcf"),

@@ -15,9 +15,15 @@ from pyshade.scene import Light, load_scene
 
 from .conftest import SCENES
 
-# The uber program covers pyshade's own lighting without shadow maps or environment maps.
-ALL_SCENES = sorted(p.stem for p in SCENES.glob("*.toml")
-                    if not p.stem.startswith("gl21") and p.stem not in ("shadows", "reflections"))
+
+def _uber_can_render(path: Path) -> bool:
+    """The uber program covers pyshade's own lighting without shadow or environment maps."""
+    scene = load_scene(path)
+    return (scene.lighting != "gl21" and scene.environment is None
+            and not any(light.casts_shadows for light in scene.lights))
+
+
+ALL_SCENES = sorted(p.stem for p in SCENES.glob("*.toml") if _uber_can_render(p))
 
 
 @pytest.mark.parametrize("name", ALL_SCENES)

@@ -90,23 +90,36 @@ def environment_faces(environment: Environment) -> npt.NDArray[np.float32]:
     return np.concatenate([rgb, alpha], axis=-1).astype(np.float32)
 
 
-def cube_lookup(faces: npt.ArrayLike, directions: npt.ArrayLike, filter_: str) -> Array:
-    """RGBA (N, 4) of cube faces (6, S, S, 4) in directions (N, 3), as GL samples them."""
-    texels = np.asarray(faces, np.float64)
+def cube_face_coordinates(directions: npt.ArrayLike) -> Array:
+    """(s, t, face) (N, 3) where directions (N, 3) meet a cube map, by GL's rule: the face
+    of the largest component, 0..5 for +x, -x, +y, -y, +z, -z (ties go to x, then y), and
+    the other two components over it mapped to [0, 1] (table in the module docstring).
+    Twin of lighting/cube_face_coordinates.glsl."""
     d = np.asarray(directions, np.float64)
-    size = texels.shape[1]
-    ax = np.abs(d)
-    major = np.argmax(ax, axis=1)
+    a = np.abs(d)
     x, y, z = d[:, 0], d[:, 1], d[:, 2]
-    positive = d[np.arange(len(d)), major] > 0
-    face = major * 2 + (~positive)
+    on_x = (a[:, 0] >= a[:, 1]) & (a[:, 0] >= a[:, 2])
+    on_y = ~on_x & (a[:, 1] >= a[:, 2])
+    major = np.select([on_x, on_y], [a[:, 0], a[:, 1]], a[:, 2])
+    positive = np.select([on_x, on_y], [x, y], z) > 0
+    face = np.select([on_x, on_y], [0, 2], 4) + (~positive)
     sc = np.select([face == 0, face == 1, face == 2, face == 3, face == 4, face == 5],
                    [-z, z, x, x, x, -x])
     tc = np.select([face == 0, face == 1, face == 2, face == 3, face == 4, face == 5],
                    [-y, -y, z, -z, -y, -y])
-    ma = ax[np.arange(len(d)), major]
-    s = (sc / ma + 1) / 2 * size
-    t = (tc / ma + 1) / 2 * size
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.stack([(sc / major + 1) / 2, (tc / major + 1) / 2, face.astype(np.float64)],
+                        axis=1)
+
+
+def cube_lookup(faces: npt.ArrayLike, directions: npt.ArrayLike, filter_: str) -> Array:
+    """RGBA (N, 4) of cube faces (6, S, S, 4) in directions (N, 3), as GL samples them."""
+    texels = np.asarray(faces, np.float64)
+    size = texels.shape[1]
+    coordinates = cube_face_coordinates(directions)
+    face = coordinates[:, 2].astype(np.int64)
+    s = coordinates[:, 0] * size
+    t = coordinates[:, 1] * size
     if filter_ == "nearest":
         col = np.clip(np.floor(s).astype(np.int64), 0, size - 1)
         row = np.clip(np.floor(t).astype(np.int64), 0, size - 1)

@@ -13,6 +13,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..scene import Light, Scene
+from .environment import cube_face_coordinates
 
 Array = npt.NDArray[np.float64]
 _CHUNK = 48
@@ -71,3 +72,18 @@ def shadowing_disagreement(gpu_visibility: npt.ArrayLike, exact: npt.ArrayLike,
     differ = (np.abs(np.asarray(gpu_visibility, float) - np.asarray(exact, float)) > 0.5) \
         & reached
     return int(differ.sum()), float(differ.sum() / max(int(reached.sum()), 1))
+
+
+def point_shadow_coordinates(from_light: npt.ArrayLike, near: float, far: float) -> Array:
+    """(s, t, face, depth) (N, 4) where points (N, 3, relative to a point light) fall in
+    its six-face shadow map: the cube-map face and (s, t) of the direction, and the window
+    depth of the face's 90-degree perspective with planes ``near`` and ``far``:
+    ((f + n) / (f - n) - 2 f n / ((f - n) |major|)) / 2 + 1/2.
+    The geometry of lighting/point_shadow_visibility.glsl (whose depth comparison is
+    measured against exact_visibility)."""
+    d = np.asarray(from_light, np.float64)
+    face = cube_face_coordinates(d)
+    major = np.abs(d).max(axis=1)
+    with np.errstate(divide="ignore"):
+        depth = ((far + near) / (far - near) - 2 * far * near / ((far - near) * major)) / 2 + 0.5
+    return np.column_stack([face, depth])

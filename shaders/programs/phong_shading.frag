@@ -10,16 +10,29 @@ normal before re-normalisation.
 #include "lighting/view_vector.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
 #include "lighting/shadow_visibility.glsl"
-// Up to four shadow-casting lights; PYSHADE_SHADOW_LIGHT_k is the light's index.
+#include "lighting/point_shadow_visibility.glsl"
+// Up to four shadow-casting lights; PYSHADE_SHADOW_LIGHT_k is the light's index,
+// PYSHADE_SHADOW_CUBE_k whether its map holds a point light's six faces.
 float pyshade_visibility[PYSHADE_NUM_LIGHTS];
 #define PYSHADE_LIGHT_VISIBILITY(j) pyshade_visibility[j]
 uniform mat4 u_shadow_matrix[4];
 uniform float u_shadow_bias[4];
 uniform float u_shadow_texel[4];
+uniform vec2 u_shadow_depth_range[4];
 uniform sampler2DShadow u_shadow_map_0;
 uniform sampler2DShadow u_shadow_map_1;
 uniform sampler2DShadow u_shadow_map_2;
 uniform sampler2DShadow u_shadow_map_3;
+
+// Shadow map k's visibility at world point p (cube and kernel are constants per variant).
+float light_visibility(sampler2DShadow map, int k, bool cube, int kernel, vec3 p) {
+    vec4 light_space = u_shadow_matrix[k] * vec4(p, 1.0);
+    if (cube) {
+        return point_shadow_visibility(map, light_space.xyz, u_shadow_depth_range[k],
+                                       u_shadow_bias[k], kernel, u_shadow_texel[k]);
+    }
+    return shadow_visibility(map, light_space, u_shadow_bias[k], kernel, u_shadow_texel[k]);
+}
 #endif
 #include "lighting/illumination.glsl"
 #ifdef PYSHADE_WITH_ENVIRONMENT
@@ -53,23 +66,19 @@ void main() {
     float shown_visibility = 1.0;
 #ifdef PYSHADE_NUM_SHADOWS
     for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) pyshade_visibility[j] = 1.0;
-    pyshade_visibility[PYSHADE_SHADOW_LIGHT_0] = shadow_visibility(u_shadow_map_0,
-        u_shadow_matrix[0] * vec4(v_position, 1.0), u_shadow_bias[0],
-        PYSHADE_SHADOW_PCF_0, u_shadow_texel[0]);
+    pyshade_visibility[PYSHADE_SHADOW_LIGHT_0] = light_visibility(u_shadow_map_0, 0,
+        PYSHADE_SHADOW_CUBE_0, PYSHADE_SHADOW_PCF_0, v_position);
 #if PYSHADE_NUM_SHADOWS > 1
-    pyshade_visibility[PYSHADE_SHADOW_LIGHT_1] = shadow_visibility(u_shadow_map_1,
-        u_shadow_matrix[1] * vec4(v_position, 1.0), u_shadow_bias[1],
-        PYSHADE_SHADOW_PCF_1, u_shadow_texel[1]);
+    pyshade_visibility[PYSHADE_SHADOW_LIGHT_1] = light_visibility(u_shadow_map_1, 1,
+        PYSHADE_SHADOW_CUBE_1, PYSHADE_SHADOW_PCF_1, v_position);
 #endif
 #if PYSHADE_NUM_SHADOWS > 2
-    pyshade_visibility[PYSHADE_SHADOW_LIGHT_2] = shadow_visibility(u_shadow_map_2,
-        u_shadow_matrix[2] * vec4(v_position, 1.0), u_shadow_bias[2],
-        PYSHADE_SHADOW_PCF_2, u_shadow_texel[2]);
+    pyshade_visibility[PYSHADE_SHADOW_LIGHT_2] = light_visibility(u_shadow_map_2, 2,
+        PYSHADE_SHADOW_CUBE_2, PYSHADE_SHADOW_PCF_2, v_position);
 #endif
 #if PYSHADE_NUM_SHADOWS > 3
-    pyshade_visibility[PYSHADE_SHADOW_LIGHT_3] = shadow_visibility(u_shadow_map_3,
-        u_shadow_matrix[3] * vec4(v_position, 1.0), u_shadow_bias[3],
-        PYSHADE_SHADOW_PCF_3, u_shadow_texel[3]);
+    pyshade_visibility[PYSHADE_SHADOW_LIGHT_3] = light_visibility(u_shadow_map_3, 3,
+        PYSHADE_SHADOW_CUBE_3, PYSHADE_SHADOW_PCF_3, v_position);
 #endif
     shown_visibility = pyshade_visibility[PYSHADE_SHADOW_LIGHT_0];
 #endif
