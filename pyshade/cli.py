@@ -224,7 +224,8 @@ def _bench(args: argparse.Namespace) -> int:
             continue
         if any(o.material.reflectivity > 0 for o in scene.objects):
             # The exact ray-cast reference has no environment map, and reflections need Phong.
-            print(f"skipped {path}: reflections are checked by tests/test_reflections.py")
+            print(f"skipped {path}: reflections are checked by tests/test_reflections.py "
+                  "and tests/test_mirror.py")
             continue
         scenes.append((Path(path).stem, scene.with_size(args.size)))
     renderer = get_renderer(args.backend)

@@ -98,6 +98,8 @@ SURFACE_PLANES = 3  # position + object id, normal + primitive id, texture coord
 TEXTURE_UNIT = 0
 FIRST_SHADOW_UNIT = 1
 ENVIRONMENT_UNIT = FIRST_SHADOW_UNIT + MAX_SHADOW_LIGHTS
+MIRROR_UNIT = ENVIRONMENT_UNIT + 1  # the planar mirror's reflection pass
+GL_CLIP_DISTANCE0 = 0x3000  # moderngl names no constant for it
 
 @dataclass(frozen=True)
 class VariantReport:
@@ -211,7 +213,8 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
                       for j, light in enumerate(lights) if light.casts_shadows)
         if obj.shading == "phong" else (),
         reflection=obj.shading == "phong" and obj.material.reflectivity > 0
-        and scene.environment is not None,
+        and not obj.material.mirror and scene.environment is not None,
+        mirror=obj.shading == "phong" and obj.material.mirror and obj.material.reflectivity > 0,
         reflect_fresnel=obj.material.reflect_fresnel,
         texture=texture is not None,
         texture_mirror=texture is not None and texture.wrap == "mirror",
@@ -238,6 +241,9 @@ class Renderer:
         self._cubes: OrderedDict[Environment, moderngl.TextureCube] = OrderedDict()
         self._shadow_maps: dict[tuple[int, tuple[int, int]],
                                 tuple[moderngl.Texture, moderngl.Framebuffer]] = {}
+        self._mirror_targets: dict[tuple[tuple[int, int], str],
+                                   tuple[moderngl.Texture, moderngl.Renderbuffer,
+                                         moderngl.Framebuffer]] = {}
         self._depth = 0
         with self.current():
             self._max_side = min(
@@ -402,7 +408,7 @@ class Renderer:
         targets = sum(1 + len(t.attachments) + (t.resolve is not None)
                       for t in self._targets.values())
         return (len(self._programs) + meshes + targets + len(self._blocks) + len(self._textures)
-                + 2 * len(self._shadow_maps) + len(self._cubes))
+                + 2 * len(self._shadow_maps) + len(self._cubes) + 3 * len(self._mirror_targets))
 
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""
@@ -422,6 +428,11 @@ class Renderer:
             for depth_map, framebuffer in self._shadow_maps.values():
                 framebuffer.release()
                 depth_map.release()
+            for texture, depth, mirror_framebuffer in self._mirror_targets.values():
+                mirror_framebuffer.release()
+                depth.release()
+                texture.release()
+        self._mirror_targets.clear()
         self._cubes.clear()
         self._shadow_maps.clear()
         self._blocks.clear()
@@ -451,7 +462,7 @@ class Renderer:
                               "cannot be resolved; render them with samples=0")
         with self.current():
             target = self._target(size, dtype, surface, samples)
-            self._draw(scene, size, target, surface, uber)
+            self._draw(scene, size, target.framebuffer, surface, uber)
             frame = self._read(target, surface)
             window_depth = None
             if "window_depth" in wanted:
@@ -474,7 +485,7 @@ class Renderer:
         size, scene = self._check(scene, size, dtype, samples, uber)
         with self.current():
             target = self._target(size, dtype, False, samples)
-            self._draw(scene, size, target, False, uber)
+            self._draw(scene, size, target.framebuffer, False, uber)
             self._resolve(target)
             self.ctx.finish()
 
@@ -497,6 +508,7 @@ class Renderer:
         scene = scene.prepared()
         if uber:
             _check_uber(scene)
+        _check_mirror(scene)
         return size, scene
 
     def _resolve(self, target: _Target) -> None:
@@ -564,11 +576,34 @@ class Renderer:
             self._shadow_maps[key] = (texture, self.ctx.framebuffer(depth_attachment=texture))
         return self._shadow_maps[key]
 
-    def _draw(self, scene: Scene, size: tuple[int, int], target: _Target, surface: bool,
-              uber: bool = False) -> None:
+    def _mirror_pass(self, scene: Scene, size: tuple[int, int]) -> moderngl.Texture | None:
+        """Draw what a scene's planar mirror shows into a float texture (linear colour, so
+        the mirror mixes unclamped intensities as the twin does); None without a mirror."""
+        if scene.mirror_index() is None:
+            return None
+        mirrored, plane = scene.mirrored()
+        key = (size, "mirror")
+        if key not in self._mirror_targets:
+            texture = self.ctx.texture(size, 4, dtype="f4")
+            depth = self.ctx.depth_renderbuffer(size)
+            self._mirror_targets[key] = (texture, depth, self.ctx.framebuffer(
+                color_attachments=[texture], depth_attachment=depth))
+            while len(self._mirror_targets) > 2:
+                old_texture, old_depth, old_framebuffer = self._mirror_targets.pop(
+                    next(iter(self._mirror_targets)))
+                old_framebuffer.release()
+                old_depth.release()
+                old_texture.release()
+        texture, _, framebuffer = self._mirror_targets[key]
+        self._draw(mirrored, size, framebuffer, False, clip_plane=plane)
+        return texture
+
+    def _draw(self, scene: Scene, size: tuple[int, int], fbo: moderngl.Framebuffer,
+              surface: bool, uber: bool = False,
+              clip_plane: npt.NDArray[np.float64] | None = None) -> None:
         ctx = self.ctx
+        mirror_image = None if uber else self._mirror_pass(scene, size)
         shadow_maps = [] if uber else self._shadow_pass(scene)
-        fbo = target.framebuffer
         fbo.use()
         fbo.viewport = (0, 0, *size)
         if surface:
@@ -591,8 +626,12 @@ class Renderer:
         self._write_block("PyshadeFrame", pack_frame(camera.eye, view_direction,
                                                      scene.total_global_ambient()))
         attachments = 1 + SURFACE_PLANES if surface else 1
+        if clip_plane is not None:
+            ctx.enable_direct(GL_CLIP_DISTANCE0)
         for index, obj in enumerate(scene.objects):
             features = features_for(scene, obj, surface)
+            if clip_plane is not None:
+                features = replace(features, clip_plane=True)
             if uber:
                 program = self.program(ShaderFeatures.uber_program(surface))
                 _set_switches(program, features, len(scene.directed_lights()))
@@ -606,6 +645,12 @@ class Renderer:
             _set(program, "u_normal_matrix", normal_matrix)
             _set(program, "u_alpha", 1.0)
             _set(program, "u_object_id", index)
+            if clip_plane is not None:
+                _set(program, "u_clip_plane", tuple(float(c) for c in clip_plane))
+            if features.mirror and mirror_image is not None:
+                mirror_image.use(location=MIRROR_UNIT)
+                _set(program, "u_mirror_image", MIRROR_UNIT)
+                _set(program, "u_reflectivity", float(obj.material.reflectivity))
             self._write_block("PyshadeMaterial", pack_material(obj.material))
             if features.shadows:
                 member = program.get("u_shadow_matrix", None)
@@ -645,6 +690,8 @@ class Renderer:
                 self._draw_wireframe(vao, fbo, attachments)
             else:
                 vao.render(moderngl.TRIANGLES)
+        if clip_plane is not None:
+            ctx.disable_direct(GL_CLIP_DISTANCE0)
 
     def _texture(self, texture: Texture) -> moderngl.Texture:
         """The GPU texture of ``texture`` (created once; least recently used evicted).
@@ -952,8 +999,8 @@ def _encoded(texels: npt.NDArray[np.float32], srgb: bool) -> npt.NDArray[np.floa
 
 def _check_uber(scene: Scene) -> None:
     if any(o.material.reflectivity > 0 for o in scene.objects):
-        raise RenderError("the uber program has no environment map; render reflective "
-                          "scenes specialised")
+        raise RenderError("the uber program has no environment map or mirror pass; render "
+                          "reflective scenes specialised")
     if any(light.casts_shadows for light in scene.lights):
         raise RenderError("the uber program has no shadow maps; render scenes with "
                           "shadow-casting lights specialised")
@@ -963,6 +1010,24 @@ def _check_uber(scene: Scene) -> None:
     if len(scene.directed_lights()) > UBER_MAX_LIGHTS:
         raise RenderError(f"the uber program has room for {UBER_MAX_LIGHTS} lights, the scene "
                           f"has {len(scene.directed_lights())}; render it specialised")
+
+
+def _check_mirror(scene: Scene) -> None:
+    """A planar mirror the renderer can draw (scene files are checked on loading; this
+    covers scenes built in code)."""
+    index = scene.mirror_index()
+    if index is None:
+        return
+    obj = scene.objects[index]
+    if obj.shading != "phong":
+        raise RenderError(f"the mirror {obj.name} is mixed per fragment: it needs "
+                          "shading = 'phong'")
+    if scene.lighting == "gl21":
+        raise RenderError("lighting = 'gl21' has no planar mirrors")
+    try:
+        scene.mirrored()
+    except ValueError as exc:
+        raise RenderError(str(exc)) from None
 
 
 def _set_switches(program: moderngl.Program, features: ShaderFeatures, lights: int) -> None:

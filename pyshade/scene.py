@@ -304,6 +304,9 @@ class Material:
     # Schlick's Fresnel with this weight as F0, with reflect_fresnel); Phong shading.
     reflectivity: float = 0.0
     reflect_fresnel: bool = False
+    # A planar mirror instead: the scene reflected in this (flat) object's plane, drawn by
+    # a second pass and mixed in by the same weight.
+    mirror: bool = False
 
     @property
     def rho_a(self) -> Vec3:
@@ -426,6 +429,65 @@ class Scene:
     def directed_lights(self) -> tuple[Light, ...]:
         """The lights with a direction or position (all but ambient-type lights)."""
         return tuple(light for light in self.lights if light.type != "ambient")
+
+    def mirror_index(self) -> int | None:
+        """The index of the planar mirror among ``objects``, or None."""
+        mirrors = [i for i, o in enumerate(self.objects)
+                   if o.material.mirror and o.material.reflectivity > 0]
+        return mirrors[0] if mirrors else None
+
+    def mirrored(self) -> tuple[Scene, npt.NDArray[np.float64]]:
+        """What the mirror shows, and the plane that bounds it.
+
+        Every other object and every light reflected in the mirror's plane n.x + d = 0
+        (n toward the camera), x' = x - 2 (n.x + d) n; the camera stays. Seen from the
+        camera, a reflected point is lit exactly as the real point seen from the camera's
+        mirror image, which is what the mirror shows. Returns that scene and the plane
+        (4,) -(n, d) that keeps what lies behind the mirror after reflection: the real
+        scene in front of it (the GPU clips by it, gl_ClipDistance[0] >= 0).
+        """
+        index = self.mirror_index()
+        if index is None:
+            raise ValueError("the scene has no mirror (a material with mirror = true)")
+        n, d = mirror_plane(self.objects[index], self.camera.eye)
+        reflect = np.eye(4)
+        reflect[:3, :3] -= 2.0 * np.outer(n, n)
+        reflect[:3, 3] = -2.0 * d * n
+        objects = tuple(replace(o, transform=Transform.from_matrix(reflect @ o.transform.matrix()))
+                        for i, o in enumerate(self.objects) if i != index)
+
+        def point(p: Vec3) -> Vec3:
+            x = reflect[:3, :3] @ np.asarray(p, np.float64) + reflect[:3, 3]
+            return (float(x[0]), float(x[1]), float(x[2]))
+
+        def direction(v: Vec3) -> Vec3:
+            x = reflect[:3, :3] @ np.asarray(v, np.float64)
+            return (float(x[0]), float(x[1]), float(x[2]))
+
+        lights = tuple(replace(light, position=point(light.position),
+                               direction=direction(light.direction)) for light in self.lights)
+        plane = -np.array([*n, d])
+        return replace(self, objects=objects, lights=lights, cameras=()), plane
+
+
+def mirror_plane(obj: SceneObject, eye: Vec3) -> tuple[npt.NDArray[np.float64], float]:
+    """(n, d): the world-space plane n.x + d = 0 of a flat object, unit n toward ``eye``.
+
+    Raises ValueError when the object is not flat (its vertices off their best-fitting
+    plane by more than 1e-6 of its size)."""
+    model = obj.transform.matrix()
+    points = obj.mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
+    centre = points.mean(axis=0)
+    _, spread, axes = np.linalg.svd(points - centre, full_matrices=False)
+    n = axes[-1]
+    size = float(spread[0]) or 1.0
+    if len(points) < 3 or float(np.abs((points - centre) @ n).max()) > 1e-6 * size \
+            or spread[1] <= 1e-9 * size:
+        raise ValueError(f"a mirror must be flat: {obj.name}'s vertices do not lie on one "
+                         "plane (use mesh = \"plane\" or a flat mesh)")
+    if float(n @ (np.asarray(eye, np.float64) - centre)) < 0:
+        n = -n
+    return n, float(-n @ centre)
 
 
 # Rec. 709 luminance of linear RGB: the single intensity of achromatic mode.
@@ -859,12 +921,16 @@ def _material(source: str, prefix: str, data: Any, gl21: bool = False,
                  if table.has("texture") else None),
         reflectivity=table.get("reflectivity", _ranged(0, 1), 0.0),
         reflect_fresnel=table.get("reflect_fresnel", _boolean, False),
+        mirror=table.get("mirror", _boolean, False),
     )
     table.used.add("texture")
     table.finish()
     if material.fresnel and material.kind != "metal":
         raise SceneError(source, table.key("fresnel"), "applies to metals only; set kind = "
                          "\"metal\" or remove fresnel")
+    if material.mirror and material.reflectivity == 0:
+        raise SceneError(source, table.key("mirror"), "a mirror needs reflectivity > 0 (the "
+                         "weight of the reflected scene)", "reflectivity in (0, 1]")
     return material
 
 
@@ -1036,6 +1102,20 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
         if objects[i].shading != "phong":
             raise SceneError(source, f"objects[{i}].material.reflectivity", "reflections are "
                              "looked up per fragment: this object needs shading = \"phong\"")
+    mirrors = [i for i in reflective if objects[i].material.mirror]
+    reflective = [i for i in reflective if i not in mirrors]
+    if len(mirrors) > 1:
+        raise SceneError(source, f"objects[{mirrors[1]}].material.mirror", "one planar mirror "
+                         "per scene (each would need its own pass, and mirrors in mirrors)")
+    if mirrors:
+        try:
+            mirror_plane(objects[mirrors[0]], scene.camera.eye)
+        except ValueError as exc:
+            raise SceneError(source, f"objects[{mirrors[0]}].mesh", str(exc)) from None
+        if reflective:
+            raise SceneError(source, f"objects[{reflective[0]}].material.reflectivity",
+                             "environment reflections are not drawn in a scene with a planar "
+                             "mirror yet (the mirror would show them unmirrored)")
     if reflective and scene.environment is None:
         raise SceneError(source, "render.environment", "is missing: reflective materials "
                          "need one", "\"sky\", { sky = [...] }, { faces = [6 images] }, "

@@ -59,29 +59,52 @@ def assemble(name: str, defines: tuple[str, ...] = (), root: Path | None = None)
     for index, define in enumerate(defines, start=1):
         lines.append(f"#define {define}")
         origins.append(("<defines>", index))
-    included: set[str] = set()
+    # A file is pasted once when its first paste was unconditional. A first paste inside
+    # an #if/#ifdef block (a feature's include) may be dropped by the preprocessor, so a
+    # later include pastes it again; its include guard keeps a second copy inert.
+    unconditional: set[str] = set()
 
-    def visit(relative: str, stack: tuple[str, ...]) -> None:
+    def visit(relative: str, stack: tuple[str, ...], depth: int) -> None:
         if relative in stack:
             chain = " -> ".join((*stack, relative))
             raise ShaderCompileError(f"GLSL include cycle: {chain}")
-        if relative in included:
+        if relative in unconditional:
             return
         path = root / relative
         if not path.is_file():
             where = f" (included from {stack[-1]})" if stack else ""
             raise ShaderCompileError(f"GLSL file {relative!r} not found under {root}{where}")
-        included.add(relative)
-        for number, line in enumerate(path.read_text().splitlines(), start=1):
+        if depth == 0:
+            unconditional.add(relative)
+        text = path.read_text().splitlines()
+        guard = _include_guard(text)
+        open_blocks = 0
+        for number, line in enumerate(text, start=1):
             match = _INCLUDE.match(line)
             if match:
-                visit(match.group(1), (*stack, relative))
-            else:
-                lines.append(line)
-                origins.append((relative, number))
+                visit(match.group(1), (*stack, relative), depth + open_blocks)
+                continue
+            lines.append(line)
+            origins.append((relative, number))
+            directive = line.strip()
+            if directive.startswith("#if") and number != guard:
+                open_blocks += 1
+            elif directive.startswith("#endif") and open_blocks:
+                open_blocks -= 1
 
-    visit(name, ())
+    visit(name, (), 0)
     return AssembledSource("\n".join(lines) + "\n", tuple(origins))
+
+
+def _include_guard(lines: list[str]) -> int | None:
+    """The line number of a file's include guard (#ifndef X then #define X), if any."""
+    directives = [(i, line.split()) for i, line in enumerate(lines, start=1)
+                  if line.strip().startswith("#")]
+    if len(directives) >= 2:
+        (i, first), (_, second) = directives[0], directives[1]
+        if first[:1] == ["#ifndef"] and second[:1] == ["#define"] and first[1:2] == second[1:2]:
+            return i
+    return None
 
 
 def map_compile_log(log: str, source: AssembledSource) -> str:
@@ -140,6 +163,8 @@ class ShaderFeatures:
     shadows: tuple[tuple[int, int, bool], ...] = ()
     reflection: bool = False
     reflect_fresnel: bool = False
+    mirror: bool = False  # a planar mirror: mixes in the reflection pass's pixel
+    clip_plane: bool = False  # drawn in a mirror's reflection pass: clipped by its plane
     texture: bool = False
     texture_mirror: bool = False
     textured_specular: bool = False
@@ -194,9 +219,12 @@ class ShaderFeatures:
                     defines += [f"PYSHADE_SHADOW_LIGHT_{k} {light}",
                                 f"PYSHADE_SHADOW_PCF_{k} {kernel}",
                                 f"PYSHADE_SHADOW_CUBE_{k} {_glsl_bool(cube)}"]
-            if self.reflection:
-                defines += ["PYSHADE_WITH_ENVIRONMENT",
+            if self.reflection or self.mirror:
+                defines += ["PYSHADE_WITH_ENVIRONMENT" if self.reflection
+                            else "PYSHADE_WITH_MIRROR",
                             f"PYSHADE_WITH_REFLECT_FRESNEL {_glsl_bool(self.reflect_fresnel)}"]
+            if self.clip_plane:
+                defines.append("PYSHADE_WITH_CLIP_PLANE")
             if self.texture:
                 defines += ["PYSHADE_WITH_TEXTURE",
                             f"PYSHADE_WITH_TEXTURE_MIRROR {_glsl_bool(self.texture_mirror)}",

@@ -43,6 +43,12 @@ def check_against_reference(renderer: Renderer, scene: Scene, name: str) -> None
     faces = np.where(np.isin(reference.object_id, flat_ids), reference.primitive_id, -1)
     edges = edge_pixels(reference.object_id, reference.depth, near=scene.camera.near,
                         far=scene.camera.far, primitive_id=faces)
+    if reference.reflection is not None:
+        # A mirror's pixels show the reflection pass: its silhouettes are edges there too.
+        mirror = reference.object_id == scene.mirror_index() + 1  # type: ignore[operator]
+        edges |= mirror & edge_pixels(reference.reflection.object_id,
+                                      reference.reflection.depth, near=scene.camera.near,
+                                      far=scene.camera.far)
     covered = (reference.object_id > 0) & ~line_zone
     result = compare_edge_tolerant(gpu, expected, edges & ~line_zone, covered, mask=~line_zone)
     unmatched = neighbourhood_mismatches(gpu, expected) & line_zone

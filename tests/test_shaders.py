@@ -33,6 +33,21 @@ def test_includes_are_resolved_once_with_line_origins(tmp_path: Path) -> None:
     assert source.origin(lines.index("void main() {}") + 1) == ("programs/p.frag", 3)
 
 
+def test_an_include_first_pasted_inside_a_conditional_is_pasted_again(tmp_path: Path) -> None:
+    # The first include sits in a block the preprocessor drops; the second must still
+    # bring the function (its guard makes the second copy inert when both are live).
+    guarded = "#ifndef LIB_W\n#define LIB_W\nfloat w() { return 2.0; }\n#endif\n"
+    root = _tree(tmp_path, {
+        "lib/w.glsl": guarded,
+        "lib/x.glsl": '#include "lib/w.glsl"\nfloat x() { return w(); }\n',
+        "programs/p.frag": '#ifdef OFF\n#include "lib/w.glsl"\n#endif\n#include "lib/x.glsl"\n'
+                           '#include "lib/w.glsl"\nvoid main() {}\n',
+    })
+    text = assemble("programs/p.frag", (), root).text
+    assert text.count("float w()") == 2  # once inside #ifdef OFF, once for lib/x.glsl
+    assert text.index("float x()") > text.rindex("float w()")
+
+
 def test_include_cycle_and_missing_file_are_reported(tmp_path: Path) -> None:
     root = _tree(tmp_path, {"x.glsl": '#include "y.glsl"\n', "y.glsl": '#include "x.glsl"\n',
                             "z.glsl": '#include "gone.glsl"\n'})

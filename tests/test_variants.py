@@ -17,9 +17,10 @@ from .conftest import SCENES
 
 
 def _uber_can_render(path: Path) -> bool:
-    """The uber program covers pyshade's own lighting without shadow or environment maps."""
+    """The uber program covers pyshade's own lighting without shadow maps or reflections."""
     scene = load_scene(path)
     return (scene.lighting != "gl21" and scene.environment is None
+            and not any(o.material.reflectivity > 0 for o in scene.objects)
             and not any(light.casts_shadows for light in scene.lights))
 
 
@@ -84,7 +85,7 @@ def test_uber_refuses_what_it_does_not_hold(renderer: Renderer) -> None:
         renderer.render(gl21, uber=True)
     with pytest.raises(RenderError, match="no shadow maps"):
         renderer.render(load_scene(SCENES / "shadows.toml"), uber=True)
-    with pytest.raises(RenderError, match="no environment map"):
+    with pytest.raises(RenderError, match="no environment map or mirror pass"):
         renderer.render(load_scene(SCENES / "reflections.toml"), uber=True)
     many = replace(load_scene(SCENES / "spot.toml"),
                    lights=tuple(Light("directional", direction=(0, 1, i)) for i in range(9)))

@@ -134,16 +134,36 @@ def cube_lookup(faces: npt.ArrayLike, directions: npt.ArrayLike, filter_: str) -
     return blended
 
 
+def reflection_weight(v: npt.ArrayLike, m: npt.ArrayLike, reflectivity: float,
+                      fresnel: bool) -> Array:
+    """How much of a mirror-like reflection a surface shows: ``reflectivity``, or with
+    ``fresnel`` Schlick's reflectivity + (1 - reflectivity)(1 - cos(m, v))^5 (the normal m
+    standing for the halfway vector). Twin of lighting/reflection_weight.glsl."""
+    n = len(np.asarray(m))
+    if fresnel:
+        weight: Array = schlick_fresnel(np.full((n, 3), reflectivity), m, v)[:, 0]
+        return weight
+    return np.full(n, float(reflectivity))
+
+
 def environment_reflection(color: npt.ArrayLike, faces: npt.ArrayLike, filter_: str,
                            v: npt.ArrayLike, m: npt.ArrayLike, reflectivity: float,
                            fresnel: bool) -> Array:
-    """mix(color, environment(mirror(v, m)), w): w = reflectivity, or Schlick's Fresnel
-    reflectivity + (1 - reflectivity)(1 - cos(m, v))^5 with ``fresnel``."""
+    """mix(color, environment(mirror(v, m)), w), w = reflection_weight(v, m, reflectivity)."""
     r = mirror(v, m)  # = reflect(-v, m): the view ray bounced off the surface
-    weight = np.full(len(r), reflectivity)
-    if fresnel:
-        weight = schlick_fresnel(np.full((len(r), 3), reflectivity), m, v)[:, 0]  # m for h
+    weight = reflection_weight(v, m, reflectivity, fresnel)
     env = cube_lookup(faces, r, filter_)[:, :3]
     colour = np.asarray(color, np.float64)
     mixed: Array = colour * (1 - weight[:, None]) + env * weight[:, None]
+    return mixed
+
+
+def planar_reflection(color: npt.ArrayLike, reflected: npt.ArrayLike, v: npt.ArrayLike,
+                      m: npt.ArrayLike, reflectivity: float, fresnel: bool) -> Array:
+    """mix(color, reflected, w), w = reflection_weight(v, m, reflectivity): a planar
+    mirror's fragment over the mirror pass's pixel. Twin of
+    lighting/planar_reflection.glsl."""
+    weight = reflection_weight(v, m, reflectivity, fresnel)
+    mixed: Array = (np.asarray(color, np.float64) * (1 - weight[:, None])
+                    + np.asarray(reflected, np.float64) * weight[:, None])
     return mixed

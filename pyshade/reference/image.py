@@ -10,6 +10,10 @@ objects in order, depth test LESS, and per shading model
 - ``wireframe``: a depth-only fill pushed back by polygon offset, then the triangles'
   edges as one-pixel lines (depth test <=), in the edge colour or lit per fragment.
 
+A planar mirror is drawn as the GPU draws it: first the scene reflected in its plane
+(``Scene.mirrored``), triangles clipped at the plane as GL clips by gl_ClipDistance, then
+the mirror's fragments mix in that image's pixel under them (``planar_reflection``).
+
 It returns the colour and the buffers a comparison needs to find silhouettes and depth
 edges (object id, primitive id, window depth), row 0 at the top like the GPU's images.
 """
@@ -26,8 +30,8 @@ from ..scene import Material, Scene, SceneObject
 from . import gl21
 from . import lighting as ref
 from . import texture as tex
-from .environment import environment_reflection
-from .raster import Coverage, clip_near_far, rasterize, to_window
+from .environment import environment_reflection, planar_reflection
+from .raster import Coverage, clip_by_distances, clip_near_far, rasterize, then, to_window
 
 Array = npt.NDArray[np.float64]
 # GL polygon offset (1, 1) on a 24-bit depth buffer: factor * max slope + units * 2^-24.
@@ -46,6 +50,7 @@ class ReferenceFrame:
     position: Array                    # (H, W, 3) world position, 0 for the background
     normal: Array                      # (H, W, 3) unit normal as modelled, 0 background
     view_depth: Array                  # distance along the viewing axis, 0 background
+    reflection: ReferenceFrame | None = None  # what a planar mirror shows (its pass)
 
 
 @dataclass(frozen=True)
@@ -87,10 +92,18 @@ def _shade(scene: Scene, obj: SceneObject, P: Array, m: Array,
                             scene.directed_lights(), **_options(scene, obj))  # type: ignore[arg-type]
 
 
-def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> ReferenceFrame:
-    """Render ``scene`` with the reference rasteriser and the lighting twin (float64)."""
+def render_reference(scene: Scene, size: tuple[int, int] | None = None,
+                     clip_plane: npt.ArrayLike | None = None) -> ReferenceFrame:
+    """Render ``scene`` with the reference rasteriser and the lighting twin (float64).
+
+    ``clip_plane`` (4,): keep only where dot(plane, (x, y, z, 1)) >= 0 (a mirror's pass)."""
     width, height = size or scene.camera.size
     scene = scene.prepared()
+    reflection = None
+    if scene.mirror_index() is not None:
+        mirrored, plane = scene.mirrored()
+        reflection = render_reference(mirrored, (width, height), clip_plane=plane)
+        reflected = np.flipud(reflection.color)  # GL rows, as drawn
     camera = scene.camera
     view_projection = camera.projection_matrix((width, height)) @ camera.view_matrix()
     color = np.empty((height, width, 4))
@@ -105,7 +118,12 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
         world = _world(obj)
         homogeneous = np.hstack([world.positions, np.ones((len(world.positions), 1))])
         clip = (homogeneous @ view_projection.T)[world.faces]  # (T, 3, 4)
-        clipped = clip_near_far(clip)
+        if clip_plane is None:
+            clipped = clip_near_far(clip)
+        else:
+            cut = clip_by_distances(clip, (homogeneous @ np.asarray(clip_plane, float))[
+                world.faces])
+            clipped = then(cut, clip_near_far(cut.clip))
         window = to_window(clipped.clip, (width, height))
         if obj.shading == "wireframe":
             depth = _fill_depth(window, (width, height), depth)
@@ -136,6 +154,14 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
                 texel = tex.sample_texture(texture, uv, lod)[:, :3]
             color[drawn, :3] = _fragment_colors(scene, obj, world, corners, source, weights,
                                                 texel)
+            if reflection is not None and index == scene.mirror_index():
+                P = _interpolate(world.positions, corners, weights)
+                v = ref.view_vector(P, camera.eye, camera.view_direction(),
+                                    infinite_viewer=scene.viewer == "infinite")
+                color[drawn, :3] = planar_reflection(
+                    color[drawn, :3], reflected[drawn, :3], v,
+                    _interpolate(world.normals, corners, weights),
+                    obj.material.reflectivity, obj.material.reflect_fresnel)
         color[drawn, 3] = 1.0
         depth[drawn] = coverage.depth[drawn]
         object_id[drawn] = index + 1
@@ -155,7 +181,8 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None) -> Refer
 
     return ReferenceFrame(top_down(color), top_down(depth), top_down(object_id),  # type: ignore[arg-type]
                           top_down(primitive_id), top_down(position),  # type: ignore[arg-type]
-                          top_down(normal), top_down(view_depth))  # type: ignore[arg-type]
+                          top_down(normal), top_down(view_depth),  # type: ignore[arg-type]
+                          reflection)
 
 
 def _interpolate(values: Array, corners: npt.NDArray[np.int64], weights: Array) -> Array:
@@ -177,7 +204,8 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
         if texel is not None:
             material = tex.textured_material(material, texel)
         colour = _shade(scene, obj, P, m, material)
-        if obj.material.reflectivity > 0 and scene.environment is not None:
+        if obj.material.reflectivity > 0 and not obj.material.mirror \
+                and scene.environment is not None:
             camera = scene.camera
             v = ref.view_vector(P, camera.eye, camera.view_direction(),
                                 infinite_viewer=scene.viewer == "infinite")

@@ -22,7 +22,9 @@ into flat arrays, tested at once, and resolved with one sort.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 import numpy.typing as npt
@@ -60,7 +62,7 @@ def clip_near_far(clip: Array) -> ClippedTriangles:
     for index in np.flatnonzero(~whole & (inside.any(axis=1) | _straddles(clip))):
         polygon = [np.eye(3)[i] for i in range(3)]  # corners as weights
         for sign in (1.0, -1.0):  # near: z + w >= 0; far: w - z >= 0
-            polygon = _clip_polygon(polygon, clip[index], sign)
+            polygon = _clip_polygon(polygon, partial(_slab_distance, clip[index], sign))
             if len(polygon) < 3:
                 break
         for k in range(1, len(polygon) - 1):
@@ -79,11 +81,46 @@ def _straddles(clip: Array) -> npt.NDArray[np.bool_]:
     return np.logical_and((z < -w).any(axis=1), (z > w).any(axis=1))
 
 
-def _clip_polygon(polygon: list[Array], corners: Array, sign: float) -> list[Array]:
-    def distance(weights: Array) -> float:
-        point = weights @ corners
-        return float(point[3] + sign * point[2])
+def clip_by_distances(clip: Array, distances: Array) -> ClippedTriangles:
+    """Clip (T, 3, 4) clip-space triangles where the per-corner ``distances`` (T, 3), linear
+    over each triangle, turn negative: GL's user clip plane (gl_ClipDistance[0] >= 0)."""
+    count = clip.shape[0]
+    inside = distances >= 0
+    whole = inside.all(axis=1)
+    identity = np.broadcast_to(np.eye(3), (count, 3, 3))
+    kept_clip = [clip[whole]]
+    kept_source = [np.flatnonzero(whole)]
+    kept_weights = [identity[whole]]
+    for index in np.flatnonzero(~whole & inside.any(axis=1)):
+        polygon = _clip_polygon([np.eye(3)[i] for i in range(3)],
+                                partial(_corner_distance, distances[index]))
+        for k in range(1, len(polygon) - 1):
+            corners = np.array([polygon[0], polygon[k], polygon[k + 1]])
+            kept_clip.append((corners @ clip[index])[None])
+            kept_source.append(np.array([index]))
+            kept_weights.append(corners[None])
+    return ClippedTriangles(np.concatenate(kept_clip), np.concatenate(kept_source),
+                            np.concatenate(kept_weights))
 
+
+def then(first: ClippedTriangles, second: ClippedTriangles) -> ClippedTriangles:
+    """``second`` (a clipping of first.clip) tied back to first's source triangles."""
+    return ClippedTriangles(second.clip, first.source[second.source],
+                            np.einsum("kij,kjl->kil", second.weights,
+                                      first.weights[second.source]))
+
+
+def _slab_distance(corners: Array, sign: float, weights: Array) -> float:
+    point = weights @ corners  # near: w + z >= 0 (sign 1); far: w - z >= 0 (sign -1)
+    return float(point[3] + sign * point[2])
+
+
+def _corner_distance(distances: Array, weights: Array) -> float:
+    return float(weights @ distances)  # clip distances are linear over the triangle
+
+
+def _clip_polygon(polygon: list[Array], distance: Callable[[Array], float]) -> list[Array]:
+    """Sutherland-Hodgman against one plane: ``distance`` of a corner (as weights) >= 0."""
     out: list[Array] = []
     for i, current in enumerate(polygon):
         following = polygon[(i + 1) % len(polygon)]

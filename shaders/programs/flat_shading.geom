@@ -44,6 +44,9 @@ void main() {
 #endif
     for (int i = 0; i < 3; ++i) {
         gl_Position = gl_in[i].gl_Position;
+#ifdef PYSHADE_WITH_CLIP_PLANE
+        gl_ClipDistance[0] = gl_in[i].gl_ClipDistance[0];
+#endif
         gl_PrimitiveID = gl_PrimitiveIDIn;
         g_color = color;
 #ifdef PYSHADE_WITH_TEXTURE

@@ -6,6 +6,11 @@ in vec3 in_normal;  // unused: flat shading takes the true face normal, not a ve
 
 uniform mat4 u_model;
 uniform mat4 u_view_projection;
+#ifdef PYSHADE_WITH_CLIP_PLANE
+// In a mirror's reflection pass: what the reflection put in front of the mirror is cut
+// away (GL_CLIP_DISTANCE0 enabled), kept where dot(u_clip_plane, world) >= 0.
+uniform vec4 u_clip_plane;
+#endif
 
 out vec3 v_position;
 #ifdef PYSHADE_WITH_TEXTURE
@@ -18,6 +23,9 @@ void main() {
     v_position = world.xyz;
 #ifdef PYSHADE_WITH_TEXTURE
     v_uv = in_uv;
+#endif
+#ifdef PYSHADE_WITH_CLIP_PLANE
+    gl_ClipDistance[0] = dot(u_clip_plane, world);
 #endif
     gl_Position = u_view_projection * world;
 }

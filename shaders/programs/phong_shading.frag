@@ -40,6 +40,11 @@ float light_visibility(sampler2DShadow map, int k, bool cube, int kernel, vec3 p
 uniform samplerCube u_environment;
 uniform float u_reflectivity;
 #endif
+#ifdef PYSHADE_WITH_MIRROR
+#include "lighting/planar_reflection.glsl"
+uniform sampler2D u_mirror_image;  // the reflection pass, one texel per pixel
+uniform float u_reflectivity;
+#endif
 #include "lighting/uniform_blocks.glsl"
 #include "lighting/textured.glsl"
 
@@ -95,6 +100,10 @@ void main() {
     vec3 color = illumination(v_position, v_normal, v, material, u_global_ambient, u_lights);
 #ifdef PYSHADE_WITH_ENVIRONMENT
     color = environment_reflection(color, u_environment, v, v_normal, u_reflectivity);
+#endif
+#ifdef PYSHADE_WITH_MIRROR
+    vec3 reflected = texelFetch(u_mirror_image, ivec2(gl_FragCoord.xy), 0).rgb;
+    color = planar_reflection(color, reflected, v, v_normal, u_reflectivity);
 #endif
     out_color = vec4(color, u_alpha);
 #ifdef PYSHADE_SURFACE_OUTPUTS
