@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint system-deps clean
+.PHONY: demo test lint system-deps figures clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -18,6 +18,21 @@ system-deps:
 
 demo: $(STAMP) system-deps
 	$(BIN)/pyshade render scenes/showcase.toml -o out/showcase.png
+
+# Every image in the README, from the commands quoted under it (the speed/accuracy plot
+# needs the plot extra: pip install -e '.[plot]').
+figures: $(STAMP) system-deps
+	$(BIN)/pyshade render scenes/showcase.toml -o docs/images/showcase.png
+	$(BIN)/pyshade figure shading-comparison -o docs/images/shading-comparison.png
+	$(BIN)/pyshade render scenes/textured.toml -o docs/images/textured.png
+	$(BIN)/pyshade render scenes/shadows.toml -o docs/images/shadows.png --size 384x288
+	$(BIN)/pyshade render scenes/lantern.toml -o docs/images/lantern.png --size 384x288
+	$(BIN)/pyshade render scenes/reflections.toml -o docs/images/reflections.png
+	$(BIN)/pyshade render scenes/mirror.toml -o docs/images/mirror.png --size 384x288
+	$(BIN)/pyshade figure twin-heatmaps -o docs/images/twin-heatmaps.png --size 160x128
+	$(BIN)/pyshade bench scenes/single_directional.toml scenes/materials.toml \
+		scenes/showcase.toml scenes/seed_comparison.toml --size 256x256 --frames 20 \
+		--markdown docs/bench.md --csv docs/bench.csv --plot docs/images/speed-vs-error.png
 
 lint: $(STAMP)
 	$(BIN)/ruff check pyshade tests benchmarks examples
