@@ -83,17 +83,23 @@ class Peer:
 
 
 class Pyshade(Peer):
-    def __init__(self, renderer: Renderer, shading: str) -> None:
-        self.renderer, self.shading = renderer, shading
-        self.name = f"pyshade {shading}"
+    def __init__(self, renderer: Renderer, shading: str, cull: bool = True) -> None:
+        self.renderer, self.shading, self.cull = renderer, shading, cull
+        self.name = f"pyshade {shading}" + ("" if cull else " (every face)")
 
     def setup(self, case: Case) -> None:
         self.scene = case.scene(self.shading)
         self.size = case.size
-        self.renderer.draw(self.scene)
+        self.draw()
 
     def draw(self) -> None:
-        self.renderer.draw(self.scene)
+        # pyshade skips a closed mesh's hidden back faces (pyshade.culling); "every face"
+        # turns that off, to show what it saves.
+        self.renderer.cull_hidden_back_faces = self.cull
+        try:
+            self.renderer.draw(self.scene)
+        finally:
+            self.renderer.cull_hidden_back_faces = True
 
     def read(self) -> np.ndarray:
         return self.renderer.read_back(size=self.size).color
@@ -102,10 +108,9 @@ class Pyshade(Peer):
 class Floor(Peer):
     """The same geometry, target and readback, with a constant-colour fragment shader."""
 
-    name = "floor (constant colour)"
-
-    def __init__(self, renderer: Renderer) -> None:
-        self.renderer = renderer
+    def __init__(self, renderer: Renderer, cull: bool = False) -> None:
+        self.renderer, self.cull = renderer, cull
+        self.name = "floor (constant colour" + (", back faces culled)" if cull else ")")
         self.objects: list[moderngl.Buffer | moderngl.VertexArray | moderngl.Framebuffer] = []
 
     def setup(self, case: Case) -> None:
@@ -134,7 +139,10 @@ class Floor(Peer):
             self.fbo.use()
             self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
             self.renderer.ctx.enable(moderngl.DEPTH_TEST)
+            if self.cull:
+                self.renderer.ctx.enable(moderngl.CULL_FACE)
             self.vao.render(moderngl.TRIANGLES)
+            self.renderer.ctx.disable(moderngl.CULL_FACE)
             self.renderer.ctx.finish()
 
     def read(self) -> np.ndarray:
@@ -153,11 +161,12 @@ class FixedFunction(Peer):
     """Mesa's OpenGL 2.x fixed-function lighting (glLight, glMaterial, VBOs) on an EGL
     compatibility-profile context, through PyOpenGL."""
 
-    name = "Mesa fixed function"
-
-    def __init__(self) -> None:
+    def __init__(self, cull: bool = False) -> None:
         from OpenGL import EGL
 
+        self.cull = cull
+        # glEnable(GL_CULL_FACE): what a careful fixed-function user does for a closed mesh.
+        self.name = "Mesa fixed function" + (", back faces culled" if cull else "")
         self.EGL = EGL
         display = EGL.eglGetDisplay(EGL.EGL_DEFAULT_DISPLAY)
         major, minor = EGL.EGLint(), EGL.EGLint()
@@ -223,6 +232,10 @@ class FixedFunction(Peer):
         GL.glClearColor(0, 0, 0, 0)
         GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
         GL.glEnable(GL.GL_DEPTH_TEST)
+        if self.cull:
+            GL.glEnable(GL.GL_CULL_FACE)
+        else:
+            GL.glDisable(GL.GL_CULL_FACE)
         GL.glMatrixMode(GL.GL_PROJECTION)
         GL.glLoadMatrixf(self.projection)
         GL.glMatrixMode(GL.GL_MODELVIEW)
@@ -398,10 +411,11 @@ def main() -> None:
     renderer = Renderer("egl")
     cases = CASES()
     peers: list[Peer] = [Pyshade(renderer, s) for s in ("gouraud", "phong", "flat")]
-    peers.append(Floor(renderer))
+    peers.append(Pyshade(renderer, "phong", cull=False))
+    peers += [Floor(renderer), Floor(renderer, cull=True)]
     missing = []
     try:
-        peers.append(FixedFunction())
+        peers += [FixedFunction(), FixedFunction(cull=True)]
     except Exception as exc:  # an optional peer that cannot start is reported, not fatal
         missing.append(f"Mesa fixed function: {type(exc).__name__}: {exc}")
     # Only look for pyrender here: importing it would query GL with this process's contexts.
@@ -410,7 +424,8 @@ def main() -> None:
         missing.append("pyrender: not installed (pip install -e '.[peers]')")
 
     lines = ["| scene | renderer | frame ms | readback ms | total ms | memory MiB | "
-             "/ pyshade gouraud | / fixed function |", "|---|---|---|---|---|---|---|---|"]
+             "/ pyshade gouraud | / fixed function | / FF culled |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for case_index, case in enumerate(cases):
         results: dict[str, tuple[list[float], list[float], float]] = {}
         for peer in peers:
@@ -434,11 +449,15 @@ def main() -> None:
 
         base = total("pyshade gouraud")
         fixed = total("Mesa fixed function") if "Mesa fixed function" in results else None
+        culled_name = "Mesa fixed function, back faces culled"
+        culled = total(culled_name) if culled_name in results else None
         for name, (draws, reads, memory) in results.items():
             ratio_ff = f"{total(name) / fixed:.2f}" if fixed else "-"
+            ratio_culled = f"{total(name) / culled:.2f}" if culled else "-"
             lines.append(f"| {case.name} | {name} | {1000 * statistics.median(draws):.2f} | "
                          f"{1000 * statistics.median(reads):.2f} | {1000 * total(name):.2f} | "
-                         f"{memory:.1f} | {total(name) / base:.2f} | {ratio_ff} |")
+                         f"{memory:.1f} | {total(name) / base:.2f} | {ratio_ff} | "
+                         f"{ratio_culled} |")
     for peer in peers:
         peer.close()
     first = first_frame_seconds()

@@ -57,12 +57,15 @@ class Mesh:
     digest of their contents, so equal meshes share GPU buffers.
     """
 
-    __slots__ = ("faces", "key", "name", "normals", "positions", "shape", "uvs")
+    __slots__ = ("closed", "faces", "key", "name", "normals", "positions", "shape", "uvs")
 
     def __init__(self, positions: npt.ArrayLike, normals: npt.ArrayLike, faces: npt.ArrayLike,
                  name: str = "mesh", shape: Shape | None = None,
-                 uvs: npt.ArrayLike | None = None) -> None:
+                 uvs: npt.ArrayLike | None = None, closed: bool = False) -> None:
         self.name = name
+        # A closed surface wound counter-clockwise seen from outside: from outside it, its
+        # back faces are always behind its front faces (pyshade.culling may skip them).
+        self.closed = closed
         # The exact surface a built-in shape tessellates (None for meshes from files).
         self.shape = shape
         self.positions: npt.NDArray[np.float32] = np.array(positions, dtype=np.float32)
@@ -170,7 +173,7 @@ def with_uvs(mesh: Mesh) -> Mesh:
     else:  # plane
         uvs = np.stack([p[:, 0] / shape.size[0] + 0.5, 0.5 - p[:, 2] / shape.size[1]], axis=1)
     return Mesh(p, mesh.normals[corners], np.arange(len(corners)).reshape(-1, 3),
-                f"{mesh.name} with uvs", shape, uvs)
+                f"{mesh.name} with uvs", shape, uvs, closed=mesh.closed)
 
 
 def vertex_normals(mesh: trimesh.Trimesh) -> npt.NDArray[np.float64]:
@@ -199,8 +202,11 @@ def from_trimesh(mesh: trimesh.Trimesh, name: str) -> Mesh:
     uv = getattr(mesh.visual, "uv", None) if getattr(mesh.visual, "kind", None) == "texture" \
         else None
     uvs = np.asarray(uv) if uv is not None and len(uv) == len(mesh.vertices) else None
+    # Watertight with every edge's two faces wound alike, and positive volume: outward.
+    closed = bool(len(mesh.faces) and mesh.is_watertight and mesh.is_winding_consistent
+                  and mesh.volume > 0)
     return Mesh(np.asarray(mesh.vertices), vertex_normals(mesh), np.asarray(mesh.faces), name,
-                uvs=uvs)
+                uvs=uvs, closed=closed)
 
 
 def _grid_faces(rows: int, columns: int, wrap_columns: bool) -> npt.NDArray[np.int64]:
@@ -240,7 +246,7 @@ def sphere(radius: float = 1.0, segments: tuple[int, int] = (64, 32)) -> Mesh:
     # Counter-clockwise seen from outside (the grid's cells run the other way round).
     faces = np.concatenate([top, bands[:, [0, 2, 1]], bottom])
     return Mesh(positions, positions / radius, faces, f"sphere(r={radius}, {longitude}x{latitude})",
-                Shape("sphere", (radius,), (longitude, latitude)))
+                Shape("sphere", (radius,), (longitude, latitude)), closed=True)
 
 
 @lru_cache(maxsize=64)
@@ -260,7 +266,7 @@ def torus(major_radius: float = 1.0, minor_radius: float = 0.35,
     faces = (faces % (around * tube))[:, [0, 2, 1]]
     return Mesh(positions.reshape(-1, 3), normals.reshape(-1, 3), faces,
                 f"torus(R={major_radius}, r={minor_radius})",
-                Shape("torus", (major_radius, minor_radius), segments))
+                Shape("torus", (major_radius, minor_radius), segments), closed=True)
 
 
 @lru_cache(maxsize=64)
@@ -281,7 +287,7 @@ def cube(size: float = 1.0) -> Mesh:
     positions = np.array([c[0] for c in corners]) * size / 2
     normals = np.array([c[1] for c in corners])
     return Mesh(positions, normals, np.arange(len(positions)).reshape(-1, 3), f"cube({size})",
-                Shape("cube", (size,)))
+                Shape("cube", (size,)), closed=True)
 
 
 @lru_cache(maxsize=64)

@@ -27,6 +27,7 @@ from PIL import Image
 
 from .blocks import BINDINGS, pack_frame, pack_lights, pack_material
 from .context import get_context, resolve_backend
+from .culling import back_faces_hidden
 from .errors import RenderError
 from .files import write_atomically
 from .meshes import Mesh, with_uvs
@@ -229,6 +230,9 @@ class Renderer:
     max_meshes = 32
     max_targets = 4
     max_textures = 16
+    # Skip back faces where they are hidden anyway (pyshade.culling): same pixels, less
+    # work. False draws every face, as a naive renderer would (for comparisons).
+    cull_hidden_back_faces = True
 
     def __init__(self, backend: str | None = None) -> None:
         self.ctx, self.backend = get_context(backend)
@@ -688,6 +692,14 @@ class Renderer:
             vao = self._vertex_array(self._mesh(mesh), program)
             if obj.shading == "wireframe":
                 self._draw_wireframe(vao, fbo, attachments)
+            elif self.cull_hidden_back_faces and clip_plane is None \
+                    and back_faces_hidden(obj, camera):
+                # A mirroring transform turns the outside's winding clockwise on screen.
+                ctx.front_face = "ccw" if winding > 0 else "cw"
+                ctx.enable(moderngl.CULL_FACE)
+                vao.render(moderngl.TRIANGLES)
+                ctx.disable(moderngl.CULL_FACE)
+                ctx.front_face = "ccw"
             else:
                 vao.render(moderngl.TRIANGLES)
         if clip_plane is not None:

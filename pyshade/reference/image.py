@@ -25,13 +25,22 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from ..culling import back_faces_hidden
 from ..meshes import with_uvs
 from ..scene import Material, Scene, SceneObject
 from . import gl21
 from . import lighting as ref
 from . import texture as tex
 from .environment import environment_reflection, planar_reflection
-from .raster import Coverage, clip_by_distances, clip_near_far, rasterize, then, to_window
+from .raster import (
+    ClippedTriangles,
+    Coverage,
+    clip_by_distances,
+    clip_near_far,
+    rasterize,
+    then,
+    to_window,
+)
 
 Array = npt.NDArray[np.float64]
 # GL polygon offset (1, 1) on a 24-bit depth buffer: factor * max slope + units * 2^-24.
@@ -93,10 +102,13 @@ def _shade(scene: Scene, obj: SceneObject, P: Array, m: Array,
 
 
 def render_reference(scene: Scene, size: tuple[int, int] | None = None,
-                     clip_plane: npt.ArrayLike | None = None) -> ReferenceFrame:
+                     clip_plane: npt.ArrayLike | None = None, *,
+                     cull_hidden_back_faces: bool = True) -> ReferenceFrame:
     """Render ``scene`` with the reference rasteriser and the lighting twin (float64).
 
-    ``clip_plane`` (4,): keep only where dot(plane, (x, y, z, 1)) >= 0 (a mirror's pass)."""
+    ``clip_plane`` (4,): keep only where dot(plane, (x, y, z, 1)) >= 0 (a mirror's pass).
+    Back faces are culled where the GPU renderer culls them (pyshade.culling), unless
+    ``cull_hidden_back_faces`` is False."""
     width, height = size or scene.camera.size
     scene = scene.prepared()
     reflection = None
@@ -125,6 +137,15 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
                 world.faces])
             clipped = then(cut, clip_near_far(cut.clip))
         window = to_window(clipped.clip, (width, height))
+        if cull_hidden_back_faces and clip_plane is None and back_faces_hidden(obj, camera):
+            # GL's facing: the sign of the window-space area, flipped by a mirroring model.
+            x, y = window[..., 0], window[..., 1]
+            area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) \
+                - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
+            front = area * world.winding_sign > 0
+            clipped = ClippedTriangles(clipped.clip[front], clipped.source[front],
+                                       clipped.weights[front])
+            window = window[front]
         if obj.shading == "wireframe":
             depth = _fill_depth(window, (width, height), depth)
             coverage = _rasterize_edges(window, (width, height), depth)
