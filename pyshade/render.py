@@ -290,6 +290,15 @@ class Renderer:
                     block = program.get(name, None)
                     if isinstance(block, moderngl.UniformBlock):
                         block.binding = binding
+                if features.uber:
+                    # Every sampler is live in the uber program: each needs its own unit
+                    # (samplers of different types may not share one).
+                    units = {"u_texture": TEXTURE_UNIT, "u_environment": ENVIRONMENT_UNIT,
+                             "u_mirror_image": MIRROR_UNIT}
+                    units.update({f"u_shadow_map_{k}": FIRST_SHADOW_UNIT + k
+                                  for k in range(MAX_SHADOW_LIGHTS)})
+                    for name, unit in units.items():
+                        _set(program, name, unit)
             self._compile_seconds[features] = time.perf_counter() - started
             self._programs[features] = program
         return program
@@ -580,7 +589,8 @@ class Renderer:
             self._shadow_maps[key] = (texture, self.ctx.framebuffer(depth_attachment=texture))
         return self._shadow_maps[key]
 
-    def _mirror_pass(self, scene: Scene, size: tuple[int, int]) -> moderngl.Texture | None:
+    def _mirror_pass(self, scene: Scene, size: tuple[int, int],
+                     uber: bool = False) -> moderngl.Texture | None:
         """Draw what a scene's planar mirror shows into a float texture (linear colour, so
         the mirror mixes unclamped intensities as the twin does); None without a mirror."""
         if scene.mirror_index() is None:
@@ -599,15 +609,15 @@ class Renderer:
                 old_depth.release()
                 old_texture.release()
         texture, _, framebuffer = self._mirror_targets[key]
-        self._draw(mirrored, size, framebuffer, False, clip_plane=plane)
+        self._draw(mirrored, size, framebuffer, False, uber, clip_plane=plane)
         return texture
 
     def _draw(self, scene: Scene, size: tuple[int, int], fbo: moderngl.Framebuffer,
               surface: bool, uber: bool = False,
               clip_plane: npt.NDArray[np.float64] | None = None) -> None:
         ctx = self.ctx
-        mirror_image = None if uber else self._mirror_pass(scene, size)
-        shadow_maps = [] if uber else self._shadow_pass(scene)
+        mirror_image = self._mirror_pass(scene, size, uber)
+        shadow_maps = self._shadow_pass(scene)
         fbo.use()
         fbo.viewport = (0, 0, *size)
         if surface:
@@ -651,6 +661,10 @@ class Renderer:
             _set(program, "u_object_id", index)
             if clip_plane is not None:
                 _set(program, "u_clip_plane", tuple(float(c) for c in clip_plane))
+            elif uber:
+                # The uber program always writes gl_ClipDistance[0], and llvmpipe clips by
+                # it even with GL_CLIP_DISTANCE0 off: a zero plane keeps everything.
+                _set(program, "u_clip_plane", (0.0, 0.0, 0.0, 0.0))
             if features.mirror and mirror_image is not None:
                 mirror_image.use(location=MIRROR_UNIT)
                 _set(program, "u_mirror_image", MIRROR_UNIT)
@@ -660,14 +674,18 @@ class Renderer:
                 member = program.get("u_shadow_matrix", None)
                 if isinstance(member, moderngl.Uniform):
                     # The compiler keeps only the array elements the shader reads.
-                    matrices = b"".join(m.matrix for m in shadow_maps)
+                    # (the uber program keeps all four: the rest are padding)
+                    matrices = b"".join(m.matrix for m in shadow_maps).ljust(
+                        64 * member.array_length, b"\0")
                     member.write(matrices[:64 * member.array_length])
                 for k, shadow_map in enumerate(shadow_maps):
                     shadow_map.texture.use(location=FIRST_SHADOW_UNIT + k)
                     _set(program, f"u_shadow_map_{k}", FIRST_SHADOW_UNIT + k)
                 member = program.get("u_shadow_depth_range", None)
                 if isinstance(member, moderngl.Uniform):
-                    ranges = np.array([m.depth_range for m in shadow_maps], np.float32)
+                    ranges = np.zeros((max(member.array_length, len(shadow_maps)), 2),
+                                      np.float32)
+                    ranges[:len(shadow_maps)] = [m.depth_range for m in shadow_maps]
                     member.write(ranges[:member.array_length].tobytes())
                 for name, values in (("u_shadow_bias", [m.bias for m in shadow_maps]),
                                      ("u_shadow_texel", [m.texel for m in shadow_maps])):
@@ -1010,12 +1028,6 @@ def _encoded(texels: npt.NDArray[np.float32], srgb: bool) -> npt.NDArray[np.floa
 
 
 def _check_uber(scene: Scene) -> None:
-    if any(o.material.reflectivity > 0 for o in scene.objects):
-        raise RenderError("the uber program has no environment map or mirror pass; render "
-                          "reflective scenes specialised")
-    if any(light.casts_shadows for light in scene.lights):
-        raise RenderError("the uber program has no shadow maps; render scenes with "
-                          "shadow-casting lights specialised")
     if scene.lighting == "gl21":
         raise RenderError("the uber program holds pyshade's own lighting; a lighting = "
                           "\"gl21\" scene always uses its compatibility program")
@@ -1057,6 +1069,13 @@ def _set_switches(program: moderngl.Program, features: ShaderFeatures, lights: i
     _set(program, "u_with_texture", features.texture)
     _set(program, "u_texture_mirror", features.texture_mirror)
     _set(program, "u_textured_specular", features.textured_specular)
+    _set(program, "u_shadow_count", len(features.shadows))
+    padded = (*features.shadows, *[(0, 1, False)] * MAX_SHADOW_LIGHTS)[:MAX_SHADOW_LIGHTS]
+    for name, column in (("u_shadow_light", 0), ("u_shadow_pcf", 1), ("u_shadow_cube", 2)):
+        _set(program, name, tuple(entry[column] for entry in padded))
+    _set(program, "u_with_environment", features.reflection)
+    _set(program, "u_with_mirror", features.mirror)
+    _set(program, "u_reflect_fresnel", features.reflect_fresnel)
 
 
 _renderers: dict[str, Renderer] = {}

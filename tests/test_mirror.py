@@ -138,8 +138,6 @@ def test_a_mirror_built_in_code_is_checked(renderer: Renderer) -> None:
     gouraud = Scene(objects=(SceneObject(meshes.plane(), material=mirror, shading="gouraud"),))
     with pytest.raises(RenderError, match="shading = 'phong'"):
         renderer.render(gouraud)
-    with pytest.raises(RenderError, match="mirror pass"):
-        renderer.render(_scene(), uber=True)
 
 
 def test_mirror_with_msaa_keeps_the_interior(renderer: Renderer) -> None:

@@ -17,11 +17,9 @@ from .conftest import SCENES
 
 
 def _uber_can_render(path: Path) -> bool:
-    """The uber program covers pyshade's own lighting without shadow maps or reflections."""
-    scene = load_scene(path)
-    return (scene.lighting != "gl21" and scene.environment is None
-            and not any(o.material.reflectivity > 0 for o in scene.objects)
-            and not any(light.casts_shadows for light in scene.lights))
+    """The uber program covers pyshade's own lighting (shadows and reflections included),
+    not the compatibility mode."""
+    return load_scene(path).lighting != "gl21"
 
 
 ALL_SCENES = sorted(p.stem for p in SCENES.glob("*.toml") if _uber_can_render(p))
@@ -34,7 +32,12 @@ def test_uber_program_gives_the_same_pixels(renderer: Renderer, name: str, shadi
     if shading != "scene":
         scene = replace(scene, objects=tuple(replace(o, shading=shading)
                                              for o in scene.objects))
-    special = renderer.render(scene).color.astype(int)
+    try:
+        special = renderer.render(scene).color.astype(int)
+    except RenderError as exc:  # shadows and mirrors need Phong: both programs refuse
+        with pytest.raises(RenderError, match=str(exc)[:40]):
+            renderer.render(scene, uber=True)
+        return
     uber = renderer.render(scene, uber=True).color.astype(int)
     differing = np.abs(special - uber).max(axis=-1)
     # Constant-folded and uniform-driven code round float32 differently now and then.
@@ -83,10 +86,6 @@ def test_uber_refuses_what_it_does_not_hold(renderer: Renderer) -> None:
     gl21 = load_scene(SCENES / "gl21_fixed_function.toml")
     with pytest.raises(RenderError, match="compatibility program"):
         renderer.render(gl21, uber=True)
-    with pytest.raises(RenderError, match="no shadow maps"):
-        renderer.render(load_scene(SCENES / "shadows.toml"), uber=True)
-    with pytest.raises(RenderError, match="no environment map or mirror pass"):
-        renderer.render(load_scene(SCENES / "reflections.toml"), uber=True)
     many = replace(load_scene(SCENES / "spot.toml"),
                    lights=tuple(Light("directional", direction=(0, 1, i)) for i in range(9)))
     with pytest.raises(RenderError, match="room for 8 lights"):

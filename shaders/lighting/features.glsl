@@ -29,6 +29,8 @@ uniform bool u_infinite_viewer;
 uniform bool u_with_texture;
 uniform bool u_texture_mirror;
 uniform bool u_textured_specular;
+uniform bool u_reflect_fresnel;
+#define PYSHADE_WITH_REFLECT_FRESNEL u_reflect_fresnel
 #define PYSHADE_WITH_TEXTURE_MIRROR u_texture_mirror
 #define PYSHADE_WITH_TEXTURED_SPECULAR u_textured_specular
 #define PYSHADE_LIGHT_COUNT u_light_count

@@ -9,30 +9,9 @@ normal before re-normalisation.
 #include "lighting/material.glsl"
 #include "lighting/view_vector.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
-#include "lighting/shadow_visibility.glsl"
-#include "lighting/point_shadow_visibility.glsl"
-// Up to four shadow-casting lights; PYSHADE_SHADOW_LIGHT_k is the light's index,
-// PYSHADE_SHADOW_CUBE_k whether its map holds a point light's six faces.
-float pyshade_visibility[PYSHADE_NUM_LIGHTS];
-#define PYSHADE_LIGHT_VISIBILITY(j) pyshade_visibility[j]
-uniform mat4 u_shadow_matrix[4];
-uniform float u_shadow_bias[4];
-uniform float u_shadow_texel[4];
-uniform vec2 u_shadow_depth_range[4];
-uniform sampler2DShadow u_shadow_map_0;
-uniform sampler2DShadow u_shadow_map_1;
-uniform sampler2DShadow u_shadow_map_2;
-uniform sampler2DShadow u_shadow_map_3;
-
-// Shadow map k's visibility at world point p (cube and kernel are constants per variant).
-float light_visibility(sampler2DShadow map, int k, bool cube, int kernel, vec3 p) {
-    vec4 light_space = u_shadow_matrix[k] * vec4(p, 1.0);
-    if (cube) {
-        return point_shadow_visibility(map, light_space.xyz, u_shadow_depth_range[k],
-                                       u_shadow_bias[k], kernel, u_shadow_texel[k]);
-    }
-    return shadow_visibility(map, light_space, u_shadow_bias[k], kernel, u_shadow_texel[k]);
-}
+// PYSHADE_SHADOW_LIGHT_k is shadow map k's light, PYSHADE_SHADOW_CUBE_k whether it holds
+// a point light's six faces, PYSHADE_SHADOW_PCF_k its kernel (constants per variant).
+#include "lighting/shadow_lookup.glsl"
 #endif
 #include "lighting/illumination.glsl"
 #ifdef PYSHADE_WITH_ENVIRONMENT

@@ -1,12 +1,16 @@
 /*
-The uber program, fragment stage: Phong lights here; flat and Gouraud write their
-colours; unlit wireframe edges their edge colour.
+The uber program, fragment stage: Phong lights here, with its shadow maps, environment
+reflection or planar mirror as the uniforms say; flat and Gouraud write their colours;
+unlit wireframe edges their edge colour.
 */
 #include "lighting/features.glsl"
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
 #include "lighting/view_vector.glsl"
+#include "lighting/shadow_lookup.glsl"
 #include "lighting/illumination.glsl"
+#include "lighting/environment_reflection.glsl"
+#include "lighting/planar_reflection.glsl"
 #include "lighting/shading_models.glsl"
 #include "lighting/textured.glsl"
 #include "lighting/uniform_blocks.glsl"
@@ -22,6 +26,16 @@ flat in vec3 g_face_specular;
 uniform sampler2D u_texture;
 uniform vec2 u_texture_scale;
 
+uniform int u_shadow_count;     // shadow maps in use, 0 to 4
+uniform int u_shadow_light[4];  // the light of shadow map k
+uniform bool u_shadow_cube[4];  // whether map k holds a point light's six faces
+uniform int u_shadow_pcf[4];    // its kernel
+uniform bool u_with_environment;
+uniform samplerCube u_environment;
+uniform bool u_with_mirror;
+uniform sampler2D u_mirror_image;  // a mirror's reflection pass, one texel per pixel
+uniform float u_reflectivity;
+
 uniform vec3 u_edge_color;
 uniform float u_alpha;
 uniform int u_object_id;
@@ -35,6 +49,8 @@ layout(location = 3) out vec4 out_uv;
 #endif
 
 void main() {
+    for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) pyshade_visibility[j] = 1.0;
+    float shown_visibility = 1.0;
     vec3 color = u_edge_color;
     vec3 texel = vec3(1.0);
     if (u_with_texture) {
@@ -49,7 +65,32 @@ void main() {
             material.diffuse *= texel;
             if (PYSHADE_WITH_TEXTURED_SPECULAR) material.specular *= texel;
         }
+        // Sampler arrays take only constant indices in GLSL 3.30: one block per map.
+        if (u_shadow_count > 0) {
+            pyshade_visibility[u_shadow_light[0]] = light_visibility(
+                u_shadow_map_0, 0, u_shadow_cube[0], u_shadow_pcf[0], g_position);
+            shown_visibility = pyshade_visibility[u_shadow_light[0]];
+        }
+        if (u_shadow_count > 1) {
+            pyshade_visibility[u_shadow_light[1]] = light_visibility(
+                u_shadow_map_1, 1, u_shadow_cube[1], u_shadow_pcf[1], g_position);
+        }
+        if (u_shadow_count > 2) {
+            pyshade_visibility[u_shadow_light[2]] = light_visibility(
+                u_shadow_map_2, 2, u_shadow_cube[2], u_shadow_pcf[2], g_position);
+        }
+        if (u_shadow_count > 3) {
+            pyshade_visibility[u_shadow_light[3]] = light_visibility(
+                u_shadow_map_3, 3, u_shadow_cube[3], u_shadow_pcf[3], g_position);
+        }
         color = illumination(g_position, g_normal, v, material, u_global_ambient, u_lights);
+        if (u_with_environment) {
+            color = environment_reflection(color, u_environment, v, g_normal, u_reflectivity);
+        }
+        if (u_with_mirror) {
+            vec3 reflected = texelFetch(u_mirror_image, ivec2(gl_FragCoord.xy), 0).rgb;
+            color = planar_reflection(color, reflected, v, g_normal, u_reflectivity);
+        }
     } else if (u_shading == SHADING_GOURAUD) {
         color = u_with_texture ? u_material.emission + texel * g_color + g_specular : g_color;
     } else if (u_shading == SHADING_FLAT) {
@@ -60,6 +101,6 @@ void main() {
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(g_position, float(u_object_id + 1));
     out_normal = vec4(g_normal, float(gl_PrimitiveID));
-    out_uv = vec4(u_with_texture ? g_uv : vec2(0.0), 1.0, 0.0);
+    out_uv = vec4(u_with_texture ? g_uv : vec2(0.0), shown_visibility, 0.0);
 #endif
 }

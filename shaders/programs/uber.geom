@@ -51,6 +51,7 @@ void main() {
     }
     for (int i = 0; i < 3; ++i) {
         gl_Position = gl_in[i].gl_Position;
+        gl_ClipDistance[0] = gl_in[i].gl_ClipDistance[0];
         gl_PrimitiveID = gl_PrimitiveIDIn;
         g_position = v_position[i];
         g_normal = v_normal[i];

@@ -20,6 +20,7 @@ uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
 uniform int u_shading;
+uniform vec4 u_clip_plane;  // a mirror's reflection pass (GL_CLIP_DISTANCE0 on only there)
 
 out vec3 v_position;
 out vec3 v_normal;
@@ -46,5 +47,6 @@ void main() {
                                    u_lights);
         }
     }
+    gl_ClipDistance[0] = dot(u_clip_plane, world);
     gl_Position = u_view_projection * world;
 }
