@@ -57,7 +57,8 @@ class Mesh:
     digest of their contents, so equal meshes share GPU buffers.
     """
 
-    __slots__ = ("closed", "faces", "key", "name", "normals", "positions", "shape", "uvs")
+    __slots__ = ("bounds", "closed", "faces", "key", "name", "normals", "positions", "shape",
+                 "uvs")
 
     def __init__(self, positions: npt.ArrayLike, normals: npt.ArrayLike, faces: npt.ArrayLike,
                  name: str = "mesh", shape: Shape | None = None,
@@ -79,6 +80,10 @@ class Mesh:
                                      or not np.isfinite(self.uvs).all()):
             raise MeshError(f"mesh {name!r}: texture coordinates must be finite, one (u, v) per "
                             f"vertex; got shape {self.uvs.shape}")
+        # (2, 3) local bounding box, low and high corner (positions are read-only).
+        self.bounds: npt.NDArray[np.float64] = np.array(
+            [self.positions.min(axis=0), self.positions.max(axis=0)], np.float64) \
+            if len(self.positions) else np.zeros((2, 3))
         digest = hashlib.blake2b(digest_size=16)
         arrays = [self.positions, self.normals, self.faces]
         if self.uvs is not None:

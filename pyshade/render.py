@@ -639,9 +639,22 @@ class Renderer:
         self._write_block("PyshadeLights", pack_lights(lights, slots))
         self._write_block("PyshadeFrame", pack_frame(camera.eye, view_direction,
                                                      scene.total_global_ambient()))
-        attachments = 1 + SURFACE_PLANES if surface else 1
         if clip_plane is not None:
             ctx.enable_direct(GL_CLIP_DISTANCE0)
+        try:
+            self._draw_objects(scene, size, fbo, surface, uber, clip_plane, shadow_maps,
+                               mirror_image, view_projection)
+        finally:
+            if clip_plane is not None:  # even when a draw raised: later passes do not clip
+                ctx.disable_direct(GL_CLIP_DISTANCE0)
+
+    def _draw_objects(self, scene: Scene, size: tuple[int, int], fbo: moderngl.Framebuffer,
+                      surface: bool, uber: bool, clip_plane: npt.NDArray[np.float64] | None,
+                      shadow_maps: list[_ShadowMap], mirror_image: moderngl.Texture | None,
+                      view_projection: bytes) -> None:
+        ctx = self.ctx
+        camera = scene.camera
+        attachments = 1 + SURFACE_PLANES if surface else 1
         for index, obj in enumerate(scene.objects):
             features = features_for(scene, obj, surface)
             if clip_plane is not None:
@@ -712,16 +725,17 @@ class Renderer:
                 self._draw_wireframe(vao, fbo, attachments)
             elif self.cull_hidden_back_faces and clip_plane is None \
                     and back_faces_hidden(obj, camera):
-                # A mirroring transform turns the outside's winding clockwise on screen.
-                ctx.front_face = "ccw" if winding > 0 else "cw"
+                # A mirroring transform turns the outside's winding clockwise on screen: cull
+                # the counter-clockwise faces then, leaving gl_FrontFacing as GL defines it.
+                ctx.cull_face = "back" if winding > 0 else "front"
                 ctx.enable(moderngl.CULL_FACE)
-                vao.render(moderngl.TRIANGLES)
-                ctx.disable(moderngl.CULL_FACE)
-                ctx.front_face = "ccw"
+                try:
+                    vao.render(moderngl.TRIANGLES)
+                finally:
+                    ctx.disable(moderngl.CULL_FACE)
+                    ctx.cull_face = "back"
             else:
                 vao.render(moderngl.TRIANGLES)
-        if clip_plane is not None:
-            ctx.disable_direct(GL_CLIP_DISTANCE0)
 
     def _texture(self, texture: Texture) -> moderngl.Texture:
         """The GPU texture of ``texture`` (created once; least recently used evicted).
@@ -877,8 +891,10 @@ CUBE_FACE_AXES = (
 def point_light_faces(light: Light, bounds: npt.NDArray[np.float64]
                       ) -> tuple[list[npt.NDArray[np.float64]], float, float]:
     """World to clip space of the six 90-degree faces around a point light, and their near
-    and far planes (far reaches the scene's bounding sphere; near is where it can begin,
-    at least 2 % of far for depth precision)."""
+    and far planes. A face measures depth along its axis, the offset's largest component,
+    which lies between |offset| / sqrt(3) and |offset|: far reaches the scene's bounding
+    sphere, near is where the sphere can begin along any axis (at least 2 % of far, for
+    depth precision)."""
     import pyrr
 
     centre = bounds.mean(axis=0)
@@ -886,7 +902,7 @@ def point_light_faces(light: Light, bounds: npt.NDArray[np.float64]
     eye = np.asarray(light.position, np.float64)
     distance = float(np.linalg.norm(centre - eye))
     far = distance + radius
-    near = max(distance - radius, far * 0.02)
+    near = max((distance - radius) / np.sqrt(3.0), far * 0.02)
     projection = np.asarray(pyrr.matrix44.create_perspective_projection(90.0, 1.0, near, far),
                             np.float64).T
     matrices = []
@@ -1042,6 +1058,16 @@ def _check_mirror(scene: Scene) -> None:
     index = scene.mirror_index()
     if index is None:
         return
+    mirrors = [o.name for o in scene.objects if o.material.mirror and o.material.reflectivity > 0]
+    if len(mirrors) > 1:
+        raise RenderError(f"one planar mirror per scene, not {len(mirrors)} "
+                          f"({', '.join(mirrors)}): each would need its own pass")
+    reflective = [o.name for o in scene.objects
+                  if o.material.reflectivity > 0 and not o.material.mirror]
+    if reflective:
+        raise RenderError(f"environment reflections ({', '.join(reflective)}) are not drawn "
+                          "in a scene with a planar mirror yet (the mirror would show them "
+                          "unmirrored)")
     obj = scene.objects[index]
     if obj.shading != "phong":
         raise RenderError(f"the mirror {obj.name} is mixed per fragment: it needs "

@@ -178,9 +178,9 @@ class Light:
     attenuation: Vec3 = (1.0, 0.0, 0.0)  # kc, kl, kq
     spot_cutoff: float = 30.0  # degrees, half-angle of the cone
     spot_exponent: float = 0.0
-    # Shadow maps (directional and spot lights, Phong shading): the map's resolution (a
-    # power of two), "none" or "pcf" filtering with a pcf x pcf kernel, a constant depth
-    # bias and a slope-scaled one (polygon offset factor) against acne.
+    # Shadow maps (Phong shading; a point light's map is six faces of this size): the
+    # map's resolution (a power of two), "none" or "pcf" filtering with a pcf x pcf
+    # kernel, a constant depth bias and a slope-scaled one (polygon offset factor).
     casts_shadows: bool = False
     shadow_map_size: int = 1024
     shadow_filter: Literal["none", "pcf"] = "pcf"

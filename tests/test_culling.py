@@ -13,7 +13,7 @@ from pyshade.culling import back_faces_hidden
 from pyshade.meshes import load_mesh
 from pyshade.reference.image import render_reference
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Scene, SceneObject, Transform, load_scene
+from pyshade.scene import Camera, Intrinsics, Scene, SceneObject, Transform, load_scene
 
 from .conftest import SCENES
 
@@ -71,6 +71,43 @@ def test_culling_follows_a_mirroring_transform(renderer: Renderer) -> None:
     culled, every_face = _both(renderer, scene)
     np.testing.assert_array_equal(culled, every_face)
     assert (culled[..., 3] > 0).sum() > 500
+
+
+def test_culling_keeps_gl_front_facing(renderer: Renderer) -> None:
+    # Two-sided compatibility lighting picks front or back colours by gl_FrontFacing; a
+    # mirroring transform must cull the other winding without redefining which is front.
+    scene = load_scene(SCENES / "gl21_fixed_function.toml").with_size((96, 72))
+    flipped = tuple(replace(o, transform=Transform.from_matrix(
+        np.diag([-1.0, 1.0, 1.0, 1.0]) @ o.transform.matrix())) for o in scene.objects)
+    scene = replace(scene, objects=flipped)
+    assert any(back_faces_hidden(o, scene.camera) for o in scene.objects)
+    culled, every_face = _both(renderer, scene)
+    np.testing.assert_array_equal(culled, every_face)
+
+
+def test_no_culling_through_a_mirroring_projection(renderer: Renderer) -> None:
+    k = Intrinsics(fx=-60.0, fy=60.0, cx=31.5, cy=23.5)  # fx < 0: the image is mirrored
+    camera = replace(CAMERA, intrinsics=k)
+    sphere = SceneObject(meshes.sphere(1.0, (24, 12)))
+    assert not back_faces_hidden(sphere, camera)
+    assert back_faces_hidden(sphere, replace(camera, intrinsics=replace(k, fx=60.0)))
+    culled, every_face = _both(renderer, Scene(camera=camera, objects=(sphere,)))
+    np.testing.assert_array_equal(culled, every_face)
+
+
+def test_culling_under_msaa(renderer: Renderer) -> None:
+    # With samples, a triangle seen almost exactly edge-on can have its winding flipped by
+    # sub-pixel snapping and be culled where it covered a sample: measured 1 pixel of 6,912
+    # on the showcase with 2x and 4x MSAA, none single-sampled.
+    scene = load_scene(SCENES / "showcase.toml").with_size((96, 72))
+    culled = renderer.render(scene, samples=4).color.astype(int)
+    renderer.cull_hidden_back_faces = False
+    try:
+        every_face = renderer.render(scene, samples=4).color.astype(int)
+    finally:
+        renderer.cull_hidden_back_faces = True
+    differing = np.abs(culled - every_face).max(axis=-1) > 1
+    assert differing.sum() <= 0.001 * differing.size
 
 
 def test_the_twin_culls_the_same_way() -> None:

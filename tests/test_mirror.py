@@ -88,8 +88,10 @@ def test_mirrored_scene_reflects_objects_and_lights() -> None:
     np.testing.assert_allclose(mirrored.lights[0].direction, [0.6, -1.5, 1.2], atol=1e-12)
 
 
+@pytest.mark.parametrize("two_sided", [False, True])
 @pytest.mark.parametrize("fresnel", [False, True])
-def test_planar_reflection_matches_the_twin(backend: str, fresnel: bool) -> None:
+def test_planar_reflection_matches_the_twin(backend: str, fresnel: bool,
+                                            two_sided: bool) -> None:
     rng = np.random.default_rng(5)
     n = 1000
     color, reflected = rng.uniform(0, 2, (n, 3)), rng.uniform(0, 2, (n, 3))
@@ -97,16 +99,34 @@ def test_planar_reflection_matches_the_twin(backend: str, fresnel: bool) -> None
     m[:5] = 0.0  # degenerate normals: Schlick's cosine is 0, the weight 1
     args = {"color": ("vec3", color), "reflected": ("vec3", reflected), "v": ("vec3", v),
             "m": ("vec3", m), "reflectivity": ("float", np.full(n, 0.3))}
-    defines = (f"PYSHADE_WITH_REFLECT_FRESNEL {'true' if fresnel else 'false'}",)
+    defines = (f"PYSHADE_WITH_REFLECT_FRESNEL {'true' if fresnel else 'false'}",
+               f"PYSHADE_WITH_TWO_SIDED {'true' if two_sided else 'false'}")
     gpu = run_glsl_function("lighting/planar_reflection.glsl", "planar_reflection", "vec3",
                             {k: (t, a.astype(np.float32)) for k, (t, a) in args.items()},
                             defines=defines, backend=backend)
     f32 = {k: a.astype(np.float32).astype(np.float64) for k, (_, a) in args.items()}
     expected = planar_reflection(f32["color"], f32["reflected"], f32["v"], f32["m"], 0.3,
-                                 fresnel)
+                                 fresnel, two_sided)
     np.testing.assert_allclose(gpu, expected, atol=2e-5)
-    weight = reflection_weight(f32["v"], f32["m"], 0.3, fresnel)
-    assert (weight >= 0.3 - 1e-12).all() and (weight <= 1 + 1e-12).all()
+    weight = reflection_weight(f32["v"], f32["m"], 0.3, fresnel, two_sided)
+    behind = np.einsum("ij,ij->i", f32["v"], f32["m"]) < 0
+    assert 300 < behind.sum() < 700
+    # Seen from behind: no reflection, unless two-sided lighting turns the normal round.
+    front = ~behind | two_sided
+    assert (weight[front] >= 0.3 - 1e-12).all() and (weight[front] <= 1 + 1e-12).all()
+    np.testing.assert_array_equal(weight[~front], 0.0)
+
+
+def test_a_mirror_seen_from_behind_reflects_nothing(renderer: Renderer) -> None:
+    scene = _scene()
+    below = replace(scene, camera=replace(scene.camera, eye=(0.0, -2.0, 4.0),
+                                          target=(0.0, 0.0, 0.0)))
+    floor = render_reference(below).object_id == 1
+    assert floor.sum() > 500
+    with_mirror = renderer.render(below).color
+    plain = renderer.render(_without_mirror(below)).color
+    np.testing.assert_array_equal(with_mirror[floor], plain[floor])
+    check_against_reference(renderer, replace(below, two_sided=True), "mirror-behind")
 
 
 def _mirror_dict(**material: object) -> dict:
@@ -138,6 +158,12 @@ def test_a_mirror_built_in_code_is_checked(renderer: Renderer) -> None:
     gouraud = Scene(objects=(SceneObject(meshes.plane(), material=mirror, shading="gouraud"),))
     with pytest.raises(RenderError, match="shading = 'phong'"):
         renderer.render(gouraud)
+    flat = SceneObject(meshes.plane(), material=mirror)
+    with pytest.raises(RenderError, match="one planar mirror per scene"):
+        renderer.render(Scene(objects=(flat, flat)))
+    shiny = SceneObject(meshes.sphere(), material=Material(reflectivity=0.3))
+    with pytest.raises(RenderError, match="not drawn in a scene with a planar mirror"):
+        renderer.render(Scene(objects=(flat, shiny)))
 
 
 def test_mirror_with_msaa_keeps_the_interior(renderer: Renderer) -> None:

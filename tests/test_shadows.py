@@ -77,6 +77,15 @@ def test_point_light_shadows(renderer: Renderer) -> None:
     assert share <= DEFAULT_BOUND, f"{count} pixels ({100 * share:.2f} %)"
 
 
+@pytest.mark.parametrize("position", [(8.0, 8.0, 8.0), (0.0, 6.0, 0.0)])
+def test_point_light_outside_the_scene(renderer: Renderer, position: tuple) -> None:
+    # Far from the scene its faces' near plane must still start before the scene does along
+    # every axis (the offset's largest component can be |offset| / sqrt(3)): measured 0.19 %
+    # and 0.33 % (an earlier near plane from |offset| lost every shadow: 7 %).
+    count, share = _disagreement(renderer, _scene(replace(LAMP, position=position)))
+    assert share <= DEFAULT_BOUND, f"{count} pixels ({100 * share:.2f} %)"
+
+
 def test_point_light_shadows_on_every_side(renderer: Renderer) -> None:
     # scenes/lantern.toml: the lamp among pillars; measured 0.10 % at 128 x 96, shadows on
     # five faces (all but +y: nothing hangs above the lamp).
@@ -102,6 +111,12 @@ def test_point_light_faces_project_where_the_lookup_reads() -> None:
     points = from_light + np.asarray(LAMP.position)
     expected = point_shadow_coordinates(from_light, near, far)
     inside = (np.abs(from_light).max(axis=1) > near) & (np.abs(from_light).max(axis=1) < far)
+    # Every point of the scene's bounding sphere lies between the faces' planes.
+    centre, radius = bounds.mean(axis=0), np.linalg.norm(bounds[1] - bounds[0]) / 2
+    sphere = rng.normal(size=(2000, 3))
+    sphere = centre + radius * sphere / np.linalg.norm(sphere, axis=1, keepdims=True)
+    major = np.abs(sphere - np.asarray(LAMP.position)).max(axis=1)
+    assert major.min() >= near and major.max() <= far
     for f, matrix in enumerate(faces):
         on_face = inside & (expected[:, 2] == f)
         clip = np.c_[points[on_face], np.ones(on_face.sum())] @ matrix.T

@@ -90,12 +90,12 @@ def environment_faces(environment: Environment) -> npt.NDArray[np.float32]:
     return np.concatenate([rgb, alpha], axis=-1).astype(np.float32)
 
 
-def cube_face_coordinates(directions: npt.ArrayLike) -> Array:
-    """(s, t, face) (N, 3) where directions (N, 3) meet a cube map, by GL's rule: the face
+def cube_face_coordinates(d: npt.ArrayLike) -> Array:
+    """(s, t, face) (N, 3) where directions d (N, 3) meet a cube map, by GL's rule: the face
     of the largest component, 0..5 for +x, -x, +y, -y, +z, -z (ties go to x, then y), and
     the other two components over it mapped to [0, 1] (table in the module docstring).
     Twin of lighting/cube_face_coordinates.glsl."""
-    d = np.asarray(directions, np.float64)
+    d = np.asarray(d, np.float64)
     a = np.abs(d)
     x, y, z = d[:, 0], d[:, 1], d[:, 2]
     on_x = (a[:, 0] >= a[:, 1]) & (a[:, 0] >= a[:, 2])
@@ -135,23 +135,28 @@ def cube_lookup(faces: npt.ArrayLike, directions: npt.ArrayLike, filter_: str) -
 
 
 def reflection_weight(v: npt.ArrayLike, m: npt.ArrayLike, reflectivity: float,
-                      fresnel: bool) -> Array:
+                      fresnel: bool, two_sided: bool = False) -> Array:
     """How much of a mirror-like reflection a surface shows: ``reflectivity``, or with
     ``fresnel`` Schlick's reflectivity + (1 - reflectivity)(1 - cos(m, v))^5 (the normal m
-    standing for the halfway vector). Twin of lighting/reflection_weight.glsl."""
-    n = len(np.asarray(m))
+    standing for the halfway vector). Seen from behind (dot(v, m) < 0) a surface reflects
+    nothing, as it is lit by nothing but ambient there, unless ``two_sided`` turns its
+    normal toward the eye. Twin of lighting/reflection_weight.glsl."""
+    v, m = np.asarray(v, np.float64), np.asarray(m, np.float64)
+    behind = np.einsum("ij,ij->i", v, m) < 0
+    m = np.where(behind[:, None], -m, m)
+    weight = np.full(len(m), float(reflectivity))
     if fresnel:
-        weight: Array = schlick_fresnel(np.full((n, 3), reflectivity), m, v)[:, 0]
-        return weight
-    return np.full(n, float(reflectivity))
+        weight = schlick_fresnel(np.full((len(m), 3), reflectivity), m, v)[:, 0]
+    result: Array = np.where(behind & (not two_sided), 0.0, weight)
+    return result
 
 
 def environment_reflection(color: npt.ArrayLike, faces: npt.ArrayLike, filter_: str,
                            v: npt.ArrayLike, m: npt.ArrayLike, reflectivity: float,
-                           fresnel: bool) -> Array:
+                           fresnel: bool, two_sided: bool = False) -> Array:
     """mix(color, environment(mirror(v, m)), w), w = reflection_weight(v, m, reflectivity)."""
     r = mirror(v, m)  # = reflect(-v, m): the view ray bounced off the surface
-    weight = reflection_weight(v, m, reflectivity, fresnel)
+    weight = reflection_weight(v, m, reflectivity, fresnel, two_sided)
     env = cube_lookup(faces, r, filter_)[:, :3]
     colour = np.asarray(color, np.float64)
     mixed: Array = colour * (1 - weight[:, None]) + env * weight[:, None]
@@ -159,11 +164,12 @@ def environment_reflection(color: npt.ArrayLike, faces: npt.ArrayLike, filter_: 
 
 
 def planar_reflection(color: npt.ArrayLike, reflected: npt.ArrayLike, v: npt.ArrayLike,
-                      m: npt.ArrayLike, reflectivity: float, fresnel: bool) -> Array:
+                      m: npt.ArrayLike, reflectivity: float, fresnel: bool,
+                      two_sided: bool = False) -> Array:
     """mix(color, reflected, w), w = reflection_weight(v, m, reflectivity): a planar
     mirror's fragment over the mirror pass's pixel. Twin of
     lighting/planar_reflection.glsl."""
-    weight = reflection_weight(v, m, reflectivity, fresnel)
+    weight = reflection_weight(v, m, reflectivity, fresnel, two_sided)
     mixed: Array = (np.asarray(color, np.float64) * (1 - weight[:, None])
                     + np.asarray(reflected, np.float64) * weight[:, None])
     return mixed

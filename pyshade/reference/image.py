@@ -182,7 +182,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
                 color[drawn, :3] = planar_reflection(
                     color[drawn, :3], reflected[drawn, :3], v,
                     _interpolate(world.normals, corners, weights),
-                    obj.material.reflectivity, obj.material.reflect_fresnel)
+                    obj.material.reflectivity, obj.material.reflect_fresnel, scene.two_sided)
         color[drawn, 3] = 1.0
         depth[drawn] = coverage.depth[drawn]
         object_id[drawn] = index + 1
@@ -233,7 +233,7 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
             colour = environment_reflection(colour, scene.environment.faces_texels(),
                                             scene.environment.filter, v, m,
                                             obj.material.reflectivity,
-                                            obj.material.reflect_fresnel)
+                                            obj.material.reflect_fresnel, scene.two_sided)
         return colour
     if obj.shading == "gouraud":
         if texel is None:
