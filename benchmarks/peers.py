@@ -38,9 +38,9 @@ import moderngl
 import numpy as np
 
 from pyshade import meshes
-from pyshade.meshes import Mesh
+from pyshade.meshes import Mesh, with_uvs
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture
 
 ROOT = Path(__file__).resolve().parent.parent
 MATERIAL = Material(diffuse=(0.8, 0.5, 0.3), ambient=(0.8, 0.5, 0.3), specular=(0.5, 0.5, 0.5),
@@ -161,10 +161,14 @@ class FixedFunction(Peer):
     """Mesa's OpenGL 2.x fixed-function lighting (glLight, glMaterial, VBOs) on an EGL
     compatibility-profile context, through PyOpenGL."""
 
-    def __init__(self, cull: bool = False) -> None:
+    def __init__(self, cull: bool = False, texture: Texture | None = None,
+                 separate_specular: bool = False) -> None:
         from OpenGL import EGL
 
         self.cull = cull
+        # For the tests of compatibility mode: GL_MODULATE with this texture, and
+        # GL_SEPARATE_SPECULAR_COLOR.
+        self.texture, self.separate_specular = texture, separate_specular
         # glEnable(GL_CULL_FACE): what a careful fixed-function user does for a closed mesh.
         self.name = "Mesa fixed function" + (", back faces culled" if cull else "")
         self.EGL = EGL
@@ -208,19 +212,46 @@ class FixedFunction(Peer):
         GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT,
                                      GL.GL_RENDERBUFFER, depth)
         self.renderbuffers = [colour, depth]
-        data = np.hstack([case.mesh.positions, case.mesh.normals]).astype(np.float32)
+        mesh = case.mesh if self.texture is None else with_uvs(case.mesh)
+        columns = [mesh.positions, mesh.normals] + ([] if mesh.uvs is None or self.texture
+                                                    is None else [mesh.uvs])
+        data = np.hstack(columns).astype(np.float32)
+        self.stride = data.shape[1] * 4
+        self.texture_name = None
+        if self.texture is not None:
+            self.texture_name = self._upload(self.texture)
         self.vbo, self.ibo = GL.glGenBuffers(2)
         GL.glBindBuffer(GL.GL_ARRAY_BUFFER, self.vbo)
         GL.glBufferData(GL.GL_ARRAY_BUFFER, data.nbytes, data, GL.GL_STATIC_DRAW)
         GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, self.ibo)
-        GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, case.mesh.faces.nbytes, case.mesh.faces,
+        GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, mesh.faces.nbytes, mesh.faces,
                         GL.GL_STATIC_DRAW)
-        self.count = case.mesh.faces.size
+        self.count = mesh.faces.size
         scene = case.scene("gouraud")
         self.projection = np.ascontiguousarray(scene.camera.projection_matrix().T, np.float32)
         self.view = np.ascontiguousarray(scene.camera.view_matrix().T, np.float32)
         self.lights = scene.lights
         self.image = np.empty((height, width, 4), np.uint8)
+
+    @staticmethod
+    def _upload(texture: Texture) -> int:
+        """A GL texture of the texture's linear float texels, filtered and wrapped alike."""
+        from OpenGL import GL
+
+        texels = np.ascontiguousarray(texture.texels(), np.float32)
+        name = int(GL.glGenTextures(1))
+        GL.glBindTexture(GL.GL_TEXTURE_2D, name)
+        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+        GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA32F, texels.shape[1], texels.shape[0], 0,
+                        GL.GL_RGBA, GL.GL_FLOAT, texels)
+        gl_filter = GL.GL_NEAREST if texture.filter == "nearest" else GL.GL_LINEAR
+        wrap = {"repeat": GL.GL_REPEAT, "clamp": GL.GL_CLAMP_TO_EDGE,
+                "mirror": GL.GL_MIRRORED_REPEAT}[texture.wrap]
+        for parameter, value in ((GL.GL_TEXTURE_MIN_FILTER, gl_filter),
+                                 (GL.GL_TEXTURE_MAG_FILTER, gl_filter),
+                                 (GL.GL_TEXTURE_WRAP_S, wrap), (GL.GL_TEXTURE_WRAP_T, wrap)):
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, parameter, value)
+        return name
 
     def draw(self) -> None:
         from OpenGL import GL
@@ -243,6 +274,17 @@ class FixedFunction(Peer):
         GL.glEnable(GL.GL_LIGHTING)
         GL.glShadeModel(GL.GL_SMOOTH)
         GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (0.0, 0.0, 0.0, 1.0))
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL,
+                         GL.GL_SEPARATE_SPECULAR_COLOR if self.separate_specular
+                         else GL.GL_SINGLE_COLOR)
+        if self.texture_name is not None:
+            GL.glEnable(GL.GL_TEXTURE_2D)
+            GL.glBindTexture(GL.GL_TEXTURE_2D, self.texture_name)
+            GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+            GL.glMatrixMode(GL.GL_TEXTURE)  # the texture's tiling
+            GL.glLoadIdentity()
+            GL.glScalef(*self.texture.scale, 1.0)  # type: ignore[union-attr]
+            GL.glMatrixMode(GL.GL_MODELVIEW)
         for i, light in enumerate(self.lights):
             index = GL.GL_LIGHT0 + i
             GL.glEnable(index)
@@ -258,8 +300,11 @@ class FixedFunction(Peer):
         GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, self.ibo)
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
-        GL.glVertexPointer(3, GL.GL_FLOAT, 24, ctypes.c_void_p(0))
-        GL.glNormalPointer(GL.GL_FLOAT, 24, ctypes.c_void_p(12))
+        GL.glVertexPointer(3, GL.GL_FLOAT, self.stride, ctypes.c_void_p(0))
+        GL.glNormalPointer(GL.GL_FLOAT, self.stride, ctypes.c_void_p(12))
+        if self.texture_name is not None:
+            GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+            GL.glTexCoordPointer(2, GL.GL_FLOAT, self.stride, ctypes.c_void_p(24))
         GL.glDrawElements(GL.GL_TRIANGLES, self.count, GL.GL_UNSIGNED_INT, ctypes.c_void_p(0))
         GL.glFinish()
 
@@ -281,6 +326,8 @@ class FixedFunction(Peer):
             GL.glDeleteBuffers(2, [self.vbo, self.ibo])
             GL.glDeleteRenderbuffers(2, self.renderbuffers)
             GL.glDeleteFramebuffers(1, [self.fbo])
+            if self.texture_name is not None:
+                GL.glDeleteTextures([self.texture_name])
             self.vbo = None
 
 

@@ -1154,9 +1154,10 @@ def _check_gl21(scene: Scene) -> None:
         if material.fresnel:
             raise SceneError(scene.source, f"objects[{i}].material.fresnel",
                              "GL 2.1's fixed function has no Fresnel term")
-        if material.texture is not None:
-            raise SceneError(scene.source, f"objects[{i}].material.texture",
-                             "compatibility mode does not texture yet (GL_MODULATE is planned)")
+        if material.texture is not None and material.texture.modulate_specular:
+            raise SceneError(scene.source, f"objects[{i}].material.texture.modulate_specular",
+                             "GL_MODULATE textures the primary colour; whether specular is "
+                             "textured follows separate_specular (GL_SEPARATE_SPECULAR_COLOR)")
 
 
 def load_scene(path: str | Path) -> Scene:

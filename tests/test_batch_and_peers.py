@@ -18,7 +18,7 @@ from PIL import Image
 from pyshade.batch import render_batch, turntable
 from pyshade.cli import main
 from pyshade.render import Renderer
-from pyshade.scene import load_scene
+from pyshade.scene import Texture, load_scene
 
 from .conftest import ROOT, SCENES
 
@@ -89,3 +89,30 @@ def test_compatibility_mode_matches_mesas_fixed_function(peers: ModuleType, rend
     ours = renderer.render(scene).color.astype(int)
     difference = np.abs(real - ours)[..., :3].max(axis=-1)
     assert difference.max() <= 1, f"{int((difference > 1).sum())} pixels off by more than 1"
+
+
+@pytest.mark.parametrize("separate", [False, True])
+def test_textured_compatibility_mode_matches_mesas_fixed_function(
+        peers: ModuleType, renderer: Renderer, separate: bool) -> None:
+    # GL_MODULATE on Mesa's own fixed function: the primary colour times the texel, the
+    # separate specular colour added after it. Bilinear, so texel-boundary ties between
+    # the two pipelines' float rounding move values smoothly, not by a whole texel.
+    case = peers.CASES()[0]
+    texture = Texture(checker=(8, 4), checker_colors=((1.0, 0.85, 0.5), (0.25, 0.4, 0.9)),
+                      filter="bilinear", scale=(2.0, 1.0))
+    fixed = peers.FixedFunction(texture=texture, separate_specular=separate)
+    fixed.setup(case)
+    fixed.draw()
+    real = fixed.read().astype(int)
+    fixed.close()
+    scene = replace(case.scene("gouraud"), lighting="gl21", global_ambient=(0.0, 0.0, 0.0),
+                    separate_specular=separate)
+    scene = replace(scene, objects=tuple(replace(o, material=replace(o.material,
+                                                                     texture=texture))
+                                         for o in scene.objects))
+    ours = renderer.render(scene).color.astype(int)
+    difference = np.abs(real - ours)[..., :3].max(axis=-1)
+    assert difference.max() <= 1, f"{int((difference > 1).sum())} pixels off by more than 1"
+    untextured = renderer.render(replace(scene, objects=tuple(
+        replace(o, material=replace(o.material, texture=None)) for o in scene.objects)))
+    assert np.abs(untextured.color.astype(int) - ours).max() > 50  # the texture shows

@@ -14,11 +14,14 @@ import numpy as np
 import pytest
 
 from pyshade import meshes
+from pyshade.compare import compare_edge_tolerant, edge_pixels
 from pyshade.compat import GLLight, GLLightModel, GLMaterial, fixed_function_scene
 from pyshade.errors import SceneError
 from pyshade.reference.gl21 import gl21_vertex_color
+from pyshade.reference.image import render_reference
+from pyshade.reference.lighting import to_unorm8
 from pyshade.render import Renderer
-from pyshade.scene import Camera, load_scene, scene_from_dict
+from pyshade.scene import Camera, Texture, load_scene, scene_from_dict
 
 from .conftest import SCENES
 from .reference_check import check_against_reference
@@ -108,6 +111,30 @@ def test_compat_scene_against_reference(renderer: Renderer, separate: bool,
     check_against_reference(renderer, scene, f"gl21-{separate}-{two_sided}")
 
 
+@pytest.mark.parametrize("separate", [False, True])
+@pytest.mark.parametrize("filter_", ["nearest", "bilinear"])
+def test_textured_compat_scene_against_reference(renderer: Renderer, separate: bool,
+                                                 filter_: str) -> None:
+    # GL_MODULATE: the texel scales the primary colour (all of it, or without the specular
+    # sum with separate_specular), the twin samples as GL addresses texels.
+    texture = Texture(checker=(8, 4), checker_colors=((1.0, 0.9, 0.6), (0.3, 0.4, 0.9)),
+                      filter=filter_, wrap="mirror", scale=(1.5, 1.0))
+    scene = load_scene(SCENES / "gl21_fixed_function.toml")
+    scene = replace(scene, separate_specular=separate, objects=tuple(
+        replace(o, material=replace(o.material, texture=texture)) for o in scene.objects))
+    gpu = renderer.render(scene).color
+    reference = render_reference(scene)
+    edges = edge_pixels(reference.object_id, reference.depth, near=scene.camera.near,
+                        far=scene.camera.far)
+    covered = reference.object_id > 0
+    result = compare_edge_tolerant(gpu, to_unorm8(reference.color), edges, covered)
+    # As in pyshade's own mode (tests/test_textures.py): a texture coordinate on a sharp
+    # checker edge, float32 against float64, may weight the two squares a little
+    # differently; measured 3 pixels of 8,471 (0.035 %), bound 0.1 %.
+    assert result.interior_mismatches <= 0.001 * covered.sum(), result.summary()
+    assert result.edge_mismatch_fraction <= 0.005
+
+
 def test_eye_space_light_is_a_headlight(renderer: Renderer) -> None:
     headlight = GLLight(position=(0, 0, 1, 0), eye_space=True, specular=(0, 0, 0))
     world = headlight.to_light(0, ABOVE)
@@ -134,6 +161,10 @@ def test_gl21_mode_keeps_gl_limits() -> None:
     with pytest.raises(SceneError, match="GL_SHININESS"):
         scene_from_dict({"render": {"lighting": "gl21"},
                          "objects": [{"mesh": "cube", "material": {"shininess": 200}}]})
+    with pytest.raises(SceneError, match="GL_MODULATE textures the primary colour"):
+        scene_from_dict({"render": {"lighting": "gl21"}, "objects": [{"mesh": "cube",
+                         "material": {"texture": {"checker": [4, 4],
+                                                  "modulate_specular": True}}}]})
     with pytest.raises(SceneError, match=r"separate_specular.*gl21"):
         scene_from_dict({"render": {"separate_specular": True}, "objects": [{"mesh": "cube"}]})
     defaults = scene_from_dict({"render": {"lighting": "gl21"}, "lights": [{}, {}],

@@ -129,9 +129,10 @@ def test_texture_bad_input(tmp_path: Path, renderer: Renderer) -> None:
         scene({"checker": [2, 2], "filter": "anisotropic"})
     with pytest.raises(SceneError, match="allowed: repeat, clamp, mirror"):
         scene({"checker": [2, 2], "wrap": "border"})
-    with pytest.raises(SceneError, match="compatibility mode does not texture"):
+    with pytest.raises(SceneError, match="GL_MODULATE textures the primary colour"):
         scene_from_dict({"render": {"lighting": "gl21"}, "objects": [
-            {"mesh": "cube", "material": {"texture": "checker"}}]})
+            {"mesh": "cube", "material": {"texture": {"checker": [2, 2],
+                                                      "modulate_specular": True}}}]})
     (tmp_path / "tri.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
     no_uvs = scene_from_dict({"objects": [{"mesh": "tri.obj", "material": {
         "texture": "checker"}}]}, "t.toml", base_dir=tmp_path)

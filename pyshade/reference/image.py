@@ -160,19 +160,19 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
         # clipped corners' own weights.
         weights = np.einsum("ni,nij->nj", coverage.barycentric[drawn], clipped.weights[triangle])
         corners = world.faces[source]  # (n, 3) vertex indices
+        texel = None
+        if _textured(obj) and world.uvs is not None:
+            texture = obj.material.texture
+            assert texture is not None
+            uv = _interpolate(world.uvs, corners, weights)
+            uv_image = np.zeros((height, width, 2))
+            uv_image[drawn] = uv
+            lod = tex.level_of_detail(texture, uv_image, drawn)[drawn]
+            texel = tex.sample_texture(texture, uv, lod)[:, :3]
         if scene.lighting == "gl21":
             color[drawn, :3] = _gl21_colors(scene, obj, world, corners, weights,
-                                            coverage.front_facing[drawn])
+                                            coverage.front_facing[drawn], texel)
         else:
-            texel = None
-            if _textured(obj) and world.uvs is not None:
-                texture = obj.material.texture
-                assert texture is not None
-                uv = _interpolate(world.uvs, corners, weights)
-                uv_image = np.zeros((height, width, 2))
-                uv_image[drawn] = uv
-                lod = tex.level_of_detail(texture, uv_image, drawn)[drawn]
-                texel = tex.sample_texture(texture, uv, lod)[:, :3]
             color[drawn, :3] = _fragment_colors(scene, obj, world, corners, source, weights,
                                                 texel)
             if reflection is not None and index == scene.mirror_index():
@@ -264,8 +264,9 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
 
 def _gl21_colors(scene: Scene, obj: SceneObject, world: _World,
                  corners: npt.NDArray[np.int64], weights: Array,
-                 front_facing: npt.NDArray[np.bool_]) -> Array:
-    """GL 2.1 fixed-function Gouraud: per-vertex colours clamped, interpolated, summed."""
+                 front_facing: npt.NDArray[np.bool_], texel: Array | None = None) -> Array:
+    """GL 2.1 fixed-function Gouraud: per-vertex colours clamped, interpolated, the primary
+    one modulated by the texel (GL_MODULATE), summed with the secondary, clamped."""
     camera = scene.camera
     eye = ref.view_vector(world.positions, camera.eye, camera.view_direction(),
                           infinite_viewer=scene.viewer == "infinite")
@@ -276,8 +277,10 @@ def _gl21_colors(scene: Scene, obj: SceneObject, world: _World,
             scene.directed_lights())
         primary, secondary = gl21.gl21_vertex_color(
             primary, secondary, separate_specular=scene.separate_specular)
-        return _interpolate(primary, corners, weights) + _interpolate(secondary, corners,
-                                                                      weights)
+        modulated = _interpolate(primary, corners, weights)
+        if texel is not None:
+            modulated = modulated * texel
+        return modulated + _interpolate(secondary, corners, weights)
 
     front = side(world.normals)
     back = side(-world.normals) if scene.two_sided else front

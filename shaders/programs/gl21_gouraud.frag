@@ -1,8 +1,11 @@
 /*
 OpenGL 2.1 fixed-function lighting, fragment stage: the front or back colour by
-winding, then GL's colour sum (primary + secondary), clamped as a fixed-point
-framebuffer would.
+winding; with PYSHADE_WITH_TEXTURE the texture environment GL_MODULATE, primary times
+the texel (OpenGL 2.1, table 3.22; GL_SEPARATE_SPECULAR_COLOR keeps the specular sum out
+of it); then GL's colour sum (primary + secondary), clamped as a fixed-point framebuffer
+would.
 */
+#include "lighting/sample_texture.glsl"
 in vec3 v_front_primary;
 in vec3 v_front_secondary;
 in vec3 v_back_primary;
@@ -12,6 +15,11 @@ in vec3 v_normal;
 
 uniform float u_alpha;
 uniform int u_object_id;
+#ifdef PYSHADE_WITH_TEXTURE
+in vec2 v_uv;
+uniform sampler2D u_texture;
+uniform vec2 u_texture_scale;
+#endif
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
@@ -21,12 +29,18 @@ layout(location = 3) out vec4 out_uv;
 #endif
 
 void main() {
-    vec3 color = gl_FrontFacing ? v_front_primary + v_front_secondary
-                                : v_back_primary + v_back_secondary;
-    out_color = vec4(clamp(color, 0.0, 1.0), u_alpha);
+    vec3 primary = gl_FrontFacing ? v_front_primary : v_back_primary;
+    vec3 secondary = gl_FrontFacing ? v_front_secondary : v_back_secondary;
+    vec2 uv = vec2(0.0);
+#ifdef PYSHADE_WITH_TEXTURE
+    uv = v_uv;
+    primary *= sample_texture(u_texture, v_uv, u_texture_scale,
+                              PYSHADE_WITH_TEXTURE_MIRROR).rgb;
+#endif
+    out_color = vec4(clamp(primary + secondary, 0.0, 1.0), u_alpha);
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
     out_normal = vec4(v_normal, float(gl_PrimitiveID));
-    out_uv = vec4(0.0, 0.0, 1.0, 0.0);  // z: visibility (no shadows here)
+    out_uv = vec4(uv, 1.0, 0.0);  // z: visibility (no shadows here)
 #endif
 }

@@ -4,6 +4,7 @@ equation per vertex in world space (equal to GL's eye space up to the rigid view
 transform), colours clamped to [0, 1] per vertex as GL does before interpolation.
 With PYSHADE_SEPARATE_SPECULAR the specular sum travels as GL's secondary colour;
 with PYSHADE_WITH_TWO_SIDED a back colour is lit with -n too, chosen by winding.
+With PYSHADE_WITH_TEXTURE the texture coordinates pass through (GL_MODULATE, fragment).
 */
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
@@ -24,6 +25,10 @@ out vec3 v_back_primary;
 out vec3 v_back_secondary;
 out vec3 v_position;
 out vec3 v_normal;
+#ifdef PYSHADE_WITH_TEXTURE
+in vec2 in_uv;
+out vec2 v_uv;
+#endif
 
 void lit(vec3 n, out vec3 primary, out vec3 secondary) {
     vec3 e = view_vector(v_position, u_eye, u_view_direction);
@@ -48,5 +53,8 @@ void main() {
         v_back_primary = v_front_primary;
         v_back_secondary = v_front_secondary;
     }
+#ifdef PYSHADE_WITH_TEXTURE
+    v_uv = in_uv;
+#endif
     gl_Position = u_view_projection * world;
 }
