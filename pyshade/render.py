@@ -642,14 +642,14 @@ class Renderer:
         if clip_plane is not None:
             ctx.enable_direct(GL_CLIP_DISTANCE0)
         try:
-            self._draw_objects(scene, size, fbo, surface, uber, clip_plane, shadow_maps,
+            self._draw_objects(scene, fbo, surface, uber, clip_plane, shadow_maps,
                                mirror_image, view_projection)
         finally:
             if clip_plane is not None:  # even when a draw raised: later passes do not clip
                 ctx.disable_direct(GL_CLIP_DISTANCE0)
 
-    def _draw_objects(self, scene: Scene, size: tuple[int, int], fbo: moderngl.Framebuffer,
-                      surface: bool, uber: bool, clip_plane: npt.NDArray[np.float64] | None,
+    def _draw_objects(self, scene: Scene, fbo: moderngl.Framebuffer, surface: bool,
+                      uber: bool, clip_plane: npt.NDArray[np.float64] | None,
                       shadow_maps: list[_ShadowMap], mirror_image: moderngl.Texture | None,
                       view_projection: bytes) -> None:
         ctx = self.ctx

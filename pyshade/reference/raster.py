@@ -51,18 +51,29 @@ class ClippedTriangles:
 
 def clip_near_far(clip: Array) -> ClippedTriangles:
     """Clip (T, 3, 4) clip-space triangles against -w <= z <= w."""
-    count = clip.shape[0]
     z, w = clip[..., 2], clip[..., 3]
     inside = (z >= -w) & (z <= w)
     whole = inside.all(axis=1)
-    identity = np.broadcast_to(np.eye(3), (count, 3, 3))
+    # near: z + w >= 0; far: w - z >= 0
+    return _clipped(clip, whole, ~whole & (inside.any(axis=1) | _straddles(clip)),
+                    lambda index: [partial(_slab_distance, clip[index], sign)
+                                   for sign in (1.0, -1.0)])
+
+
+def _clipped(clip: Array, whole: npt.ArrayLike, crossing: npt.ArrayLike,
+             planes: Callable[[int], list[Callable[[Array], float]]]) -> ClippedTriangles:
+    """The ``whole`` triangles as they are and the ``crossing`` ones clipped by the distance
+    functions ``planes(index)`` gives (Sutherland-Hodgman on corners held as barycentric
+    weights), each remaining polygon fanned back into triangles."""
+    whole, crossing = np.asarray(whole, bool), np.asarray(crossing, bool)
+    identity = np.broadcast_to(np.eye(3), (clip.shape[0], 3, 3))
     kept_clip = [clip[whole]]
     kept_source = [np.flatnonzero(whole)]
     kept_weights = [identity[whole]]
-    for index in np.flatnonzero(~whole & (inside.any(axis=1) | _straddles(clip))):
+    for index in np.flatnonzero(crossing):
         polygon = [np.eye(3)[i] for i in range(3)]  # corners as weights
-        for sign in (1.0, -1.0):  # near: z + w >= 0; far: w - z >= 0
-            polygon = _clip_polygon(polygon, partial(_slab_distance, clip[index], sign))
+        for distance in planes(int(index)):
+            polygon = _clip_polygon(polygon, distance)
             if len(polygon) < 3:
                 break
         for k in range(1, len(polygon) - 1):
@@ -84,23 +95,10 @@ def _straddles(clip: Array) -> npt.NDArray[np.bool_]:
 def clip_by_distances(clip: Array, distances: Array) -> ClippedTriangles:
     """Clip (T, 3, 4) clip-space triangles where the per-corner ``distances`` (T, 3), linear
     over each triangle, turn negative: GL's user clip plane (gl_ClipDistance[0] >= 0)."""
-    count = clip.shape[0]
     inside = distances >= 0
     whole = inside.all(axis=1)
-    identity = np.broadcast_to(np.eye(3), (count, 3, 3))
-    kept_clip = [clip[whole]]
-    kept_source = [np.flatnonzero(whole)]
-    kept_weights = [identity[whole]]
-    for index in np.flatnonzero(~whole & inside.any(axis=1)):
-        polygon = _clip_polygon([np.eye(3)[i] for i in range(3)],
-                                partial(_corner_distance, distances[index]))
-        for k in range(1, len(polygon) - 1):
-            corners = np.array([polygon[0], polygon[k], polygon[k + 1]])
-            kept_clip.append((corners @ clip[index])[None])
-            kept_source.append(np.array([index]))
-            kept_weights.append(corners[None])
-    return ClippedTriangles(np.concatenate(kept_clip), np.concatenate(kept_source),
-                            np.concatenate(kept_weights))
+    return _clipped(clip, whole, ~whole & inside.any(axis=1),
+                    lambda index: [partial(_corner_distance, distances[index])])
 
 
 def then(first: ClippedTriangles, second: ClippedTriangles) -> ClippedTriangles:
