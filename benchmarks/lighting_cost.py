@@ -26,14 +26,17 @@ from pyshade.shaders import variant_sources
 BARE_FRAGMENT = """
 void main() {
     vec3 n = normalize(v_normal);
-    vec3 s = normalize(u_lights[0].direction);
-    vec3 h = normalize(s + normalize(u_view_direction));
-    float d = max(dot(n, s), 0.0);
-    float sp = d > 0.0 ? pow(max(dot(n, h), 0.0), u_material.shininess) : 0.0;
-    Light light = u_lights[0];
-    out_color = vec4(u_material.emission + u_global_ambient * u_material.ambient
-                     + light.ambient * u_material.ambient + light.diffuse * u_material.diffuse * d
-                     + light.specular * u_material.specular * sp, u_alpha);
+    vec3 color = u_material.emission + u_global_ambient * u_material.ambient;
+    for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) {
+        Light light = u_lights[j];
+        vec3 s = normalize(light.direction);
+        vec3 h = normalize(s + normalize(u_view_direction));
+        float d = max(dot(n, s), 0.0);
+        float sp = d > 0.0 ? pow(max(dot(n, h), 0.0), u_material.shininess) : 0.0;
+        color += light.ambient * u_material.ambient + light.diffuse * u_material.diffuse * d
+                 + light.specular * u_material.specular * sp;
+    }
+    out_color = vec4(color, u_alpha);
 }
 """
 CONSTANT_FRAGMENT = "void main() { out_color = vec4(u_material.diffuse, u_alpha); }\n"
@@ -60,11 +63,15 @@ void main() {
 """
 
 
-def _scene(mesh: meshes.Mesh, size: tuple[int, int], shading: str) -> Scene:
+def _scene(mesh: meshes.Mesh, size: tuple[int, int], shading: str, lights: int) -> Scene:
     camera = Camera(eye=(0.0, 0.0, 3.0), fov_y=45, near=0.5, far=10.0, size=size)
-    light = Light("directional", direction=(1.0, 1.0, 1.0), ambient=(0.1,) * 3)
+    directions = [(1.0, 1.0, 1.0), (-1.0, 0.5, 1.0), (0.0, -1.0, 1.0), (1.0, -0.5, 0.5),
+                  (-0.5, 1.0, 0.2), (0.3, 0.2, 1.0), (-1.0, -1.0, 0.5), (0.8, 0.9, -0.2)]
+    k = 1.0 / lights
+    lit = tuple(Light("directional", direction=d, ambient=(0.1 * k,) * 3, diffuse=(k,) * 3,
+                      specular=(k,) * 3) for d in directions[:lights])
     material = Material(diffuse=(0.8, 0.5, 0.3), specular=(0.5, 0.5, 0.5), shininess=32.0)
-    return Scene(camera=camera, lights=(light,), viewer="infinite",
+    return Scene(camera=camera, lights=lit, viewer="infinite",
                  objects=(SceneObject(mesh, material, shading=shading),))  # type: ignore[arg-type]
 
 
@@ -109,20 +116,25 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=30)
     args = parser.parse_args()
     renderer = Renderer("egl")
-    cases = [("Phong fragment stage", "fragment_shader", "phong",
-              meshes.sphere(1.0, (64, 64)), (1024, 1024), BARE_FRAGMENT, CONSTANT_FRAGMENT),
+    sphere = meshes.sphere(1.0, (64, 64))
+    cases = [("Phong fragment stage", "fragment_shader", "phong", sphere, (1024, 1024), 1,
+              BARE_FRAGMENT, CONSTANT_FRAGMENT),
+             ("Phong fragment stage", "fragment_shader", "phong", sphere, (256, 256), 8,
+              BARE_FRAGMENT, CONSTANT_FRAGMENT),
              ("Gouraud vertex stage", "vertex_shader", "gouraud",
-              meshes.sphere(1.0, (256, 200)), (256, 256), BARE_VERTEX, CONSTANT_VERTEX)]
-    print("| stage | scene | culling | pyshade ms | bare Blinn-Phong ms | constant ms |")
-    print("|---|---|---|---|---|---|")
-    for name, stage, shading, mesh, size, bare, constant in cases:
-        scene = _scene(mesh, size, shading)
+              meshes.sphere(1.0, (256, 200)), (256, 256), 1, BARE_VERTEX, CONSTANT_VERTEX)]
+    print("| stage | scene | lights | culling | pyshade ms | bare Blinn-Phong ms | "
+          "constant ms |")
+    print("|---|---|---|---|---|---|---|")
+    for name, stage, shading, mesh, size, lights, bare, constant in cases:
+        scene = _scene(mesh, size, shading, lights)
         for cull in (False, True):
             renderer.cull_hidden_back_faces = cull
             times = [_with_stage(renderer, scene, stage, body, args.frames)
                      for body in (None, bare, constant)]
             print(f"| {name} | sphere {mesh.triangle_count // 1000}k, {size[0]}x{size[1]} | "
-                  f"{'yes' if cull else 'no'} | " + " | ".join(f"{t:.2f}" for t in times) + " |")
+                  f"{lights} | {'yes' if cull else 'no'} | "
+                  + " | ".join(f"{t:.2f}" for t in times) + " |")
         renderer.cull_hidden_back_faces = True
 
 
