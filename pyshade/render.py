@@ -127,7 +127,9 @@ class VariantReport:
             f"specular={f.specular_model} fresnel={f.fresnel} two_sided={f.two_sided} "
             f"viewer={'infinite' if f.infinite_viewer else 'local'} "
             f"gated_specular={f.gated_specular} gl21={f.gl21} "
-            f"surface_outputs={f.surface_outputs}",
+            f"surface_outputs={f.surface_outputs} texture={f.texture} "
+            f"shadows={[light for light, _, _ in f.shadows]} reflection={f.reflection} "
+            f"mirror={f.mirror} clip_plane={f.clip_plane}",
             "  defines: " + "; ".join(self.defines),
         ]
 
@@ -310,14 +312,22 @@ class Renderer:
         had already compiled the variant.
         """
         scene = scene.prepared()
+        drawn = [(obj.name, features_for(scene, obj, surface_outputs)) for obj in scene.objects]
+        if scene.mirror_index() is not None:
+            # The mirror's pass: the other objects again, reflected and clipped at its plane.
+            mirrored, _ = scene.mirrored()
+            drawn += [(f"{obj.name} (in the mirror)",
+                       replace(features_for(mirrored, obj, False), clip_plane=True))
+                      for obj in mirrored.objects]
+        if any(light.casts_shadows for light in scene.lights):
+            drawn.append(("shadow maps", ShaderFeatures(light_types=(), shadow_pass=True)))
         reports = []
-        for obj in scene.objects:
-            features = features_for(scene, obj, surface_outputs)
+        for name, features in drawn:
             cached = features in self._programs
             self.program(features)
             sources = variant_sources(features)
             reports.append(VariantReport(
-                object_name=obj.name, features=features, defines=features.defines(),
+                object_name=name, features=features, defines=features.defines(),
                 program=features.program,
                 source_bytes={stage: len(src.text) for stage, src in sources.items()},
                 cached=cached, compile_seconds=self._compile_seconds.get(features, 0.0)))

@@ -103,3 +103,14 @@ def test_explain_reports_features_defines_size_and_cache(
     assert "PYSHADE_WITH_FRESNEL true" in text
     assert "from the in-process cache" in text  # two objects share a variant
     assert text.count("defines:") == 4
+
+
+def test_explain_lists_the_mirror_and_shadow_passes(renderer: Renderer) -> None:
+    mirror = renderer.explain(load_scene(SCENES / "mirror.toml"))
+    reflected = [r for r in mirror if r.object_name.endswith("(in the mirror)")]
+    assert len(reflected) == 3 and all(r.features.clip_plane for r in reflected)
+    assert "PYSHADE_WITH_CLIP_PLANE" in reflected[0].defines
+    assert mirror[0].features.mirror and "PYSHADE_WITH_MIRROR" in mirror[0].defines
+    lantern = renderer.explain(load_scene(SCENES / "lantern.toml"))
+    assert lantern[-1].object_name == "shadow maps" and lantern[-1].program == "shadow_depth"
+    assert lantern[0].features.shadows == ((0, 3, True),)  # light 0, PCF 3, six faces
