@@ -214,7 +214,7 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
         shadows=tuple((j, light.shadow_pcf if light.shadow_filter == "pcf" else 1,
                        light.type == "point")
                       for j, light in enumerate(lights) if light.casts_shadows)
-        if obj.shading == "phong" else (),
+        if obj.shading in ("phong", "gouraud", "flat") and scene.lighting != "gl21" else (),
         reflection=obj.shading == "phong" and obj.material.reflectivity > 0
         and not obj.material.mirror and scene.environment is not None,
         mirror=obj.shading == "phong" and obj.material.mirror and obj.material.reflectivity > 0,
@@ -545,10 +545,11 @@ class Renderer:
         casting = [light for light in scene.directed_lights() if light.casts_shadows]
         if not casting:
             return maps  # no shadow resources for a scene without a shadow-casting light
-        flat = [o.name for o in scene.objects if o.shading != "phong"]
-        if flat:
-            raise RenderError(f"shadows are looked up per fragment: {', '.join(flat)} must use "
-                              "shading = 'phong' in a scene with shadow-casting lights")
+        textured = [o.name for o in scene.objects if o.shading in ("gouraud", "flat")
+                    and o.material.texture is not None]
+        if textured:
+            raise RenderError(f"textured Gouraud and flat objects ({', '.join(textured)}) are "
+                              "not shadowed yet; use shading = 'phong' for them")
         program = self.program(ShaderFeatures(light_types=(), shadow_pass=True))
         bounds = _scene_bounds(scene)
         for k, light in enumerate(casting):
@@ -1054,6 +1055,10 @@ def _encoded(texels: npt.NDArray[np.float32], srgb: bool) -> npt.NDArray[np.floa
 
 
 def _check_uber(scene: Scene) -> None:
+    if any(light.casts_shadows for light in scene.lights) and any(
+            o.shading in ("gouraud", "flat") for o in scene.objects):
+        raise RenderError("the uber program shadows Phong surfaces only; render Gouraud or "
+                          "flat objects under shadow-casting lights specialised")
     if scene.lighting == "gl21":
         raise RenderError("the uber program holds pyshade's own lighting; a lighting = "
                           "\"gl21\" scene always uses its compatibility program")

@@ -215,6 +215,8 @@ class ShaderFeatures:
                 defines.append("PYSHADE_SEPARATE_SPECULAR")
             if self.shadows:
                 defines.append(f"PYSHADE_NUM_SHADOWS {len(self.shadows)}")
+                listed = ", ".join(str(light) for light, _, _ in self.shadows)
+                defines.append(f"PYSHADE_SHADOW_LIGHTS int[{len(self.shadows)}]({listed})")
                 for k, (light, kernel, cube) in enumerate(self.shadows):
                     defines += [f"PYSHADE_SHADOW_LIGHT_{k} {light}",
                                 f"PYSHADE_SHADOW_PCF_{k} {kernel}",

@@ -8,10 +8,12 @@ import numpy as np
 import pytest
 
 from pyshade import meshes
-from pyshade.errors import SceneError
+from pyshade.compare import compare_edge_tolerant, edge_pixels
+from pyshade.errors import RenderError, SceneError
 from pyshade.glsl_eval import run_glsl_function
 from pyshade.reference import lighting as ref
 from pyshade.reference.environment import cube_face_coordinates
+from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
 from pyshade.reference.shadows import (
     exact_visibility,
@@ -183,11 +185,49 @@ def test_bad_shadow_settings(light: dict, fragment: str) -> None:
         scene_from_dict({"lights": [light], "objects": [{"mesh": "cube"}]}, "s.toml")
 
 
-def test_shadows_need_per_fragment_shading() -> None:
-    with pytest.raises(SceneError, match="need shading"):
+@pytest.mark.parametrize("light", [None, LAMP], ids=["directional", "point"])
+@pytest.mark.parametrize("shading", ["gouraud", "flat"])
+def test_gouraud_and_flat_are_shadowed_per_fragment(renderer: Renderer, shading: str,
+                                                    light: Light | None) -> None:
+    # Lit per vertex or per face, shadowed per fragment: the shadow-casting light's
+    # diffuse and specular terms travel apart (shadowed_split) and are scaled by the
+    # fragment's visibility. Checked against the reference image given the GPU's own
+    # visibility, and the visibility against exact shadows.
+    scene = _scene(light)
+    scene = replace(scene, objects=tuple(replace(o, shading=shading) for o in scene.objects))
+    frame = renderer.render(scene, surface_outputs=True)
+    assert frame.visibility is not None and (frame.visibility < 0.5).any()
+    reference = render_reference(scene, visibility={0: frame.visibility})
+    edges = edge_pixels(reference.object_id, reference.depth, near=scene.camera.near,
+                        far=scene.camera.far,
+                        primitive_id=reference.primitive_id if shading == "flat" else None)
+    covered = reference.object_id > 0
+    result = compare_edge_tolerant(frame.color, to_unorm8(reference.color), edges, covered)
+    assert result.interior_mismatches == 0, result.summary()
+    assert result.edge_mismatch_fraction <= 0.005, result.summary()
+    count, share = _disagreement(renderer, scene)
+    assert share <= DEFAULT_BOUND, f"{count} pixels ({100 * share:.2f} %)"
+    # And the shadows show: without them, the shadowed pixels the light reaches (the vertex
+    # or face lit by it) are brighter.
+    unshadowed = render_reference(scene, visibility={0: np.ones_like(frame.visibility)})
+    brighter = unshadowed.color[..., :3].sum(axis=-1) > reference.color[..., :3].sum(axis=-1) \
+        + 0.05
+    dark = covered & (frame.visibility < 0.5)
+    assert brighter[dark].sum() > 100 and not brighter[covered & (frame.visibility == 1)].any()
+
+
+def test_shadows_and_textures_per_vertex_are_refused(renderer: Renderer) -> None:
+    with pytest.raises(SceneError, match="not shadowed yet"):
         scene_from_dict({"lights": [{"type": "directional", "direction": [0, 1, 0],
                                      "casts_shadows": True}],
-                         "objects": [{"mesh": "cube", "shading": "gouraud"}]})
+                         "objects": [{"mesh": "cube", "shading": "gouraud",
+                                      "material": {"texture": "checker"}}]})
+    with pytest.raises(RenderError, match="Phong surfaces only"):
+        renderer.render(replace(_scene(), objects=tuple(
+            replace(o, shading="gouraud") for o in _scene().objects)), uber=True)
+
+
+def test_at_most_four_shadow_casting_lights() -> None:
     with pytest.raises(SceneError, match="at most four"):
         scene_from_dict({"lights": [{"type": "directional", "direction": [0, 1, i],
                                      "casts_shadows": True} for i in range(5)],

@@ -34,8 +34,12 @@ def test_uber_program_gives_the_same_pixels(renderer: Renderer, name: str, shadi
                                              for o in scene.objects))
     try:
         special = renderer.render(scene).color.astype(int)
-    except RenderError as exc:  # shadows and mirrors need Phong: both programs refuse
+    except RenderError as exc:  # mirrors need Phong: both programs refuse
         with pytest.raises(RenderError, match=str(exc)[:40]):
+            renderer.render(scene, uber=True)
+        return
+    if shading in ("gouraud", "flat") and any(light.casts_shadows for light in scene.lights):
+        with pytest.raises(RenderError, match="Phong surfaces only"):
             renderer.render(scene, uber=True)
         return
     uber = renderer.render(scene, uber=True).color.astype(int)

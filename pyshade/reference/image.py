@@ -93,22 +93,56 @@ def _options(scene: Scene, obj: SceneObject) -> dict[str, object]:
 
 
 def _shade(scene: Scene, obj: SceneObject, P: Array, m: Array,
-           material: Material | None = None) -> Array:
+           material: Material | None = None,
+           visibility: dict[int, Array] | None = None) -> Array:
     camera = scene.camera
     v = ref.view_vector(P, camera.eye, camera.view_direction(),
                         infinite_viewer=scene.viewer == "infinite")
+    lights = scene.directed_lights()
+    seen = None if not visibility else [visibility.get(j, 1.0) for j in range(len(lights))]
     return ref.illumination(P, m, v, material or obj.material, scene.total_global_ambient(),
-                            scene.directed_lights(), **_options(scene, obj))  # type: ignore[arg-type]
+                            lights, visibility=seen, **_options(scene, obj))  # type: ignore[arg-type]
+
+
+def _shaded_sum(scene: Scene, obj: SceneObject, P: Array, m: Array,
+                visibility: dict[int, Array], corners: npt.NDArray[np.int64] | None,
+                weights: Array | None, faces: npt.NDArray[np.int64] | None) -> Array:
+    """Per-vertex (``corners``, ``weights``) or per-face (``faces``) lighting with
+    per-fragment shadows: shadowed_split's parts at P, carried to the fragments like the
+    colour they make, then base + sum_k s_k direct[k] with each fragment's visibility."""
+    camera = scene.camera
+    v = ref.view_vector(P, camera.eye, camera.view_direction(),
+                        infinite_viewer=scene.viewer == "infinite")
+    lights = scene.directed_lights()
+    shadowed = [j for j, light in enumerate(lights) if light.casts_shadows]
+    base, direct = ref.shadowed_split(P, m, v, obj.material, scene.total_global_ambient(),
+                                      lights, shadowed, **_options(scene, obj))
+
+    def carried(values: Array) -> Array:
+        if faces is not None:
+            result: Array = values[faces]
+            return result
+        assert corners is not None and weights is not None
+        return _interpolate(values, corners, weights)
+
+    colour = carried(base)
+    for j, part in zip(shadowed, direct, strict=True):
+        colour = colour + np.asarray(visibility.get(j, 1.0))[..., None] * carried(part)
+    return colour
 
 
 def render_reference(scene: Scene, size: tuple[int, int] | None = None,
                      clip_plane: npt.ArrayLike | None = None, *,
-                     cull_hidden_back_faces: bool = True) -> ReferenceFrame:
+                     cull_hidden_back_faces: bool = True,
+                     visibility: dict[int, npt.ArrayLike] | None = None) -> ReferenceFrame:
     """Render ``scene`` with the reference rasteriser and the lighting twin (float64).
 
     ``clip_plane`` (4,): keep only where dot(plane, (x, y, z, 1)) >= 0 (a mirror's pass).
     Back faces are culled where the GPU renderer culls them (pyshade.culling), unless
-    ``cull_hidden_back_faces`` is False."""
+    ``cull_hidden_back_faces`` is False. ``visibility``: per directed-light index, an
+    (H, W) image (row 0 at the top) of the share of that light reaching each pixel, such
+    as a frame's own shadow-map ``visibility``; the twin has no shadow maps of its own
+    (exact shadows are pyshade.reference.shadows')."""
     width, height = size or scene.camera.size
     scene = scene.prepared()
     reflection = None
@@ -126,6 +160,8 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
     position = np.zeros((height, width, 3))
     normal = np.zeros((height, width, 3))
 
+    # GL rows, as drawn
+    seen = {j: np.flipud(np.asarray(image, np.float64)) for j, image in (visibility or {}).items()}
     for index, obj in enumerate(scene.objects):
         world = _world(obj)
         homogeneous = np.hstack([world.positions, np.ones((len(world.positions), 1))])
@@ -174,7 +210,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
                                             coverage.front_facing[drawn], texel)
         else:
             color[drawn, :3] = _fragment_colors(scene, obj, world, corners, source, weights,
-                                                texel)
+                                                texel, {j: s[drawn] for j, s in seen.items()})
             if reflection is not None and index == scene.mirror_index():
                 P = _interpolate(world.positions, corners, weights)
                 v = ref.view_vector(P, camera.eye, camera.view_direction(),
@@ -213,10 +249,17 @@ def _interpolate(values: Array, corners: npt.NDArray[np.int64], weights: Array) 
 
 def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
                      corners: npt.NDArray[np.int64], source: npt.NDArray[np.int64],
-                     weights: Array, texel: Array | None = None) -> Array:
+                     weights: Array, texel: Array | None = None,
+                     visibility: dict[int, Array] | None = None) -> Array:
     """Colours of the drawn fragments; with a texture, ``texel`` (n, 3) modulates rho_a and
-    rho_d per fragment (Gouraud and flat carry the two sums of textured.glsl)."""
+    rho_d per fragment (Gouraud and flat carry the two sums of textured.glsl); with
+    ``visibility`` (per light, (n,)) shadows scale the shadow-casting lights per fragment."""
     material = obj.material
+    shadowed = bool(visibility) and obj.shading in ("phong", "gouraud", "flat")
+    if shadowed and obj.shading == "gouraud" and texel is None:
+        assert visibility is not None
+        return _shaded_sum(scene, obj, world.positions, world.normals, visibility, corners,
+                           weights, None)
     if obj.shading == "wireframe" and not obj.lit_edges:
         return np.broadcast_to(np.asarray(obj.wire_color, float), (len(source), 3))
     if obj.shading in ("phong", "wireframe"):
@@ -224,7 +267,7 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
         m = _interpolate(world.normals, corners, weights)
         if texel is not None:
             material = tex.textured_material(material, texel)
-        colour = _shade(scene, obj, P, m, material)
+        colour = _shade(scene, obj, P, m, material, visibility if shadowed else None)
         if obj.material.reflectivity > 0 and not obj.material.mirror \
                 and scene.environment is not None:
             camera = scene.camera
@@ -253,6 +296,10 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
     p0, p1, p2 = p[faces_used, 0], p[faces_used, 1], p[faces_used, 2]
     m = ref.face_normal(p0, p1, p2, world.winding_sign)
     centre = (p0 + p1 + p2) / 3.0
+    if shadowed and texel is None:
+        assert visibility is not None
+        return _shaded_sum(scene, obj, centre, m, visibility, None, None,
+                           inverse.reshape(-1))
     if texel is None:
         face_colors: Array = _shade(scene, obj, centre, m)[inverse.reshape(-1)]
         return face_colors

@@ -238,3 +238,30 @@ def face_normal(p0: ArrayLike, p1: ArrayLike, p2: ArrayLike, winding_sign: float
 def to_unorm8(color: ArrayLike) -> npt.NDArray[np.uint8]:
     """8-bit output: round(clamp(I, 0, 1) * 255)."""
     return np.round(np.clip(_vec(color), 0.0, 1.0) * 255.0).astype(np.uint8)
+
+
+def shadowed_split(
+    P: ArrayLike,
+    m: ArrayLike,
+    v: ArrayLike,
+    material: Material,
+    global_ambient: ArrayLike,
+    lights: Sequence[Light],
+    shadowed: Sequence[int],
+    **options: Any,
+) -> tuple[Array, list[Array]]:
+    """The equation in parts for per-vertex and per-face shading with per-fragment shadows:
+    base, all of :func:`illumination` but the diffuse and specular terms of the lights
+    ``shadowed`` (indices into ``lights``), and direct[k], those terms of light shadowed[k],
+    so that with visibilities s_k, illumination = base + sum_k s_k direct[k]. Each part is
+    illumination() with the visibilities 0 or 1. Twin of lighting/shadowed_split.glsl."""
+    visibility = [0.0 if j in shadowed else 1.0 for j in range(len(lights))]
+    base = illumination(P, m, v, material, global_ambient, lights, visibility=visibility,
+                        **options)
+    direct = []
+    for j in shadowed:
+        visibility[j] = 1.0
+        direct.append(illumination(P, m, v, material, global_ambient, lights,
+                                   visibility=visibility, **options) - base)
+        visibility[j] = 0.0
+    return base, direct

@@ -11,9 +11,8 @@ phong_shading.frag and uber.frag, not a formula: it has no twin of its own.
 
 #include "lighting/shadow_visibility.glsl"
 #include "lighting/point_shadow_visibility.glsl"
+#include "lighting/light_visibilities.glsl"
 
-float pyshade_visibility[PYSHADE_NUM_LIGHTS];
-#define PYSHADE_LIGHT_VISIBILITY(j) pyshade_visibility[j]
 uniform mat4 u_shadow_matrix[4];    // world to light clip space (a point light: to p - light)
 uniform float u_shadow_bias[4];
 uniform float u_shadow_texel[4];    // one texel of a face, in the face's texture coordinates

@@ -1,6 +1,13 @@
 /*
-Flat shading, fragment stage: writes the face's colour.
+Flat shading, fragment stage: writes the face's colour; with shadow maps adds each
+shadow-casting light's diffuse and specular terms of the face scaled by its visibility at
+this fragment.
 */
+#include "lighting/light.glsl"
+#include "lighting/material.glsl"
+#ifdef PYSHADE_NUM_SHADOWS
+#include "lighting/shadowed_sum.glsl"
+#endif
 #include "lighting/uniform_blocks.glsl"
 #include "lighting/textured.glsl"
 
@@ -11,9 +18,12 @@ flat in vec3 g_specular;
 uniform sampler2D u_texture;
 uniform vec2 u_texture_scale;
 #endif
-#ifdef PYSHADE_SURFACE_OUTPUTS
+#if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
 flat in vec3 g_normal;
 in vec3 g_position;
+#endif
+#ifdef PYSHADE_NUM_SHADOWS
+flat in vec3 g_shadowed[PYSHADE_NUM_SHADOWS];
 #endif
 
 uniform float u_alpha;
@@ -33,12 +43,19 @@ void main() {
     vec3 texel = sample_texture(u_texture, g_uv, u_texture_scale,
                                 PYSHADE_WITH_TEXTURE_MIRROR).rgb;
     out_color = vec4(u_material.emission + texel * g_color + g_specular, u_alpha);
+#elif defined(PYSHADE_NUM_SHADOWS)
+    float shown_visibility;
+    out_color = vec4(shadowed_sum(g_color, g_shadowed, g_position, shown_visibility), u_alpha);
 #else
     out_color = vec4(g_color, u_alpha);
 #endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(g_position, float(u_object_id + 1));
     out_normal = vec4(g_normal, float(gl_PrimitiveID));
+#ifdef PYSHADE_NUM_SHADOWS
+    out_uv = vec4(uv, shown_visibility, 0.0);  // z: the first shadowed light's visibility
+#else
     out_uv = vec4(uv, 1.0, 0.0);  // z: visibility (no shadows here)
+#endif
 #endif
 }

@@ -6,6 +6,9 @@ front), flipped when the model matrix mirrors (u_winding_sign = sign(det)).
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
 #include "lighting/view_vector.glsl"
+#ifdef PYSHADE_NUM_SHADOWS
+#include "lighting/shadowed_split.glsl"
+#endif
 #include "lighting/illumination.glsl"
 #include "lighting/face_normal.glsl"
 #include "lighting/uniform_blocks.glsl"
@@ -24,10 +27,15 @@ in vec2 v_uv[];
 out vec2 g_uv;
 flat out vec3 g_specular;
 #endif
-#ifdef PYSHADE_SURFACE_OUTPUTS
-// Only the surface outputs need these per fragment: every varying costs interpolation.
+#if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
+// Only surface outputs and shadow lookups need these per fragment: every varying costs
+// interpolation.
 flat out vec3 g_normal;
 out vec3 g_position;
+#endif
+#ifdef PYSHADE_NUM_SHADOWS
+// The shadow-casting lights' diffuse and specular terms of the face, scaled per fragment.
+flat out vec3 g_shadowed[PYSHADE_NUM_SHADOWS];
 #endif
 
 void main() {
@@ -39,6 +47,10 @@ void main() {
                               u_lights);
     vec3 specular = illumination(face_centre, m, v, unmodulated_part(u_material),
                                  u_global_ambient, u_lights);
+#elif defined(PYSHADE_NUM_SHADOWS)
+    vec3 color;
+    vec3 shadowed[PYSHADE_NUM_SHADOWS];
+    shadowed_split(face_centre, m, v, u_material, u_global_ambient, u_lights, color, shadowed);
 #else
     vec3 color = illumination(face_centre, m, v, u_material, u_global_ambient, u_lights);
 #endif
@@ -53,9 +65,12 @@ void main() {
         g_uv = v_uv[i];
         g_specular = specular;
 #endif
-#ifdef PYSHADE_SURFACE_OUTPUTS
+#if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
         g_normal = m;
         g_position = v_position[i];
+#endif
+#ifdef PYSHADE_NUM_SHADOWS
+        g_shadowed = shadowed;
 #endif
         EmitVertex();
     }

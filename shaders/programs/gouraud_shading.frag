@@ -1,6 +1,13 @@
 /*
-Gouraud shading, fragment stage: writes the interpolated vertex colour.
+Gouraud shading, fragment stage: writes the interpolated vertex colour; with shadow maps
+adds each shadow-casting light's interpolated diffuse and specular terms scaled by its
+visibility at this fragment.
 */
+#include "lighting/light.glsl"
+#include "lighting/material.glsl"
+#ifdef PYSHADE_NUM_SHADOWS
+#include "lighting/shadowed_sum.glsl"
+#endif
 #include "lighting/uniform_blocks.glsl"
 #include "lighting/textured.glsl"
 
@@ -11,9 +18,12 @@ in vec3 v_specular;
 uniform sampler2D u_texture;
 uniform vec2 u_texture_scale;
 #endif
-#ifdef PYSHADE_SURFACE_OUTPUTS
+#if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
 in vec3 v_position;
 in vec3 v_normal;
+#endif
+#ifdef PYSHADE_NUM_SHADOWS
+in vec3 v_shadowed[PYSHADE_NUM_SHADOWS];
 #endif
 
 uniform float u_alpha;
@@ -33,12 +43,19 @@ void main() {
     vec3 texel = sample_texture(u_texture, v_uv, u_texture_scale,
                                 PYSHADE_WITH_TEXTURE_MIRROR).rgb;
     out_color = vec4(u_material.emission + texel * v_color + v_specular, u_alpha);
+#elif defined(PYSHADE_NUM_SHADOWS)
+    float shown_visibility;
+    out_color = vec4(shadowed_sum(v_color, v_shadowed, v_position, shown_visibility), u_alpha);
 #else
     out_color = vec4(v_color, u_alpha);
 #endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
     out_normal = vec4(v_normal, float(gl_PrimitiveID));
+#ifdef PYSHADE_NUM_SHADOWS
+    out_uv = vec4(uv, shown_visibility, 0.0);  // z: the first shadowed light's visibility
+#else
     out_uv = vec4(uv, 1.0, 0.0);  // z: visibility (no shadows here)
+#endif
 #endif
 }

@@ -1,10 +1,15 @@
 /*
 Gouraud shading, vertex stage: the lighting equation once per vertex with the vertex
-normal; the fragment stage interpolates the colour (perspective-correct).
+normal; the fragment stage interpolates the colour (perspective-correct). With shadow
+maps the shadow-casting lights' diffuse and specular terms travel apart (shadowed_split),
+for the fragment stage to scale by their visibility there.
 */
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
 #include "lighting/view_vector.glsl"
+#ifdef PYSHADE_NUM_SHADOWS
+#include "lighting/shadowed_split.glsl"
+#endif
 #include "lighting/illumination.glsl"
 #include "lighting/uniform_blocks.glsl"
 #include "lighting/textured.glsl"
@@ -27,10 +32,14 @@ in vec2 in_uv;
 out vec2 v_uv;
 out vec3 v_specular;
 #endif
-#ifdef PYSHADE_SURFACE_OUTPUTS
-// Only the surface outputs need these per fragment: every varying costs interpolation.
+#if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
+// Only surface outputs and shadow lookups need these per fragment: every varying costs
+// interpolation.
 out vec3 v_position;
 out vec3 v_normal;
+#endif
+#ifdef PYSHADE_NUM_SHADOWS
+out vec3 v_shadowed[PYSHADE_NUM_SHADOWS];
 #endif
 
 void main() {
@@ -44,10 +53,13 @@ void main() {
     v_specular = illumination(world.xyz, normal, v, unmodulated_part(u_material),
                               u_global_ambient, u_lights);
     v_uv = in_uv;
+#elif defined(PYSHADE_NUM_SHADOWS)
+    shadowed_split(world.xyz, normal, v, u_material, u_global_ambient, u_lights, v_color,
+                   v_shadowed);
 #else
     v_color = illumination(world.xyz, normal, v, u_material, u_global_ambient, u_lights);
 #endif
-#ifdef PYSHADE_SURFACE_OUTPUTS
+#if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
     v_position = world.xyz;
     v_normal = normal;
 #endif
