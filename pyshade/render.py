@@ -722,6 +722,8 @@ class Renderer:
                 assert scene.environment is not None
                 self._environment(scene.environment).use(location=ENVIRONMENT_UNIT)
                 _set(program, "u_environment", ENVIRONMENT_UNIT)
+                _set(program, "u_environment_orientation", _matrix3_bytes(
+                    scene.environment.orientation))
                 _set(program, "u_reflectivity", float(obj.material.reflectivity))
             mesh = obj.mesh
             if features.texture:
@@ -781,6 +783,7 @@ class Renderer:
 
     def _environment(self, environment: Environment) -> moderngl.TextureCube:
         """The cube map of an environment (created once per environment value)."""
+        environment = environment.unoriented()  # turning the map turns the lookup only
         cube = self._cubes.get(environment)
         if cube is None:
             faces = environment.faces_texels()
@@ -982,6 +985,11 @@ def _matrix_bytes(matrix: npt.NDArray[np.float64]) -> bytes:
     return np.ascontiguousarray(matrix.T, dtype=np.float32).tobytes()
 
 
+def _matrix3_bytes(rows: tuple[tuple[float, float, float], ...]) -> bytes:
+    """A mat3 uniform of row-major ``rows`` (GL reads columns)."""
+    return np.ascontiguousarray(np.asarray(rows, np.float32).T).tobytes()
+
+
 def _set(program: moderngl.Program, name: str, value: object) -> None:
     # The GLSL compiler drops unused uniforms (u_view_direction for a local viewer, ...).
     member = program.get(name, None)
@@ -1077,12 +1085,6 @@ def _check_mirror(scene: Scene) -> None:
     if len(mirrors) > 1:
         raise RenderError(f"one planar mirror per scene, not {len(mirrors)} "
                           f"({', '.join(mirrors)}): each would need its own pass")
-    reflective = [o.name for o in scene.objects
-                  if o.material.reflectivity > 0 and not o.material.mirror]
-    if reflective:
-        raise RenderError(f"environment reflections ({', '.join(reflective)}) are not drawn "
-                          "in a scene with a planar mirror yet (the mirror would show them "
-                          "unmirrored)")
     obj = scene.objects[index]
     if obj.shading != "phong":
         raise RenderError(f"the mirror {obj.name} is mixed per fragment: it needs "

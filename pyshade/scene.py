@@ -272,6 +272,13 @@ class Environment:
     size: int = 128                        # face size for the sky and equirect resampling
     filter: Literal["nearest", "bilinear"] = "bilinear"
     srgb: bool = True
+    # World to map directions: a reflected ray r is looked up at orientation @ r (rows).
+    # TOML's rotate = [x, y, z] turns the map by those angles; a mirror's pass reflects it.
+    orientation: tuple[Vec3, Vec3, Vec3] = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+
+    def unoriented(self) -> Environment:
+        """The same map, unturned: what its cube-map texels depend on."""
+        return replace(self, orientation=Environment.orientation)
 
     def faces_texels(self) -> npt.NDArray[np.float32]:
         """(6, N, N, 4) linear texels, face order +x, -x, +y, -y, +z, -z; row = t * N."""
@@ -467,7 +474,12 @@ class Scene:
         lights = tuple(replace(light, position=point(light.position),
                                direction=direction(light.direction)) for light in self.lights)
         plane = -np.array([*n, d])
-        return replace(self, objects=objects, lights=lights, cameras=()), plane
+        environment = self.environment
+        if environment is not None:  # a reflected ray r' is the real ray reflect @ r'
+            environment = replace(environment, orientation=_matrix3(
+                np.asarray(environment.orientation) @ reflect[:3, :3]))
+        return replace(self, objects=objects, lights=lights, cameras=(),
+                       environment=environment), plane
 
 
 def mirror_plane(obj: SceneObject, eye: Vec3) -> tuple[npt.NDArray[np.float64], float]:
@@ -765,7 +777,9 @@ def _environment(base_dir: Path) -> Callable[[str, str, Any], Environment]:
             faces=faces, equirect=table.get("equirect", image, None), sky=sky,
             size=table.get("size", _power_of_two, 128),
             filter=table.get("filter", _choice(("nearest", "bilinear")), "bilinear"),
-            srgb=table.get("srgb", _boolean, True))
+            srgb=table.get("srgb", _boolean, True),
+            orientation=_matrix3(Transform(rotate=table.get(
+                "rotate", _vector(3), (0.0, 0.0, 0.0))).matrix()[:3, :3].T))
         table.finish()
         if environment.faces and environment.equirect:
             raise SceneError(source, key, "give faces or equirect, not both")
@@ -775,6 +789,11 @@ def _environment(base_dir: Path) -> Callable[[str, str, Any], Environment]:
             raise SceneError(source, key, f"{exc.key}: {exc.problem}") from None
         return environment
     return parse
+
+
+def _matrix3(m: npt.NDArray[np.float64]) -> tuple[Vec3, Vec3, Vec3]:
+    rows = [(float(r[0]), float(r[1]), float(r[2])) for r in m]
+    return (rows[0], rows[1], rows[2])
 
 
 def _power_of_two(source: str, key: str, value: Any) -> int:
@@ -1112,10 +1131,6 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
             mirror_plane(objects[mirrors[0]], scene.camera.eye)
         except ValueError as exc:
             raise SceneError(source, f"objects[{mirrors[0]}].mesh", str(exc)) from None
-        if reflective:
-            raise SceneError(source, f"objects[{reflective[0]}].material.reflectivity",
-                             "environment reflections are not drawn in a scene with a planar "
-                             "mirror yet (the mirror would show them unmirrored)")
     if reflective and scene.environment is None:
         raise SceneError(source, "render.environment", "is missing: reflective materials "
                          "need one", "\"sky\", { sky = [...] }, { faces = [6 images] }, "

@@ -14,7 +14,14 @@ from pyshade.glsl_eval import run_glsl_function
 from pyshade.reference.environment import planar_reflection, reflection_weight
 from pyshade.reference.image import render_reference
 from pyshade.render import Renderer
-from pyshade.scene import Material, Scene, SceneObject, load_scene, scene_from_dict
+from pyshade.scene import (
+    Environment,
+    Material,
+    Scene,
+    SceneObject,
+    load_scene,
+    scene_from_dict,
+)
 
 from .conftest import SCENES
 from .reference_check import check_against_reference
@@ -33,6 +40,22 @@ def _without_mirror(scene: Scene) -> Scene:
 def test_mirror_scene_matches_the_twin(renderer: Renderer) -> None:
     # Measured: every pixel within 1/255, silhouettes of the reflection included.
     check_against_reference(renderer, _scene(), "mirror")
+
+
+def test_a_mirror_shows_environment_reflections_mirrored(renderer: Renderer) -> None:
+    # A chrome sphere beside the mirror: in the mirror's pass its reflected rays are the
+    # real rays reflected, so the environment's orientation is reflected with the scene.
+    scene = _scene()
+    sphere = scene.objects[1]
+    chrome = replace(sphere, material=replace(sphere.material, reflectivity=0.7))
+    scene = replace(scene, environment=Environment(sky=((0.9, 0.2, 0.1), (0.9, 0.9, 0.9),
+                                                        (0.1, 0.3, 0.9))),
+                    objects=(scene.objects[0], chrome, *scene.objects[2:]))
+    mirrored, _ = scene.mirrored()
+    assert mirrored.environment is not None
+    np.testing.assert_allclose(np.asarray(mirrored.environment.orientation) @ [0, 1.0, 0],
+                               [0, -1.0, 0], atol=1e-12)  # up in the mirror is down
+    check_against_reference(renderer, scene, "mirror-environment")
 
 
 def test_the_mirror_shows_the_reflected_objects(renderer: Renderer) -> None:
@@ -140,8 +163,6 @@ def _mirror_dict(**material: object) -> dict:
     (lambda d: d["objects"].append(d["objects"][0]), "one planar mirror"),
     (lambda d: d["objects"][0].update(mesh="sphere"), "must be flat"),
     (lambda d: d["objects"][0].update(shading="gouraud"), "per fragment"),
-    (lambda d: (d["objects"][1].update(material={"reflectivity": 0.2}),
-                d.update(render={"environment": "sky"})), "not drawn in a scene with a planar"),
 ])
 def test_bad_mirrors(change: object, fragment: str) -> None:
     data = _mirror_dict()
@@ -161,9 +182,6 @@ def test_a_mirror_built_in_code_is_checked(renderer: Renderer) -> None:
     flat = SceneObject(meshes.plane(), material=mirror)
     with pytest.raises(RenderError, match="one planar mirror per scene"):
         renderer.render(Scene(objects=(flat, flat)))
-    shiny = SceneObject(meshes.sphere(), material=Material(reflectivity=0.3))
-    with pytest.raises(RenderError, match="not drawn in a scene with a planar mirror"):
-        renderer.render(Scene(objects=(flat, shiny)))
 
 
 def test_mirror_with_msaa_keeps_the_interior(renderer: Renderer) -> None:

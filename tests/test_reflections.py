@@ -58,6 +58,23 @@ def test_nearest_reflections_match_the_twin(renderer: Renderer, fresnel: bool) -
     assert (unreflected.max(-1) > 0.05).mean() > 0.5
 
 
+def test_a_rotated_environment_turns_the_lookup(renderer: Renderer) -> None:
+    # The sky varies with height only: turned 90 degrees about z, its zenith lies along +x.
+    scene = _scene({"filter": "nearest", "size": 64, "rotate": [0, 0, 90]})
+    assert scene.environment is not None
+    np.testing.assert_allclose(np.asarray(scene.environment.orientation) @ [1.0, 0.0, 0.0],
+                               [0.0, -1.0, 0.0], atol=1e-12)  # world +x: the map's down
+    frame = renderer.render(scene, surface_outputs=True, dtype="float32")
+    assert frame.object_id is not None
+    covered = frame.object_id > 0
+    error = np.abs(frame.color.astype(np.float64) - twin_image(scene, frame))[covered].max(-1)
+    assert (error > 1e-4).mean() <= 0.005, (error > 1e-4).mean()
+    upright = renderer.render(_scene({"filter": "nearest", "size": 64}), dtype="float32")
+    assert (np.abs(upright.color - frame.color)[covered].max(-1) > 0.05).mean() > 0.3
+    assert len(renderer._cubes) >= 1 and all(  # one cube map serves every orientation
+        key.orientation == type(key).orientation for key in renderer._cubes)
+
+
 def test_bilinear_reflections_match_the_twin(renderer: Renderer) -> None:
     scene = _scene("sky")
     frame = renderer.render(scene, surface_outputs=True)

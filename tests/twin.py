@@ -52,6 +52,7 @@ def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
             color = environment_reflection(color, scene.environment.faces_texels(),
                                            scene.environment.filter, v, m,
                                            obj.material.reflectivity,
+                                           scene.environment.orientation,
                                            obj.material.reflect_fresnel, scene.two_sided)
         image[covered, :3] = color
         image[covered, 3] = 1.0

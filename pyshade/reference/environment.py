@@ -153,11 +153,14 @@ def reflection_weight(v: npt.ArrayLike, m: npt.ArrayLike, reflectivity: float,
 
 def environment_reflection(color: npt.ArrayLike, faces: npt.ArrayLike, filter_: str,
                            v: npt.ArrayLike, m: npt.ArrayLike, reflectivity: float,
-                           fresnel: bool, two_sided: bool = False) -> Array:
-    """mix(color, environment(mirror(v, m)), w), w = reflection_weight(v, m, reflectivity)."""
+                           orientation: npt.ArrayLike, fresnel: bool,
+                           two_sided: bool = False) -> Array:
+    """mix(color, environment(orientation r), w) with r = mirror(v, m) and
+    w = reflection_weight(v, m, reflectivity); ``orientation`` (3, 3) turns world
+    directions into the map's."""
     r = mirror(v, m)  # = reflect(-v, m): the view ray bounced off the surface
     weight = reflection_weight(v, m, reflectivity, fresnel, two_sided)
-    env = cube_lookup(faces, r, filter_)[:, :3]
+    env = cube_lookup(faces, r @ np.asarray(orientation, np.float64).T, filter_)[:, :3]
     colour = np.asarray(color, np.float64)
     mixed: Array = colour * (1 - weight[:, None]) + env * weight[:, None]
     return mixed

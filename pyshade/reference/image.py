@@ -276,6 +276,7 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
             colour = environment_reflection(colour, scene.environment.faces_texels(),
                                             scene.environment.filter, v, m,
                                             obj.material.reflectivity,
+                                            scene.environment.orientation,
                                             obj.material.reflect_fresnel, scene.two_sided)
         return colour
     if obj.shading == "gouraud":

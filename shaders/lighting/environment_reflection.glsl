@@ -1,7 +1,9 @@
 /*
-environment_reflection: mix(color, environment(r), w) with r = mirror(v, m), the view ray
-bounced off the surface (GLSL's reflect(-v, m)), and w = reflection_weight(v, m,
-reflectivity): the reflectivity, or Schlick's Fresnel with it as F0.
+environment_reflection: mix(color, environment(orientation r), w) with r = mirror(v, m),
+the view ray bounced off the surface (GLSL's reflect(-v, m)), turned into the map's frame
+by orientation (identity unless the map is rotated, or reflected for a mirror's pass), and
+w = reflection_weight(v, m, reflectivity): the reflectivity, or Schlick's Fresnel with it
+as F0.
 Twin: pyshade.reference.environment.environment_reflection.
 */
 #ifndef PYSHADE_ENVIRONMENT_REFLECTION
@@ -11,9 +13,10 @@ Twin: pyshade.reference.environment.environment_reflection.
 #include "lighting/reflection_weight.glsl"
 
 vec3 environment_reflection(vec3 color, samplerCube environment, vec3 v, vec3 m,
-                            float reflectivity) {
+                            float reflectivity, mat3 orientation) {
     vec3 r = mirror(v, m);
-    return mix(color, texture(environment, r).rgb, reflection_weight(v, m, reflectivity));
+    return mix(color, texture(environment, orientation * r).rgb,
+               reflection_weight(v, m, reflectivity));
 }
 
 #endif

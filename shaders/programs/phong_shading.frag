@@ -17,6 +17,7 @@ normal before re-normalisation.
 #ifdef PYSHADE_WITH_ENVIRONMENT
 #include "lighting/environment_reflection.glsl"
 uniform samplerCube u_environment;
+uniform mat3 u_environment_orientation;  // world to map directions
 uniform float u_reflectivity;
 #endif
 #ifdef PYSHADE_WITH_MIRROR
@@ -78,7 +79,8 @@ void main() {
 #endif
     vec3 color = illumination(v_position, v_normal, v, material, u_global_ambient, u_lights);
 #ifdef PYSHADE_WITH_ENVIRONMENT
-    color = environment_reflection(color, u_environment, v, v_normal, u_reflectivity);
+    color = environment_reflection(color, u_environment, v, v_normal, u_reflectivity,
+                                   u_environment_orientation);
 #endif
 #ifdef PYSHADE_WITH_MIRROR
     vec3 reflected = texelFetch(u_mirror_image, ivec2(gl_FragCoord.xy), 0).rgb;

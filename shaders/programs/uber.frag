@@ -32,6 +32,7 @@ uniform bool u_shadow_cube[4];  // whether map k holds a point light's six faces
 uniform int u_shadow_pcf[4];    // its kernel
 uniform bool u_with_environment;
 uniform samplerCube u_environment;
+uniform mat3 u_environment_orientation;  // world to map directions
 uniform bool u_with_mirror;
 uniform sampler2D u_mirror_image;  // a mirror's reflection pass, one texel per pixel
 uniform float u_reflectivity;
@@ -85,7 +86,8 @@ void main() {
         }
         color = illumination(g_position, g_normal, v, material, u_global_ambient, u_lights);
         if (u_with_environment) {
-            color = environment_reflection(color, u_environment, v, g_normal, u_reflectivity);
+            color = environment_reflection(color, u_environment, v, g_normal, u_reflectivity,
+                                           u_environment_orientation);
         }
         if (u_with_mirror) {
             vec3 reflected = texelFetch(u_mirror_image, ivec2(gl_FragCoord.xy), 0).rgb;
