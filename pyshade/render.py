@@ -545,11 +545,6 @@ class Renderer:
         casting = [light for light in scene.directed_lights() if light.casts_shadows]
         if not casting:
             return maps  # no shadow resources for a scene without a shadow-casting light
-        textured = [o.name for o in scene.objects if o.shading in ("gouraud", "flat")
-                    and o.material.texture is not None]
-        if textured:
-            raise RenderError(f"textured Gouraud and flat objects ({', '.join(textured)}) are "
-                              "not shadowed yet; use shading = 'phong' for them")
         program = self.program(ShaderFeatures(light_types=(), shadow_pass=True))
         bounds = _scene_bounds(scene)
         for k, light in enumerate(casting):

@@ -1140,12 +1140,6 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
         if len(casting) > MAX_SHADOW_LIGHTS:
             raise SceneError(source, f"lights[{casting[MAX_SHADOW_LIGHTS]}].casts_shadows",
                              "at most four lights cast shadows in one scene")
-        for i, obj in enumerate(objects):
-            if obj.shading in ("gouraud", "flat") and obj.material.texture is not None:
-                raise SceneError(source, f"objects[{i}].material.texture", "a textured "
-                                 f"{obj.shading} object is not shadowed yet; use shading = "
-                                 "\"phong\" (or no texture) in a scene with shadow-casting "
-                                 "lights")
     if gl21:
         _check_gl21(scene)
     elif scene.separate_specular:

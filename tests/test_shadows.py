@@ -21,7 +21,15 @@ from pyshade.reference.shadows import (
     shadowing_disagreement,
 )
 from pyshade.render import Renderer, point_light_faces
-from pyshade.scene import Light, Scene, SceneObject, Transform, load_scene, scene_from_dict
+from pyshade.scene import (
+    Light,
+    Scene,
+    SceneObject,
+    Texture,
+    Transform,
+    load_scene,
+    scene_from_dict,
+)
 
 from .conftest import SCENES
 from .twin import twin_image
@@ -185,16 +193,24 @@ def test_bad_shadow_settings(light: dict, fragment: str) -> None:
         scene_from_dict({"lights": [light], "objects": [{"mesh": "cube"}]}, "s.toml")
 
 
-@pytest.mark.parametrize("light", [None, LAMP], ids=["directional", "point"])
-@pytest.mark.parametrize("shading", ["gouraud", "flat"])
+CHECKER = Texture(checker=(8, 4), checker_colors=((1.0, 0.9, 0.7), (0.4, 0.5, 0.9)))
+
+
+@pytest.mark.parametrize(("shading", "light", "texture"), [
+    ("gouraud", None, None), ("flat", None, None), ("gouraud", LAMP, None),
+    ("flat", LAMP, None), ("gouraud", None, CHECKER), ("flat", None, CHECKER),
+], ids=["gouraud", "flat", "gouraud-point", "flat-point", "gouraud-textured", "flat-textured"])
 def test_gouraud_and_flat_are_shadowed_per_fragment(renderer: Renderer, shading: str,
-                                                    light: Light | None) -> None:
+                                                    light: Light | None,
+                                                    texture: Texture | None) -> None:
     # Lit per vertex or per face, shadowed per fragment: the shadow-casting light's
-    # diffuse and specular terms travel apart (shadowed_split) and are scaled by the
-    # fragment's visibility. Checked against the reference image given the GPU's own
-    # visibility, and the visibility against exact shadows.
+    # diffuse and specular terms travel apart (shadowed_split; textured: for both of the
+    # texture's sums) and are scaled by the fragment's visibility. Checked against the
+    # reference image given the GPU's own visibility, and the visibility against exact
+    # shadows.
     scene = _scene(light)
-    scene = replace(scene, objects=tuple(replace(o, shading=shading) for o in scene.objects))
+    scene = replace(scene, objects=tuple(replace(o, shading=shading, material=replace(
+        o.material, texture=texture)) for o in scene.objects))
     frame = renderer.render(scene, surface_outputs=True)
     assert frame.visibility is not None and (frame.visibility < 0.5).any()
     reference = render_reference(scene, visibility={0: frame.visibility})
@@ -203,7 +219,10 @@ def test_gouraud_and_flat_are_shadowed_per_fragment(renderer: Renderer, shading:
                         primitive_id=reference.primitive_id if shading == "flat" else None)
     covered = reference.object_id > 0
     result = compare_edge_tolerant(frame.color, to_unorm8(reference.color), edges, covered)
-    assert result.interior_mismatches == 0, result.summary()
+    # A texture coordinate on a sharp checker edge may weight the squares a little
+    # differently, float32 against float64 (tests/test_textures.py: bound 0.1 %).
+    allowed = 0 if texture is None else 0.001 * covered.sum()
+    assert result.interior_mismatches <= allowed, result.summary()
     assert result.edge_mismatch_fraction <= 0.005, result.summary()
     count, share = _disagreement(renderer, scene)
     assert share <= DEFAULT_BOUND, f"{count} pixels ({100 * share:.2f} %)"
@@ -216,12 +235,7 @@ def test_gouraud_and_flat_are_shadowed_per_fragment(renderer: Renderer, shading:
     assert brighter[dark].sum() > 100 and not brighter[covered & (frame.visibility == 1)].any()
 
 
-def test_shadows_and_textures_per_vertex_are_refused(renderer: Renderer) -> None:
-    with pytest.raises(SceneError, match="not shadowed yet"):
-        scene_from_dict({"lights": [{"type": "directional", "direction": [0, 1, 0],
-                                     "casts_shadows": True}],
-                         "objects": [{"mesh": "cube", "shading": "gouraud",
-                                      "material": {"texture": "checker"}}]})
+def test_the_uber_program_refuses_per_vertex_shadows(renderer: Renderer) -> None:
     with pytest.raises(RenderError, match="Phong surfaces only"):
         renderer.render(replace(_scene(), objects=tuple(
             replace(o, shading="gouraud") for o in _scene().objects)), uber=True)

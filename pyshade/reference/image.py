@@ -106,7 +106,8 @@ def _shade(scene: Scene, obj: SceneObject, P: Array, m: Array,
 
 def _shaded_sum(scene: Scene, obj: SceneObject, P: Array, m: Array,
                 visibility: dict[int, Array], corners: npt.NDArray[np.int64] | None,
-                weights: Array | None, faces: npt.NDArray[np.int64] | None) -> Array:
+                weights: Array | None, faces: npt.NDArray[np.int64] | None,
+                material: Material | None = None) -> Array:
     """Per-vertex (``corners``, ``weights``) or per-face (``faces``) lighting with
     per-fragment shadows: shadowed_split's parts at P, carried to the fragments like the
     colour they make, then base + sum_k s_k direct[k] with each fragment's visibility."""
@@ -115,8 +116,9 @@ def _shaded_sum(scene: Scene, obj: SceneObject, P: Array, m: Array,
                         infinite_viewer=scene.viewer == "infinite")
     lights = scene.directed_lights()
     shadowed = [j for j, light in enumerate(lights) if light.casts_shadows]
-    base, direct = ref.shadowed_split(P, m, v, obj.material, scene.total_global_ambient(),
-                                      lights, shadowed, **_options(scene, obj))
+    base, direct = ref.shadowed_split(P, m, v, material or obj.material,
+                                      scene.total_global_ambient(), lights, shadowed,
+                                      **_options(scene, obj))
 
     def carried(values: Array) -> Array:
         if faces is not None:
@@ -125,10 +127,10 @@ def _shaded_sum(scene: Scene, obj: SceneObject, P: Array, m: Array,
         assert corners is not None and weights is not None
         return _interpolate(values, corners, weights)
 
-    colour = carried(base)
-    for j, part in zip(shadowed, direct, strict=True):
-        colour = colour + np.asarray(visibility.get(j, 1.0))[..., None] * carried(part)
-    return colour
+    n = len(carried(base))
+    seen = [np.broadcast_to(np.asarray(visibility.get(j, 1.0), np.float64), (n,))
+            for j in shadowed]
+    return ref.shadowed_sum(carried(base), [carried(part) for part in direct], seen)
 
 
 def render_reference(scene: Scene, size: tuple[int, int] | None = None,
@@ -256,10 +258,17 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
     ``visibility`` (per light, (n,)) shadows scale the shadow-casting lights per fragment."""
     material = obj.material
     shadowed = bool(visibility) and obj.shading in ("phong", "gouraud", "flat")
-    if shadowed and obj.shading == "gouraud" and texel is None:
+    if shadowed and obj.shading == "gouraud":
         assert visibility is not None
-        return _shaded_sum(scene, obj, world.positions, world.normals, visibility, corners,
-                           weights, None)
+        if texel is None:
+            return _shaded_sum(scene, obj, world.positions, world.normals, visibility,
+                               corners, weights, None)
+        modulated = _shaded_sum(scene, obj, world.positions, world.normals, visibility,
+                                corners, weights, None, tex.modulated_part(material))
+        specular = _shaded_sum(scene, obj, world.positions, world.normals, visibility,
+                               corners, weights, None, tex.unmodulated_part(material))
+        textured: Array = np.asarray(material.emission) + texel * modulated + specular
+        return textured
     if obj.shading == "wireframe" and not obj.lit_edges:
         return np.broadcast_to(np.asarray(obj.wire_color, float), (len(source), 3))
     if obj.shading in ("phong", "wireframe"):
@@ -297,10 +306,17 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
     p0, p1, p2 = p[faces_used, 0], p[faces_used, 1], p[faces_used, 2]
     m = ref.face_normal(p0, p1, p2, world.winding_sign)
     centre = (p0 + p1 + p2) / 3.0
-    if shadowed and texel is None:
+    if shadowed:
         assert visibility is not None
-        return _shaded_sum(scene, obj, centre, m, visibility, None, None,
-                           inverse.reshape(-1))
+        if texel is None:
+            return _shaded_sum(scene, obj, centre, m, visibility, None, None,
+                               inverse.reshape(-1))
+        modulated = _shaded_sum(scene, obj, centre, m, visibility, None, None,
+                                inverse.reshape(-1), tex.modulated_part(material))
+        specular = _shaded_sum(scene, obj, centre, m, visibility, None, None,
+                               inverse.reshape(-1), tex.unmodulated_part(material))
+        faced: Array = np.asarray(material.emission) + texel * modulated + specular
+        return faced
     if texel is None:
         face_colors: Array = _shade(scene, obj, centre, m)[inverse.reshape(-1)]
         return face_colors

@@ -265,3 +265,13 @@ def shadowed_split(
                                    visibility=visibility, **options) - base)
         visibility[j] = 0.0
     return base, direct
+
+
+def shadowed_sum(base: ArrayLike, direct: Sequence[ArrayLike],
+                 s: Sequence[ArrayLike]) -> Array:
+    """base + sum_k s[k] direct[k]: :func:`shadowed_split`'s parts with each shadow map's
+    visibility s[k] (per point). Twin of lighting/shadowed_sum.glsl."""
+    color = np.array(base, dtype=np.float64)
+    for part, seen in zip(direct, s, strict=True):
+        color = color + np.asarray(seen, np.float64)[..., None] * np.asarray(part, np.float64)
+    return color

@@ -24,6 +24,9 @@ in vec3 g_position;
 #endif
 #ifdef PYSHADE_NUM_SHADOWS
 flat in vec3 g_shadowed[PYSHADE_NUM_SHADOWS];
+#ifdef PYSHADE_WITH_TEXTURE
+flat in vec3 g_shadowed_specular[PYSHADE_NUM_SHADOWS];
+#endif
 #endif
 
 uniform float u_alpha;
@@ -38,24 +41,28 @@ layout(location = 3) out vec4 out_uv;
 
 void main() {
     vec2 uv = vec2(0.0);
+    vec3 color = g_color;
+    float shown_visibility = 1.0;
+#ifdef PYSHADE_NUM_SHADOWS
+    vec4 visibility = map_visibilities(g_position);
+    shown_visibility = visibility[0];
+    color = shadowed_sum(g_color, g_shadowed, visibility);
+#endif
 #ifdef PYSHADE_WITH_TEXTURE
     uv = g_uv;
     vec3 texel = sample_texture(u_texture, g_uv, u_texture_scale,
                                 PYSHADE_WITH_TEXTURE_MIRROR).rgb;
-    out_color = vec4(u_material.emission + texel * g_color + g_specular, u_alpha);
-#elif defined(PYSHADE_NUM_SHADOWS)
-    float shown_visibility;
-    out_color = vec4(shadowed_sum(g_color, g_shadowed, g_position, shown_visibility), u_alpha);
+    vec3 specular = g_specular;
+#ifdef PYSHADE_NUM_SHADOWS
+    specular = shadowed_sum(g_specular, g_shadowed_specular, visibility);
+#endif
+    out_color = vec4(u_material.emission + texel * color + specular, u_alpha);
 #else
-    out_color = vec4(g_color, u_alpha);
+    out_color = vec4(color, u_alpha);
 #endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(g_position, float(u_object_id + 1));
     out_normal = vec4(g_normal, float(gl_PrimitiveID));
-#ifdef PYSHADE_NUM_SHADOWS
     out_uv = vec4(uv, shown_visibility, 0.0);  // z: the first shadowed light's visibility
-#else
-    out_uv = vec4(uv, 1.0, 0.0);  // z: visibility (no shadows here)
-#endif
 #endif
 }

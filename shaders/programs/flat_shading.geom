@@ -36,13 +36,25 @@ out vec3 g_position;
 #ifdef PYSHADE_NUM_SHADOWS
 // The shadow-casting lights' diffuse and specular terms of the face, scaled per fragment.
 flat out vec3 g_shadowed[PYSHADE_NUM_SHADOWS];
+#ifdef PYSHADE_WITH_TEXTURE
+flat out vec3 g_shadowed_specular[PYSHADE_NUM_SHADOWS];
+#endif
 #endif
 
 void main() {
     vec3 m = face_normal(v_position[0], v_position[1], v_position[2], u_winding_sign);
     vec3 face_centre = (v_position[0] + v_position[1] + v_position[2]) / 3.0;
     vec3 v = view_vector(face_centre, u_eye, u_view_direction);
-#ifdef PYSHADE_WITH_TEXTURE
+#if defined(PYSHADE_WITH_TEXTURE) && defined(PYSHADE_NUM_SHADOWS)
+    vec3 color;
+    vec3 specular;
+    vec3 shadowed[PYSHADE_NUM_SHADOWS];
+    vec3 shadowed_specular[PYSHADE_NUM_SHADOWS];
+    shadowed_split(face_centre, m, v, modulated_part(u_material), u_global_ambient, u_lights,
+                   color, shadowed);
+    shadowed_split(face_centre, m, v, unmodulated_part(u_material), u_global_ambient,
+                   u_lights, specular, shadowed_specular);
+#elif defined(PYSHADE_WITH_TEXTURE)
     vec3 color = illumination(face_centre, m, v, modulated_part(u_material), u_global_ambient,
                               u_lights);
     vec3 specular = illumination(face_centre, m, v, unmodulated_part(u_material),
@@ -71,6 +83,9 @@ void main() {
 #endif
 #ifdef PYSHADE_NUM_SHADOWS
         g_shadowed = shadowed;
+#ifdef PYSHADE_WITH_TEXTURE
+        g_shadowed_specular = shadowed_specular;
+#endif
 #endif
         EmitVertex();
     }

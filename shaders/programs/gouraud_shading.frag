@@ -24,6 +24,9 @@ in vec3 v_normal;
 #endif
 #ifdef PYSHADE_NUM_SHADOWS
 in vec3 v_shadowed[PYSHADE_NUM_SHADOWS];
+#ifdef PYSHADE_WITH_TEXTURE
+in vec3 v_shadowed_specular[PYSHADE_NUM_SHADOWS];
+#endif
 #endif
 
 uniform float u_alpha;
@@ -38,24 +41,28 @@ layout(location = 3) out vec4 out_uv;
 
 void main() {
     vec2 uv = vec2(0.0);
+    vec3 color = v_color;
+    float shown_visibility = 1.0;
+#ifdef PYSHADE_NUM_SHADOWS
+    vec4 visibility = map_visibilities(v_position);
+    shown_visibility = visibility[0];
+    color = shadowed_sum(v_color, v_shadowed, visibility);
+#endif
 #ifdef PYSHADE_WITH_TEXTURE
     uv = v_uv;
     vec3 texel = sample_texture(u_texture, v_uv, u_texture_scale,
                                 PYSHADE_WITH_TEXTURE_MIRROR).rgb;
-    out_color = vec4(u_material.emission + texel * v_color + v_specular, u_alpha);
-#elif defined(PYSHADE_NUM_SHADOWS)
-    float shown_visibility;
-    out_color = vec4(shadowed_sum(v_color, v_shadowed, v_position, shown_visibility), u_alpha);
+    vec3 specular = v_specular;
+#ifdef PYSHADE_NUM_SHADOWS
+    specular = shadowed_sum(v_specular, v_shadowed_specular, visibility);
+#endif
+    out_color = vec4(u_material.emission + texel * color + specular, u_alpha);
 #else
-    out_color = vec4(v_color, u_alpha);
+    out_color = vec4(color, u_alpha);
 #endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
     out_normal = vec4(v_normal, float(gl_PrimitiveID));
-#ifdef PYSHADE_NUM_SHADOWS
     out_uv = vec4(uv, shown_visibility, 0.0);  // z: the first shadowed light's visibility
-#else
-    out_uv = vec4(uv, 1.0, 0.0);  // z: visibility (no shadows here)
-#endif
 #endif
 }

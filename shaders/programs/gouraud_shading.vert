@@ -40,13 +40,23 @@ out vec3 v_normal;
 #endif
 #ifdef PYSHADE_NUM_SHADOWS
 out vec3 v_shadowed[PYSHADE_NUM_SHADOWS];
+#ifdef PYSHADE_WITH_TEXTURE
+out vec3 v_shadowed_specular[PYSHADE_NUM_SHADOWS];
+#endif
 #endif
 
 void main() {
     vec4 world = u_model * vec4(in_position, 1.0);
     vec3 normal = u_normal_matrix * in_normal;
     vec3 v = view_vector(world.xyz, u_eye, u_view_direction);
-#ifdef PYSHADE_WITH_TEXTURE
+#if defined(PYSHADE_WITH_TEXTURE) && defined(PYSHADE_NUM_SHADOWS)
+    // Two sums for the texel, each split for the shadows.
+    shadowed_split(world.xyz, normal, v, modulated_part(u_material), u_global_ambient,
+                   u_lights, v_color, v_shadowed);
+    shadowed_split(world.xyz, normal, v, unmodulated_part(u_material), u_global_ambient,
+                   u_lights, v_specular, v_shadowed_specular);
+    v_uv = in_uv;
+#elif defined(PYSHADE_WITH_TEXTURE)
     // Two sums, so the texel can modulate ambient and diffuse per fragment.
     v_color = illumination(world.xyz, normal, v, modulated_part(u_material), u_global_ambient,
                            u_lights);
