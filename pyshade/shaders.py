@@ -217,9 +217,8 @@ class ShaderFeatures:
                 defines.append(f"PYSHADE_NUM_SHADOWS {len(self.shadows)}")
                 listed = ", ".join(str(light) for light, _, _ in self.shadows)
                 defines.append(f"PYSHADE_SHADOW_LIGHTS int[{len(self.shadows)}]({listed})")
-                for k, (light, kernel, cube) in enumerate(self.shadows):
-                    defines += [f"PYSHADE_SHADOW_LIGHT_{k} {light}",
-                                f"PYSHADE_SHADOW_PCF_{k} {kernel}",
+                for k, (_, kernel, cube) in enumerate(self.shadows):
+                    defines += [f"PYSHADE_SHADOW_PCF_{k} {kernel}",
                                 f"PYSHADE_SHADOW_CUBE_{k} {_glsl_bool(cube)}"]
             if self.reflection or self.mirror:
                 defines += ["PYSHADE_WITH_ENVIRONMENT" if self.reflection

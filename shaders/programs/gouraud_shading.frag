@@ -6,6 +6,7 @@ visibility at this fragment.
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
+#include "lighting/map_visibilities.glsl"
 #include "lighting/shadowed_sum.glsl"
 #endif
 #include "lighting/uniform_blocks.glsl"

@@ -9,9 +9,9 @@ normal before re-normalisation.
 #include "lighting/material.glsl"
 #include "lighting/view_vector.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
-// PYSHADE_SHADOW_LIGHT_k is shadow map k's light, PYSHADE_SHADOW_CUBE_k whether it holds
+// PYSHADE_SHADOW_LIGHTS[k] is shadow map k's light, PYSHADE_SHADOW_CUBE_k whether it holds
 // a point light's six faces, PYSHADE_SHADOW_PCF_k its kernel (constants per variant).
-#include "lighting/shadow_lookup.glsl"
+#include "lighting/map_visibilities.glsl"
 #endif
 #include "lighting/illumination.glsl"
 #ifdef PYSHADE_WITH_ENVIRONMENT
@@ -51,21 +51,11 @@ void main() {
     float shown_visibility = 1.0;
 #ifdef PYSHADE_NUM_SHADOWS
     for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) pyshade_visibility[j] = 1.0;
-    pyshade_visibility[PYSHADE_SHADOW_LIGHT_0] = light_visibility(u_shadow_map_0, 0,
-        PYSHADE_SHADOW_CUBE_0, PYSHADE_SHADOW_PCF_0, v_position);
-#if PYSHADE_NUM_SHADOWS > 1
-    pyshade_visibility[PYSHADE_SHADOW_LIGHT_1] = light_visibility(u_shadow_map_1, 1,
-        PYSHADE_SHADOW_CUBE_1, PYSHADE_SHADOW_PCF_1, v_position);
-#endif
-#if PYSHADE_NUM_SHADOWS > 2
-    pyshade_visibility[PYSHADE_SHADOW_LIGHT_2] = light_visibility(u_shadow_map_2, 2,
-        PYSHADE_SHADOW_CUBE_2, PYSHADE_SHADOW_PCF_2, v_position);
-#endif
-#if PYSHADE_NUM_SHADOWS > 3
-    pyshade_visibility[PYSHADE_SHADOW_LIGHT_3] = light_visibility(u_shadow_map_3, 3,
-        PYSHADE_SHADOW_CUBE_3, PYSHADE_SHADOW_PCF_3, v_position);
-#endif
-    shown_visibility = pyshade_visibility[PYSHADE_SHADOW_LIGHT_0];
+    vec4 visibility = map_visibilities(v_position);
+    for (int k = 0; k < PYSHADE_NUM_SHADOWS; ++k) {
+        pyshade_visibility[PYSHADE_SHADOW_LIGHTS[k]] = visibility[k];
+    }
+    shown_visibility = visibility[0];
 #endif
     Material material = u_material;
     vec2 uv = vec2(0.0);

@@ -1,0 +1,27 @@
+/*
+map_visibilities: the visibility of each shadow map at world point p (light_visibility),
+1 past the maps in use. Specialised variants only: PYSHADE_SHADOW_CUBE_k (a point light's
+six faces) and PYSHADE_SHADOW_PCF_k (the kernel) are constants there; the uber program
+reads them from uniforms instead. Measured against exact shadows, not a line twin.
+*/
+#ifndef PYSHADE_MAP_VISIBILITIES
+#define PYSHADE_MAP_VISIBILITIES
+
+#include "lighting/shadow_lookup.glsl"
+
+vec4 map_visibilities(vec3 p) {
+    vec4 s = vec4(1.0);
+    s[0] = light_visibility(u_shadow_map_0, 0, PYSHADE_SHADOW_CUBE_0, PYSHADE_SHADOW_PCF_0, p);
+#if PYSHADE_NUM_SHADOWS > 1
+    s[1] = light_visibility(u_shadow_map_1, 1, PYSHADE_SHADOW_CUBE_1, PYSHADE_SHADOW_PCF_1, p);
+#endif
+#if PYSHADE_NUM_SHADOWS > 2
+    s[2] = light_visibility(u_shadow_map_2, 2, PYSHADE_SHADOW_CUBE_2, PYSHADE_SHADOW_PCF_2, p);
+#endif
+#if PYSHADE_NUM_SHADOWS > 3
+    s[3] = light_visibility(u_shadow_map_3, 3, PYSHADE_SHADOW_CUBE_3, PYSHADE_SHADOW_PCF_3, p);
+#endif
+    return s;
+}
+
+#endif
