@@ -25,7 +25,7 @@ import numpy as np
 import numpy.typing as npt
 from PIL import Image
 
-from .blocks import BINDINGS, pack_frame, pack_lights, pack_material
+from .blocks import BINDINGS, MATERIAL_DTYPE, pack_frame, pack_lights, pack_material
 from .context import get_context, resolve_backend
 from .culling import back_faces_hidden
 from .errors import RenderError
@@ -101,6 +101,7 @@ FIRST_SHADOW_UNIT = 1
 ENVIRONMENT_UNIT = FIRST_SHADOW_UNIT + MAX_SHADOW_LIGHTS
 MIRROR_UNIT = ENVIRONMENT_UNIT + 1  # the planar mirror's reflection pass
 GL_CLIP_DISTANCE0 = 0x3000  # moderngl names no constant for it
+MATERIAL_BYTES = MATERIAL_DTYPE.itemsize  # PyshadeMaterial's std140 size
 
 @dataclass(frozen=True)
 class VariantReport:
@@ -258,6 +259,7 @@ class Renderer:
             )
             self.max_samples = int(self.ctx.max_samples)
             self._max_texture = int(self.ctx.info["GL_MAX_TEXTURE_SIZE"])
+            self._block_alignment = int(self.ctx.info["GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT"])
 
     @contextmanager
     def current(self) -> Iterator[None]:
@@ -661,6 +663,12 @@ class Renderer:
         ctx = self.ctx
         camera = scene.camera
         attachments = 1 + SURFACE_PLANES if surface else 1
+        # Every object's material in one buffer written once, each draw binding its range:
+        # writing a buffer that queued draws still read makes llvmpipe flush them first.
+        stride = -(-MATERIAL_BYTES // self._block_alignment) * self._block_alignment
+        self._write_block("PyshadeMaterial", b"".join(
+            pack_material(obj.material).ljust(stride, b"\0") for obj in scene.objects))
+        materials = self._blocks["PyshadeMaterial"]
         for index, obj in enumerate(scene.objects):
             features = features_for(scene, obj, surface)
             if clip_plane is not None:
@@ -688,7 +696,8 @@ class Renderer:
                 mirror_image.use(location=MIRROR_UNIT)
                 _set(program, "u_mirror_image", MIRROR_UNIT)
                 _set(program, "u_reflectivity", float(obj.material.reflectivity))
-            self._write_block("PyshadeMaterial", pack_material(obj.material))
+            materials.bind_to_uniform_block(BINDINGS["PyshadeMaterial"], offset=index * stride,
+                                            size=MATERIAL_BYTES)
             if features.shadows:
                 member = program.get("u_shadow_matrix", None)
                 if isinstance(member, moderngl.Uniform):

@@ -24,7 +24,11 @@ def live_gl_objects(renderer: Renderer) -> dict[str, int]:
     """How many names of each kind the driver says are live objects."""
     with renderer.current():
         probe = renderer.ctx.buffer(reserve=4)
-        top = probe.glo + 64  # names are small integers handed out upward; leave slack
+        # Names are small integers handed out upward, per kind: vertex arrays (one per
+        # program and mesh) can run ahead of buffers, so start from the highest name held.
+        held = [probe.glo] + [vao.glo for gpu in renderer._meshes.values()
+                              for vao in gpu.vertex_arrays.values()]
+        top = max(held) + 256  # slack for names freed or leaked above them
         probe.release()
         counts = {}
         for kind in _KINDS:
