@@ -74,7 +74,7 @@ class Frame:
     normal: npt.NDArray[np.float32] | None = None
     object_id: npt.NDArray[np.int32] | None = None
     uv: npt.NDArray[np.float32] | None = None  # texture coordinates as the shader sampled
-    # The first shadow-casting light's visibility (Phong shading; 1 without shadows).
+    # The first shadow-casting light's visibility (1 without shadows, and for wireframes).
     visibility: npt.NDArray[np.float32] | None = None
     # The outputs asked for with ``outputs=`` (see OUTPUTS), by name.
     outputs: dict[str, npt.NDArray[np.generic]] = field(default_factory=dict)
@@ -251,6 +251,7 @@ class Renderer:
         self._mirror_targets: dict[tuple[tuple[int, int], str],
                                    tuple[moderngl.Texture, moderngl.Renderbuffer,
                                          moderngl.Framebuffer]] = {}
+        self._blank: moderngl.Texture | None = None
         self._depth = 0
         with self.current():
             self._max_side = min(
@@ -314,6 +315,7 @@ class Renderer:
         had already compiled the variant.
         """
         scene = scene.prepared()
+        _check_scene(scene)
         drawn = [(obj.name, features_for(scene, obj, surface_outputs)) for obj in scene.objects]
         if scene.mirror_index() is not None:
             # The mirror's pass: the other objects again, reflected and clipped at its plane.
@@ -433,7 +435,8 @@ class Renderer:
         targets = sum(1 + len(t.attachments) + (t.resolve is not None)
                       for t in self._targets.values())
         return (len(self._programs) + meshes + targets + len(self._blocks) + len(self._textures)
-                + 2 * len(self._shadow_maps) + len(self._cubes) + 3 * len(self._mirror_targets))
+                + 2 * len(self._shadow_maps) + len(self._cubes) + 3 * len(self._mirror_targets)
+                + (self._blank is not None))
 
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""
@@ -457,6 +460,9 @@ class Renderer:
                 mirror_framebuffer.release()
                 depth.release()
                 texture.release()
+            if self._blank is not None:
+                self._blank.release()
+        self._blank = None
         self._mirror_targets.clear()
         self._cubes.clear()
         self._shadow_maps.clear()
@@ -533,7 +539,7 @@ class Renderer:
         scene = scene.prepared()
         if uber:
             _check_uber(scene)
-        _check_mirror(scene)
+        _check_scene(scene)
         return size, scene
 
     def _resolve(self, target: _Target) -> None:
@@ -617,8 +623,16 @@ class Renderer:
                 old_depth.release()
                 old_texture.release()
         texture, _, framebuffer = self._mirror_targets[key]
+        # Last frame's reflection is still on the mirror unit: drawing into it while the
+        # (uber) program samples it would be a feedback loop.
+        self._blank_texture().use(location=MIRROR_UNIT)
         self._draw(mirrored, size, framebuffer, False, uber, clip_plane=plane)
         return texture
+
+    def _blank_texture(self) -> moderngl.Texture:
+        if self._blank is None:
+            self._blank = self.ctx.texture((1, 1), 4, bytes(4))
+        return self._blank
 
     def _draw(self, scene: Scene, size: tuple[int, int], fbo: moderngl.Framebuffer,
               surface: bool, uber: bool = False,
@@ -1077,6 +1091,24 @@ def _check_uber(scene: Scene) -> None:
     if len(scene.directed_lights()) > UBER_MAX_LIGHTS:
         raise RenderError(f"the uber program has room for {UBER_MAX_LIGHTS} lights, the scene "
                           f"has {len(scene.directed_lights())}; render it specialised")
+
+
+def _check_scene(scene: Scene) -> None:
+    """What scene files are checked for on loading, for scenes built in code too."""
+    casting = [light for light in scene.lights if light.casts_shadows]
+    if len(casting) > MAX_SHADOW_LIGHTS:
+        raise RenderError(f"{len(casting)} lights cast shadows; at most {MAX_SHADOW_LIGHTS} "
+                          "can in one scene")
+    if scene.lighting == "gl21":
+        if casting:
+            raise RenderError("lighting = 'gl21' reproduces GL 2.1's fixed function, which has "
+                              "no shadow maps; set casts_shadows = False")
+        textured = [o.name for o in scene.objects
+                    if o.material.texture is not None and o.material.texture.modulate_specular]
+        if textured:
+            raise RenderError(f"{', '.join(textured)}: GL_MODULATE textures the primary "
+                              "colour; modulate_specular does not apply with lighting = 'gl21'")
+    _check_mirror(scene)
 
 
 def _check_mirror(scene: Scene) -> None:

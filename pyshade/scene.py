@@ -276,6 +276,14 @@ class Environment:
     # TOML's rotate = [x, y, z] turns the map by those angles; a mirror's pass reflects it.
     orientation: tuple[Vec3, Vec3, Vec3] = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
 
+    def __post_init__(self) -> None:
+        m = np.asarray(self.orientation, np.float64)
+        if m.shape != (3, 3) or not np.isfinite(m).all() \
+                or not np.allclose(m @ m.T, np.eye(3), atol=1e-6):
+            raise ValueError("an environment's orientation must be a 3 x 3 rotation (or "
+                             f"reflection) matrix, got {m.tolist()!r}")
+        object.__setattr__(self, "orientation", _matrix3(m))  # hashable rows
+
     def unoriented(self) -> Environment:
         """The same map, unturned: what its cube-map texels depend on."""
         return replace(self, orientation=Environment.orientation)

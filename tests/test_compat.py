@@ -16,7 +16,7 @@ import pytest
 from pyshade import meshes
 from pyshade.compare import compare_edge_tolerant, edge_pixels
 from pyshade.compat import GLLight, GLLightModel, GLMaterial, fixed_function_scene
-from pyshade.errors import SceneError
+from pyshade.errors import RenderError, SceneError
 from pyshade.reference.gl21 import gl21_vertex_color
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
@@ -133,6 +133,15 @@ def test_textured_compat_scene_against_reference(renderer: Renderer, separate: b
     # differently; measured 3 pixels of 8,471 (0.035 %), bound 0.1 %.
     assert result.interior_mismatches <= 0.001 * covered.sum(), result.summary()
     assert result.edge_mismatch_fraction <= 0.005
+
+
+def test_modulate_specular_is_refused_in_code_too(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "gl21_fixed_function.toml")
+    texture = Texture(checker=(4, 4), modulate_specular=True)
+    scene = replace(scene, objects=tuple(replace(o, material=replace(o.material, texture=texture))
+                                         for o in scene.objects))
+    with pytest.raises(RenderError, match="modulate_specular does not apply"):
+        renderer.render(scene)
 
 
 def test_eye_space_light_is_a_headlight(renderer: Renderer) -> None:

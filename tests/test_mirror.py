@@ -19,6 +19,7 @@ from pyshade.scene import (
     Material,
     Scene,
     SceneObject,
+    Transform,
     load_scene,
     scene_from_dict,
 )
@@ -48,13 +49,17 @@ def test_a_mirror_shows_environment_reflections_mirrored(renderer: Renderer) -> 
     scene = _scene()
     sphere = scene.objects[1]
     chrome = replace(sphere, material=replace(sphere.material, reflectivity=0.7))
+    # The map turned 40 degrees about z, so the order of turn and reflection shows.
+    turn = Transform(rotate=(0.0, 0.0, 40.0)).matrix()[:3, :3].T
     scene = replace(scene, environment=Environment(sky=((0.9, 0.2, 0.1), (0.9, 0.9, 0.9),
-                                                        (0.1, 0.3, 0.9))),
+                                                        (0.1, 0.3, 0.9)), orientation=turn),
                     objects=(scene.objects[0], chrome, *scene.objects[2:]))
     mirrored, _ = scene.mirrored()
     assert mirrored.environment is not None
-    np.testing.assert_allclose(np.asarray(mirrored.environment.orientation) @ [0, 1.0, 0],
-                               [0, -1.0, 0], atol=1e-12)  # up in the mirror is down
+    # A ray r' of the mirror's pass is the real ray R r' (R: y -> -y), looked up at turn R r'.
+    reflect = np.diag([1.0, -1.0, 1.0])
+    np.testing.assert_allclose(mirrored.environment.orientation, turn @ reflect, atol=1e-12)
+    assert not np.allclose(turn @ reflect, reflect @ turn)
     check_against_reference(renderer, scene, "mirror-environment")
 
 
@@ -182,6 +187,8 @@ def test_a_mirror_built_in_code_is_checked(renderer: Renderer) -> None:
     flat = SceneObject(meshes.plane(), material=mirror)
     with pytest.raises(RenderError, match="one planar mirror per scene"):
         renderer.render(Scene(objects=(flat, flat)))
+    with pytest.raises(RenderError, match="must be flat"):
+        renderer.explain(curved)
 
 
 def test_mirror_with_msaa_keeps_the_interior(renderer: Renderer) -> None:

@@ -59,7 +59,7 @@ def test_nearest_reflections_match_the_twin(renderer: Renderer, fresnel: bool) -
 
 
 def test_a_rotated_environment_turns_the_lookup(renderer: Renderer) -> None:
-    # The sky varies with height only: turned 90 degrees about z, its zenith lies along +x.
+    # The sky varies with height only: turned 90 degrees about z, its zenith lies along -x.
     scene = _scene({"filter": "nearest", "size": 64, "rotate": [0, 0, 90]})
     assert scene.environment is not None
     np.testing.assert_allclose(np.asarray(scene.environment.orientation) @ [1.0, 0.0, 0.0],

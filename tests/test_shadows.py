@@ -235,6 +235,39 @@ def test_gouraud_and_flat_are_shadowed_per_fragment(renderer: Renderer, shading:
     assert brighter[dark].sum() > 100 and not brighter[covered & (frame.visibility == 1)].any()
 
 
+@pytest.mark.parametrize("shading", ["gouraud", "flat", "phong"])
+def test_shadow_maps_of_later_lights_and_of_several(renderer: Renderer, shading: str) -> None:
+    # A fill light first (no shadows), then the key light's shadows split in two identical
+    # casting lights of half the intensity: maps 0 and 1 belong to lights 1 and 2 and see
+    # the same visibility, which the frame reports for the first.
+    key = _scene().lights[0]
+    half = replace(key, diffuse=tuple(c / 2 for c in key.diffuse),
+                   specular=tuple(c / 2 for c in key.specular))
+    fill = Light("directional", direction=(-1.0, 0.5, 1.0), diffuse=(0.2, 0.2, 0.25))
+    scene = replace(_scene(), lights=(fill, half, half), objects=tuple(
+        replace(o, shading=shading) for o in _scene().objects))
+    frame = renderer.render(scene, surface_outputs=True)
+    assert frame.visibility is not None and (frame.visibility < 0.5).any()
+    reference = render_reference(scene, visibility={1: frame.visibility, 2: frame.visibility})
+    edges = edge_pixels(reference.object_id, reference.depth, near=scene.camera.near,
+                        far=scene.camera.far,
+                        primitive_id=reference.primitive_id if shading == "flat" else None)
+    covered = reference.object_id > 0
+    result = compare_edge_tolerant(frame.color, to_unorm8(reference.color), edges, covered)
+    assert result.interior_mismatches == 0, result.summary()
+
+
+def test_shadow_limits_hold_for_scenes_built_in_code(renderer: Renderer) -> None:
+    key = replace(_scene().lights[0], shadow_map_size=64)
+    with pytest.raises(RenderError, match="5 lights cast shadows"):
+        renderer.render(replace(_scene(), lights=(key,) * 5))
+    with pytest.raises(RenderError, match="no shadow maps"):
+        renderer.render(replace(_scene(), lighting="gl21", lights=(key,), objects=tuple(
+            replace(o, shading="gouraud") for o in _scene().objects)))
+    with pytest.raises(RenderError, match="5 lights cast shadows"):
+        renderer.explain(replace(_scene(), lights=(key,) * 5))
+
+
 def test_the_uber_program_refuses_per_vertex_shadows(renderer: Renderer) -> None:
     with pytest.raises(RenderError, match="Phong surfaces only"):
         renderer.render(replace(_scene(), objects=tuple(

@@ -21,6 +21,8 @@ uniform vec2 u_texture_scale;
 #endif
 #if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
 in vec3 v_position;
+#endif
+#ifdef PYSHADE_SURFACE_OUTPUTS
 in vec3 v_normal;
 #endif
 #ifdef PYSHADE_NUM_SHADOWS

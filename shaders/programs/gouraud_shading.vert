@@ -32,10 +32,12 @@ in vec2 in_uv;
 out vec2 v_uv;
 out vec3 v_specular;
 #endif
+// Only surface outputs (and shadow lookups, the position) need these per fragment: every
+// varying costs interpolation.
 #if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
-// Only surface outputs and shadow lookups need these per fragment: every varying costs
-// interpolation.
 out vec3 v_position;
+#endif
+#ifdef PYSHADE_SURFACE_OUTPUTS
 out vec3 v_normal;
 #endif
 #ifdef PYSHADE_NUM_SHADOWS
@@ -71,6 +73,8 @@ void main() {
 #endif
 #if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
     v_position = world.xyz;
+#endif
+#ifdef PYSHADE_SURFACE_OUTPUTS
     v_normal = normal;
 #endif
 #ifdef PYSHADE_WITH_CLIP_PLANE
