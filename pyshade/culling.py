@@ -13,6 +13,8 @@ llvmpipe about 40 % of a Phong frame of a sphere (benchmarks/peers.py).
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 import numpy.typing as npt
 
@@ -24,10 +26,18 @@ def _box_corners(mesh: Mesh, transform: Transform) -> npt.NDArray[np.float64]:
     """The eight corners (8, 3) of the mesh's local bounding box, in world space (a box
     around the object, looser than its own world box: culling only gets more cautious)."""
     low, high = mesh.bounds
+    return _corners((*low, *high), transform)
+
+
+@lru_cache(maxsize=1024)
+def _corners(bounds: tuple[float, ...], transform: Transform) -> npt.NDArray[np.float64]:
+    # Keyed on the box's numbers, not the mesh: the cache holds no mesh alive.
+    low, high = bounds[:3], bounds[3:]
     corners = np.array([[x, y, z] for x in (low[0], high[0]) for y in (low[1], high[1])
                         for z in (low[2], high[2])])
     model = transform.matrix()
     result: npt.NDArray[np.float64] = corners @ model[:3, :3].T + model[:3, 3]
+    result.flags.writeable = False
     return result
 
 
@@ -38,7 +48,12 @@ def back_faces_hidden(obj: SceneObject, camera: Camera) -> bool:
     k = camera.intrinsics
     if k is not None and k.fx * k.fy < 0:
         return False  # the projection mirrors the image: on-screen winding flips
-    depth = (_box_corners(obj.mesh, obj.transform) - np.asarray(camera.eye, np.float64)) \
-        @ camera.forward()
+    eye, forward = _eye_and_forward(camera)
+    depth = (_box_corners(obj.mesh, obj.transform) - eye) @ forward
     # A margin over the near plane for the clip-space rounding of the nearest corner.
     return bool(depth.min() > camera.near * (1.0 + 1e-6))
+
+
+@lru_cache(maxsize=256)
+def _eye_and_forward(camera: Camera) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    return np.asarray(camera.eye, np.float64), camera.forward()

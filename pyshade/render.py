@@ -37,6 +37,7 @@ from .scene import (
     Camera,
     Environment,
     Light,
+    Material,
     Scene,
     SceneObject,
     Texture,
@@ -658,9 +659,9 @@ class Renderer:
         # Uniform buffers: the lights and the frame once per frame, the material per object.
         lights = scene.directed_lights()
         slots = max(len(lights), 1, UBER_MAX_LIGHTS if uber else 1)
-        self._write_block("PyshadeLights", pack_lights(lights, slots))
-        self._write_block("PyshadeFrame", pack_frame(camera.eye, view_direction,
-                                                     scene.total_global_ambient()))
+        self._write_block("PyshadeLights", _packed_lights(lights, slots))
+        self._write_block("PyshadeFrame", _packed_frame(camera.eye, view_direction,
+                                                        tuple(scene.total_global_ambient())))
         if clip_plane is not None:
             ctx.enable_direct(GL_CLIP_DISTANCE0)
         try:
@@ -681,7 +682,7 @@ class Renderer:
         # writing a buffer that queued draws still read makes llvmpipe flush them first.
         stride = -(-MATERIAL_BYTES // self._block_alignment) * self._block_alignment
         self._write_block("PyshadeMaterial", b"".join(
-            pack_material(obj.material).ljust(stride, b"\0") for obj in scene.objects))
+            _packed_material(obj.material).ljust(stride, b"\0") for obj in scene.objects))
         materials = self._blocks["PyshadeMaterial"]
         for index, obj in enumerate(scene.objects):
             features = features_for(scene, obj, surface)
@@ -979,6 +980,24 @@ def light_view_projection(light: Light, bounds: npt.NDArray[np.float64]) -> npt.
             min(2 * light.spot_cutoff + 2.0, 179.0), 1.0, near, far)
     result: npt.NDArray[np.float64] = np.asarray(projection, np.float64).T @ view
     return result
+
+
+# The uniform blocks' bytes, packed once per value (lights, materials and frames are frozen
+# or tuples; a frame of an animation packs only what changed).
+@lru_cache(maxsize=256)
+def _packed_lights(lights: tuple[Light, ...], slots: int) -> bytes:
+    return pack_lights(lights, slots)
+
+
+@lru_cache(maxsize=1024)
+def _packed_material(material: Material) -> bytes:
+    return pack_material(material)
+
+
+@lru_cache(maxsize=256)
+def _packed_frame(eye: tuple[float, ...], view_direction: tuple[float, ...],
+                  global_ambient: tuple[float, ...]) -> bytes:
+    return pack_frame(eye, view_direction, global_ambient)
 
 
 @lru_cache(maxsize=256)
