@@ -28,7 +28,7 @@ from PIL import Image
 from .blocks import BINDINGS, MATERIAL_DTYPE, pack_frame, pack_lights, pack_material
 from .context import get_context, resolve_backend
 from .culling import back_faces_hidden
-from .errors import RenderError
+from .errors import RenderError, SceneError
 from .files import write_atomically
 from .meshes import Mesh, with_uvs
 from .scene import (
@@ -42,6 +42,7 @@ from .scene import (
     SceneObject,
     Texture,
     Transform,
+    check_scene,
     load_scene,
 )
 from .shaders import (
@@ -741,8 +742,8 @@ class Renderer:
                 assert scene.environment is not None
                 self._environment(scene.environment).use(location=ENVIRONMENT_UNIT)
                 _set(program, "u_environment", ENVIRONMENT_UNIT)
-                _set(program, "u_environment_orientation", _matrix3_bytes(
-                    scene.environment.orientation))
+                _set(program, "u_environment_orientation", _matrix_bytes(
+                    np.asarray(scene.environment.orientation, np.float64)))
                 _set(program, "u_reflectivity", float(obj.material.reflectivity))
             mesh = obj.mesh
             if features.texture:
@@ -1022,11 +1023,6 @@ def _matrix_bytes(matrix: npt.NDArray[np.float64]) -> bytes:
     return np.ascontiguousarray(matrix.T, dtype=np.float32).tobytes()
 
 
-def _matrix3_bytes(rows: tuple[tuple[float, float, float], ...]) -> bytes:
-    """A mat3 uniform of row-major ``rows`` (GL reads columns)."""
-    return np.ascontiguousarray(np.asarray(rows, np.float32).T).tobytes()
-
-
 def _set(program: moderngl.Program, name: str, value: object) -> None:
     # The GLSL compiler drops unused uniforms (u_view_direction for a local viewer, ...).
     member = program.get(name, None)
@@ -1113,42 +1109,10 @@ def _check_uber(scene: Scene) -> None:
 
 
 def _check_scene(scene: Scene) -> None:
-    """What scene files are checked for on loading, for scenes built in code too."""
-    casting = [light for light in scene.lights if light.casts_shadows]
-    if len(casting) > MAX_SHADOW_LIGHTS:
-        raise RenderError(f"{len(casting)} lights cast shadows; at most {MAX_SHADOW_LIGHTS} "
-                          "can in one scene")
-    if scene.lighting == "gl21":
-        if casting:
-            raise RenderError("lighting = 'gl21' reproduces GL 2.1's fixed function, which has "
-                              "no shadow maps; set casts_shadows = False")
-        textured = [o.name for o in scene.objects
-                    if o.material.texture is not None and o.material.texture.modulate_specular]
-        if textured:
-            raise RenderError(f"{', '.join(textured)}: GL_MODULATE textures the primary "
-                              "colour; modulate_specular does not apply with lighting = 'gl21'")
-    _check_mirror(scene)
-
-
-def _check_mirror(scene: Scene) -> None:
-    """A planar mirror the renderer can draw (scene files are checked on loading; this
-    covers scenes built in code)."""
-    index = scene.mirror_index()
-    if index is None:
-        return
-    mirrors = [o.name for o in scene.objects if o.material.mirror and o.material.reflectivity > 0]
-    if len(mirrors) > 1:
-        raise RenderError(f"one planar mirror per scene, not {len(mirrors)} "
-                          f"({', '.join(mirrors)}): each would need its own pass")
-    obj = scene.objects[index]
-    if obj.shading != "phong":
-        raise RenderError(f"the mirror {obj.name} is mixed per fragment: it needs "
-                          "shading = 'phong'")
-    if scene.lighting == "gl21":
-        raise RenderError("lighting = 'gl21' has no planar mirrors")
+    """The scene files' rules (scene.check_scene), for scenes built in code too."""
     try:
-        scene.mirrored()
-    except ValueError as exc:
+        check_scene(scene)
+    except SceneError as exc:
         raise RenderError(str(exc)) from None
 
 

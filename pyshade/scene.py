@@ -1124,6 +1124,18 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
         source=source,
     )
     settings.finish()
+    check_scene(scene)
+    top.finish(allowed_extra=("camera", "cameras", "render"))
+    return scene
+
+
+
+def check_scene(scene: Scene) -> None:
+    """The rules that span a scene's objects and lights (reflections need Phong and an
+    environment; one flat planar mirror; at most four shadow-casting lights; GL 2.1's
+    limits in compatibility mode). Scene files are held to them on loading, scenes built
+    in code when rendered; raises :class:`SceneError` naming the first broken one."""
+    source, objects = scene.source, scene.objects
     reflective = [i for i, o in enumerate(objects) if o.material.reflectivity > 0]
     for i in reflective:
         if objects[i].shading != "phong":
@@ -1143,18 +1155,15 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
         raise SceneError(source, "render.environment", "is missing: reflective materials "
                          "need one", "\"sky\", { sky = [...] }, { faces = [6 images] }, "
                          "{ equirect = \"image\" }")
-    casting = [i for i, light in enumerate(lights) if light.casts_shadows]
-    if casting:
-        if len(casting) > MAX_SHADOW_LIGHTS:
-            raise SceneError(source, f"lights[{casting[MAX_SHADOW_LIGHTS]}].casts_shadows",
-                             "at most four lights cast shadows in one scene")
-    if gl21:
+    casting = [i for i, light in enumerate(scene.lights) if light.casts_shadows]
+    if len(casting) > MAX_SHADOW_LIGHTS:
+        raise SceneError(source, f"lights[{casting[MAX_SHADOW_LIGHTS]}].casts_shadows",
+                         "at most four lights cast shadows in one scene")
+    if scene.lighting == "gl21":
         _check_gl21(scene)
     elif scene.separate_specular:
         raise SceneError(source, "render.separate_specular", "applies to lighting = \"gl21\" "
                          "(GL_SEPARATE_SPECULAR_COLOR) only")
-    top.finish(allowed_extra=("camera", "cameras", "render"))
-    return scene
 
 
 def _check_gl21(scene: Scene) -> None:
@@ -1171,6 +1180,12 @@ def _check_gl21(scene: Scene) -> None:
         if material.fresnel:
             raise SceneError(scene.source, f"objects[{i}].material.fresnel",
                              "GL 2.1's fixed function has no Fresnel term")
+    for j, light in enumerate(scene.lights):
+        if light.casts_shadows:
+            raise SceneError(scene.source, f"lights[{j}].casts_shadows", "GL 2.1's fixed "
+                             "function has no shadow maps")
+    for i, obj in enumerate(scene.objects):
+        material = obj.material
         if material.texture is not None and material.texture.modulate_specular:
             raise SceneError(scene.source, f"objects[{i}].material.texture.modulate_specular",
                              "GL_MODULATE textures the primary colour; whether specular is "

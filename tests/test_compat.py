@@ -140,7 +140,7 @@ def test_modulate_specular_is_refused_in_code_too(renderer: Renderer) -> None:
     texture = Texture(checker=(4, 4), modulate_specular=True)
     scene = replace(scene, objects=tuple(replace(o, material=replace(o.material, texture=texture))
                                          for o in scene.objects))
-    with pytest.raises(RenderError, match="modulate_specular does not apply"):
+    with pytest.raises(RenderError, match="GL_MODULATE textures the primary colour"):
         renderer.render(scene)
 
 

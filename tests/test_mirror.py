@@ -182,7 +182,7 @@ def test_a_mirror_built_in_code_is_checked(renderer: Renderer) -> None:
     with pytest.raises(RenderError, match="must be flat"):
         renderer.render(curved)
     gouraud = Scene(objects=(SceneObject(meshes.plane(), material=mirror, shading="gouraud"),))
-    with pytest.raises(RenderError, match="shading = 'phong'"):
+    with pytest.raises(RenderError, match="needs shading"):
         renderer.render(gouraud)
     flat = SceneObject(meshes.plane(), material=mirror)
     with pytest.raises(RenderError, match="one planar mirror per scene"):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 from pathlib import Path
 
@@ -35,7 +36,7 @@ def test_uber_program_gives_the_same_pixels(renderer: Renderer, name: str, shadi
     try:
         special = renderer.render(scene).color.astype(int)
     except RenderError as exc:  # mirrors need Phong: both programs refuse
-        with pytest.raises(RenderError, match=str(exc)[:40]):
+        with pytest.raises(RenderError, match=re.escape(str(exc)[:40])):
             renderer.render(scene, uber=True)
         return
     if shading in ("gouraud", "flat") and any(light.casts_shadows for light in scene.lights):
