@@ -140,7 +140,8 @@ class Viewer:
         self.ctx.enable(moderngl.DEPTH_TEST)
         view_projection = camera.projection_matrix(self.size) @ camera.view_matrix()
         lights = scene.directed_lights()
-        self.block("PyshadeLights", blocks.pack_lights(lights, max(len(lights), 1)))
+        self.block("PyshadeLights", blocks.pack_lights(
+            lights, max(len(lights), 1), view_direction=camera.view_direction()))
         self.block("PyshadeFrame", blocks.pack_frame(camera.eye, camera.view_direction(),
                                                      scene.total_global_ambient()))
         for index, obj in enumerate(scene.objects):

@@ -660,7 +660,7 @@ class Renderer:
         # Uniform buffers: the lights and the frame once per frame, the material per object.
         lights = scene.directed_lights()
         slots = max(len(lights), 1, UBER_MAX_LIGHTS if uber else 1)
-        self._write_block("PyshadeLights", _packed_lights(lights, slots))
+        self._write_block("PyshadeLights", _packed_lights(lights, slots, view_direction))
         self._write_block("PyshadeFrame", _packed_frame(camera.eye, view_direction,
                                                         tuple(scene.total_global_ambient())))
         if clip_plane is not None:
@@ -986,8 +986,9 @@ def light_view_projection(light: Light, bounds: npt.NDArray[np.float64]) -> npt.
 # The uniform blocks' bytes, packed once per value (lights, materials and frames are frozen
 # or tuples; a frame of an animation packs only what changed).
 @lru_cache(maxsize=256)
-def _packed_lights(lights: tuple[Light, ...], slots: int) -> bytes:
-    return pack_lights(lights, slots)
+def _packed_lights(lights: tuple[Light, ...], slots: int,
+                   view_direction: tuple[float, ...]) -> bytes:
+    return pack_lights(lights, slots, view_direction=view_direction)
 
 
 @lru_cache(maxsize=1024)

@@ -87,9 +87,10 @@ def test_a_host_program_from_shader_source_draws_the_same_pixels(renderer: Rende
         camera = scene.camera
         lights = scene.directed_lights()
         resources: list[moderngl.Buffer | moderngl.Program | moderngl.VertexArray] = []
-        ubos = {name: ctx.buffer(reserve=256, dynamic=True) for name in blocks.BINDINGS}
+        ubos = {name: ctx.buffer(reserve=1024, dynamic=True) for name in blocks.BINDINGS}
         resources += ubos.values()
-        ubos["PyshadeLights"].write(blocks.pack_lights(lights))
+        ubos["PyshadeLights"].write(blocks.pack_lights(
+            lights, view_direction=camera.view_direction()))
         ubos["PyshadeFrame"].write(blocks.pack_frame(camera.eye, camera.view_direction(),
                                                      scene.total_global_ambient()))
         view_projection = camera.projection_matrix() @ camera.view_matrix()

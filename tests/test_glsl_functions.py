@@ -10,8 +10,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from pyshade import blocks
 from pyshade.glsl_eval import run_glsl_function
 from pyshade.reference import lighting as ref
+from pyshade.scene import Light
 
 
 def _vectors(rng: np.random.Generator, n: int) -> np.ndarray:
@@ -104,3 +106,108 @@ def test_safe_pow_edges(backend: str) -> None:
     expected = ref.safe_pow(c.astype(np.float64), f.astype(np.float64))
     np.testing.assert_allclose(gpu, expected, atol=1e-7)
     np.testing.assert_allclose(expected, [1.0, 0.0, 1.0, 0.5, 1.0, 1e-60, 1.0], rtol=1e-7)
+
+
+# light_direction and unit_halfway take a Light: wrappers set its type (and the member the
+# host would have packed) so the functions run over arrays like the rest.
+LIGHT_WRAPPERS = """
+#include "lighting/light_direction.glsl"
+#include "lighting/unit_halfway.glsl"
+Light light_of_type(int type, vec3 from_host) {
+    Light light;
+    light.type = type;
+    light.unit_direction = from_host;
+    light.halfway = from_host;
+    return light;
+}
+vec3 point_light_direction(vec3 s) {
+    return light_direction(light_of_type(LIGHT_POINT, vec3(0.0)), s);
+}
+vec3 directional_light_direction(vec3 s, vec3 from_host) {
+    return light_direction(light_of_type(LIGHT_DIRECTIONAL, from_host), s);
+}
+vec3 point_light_halfway(vec3 s_unit, vec3 v_unit) {
+    return unit_halfway(light_of_type(LIGHT_POINT, vec3(0.0)), s_unit, v_unit);
+}
+vec3 directional_light_halfway(vec3 s_unit, vec3 v_unit, vec3 from_host) {
+    return unit_halfway(light_of_type(LIGHT_DIRECTIONAL, from_host), s_unit, v_unit);
+}
+"""
+
+
+def _wrapped(backend: str, tmp_path, name: str, defines: tuple[str, ...] = (),
+             **args: tuple[str, np.ndarray]) -> np.ndarray:
+    path = tmp_path / "light_wrappers.glsl"
+    path.write_text(LIGHT_WRAPPERS)
+    return run_glsl_function(str(path), name, "vec3", args, defines=defines,
+                             backend=backend)
+
+
+def test_unit_cosine(backend: str, rng: np.random.Generator) -> None:
+    a = ref.safe_normalize(_vectors(rng, N)).astype(np.float32)
+    b = ref.safe_normalize(_vectors(rng, N)).astype(np.float32)
+    a[:10] = 0.0
+    b[10:20] = a[10:20]  # parallel unit vectors: |dot| may round past 1, clamped
+    gpu = _gpu(backend, "unit_cosine", "float", a=("vec3", a), b=("vec3", b))
+    expected = ref.unit_cosine(a.astype(np.float64), b.astype(np.float64))
+    np.testing.assert_allclose(gpu, expected, atol=2e-7)
+    np.testing.assert_array_equal(gpu[:10], 0.0)
+    assert (np.abs(gpu) <= 1.0).all()
+    # On unit vectors it is safe_cosine, the general form lambert uses.
+    np.testing.assert_allclose(expected, ref.safe_cosine(a, b), atol=3e-7)
+
+
+def test_light_direction(backend: str, rng: np.random.Generator, tmp_path) -> None:
+    s = _vectors(rng, N) * np.float32(1e3)
+    s[:10] = 0.0
+    gpu = _wrapped(backend, tmp_path, "point_light_direction", s=("vec3", s))
+    point = Light("point", position=(0.0, 0.0, 0.0))
+    np.testing.assert_allclose(gpu, ref.light_direction(point, s.astype(np.float64)),
+                               atol=1e-6)
+    np.testing.assert_array_equal(gpu[:10], 0.0)
+    # A directional light's comes from the block, where pack_lights put it.
+    packed = ref.safe_normalize(_vectors(rng, N)).astype(np.float32)
+    gpu = _wrapped(backend, tmp_path, "directional_light_direction", s=("vec3", s),
+                   from_host=("vec3", packed))
+    np.testing.assert_array_equal(gpu, packed)
+
+
+def test_unit_halfway(backend: str, rng: np.random.Generator, tmp_path) -> None:
+    s = ref.safe_normalize(_vectors(rng, N)).astype(np.float32)
+    v = ref.safe_normalize(_vectors(rng, N)).astype(np.float32)
+    v[:10] = -s[:10]  # opposite: the zero vector, as halfway() rules
+    point = Light("point", position=(0.0, 0.0, 0.0))
+    gpu = _wrapped(backend, tmp_path, "point_light_halfway", s_unit=("vec3", s),
+                   v_unit=("vec3", v))
+    expected = ref.unit_halfway(point, s.astype(np.float64), v.astype(np.float64))
+    np.testing.assert_allclose(gpu, expected, atol=1e-6)
+    np.testing.assert_array_equal(gpu[:10], 0.0)
+    # The general halfway() made unit length (it renormalises the float32 inputs).
+    general = ref.safe_normalize(ref.halfway(s.astype(np.float64), v.astype(np.float64)))
+    np.testing.assert_allclose(expected, general, atol=1e-6)
+    # A directional light under an infinite viewer reads the packed vector; a local viewer
+    # computes it per point.
+    packed = np.tile(np.float32([0.0, 0.0, 1.0]), (N, 1))
+    for defines, wanted in ((("PYSHADE_WITH_INFINITE_VIEWER true",), packed),
+                            ((), expected)):
+        gpu = _wrapped(backend, tmp_path, "directional_light_halfway", defines,
+                       s_unit=("vec3", s), v_unit=("vec3", v), from_host=("vec3", packed))
+        np.testing.assert_allclose(gpu, wanted, atol=1e-6)
+
+
+def test_packed_lights_carry_the_twins_vectors() -> None:
+    view = np.array([0.3, -0.2, 2.0])
+    lights = [Light("directional", direction=(1e-3, 2e-3, -4e-3)),
+              Light("directional", direction=tuple(-view)),  # behind the eye's view: h = 0
+              Light("spot", position=(0.0, 2.0, 0.0), direction=(0.0, -5.0, 0.0))]
+    packed = np.frombuffer(blocks.pack_lights(lights, 4, view_direction=view),
+                           blocks.LIGHT_DTYPE)
+    v_unit = ref.safe_normalize(view)
+    for light, entry in zip(lights, packed, strict=False):
+        s_unit = ref.safe_normalize(light.direction)
+        np.testing.assert_allclose(entry["unit_direction"], s_unit, atol=1e-7)
+        wanted = ref.unit_halfway(light, s_unit, v_unit) if light.type == "directional" \
+            else np.zeros(3)
+        np.testing.assert_allclose(entry["halfway"], wanted, atol=1e-7)
+    np.testing.assert_array_equal(packed[1]["halfway"], 0.0)
+    np.testing.assert_array_equal(packed[3]["unit_direction"], 0.0)  # padding: dark

@@ -63,6 +63,12 @@ def safe_cosine(a: ArrayLike, b: ArrayLike) -> Array:
     return np.clip(_dot(safe_normalize(a), safe_normalize(b)), -1.0, 1.0)
 
 
+def unit_cosine(a: ArrayLike, b: ArrayLike) -> Array:
+    """dot(a, b) clamped to [-1, 1], for unit (or zero) vectors: safe_cosine without the
+    normalisations, which illumination and light_contribution have done once."""
+    return np.clip(_dot(_vec(a), _vec(b)), -1.0, 1.0)
+
+
 def safe_pow(c: ArrayLike, f: ArrayLike) -> Array:
     """c^f for c >= 0, f >= 0: 0^f = 0 for f > 0, and x^0 = 1 ("no falloff")."""
     c, f = np.broadcast_arrays(_vec(c), _vec(f))
@@ -117,6 +123,29 @@ def light_vector(light: Light, P: ArrayLike) -> Array:
     return _vec(light.position) - P
 
 
+def light_direction(light: Light, s: ArrayLike) -> Array:
+    """s / |s|, the unit vector toward the light: light.direction normalised for a
+    directional light (GLSL reads it from the block, normalised once on the host),
+    safe_normalize(s) otherwise."""
+    s = _vec(s)
+    if light_type(light) == LIGHT_DIRECTIONAL:
+        return np.broadcast_to(safe_normalize(light.direction), s.shape).copy()
+    return safe_normalize(s)
+
+
+def unit_halfway(light: Light, s_unit: ArrayLike, v_unit: ArrayLike) -> Array:
+    """h / |h| for h = s_unit + v_unit (unit vectors); 0 where |h| < HALFWAY_EPSILON.
+
+    GLSL reads a directional light's h under an infinite viewer from the block
+    (light.halfway), which :func:`pyshade.blocks.pack_lights` computes with this function.
+    """
+    h = _vec(s_unit) + _vec(v_unit)
+    length_h = _length(h)[..., None]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        unit = h / length_h
+    return np.where(length_h < HALFWAY_EPSILON, 0.0, unit)
+
+
 def attenuation(light: Light, d: ArrayLike) -> Array:
     """1 / (kc + kl d + kq d^2), the denominator held at >= 1e-6; 1 for directional."""
     d = _vec(d)
@@ -162,20 +191,27 @@ def light_contribution(
 
     ``specular_model`` is GLSL's PYSHADE_WITH_SPECULAR_PHONG, ``gated_specular=False`` its
     PYSHADE_WITH_UNGATED_SPECULAR, ``fresnel`` its PYSHADE_WITH_FRESNEL (rho_s replaced by
-    Schlick's F). Diffuse and specular are 0 where ``facing`` is False.
+    Schlick's F). Diffuse and specular are 0 where ``facing`` is False. m and v are unit
+    length (or zero), as :func:`illumination` passes them; the light's direction is made
+    unit once, so lambert and Blinn's factor are unit_cosines.
     """
     m, v = _vec(m), _vec(v)
     facing = np.asarray(facing, dtype=bool)
     s = light_vector(light, P)
+    s_unit = light_direction(light, s)
     factor = attenuation(light, _length(s)) * spot_factor(light, s)
-    diffuse = np.where(facing, lambert(s, m), 0.0)
-    spec_function = phong if specular_model == "phong" else blinn
-    specular = np.where(facing, spec_function(s, m, v, material.shininess), 0.0)
+    h = unit_halfway(light, s_unit, v)
+    diffuse = np.where(facing, np.maximum(unit_cosine(s_unit, m), 0.0), 0.0)  # lambert
+    if specular_model == "phong":
+        specular = np.where(facing, phong(s_unit, m, v, material.shininess), 0.0)
+    else:  # blinn
+        specular = np.where(facing, safe_pow(np.maximum(unit_cosine(h, m), 0.0),
+                                             material.shininess), 0.0)
     if gated_specular:
         # No highlight from a light behind the surface.
         specular = np.where(diffuse == 0.0, 0.0, specular)
     if fresnel:
-        rho_s = schlick_fresnel(material.specular, halfway(s, v), v)
+        rho_s = schlick_fresnel(material.specular, h, v)
     else:
         rho_s = _vec(material.specular)
     visibility = _vec(visibility)[..., None] if np.ndim(visibility) else _vec(visibility)
@@ -202,9 +238,13 @@ def illumination(
 
     Where dot(v, m) < 0 the face turns away from the eye: diffuse and specular are 0,
     unless ``two_sided`` (GLSL's PYSHADE_WITH_TWO_SIDED) flips m toward the eye. ``options``
-    go to :func:`light_contribution`.
+    go to :func:`light_contribution`. m and v are normalised once for all lights (GLSL
+    skips v's for an infinite viewer, whose direction the host sends unit length; a unit
+    vector normalised again is unchanged here).
     """
-    P, m, v = _vec(P), _vec(m), _vec(v)
+    P = _vec(P)
+    m = safe_normalize(m)
+    v = safe_normalize(v)
     facing = _dot(v, m) >= 0.0
     if two_sided:
         m = np.where(facing[..., None], m, -m)

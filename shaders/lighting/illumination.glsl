@@ -1,10 +1,12 @@
 /*
 illumination: the whole lighting equation at a surface point P with normal m and view
-vector v (toward the eye),
+vector v (toward the eye), neither needing unit length,
     I = emission + global_ambient rho_a + sum_j light_contribution(light_j, ...)
-per channel. Where dot(v, m) < 0 the face turns away from the eye: diffuse and specular
-are 0, unless PYSHADE_WITH_TWO_SIDED flips m toward the eye. The loop runs over the
-scene's real light count (features.glsl), each light's type a constant when the
+per channel. m and v are normalised here, once for all lights (an infinite viewer's v,
+PyshadeFrame's u_view_direction, comes unit length from the host). Where dot(v, m) < 0
+the face turns away from the eye: diffuse and specular are 0, unless
+PYSHADE_WITH_TWO_SIDED flips m toward the eye. The loop runs over the scene's real light
+count (features.glsl), each light's type a constant when the
 variant is specialised. Twin: pyshade.reference.lighting.illumination.
 */
 #ifndef PYSHADE_ILLUMINATION
@@ -19,9 +21,12 @@ variant is specialised. Twin: pyshade.reference.lighting.illumination.
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
 #include "lighting/light_contribution.glsl"
+#include "lighting/safe_normalize.glsl"
 
 vec3 illumination(vec3 P, vec3 m, vec3 v, Material material, vec3 global_ambient,
                   Light lights[PYSHADE_NUM_LIGHTS]) {
+    m = safe_normalize(m);
+    if (!PYSHADE_WITH_INFINITE_VIEWER) v = safe_normalize(v);
     bool facing = dot(v, m) >= 0.0;
     if (PYSHADE_WITH_TWO_SIDED && !facing) {
         m = -m;

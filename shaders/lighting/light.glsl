@@ -1,9 +1,11 @@
 /*
 Light: one light source, each with its own RGB ambient, diffuse and specular intensity.
 Ambient-only lights are folded into the global ambient term on the Python side.
-The members are ordered for std140 (pyshade.blocks packs them; stride 96 bytes):
+The members are ordered for std140 (pyshade.blocks packs them; stride 128 bytes):
 position 0, type 12, direction 16, spot_cos_cutoff 28, ambient 32, spot_exponent 44,
-diffuse 48, specular 64, attenuation 80.
+diffuse 48, specular 64, attenuation 80, unit_direction 96, halfway 112.
+The last two are derived on the host once per frame (pyshade.blocks.pack_lights), so that
+a directional light's constant vectors are not normalised again for every fragment.
 */
 #ifndef PYSHADE_LIGHT
 #define PYSHADE_LIGHT
@@ -22,6 +24,8 @@ struct Light {
     vec3 diffuse;          // Ld
     vec3 specular;         // Ls
     vec3 attenuation;      // kc, kl, kq
+    vec3 unit_direction;   // safe_normalize(direction)
+    vec3 halfway;          // directional: unit_halfway(unit_direction, the unit view direction)
 };
 
 #endif

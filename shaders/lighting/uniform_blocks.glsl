@@ -1,6 +1,6 @@
 /*
 uniform_blocks: the std140 uniform blocks a program (or a host app) binds.
-    PyshadeLights   binding 0: Light u_lights[PYSHADE_NUM_LIGHTS] (96 bytes each)
+    PyshadeLights   binding 0: Light u_lights[PYSHADE_NUM_LIGHTS] (128 bytes each)
     PyshadeMaterial binding 1: Material u_material (64 bytes)
     PyshadeFrame    binding 2: vec3 u_eye (offset 0), vec3 u_view_direction (16),
                                vec3 u_global_ambient (32); 48 bytes
