@@ -57,3 +57,28 @@ def back_faces_hidden(obj: SceneObject, camera: Camera) -> bool:
 @lru_cache(maxsize=256)
 def _eye_and_forward(camera: Camera) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     return np.asarray(camera.eye, np.float64), camera.forward()
+
+
+def surely_culled(p0: npt.ArrayLike, p1: npt.ArrayLike, p2: npt.ArrayLike,
+                  cull_winding: float, viewport_half: npt.ArrayLike) -> npt.NDArray[np.bool_]:
+    """Whether GL's face culling is sure to discard triangles with clip-space corners p0,
+    p1, p2 (arrays (..., 4)): twice the signed screen area in pixels (counter-clockwise
+    positive), ``e1 x e2`` for edges e1 = b - a, e2 = c - a of the projected corners, has
+    the culled sign by more than the margin 0.1 (|e1| + |e2| + |c - b|) + 1e-5 |e1| |e2|,
+    past what sub-pixel snapping (1/512 pixel per corner) and rounding could change.
+    ``cull_winding``: 1 culls clockwise faces (GL_BACK), -1 counter-clockwise, 0 none.
+    Twin of raster/surely_culled.glsl (flat shading's geometry stage).
+    """
+    corners = [np.asarray(p, np.float64) for p in (p0, p1, p2)]
+    w = np.minimum(np.minimum(corners[0][..., 3], corners[1][..., 3]), corners[2][..., 3])
+    half = np.asarray(viewport_half, np.float64)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        a, b, c = (p[..., :2] / p[..., 3:4] * half for p in corners)
+    e1, e2 = b - a, c - a
+    twice_area = e1[..., 0] * e2[..., 1] - e1[..., 1] * e2[..., 0]
+    length = np.linalg.norm
+    margin = 0.1 * (length(e1, axis=-1) + length(e2, axis=-1) + length(c - b, axis=-1)) \
+        + 1e-5 * length(e1, axis=-1) * length(e2, axis=-1)
+    result: npt.NDArray[np.bool_] = (cull_winding != 0.0) & (w > 0.0) \
+        & (cull_winding * twice_area < -margin)
+    return result

@@ -685,6 +685,7 @@ class Renderer:
         self._write_block("PyshadeMaterial", b"".join(
             _packed_material(obj.material).ljust(stride, b"\0") for obj in scene.objects))
         materials = self._blocks["PyshadeMaterial"]
+        viewport_half = (fbo.viewport[2] / 2.0, fbo.viewport[3] / 2.0)
         for index, obj in enumerate(scene.objects):
             features = features_for(scene, obj, surface)
             if clip_plane is not None:
@@ -754,10 +755,14 @@ class Renderer:
                 _set(program, "u_texture_scale", tuple(texture.scale))
                 mesh = with_uvs(mesh)
             vao = self._vertex_array(self._mesh(mesh), program)
+            culled = obj.shading != "wireframe" and self.cull_hidden_back_faces \
+                and clip_plane is None and back_faces_hidden(obj, camera)
+            # Flat shading's geometry stage drops what GL will cull before lighting it.
+            _set(program, "u_cull_winding", float(winding) if culled else 0.0)
+            _set(program, "u_viewport_half", viewport_half)
             if obj.shading == "wireframe":
                 self._draw_wireframe(vao, fbo, attachments)
-            elif self.cull_hidden_back_faces and clip_plane is None \
-                    and back_faces_hidden(obj, camera):
+            elif culled:
                 # A mirroring transform turns the outside's winding clockwise on screen: cull
                 # the counter-clockwise faces then, leaving gl_FrontFacing as GL defines it.
                 ctx.cull_face = "back" if winding > 0 else "front"

@@ -13,6 +13,7 @@ front), flipped when the model matrix mirrors (u_winding_sign = sign(det)).
 #include "lighting/face_normal.glsl"
 #include "lighting/uniform_blocks.glsl"
 #include "lighting/textured.glsl"
+#include "raster/surely_culled.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
@@ -20,6 +21,10 @@ layout(triangle_strip, max_vertices = 3) out;
 in vec3 v_position[];
 
 uniform float u_winding_sign;
+// Faces GL will cull after this stage are dropped before they are lit (pyshade.culling:
+// 0 when the renderer does not cull the object, else the winding it culls).
+uniform float u_cull_winding;
+uniform vec2 u_viewport_half;
 
 flat out vec3 g_color;
 #ifdef PYSHADE_WITH_TEXTURE
@@ -42,6 +47,8 @@ flat out vec3 g_shadowed_specular[PYSHADE_NUM_SHADOWS];
 #endif
 
 void main() {
+    if (surely_culled(gl_in[0].gl_Position, gl_in[1].gl_Position, gl_in[2].gl_Position,
+                      u_cull_winding, u_viewport_half)) return;
     vec3 m = face_normal(v_position[0], v_position[1], v_position[2], u_winding_sign);
     vec3 face_centre = (v_position[0] + v_position[1] + v_position[2]) / 3.0;
     vec3 v = view_vector(face_centre, u_eye, u_view_direction);
