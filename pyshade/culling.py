@@ -18,20 +18,14 @@ from functools import lru_cache
 import numpy as np
 import numpy.typing as npt
 
-from .meshes import Mesh
 from .scene import Camera, SceneObject, Transform
-
-
-def _box_corners(mesh: Mesh, transform: Transform) -> npt.NDArray[np.float64]:
-    """The eight corners (8, 3) of the mesh's local bounding box, in world space (a box
-    around the object, looser than its own world box: culling only gets more cautious)."""
-    low, high = mesh.bounds
-    return _corners((*low, *high), transform)
 
 
 @lru_cache(maxsize=1024)
 def _corners(bounds: tuple[float, ...], transform: Transform) -> npt.NDArray[np.float64]:
-    # Keyed on the box's numbers, not the mesh: the cache holds no mesh alive.
+    # The eight corners (8, 3) of the mesh's local box, in world space: a box around the
+    # object, looser than its own world box, so culling only gets more cautious. Keyed on
+    # the box's numbers, not the mesh: the cache holds no mesh alive.
     low, high = bounds[:3], bounds[3:]
     corners = np.array([[x, y, z] for x in (low[0], high[0]) for y in (low[1], high[1])
                         for z in (low[2], high[2])])
@@ -45,11 +39,19 @@ def back_faces_hidden(obj: SceneObject, camera: Camera) -> bool:
     """True when drawing ``obj``'s back faces cannot change the image from ``camera``."""
     if not obj.mesh.closed or obj.shading == "wireframe":
         return False
+    low, high = obj.mesh.bounds
+    return _box_beyond_near_plane((*low, *high), obj.transform, camera)
+
+
+@lru_cache(maxsize=1024)
+def _box_beyond_near_plane(bounds: tuple[float, ...], transform: Transform,
+                           camera: Camera) -> bool:
+    # Asked again for every object every frame: cached by value (no mesh held).
     k = camera.intrinsics
     if k is not None and k.fx * k.fy < 0:
         return False  # the projection mirrors the image: on-screen winding flips
     eye, forward = _eye_and_forward(camera)
-    depth = (_box_corners(obj.mesh, obj.transform) - eye) @ forward
+    depth = (_corners(bounds, transform) - eye) @ forward
     # A margin over the near plane for the clip-space rounding of the nearest corner.
     return bool(depth.min() > camera.near * (1.0 + 1e-6))
 

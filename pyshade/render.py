@@ -901,11 +901,27 @@ def _check_size(size: tuple[int, int]) -> tuple[int, int]:
     return (width, height)
 
 
-@lru_cache(maxsize=256)
+# World boxes by (mesh.key, transform): keyed on the mesh's digest, so the cache keeps no
+# mesh (and its arrays) alive.
+_MESH_BOUNDS: OrderedDict[tuple[str, Transform], npt.NDArray[np.float64]] = OrderedDict()
+_MAX_MESH_BOUNDS = 256
+
+
 def _mesh_bounds(mesh: Mesh, transform: Transform) -> npt.NDArray[np.float64]:
-    model = transform.matrix()
-    points = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
-    return np.array([points.min(axis=0), points.max(axis=0)])
+    """(2, 3) exact world-space box of the mesh's vertices under ``transform``."""
+    key = (mesh.key, transform)
+    bounds = _MESH_BOUNDS.get(key)
+    if bounds is None:
+        model = transform.matrix()
+        points = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
+        bounds = np.array([points.min(axis=0), points.max(axis=0)])
+        bounds.flags.writeable = False
+        _MESH_BOUNDS[key] = bounds
+        while len(_MESH_BOUNDS) > _MAX_MESH_BOUNDS:
+            _MESH_BOUNDS.popitem(last=False)
+    else:
+        _MESH_BOUNDS.move_to_end(key)
+    return bounds
 
 
 def _scene_bounds(scene: Scene) -> npt.NDArray[np.float64]:
