@@ -78,7 +78,10 @@ def safe_pow(c: ArrayLike, f: ArrayLike) -> Array:
 
 
 def lambert(s: ArrayLike, m: ArrayLike) -> Array:
-    """Lambert's diffuse factor, max(dot(s, m) / (|s| |m|), 0)."""
+    """Lambert's diffuse factor, max(dot(s, m) / (|s| |m|), 0).
+
+    The general form; light_contribution works on vectors normalised once (unit_cosine).
+    """
     return np.maximum(safe_cosine(s, m), 0.0)
 
 
@@ -106,7 +109,11 @@ def halfway(s: ArrayLike, v: ArrayLike) -> Array:
 
 
 def blinn(s: ArrayLike, m: ArrayLike, v: ArrayLike, f: ArrayLike) -> Array:
-    """Blinn's specular factor, max(dot(h, m) / (|h| |m|), 0)^f with h = halfway(s, v)."""
+    """Blinn's specular factor, max(dot(h, m) / (|h| |m|), 0)^f with h = halfway(s, v).
+
+    The general form; light_contribution works on vectors normalised once (unit_halfway,
+    unit_cosine).
+    """
     return safe_pow(np.maximum(safe_cosine(halfway(s, v), m), 0.0), f)
 
 
