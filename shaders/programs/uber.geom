@@ -11,6 +11,7 @@ flat shading, passes the vertices through otherwise.
 #include "lighting/shading_models.glsl"
 #include "lighting/textured.glsl"
 #include "lighting/uniform_blocks.glsl"
+#include "raster/surely_culled.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
@@ -23,6 +24,10 @@ in vec2 v_uv[];
 
 uniform float u_winding_sign;
 uniform int u_shading;
+// Faces GL will cull after this stage are dropped here, unlit and unemitted (0: the
+// renderer does not cull the object; else the winding it culls).
+uniform float u_cull_winding;
+uniform vec2 u_viewport_half;
 
 out vec3 g_position;
 out vec3 g_normal;
@@ -33,6 +38,8 @@ flat out vec3 g_face_color;
 flat out vec3 g_face_specular;
 
 void main() {
+    if (surely_culled(gl_in[0].gl_Position, gl_in[1].gl_Position, gl_in[2].gl_Position,
+                      u_cull_winding, u_viewport_half)) return;
     vec3 face_color = vec3(0.0);
     vec3 face_specular = vec3(0.0);
     if (u_shading == SHADING_FLAT) {
