@@ -57,27 +57,30 @@ FRAME_DTYPE = np.dtype({
 
 
 def pack_lights(lights: Sequence[Light], count: int | None = None, *,
-                view_direction: npt.ArrayLike) -> bytes:
+                view_direction: npt.ArrayLike | None) -> bytes:
     """``PyshadeLights`` for ``lights`` (directional, point, spot), padded with zeroed
     (dark) lights to ``count`` entries, the block's array size.
 
-    ``view_direction`` is the frame's direction toward the eye (``u_view_direction``).
-    Each light also carries what the shaders would otherwise recompute per fragment:
-    ``unit_direction = safe_normalize(direction)`` and, for a directional light,
+    ``view_direction`` is the frame's direction toward the eye (``u_view_direction``) for
+    an infinite viewer, or None for a local viewer. Each light also carries what the
+    shaders would otherwise recompute per fragment: ``unit_direction =
+    safe_normalize(direction)`` and, for a directional light under an infinite viewer,
     ``halfway = unit_halfway(unit_direction, safe_normalize(view_direction))``, the
-    halfway vector an infinite viewer sees everywhere (the twin's functions compute both).
+    halfway vector it has at every point (the twin's functions compute both). With None
+    ``halfway`` is 0: a local viewer's halfway vectors vary per point and are computed
+    there, so the block need not change when only the camera moves.
     """
     count = len(lights) if count is None else count
     if len(lights) > count:
         raise ValueError(f"{len(lights)} lights do not fit a block of {count}")
-    view = safe_normalize(view_direction)
+    view = None if view_direction is None else safe_normalize(view_direction)
     packed: npt.NDArray[np.void] = np.zeros(count, LIGHT_DTYPE)
     for i, light in enumerate(lights):
         if light.type == "ambient":
             raise ValueError("ambient lights go into PyshadeFrame's u_global_ambient")
         unit_direction = safe_normalize(light.direction)
-        halfway = (unit_halfway(light, unit_direction, view) if light.type == "directional"
-                   else np.zeros(3))
+        halfway = (unit_halfway(light, unit_direction, view)
+                   if light.type == "directional" and view is not None else np.zeros(3))
         packed[i] = (light.position, LIGHT_TYPE_IDS[light.type], light.direction,
                      light.spot_cos_cutoff, light.ambient, light.spot_exponent,
                      light.diffuse, light.specular, light.attenuation, unit_direction,

@@ -9,6 +9,12 @@ the camera is outside the object and nothing cuts it open, so every view ray mee
 face of the object before any of its back faces, and a back-face fragment could only ever
 lose the depth test to one. Skipping them saves their rasterisation and shading: on
 llvmpipe about 40 % of a Phong frame of a sphere (benchmarks/peers.py).
+
+One exception, found by review: on a silhouette pixel whose centre lies within sub-pixel
+snapping of the edge, a nearly edge-on back face can win the depth test by a hair (a cube
+at 17 x 61 through a mirroring transform: 1 pixel, depth 3.43570 against the front face's
+3.43589, drawn black as a back face). Culled, the front face shows there instead, which is
+what the surface itself shows.
 """
 
 from __future__ import annotations

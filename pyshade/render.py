@@ -25,7 +25,14 @@ import numpy as np
 import numpy.typing as npt
 from PIL import Image
 
-from .blocks import BINDINGS, MATERIAL_DTYPE, pack_frame, pack_lights, pack_material
+from .blocks import (
+    BINDINGS,
+    LIGHT_DTYPE,
+    MATERIAL_DTYPE,
+    pack_frame,
+    pack_lights,
+    pack_material,
+)
 from .context import get_context, resolve_backend
 from .culling import back_faces_hidden
 from .errors import RenderError, SceneError
@@ -263,6 +270,7 @@ class Renderer:
             self.max_samples = int(self.ctx.max_samples)
             self._max_texture = int(self.ctx.info["GL_MAX_TEXTURE_SIZE"])
             self._block_alignment = int(self.ctx.info["GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT"])
+            self._max_block_bytes = int(self.ctx.info["GL_MAX_UNIFORM_BLOCK_SIZE"])
 
     @contextmanager
     def current(self) -> Iterator[None]:
@@ -542,6 +550,14 @@ class Renderer:
         if uber:
             _check_uber(scene)
         _check_scene(scene)
+        lights = len(scene.directed_lights())
+        if lights * LIGHT_DTYPE.itemsize > self._max_block_bytes:
+            most = self._max_block_bytes // LIGHT_DTYPE.itemsize
+            raise RenderError(
+                f"the scene has {lights} lights: their uniform block needs "
+                f"{lights * LIGHT_DTYPE.itemsize} bytes and this GL driver's hold at most "
+                f"{self._max_block_bytes} ({most} lights of {LIGHT_DTYPE.itemsize} bytes); "
+                "use fewer lights (ambient lights do not count: they merge into one term)")
         return size, scene
 
     def _resolve(self, target: _Target) -> None:
@@ -660,7 +676,10 @@ class Renderer:
         # Uniform buffers: the lights and the frame once per frame, the material per object.
         lights = scene.directed_lights()
         slots = max(len(lights), 1, UBER_MAX_LIGHTS if uber else 1)
-        self._write_block("PyshadeLights", _packed_lights(lights, slots, view_direction))
+        # The lights' halfway vectors are constant, and packed, only for an infinite viewer
+        # (the uber program too reads them only then).
+        self._write_block("PyshadeLights", _packed_lights(
+            lights, slots, view_direction if scene.viewer == "infinite" else None))
         self._write_block("PyshadeFrame", _packed_frame(camera.eye, view_direction,
                                                         tuple(scene.total_global_ambient())))
         if clip_plane is not None:
@@ -757,9 +776,6 @@ class Renderer:
             vao = self._vertex_array(self._mesh(mesh), program)
             culled = obj.shading != "wireframe" and self.cull_hidden_back_faces \
                 and clip_plane is None and back_faces_hidden(obj, camera)
-            # Flat shading's geometry stage drops what GL will cull before lighting it.
-            _set(program, "u_cull_winding", float(winding) if culled else 0.0)
-            _set(program, "u_viewport_half", viewport_half)
             if obj.shading == "wireframe":
                 self._draw_wireframe(vao, fbo, attachments)
             elif culled:
@@ -767,11 +783,18 @@ class Renderer:
                 # the counter-clockwise faces then, leaving gl_FrontFacing as GL defines it.
                 ctx.cull_face = "back" if winding > 0 else "front"
                 ctx.enable(moderngl.CULL_FACE)
+                # The flat and uber geometry stages drop what GL will cull before lighting
+                # it (u_cull_winding is 0 otherwise: GL's default, and reset below).
+                _set(program, "u_cull_winding", float(winding))
+                _set(program, "u_viewport_half", viewport_half)
                 try:
                     vao.render(moderngl.TRIANGLES)
                 finally:
                     ctx.disable(moderngl.CULL_FACE)
                     ctx.cull_face = "back"
+                    # Programs are shared (Renderer.program): whoever draws with this one
+                    # next without GL culling must not lose faces in its geometry stage.
+                    _set(program, "u_cull_winding", 0.0)
             else:
                 vao.render(moderngl.TRIANGLES)
 
@@ -1008,7 +1031,7 @@ def light_view_projection(light: Light, bounds: npt.NDArray[np.float64]) -> npt.
 # or tuples; a frame of an animation packs only what changed).
 @lru_cache(maxsize=256)
 def _packed_lights(lights: tuple[Light, ...], slots: int,
-                   view_direction: tuple[float, ...]) -> bytes:
+                   view_direction: tuple[float, ...] | None) -> bytes:
     return pack_lights(lights, slots, view_direction=view_direction)
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -129,6 +130,17 @@ def test_size_beyond_the_driver_limit(renderer: Renderer, monkeypatch: pytest.Mo
     scene = scene_from_dict({"objects": [GOOD_OBJECT]})
     with pytest.raises(RenderError, match=r"65x8 is impossible on this GL driver.*at most 64"):
         renderer.render(scene, size=(65, 8))
+
+
+def test_more_lights_than_the_driver_holds(renderer: Renderer,
+                                           monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(renderer, "_max_block_bytes", 16384)  # GL's minimum
+    light = {"type": "directional", "direction": [0.0, 0.0, 1.0], "diffuse": [0.01] * 3}
+    scene = scene_from_dict({"lights": [light] * 129, "objects": [GOOD_OBJECT]})
+    with pytest.raises(RenderError, match=r"129 lights: .* at most 16384 \(128 lights of 128 "
+                                          r"bytes\); use fewer lights"):
+        renderer.render(scene)
+    renderer.render(replace(scene, lights=scene.lights[:128]))  # the most that fit
 
 
 def test_unknown_output_dtype(renderer: Renderer) -> None:

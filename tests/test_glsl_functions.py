@@ -195,19 +195,27 @@ def test_unit_halfway(backend: str, rng: np.random.Generator, tmp_path) -> None:
         np.testing.assert_allclose(gpu, wanted, atol=1e-6)
 
 
-def test_packed_lights_carry_the_twins_vectors() -> None:
-    view = np.array([0.3, -0.2, 2.0])
+def test_packed_lights_carry_the_frames_vectors() -> None:
+    view = np.array([0.3, -0.2, 2.0])  # not unit length: pack_lights normalises it
     lights = [Light("directional", direction=(1e-3, 2e-3, -4e-3)),
               Light("directional", direction=tuple(-view)),  # behind the eye's view: h = 0
               Light("spot", position=(0.0, 2.0, 0.0), direction=(0.0, -5.0, 0.0))]
     packed = np.frombuffer(blocks.pack_lights(lights, 4, view_direction=view),
                            blocks.LIGHT_DTYPE)
-    v_unit = ref.safe_normalize(view)
+    # Written out by hand, not with the twin functions pack_lights itself calls.
+    v_unit = view / np.linalg.norm(view)
     for light, entry in zip(lights, packed, strict=False):
-        s_unit = ref.safe_normalize(light.direction)
+        s = np.array(light.direction)
+        s_unit = s / np.linalg.norm(s)
         np.testing.assert_allclose(entry["unit_direction"], s_unit, atol=1e-7)
-        wanted = ref.unit_halfway(light, s_unit, v_unit) if light.type == "directional" \
-            else np.zeros(3)
+        h = s_unit + v_unit
+        wanted = h / np.linalg.norm(h) if light.type == "directional" and \
+            np.linalg.norm(h) > 1e-4 else np.zeros(3)
         np.testing.assert_allclose(entry["halfway"], wanted, atol=1e-7)
     np.testing.assert_array_equal(packed[1]["halfway"], 0.0)
     np.testing.assert_array_equal(packed[3]["unit_direction"], 0.0)  # padding: dark
+    # A local viewer has no constant halfway vector: None packs zeros.
+    local = np.frombuffer(blocks.pack_lights(lights, 4, view_direction=None),
+                          blocks.LIGHT_DTYPE)
+    np.testing.assert_array_equal(local["halfway"], 0.0)
+    np.testing.assert_array_equal(local["unit_direction"], packed["unit_direction"])

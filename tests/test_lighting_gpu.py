@@ -33,7 +33,10 @@ def _variants() -> list[tuple[str, str]]:
     cases = [(name, "as-written") for name in SCENE_FILES]
     cases += [(name, model) for name in ("single_directional", "mixed_lights")
               for model in ("phong", "blinn")]
-    cases += [("mixed_lights", "infinite-viewer"), ("mixed_lights", "two-sided"),
+    # Under an infinite viewer the directional lights' halfway vectors come packed from
+    # the host; Fresnel reads them too.
+    cases += [("mixed_lights", "infinite-viewer"), ("mixed_lights", "infinite-viewer-fresnel"),
+              ("mixed_lights", "two-sided"),
               ("mixed_lights", "ungated")]
     return cases
 
@@ -46,6 +49,9 @@ def _scene(name: str, variant: str) -> Scene:
         scene = _with_specular_model(scene, variant)
     elif variant == "infinite-viewer":
         scene = replace(scene, viewer="infinite")
+    elif variant == "infinite-viewer-fresnel":
+        scene = replace(scene, viewer="infinite", objects=tuple(
+            replace(o, material=replace(o.material, fresnel=True)) for o in scene.objects))
     elif variant == "two-sided":
         scene = replace(scene, two_sided=True)
     elif variant == "ungated":

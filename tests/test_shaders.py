@@ -105,7 +105,9 @@ def test_defines_follow_features() -> None:
 
 def test_every_library_file_has_an_include_guard_and_header() -> None:
     guards = set()
-    for path in sorted((shader_root() / "lighting").glob("*.glsl")):
+    paths = [p for folder in ("lighting", "raster")
+             for p in sorted((shader_root() / folder).glob("*.glsl"))]
+    for path in paths:
         text = path.read_text()
         assert text.startswith("/*"), f"{path.name}: start with a header comment"
         guard = f"PYSHADE_{path.stem.upper()}"

@@ -39,7 +39,10 @@ def test_the_function_matches_its_twin(backend: str, tmp_path: Path) -> None:
     f32 = [c.astype(np.float32) for c in corners]
     twin = np.array([surely_culled(f32[0][i], f32[1][i], f32[2][i], winding[i], (48.0, 32.0))
                      for i in range(n)])
-    assert (gpu == twin).mean() > 0.999  # only faces at the margin itself may differ
+    # The GPU never drops a face the twin keeps (the direction that would lose pixels);
+    # float32 against float64 could only differ at the margin itself, none here.
+    assert not (gpu & ~twin).any()
+    assert (gpu == twin).mean() > 0.999
     assert 0.2 < twin.mean() < 0.5        # the cases are not vacuous
     assert not twin[:100].any() and not twin[winding == 0.0].any()
 
@@ -52,23 +55,27 @@ def _flat_scene(transform: Transform) -> Scene:
     return Scene(camera=CAMERA, lights=lights, objects=(sphere,))
 
 
+@pytest.mark.parametrize("mode", ["specialised", "uber", "msaa", "other size"])
 @pytest.mark.parametrize("transform", [Transform(rotate=(70.0, 0.0, 0.0)),
                                        Transform(rotate=(20.0, 30.0, 0.0),
                                                  scale=(-1.0, 1.0, 1.0))],
                          ids=["plain", "mirroring"])
-def test_every_pixel_and_surface_output_as_without(renderer: Renderer,
-                                                   transform: Transform) -> None:
+def test_every_pixel_and_surface_output_as_without(renderer: Renderer, transform: Transform,
+                                                   mode: str) -> None:
     scene = _flat_scene(transform)
     assert back_faces_hidden(scene.objects[0], scene.camera)
-    outputs = ("color", "normal", "position", "mask")
-    culled = renderer.render(scene, outputs=outputs)
+    outputs = ("color",) if mode == "msaa" else ("color", "normal", "position", "mask")
+    options = {"specialised": {}, "uber": {"uber": True}, "msaa": {"samples": 4},
+               "other size": {"size": (61, 37)}}[mode]
+    culled = renderer.render(scene, outputs=outputs, **options)  # type: ignore[arg-type]
     renderer.cull_hidden_back_faces = False
     try:
-        every_face = renderer.render(scene, outputs=outputs)
+        every_face = renderer.render(scene, outputs=outputs, **options)  # type: ignore[arg-type]
     finally:
         renderer.cull_hidden_back_faces = True
     for name in outputs:
         np.testing.assert_array_equal(culled.outputs[name], every_face.outputs[name])
+    assert (culled.outputs["color"][..., 3] > 0).sum() > 500
 
 
 def test_the_faces_lit_are_those_the_twin_keeps(renderer: Renderer) -> None:
