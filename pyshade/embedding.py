@@ -31,6 +31,10 @@ UNIFORMS: dict[str, str] = {
     "u_winding_sign": "float: sign(det(u_model)); flat shading flips the face normal by it",
     "u_edge_color": "vec3: unlit wireframe edges' colour",
     "u_object_id": "int: written to the surface outputs (object id - 1)",
+    "u_cull_winding": "float, optional (flat shading's geometry stage): 0, the default, "
+                      "lights every face; with GL_CULL_FACE on, 1 (GL_BACK) or -1 "
+                      "(GL_FRONT) skips faces GL will cull before lighting them",
+    "u_viewport_half": "vec2, with u_cull_winding: half the viewport's width and height",
 }
 
 
