@@ -75,7 +75,7 @@ def surely_culled(p0: npt.ArrayLike, p1: npt.ArrayLike, p2: npt.ArrayLike,
     the culled sign by more than the margin 0.1 (|e1| + |e2| + |c - b|) + 1e-5 |e1| |e2|,
     past what sub-pixel snapping (1/512 pixel per corner) and rounding could change.
     ``cull_winding``: 1 culls clockwise faces (GL_BACK), -1 counter-clockwise, 0 none.
-    Twin of raster/surely_culled.glsl (flat shading's geometry stage).
+    Twin of raster/surely_culled.glsl (the flat and uber geometry stages).
     """
     corners = [np.asarray(p, np.float64) for p in (p0, p1, p2)]
     w = np.minimum(np.minimum(corners[0][..., 3], corners[1][..., 3]), corners[2][..., 3])

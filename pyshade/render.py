@@ -953,6 +953,11 @@ def _scene_bounds(scene: Scene) -> npt.NDArray[np.float64]:
     return np.array([boxes[:, 0].min(axis=0), boxes[:, 1].max(axis=0)])
 
 
+def _bounding_sphere(bounds: npt.NDArray[np.float64]) -> tuple[npt.NDArray[np.float64], float]:
+    """Centre and radius of the sphere through a (2, 3) box's corners (radius >= 1e-6)."""
+    return bounds.mean(axis=0), max(float(np.linalg.norm(bounds[1] - bounds[0]) / 2), 1e-6)
+
+
 # The six faces of a point light's shadow map, in GL's cube-map order (+x, -x, +y, -y, +z,
 # -z): the axis each looks along and the axes its s and t run along (table 3.23, see
 # lighting/cube_face_coordinates.glsl), so a face's image is that cube face.
@@ -975,8 +980,7 @@ def point_light_faces(light: Light, bounds: npt.NDArray[np.float64]
     depth precision)."""
     import pyrr
 
-    centre = bounds.mean(axis=0)
-    radius = max(float(np.linalg.norm(bounds[1] - bounds[0]) / 2), 1e-6)
+    centre, radius = _bounding_sphere(bounds)
     eye = np.asarray(light.position, np.float64)
     distance = float(np.linalg.norm(centre - eye))
     far = distance + radius
@@ -997,8 +1001,7 @@ def light_view_projection(light: Light, bounds: npt.NDArray[np.float64]) -> npt.
     sphere for a directional light, a perspective frustum of the cone for a spot."""
     import pyrr
 
-    centre = bounds.mean(axis=0)
-    radius = max(float(np.linalg.norm(bounds[1] - bounds[0]) / 2), 1e-6)
+    centre, radius = _bounding_sphere(bounds)
     if light.type == "directional":
         toward = np.asarray(light.direction, float) / np.linalg.norm(light.direction)
         eye = centre + toward * 2 * radius

@@ -219,3 +219,29 @@ def test_packed_lights_carry_the_frames_vectors() -> None:
                           blocks.LIGHT_DTYPE)
     np.testing.assert_array_equal(local["halfway"], 0.0)
     np.testing.assert_array_equal(local["unit_direction"], packed["unit_direction"])
+
+
+SHADOWED_SUM_WRAPPER = """
+#include "lighting/shadowed_sum.glsl"
+vec3 sum_of_three(vec3 base, vec3 d0, vec3 d1, vec3 d2, vec4 s) {
+    vec3 direct[PYSHADE_NUM_SHADOWS] = vec3[](d0, d1, d2);
+    return shadowed_sum(base, direct, s);
+}
+"""
+
+
+def test_shadowed_sum(backend: str, rng: np.random.Generator, tmp_path) -> None:
+    path = tmp_path / "shadowed_sum_wrapper.glsl"
+    path.write_text(SHADOWED_SUM_WRAPPER)
+    base, *direct = (rng.uniform(0, 1, (N, 3)).astype(np.float32) for _ in range(4))
+    seen = rng.uniform(0, 1, (N, 4)).astype(np.float32)
+    seen[:10, :3] = 0.0  # fully shadowed: the base alone
+    seen[10:20, :3] = 1.0  # fully lit: every part added
+    seen[:, 3] = 0.5  # a fourth map's visibility that a three-map program must not read
+    args = {"base": ("vec3", base), **{f"d{k}": ("vec3", d) for k, d in enumerate(direct)},
+            "s": ("vec4", seen)}
+    gpu = run_glsl_function(str(path), "sum_of_three", "vec3", args,
+                            defines=("PYSHADE_NUM_SHADOWS 3",), backend=backend)
+    expected = ref.shadowed_sum(base, direct, [seen[:, k] for k in range(3)])
+    np.testing.assert_allclose(gpu, expected, atol=2e-6)
+    np.testing.assert_array_equal(gpu[:10], base[:10])
