@@ -57,12 +57,13 @@ class Mesh:
     digest of their contents, so equal meshes share GPU buffers.
     """
 
-    __slots__ = ("bounds", "closed", "faces", "key", "name", "normals", "positions", "shape",
-                 "uvs")
+    __slots__ = ("bounds", "closed", "colors", "faces", "key", "name", "normals", "positions",
+                 "shape", "uvs")
 
     def __init__(self, positions: npt.ArrayLike, normals: npt.ArrayLike, faces: npt.ArrayLike,
                  name: str = "mesh", shape: Shape | None = None,
-                 uvs: npt.ArrayLike | None = None, closed: bool = False) -> None:
+                 uvs: npt.ArrayLike | None = None, closed: bool = False,
+                 colors: npt.ArrayLike | None = None) -> None:
         self.name = name
         # A closed surface wound counter-clockwise seen from outside: from outside it, its
         # back faces are always behind its front faces (pyshade.culling may skip them).
@@ -80,6 +81,16 @@ class Mesh:
                                      or not np.isfinite(self.uvs).all()):
             raise MeshError(f"mesh {name!r}: texture coordinates must be finite, one (u, v) per "
                             f"vertex; got shape {self.uvs.shape}")
+        # Vertex colours (N, 4), linear RGBA in [0, 1]: RGB multiplies rho_a and rho_d, A the
+        # opacity, interpolated like any attribute; None where the file has none.
+        self.colors: npt.NDArray[np.float32] | None = (
+            None if colors is None else np.array(colors, dtype=np.float32))
+        if self.colors is not None and (
+                self.colors.shape != (len(self.positions), 4)
+                or not np.isfinite(self.colors).all()
+                or self.colors.min(initial=0.0) < 0.0 or self.colors.max(initial=0.0) > 1.0):
+            raise MeshError(f"mesh {name!r}: vertex colours must be one RGBA in [0, 1] per "
+                            f"vertex; got shape {self.colors.shape}")
         # (2, 3) local bounding box, low and high corner (positions are read-only).
         self.bounds: npt.NDArray[np.float64] = np.array(
             [self.positions.min(axis=0), self.positions.max(axis=0)], np.float64) \
@@ -88,6 +99,9 @@ class Mesh:
         arrays = [self.positions, self.normals, self.faces]
         if self.uvs is not None:
             arrays.append(self.uvs)
+        if self.colors is not None:
+            digest.update(b"colors")
+            arrays.append(self.colors)
         for array in arrays:
             array.flags.writeable = False
             digest.update(array.tobytes())

@@ -193,6 +193,8 @@ class Light:
         return math.cos(math.radians(self.spot_cutoff))
 
 
+AlphaMode = Literal["opaque", "mask", "blend"]
+ALPHA_MODES: tuple[str, ...] = ("opaque", "mask", "blend")
 TextureFilter = Literal["nearest", "bilinear", "trilinear"]
 TextureWrap = Literal["repeat", "clamp", "mirror"]
 TEXTURE_FILTERS: tuple[str, ...] = ("nearest", "bilinear", "trilinear")
@@ -217,9 +219,14 @@ class Texture:
     srgb: bool = True
     scale: tuple[float, float] = (1.0, 1.0)
     modulate_specular: bool = False
+    # The encoded image file itself (PNG, JPEG, ...), for images that live inside another
+    # file (a .glb's buffer views, a data URI); ``image`` then only names it in reports.
+    data: bytes | None = field(default=None, repr=False)
 
     def texels(self) -> npt.NDArray[np.float32]:
         """The texture as linear RGBA float32, (H, W, 4), row 0 at the bottom (t = 0)."""
+        if self.data is not None:
+            return _texels_from_bytes(self.data, self.image or "<embedded image>", self.srgb)
         return _texels(self.image, _mtime(self.image), self.checker, self.checker_colors,
                        self.srgb)
 
@@ -258,6 +265,22 @@ def _texels(image: str | None, mtime: float, checker: tuple[int, int] | None,
     if srgb:
         array[..., :3] = srgb_to_linear(array[..., :3])
     return np.flipud(array).astype(np.float32).copy()  # GL's t = 0 is the bottom row
+
+
+@lru_cache(maxsize=16)
+def _texels_from_bytes(data: bytes, name: str, srgb: bool) -> npt.NDArray[np.float32]:
+    import io
+
+    from PIL import Image, UnidentifiedImageError
+
+    try:
+        with Image.open(io.BytesIO(data)) as picture:
+            array = np.asarray(picture.convert("RGBA"), dtype=np.float64) / 255.0
+    except (OSError, UnidentifiedImageError) as exc:
+        raise SceneError(name, "<image>", f"cannot be read as an image ({exc})") from None
+    if srgb:
+        array[..., :3] = srgb_to_linear(array[..., :3])
+    return np.flipud(array).astype(np.float32).copy()
 
 
 @dataclass(frozen=True)
@@ -322,6 +345,20 @@ class Material:
     # A planar mirror instead: the scene reflected in this (flat) object's plane, drawn by
     # a second pass and mixed in by the same weight.
     mirror: bool = False
+    # Coverage: alpha = opacity x texel alpha x vertex alpha. "opaque" ignores alpha (as
+    # glTF's OPAQUE does); "mask" discards where alpha < alpha_cutoff; "blend" draws the
+    # object after the opaque ones, back to front, as C = a C_src + (1 - a) C_dst.
+    opacity: float = 1.0
+    alpha_mode: AlphaMode = "opaque"
+    alpha_cutoff: float = 0.5
+    # Colour only, no lighting: rho_d (x texel x vertex colour) + emission (MTL illum 0,
+    # glTF KHR_materials_unlit).
+    unlit: bool = False
+    # Further maps from mesh files: emission x texel (glTF emissiveTexture), rho_s x texel
+    # (MTL map_Ks), opacity x texel's first channel (MTL map_d).
+    emission_texture: Texture | None = None
+    specular_texture: Texture | None = None
+    opacity_texture: Texture | None = None
 
     @property
     def rho_a(self) -> Vec3:
@@ -381,6 +418,8 @@ class SceneObject:
     name: str = "object"
     edge_color: Vec3 | None = None
     lit_edges: bool = False
+    # Two-sided lighting for this object alone (glTF doubleSided); None: the scene's.
+    two_sided: bool | None = None
 
     @property
     def wire_color(self) -> Vec3:
