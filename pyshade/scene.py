@@ -444,6 +444,9 @@ class Scene:
     source: str = "<scene>"
     cameras: tuple[Camera, ...] = ()  # more views of the scene, besides ``camera``
     environment: Environment | None = None
+    # How 8-bit and 16-bit images encode the linear intensities: "linear" writes
+    # round(clamp(I) * 255); "srgb" applies IEC 61966-2-1's transfer function first.
+    output_encoding: Literal["linear", "srgb"] = "linear"
 
     def views(self) -> tuple[Camera, ...]:
         """Every camera of the scene, ``camera`` first."""
