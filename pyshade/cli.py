@@ -1,4 +1,5 @@
-"""The ``pyshade`` command line: render, compare, bench, figure."""
+"""The ``pyshade`` command line: render, compare, bench, batch, turntable, figure,
+devices."""
 
 from __future__ import annotations
 
@@ -22,6 +23,28 @@ def _size(text: str) -> tuple[int, int]:
     return width, height
 
 
+def _backend(text: str) -> str:
+    from .context import parse_backend
+
+    try:
+        parse_backend(text, "--backend")
+    except PyshadeError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+    return text
+
+
+def _devices(text: str) -> tuple[int, ...]:
+    parts = [part.strip() for part in text.split(",")]
+    if not parts or not all(part.isdigit() for part in parts):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a list of EGL device indices, "
+                                         "e.g. 0,1 (list them with `pyshade devices`)")
+    return tuple(int(part) for part in parts)
+
+
+_BACKEND_HELP = ("headless GL backend: egl, egl:N (EGL device N, see `pyshade devices`), "
+                 "osmesa or auto (default: PYSHADE_BACKEND, else auto: EGL then OSMesa)")
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="pyshade", description=__doc__)
     commands = parser.add_subparsers(dest="command", required=True)
@@ -30,9 +53,7 @@ def _parser() -> argparse.ArgumentParser:
     render.add_argument("-o", "--output", type=Path, required=True, help="the PNG to write")
     render.add_argument("--size", type=_size, help="image size WIDTHxHEIGHT (default: the "
                         "scene camera's size)")
-    render.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None,
-                        help="headless GL backend (default: PYSHADE_BACKEND, else auto: EGL "
-                        "then OSMesa)")
+    render.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
     render.add_argument("--outputs", default="color",
                         help="comma-separated: color, depth, window_depth, normal, position, "
                         "mask, alpha; files are named after -o (out.png, out.depth.png, "
@@ -76,18 +97,28 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--csv", type=Path, help="write the measurements as CSV")
     bench.add_argument("--markdown", type=Path, help="write the table as Markdown")
     bench.add_argument("--plot", type=Path, help="write the speed-vs-error plot (matplotlib)")
-    bench.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None)
+    bench.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
 
     batch = commands.add_parser("batch", help="render a job manifest (TOML or JSONL)")
     batch.add_argument("manifest", type=Path)
-    batch.add_argument("--workers", type=int, default=1,
-                       help="worker processes, each with its own GL context (default 1)")
+    batch.add_argument("--workers", type=int, default=None,
+                       help="worker processes, each with its own GL context (default 1, or "
+                       "one per device of --devices)")
     batch.add_argument("--dask", action="store_true",
                        help="run on a local Dask cluster of --workers processes")
     batch.add_argument("--scheduler", metavar="ADDRESS",
                        help="run on the Dask cluster at ADDRESS (tcp://host:8786)")
     batch.add_argument("--retries", type=int, default=2,
-                       help="times a failing job is retried before it is reported (default 2)")
+                       help="times a failing job is retried before it is reported (default "
+                       "2); bad input (a missing or malformed scene) fails at once")
+    batch.add_argument("--backend", type=_backend, default=None,
+                       help="every worker's backend: " + _BACKEND_HELP.split(": ", 1)[1])
+    batch.add_argument("--devices", type=_devices, metavar="N,M,...",
+                       help="spread the workers over these EGL devices, round robin: worker "
+                       "k renders on the (k mod count)-th (e.g. 0,1)")
+
+    commands.add_parser("devices", help="list the EGL devices and OSMesa, with each one's "
+                        "GL vendor and renderer")
 
     spin = commands.add_parser("turntable", help="render a camera orbit to numbered PNGs")
     spin.add_argument("scene", type=Path)
@@ -95,7 +126,7 @@ def _parser() -> argparse.ArgumentParser:
     spin.add_argument("--frames", type=int, default=120)
     spin.add_argument("--turns", type=float, default=1.0)
     spin.add_argument("--size", type=_size, default=None)
-    spin.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None)
+    spin.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
 
     figure = commands.add_parser("figure", help="render the README's figures")
     figure.add_argument("name", choices=("shading-comparison", "twin-heatmaps"))
@@ -103,7 +134,7 @@ def _parser() -> argparse.ArgumentParser:
     figure.add_argument("--scene", type=Path, default=None,
                         help="scene to draw (default: scenes/seed_comparison.toml)")
     figure.add_argument("--size", type=_size, default=(200, 160), help="size of one tile")
-    figure.add_argument("--backend", choices=("auto", "egl", "osmesa"), default=None)
+    figure.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
     return parser
 
 
@@ -247,13 +278,33 @@ def _batch(args: argparse.Namespace) -> int:
     from .errors import PyshadeError
     from .jobs import load_manifest, run_batch
 
-    if args.workers < 1 or args.retries < 0:
+    workers = args.workers if args.workers is not None else len(args.devices or (0,))
+    if workers < 1 or args.retries < 0:
         raise PyshadeError("--workers must be at least 1 and --retries at least 0")
     jobs = load_manifest(args.manifest)
-    summary = run_batch(jobs, workers=args.workers, dask=args.dask, scheduler=args.scheduler,
-                        retries=args.retries)
+    summary = run_batch(jobs, workers=workers, dask=args.dask, scheduler=args.scheduler,
+                        retries=args.retries, backend=args.backend, devices=args.devices)
     print("\n".join(summary.lines()))
     return 1 if summary.failures else 0
+
+
+def _devices_command(args: argparse.Namespace) -> int:
+    from .devices import list_devices
+
+    found, problem = list_devices()
+    egl = [d for d in found if d.index is not None]
+    print("index  backend  kind       GL_VENDOR | GL_RENDERER | GL_VERSION")
+    for device in found:
+        print(device.line())
+    if problem:
+        print(f"EGL devices cannot be listed: {problem}")
+    usable = [d for d in found if d.error is None]
+    print(f"{len(egl)} EGL device(s); choose one with --backend egl:N, PYSHADE_BACKEND=egl:N "
+          "or backend=\"egl:N\"; spread `pyshade batch` workers with --devices 0,1,...")
+    if not usable:
+        raise PyshadeError("no backend can create an OpenGL context here; see the reasons "
+                           "above")
+    return 0
 
 
 def _turntable(args: argparse.Namespace) -> int:
@@ -304,6 +355,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _turntable(args)
         if args.command == "batch":
             return _batch(args)
+        if args.command == "devices":
+            return _devices_command(args)
     except PyshadeError as exc:
         print(f"pyshade: error: {exc}", file=sys.stderr)
         return 2

@@ -19,16 +19,20 @@ A manifest (TOML, or JSONL with one job per line) lists jobs::
     camera = { eye = [0, 1, 4] }     # fields overriding the scene's camera
 
 ``run_batch`` renders them with a pool of worker processes, each holding its own GL
-context and renderer across jobs, or on a Dask distributed cluster. Nothing is lost or
-half-written: every file is written under a temporary name and renamed when complete; a
-re-run skips jobs whose files all exist (resume after a kill) and removes temporary files
-a killed run left; a failing job is retried a bounded number of times and then reported
-with its error while the rest of the batch goes on; jobs on a worker that dies are
-rescheduled.
+context and renderer across jobs (on one backend, or spread over EGL devices: see
+pyshade.worker_devices), or on a Dask distributed cluster. Paths are made absolute before
+jobs leave this process, so workers started in any folder find the same files. Nothing is
+lost or half-written: every file is written under a temporary name and renamed when
+complete; a re-run skips jobs whose files all exist (resume after a kill) and removes
+temporary files a killed run left; a job that fails on bad input (a missing or malformed
+scene: any PyshadeError) is reported at once, since a retry would fail the same way; other
+failures are retried a bounded number of times and then reported while the rest of the
+batch goes on; jobs on a worker that dies are rescheduled.
 """
 
 from __future__ import annotations
 
+import functools
 import json
 import multiprocessing
 import os
@@ -78,6 +82,12 @@ class Job:
     def complete(self) -> bool:
         return all(path.is_file() for path in self.files())
 
+    def absolute(self) -> Job:
+        """This job with absolute scene and output paths (against this process's folder),
+        as it must be sent to workers that may run in another folder."""
+        return replace(self, scene=Path(os.path.abspath(self.scene)),
+                       stem=Path(os.path.abspath(self.stem)))
+
 
 @dataclass(frozen=True)
 class JobResult:
@@ -85,6 +95,15 @@ class JobResult:
     files: tuple[str, ...]
     seconds: float
     worker: int
+    backend: str = ""
+
+
+@dataclass(frozen=True)
+class JobFailed:
+    """A job that failed on bad input (a PyshadeError): reported, never retried."""
+
+    job: str
+    error: str
 
 
 @dataclass
@@ -98,15 +117,26 @@ class BatchSummary:
     retried: int = 0
     seconds: float = 0.0
     workers: set[int] = field(default_factory=set)
+    frames_by_backend: dict[str, int] = field(default_factory=dict)
 
     @property
     def frames_per_second(self) -> float:
         return self.rendered / self.seconds if self.seconds > 0 else 0.0
 
+    def add(self, result: JobResult) -> None:
+        """Count one rendered job."""
+        self.rendered += 1
+        self.workers.add(result.worker)
+        self.frames_by_backend[result.backend] = self.frames_by_backend.get(result.backend,
+                                                                            0) + 1
+
     def lines(self) -> list[str]:
+        backends = ", ".join(f"{name} {count}" for name, count
+                             in sorted(self.frames_by_backend.items()))
         lines = [f"{self.rendered} frames rendered, {self.skipped} already complete, "
                  f"{len(self.failures)} failed, {self.retried} retries; {self.seconds:.2f} s, "
-                 f"{self.frames_per_second:.1f} frames/s on {len(self.workers)} worker(s)"]
+                 f"{self.frames_per_second:.1f} frames/s on {len(self.workers)} worker(s)"
+                 + (f" ({backends})" if backends else "")]
         lines += [f"failed {job}: {error}" for job, error in self.failures.items()]
         return lines
 
@@ -177,7 +207,8 @@ def load_manifest(path: str | Path) -> list[Job]:
         text = path.read_text()
     except OSError as exc:
         raise _bad(path, "<file>", f"cannot be read: {exc.strerror or exc}") from None
-    base = path.parent
+    # Absolute, so jobs mean the same files in any worker's folder.
+    base = Path(os.path.abspath(path)).parent
     if path.suffix == ".jsonl":
         tables = []
         for number, line in enumerate(text.splitlines(), start=1):
@@ -210,6 +241,9 @@ def load_manifest(path: str | Path) -> list[Job]:
 
 # ---------------------------------------------------------------------------- one job
 
+Runner = Callable[[Job], JobResult]
+
+
 @lru_cache(maxsize=32)
 def _scene(path: Path, modified: float) -> Any:
     from .scene import load_scene
@@ -222,6 +256,7 @@ def render_job(job: Job) -> JobResult:
     from .batch import turntable
     from .outputs import save_outputs
     from .render import get_renderer
+    from .worker_devices import current_backend
 
     started = time.perf_counter()
     scene = _scene(job.scene, job.scene.stat().st_mtime if job.scene.exists() else 0.0)
@@ -236,18 +271,29 @@ def render_job(job: Job) -> JobResult:
             if i == index:
                 scene = view
                 break
-    frame = get_renderer().render(scene, outputs=job.outputs, dtype=job.dtype,  # type: ignore[arg-type]
-                                  samples=job.samples)
+    renderer = get_renderer(current_backend())
+    frame = renderer.render(scene, outputs=job.outputs, dtype=job.dtype,  # type: ignore[arg-type]
+                            samples=job.samples)
     files = save_outputs(frame, job.stem)
     return JobResult(job.id, tuple(str(f) for f in files), time.perf_counter() - started,
-                     os.getpid())
+                     os.getpid(), renderer.backend)
+
+
+def attempt(runner: Runner, job: Job) -> JobResult | JobFailed:
+    """Run one job; bad input (a PyshadeError) comes back as a :class:`JobFailed` value
+    instead of an exception, so neither the local pool nor Dask retries it."""
+    try:
+        return runner(job)
+    except PyshadeError as exc:
+        return JobFailed(job.id, _error(exc))
 
 
 def _warm_up() -> None:
-    """Worker initialiser: create this process's GL context before the first job."""
+    """Create this worker's GL context (on the backend it was given) before the first job."""
     from .render import get_renderer
+    from .worker_devices import current_backend
 
-    get_renderer()
+    get_renderer(current_backend())
 
 
 def clean_partial_files(jobs: Iterable[Job]) -> int:
@@ -263,22 +309,48 @@ def clean_partial_files(jobs: Iterable[Job]) -> int:
 
 # ---------------------------------------------------------------------------- executors
 
-Runner = Callable[[Job], JobResult]
+
+# How long a --scheduler address may take to answer before the batch gives up.
+SCHEDULER_TIMEOUT_S = 5
+
+
+@dataclass(frozen=True)
+class Placement:
+    """Where workers render: ``backend`` for all, or round robin over EGL ``devices``."""
+
+    backend: str | None = None
+    devices: tuple[int, ...] | None = None
 
 
 def run_batch(jobs: Sequence[Job], *, workers: int = 1, dask: bool = False,
               scheduler: str | None = None, retries: int = 2, progress: bool = True,
-              runner: Runner = render_job) -> BatchSummary:
-    """Render every job not yet complete; see the module's docstring for the guarantees."""
+              runner: Runner = render_job, backend: str | None = None,
+              devices: Sequence[int] | None = None) -> BatchSummary:
+    """Render every job not yet complete; see the module's docstring for the guarantees.
+
+    ``backend`` is every worker's GL backend (default: PYSHADE_BACKEND, then auto);
+    ``devices`` spreads the workers over EGL devices round robin (worker k on
+    ``devices[k % len(devices)]``). Neither applies to a ``scheduler``'s workers, which
+    choose theirs with PYSHADE_BACKEND when they are started.
+    """
+    from .worker_devices import check_worker_choice
+
+    if scheduler and (devices or backend):
+        raise PyshadeError("--devices and --backend choose devices for workers pyshade "
+                           "starts; a --scheduler cluster's workers choose theirs: start "
+                           "each `dask worker` with PYSHADE_BACKEND=egl:N")
+    check_worker_choice(devices, backend)
+    placement = Placement(backend, tuple(devices) if devices else None)
+    jobs = [job.absolute() for job in jobs]
     clean_partial_files(jobs)
     todo = [job for job in jobs if not job.complete()]
     summary = BatchSummary(total=len(jobs), skipped=len(jobs) - len(todo))
     started = time.perf_counter()
     if todo:
         if dask or scheduler:
-            _run_dask(todo, summary, workers, scheduler, retries, progress, runner)
+            _run_dask(todo, summary, workers, scheduler, retries, progress, runner, placement)
         else:
-            _run_local(todo, summary, workers, retries, progress, runner)
+            _run_local(todo, summary, workers, retries, progress, runner, placement)
     summary.seconds = time.perf_counter() - started
     if progress:
         print(file=sys.stderr)
@@ -299,21 +371,26 @@ def _error(exc: BaseException) -> str:
 
 
 def _run_local(todo: list[Job], summary: BatchSummary, workers: int, retries: int,
-               progress: bool, runner: Runner) -> None:
+               progress: bool, runner: Runner, placement: Placement) -> None:
+    from .worker_devices import start_local_worker
+
     attempts: dict[str, int] = {job.id: 0 for job in todo}
     queue = list(todo)
     context = multiprocessing.get_context("spawn")  # no GL state crosses a fork
+    slots = context.Value("i", 0)  # the round robin over devices, across pool restarts
+    run = functools.partial(attempt, runner)
     while queue:
         pool = ProcessPoolExecutor(max_workers=max(workers, 1), mp_context=context,
-                                   initializer=_warm_up)
-        running: dict[Future[JobResult], Job] = {}
+                                   initializer=start_local_worker,
+                                   initargs=(slots, placement.devices, placement.backend))
+        running: dict[Future[JobResult | JobFailed], Job] = {}
         broken = False
         try:
             while queue or running:
                 while queue and len(running) < 2 * max(workers, 1):
                     job = queue.pop(0)
                     attempts[job.id] += 1
-                    running[pool.submit(runner, job)] = job
+                    running[pool.submit(run, job)] = job
                 finished, _ = wait(running, return_when=FIRST_COMPLETED)
                 for future in finished:
                     job = running.pop(future)
@@ -326,14 +403,18 @@ def _run_local(todo: list[Job], summary: BatchSummary, workers: int, retries: in
                     except Exception as exc:
                         _again(job, attempts, retries, queue, summary, _error(exc))
                         continue
-                    summary.rendered += 1
-                    summary.workers.add(result.worker)
-                    _report(summary, progress)
+                    if isinstance(result, JobFailed):
+                        summary.failures[job.id] = result.error
+                    else:
+                        summary.add(result)
                 if broken:
                     # Every job in flight on a broken pool is rescheduled on a new one.
                     for job in running.values():
                         _again(job, attempts, retries, queue, summary, "its worker died")
                     running.clear()
+                # Rendered, skipped and failed jobs all move the bar.
+                _report(summary, progress)
+                if broken:
                     break
         finally:
             pool.shutdown(wait=not broken, cancel_futures=True)
@@ -348,22 +429,43 @@ def _again(job: Job, attempts: dict[str, int], retries: int, queue: list[Job],
         summary.failures[job.id] = error
 
 
+def _connect(scheduler: str) -> Any:
+    """A Dask client of the scheduler at ``scheduler``, or one clear error within
+    SCHEDULER_TIMEOUT_S seconds (Dask's own default waits 30 s, then raises a traceback)."""
+    from dask.distributed import Client
+
+    try:
+        return Client(scheduler, timeout=f"{SCHEDULER_TIMEOUT_S}s")
+    except OSError as exc:
+        reason = str(exc).strip() or type(exc).__name__
+    except Exception as exc:  # a malformed address, or something that is not a scheduler
+        reason = f"{type(exc).__name__}: {str(exc).strip()[:120]}"
+    raise PyshadeError(f"no Dask scheduler answered at {scheduler} ({reason}); start one "
+                       "with `dask scheduler` and pass the address it prints "
+                       "(tcp://HOST:8786)")
+
+
 def _run_dask(todo: list[Job], summary: BatchSummary, workers: int, scheduler: str | None,
-              retries: int, progress: bool, runner: Runner) -> None:
+              retries: int, progress: bool, runner: Runner, placement: Placement) -> None:
     try:
         from dask.distributed import Client, LocalCluster, as_completed
     except ImportError:
         raise PyshadeError("Dask is not installed: pip install 'pyshade[dask]'") from None
     cluster = None
     if scheduler:
-        client = Client(scheduler)
+        client = _connect(scheduler)
     else:
         cluster = LocalCluster(n_workers=max(workers, 1), threads_per_worker=1,
                                processes=True, dashboard_address=None)
         client = Client(cluster)
     try:
+        if cluster is not None:
+            from .dask_workers import BackendPlugin
+
+            client.register_plugin(BackendPlugin(placement.devices, placement.backend))
         client.run(_warm_up)
-        futures = client.map(runner, todo, retries=retries, pure=False,
+        futures = client.map(functools.partial(attempt, runner), todo, retries=retries,
+                             pure=False,
                              key=[f"pyshade-{job.id}-{os.getpid()}" for job in todo])
         jobs_by_key = {future.key: job for future, job in zip(futures, todo, strict=True)}
         for future in as_completed(futures):
@@ -372,9 +474,12 @@ def _run_dask(todo: list[Job], summary: BatchSummary, workers: int, scheduler: s
                 result = future.result()
             except Exception as exc:
                 summary.failures[job.id] = _error(exc)
+                _report(summary, progress)
                 continue
-            summary.rendered += 1
-            summary.workers.add(result.worker)
+            if isinstance(result, JobFailed):
+                summary.failures[job.id] = result.error
+            else:
+                summary.add(result)
             _report(summary, progress)
     finally:
         client.close()

@@ -27,6 +27,7 @@ import numpy.typing as npt
 import pytest
 
 from .compare import compare_images, neighbourhood_mismatches, write_failure_images
+from .context import parse_backend
 from .errors import BackendError
 from .glsl_eval import run_glsl_function
 from .render import Renderer, get_renderer
@@ -36,14 +37,16 @@ ARTIFACTS_ENV = "PYSHADE_TEST_ARTIFACTS"
 
 def pytest_addoption(parser: pytest.Parser) -> None:
     group = parser.getgroup("pyshade")
-    group.addoption("--pyshade-backend", default=None, choices=("auto", "egl", "osmesa"),
-                    help="headless GL backend for pyshade's fixtures (default: "
-                    "PYSHADE_BACKEND, else auto)")
+    group.addoption("--pyshade-backend", default=None,
+                    help="headless GL backend for pyshade's fixtures: egl, egl:N (EGL "
+                    "device N), osmesa or auto (default: PYSHADE_BACKEND, else auto)")
 
 
 @pytest.fixture(scope="session")
 def pyshade_backend(request: pytest.FixtureRequest) -> str:
     choice = request.config.getoption("--pyshade-backend")
+    if choice is not None:
+        parse_backend(choice, "--pyshade-backend")  # a misspelt name errors, never skips
     try:
         return get_renderer(choice).backend
     except BackendError as exc:

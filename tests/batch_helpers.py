@@ -16,3 +16,20 @@ def crash_once(job: Job) -> JobResult:
         marker.write_text("crashed")
         os._exit(1)
     return render_job(job)
+
+
+def report_slot(job: Job) -> JobResult:
+    """Render the job and name, in the result's backend, this worker's round-robin slot."""
+    from dataclasses import replace
+
+    from pyshade.worker_devices import current_slot
+
+    result = render_job(job)
+    return replace(result, backend=f"{result.backend}@slot{current_slot()}")
+
+
+def count_attempts(job: Job) -> JobResult:
+    """Append the job's id to the file PYSHADE_TEST_ATTEMPTS names, then render it."""
+    with open(os.environ["PYSHADE_TEST_ATTEMPTS"], "a") as attempts:
+        attempts.write(job.id + "\n")
+    return render_job(job)

@@ -58,11 +58,13 @@ def test_environment_variable_picks_the_backend(monkeypatch: pytest.MonkeyPatch,
 def test_unknown_backend_name_is_one_clear_error(monkeypatch: pytest.MonkeyPatch,
                                                  source: str) -> None:
     if source == "argument":
-        with pytest.raises(BackendError, match=r"backend argument is 'vulkan'.*'egl', 'osmesa'"):
+        with pytest.raises(BackendError,
+                           match=r"backend argument is 'vulkan'.*'egl', 'egl:N'.*'osmesa'"):
             context.get_context("vulkan")
     else:
         monkeypatch.setenv("PYSHADE_BACKEND", "glx")
-        with pytest.raises(BackendError, match=r"PYSHADE_BACKEND is 'glx'.*'egl', 'osmesa'"):
+        with pytest.raises(BackendError,
+                           match=r"PYSHADE_BACKEND is 'glx'.*'egl', 'egl:N'.*'osmesa'"):
             context.get_context()
 
 
