@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -122,7 +123,8 @@ def test_a_broken_job_is_reported_while_the_others_finish(tmp_path: Path,
     path = _manifest(tmp_path, text)
     assert main(["batch", str(path), "--workers", "2", "--retries", "1"]) == 1
     out = capsys.readouterr().out
-    assert "7 frames rendered" in out and "1 failed" in out and "1 retries" in out
+    # A missing scene is bad input: reported at once, never retried.
+    assert "7 frames rendered" in out and "1 failed" in out and "0 retries" in out
     assert "failed broken: SceneError" in out and "gone.toml" in out
     assert (tmp_path / "out/materials/frame_00005.png").is_file()
     assert not (tmp_path / "out/broken.png").exists()
@@ -167,3 +169,38 @@ def test_a_killed_batch_resumes_without_losing_or_repeating_frames(tmp_path: Pat
     for png in out.glob("frame_*.png"):
         with Image.open(png) as image:
             image.load()  # complete, readable files
+
+
+@pytest.mark.parametrize("dask", [False, True])
+def test_a_missing_scene_fails_once_and_moves_the_progress_bar(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str],
+        dask: bool) -> None:
+    if dask:
+        pytest.importorskip("dask.distributed")
+    from .batch_helpers import count_attempts
+
+    attempts = tmp_path / "attempts.txt"
+    monkeypatch.setenv("PYSHADE_TEST_ATTEMPTS", str(attempts))
+    text = MANIFEST + f"\n[[jobs]]\nname = 'broken'\nscene = '{tmp_path / 'gone.toml'}'\n" \
+                      "output = 'out/broken'\n"
+    summary = run_batch(load_manifest(_manifest(tmp_path, text)), workers=2, dask=dask,
+                        retries=3, runner=count_attempts)
+    assert summary.rendered == 7 and summary.retried == 0
+    assert list(summary.failures) == ["broken"] and "gone.toml" in summary.failures["broken"]
+    tried = attempts.read_text().split()
+    assert tried.count("broken") == 1 and len(tried) == 8  # every job ran exactly once
+    bar = capsys.readouterr().err.strip().split("\r")[-1]
+    assert bar == f"[{'#' * 30}] 8/8 (1 failed)", bar  # the failed job counts as done
+
+
+def test_manifest_paths_become_absolute(tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+                                        ) -> None:
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "batch").mkdir()
+    _manifest(tmp_path / "batch", "[[jobs]]\nscene = 'scenes/a.toml'\noutput = 'out/a'\n")
+    job, = load_manifest(Path("batch/manifest.toml"))  # a relative manifest path
+    assert job.scene == tmp_path / "batch/scenes/a.toml" and job.scene.is_absolute()
+    assert job.stem == tmp_path / "batch/out/a"
+    relative = replace(job, scene=Path("x/../s.toml"), stem=Path("o"))
+    assert relative.absolute().scene == tmp_path / "s.toml"
+    assert relative.absolute().stem == tmp_path / "o"
