@@ -8,12 +8,15 @@ import multiprocessing
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 import moderngl
 import numpy as np
 import pytest
+from PIL import Image
 
 from pyshade import context, worker_devices
+from pyshade.batch import turntable
 from pyshade.cli import main
 from pyshade.egl_devices import device_count, egl_devices
 from pyshade.errors import BackendError, PyshadeError
@@ -80,7 +83,7 @@ def test_environment_variable_picks_the_device(count: int,
 def test_a_device_out_of_range_is_one_clear_error(count: int, source: str,
                                                   monkeypatch: pytest.MonkeyPatch,
                                                   capsys: pytest.CaptureFixture[str],
-                                                  tmp_path: object) -> None:
+                                                  tmp_path: Path) -> None:
     expected = (rf"EGL device {count + 2} does not exist: this machine has {count} EGL "
                 rf"devices? \(egl:0.*\); list them with `pyshade devices`")
     if source == "argument":
@@ -181,14 +184,12 @@ turntable = 6
 
 
 @pytest.mark.parametrize("dask", [False, True])
-def test_batch_spreads_workers_over_devices(count: int, tmp_path: object, dask: bool) -> None:
+def test_batch_spreads_workers_over_devices(count: int, tmp_path: Path, dask: bool) -> None:
     if dask:
         pytest.importorskip("dask.distributed")
-    from pathlib import Path
-
     from .batch_helpers import report_slot
 
-    folder = Path(str(tmp_path))
+    folder = tmp_path
     (folder / "m.toml").write_text(MANIFEST)
     devices = tuple(range(count)) * 2  # two workers per device (one device here: 0,0)
     summary = run_batch(load_manifest(folder / "m.toml"), workers=len(devices), dask=dask,
@@ -202,20 +203,14 @@ def test_batch_spreads_workers_over_devices(count: int, tmp_path: object, dask: 
     if dask:  # LocalCluster's workers are named 0..n-1, so every slot is taken once
         assert len(summary.workers) == len(devices)
     scene = load_scene(SCENES / "materials.toml").with_size((32, 32))
-    from PIL import Image
-
-    from pyshade.batch import turntable
-
     expected = get_renderer("egl").render(list(turntable(scene, 6))[4]).color
     np.testing.assert_array_equal(np.asarray(Image.open(folder / "out/spin/frame_00004.png")),
                                   expected)
 
 
 def test_device_choices_that_cannot_work_fail_before_any_worker(
-        count: int, tmp_path: object, capsys: pytest.CaptureFixture[str]) -> None:
-    from pathlib import Path
-
-    path = Path(str(tmp_path)) / "m.toml"
+        count: int, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "m.toml"
     path.write_text(MANIFEST)
     assert main(["batch", str(path), "--devices", f"0,{count}"]) == 2
     err = capsys.readouterr().err
@@ -226,4 +221,4 @@ def test_device_choices_that_cannot_work_fail_before_any_worker(
         run_batch(load_manifest(path), scheduler="tcp://127.0.0.1:1", devices=(0,))
     with pytest.raises(SystemExit):
         main(["batch", str(path), "--devices", "0,x"])
-    assert not (Path(str(tmp_path)) / "out").exists()  # nothing was rendered
+    assert not (tmp_path / "out").exists()  # nothing was rendered
