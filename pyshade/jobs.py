@@ -37,6 +37,7 @@ import json
 import multiprocessing
 import os
 import sys
+import threading
 import time
 import tomllib
 from collections.abc import Callable, Iterable, Sequence
@@ -243,6 +244,11 @@ def load_manifest(path: str | Path) -> list[Job]:
 
 Runner = Callable[[Job], JobResult]
 
+# One GL context per process serves one job at a time: a Dask worker runs tasks on
+# several threads (`dask worker` defaults to one per core), and concurrent draws on one
+# context fail (seen: "cannot create program"). Encoding and writing files overlaps.
+_gl_lock = threading.Lock()
+
 
 @lru_cache(maxsize=32)
 def _scene(path: Path, modified: float) -> Any:
@@ -271,9 +277,11 @@ def render_job(job: Job) -> JobResult:
             if i == index:
                 scene = view
                 break
-    renderer = get_renderer(current_backend())
-    frame = renderer.render(scene, outputs=job.outputs, dtype=job.dtype,  # type: ignore[arg-type]
-                            samples=job.samples)
+    with _gl_lock:
+        renderer = get_renderer(current_backend())
+        frame = renderer.render(scene, outputs=job.outputs,  # type: ignore[arg-type]
+                                dtype=job.dtype,  # type: ignore[arg-type]
+                                samples=job.samples)
     files = save_outputs(frame, job.stem)
     return JobResult(job.id, tuple(str(f) for f in files), time.perf_counter() - started,
                      os.getpid(), renderer.backend)
@@ -293,7 +301,8 @@ def _warm_up() -> None:
     from .render import get_renderer
     from .worker_devices import current_backend
 
-    get_renderer(current_backend())
+    with _gl_lock:
+        get_renderer(current_backend())
 
 
 def clean_partial_files(jobs: Iterable[Job]) -> int:

@@ -45,7 +45,8 @@ def _stop(process: subprocess.Popen[bytes]) -> None:
 
 @pytest.fixture
 def cluster(tmp_path: Path) -> Iterator[str]:
-    """A scheduler and one single-threaded worker, both running in tmp_path/elsewhere."""
+    """A scheduler and one worker of two threads (jobs on two threads share its one GL
+    context), both running in tmp_path/elsewhere."""
     from dask.distributed import Client
 
     elsewhere = tmp_path / "elsewhere"
@@ -62,7 +63,7 @@ def cluster(tmp_path: Path) -> Iterator[str]:
             time.sleep(0.1)
         address = json.loads(info.read_text())["address"]
         worker = _start([sys.executable, "-m", "distributed.cli.dask_worker", address,
-                         "--nthreads", "1", "--nworkers", "1", "--no-dashboard",
+                         "--nthreads", "2", "--nworkers", "1", "--no-dashboard",
                          "--local-directory", str(elsewhere)], elsewhere)
         with Client(address, timeout="60s") as client:
             client.wait_for_workers(1, timeout=120)
@@ -83,15 +84,15 @@ def test_manifest_relative_paths_reach_a_worker_in_another_folder(
     shutil.copy(SCENES / "spot.toml", project / "scenes/spot.toml")
     (project / "manifest.toml").write_text(
         "[defaults]\nsize = [40, 32]\noutputs = ['color', 'mask']\n\n"
-        "[[jobs]]\nscene = 'scenes/spot.toml'\noutput = 'out/spot'\nturntable = 4\n")
+        "[[jobs]]\nscene = 'scenes/spot.toml'\noutput = 'out/spot'\nturntable = 12\n")
     monkeypatch.chdir(project)  # the client runs here, the worker in ../elsewhere
     assert main(["batch", "manifest.toml", "--scheduler", cluster]) == 0
     out = capsys.readouterr().out
-    assert "4 frames rendered" in out and "0 failed" in out, out
+    assert "12 frames rendered" in out and "0 failed" in out, out
     from pyshade.batch import turntable
 
     scene = load_scene(SCENES / "spot.toml").with_size((40, 32))
-    for index, view in enumerate(turntable(scene, 4)):
+    for index, view in enumerate(turntable(scene, 12)):
         png = project / f"out/spot/frame_{index:05d}.png"
         np.testing.assert_array_equal(np.asarray(Image.open(png)), renderer.render(view).color)
         assert (project / f"out/spot/frame_{index:05d}.mask.png").is_file()
