@@ -67,8 +67,8 @@ def cluster(tmp_path: Path) -> Iterator[str]:
                          "--local-directory", str(elsewhere)], elsewhere)
         with Client(address, timeout="60s") as client:
             client.wait_for_workers(1, timeout=120)
-            assert client.run(os.getcwd) == {next(iter(client.scheduler_info()["workers"])):
-                                             str(elsewhere)}
+            folders = client.run(os.getcwd)
+            assert [Path(f).resolve() for f in folders.values()] == [elsewhere.resolve()]
         yield address
     finally:
         if worker is not None:
