@@ -1,5 +1,5 @@
 """The ``pyshade`` command line: render, compare, bench, batch, turntable, figure,
-devices."""
+devices, view."""
 
 from __future__ import annotations
 
@@ -127,6 +127,19 @@ def _parser() -> argparse.ArgumentParser:
     spin.add_argument("--turns", type=float, default=1.0)
     spin.add_argument("--size", type=_size, default=None)
     spin.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
+
+    view = commands.add_parser("view", help="open a scene or mesh file in a window (glfw)")
+    view.add_argument("scene", type=Path, help="a scene file (.toml) or a mesh file (.obj "
+                      ".glb .gltf .ply .stl .off)")
+    view.add_argument("--size", type=_size, help="window size WIDTHxHEIGHT (default: the "
+                      "scene camera's size, scaled up below 512 pixels)")
+    view.add_argument("--samples", type=int, default=0, help="MSAA samples (0, 2, 4, 8)")
+    view.add_argument("--watch", action="store_true", help="reload the scene file and the "
+                      "GLSL files when they change")
+    view.add_argument("--shaders", type=Path, help="compile from this GLSL folder (a copy of "
+                      "pyshade's shaders/) instead of pyshade's own")
+    view.add_argument("--screenshot", type=Path, metavar="FILE", help="draw one frame in the "
+                      "window, write it to FILE and exit")
 
     figure = commands.add_parser("figure", help="render the README's figures")
     figure.add_argument("name", choices=("shading-comparison", "twin-heatmaps"))
@@ -340,6 +353,21 @@ def _figure(args: argparse.Namespace) -> int:
     return 0
 
 
+def _view(args: argparse.Namespace) -> int:
+    try:
+        from .view.window import Viewer
+    except ImportError as exc:  # glfw is an optional dependency
+        raise PyshadeError(f"pyshade view needs glfw ({exc}); install it with "
+                           "`pip install 'pyshade[viewer]'`") from None
+    viewer = Viewer(args.scene, size=args.size, samples=args.samples, watch=args.watch,
+                    shader_root=args.shaders)
+    try:
+        viewer.run(args.screenshot)
+    finally:
+        viewer.close()
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
@@ -357,6 +385,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _batch(args)
         if args.command == "devices":
             return _devices_command(args)
+        if args.command == "view":
+            return _view(args)
     except PyshadeError as exc:
         print(f"pyshade: error: {exc}", file=sys.stderr)
         return 2

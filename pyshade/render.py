@@ -246,8 +246,19 @@ class Renderer:
     # work. False draws every face, as a naive renderer would (for comparisons).
     cull_hidden_back_faces = True
 
-    def __init__(self, backend: str | None = None) -> None:
-        self.ctx, self.backend = get_context(backend)
+    def __init__(self, backend: str | None = None, *, context: moderngl.Context | None = None,
+                 shader_root: Path | None = None) -> None:
+        """A renderer on ``backend``'s headless context, or on ``context``: a context the
+        host app created and keeps current (a window's, from ``moderngl.create_context()``),
+        whose backend is then named "window". ``shader_root``: the GLSL folder to compile
+        from (default: pyshade's shaders/)."""
+        self.backend: str  # "egl", "osmesa" or "window"
+        if context is None:
+            self.ctx, self.backend = get_context(backend)
+        else:
+            self.ctx, self.backend = context, "window"
+        self._external = context is not None
+        self.shader_root = shader_root
         self._programs: dict[ShaderFeatures, moderngl.Program] = {}
         self._meshes: OrderedDict[str, _GpuMesh] = OrderedDict()
         self._targets: OrderedDict[_TargetKey, _Target] = OrderedDict()
@@ -279,7 +290,7 @@ class Renderer:
         moderngl's ``with ctx:`` makes the context current and, on leaving, restores the
         previous one (none): nesting it would leave the outer block without a context.
         """
-        if self._depth:
+        if self._depth or self._external:  # the host keeps its own context current
             self._depth += 1
             try:
                 yield
@@ -299,24 +310,53 @@ class Renderer:
         program = self._programs.get(features)
         if program is None:
             started = time.perf_counter()
-            with self.current():
-                program = compile_program(self.ctx, variant_sources(features))
-                for name, binding in BINDINGS.items():
-                    block = program.get(name, None)
-                    if isinstance(block, moderngl.UniformBlock):
-                        block.binding = binding
-                if features.uber:
-                    # Every sampler is live in the uber program: each needs its own unit
-                    # (samplers of different types may not share one).
-                    units = {"u_texture": TEXTURE_UNIT, "u_environment": ENVIRONMENT_UNIT,
-                             "u_mirror_image": MIRROR_UNIT}
-                    units.update({f"u_shadow_map_{k}": FIRST_SHADOW_UNIT + k
-                                  for k in range(MAX_SHADOW_LIGHTS)})
-                    for name, unit in units.items():
-                        _set(program, name, unit)
+            program = self._compile(features)
             self._compile_seconds[features] = time.perf_counter() - started
             self._programs[features] = program
         return program
+
+    def _compile(self, features: ShaderFeatures) -> moderngl.Program:
+        with self.current():
+            program = compile_program(self.ctx, variant_sources(features, self.shader_root))
+            for name, binding in BINDINGS.items():
+                block = program.get(name, None)
+                if isinstance(block, moderngl.UniformBlock):
+                    block.binding = binding
+            if features.uber:
+                # Every sampler is live in the uber program: each needs its own unit
+                # (samplers of different types may not share one).
+                units = {"u_texture": TEXTURE_UNIT, "u_environment": ENVIRONMENT_UNIT,
+                         "u_mirror_image": MIRROR_UNIT}
+                units.update({f"u_shadow_map_{k}": FIRST_SHADOW_UNIT + k
+                              for k in range(MAX_SHADOW_LIGHTS)})
+                for name, unit in units.items():
+                    _set(program, name, unit)
+        return program
+
+    def reload_shaders(self) -> int:
+        """Recompile every program this renderer holds from the GLSL files as they are now
+        and return how many. All or nothing: if one fails, the
+        :class:`~pyshade.errors.ShaderCompileError` (naming the original file and line)
+        propagates and every old program stays in use."""
+        variant_sources.cache_clear()  # its texts were read from the files before
+        fresh: dict[ShaderFeatures, moderngl.Program] = {}
+        with self.current():
+            try:
+                for features in self._programs:
+                    fresh[features] = self._compile(features)
+            except Exception:
+                for program in fresh.values():
+                    program.release()
+                raise
+            for features, program in fresh.items():
+                old = self._programs[features]
+                for gpu in self._meshes.values():  # vertex arrays are bound to a program
+                    vao = gpu.vertex_arrays.pop(old.glo, None)
+                    if vao is not None:
+                        vao.release()
+                old.release()
+                self._programs[features] = program
+        return len(fresh)
 
     def explain(self, scene: Scene, *, surface_outputs: bool = False) -> list[VariantReport]:
         """What each object of ``scene`` is drawn with, and whether it was compiled now.
@@ -536,6 +576,15 @@ class Renderer:
         with self.current():
             return self._read(self._target(_check_size(size), dtype, False, samples), False,
                               resolved=True)
+
+    def drawn_framebuffer(self, *, size: tuple[int, int], dtype: OutputType = "uint8",
+                          samples: int = 0) -> moderngl.Framebuffer:
+        """The single-sample framebuffer holding the last ``draw`` of that size and format
+        (resolved with MSAA), for a host to copy into its window with
+        ``ctx.copy_framebuffer(ctx.screen, ...)`` instead of reading it back."""
+        with self.current():
+            target = self._target(_check_size(size), dtype, False, samples)
+            return target.resolve or target.framebuffer
 
     def _check(self, scene: Scene, size: tuple[int, int] | None, dtype: str, samples: int,
                uber: bool) -> tuple[tuple[int, int], Scene]:

@@ -105,7 +105,7 @@ def test_defines_follow_features() -> None:
 
 def test_every_library_file_has_an_include_guard_and_header() -> None:
     guards = set()
-    paths = [p for folder in ("lighting", "raster")
+    paths = [p for folder in ("lighting", "raster", "output")
              for p in sorted((shader_root() / folder).glob("*.glsl"))]
     for path in paths:
         text = path.read_text()
