@@ -5,11 +5,8 @@ from __future__ import annotations
 
 import ctypes
 import os
-import shutil
 import subprocess
 import sys
-import time
-from collections.abc import Iterator
 from pathlib import Path
 
 import moderngl
@@ -121,34 +118,6 @@ def test_a_host_program_from_shader_source_draws_the_same_pixels(renderer: Rende
         for resource in reversed(resources):
             resource.release()
     np.testing.assert_array_equal(image, expected)
-
-
-@pytest.fixture(scope="module")
-def display() -> Iterator[str]:
-    """A virtual X display (Xvfb); CI requires it with PYSHADE_REQUIRE_WINDOW=1."""
-    required = os.environ.get("PYSHADE_REQUIRE_WINDOW") == "1"
-    missing = [name for name in ("Xvfb",) if shutil.which(name) is None]
-    try:
-        import glfw  # noqa: F401
-    except ImportError:
-        missing.append("the glfw package")
-    if missing:
-        if required:
-            pytest.fail(f"the window test needs {', '.join(missing)}")
-        pytest.skip(f"no {', '.join(missing)}")
-    number = 90 + os.getpid() % 50
-    server = subprocess.Popen(["Xvfb", f":{number}", "-screen", "0", "640x480x24", "-nolisten",
-                               "tcp"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    socket = Path(f"/tmp/.X11-unix/X{number}")
-    for _ in range(100):
-        if socket.exists() or server.poll() is not None:
-            break
-        time.sleep(0.05)
-    if server.poll() is not None:
-        pytest.fail(f"Xvfb :{number} did not start")
-    yield f":{number}"
-    server.terminate()
-    server.wait(timeout=10)
 
 
 @pytest.mark.parametrize("name", ["materials", "showcase"])

@@ -244,22 +244,29 @@ class Viewer:
         print(f"recompiled {count} programs from {self.shader_root}", flush=True)
 
     # ------------------------------------------------------------------ the loop
+    def frame(self) -> bool:
+        """One turn of the loop without the swap: poll the watched files, draw if anything
+        changed, write the screenshot ``S`` asked for. True when it drew."""
+        self.poll_watch()
+        if not self.dirty:
+            return False
+        self.dirty = False
+        self.draw()
+        if self._wants_screenshot:
+            self._wants_screenshot = False
+            self.save_screenshot()
+        return True
+
     def run(self, screenshot: Path | None = None) -> None:
         """Show the window until it is closed; with ``screenshot``, draw one frame, write
         it there and return."""
         if screenshot is None:
             print(KEY_HELP, flush=True)
         while not glfw.window_should_close(self.window):
-            self.poll_watch()
-            if self.dirty:
-                self.dirty = False
-                self.draw()
+            if self.frame():
                 if screenshot is not None:
                     self.save_screenshot(screenshot)
                     return
-                if self._wants_screenshot:
-                    self._wants_screenshot = False
-                    self.save_screenshot()
                 glfw.swap_buffers(self.window)
             glfw.wait_events_timeout(0.25)
 
