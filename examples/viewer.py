@@ -1,14 +1,29 @@
-"""A viewer app that embeds pyshade's shaders in a real window (glfw + moderngl).
+"""The embedding example: pyshade's shaders inside a host app's own window and loop.
 
     .venv/bin/python examples/viewer.py [SCENE.toml] [--size 640x480]
+
+This is not pyshade's viewer (that is ``pyshade view``, which draws every feature with
+the same Renderer as a headless render). It shows how a host app that owns its window,
+context, buffers and draw loop (here glfw + moderngl) uses pyshade: it asks
+``pyshade.embedding.shader_source`` for a variant's GLSL, compiles it, fills the three
+std140 uniform blocks (lights, material, frame) with ``pyshade.blocks`` and draws its own
+vertex buffers.
+
+What it draws: every light type (directional, point, spot, ambient) with attenuation,
+plastic and metal materials, Phong and Blinn specular, gated or ungated specular, a local
+or infinite viewer, two-sided lighting, achromatic scenes, the wireframe, flat, Gouraud
+and Phong shading models (hidden-line wireframes included) and OpenGL 2.1 compatibility
+lighting; the same pixels as the headless render for scenes made of those.
+What it does not draw: textures, shadow maps, environment reflections, the planar mirror,
+MSAA and sRGB output encoding. Each needs host-side work (texture units, extra passes,
+render targets) that ``pyshade.render.Renderer`` does and this example leaves out to stay
+short; when the loaded scene uses any of them it prints a warning naming them, and draws
+those objects with their plain material.
 
 Drag with the left mouse button to orbit, scroll to zoom. Keys: 1 wireframe, 2 flat,
 3 Gouraud, 4 Phong; M next material from the classic table; B Blinn <-> Phong specular;
 Esc quits. ``--frames N --screenshot out.png`` draws N frames, saves the window's pixels
 and exits (the test suite does that under Xvfb).
-
-It uses pyshade the way any host app would: ``pyshade.embedding.shader_source`` for the
-GLSL, ``pyshade.blocks`` to fill the std140 uniform blocks, its own buffers and window.
 """
 
 from __future__ import annotations
@@ -28,6 +43,35 @@ from pyshade.embedding import shader_source
 from pyshade.materials import MATERIAL_NAMES, named_material
 from pyshade.render import features_for, save_png
 from pyshade.scene import Scene, load_scene
+
+# The features features_for may switch on that this example does not draw.
+UNDRAWN = {"texture": False, "texture_mirror": False, "textured_specular": False,
+           "shadows": (), "reflection": False, "mirror": False}
+
+
+def undrawn_features(scene: Scene) -> list[str]:
+    """What the scene uses that this example leaves out, each with where it is used."""
+    def names(objects: list[object]) -> str:
+        return ", ".join(o.name for o in objects)  # type: ignore[attr-defined]
+
+    found = []
+    textured = [o for o in scene.objects if o.material.texture is not None]
+    if textured:
+        found.append(f"textures (on {names(textured)})")
+    casting = [str(i + 1) for i, light in enumerate(scene.lights) if light.casts_shadows]
+    if casting:
+        found.append(f"shadow maps (of light {', '.join(casting)})")
+    mirrors = [o for o in scene.objects if o.material.mirror and o.material.reflectivity > 0]
+    if mirrors:
+        found.append(f"the planar mirror (on {names(mirrors)})")
+    reflecting = [o for o in scene.objects
+                  if o.material.reflectivity > 0 and not o.material.mirror]
+    if reflecting and scene.environment is not None:
+        found.append(f"environment reflections (on {names(reflecting)})")
+    if scene.output_encoding != "linear":
+        found.append(f"{scene.output_encoding} output encoding")
+    return found
+
 
 SHADING_KEYS = {glfw.KEY_1: "wireframe", glfw.KEY_2: "flat", glfw.KEY_3: "gouraud",
                 glfw.KEY_4: "phong"}
@@ -145,7 +189,7 @@ class Viewer:
         self.block("PyshadeFrame", blocks.pack_frame(camera.eye, camera.view_direction(),
                                                      scene.total_global_ambient()))
         for index, obj in enumerate(scene.objects):
-            features = features_for(scene, obj, surface_outputs=False)
+            features = replace(features_for(scene, obj, surface_outputs=False), **UNDRAWN)
             program = self.program(features)
             model = obj.transform.matrix()
             uniforms = {
@@ -219,7 +263,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--screenshot", type=Path, default=None)
     args = parser.parse_args(argv)
     size = tuple(int(v) for v in args.size.lower().split("x"))
-    Viewer(load_scene(args.scene), size).run(args.frames, args.screenshot)  # type: ignore[arg-type]
+    scene = load_scene(args.scene)
+    missing = undrawn_features(scene)
+    if missing:
+        print(f"warning: {args.scene.name} uses what this embedding example does not draw: "
+              f"{'; '.join(missing)}. It draws the scene without them (plain materials, no "
+              f"shadows, no reflections); `pyshade view {args.scene}` draws everything.",
+              file=sys.stderr)
+    Viewer(scene, size).run(args.frames, args.screenshot)  # type: ignore[arg-type]
     return 0
 
 

@@ -7,6 +7,7 @@ import ctypes
 import os
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import moderngl
@@ -130,8 +131,46 @@ def test_viewer_window_matches_the_headless_render(display: str, tmp_path: Path,
          "--size", "160x120", "--frames", "3", "--screenshot", str(shot)],
         env=environment, capture_output=True, text=True, timeout=120, check=False)
     assert result.returncode == 0, result.stderr[-2000:]
+    assert "warning" not in result.stderr  # it draws everything these scenes use
     window = np.asarray(Image.open(shot)).astype(int)
     headless = get_renderer().render(load_scene(SCENES / f"{name}.toml").with_size(
         (160, 120))).color.astype(int)
     # Both are Mesa llvmpipe (GLX in the window, EGL headless): the same pixels.
     assert np.abs(window[..., :3] - headless[..., :3]).max() <= 1
+
+
+def test_viewer_example_names_what_it_does_not_draw(display: str, tmp_path: Path) -> None:
+    shot = tmp_path / "window.png"
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "examples" / "viewer.py"), str(SCENES / "textured.toml"),
+         "--size", "96x72", "--frames", "1", "--screenshot", str(shot)],
+        env={**os.environ, "DISPLAY": display}, capture_output=True, text=True, timeout=120,
+        check=False)
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert "warning: textured.toml uses what this embedding example does not draw: " \
+           "textures (on object 0, object 1, object 2, object 3)" in result.stderr
+    # ... and draws the scene as it would look without them, not something darker.
+    scene = load_scene(SCENES / "textured.toml")
+    plain = replace(scene, objects=tuple(replace(o, material=replace(o.material, texture=None))
+                                         for o in scene.objects))
+    window = np.asarray(Image.open(shot)).astype(int)
+    headless = get_renderer().render(plain.with_size((96, 72))).color.astype(int)
+    assert np.abs(window[..., :3] - headless[..., :3]).max() <= 1
+
+
+def test_undrawn_features_names_each_feature_and_where() -> None:
+    pytest.importorskip("glfw")  # the example imports it
+    sys.path.insert(0, str(ROOT / "examples"))
+    try:
+        import viewer
+    finally:
+        sys.path.remove(str(ROOT / "examples"))
+    assert viewer.undrawn_features(load_scene(SCENES / "materials.toml")) == []
+    assert viewer.undrawn_features(load_scene(SCENES / "shadows.toml")) == [
+        "shadow maps (of light 1)"]
+    assert viewer.undrawn_features(load_scene(SCENES / "mirror.toml")) == [
+        "the planar mirror (on floor)"]
+    reflections = viewer.undrawn_features(load_scene(SCENES / "reflections.toml"))
+    assert len(reflections) == 1 and reflections[0].startswith("environment reflections")
+    srgb = replace(load_scene(SCENES / "materials.toml"), output_encoding="srgb")
+    assert viewer.undrawn_features(srgb) == ["srgb output encoding"]
