@@ -228,3 +228,17 @@ def test_watch_reloads_the_scene_and_glsl_and_keeps_the_last_good(
     _assert_matches(darker, _headless(edited, greener_scene))
     assert darker.sum() < 0.7 * _shot(tmp_path / "greener.png").sum()
     edited.release()
+
+
+def test_view_without_a_display_is_one_clear_error(tmp_path: Path) -> None:
+    pytest.importorskip("glfw")
+    environment = {k: v for k, v in os.environ.items()
+                   if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    result = subprocess.run([sys.executable, "-m", "pyshade", "view",
+                             str(SCENES / "textured.toml"), "--screenshot",
+                             str(tmp_path / "shot.png")], env=environment, capture_output=True,
+                            text=True, timeout=120, check=False)
+    assert result.returncode == 2
+    assert result.stderr.startswith("pyshade: error: glfw could not open a window")
+    assert "xvfb-run" in result.stderr and len(result.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "shot.png").exists()

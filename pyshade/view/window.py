@@ -53,18 +53,22 @@ def default_window_size(camera_size: tuple[int, int]) -> tuple[int, int]:
 
 def open_window(size: tuple[int, int], title: str, visible: bool = True) -> Any:
     """A glfw window with a current OpenGL 3.3 core context (one clear error if not)."""
-    if not glfw.init():
-        raise RenderError("glfw could not initialise: no display? set DISPLAY, or run "
-                          "under a virtual screen (xvfb-run pyshade view ...)")
-    for hint, value in ((glfw.CONTEXT_VERSION_MAJOR, 3), (glfw.CONTEXT_VERSION_MINOR, 3),
-                        (glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE),
-                        (glfw.OPENGL_FORWARD_COMPAT, True), (glfw.VISIBLE, visible)):
-        glfw.window_hint(hint, value)
-    window = glfw.create_window(size[0], size[1], title, None, None)
-    if not window:
+    reporting, glfw.ERROR_REPORTING = glfw.ERROR_REPORTING, "raise"  # errors into ours
+    try:
+        glfw.init()
+        for hint, value in ((glfw.CONTEXT_VERSION_MAJOR, 3), (glfw.CONTEXT_VERSION_MINOR, 3),
+                            (glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE),
+                            (glfw.OPENGL_FORWARD_COMPAT, True), (glfw.VISIBLE, visible)):
+            glfw.window_hint(hint, value)
+        window = glfw.create_window(size[0], size[1], title, None, None)
+        glfw.make_context_current(window)
+    except glfw.GLFWError as exc:
         glfw.terminate()
-        raise RenderError("glfw could not open a window with an OpenGL 3.3 core context")
-    glfw.make_context_current(window)
+        raise RenderError(f"glfw could not open a window with an OpenGL 3.3 core context "
+                          f"({exc}); without a display, run under a virtual screen: "
+                          "xvfb-run pyshade view ...") from None
+    finally:
+        glfw.ERROR_REPORTING = reporting
     return window
 
 
