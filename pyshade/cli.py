@@ -128,6 +128,19 @@ def _parser() -> argparse.ArgumentParser:
     spin.add_argument("--size", type=_size, default=None)
     spin.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
 
+    _add_view_parser(commands)
+
+    figure = commands.add_parser("figure", help="render the README's figures")
+    figure.add_argument("name", choices=("shading-comparison", "twin-heatmaps"))
+    figure.add_argument("-o", "--output", type=Path, required=True)
+    figure.add_argument("--scene", type=Path, default=None,
+                        help="scene to draw (default: scenes/seed_comparison.toml)")
+    figure.add_argument("--size", type=_size, default=(200, 160), help="size of one tile")
+    figure.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
+    return parser
+
+
+def _add_view_parser(commands: Any) -> None:
     view = commands.add_parser("view", help="open a scene or mesh file in a window (glfw)")
     view.add_argument("scene", type=Path, help="a scene file (.toml) or a mesh file (.obj "
                       ".glb .gltf .ply .stl .off)")
@@ -140,15 +153,6 @@ def _parser() -> argparse.ArgumentParser:
                       "pyshade's shaders/) instead of pyshade's own")
     view.add_argument("--screenshot", type=Path, metavar="FILE", help="draw one frame in the "
                       "window, write it to FILE and exit")
-
-    figure = commands.add_parser("figure", help="render the README's figures")
-    figure.add_argument("name", choices=("shading-comparison", "twin-heatmaps"))
-    figure.add_argument("-o", "--output", type=Path, required=True)
-    figure.add_argument("--scene", type=Path, default=None,
-                        help="scene to draw (default: scenes/seed_comparison.toml)")
-    figure.add_argument("--size", type=_size, default=(200, 160), help="size of one tile")
-    figure.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
-    return parser
 
 
 def _render(args: argparse.Namespace) -> int:
