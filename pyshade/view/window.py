@@ -112,9 +112,10 @@ class Viewer:
 
     # ------------------------------------------------------------------ input
     def on_key(self, window: Any, key: int, scancode: int, action: int, mods: int) -> None:
-        """glfw's key callback: a press (or repeat) of a key the controls know."""
+        """glfw's key callback: a press of a key the controls know (held keys do not
+        repeat: each toggles once)."""
         name = key_name(key)
-        if action in (glfw.PRESS, glfw.REPEAT) and name is not None:
+        if action == glfw.PRESS and name is not None:
             self.press(name)
 
     def press(self, name: str) -> None:
@@ -144,7 +145,7 @@ class Viewer:
         if button == glfw.MOUSE_BUTTON_LEFT and not mods & glfw.MOD_SHIFT:
             self.state = controls.orbit_by(self.state, self.scene, dx, dy)
         else:
-            height = glfw.get_framebuffer_size(self.window)[1]
+            height = glfw.get_window_size(self.window)[1]  # the cursor's units, not pixels
             self.state = controls.pan_by(self.state, self.scene, dx, dy, height)
         self.dirty = True
 
