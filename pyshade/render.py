@@ -584,7 +584,7 @@ class Renderer:
         ``ctx.copy_framebuffer(ctx.screen, ...)`` instead of reading it back."""
         with self.current():
             target = self._target(_check_size(size), dtype, False, samples)
-            return target.resolve or target.framebuffer
+            return target.resolve if target.resolve is not None else target.framebuffer
 
     def _check(self, scene: Scene, size: tuple[int, int] | None, dtype: str, samples: int,
                uber: bool) -> tuple[tuple[int, int], Scene]:
