@@ -52,7 +52,10 @@ def _drive(display: str, source: Path, steps: list[dict[str, Any]], out: Path,
     size = f"{SIZE[0]}x{SIZE[1]}"
     result = _run(display, ["-m", "tests.view_driver", str(source), size, str(out),
                             json.dumps(steps), *extra], cwd=out)
-    return json.loads(result.stdout.strip().splitlines()[-1]), result.stderr
+    *printed, last = result.stdout.strip().splitlines()
+    log = json.loads(last)
+    log["printed"] = printed  # what the viewer wrote to stdout before the driver's line
+    return log, result.stderr
 
 
 def _shot(path: Path) -> npt.NDArray[np.int64]:
@@ -137,6 +140,13 @@ def test_keys_switch_what_is_drawn(display: str, headless: Renderer, tmp_path: P
     np.testing.assert_array_equal(_shot(tmp_path / "pyshade-view-0000.png"),
                                   _shot(tmp_path / "no_light.png"))
     assert log["should_close"]
+    # stdout got a status line per change of settings, with the frame time.
+    status = [line for line in log["printed"] if line.endswith(" ms")]
+    assert status[0].startswith("wireframe | scene's specular | RGB | gated | lights 1+ | "
+                                "shadows on | MSAA 0 | ")
+    assert status[-1].startswith(f"gouraud | {other} | achromatic | ungated | lights 1- | "
+                                 "shadows off | MSAA 2 | ")
+    assert len(status) == 8 and "wrote pyshade-view-0000.png" in log["printed"]
 
 
 def test_mouse_orbits_pans_and_zooms(display: str, headless: Renderer, tmp_path: Path) -> None:
