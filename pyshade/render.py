@@ -488,6 +488,17 @@ class Renderer:
                 + 2 * len(self._shadow_maps) + len(self._cubes) + 3 * len(self._mirror_targets)
                 + (self._blank is not None))
 
+    def forget_images(self) -> None:
+        """Release the GPU copies of textures and environment maps, so the next frame
+        uploads them from their files again (for a file changed under the same name)."""
+        with self.current():
+            for texture in self._textures.values():
+                texture.release()
+            for cube in self._cubes.values():
+                cube.release()
+        self._textures.clear()
+        self._cubes.clear()
+
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""
         with self.current():

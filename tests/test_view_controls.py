@@ -16,7 +16,7 @@ from pyshade.scene import load_scene
 from pyshade.view import controls
 from pyshade.view.controls import Orbit, ViewState, apply, press
 from pyshade.view.model import load_view_source
-from pyshade.view.watch import FileWatcher, glsl_files
+from pyshade.view.watch import FileWatcher, glsl_files, scene_files
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
 
@@ -196,3 +196,23 @@ def test_the_viewer_docs_python_runs_as_written() -> None:
             exec(compile(block, "docs/viewer.md", "exec"), {})
     finally:
         os.chdir(cwd)
+
+
+def test_scene_files_are_the_scene_and_the_images_it_names(tmp_path: Path) -> None:
+    from PIL import Image
+
+    Image.new("RGB", (2, 2)).save(tmp_path / "wood.png")
+    Image.new("RGB", (8, 4)).save(tmp_path / "sky.png")
+    path = tmp_path / "scene.toml"
+    path.write_text('[render]\nenvironment = { equirect = "sky.png" }\n[[lights]]\n'
+                    'type = "directional"\ndirection = [0, 0, 1]\n[[objects]]\nmesh = "sphere"\n'
+                    '[objects.material]\ntexture = "wood.png"\n')
+    scene = load_scene(path)
+    assert scene_files(path, scene) == [path, tmp_path / "wood.png", tmp_path / "sky.png"]
+    assert scene_files(path, load_scene(SCENES / "textured.toml")) == [path]  # checkers only
+    watcher = FileWatcher(lambda: scene_files(path, scene))
+    (tmp_path / "wood.png").write_bytes((tmp_path / "sky.png").read_bytes())
+    assert watcher.changed()
+    Image.new("RGB", (3, 3)).save(tmp_path / "sky.png")
+    watcher.rescan()  # taken as seen: no change reported
+    assert not watcher.changed()

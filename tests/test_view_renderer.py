@@ -57,3 +57,24 @@ def test_drawn_framebuffer_holds_the_render(renderer: Renderer) -> None:
             raw = framebuffer.read(components=4)
         image = np.flipud(np.frombuffer(raw, np.uint8).reshape(SIZE[1], SIZE[0], 4))
         np.testing.assert_array_equal(image, expected)
+
+
+def test_forget_images_uploads_a_changed_texture_again(renderer: Renderer,
+                                                       tmp_path: Path) -> None:
+    from PIL import Image
+
+    image = tmp_path / "tex.png"
+    Image.new("RGBA", (2, 2), (200, 20, 20, 255)).save(image)
+    path = tmp_path / "scene.toml"
+    path.write_text('[camera]\neye = [0, 0, 2.5]\n[[lights]]\ntype = "directional"\n'
+                    'direction = [0, 0, 1]\n[[objects]]\nmesh = "plane"\n'
+                    'transform = { rotate = [90, 0, 0] }\n[objects.material]\n'
+                    'specular = 0.0\ntexture = { image = "tex.png", filter = "nearest" }\n')
+    centre = (SIZE[1] // 2, SIZE[0] // 2)
+    red = renderer.render(load_scene(path), size=SIZE).color[centre]
+    Image.new("RGBA", (2, 2), (20, 20, 200, 255)).save(image)
+    stale = renderer.render(load_scene(path), size=SIZE).color[centre]
+    renderer.forget_images()
+    blue = renderer.render(load_scene(path), size=SIZE).color[centre]
+    assert red[0] > red[2] and (stale == red).all()  # the GPU copy outlived the file
+    assert blue[2] > blue[0]

@@ -252,3 +252,30 @@ def test_view_without_a_display_is_one_clear_error(tmp_path: Path) -> None:
     assert result.stderr.startswith("pyshade: error: glfw could not open a window")
     assert "xvfb-run" in result.stderr and len(result.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "shot.png").exists()
+
+
+def test_watch_reloads_an_image_the_scene_names(display: str, headless: Renderer,
+                                                tmp_path: Path) -> None:
+    texture, red, green = tmp_path / "tex.png", tmp_path / "red.png", tmp_path / "green.png"
+    Image.new("RGBA", (4, 4), (220, 30, 30, 255)).save(red)
+    Image.new("RGBA", (4, 4), (30, 200, 40, 255)).save(green)
+    shutil.copy(red, texture)
+    scene_file = tmp_path / "scene.toml"
+    scene_file.write_text(
+        "[camera]\neye = [0, 0, 2.5]\nsize = [96, 72]\n\n[[lights]]\ntype = \"directional\"\n"
+        "direction = [0, 0, 1]\n\n[[objects]]\nmesh = \"plane\"\ntransform = { rotate = "
+        "[90, 0, 0] }\n[objects.material]\ndiffuse = 1.0\nspecular = 0.0\n"
+        "texture = { image = \"tex.png\", filter = \"nearest\" }\n")
+    steps = [{"shot": "before"}, {"copy": [str(green), str(texture)]}, {"poll": True},
+             {"shot": "after"}]
+    log, _ = _drive(display, scene_file, steps, tmp_path, "--watch")
+    assert f"reloaded {scene_file}" in log["printed"]
+    red_shot, green_shot = _shot(tmp_path / "before.png"), _shot(tmp_path / "after.png")
+    fresh = Renderer(headless.backend)  # no texture of that name uploaded before
+    try:
+        _assert_matches(green_shot, _headless(fresh, load_scene(scene_file)))
+    finally:
+        fresh.release()
+    centre = (SIZE[1] // 2, SIZE[0] // 2)
+    assert red_shot[centre][0] > 100 > red_shot[centre][1]
+    assert green_shot[centre][1] > 100 > green_shot[centre][0]

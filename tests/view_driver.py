@@ -8,6 +8,7 @@ only context there). Each step is one of
     {"drag": [button, mods, [x0, y0], [x1, y1]]} press at (x0, y0), move, release
     {"scroll": dy}
     {"write": [path, text]}                      rewrite a watched file
+    {"copy": [source, path]}                     overwrite a watched file with another's bytes
     {"poll": true}                               one --watch poll
     {"frame": true}                              one turn of the viewer's loop (no swap)
     {"srgb": true}                               the scene with output_encoding = "srgb"
@@ -47,6 +48,8 @@ def step(viewer: Viewer, action: dict[str, Any], out: Path, log: dict[str, Any])
         viewer.on_scroll(None, 0.0, action["scroll"])
     elif "write" in action:
         Path(action["write"][0]).write_text(action["write"][1])
+    elif "copy" in action:
+        Path(action["copy"][1]).write_bytes(Path(action["copy"][0]).read_bytes())
     elif "poll" in action:
         viewer.poll_watch()
     elif "frame" in action:

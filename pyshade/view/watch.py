@@ -1,9 +1,12 @@
-"""``--watch``: notice when the scene file or a GLSL file changes (by polling)."""
+"""``--watch``: notice when the scene file, an image it names or a GLSL file changes (by
+polling)."""
 
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
 from pathlib import Path
+
+from ..scene import Scene
 
 GLSL_SUFFIXES = (".glsl", ".vert", ".geom", ".frag")
 
@@ -11,6 +14,24 @@ GLSL_SUFFIXES = (".glsl", ".vert", ".geom", ".frag")
 def glsl_files(root: Path) -> list[Path]:
     """Every GLSL file under ``root`` (the library and the programs)."""
     return sorted(p for p in root.rglob("*") if p.suffix in GLSL_SUFFIXES)
+
+
+def scene_files(source: Path, scene: Scene) -> list[Path]:
+    """The file a scene came from and the image files it names: its materials' textures
+    and its environment's images (mesh files a scene file names are not recorded in the
+    scene, so they are not watched)."""
+    paths = [source]
+    for obj in scene.objects:
+        material = obj.material
+        for texture in (material.texture, material.emission_texture,
+                        material.specular_texture, material.opacity_texture):
+            if texture is not None and texture.image is not None and texture.data is None:
+                paths.append(Path(texture.image))
+    environment = scene.environment
+    if environment is not None:
+        paths += [Path(face) for face in environment.faces or ()]
+        paths += [Path(environment.equirect)] if environment.equirect else []
+    return list(dict.fromkeys(paths))
 
 
 class FileWatcher:
@@ -32,6 +53,10 @@ class FileWatcher:
             else:
                 snapshot[path] = (status.st_mtime_ns, status.st_size)
         return snapshot
+
+    def rescan(self) -> None:
+        """Take the files as they are now as seen (after the set of files changed)."""
+        self._seen = self._snapshot()
 
     def changed(self) -> bool:
         now = self._snapshot()

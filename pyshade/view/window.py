@@ -29,7 +29,7 @@ from . import controls
 from .controls import KEY_HELP, ViewState
 from .model import load_view_source
 from .present import Presenter
-from .watch import FileWatcher, glsl_files
+from .watch import FileWatcher, glsl_files, scene_files
 
 MIN_DEFAULT_SIDE = 512  # a scene's camera size below this opens a window scaled up
 
@@ -88,7 +88,7 @@ class Viewer:
         self.presenter = Presenter(self.ctx, shader_root)
         self.state = ViewState(samples=samples)
         self._good: tuple[Scene, ViewState] | None = None  # the last state that drew
-        self.watchers = (FileWatcher(lambda: [source]),
+        self.watchers = (FileWatcher(lambda: scene_files(self.source, self.scene)),
                          FileWatcher(lambda: glsl_files(self.shader_root))) if watch else None
         self.frame_ms: float | None = None
         self.status = ""
@@ -213,9 +213,10 @@ class Viewer:
 
     # ------------------------------------------------------------------ watching
     def poll_watch(self) -> None:
-        """With ``--watch``: reload the scene file and recompile the GLSL if either changed
-        since the last poll. A broken file is reported (the GLSL compiler's lines mapped
-        to the original files) and what drew last keeps drawing."""
+        """With ``--watch``: reload the scene file (when it or an image it names changed)
+        and recompile the GLSL (when a GLSL file changed) since the last poll. A broken
+        file is reported (the GLSL compiler's lines mapped to the original files) and what
+        drew last keeps drawing."""
         if self.watchers is None:
             return
         scene_changed, shaders_changed = (w.changed() for w in self.watchers)
@@ -232,6 +233,9 @@ class Viewer:
             return
         lights = len(scene.lights)
         self.scene = scene
+        self.renderer.forget_images()  # an image may have changed under the same name
+        if self.watchers is not None:
+            self.watchers[0].rescan()  # the scene may name other images now
         self.state = replace(self.state, lights_off=frozenset(
             i for i in self.state.lights_off if i < lights))
         self.dirty = True
