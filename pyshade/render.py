@@ -252,7 +252,7 @@ class Renderer:
         host app created and keeps current (a window's, from ``moderngl.create_context()``),
         whose backend is then named "window". ``shader_root``: the GLSL folder to compile
         from (default: pyshade's shaders/)."""
-        self.backend: str  # "egl", "osmesa" or "window"
+        self.backend: str  # the headless backend's name, or "window"
         if context is None:
             self.ctx, self.backend = get_context(backend)
         else:
