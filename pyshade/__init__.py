@@ -6,7 +6,6 @@
 (32, 32, 4)
 """
 
-from .bench import choose_setting, render_within_error
 from .context import available_backends, get_context
 from .embedding import shader_source
 from .errors import (
@@ -29,6 +28,7 @@ from .scene import (
     load_scene,
     scene_from_dict,
 )
+from .trade import choose_setting, render_within_error
 from .trimesh_scene import scene_from_trimesh
 
 __all__ = [

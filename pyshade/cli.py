@@ -67,10 +67,14 @@ def _parser() -> argparse.ArgumentParser:
                         help="print each object's shader variant: features, defines, source "
                         "size, and whether it came from the program cache")
     render.add_argument("--max-error", type=float, metavar="E",
-                        help="measure settings on this scene and render with the fastest "
-                        "whose error (--metric, against the exact surface) is at most E")
-    render.add_argument("--metric", choices=("mean", "max", "share"), default="mean",
-                        help="error measure for --max-error (default: mean absolute error)")
+                        help="measure the default grid of settings on this scene and render "
+                        "with the fastest Pareto-front setting whose error (--metric, against "
+                        "the exact surface) is at most E; where timing intervals overlap the "
+                        "more accurate wins")
+    render.add_argument("--metric", choices=("mean", "max", "interior_max", "ssim", "flip",
+                                             "share"), default="mean",
+                        help="error measure for --max-error (default: mean absolute error; "
+                        "ssim's error is 1 - SSIM)")
     render.add_argument("--reference", action="store_true",
                         help="render with the NumPy twin (reference rasteriser, float64) "
                         "instead of the GPU")
@@ -89,14 +93,31 @@ def _parser() -> argparse.ArgumentParser:
                          "(default: ACTUAL-diff.png when they differ)")
 
     bench = commands.add_parser(
-        "bench", help="measure every quality knob's frame time and error")
+        "bench", help="measure the combined grid of quality knobs: time, error, Pareto front")
     bench.add_argument("scenes", type=Path, nargs="*",
                        help="scene files (default: every scene in ./scenes)")
     bench.add_argument("--size", type=_size, default=(256, 256))
-    bench.add_argument("--frames", type=int, default=20, help="frames per median")
+    bench.add_argument("--rounds", type=int, default=5,
+                       help="round-robin rounds over all settings (default 5)")
+    bench.add_argument("--frames", type=int, default=4,
+                       help="timed frames per setting per round (default 4)")
+    bench.add_argument("--grid", choices=("default", "full"), default="default",
+                       help="the knob levels: default, or full (every tessellation, MSAA "
+                       "level, render target, shadow-map size and kernel)")
+    bench.add_argument("--metrics", default="mean,max,interior_max,ssim,flip",
+                       help="comma-separated error measures beyond mean/max/PSNR/share "
+                       "(ssim and flip cost time: FLIP ~1-2 s an image at 256x256)")
+    bench.add_argument("--front-metric", choices=("mean", "max", "interior_max", "ssim",
+                                                  "flip", "share"), default="mean",
+                       help="the error the Pareto front and the plot use (default mean)")
     bench.add_argument("--csv", type=Path, help="write the measurements as CSV")
-    bench.add_argument("--markdown", type=Path, help="write the table as Markdown")
-    bench.add_argument("--plot", type=Path, help="write the speed-vs-error plot (matplotlib)")
+    bench.add_argument("--markdown", type=Path, help="write the report as Markdown")
+    bench.add_argument("--plot", type=Path, help="write the fronts' plot (matplotlib)")
+    bench.add_argument("--from-csv", type=Path, metavar="CSV",
+                       help="report (table, plot) from a CSV written by --csv, measuring "
+                       "nothing")
+    bench.add_argument("--note", default="", help="a line for the report's header (the "
+                       "machine's load, ...)")
     bench.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
 
     batch = commands.add_parser("batch", help="render a job manifest (TOML or JSONL)")
@@ -176,10 +197,12 @@ def _render(args: argparse.Namespace) -> int:
             scene = scene.with_size(args.size)
         outputs = tuple(name.strip() for name in args.outputs.split(",") if name.strip())
         if args.max_error is not None:
-            from .bench import render_within_error
+            from .trade import Progress, grid, render_within_error
 
+            bar = Progress(len(grid(scene, renderer.max_samples)) * 4,
+                           title="measuring: ")
             image, choice = render_within_error(renderer, scene, args.max_error,
-                                                metric=args.metric)
+                                                metric=args.metric, on_step=bar.step)
             print(choice.summary())
         elif outputs != ("color",) or args.color_bits != 8 or len(scene.views()) > 1:
             return _render_outputs(args, renderer, scene, outputs, started)
@@ -252,10 +275,25 @@ def _compare(args: argparse.Namespace) -> int:
     return 1
 
 
-def _bench(args: argparse.Namespace) -> int:
-    from . import bench
+def _machine(renderer: Any) -> str:
+    """The CPU (model, cores) and the GL driver, for the report's header."""
+    import os
+
+    model = "unknown CPU"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    info = renderer.ctx.info
+    return (f"{model}, {os.cpu_count()} cores; {info['GL_RENDERER']}, "
+            f"{info['GL_VERSION']}, {renderer.backend}")
+
+
+def _bench_scenes(args: argparse.Namespace) -> list[tuple[str, Any]]:
     from .errors import PyshadeError
-    from .render import get_renderer
     from .scene import load_scene
 
     paths = args.scenes or sorted(Path("scenes").glob("*.toml"))
@@ -267,28 +305,78 @@ def _bench(args: argparse.Namespace) -> int:
         if scene.lighting == "gl21":
             print(f"skipped {path}: lighting = gl21 has one shading model (Gouraud)")
             continue
-        if any(light.casts_shadows for light in scene.lights):
-            print(f"skipped {path}: shadow maps are measured by benchmarks/shadows.py")
-            continue
         if any(o.material.reflectivity > 0 for o in scene.objects):
             # The exact ray-cast reference has no environment map, and reflections need Phong.
             print(f"skipped {path}: reflections are checked by tests/test_reflections.py "
                   "and tests/test_mirror.py")
             continue
         scenes.append((Path(path).stem, scene.with_size(args.size)))
-    renderer = get_renderer(args.backend)
-    results = bench.run_bench(renderer, scenes, frames=args.frames)
-    table = bench.markdown_table(results)
-    print(f"{renderer.backend}, {args.size[0]}x{args.size[1]}, median of {args.frames} "
-          f"frames\n\n{table}")
+    return scenes
+
+
+def _bench(args: argparse.Namespace) -> int:
+    from . import trade
+    from .errors import PyshadeError
+    from .render import get_renderer
+
+    metrics = tuple(m.strip() for m in args.metrics.split(",") if m.strip())
+    unknown = [m for m in metrics if m not in trade.METRICS]
+    if unknown:
+        raise PyshadeError(f"--metrics: unknown {unknown[0]!r}; use "
+                           + ", ".join(trade.METRICS))
+    if args.rounds < 1 or args.frames < 1:
+        raise PyshadeError("--rounds and --frames must be at least 1")
+    if args.from_csv:
+        results = trade.read_csv(args.from_csv)
+        header = f"from {args.from_csv}"
+    else:
+        for metric in metrics:
+            if metric in ("ssim", "flip"):
+                trade.require(metric)  # type: ignore[arg-type]
+        scenes = _bench_scenes(args)
+        renderer = get_renderer(args.backend)
+        full = args.grid == "full"
+        sizes = [len(trade.grid(scene, renderer.max_samples, full=full)) for _, scene in scenes]
+        counts = ", ".join(f"{name} {n}" for (name, _), n in zip(scenes, sizes, strict=True))
+        print(f"settings per scene ({args.grid} grid): {counts}")
+        started = time.perf_counter()
+        results = trade.run_bench(renderer, scenes, rounds=args.rounds, frames=args.frames,
+                                  full=full, metrics=metrics,  # type: ignore[arg-type]
+                                  front_metric=args.front_metric)
+        header = (f"{_machine(renderer)}; {args.size[0]}x{args.size[1]}, {args.grid} grid, "
+                  f"{args.rounds} rounds x {args.frames} frames per setting, measured in "
+                  f"{time.perf_counter() - started:.0f} s")
+    if args.note:
+        header += f"; {args.note}"
+    table = trade.markdown_table(results)
+    print(f"{header}\n\n{table}")
     if args.markdown:
-        args.markdown.write_text(table + "\n")
+        args.markdown.write_text(_report(header, results, args.front_metric))
+        print(f"wrote {args.markdown}")
     if args.csv:
-        bench.write_csv(results, args.csv)
+        trade.write_csv(results, args.csv)
+        print(f"wrote {args.csv}")
     if args.plot:
-        bench.plot(results, args.plot)
+        trade.plot(results, args.plot, args.front_metric)
         print(f"wrote {args.plot}")
     return 0
+
+
+def _report(header: str, results: Any, metric: str) -> str:
+    """The Markdown report: per scene its Pareto front, then every setting."""
+    from . import trade
+
+    parts = ["<!-- written by pyshade bench --markdown; do not edit by hand -->",
+             "# pyshade bench: every setting", "", f"*{header}.*", "",
+             f"★ marks the Pareto front for the {metric} error (timing overlaps are ties). "
+             "Times are medians with their 95 % interval, in ms.", ""]
+    for name in dict.fromkeys(r.scene for r in results):
+        rows = [r for r in results if r.scene == name]
+        best = sorted((r for r in rows if r.pareto), key=lambda r: r.frame_ms)
+        parts += [f"## {name}: the front ({len(best)} of {len(rows)} settings)", "",
+                  trade.markdown_table(best), ""]
+    parts += ["## Every setting", "", trade.markdown_table(results), ""]
+    return "\n".join(parts)
 
 
 def _batch(args: argparse.Namespace) -> int:

@@ -147,7 +147,7 @@ def _intersect(shape_kind: str, size: tuple[float, ...], o: Array, d: Array
 def _object_rays(obj: SceneObject, origins: Array, directions: Array
                  ) -> tuple[Array, Array, Array]:
     """The world rays in the object's own space, and the world-to-object matrix."""
-    inverse: Array = np.linalg.inv(obj.transform.matrix())
+    inverse = np.asarray(np.linalg.inv(obj.transform.matrix()), np.float64)
     local_origins: Array = origins @ inverse[:3, :3].T + inverse[:3, 3]
     local_directions: Array = directions @ inverse[:3, :3].T
     return local_origins, local_directions, inverse
