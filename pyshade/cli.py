@@ -97,10 +97,10 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("scenes", type=Path, nargs="*",
                        help="scene files (default: every scene in ./scenes)")
     bench.add_argument("--size", type=_size, default=(256, 256))
-    bench.add_argument("--rounds", type=int, default=5,
-                       help="round-robin rounds over all settings (default 5)")
-    bench.add_argument("--frames", type=int, default=4,
-                       help="timed frames per setting per round (default 4)")
+    bench.add_argument("--rounds", type=int, default=8,
+                       help="round-robin rounds over all settings (default 8)")
+    bench.add_argument("--frames", type=int, default=3,
+                       help="timed frames per setting per round (default 3)")
     bench.add_argument("--grid", choices=("default", "full"), default="default",
                        help="the knob levels: default, or full (every tessellation, MSAA "
                        "level, render target, shadow-map size and kernel)")

@@ -207,7 +207,7 @@ def test_choice_prefers_the_more_accurate_within_the_timing_noise() -> None:
 
 def test_recorded_measurements_always_give_the_same_choice(tmp_path: Path) -> None:
     # Measured with `pyshade bench scenes/single_directional.toml --size 256x256` (the
-    # default grid, 5 rounds x 4 frames); the choices below were checked by hand on it.
+    # default grid, 5 rounds x 4 frames, under load).
     recorded = read_csv(RECORDED)
     assert len(recorded) == 48 and any(r.pareto for r in recorded)
     write_csv(recorded, tmp_path / "again.csv")

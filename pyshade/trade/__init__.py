@@ -38,8 +38,8 @@ __all__ = [
 ]
 
 
-def run_bench(renderer: Renderer, scenes: Sequence[tuple[str, Scene]], *, rounds: int = 5,
-              frames: int = 4, full: bool = False, metrics: Collection[Metric] = METRICS,
+def run_bench(renderer: Renderer, scenes: Sequence[tuple[str, Scene]], *, rounds: int = 8,
+              frames: int = 3, full: bool = False, metrics: Collection[Metric] = METRICS,
               front_metric: Metric = "mean", progress: bool = True) -> list[Measurement]:
     """Measure every scene's grid (:func:`grid`), each scene's settings interleaved."""
     plans = [(name, scene, grid(scene, renderer.max_samples, full=full))
