@@ -19,8 +19,11 @@ system-deps:
 demo: $(STAMP) system-deps
 	$(BIN)/pyshade render scenes/showcase.toml -o out/showcase.png
 
-# Every image in the README, from the commands quoted under it (the speed/accuracy plot
-# needs the plot extra: pip install -e '.[plot]').
+# Every image in the README, from the commands quoted under it (the speed/accuracy plots
+# need the plot and metrics extras: pip install -e '.[plot,metrics]'; the benches take
+# about half an hour on a loaded 2-core machine). BENCH_NOTE goes into the bench reports'
+# header: say there what else loaded the machine.
+BENCH_NOTE ?=
 figures: $(STAMP) system-deps
 	$(BIN)/pyshade render scenes/showcase.toml -o docs/images/showcase.png
 	$(BIN)/pyshade figure shading-comparison -o docs/images/shading-comparison.png
@@ -31,8 +34,12 @@ figures: $(STAMP) system-deps
 	$(BIN)/pyshade render scenes/mirror.toml -o docs/images/mirror.png --size 384x288
 	$(BIN)/pyshade figure twin-heatmaps -o docs/images/twin-heatmaps.png --size 160x128
 	$(BIN)/pyshade bench scenes/single_directional.toml scenes/materials.toml \
-		scenes/showcase.toml scenes/seed_comparison.toml --size 256x256 --frames 20 \
+		scenes/showcase.toml scenes/seed_comparison.toml --size 256x256 --note "$(BENCH_NOTE)" \
 		--markdown docs/bench.md --csv docs/bench.csv --plot docs/images/speed-vs-error.png
+	$(BIN)/pyshade bench scenes/shadows.toml scenes/textured.toml --size 128x96 \
+		--note "$(BENCH_NOTE)" --markdown docs/bench-shadows-textures.md \
+		--csv docs/bench-shadows-textures.csv \
+		--plot docs/images/speed-vs-error-shadows-textures.png
 
 lint: $(STAMP)
 	$(BIN)/ruff check pyshade tests benchmarks examples

@@ -7,7 +7,8 @@ when a light casts shadows, times texture filter when an object is textured. A k
 left out (and not named in the rows) where it cannot change the image:
 
 - tessellation when the scene has no built-in sphere or torus (cubes and planes are exact);
-- specular model when no object has a specular colour or no light a specular intensity;
+- specular model when no object has a specular colour or no light a specular intensity
+  (where objects mix Phong and Blinn, the scene's own mix is a third level);
 - shadow-map size and PCF when no light casts shadows;
 - texture filter when no object is textured;
 - MSAA levels above what the driver offers.
@@ -65,6 +66,14 @@ def has_specular(scene: Scene) -> bool:
             and any(max(light.specular) > 0 for light in scene.directed_lights()))
 
 
+def specular_models(scene: Scene) -> tuple[SpecularModel, ...]:
+    """Phong and Blinn for every object, and the scene's own where it mixes them."""
+    if not has_specular(scene):
+        return ()
+    mixed = len({o.material.specular_model for o in scene.objects}) > 1
+    return (*SPECULAR_MODELS, "scene") if mixed else SPECULAR_MODELS
+
+
 def levels(scene: Scene, max_samples: int, *, full: bool = False) -> Levels:
     """The knobs that can change this scene's image and the values each takes."""
     shadows = any(light.casts_shadows for light in scene.lights)
@@ -75,7 +84,7 @@ def levels(scene: Scene, max_samples: int, *, full: bool = False) -> Levels:
     return Levels(
         shading=SHADINGS,
         segments=tessellations if curved(scene) else (),
-        specular_model=SPECULAR_MODELS if has_specular(scene) else (),
+        specular_model=specular_models(scene),
         samples=tuple(n for n in samples if n <= max_samples),
         dtype=("uint8", "float16", "float32") if full else ("uint8",),
         shadow_map_size=((256, 512, 1024, 2048) if full else (512, 2048)) if shadows else (),

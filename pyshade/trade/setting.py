@@ -8,7 +8,8 @@ from typing import Literal
 from ..render import OutputType
 from ..scene import Scene, Shading, TextureFilter
 
-SpecularModel = Literal["phong", "blinn"]
+# "scene": each object keeps the specular model its scene gives it (scenes that mix them).
+SpecularModel = Literal["phong", "blinn", "scene"]
 TARGET_NAMES = {"uint8": "RGBA8", "float16": "RGBA16F", "float32": "RGBA32F"}
 
 
@@ -33,7 +34,9 @@ class Setting:
         parts: list[str] = []
         if self.shading:
             parts.append(self.shading)
-        if self.specular_model:
+        if self.specular_model == "scene":
+            parts.append("scene's specular models")
+        elif self.specular_model:
             parts.append(f"{self.specular_model} specular")
         if self.segments:
             parts.append(f"segments {self.segments[0]}x{self.segments[1]}")
@@ -54,7 +57,7 @@ class Setting:
         if self.shading:
             parts.append(self.shading[0].upper())
         if self.specular_model:
-            parts.append("bl" if self.specular_model == "blinn" else "ph")
+            parts.append({"blinn": "bl", "phong": "ph", "scene": "sc"}[self.specular_model])
         if self.segments:
             parts.append(f"{self.segments[0]}x{self.segments[1]}")
         if self.dtype != "uint8":
@@ -77,7 +80,7 @@ class Setting:
             if self.shading:
                 obj = replace(obj, shading=self.shading)
             material = obj.material
-            if self.specular_model:
+            if self.specular_model in ("phong", "blinn"):
                 material = replace(material, specular_model=self.specular_model)
             if self.texture_filter and material.texture is not None:
                 material = replace(material, texture=replace(material.texture,
