@@ -17,6 +17,7 @@ from pyshade.bench import (
     choose_setting,
     image_errors,
     markdown_table,
+    measure_scene,
     plot,
     read_csv,
     reference,
@@ -143,14 +144,13 @@ def test_finer_tessellation_and_msaa_reduce_the_error(renderer: Renderer) -> Non
 
 def test_interior_error_is_the_shading_error_not_the_silhouettes(renderer: Renderer) -> None:
     scene = load_scene(SCENES / "single_directional.toml").with_size((64, 64))
-    results = run_bench(renderer, [("sphere", scene)], rounds=1, frames=1,
-                        metrics=("mean", "interior_max"), progress=False)
-    by_label = {r.setting.label(): r for r in results}
-    coarse = by_label["flat, blinn specular, segments 16x8, RGBA8, no MSAA"].errors
-    smooth = by_label["phong, blinn specular, segments 128x64, RGBA8, MSAA 4"].errors
+    coarse_flat = Setting(shading="flat", segments=(16, 8))
+    fine_phong = Setting(shading="phong", segments=(128, 64), samples=4)
+    coarse, smooth = (r.errors for r in measure_scene(
+        renderer, "sphere", scene, [coarse_flat, fine_phong], rounds=1, frames=1,
+        metrics=("mean", "interior_max")))
     assert coarse.interior_max_error > 3 * smooth.interior_max_error
     assert smooth.interior_max_error < smooth.max_error / 3  # the max is the silhouette's
-    assert all(r.frame.low <= r.frame_ms <= r.frame.high for r in results)
 
 
 def test_bench_writes_table_csv_with_intervals_and_front_and_plot(renderer: Renderer,

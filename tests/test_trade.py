@@ -62,6 +62,13 @@ def test_grid_combines_the_knobs_that_matter_and_prunes_the_rest() -> None:
                                        for light in spot.lights))
     assert not levels(spot, 4).segments and levels(spot, 4).specular_model
     assert not levels(matte, 4).specular_model and len(grid(matte, 4)) == 3 * 2
+    # Objects that mix Phong and Blinn: the scene's own mix is a level of its own.
+    mixed = load_scene(SCENES / "materials.toml")
+    assert levels(mixed, 4).specular_model == ("phong", "blinn", "scene")
+    as_written = Setting(specular_model="scene").apply(mixed)
+    assert [o.material.specular_model for o in as_written.objects] == \
+        [o.material.specular_model for o in mixed.objects]
+    assert "scene's specular models" in Setting(specular_model="scene").label()
     # MSAA levels above the driver's are left out.
     assert levels(sphere, 0).samples == (0,)
     shadows = levels(load_scene(SCENES / "shadows.toml"), 4)

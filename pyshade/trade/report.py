@@ -83,8 +83,6 @@ def read_csv(path: Path) -> list[Measurement]:
                 raise PyshadeError(f"{path}: not a pyshade bench CSV (no {', '.join(missing)} "
                                    "column); write one with pyshade bench --csv")
             setting = Setting(**{n: _knob(n, row[n]) for n in SETTING_COLUMNS})
-            if setting.samples is None:
-                setting = Setting(**{**vars(setting), "samples": 0})
             value = {c: float(row[c]) for c in CSV_COLUMNS[len(SETTING_COLUMNS) + 3:-1]}
             timing = Timing(Interval(value["frame_ms"], value["frame_ms_low"],
                                      value["frame_ms_high"]),
