@@ -114,8 +114,8 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--markdown", type=Path, help="write the report as Markdown")
     bench.add_argument("--plot", type=Path, help="write the fronts' plot (matplotlib)")
     bench.add_argument("--from-csv", type=Path, metavar="CSV",
-                       help="report (table, plot) from a CSV written by --csv, measuring "
-                       "nothing")
+                       help="report (table, CSV, plot) from a CSV written by --csv, "
+                       "measuring nothing; the front is marked afresh for --front-metric")
     bench.add_argument("--note", default="", help="a line for the report's header (the "
                        "machine's load, ...)")
     bench.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
@@ -327,8 +327,9 @@ def _bench(args: argparse.Namespace) -> int:
     if args.rounds < 1 or args.frames < 1:
         raise PyshadeError("--rounds and --frames must be at least 1")
     if args.from_csv:
-        results = trade.read_csv(args.from_csv)
-        header = f"from {args.from_csv}"
+        # The measurements as recorded; the front is derived, so it is marked afresh.
+        results = trade.mark_front(trade.read_csv(args.from_csv), args.front_metric)
+        header = f"reported from {args.from_csv}"
     else:
         for metric in metrics:
             if metric in ("ssim", "flip"):

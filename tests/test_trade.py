@@ -191,6 +191,10 @@ def test_front_counts_overlapping_timings_as_ties() -> None:
             _row("p32", 4.0, 3.8, 4.4, 0.003)]     # as accurate as p16, clearly slower
     assert [rows[i].setting.label() for i in front(rows, "mean")] == \
         [rows[0].setting.label(), rows[2].setting.label()]
+    # Ties do not chain: c ties b and beats it, b ties a, but a stays (c is clearly slower).
+    chain = [_row("f8", 1.0, 0.9, 1.3, 0.020), _row("g8", 1.2, 1.0, 3.0, 0.010),
+             _row("p8", 2.8, 2.5, 3.5, 0.005)]
+    assert front(chain, "mean") == [0, 2]
     twins = [_row("f8", 1.0, 0.8, 1.2, 0.01), _row("g8", 1.1, 0.9, 1.3, 0.01)]
     assert front(twins, "mean") == [0, 1]  # equal error, tied time: neither beats the other
 

@@ -22,7 +22,15 @@ from ..render import Renderer
 from ..scene import Scene
 from .choose import Choice, choose
 from .grid import Levels, grid, levels
-from .measure import Measurement, Progress, measure_scene, reference, reference_image, score
+from .measure import (
+    Measurement,
+    Progress,
+    mark_front,
+    measure_scene,
+    reference,
+    reference_image,
+    score,
+)
 from .metrics import METRICS, Errors, Metric, image_errors, require
 from .pareto import front
 from .report import markdown_table, plot, read_csv, write_csv
@@ -32,9 +40,9 @@ from .timing import Interval, Timing, median_interval, time_settings
 __all__ = [
     "METRICS", "Choice", "Errors", "Interval", "Levels", "Measurement", "Metric", "Progress",
     "Setting", "Timing", "choose", "choose_setting", "front", "grid", "image_errors",
-    "levels", "markdown_table", "measure_scene", "median_interval", "plot", "read_csv",
-    "reference", "reference_image", "render_within_error", "require", "run_bench", "score",
-    "time_settings", "write_csv",
+    "levels", "mark_front", "markdown_table", "measure_scene", "median_interval", "plot",
+    "read_csv", "reference", "reference_image", "render_within_error", "require", "run_bench",
+    "score", "time_settings", "write_csv",
 ]
 
 
