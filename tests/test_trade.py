@@ -195,6 +195,9 @@ def test_front_counts_overlapping_timings_as_ties() -> None:
     chain = [_row("f8", 1.0, 0.9, 1.3, 0.020), _row("g8", 1.2, 1.0, 3.0, 0.010),
              _row("p8", 2.8, 2.5, 3.5, 0.005)]
     assert front(chain, "mean") == [0, 2]
+    # Intervals that only touch at their tails are not a tie: both medians lie outside.
+    apart = [_row("f8", 1.0, 0.9, 1.5, 0.010), _row("g8", 2.0, 1.4, 2.6, 0.005)]
+    assert front(apart, "mean") == [0, 1]
     twins = [_row("f8", 1.0, 0.8, 1.2, 0.01), _row("g8", 1.1, 0.9, 1.3, 0.01)]
     assert front(twins, "mean") == [0, 1]  # equal error, tied time: neither beats the other
 

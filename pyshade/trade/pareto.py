@@ -1,11 +1,11 @@
 """The Pareto front of time against error, with timing noise counted as ties.
 
-Setting a beats setting b when a's error is no larger and a is faster, where "faster"
-means a's 95 % frame-time interval lies wholly below b's. When the two intervals overlap
-the times are a tie, and then a beats b only with a strictly smaller error. The front
-holds the settings no setting on the front beats (see :func:`front`): a user picking from
-it never takes a setting that is slower *and* less accurate than another, and never
-loses accuracy to a speed-up that is only noise.
+Two settings' frame times are a tie when one's median lies inside the other's 95 %
+interval: the measurement cannot tell them apart. Setting a beats setting b when their
+times tie and a is strictly more accurate, or when a is faster (lower median, no tie)
+and at least as accurate. The front holds the settings no setting on the front beats
+(see :func:`front`): a user picking from it never takes a setting that is slower *and*
+less accurate than another, and never loses accuracy to a speed-up that is only noise.
 """
 
 from __future__ import annotations
@@ -27,13 +27,18 @@ class Timed(Protocol):
     def error(self, metric: Metric) -> float: ...
 
 
+def ties(a: Timed, b: Timed) -> bool:
+    """Whether the two frame times are within the noise: a median inside the other's
+    interval."""
+    return a.frame.contains(b.frame.median) or b.frame.contains(a.frame.median)
+
+
 def beats(a: Timed, b: Timed, metric: Metric) -> bool:
-    """Whether a is at least as accurate and clearly faster, or tied in time and more
-    accurate."""
+    """Whether a is tied in time and more accurate, or faster and at least as accurate."""
     error_a, error_b = a.error(metric), b.error(metric)
-    if a.frame.overlaps(b.frame):
+    if ties(a, b):
         return error_a < error_b
-    return a.frame.high < b.frame.low and error_a <= error_b
+    return a.frame.median < b.frame.median and error_a <= error_b
 
 
 def front(points: Sequence[Timed], metric: Metric) -> list[int]:

@@ -38,6 +38,10 @@ class Interval:
         """Whether the two intervals share a point: their difference is within the noise."""
         return self.low <= other.high and other.low <= self.high
 
+    def contains(self, value: float) -> bool:
+        """Whether ``value`` lies in the interval (ends included)."""
+        return self.low <= value <= self.high
+
     def __str__(self) -> str:
         return f"{self.median:.2f} [{self.low:.2f}, {self.high:.2f}]"
 
