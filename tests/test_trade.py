@@ -213,6 +213,10 @@ def test_choice_prefers_the_more_accurate_within_the_timing_noise() -> None:
     assert "runner-up: phong, segments 64x32" in summary
     assert choose(rows, 0.002).measurement is rows[2]
     assert choose(rows, 0.002).runner_up is None
+    # Tails that overlap are no tie: the fast setting is not given up for a 5x slower one.
+    skewed = [_row("g32", 2.8, 2.1, 10.3, 0.006), _row("g64", 15.4, 9.0, 27.5, 0.002)]
+    assert choose(skewed, 0.01).measurement is skewed[0]
+    assert choose(skewed, 0.01).runner_up is skewed[1]
     with pytest.raises(PyshadeError, match="most accurate, phong, segments 64x32"):
         choose(rows, 0.001)
     with pytest.raises(PyshadeError, match="must be positive"):

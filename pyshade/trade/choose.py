@@ -2,9 +2,12 @@
 
 From the scene's Pareto front (for the budget's metric) keep the points whose error is
 within the budget. Order them by median frame time; the fastest is the first candidate.
-Every other kept point whose 95 % frame-time interval overlaps the fastest one's is as
-fast as far as the measurement can tell, and among those the most accurate wins (then the
-faster median, then the label, so equal inputs always give one answer). The runner-up
+Every other kept point whose time ties the fastest one's (one median inside the other's
+95 % interval: the intervals overlap across a median) is as fast as far as the
+measurement can tell, and among those the most accurate wins (then the faster median,
+then the label, so equal inputs always give one answer). Overlap of the tails alone is
+not enough: on a loaded machine a fast setting's interval can reach five times its
+median, and would hand the choice to a far slower one. The runner-up
 is the best of the rest by the same rule. Given the same measurements, in any order, the
 choice is the same.
 """
@@ -18,7 +21,7 @@ from dataclasses import dataclass
 from ..errors import PyshadeError
 from .measure import Measurement
 from .metrics import Metric
-from .pareto import front
+from .pareto import front, ties
 
 
 @dataclass(frozen=True)
@@ -52,7 +55,7 @@ class Choice:
 def _rank(pool: Sequence[Measurement], metric: Metric) -> Measurement:
     """The fastest of ``pool``, or a more accurate one timed within its interval."""
     fastest = min(pool, key=lambda m: (m.frame_ms, m.error(metric), m.setting.label()))
-    tied = [m for m in pool if m.frame.overlaps(fastest.frame)]
+    tied = [m for m in pool if ties(m, fastest)]
     return min(tied, key=lambda m: (m.error(metric), m.frame_ms, m.setting.label()))
 
 

@@ -34,10 +34,6 @@ class Interval:
     low: float
     high: float
 
-    def overlaps(self, other: Interval) -> bool:
-        """Whether the two intervals share a point: their difference is within the noise."""
-        return self.low <= other.high and other.low <= self.high
-
     def contains(self, value: float) -> bool:
         """Whether ``value`` lies in the interval (ends included)."""
         return self.low <= value <= self.high
