@@ -6,7 +6,9 @@ tessellation x specular model x MSAA x render target, times shadow-map size x PC
 when a light casts shadows, times texture filter when an object is textured. A knob is
 left out (and not named in the rows) where it cannot change the image:
 
-- tessellation when the scene has no built-in sphere or torus (cubes and planes are exact);
+- tessellation when the scene has no built-in sphere or torus (a cube's and a plane's
+  geometry is exact at any tessellation; a plane's segments still change what Gouraud and
+  flat shading light per vertex, but they are not a knob here: the scene's own are kept);
 - specular model when no object has a specular colour or no light a specular intensity
   (where objects mix Phong and Blinn, the scene's own mix is a third level);
 - shadow-map size and PCF when no light casts shadows;
