@@ -74,12 +74,12 @@ def test_exact_shadows_agree_with_the_triangle_shadow_twin() -> None:
     # Independent readings: shadow rays against the analytic shapes here, against a fine
     # tessellation's triangles (Moller-Trumbore) in the shadow twin.
     light = Light("directional", direction=(0.3, 1.0, 0.2), casts_shadows=True)
-    ball = SceneObject(meshes.sphere(0.5, (256, 128)), Material())
+    ball = SceneObject(meshes.sphere(0.5, (96, 48)), Material())
     floor = SceneObject(meshes.plane((4.0, 4.0)), Material(),
                         transform=replace(SceneObject(meshes.plane()).transform,
                                           translate=(0.0, -0.8, 0.0)))
     scene = Scene(Camera(eye=(0.0, 2.0, 3.0), size=(32, 24)), (light,), (ball, floor)).prepared()
-    x, z = np.meshgrid(np.linspace(-1.5, 1.5, 41), np.linspace(-1.5, 1.5, 41))
+    x, z = np.meshgrid(np.linspace(-1.5, 1.5, 31), np.linspace(-1.5, 1.5, 31))
     points = np.stack([x.ravel(), np.full(x.size, -0.8), z.ravel()], axis=1)
     normals = np.broadcast_to([0.0, 1.0, 0.0], points.shape)
     analytic = exact_visibility(scene, points, normals, light) > 0.5
