@@ -1,4 +1,4 @@
-"""Figures for people to look at: the seed's shading comparison, GPU-vs-twin heat-maps."""
+"""Figures for people to look at: the classic shading comparison, GPU-vs-twin heat-maps."""
 
 from __future__ import annotations
 
@@ -51,7 +51,7 @@ def _no_specular(scene: Scene) -> Scene:
 
 
 def shading_comparison(renderer: Renderer, scene: Scene, size: tuple[int, int]) -> Picture:
-    """The seed's comparison: wireframe, flat, Gouraud and Phong; with and without specular.
+    """The classic comparison: wireframe, flat, Gouraud and Phong; with and without specular.
 
     Row 1: the four shading models with specular highlights. Row 2: flat, Gouraud and
     Phong without the specular term, and the heat-map of |Gouraud - Phong| with

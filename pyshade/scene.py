@@ -322,7 +322,7 @@ class Environment:
 class Material:
     """Reflection coefficients rho_a, rho_d, rho_s (RGB), emission and exponent f.
 
-    ``ambient`` defaults to ``diffuse`` (rho_a = rho_d, as in the seed). ``kind``
+    ``ambient`` defaults to ``diffuse`` (rho_a = rho_d, the classic model's convention). ``kind``
     "plastic" has a grey rho_s (highlights in the light's colour); "metal" a rho_s
     tinted by the metal (the default for a metal without ``specular`` is rho_d) and,
     with ``fresnel``, a highlight whose colour varies across it (Schlick's Fresnel,

@@ -10,7 +10,7 @@ Switches (pyshade.shaders.ShaderFeatures.defines() writes them):
   PYSHADE_LIGHT_TYPE(j, l)    light j's type (specialised: a constant per index)
   PYSHADE_WITH_ATTENUATION         some light is attenuated (else the factor is 1, unevaluated)
   PYSHADE_WITH_SPECULAR_PHONG      mirror-vector specular instead of Blinn's halfway vector
-  PYSHADE_WITH_UNGATED_SPECULAR    highlights even where lambert = 0 (the seed's form)
+  PYSHADE_WITH_UNGATED_SPECULAR    highlights even where lambert = 0 (the classic ungated form)
   PYSHADE_WITH_FRESNEL             Schlick's Fresnel in place of rho_s
   PYSHADE_WITH_TWO_SIDED           back faces lit with the normal flipped toward the eye
   PYSHADE_WITH_INFINITE_VIEWER     v is the constant view direction
