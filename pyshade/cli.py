@@ -48,8 +48,11 @@ _BACKEND_HELP = ("headless GL backend: egl, egl:N (EGL device N, see `pyshade de
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="pyshade", description=__doc__)
     commands = parser.add_subparsers(dest="command", required=True)
-    render = commands.add_parser("render", help="render a TOML scene to a PNG")
-    render.add_argument("scene", type=Path, help="the scene file (TOML)")
+    render = commands.add_parser("render", help="render a TOML scene or a mesh file to a PNG")
+    render.add_argument("scene", type=Path, help="the scene file (TOML), or a mesh file "
+                        "(.obj .gltf .glb .ply .stl .off), framed and lit unless it brings "
+                        "its own camera and lights")
+    _model_arguments(render)
     render.add_argument("-o", "--output", type=Path, required=True, help="the PNG to write")
     render.add_argument("--size", type=_size, help="image size WIDTHxHEIGHT (default: the "
                         "scene camera's size)")
@@ -151,6 +154,10 @@ def _parser() -> argparse.ArgumentParser:
 
     _add_view_parser(commands)
 
+    info = commands.add_parser("info", help="print what pyshade reads from a mesh file")
+    info.add_argument("model", type=Path)
+    info.add_argument("--crease-angle", type=float, default=30.0)
+
     figure = commands.add_parser("figure", help="render the README's figures")
     figure.add_argument("name", choices=("shading-comparison", "twin-heatmaps"))
     figure.add_argument("-o", "--output", type=Path, required=True)
@@ -176,10 +183,26 @@ def _add_view_parser(commands: Any) -> None:
                       "window, write it to FILE and exit")
 
 
+def _model_arguments(render: argparse.ArgumentParser) -> None:
+    """Options of `pyshade render MODEL` (pyshade.assets.command)."""
+    render.add_argument("--azimuth", type=float, help="mesh files: camera angle about +y "
+                        "from +z, degrees (default 30, or the file's camera)")
+    render.add_argument("--elevation", type=float, help="mesh files: camera angle above "
+                        "the horizon, degrees (default 20)")
+    render.add_argument("--shading", choices=("flat", "gouraud", "phong", "wireframe"),
+                        default="phong", help="mesh files: shading model (default phong)")
+    render.add_argument("--crease-angle", type=float, default=30.0, help="mesh files "
+                        "without normals: edges sharper than this stay sharp (degrees)")
+
+
 def _render(args: argparse.Namespace) -> int:
+    from .meshes import MESH_SUFFIXES
     from .render import get_renderer, save_png
     from .scene import load_scene
 
+    if args.scene.suffix.lower() in MESH_SUFFIXES:
+        from .assets.command import render_model
+        return render_model(args)
     started = time.perf_counter()
     scene = load_scene(args.scene)
     image: Any
@@ -466,6 +489,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if args.command == "render":
             return _render(args)
+        if args.command == "info":
+            from .assets.command import info
+            return info(args)
         if args.command == "compare":
             return _compare(args)
         if args.command == "figure":

@@ -20,10 +20,12 @@ import numpy.typing as npt
 from .errors import MeshError
 
 if TYPE_CHECKING:
-    import trimesh
+    pass
 
 BUILTIN_SHAPES = ("sphere", "cube", "plane", "torus")
 MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off")
+# Where a file has no normals: edges sharper than this (degrees) stay sharp.
+DEFAULT_CREASE_ANGLE = 30.0
 
 
 @dataclass(frozen=True)
@@ -195,39 +197,6 @@ def with_uvs(mesh: Mesh) -> Mesh:
                 f"{mesh.name} with uvs", shape, uvs, closed=mesh.closed)
 
 
-def vertex_normals(mesh: trimesh.Trimesh) -> npt.NDArray[np.float64]:
-    """The normals stored with the mesh (an OBJ's vn, a PLY's nx ny nz), else area-weighted
-    face normals summed per vertex. Computed here rather than by trimesh, whose fast path
-    needs SciPy (not a pyshade dependency)."""
-    stored = mesh._cache.cache.get("vertex_normals")  # set by loaders that read normals
-    if stored is not None and len(stored) == len(mesh.vertices):
-        return np.asarray(stored, np.float64)
-    vertices = np.asarray(mesh.vertices, np.float64)
-    faces = np.asarray(mesh.faces)
-    p = vertices[faces]
-    weighted = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])  # |cross| = 2 x area
-    normals = np.zeros_like(vertices)
-    for corner in range(3):
-        np.add.at(normals, faces[:, corner], weighted)
-    length = np.linalg.norm(normals, axis=1, keepdims=True)
-    unit: npt.NDArray[np.float64] = np.divide(normals, length, out=np.zeros_like(normals),
-                                              where=length > 0)
-    return unit
-
-
-def from_trimesh(mesh: trimesh.Trimesh, name: str) -> Mesh:
-    """A pyshade mesh of a trimesh mesh (normals as :func:`vertex_normals` finds them, and
-    the texture coordinates of a textured visual)."""
-    uv = getattr(mesh.visual, "uv", None) if getattr(mesh.visual, "kind", None) == "texture" \
-        else None
-    uvs = np.asarray(uv) if uv is not None and len(uv) == len(mesh.vertices) else None
-    # Watertight with every edge's two faces wound alike, and positive volume: outward.
-    closed = bool(len(mesh.faces) and mesh.is_watertight and mesh.is_winding_consistent
-                  and mesh.volume > 0)
-    return Mesh(np.asarray(mesh.vertices), vertex_normals(mesh), np.asarray(mesh.faces), name,
-                uvs=uvs, closed=closed)
-
-
 def _grid_faces(rows: int, columns: int, wrap_columns: bool) -> npt.NDArray[np.int64]:
     """Two triangles per cell of a rows x columns vertex grid (indices row * columns + col),
     counter-clockwise when rows run along +v and columns along +u of a right-handed (u, v)."""
@@ -327,26 +296,33 @@ def plane(size: tuple[float, float] = (2.0, 2.0), segments: tuple[int, int] = (1
                 Shape("plane", size, segments))
 
 
-def load_mesh(path: str | Path) -> Mesh:
-    """Load an OBJ/PLY/STL/GLB/... file with trimesh (a scene is merged into one mesh)."""
-    path = Path(path)
-    if not path.is_file():
-        raise MeshError(f"mesh file {str(path)!r} does not exist; check the path (relative "
-                        "paths in a scene file are relative to that file)")
-    import trimesh  # here, not at the top: its import costs 0.8 s
+def load_mesh(path: str | Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Mesh:
+    """One mesh of an OBJ/glTF/PLY/STL/OFF file, read by :func:`pyshade.assets.load_asset`
+    (normals as the file gives them, else crease-angle ones). A file of several parts
+    (materials, glTF primitives) is joined into one mesh, each part placed by its node;
+    texture coordinates and vertex colours are kept where every part has them. Use
+    :func:`pyshade.assets.load_asset` for the parts and their materials."""
+    from .assets import load_asset
 
-    try:
-        loaded = trimesh.load(str(path), force="mesh", process=False)
-    except Exception as exc:  # trimesh raises many kinds; each means "cannot read this file"
-        raise MeshError(f"mesh file {str(path)!r} could not be read by trimesh: "
-                        f"{type(exc).__name__}: {exc}") from None
-    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
-        raise MeshError(f"mesh file {str(path)!r} holds no triangles; export a triangle mesh")
-    positions = np.asarray(loaded.vertices, dtype=np.float64)
-    bad = np.flatnonzero(~np.isfinite(positions).all(axis=1))
-    if bad.size:
-        raise MeshError(
-            f"mesh file {str(path)!r}: {bad.size} vertex position(s) are NaN or infinite "
-            f"(first at vertex {int(bad[0])}); repair the file before rendering"
-        )
-    return from_trimesh(loaded, path.name)
+    asset = load_asset(path, crease_angle)
+    parts = asset.parts
+    if len(parts) == 1 and np.array_equal(parts[0].matrix, np.eye(4)):
+        return parts[0].mesh
+    positions, normals, faces, uvs, colors = [], [], [], [], []
+    offset = 0
+    for part in parts:
+        m = part.matrix
+        positions.append(part.mesh.positions.astype(np.float64) @ m[:3, :3].T + m[:3, 3])
+        normal_matrix = np.linalg.inv(m[:3, :3]).T
+        normals.append(part.mesh.normals.astype(np.float64) @ normal_matrix.T)
+        faces.append(part.mesh.faces.astype(np.int64) + offset)
+        offset += len(part.mesh.positions)
+        uvs.append(part.mesh.uvs)
+        colors.append(part.mesh.colors)
+    n = np.concatenate(normals)
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    n = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+    return Mesh(np.concatenate(positions), n, np.concatenate(faces), Path(path).name,
+                uvs=None if any(u is None for u in uvs) else np.concatenate(uvs),  # type: ignore[arg-type]
+                colors=None if any(c is None for c in colors) else np.concatenate(colors),  # type: ignore[arg-type]
+                closed=all(part.mesh.closed for part in parts) and len(parts) == 1)

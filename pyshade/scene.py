@@ -1096,6 +1096,43 @@ def _gl21_light(source: str, index: int, data: Any) -> Light:
                    spot_cutoff=30.0 if cutoff == 180 else cutoff)
 
 
+def _file_objects(source: str, table: _Table, base_dir: Path, default_shading: Shading,
+                  gl21: bool) -> list[SceneObject]:
+    """A mesh file's objects (one per part: per material, per glTF primitive), each with
+    the file's material, overridden field by field by the scene file's material table."""
+    from .assets import load_asset
+    from .assets.compose import asset_objects, override_material
+
+    spec = table.get("mesh", _string, "")
+    crease = table.get("crease_angle", _ranged(0, 180), meshes.DEFAULT_CREASE_ANGLE)
+    path = Path(spec) if Path(spec).is_absolute() else base_dir / spec
+    try:
+        asset = load_asset(path, crease)
+    except MeshError as exc:
+        raise SceneError(source, table.key("mesh"), str(exc)) from None
+    given_data = table.data.get("material", {})
+    given = _material(source, table.key("material"), given_data, gl21, base_dir)
+    keys = {"name"} if isinstance(given_data, str) else set(given_data)
+    transform = _transform(source, table.key("transform"), table.data.get("transform", {}))
+    shading = table.get("shading", _choice(SHADING_MODELS), default_shading)
+    name = table.get("name", _string, path.name)
+    table.finish(allowed_extra=("material", "transform"))
+    return [replace(obj, material=override_material(obj.material, given, keys),
+                    name=f"{name}:{obj.name}" if len(asset.parts) > 1 else name)
+            for obj in asset_objects(asset, shading, transform)]
+
+
+def _objects(source: str, index: int, data: Any, base_dir: Path,
+             default_shading: Shading, gl21: bool = False) -> list[SceneObject]:
+    """An [[objects]] table's objects: one, or a mesh file's parts."""
+    table = _Table(source, f"objects[{index}]", data)
+    spec = table.data.get("mesh")
+    if isinstance(spec, str) and Path(spec).suffix.lower() in meshes.MESH_SUFFIXES \
+            and spec not in meshes.BUILTIN_SHAPES:
+        return _file_objects(source, table, base_dir, default_shading, gl21)
+    return [_object(source, index, data, base_dir, default_shading, gl21)]
+
+
 def _object(source: str, index: int, data: Any, base_dir: Path,
             default_shading: Shading, gl21: bool = False) -> SceneObject:
     table = _Table(source, f"objects[{index}]", data)
@@ -1142,8 +1179,8 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
     parse_light = _gl21_light if gl21 else _light
     lights = tuple(parse_light(source, i, item) for i, item in
                    enumerate(top.get("lights", _array_of_tables, no_tables)))
-    objects = tuple(_object(source, i, item, base, default_shading, gl21) for i, item in
-                    enumerate(top.get("objects", _array_of_tables, no_tables)))
+    objects = tuple(obj for i, item in enumerate(top.get("objects", _array_of_tables, no_tables))
+                    for obj in _objects(source, i, item, base, default_shading, gl21))
     if not objects:
         raise SceneError(source, "objects", "the scene has no objects; add an [[objects]] table")
     scene = Scene(
