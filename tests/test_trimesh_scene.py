@@ -20,12 +20,17 @@ def _box(colour: list[int]) -> trimesh.Trimesh:
 
 
 def test_visuals_map_to_materials() -> None:
-    assert material_from_visual(_box([255, 0, 0, 255]).visual).diffuse == (1.0, 0.0, 0.0)
+    # Face colours are drawn per face (each face's corners get its colour), not averaged.
+    red = scene_from_trimesh(_box([255, 0, 0, 255])).objects[0]
+    assert red.material == pyshade.Material()
+    assert red.mesh.colors is not None and np.all(red.mesh.colors == [1.0, 0.0, 0.0, 1.0])
     pbr = trimesh.visual.TextureVisuals(material=trimesh.visual.material.PBRMaterial(
         baseColorFactor=[0.9, 0.6, 0.2, 1.0], metallicFactor=1.0, roughnessFactor=0.2))
     metal = material_from_visual(pbr)
-    assert metal.kind == "metal" and metal.specular == metal.diffuse
-    assert metal.diffuse == pytest.approx((0.9, 0.6, 0.2), abs=1 / 255)  # trimesh keeps 8 bits
+    # rho_d = base (1 - m), rho_s = mix(0.04, base, m), f = 2 / r^4 - 2
+    assert metal.kind == "metal" and metal.diffuse == (0.0, 0.0, 0.0)
+    assert metal.specular == pytest.approx((0.9, 0.6, 0.2), abs=1 / 255)  # trimesh: 8 bits
+    assert metal.shininess == pytest.approx(2 / 0.2 ** 4 - 2)
     simple = trimesh.visual.TextureVisuals(material=trimesh.visual.material.SimpleMaterial(
         diffuse=[0.2, 0.4, 0.6], ambient=[0.1, 0.1, 0.1], specular=[0.5, 0.5, 0.5],
         glossiness=40))
@@ -81,6 +86,8 @@ def test_camera_fits_the_whole_scene() -> None:
     big = trimesh.creation.box(extents=[10.0, 2.0, 2.0])
     scene = scene_from_trimesh(big, size=(40, 40))
     camera: Camera = scene.camera
-    assert camera.near < np.linalg.norm(np.subtract(camera.eye, camera.target)) - 5
+    corners = np.array([[x, y, z] for x in (-5, 5) for y in (-1, 1) for z in (-1, 1)])
+    depth = (corners - camera.eye) @ camera.forward()
+    assert camera.near < depth.min() and depth.max() < camera.far  # near/far from the box
     image = pyshade.render(scene)
     assert image[..., 3].any() and not image[0, :, 3].any()  # the edges of the view are empty

@@ -8,6 +8,7 @@ route use the same readers and mappings.
 
 from __future__ import annotations
 
+import struct
 from pathlib import Path
 
 from ..errors import MeshError
@@ -27,9 +28,20 @@ def load_asset(path: str | Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> 
     if not path.is_file():
         raise MeshError(f"mesh file {str(path)!r} does not exist; check the path (relative "
                         "paths in a scene file are relative to that file)")
-    suffix = path.suffix.lower()
     if not 0 <= crease_angle <= 180:
         raise MeshError(f"crease angle {crease_angle} is outside [0, 180] degrees")
+    try:
+        return _read(path, crease_angle)
+    except MeshError:
+        raise
+    except (struct.error, KeyError, IndexError, ValueError, TypeError, OverflowError) as exc:
+        # A file cut short or with fields of the wrong kind: one error naming it.
+        raise MeshError(f"mesh file {str(path)!r} could not be read as {path.suffix} "
+                        f"({type(exc).__name__}: {exc}); is it complete and valid?") from None
+
+
+def _read(path: Path, crease_angle: float) -> Asset:
+    suffix = path.suffix.lower()
     if suffix == ".obj":
         from .obj import read_obj
         return read_obj(path, crease_angle)
