@@ -268,7 +268,7 @@ def read_gltf(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
                    f"{scene_index} drawn)")
     materials: dict[int | None, tuple[Material, bool, int, str]] = {}
     lights_json = document.get("extensions", {}).get("KHR_lights_punctual", {}).get("lights", [])
-    stack = [(root, np.eye(4)) for root in roots]
+    stack = [(root, np.eye(4)) for root in reversed(roots)]
     mesh_cache: dict[tuple[int, int, int], tuple[Any, str]] = {}
     while stack:
         index, parent = stack.pop()

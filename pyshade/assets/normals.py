@@ -62,8 +62,7 @@ def crease_normals(positions: npt.ArrayLike, faces: npt.ArrayLike,
                    ) -> tuple[F64, F64, I64, I64]:
     """(positions, normals, faces, source) of the mesh with crease-angle normals.
 
-    ``source[i]`` is the input vertex that output vertex i copies (its UVs, colours);
-    the first len(positions) output vertices are the input ones, in order.
+    ``source[i]`` is the input vertex that output vertex i copies (its UVs, colours).
     """
     p = np.asarray(positions, np.float64)
     f = np.asarray(faces, np.int64)
@@ -110,8 +109,13 @@ def crease_normals(positions: npt.ArrayLike, faces: npt.ArrayLike,
     new_faces = f.reshape(-1).copy()
     new_faces[order] = len(p) + inverse.reshape(-1)
     source = np.concatenate([np.arange(len(p)), unique[:, 0].astype(np.int64)])
-    return (p[source], np.concatenate([normals, unique[:, 1:]]), new_faces.reshape(-1, 3),
-            source)
+    all_normals = np.concatenate([normals, unique[:, 1:]])
+    # Input vertices only sharp corners used are dropped (they would be unused).
+    used = np.zeros(len(source), bool)
+    used[new_faces] = True
+    renumber = np.cumsum(used) - 1
+    return (p[source[used]], all_normals[used], renumber[new_faces].reshape(-1, 3),
+            source[used])
 
 
 def closed_surface(positions: npt.ArrayLike, faces: npt.ArrayLike) -> bool:
