@@ -116,8 +116,14 @@ def _mesh(geometry: trimesh.Trimesh, name: str, crease_angle: float) -> Mesh:
     uvs = np.asarray(uv, np.float64) if uv is not None and len(uv) == len(vertices) else None
     colours = None
     kind = getattr(visual, "kind", None)
+    attributes = getattr(visual, "vertex_attributes", {}) if kind == "texture" else {}
     if kind == "vertex":
         colours = np.asarray(visual.vertex_colors, np.float64) / 255.0
+    elif "color" in attributes and len(attributes["color"]) == len(vertices):
+        stored = np.asarray(attributes["color"])  # glTF COLOR_0 beside a texture, 8-bit
+        colours = stored.astype(np.float64) / (255.0 if stored.dtype.kind in "ui" else 1.0)
+        if colours.shape[1] == 3:
+            colours = np.concatenate([colours, np.ones((len(colours), 1))], axis=1)
     elif kind == "face":  # one vertex per corner, so each face keeps its colour
         corner = faces.reshape(-1)
         colours = np.repeat(np.asarray(visual.face_colors, np.float64) / 255.0, 3, axis=0)

@@ -171,7 +171,7 @@ def test_nan_vertex_in_mesh_file(tmp_path: Path) -> None:
 
 def test_unreadable_mesh_file(tmp_path: Path) -> None:
     (tmp_path / "broken.glb").write_bytes(b"glTF\x02\x00\x00\x00garbage")
-    with pytest.raises(MeshError, match="could not be read as .glb"):
+    with pytest.raises(MeshError, match=r"could not be read as \.glb"):
         meshes.load_mesh(tmp_path / "broken.glb")
 
 

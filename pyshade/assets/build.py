@@ -8,7 +8,7 @@ import numpy.typing as npt
 
 from ..errors import MeshError
 from ..meshes import Mesh
-from .normals import DEFAULT_CREASE_ANGLE, closed_surface, crease_normals
+from .normals import DEFAULT_CREASE_ANGLE, closed_surface, crease_normals, face_normals, weld
 
 
 def fan(polygon_sizes: npt.NDArray[np.int64]) -> tuple[npt.NDArray[np.int64],
@@ -41,10 +41,14 @@ def indexed_mesh(name: str, positions: npt.ArrayLike, faces: npt.ArrayLike,
     if bad.size:
         raise MeshError(f"{name}: {bad.size} vertex position(s) are NaN or infinite (first at "
                         f"vertex {int(bad[0])}); repair the file before rendering")
-    closed = closed_surface(p, f)
+    welded = weld(p)
     if normals is not None:
+        closed = closed_surface(p, f, welded)
         return Mesh(p, normals, f, name, uvs=uvs, colors=colors, closed=closed), "file"
-    p, n, f, source = crease_normals(p, f, crease_angle)
+    unit, weights, volume6 = face_normals(p, f)
+    closed = closed_surface(p, f, welded, volume6)
+    p, n, f, source = crease_normals(p, f, crease_angle, welded, (unit, weights))
+    del unit, weights
     uv = None if uvs is None else np.asarray(uvs)[source]
     colour = None if colors is None else np.asarray(colors)[source]
     return (Mesh(p, n, f, name, uvs=uv, colors=colour, closed=closed),
