@@ -63,7 +63,7 @@ def obj(path: Path) -> tuple[dict[str, Corners], dict[str, dict[str, list[float]
                 elif m and m[0] != "#":
                     mtl[name][m[0]] = [float(x) for x in m[1:]]
         elif w[0] == "f":
-            refs = [(t.split("/") + ["", ""])[:3] for t in w[1:]]
+            refs = [([*t.split("/"), "", ""])[:3] for t in w[1:]]
             for k in range(1, len(refs) - 1):
                 tri = [refs[0], refs[k], refs[k + 1]]
                 part = parts.setdefault(current, Corners())

@@ -199,7 +199,7 @@ def _gltf_lights(path: Path) -> tuple[Light, ...]:
 
 def test_gltf_camera_is_used_as_the_file_sets_it(renderer: Renderer, tmp_path: Path) -> None:
     path = ASSETS / "scene.gltf"
-    parts, document = asset_reader.gltf(path)
+    _parts, document = asset_reader.gltf(path)
     node = next(n for n in document["nodes"] if "camera" in n)
     m = asset_reader._matrix(node)
     perspective = document["cameras"][0]["perspective"]
