@@ -157,7 +157,8 @@ def crease_normals(positions: npt.ArrayLike, faces: npt.ArrayLike,
             source[used])
 
 
-def _fans(pf: I64, unit: npt.NDArray[np.floating], sharp_point: npt.NDArray[np.bool_], cos_crease: float) -> I64:
+def _fans(pf: I64, unit: npt.NDArray[np.floating], sharp_point: npt.NDArray[np.bool_],
+          cos_crease: float) -> I64:
     """A label per corner (3 F): corners at one of the ``sharp_point`` points joined by
     smooth edges (two faces, normals within the crease angle) share a label."""
     faces = len(pf)
