@@ -133,10 +133,18 @@ class GltfPart:
 
 
 def gltf(path: Path) -> tuple[list[GltfPart], dict]:
-    """Triangle primitives of a .gltf with one data-URI buffer, placed by their nodes'
-    world matrices, as unshared corners (glTF v flipped to pyshade's bottom-up v)."""
-    document = json.loads(path.read_text())
-    data = base64.b64decode(document["buffers"][0]["uri"].split(",", 1)[1])
+    """Triangle primitives of a .gltf with one data-URI buffer or a .glb, placed by their
+    nodes' world matrices, as unshared corners (glTF v flipped to pyshade's bottom-up v).
+    The document comes back with "_bin" holding the buffer's bytes."""
+    raw = path.read_bytes()
+    if raw[:4] == b"glTF":  # header, JSON chunk, BIN chunk
+        length = struct.unpack_from("<I", raw, 12)[0]
+        document = json.loads(raw[20:20 + length])
+        data = raw[28 + length:28 + length + struct.unpack_from("<I", raw, 20 + length)[0]]
+    else:
+        document = json.loads(raw)
+        data = base64.b64decode(document["buffers"][0]["uri"].split(",", 1)[1])
+    document["_bin"] = data
     parts: list[GltfPart] = []
 
     def visit(index: int, parent: np.ndarray) -> None:
@@ -170,3 +178,70 @@ def gltf(path: Path) -> tuple[list[GltfPart], dict]:
 
 def yfov_degrees(document: dict) -> float:
     return math.degrees(document["cameras"][0]["perspective"]["yfov"])
+
+
+def gltf_image(document: dict, index: int) -> bytes:
+    """The encoded bytes of image ``index`` (a buffer view of the binary buffer)."""
+    view = document["bufferViews"][document["images"][index]["bufferView"]]
+    start = view.get("byteOffset", 0)
+    return bytes(document["_bin"][start:start + view["byteLength"]])
+
+
+def ply_binary(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A little-endian PLY of float x y z + uchar red green blue alpha and faces 'list
+    uchar int': positions, (F, 3) faces, RGBA colours in [0, 1]."""
+    raw = path.read_bytes()
+    end = raw.index(b"end_header\n") + len(b"end_header\n")
+    header = raw[:end].decode().splitlines()
+    vertices = int(next(h for h in header if h.startswith("element vertex")).split()[2])
+    faces = int(next(h for h in header if h.startswith("element face")).split()[2])
+    rows = [struct.unpack_from("<3f4B", raw, end + 16 * i) for i in range(vertices)]
+    offset = end + 16 * vertices
+    triangles = []
+    for _ in range(faces):
+        assert raw[offset] == 3
+        triangles.append(struct.unpack_from("<3i", raw, offset + 1))
+        offset += 13
+    table = np.array(rows, float)
+    return table[:, :3], np.array(triangles), table[:, 3:] / 255
+
+
+def crease_normals(positions: np.ndarray, faces: np.ndarray, crease: float = 30.0
+                   ) -> np.ndarray:
+    """(3 F, 3) corner normals by the crease-angle rule, face by face in plain Python:
+    at each welded point, the faces reachable across edges whose two faces' normals are
+    within ``crease`` degrees, weighted by area x corner angle."""
+    key = [tuple(p) for p in positions.astype(np.float32).tolist()]
+    f = [[key[i] for i in face] for face in faces]
+    normal, weight = [], []
+    for a, b, c in (np.array(face, float) for face in f):
+        n = np.cross(b - a, c - a)
+        area = np.linalg.norm(n) / 2
+        normal.append(n / np.linalg.norm(n) if area > 0 else np.zeros(3))
+        corner = []
+        for p, q, r in ((a, b, c), (b, c, a), (c, a, b)):
+            u, w = q - p, r - p
+            cosine = np.dot(u, w) / (np.linalg.norm(u) * np.linalg.norm(w))
+            corner.append(math.acos(min(max(cosine, -1.0), 1.0)) * area)
+        weight.append(corner)
+    edges: dict[frozenset, list[int]] = {}
+    for i, face in enumerate(f):
+        for k in range(3):
+            edges.setdefault(frozenset((face[k], face[(k + 1) % 3])), []).append(i)
+    limit = math.cos(math.radians(crease))
+    out = []
+    for i, face in enumerate(f):
+        for point in face:
+            fan, todo = {i}, [i]
+            while todo:
+                g = todo.pop()
+                for other in f[g]:
+                    shared = edges[frozenset((point, other))] if other != point else []
+                    if len(shared) == 2 and g in shared:
+                        h = shared[0] if shared[1] == g else shared[1]
+                        if h not in fan and np.dot(normal[g], normal[h]) >= limit:
+                            fan.add(h)
+                            todo.append(h)
+            total = sum(weight[g][f[g].index(point)] * normal[g] for g in fan)
+            out.append(total / np.linalg.norm(total))
+    return np.array(out)

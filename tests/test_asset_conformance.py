@@ -85,16 +85,32 @@ def _obj_objects(path: Path) -> list[SceneObject]:
                         name=name) for name, corners in parts.items()]
 
 
-def _gltf_material(m: dict) -> Material:
+def _gltf_texture(document: dict, info: dict) -> Texture:
+    """The texture of a textureInfo: its image's bytes, the sampler as the docs map it
+    (NEAREST -> nearest, LINEAR -> bilinear, *_MIPMAP_LINEAR -> trilinear)."""
+    texture = document["textures"][info["index"]]
+    sampler = document.get("samplers", [{}])[texture.get("sampler", 0)] if "sampler" in \
+        texture else {}
+    filters = {9728: "nearest", 9729: "bilinear", 9986: "trilinear", 9987: "trilinear"}
+    wraps = {10497: "repeat", 33071: "clamp", 33648: "mirror"}
+    image = document["images"][texture["source"]]
+    if "bufferView" not in image:  # the generated fixtures' image is also a file
+        data = (ASSETS / "checker.png").read_bytes()
+    else:
+        data = asset_reader.gltf_image(document, texture["source"])
+    return Texture(image=image.get("name") or f"image {texture['source']}", data=data,
+                   srgb=True, filter=filters[sampler.get("minFilter", 9987)],  # type: ignore[arg-type]
+                   wrap=wraps[sampler.get("wrapS", 10497)])  # type: ignore[arg-type]
+
+
+def _gltf_material(m: dict, document: dict) -> Material:
     pbr = m.get("pbrMetallicRoughness", {})
     base = pbr.get("baseColorFactor", [1, 1, 1, 1])
     metallic, rough = pbr.get("metallicFactor", 1.0), pbr.get("roughnessFactor", 1.0)
     strength = m.get("extensions", {}).get("KHR_materials_emissive_strength", {}).get(
         "emissiveStrength", 1.0)
-    texture = None
-    if "baseColorTexture" in pbr:  # the fixtures' one sampler: NEAREST, CLAMP_TO_EDGE
-        texture = Texture(image=str(ASSETS / "checker.png"), srgb=True, filter="nearest",
-                          wrap="clamp")
+    texture = (_gltf_texture(document, pbr["baseColorTexture"])
+               if "baseColorTexture" in pbr else None)
     alpha = rough * rough
     return Material(diffuse=tuple(c * (1 - metallic) for c in base[:3]),
                     specular=tuple(0.04 + (c - 0.04) * metallic for c in base[:3]),
@@ -105,8 +121,8 @@ def _gltf_material(m: dict) -> Material:
 
 
 def _gltf_objects(path: Path) -> list[SceneObject]:
-    parts, _ = asset_reader.gltf(path)
-    return [SceneObject(_mesh(part.corners, part.name), _gltf_material(part.material),
+    parts, document = asset_reader.gltf(path)
+    return [SceneObject(_mesh(part.corners, part.name), _gltf_material(part.material, document),
                         Transform.from_matrix(part.matrix), name=part.name,
                         two_sided=part.material.get("doubleSided", False)) for part in parts]
 
@@ -115,9 +131,20 @@ def _ply_objects(path: Path) -> list[SceneObject]:
     return [SceneObject(_mesh(asset_reader.ply_ascii(path).arrays(), path.name))]
 
 
+def _binary_ply_objects(path: Path) -> list[SceneObject]:
+    positions, faces, colours = asset_reader.ply_binary(path)  # no normals: crease angle
+    corners = faces.reshape(-1)
+    return [SceneObject(Mesh(positions[corners], asset_reader.crease_normals(positions, faces),
+                             np.arange(len(corners)).reshape(-1, 3), path.name,
+                             colors=colours[corners]))]
+
+
 CASES = {"link.obj": _obj_objects, "quad.obj": _obj_objects,
          "tetra_colours.obj": _obj_objects, "scan.ply": _ply_objects,
-         "scene.gltf": _gltf_objects}
+         "scene.gltf": _gltf_objects,
+         # Public sample models (tests/assets/LICENSES.md)
+         "Duck.glb": _gltf_objects, "BoxTextured.glb": _gltf_objects,
+         "reference.ply": _binary_ply_objects}
 
 
 def _scene_file(tmp_path: Path, model: Path, camera: Camera = CAMERA) -> Path:
@@ -143,7 +170,7 @@ def test_scene_file_and_trimesh_routes_draw_the_files_values(
         warnings.simplefilter("ignore", AssetWarning)
         from_file = renderer.render(load_scene(_scene_file(tmp_path, path))).color
     assert_interior_close(from_file, expected)
-    if name in ("scan.ply", "quad.obj"):
+    if name in ("scan.ply", "quad.obj", "reference.ply"):
         # trimesh keeps all these files say (normals, UVs, colours to 8 bits). It drops
         # MTL Ke, invents Ka 0.4 where an MTL has none, drops an OBJ's vertex colours
         # beside a material and glTF samplers and emissive strength, so those files are
