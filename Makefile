@@ -33,6 +33,11 @@ figures: $(STAMP) system-deps
 	$(BIN)/pyshade render scenes/reflections.toml -o docs/images/reflections.png
 	$(BIN)/pyshade render scenes/mirror.toml -o docs/images/mirror.png --size 384x288
 	$(BIN)/pyshade figure twin-heatmaps -o docs/images/twin-heatmaps.png --size 160x128
+	$(BIN)/pyshade render tests/assets/Duck.glb -o docs/images/model-duck.png --size 256x256 \
+		--elevation 15
+	$(BIN)/pyshade render tests/assets/link.obj -o docs/images/model-link.png --size 256x256
+	$(BIN)/pyshade render tests/assets/reference.ply -o docs/images/model-scan.png \
+		--size 256x256 --azimuth 0 --elevation 10
 	$(BIN)/pyshade bench scenes/single_directional.toml scenes/materials.toml \
 		scenes/showcase.toml scenes/seed_comparison.toml --size 256x256 --note "$(BENCH_NOTE)" \
 		--markdown docs/bench.md --csv docs/bench.csv --plot docs/images/speed-vs-error.png
