@@ -1116,9 +1116,18 @@ def _file_objects(source: str, table: _Table, base_dir: Path, default_shading: S
     transform = _transform(source, table.key("transform"), table.data.get("transform", {}))
     shading = table.get("shading", _choice(SHADING_MODELS), default_shading)
     name = table.get("name", _string, path.name)
+    edge_color = table.get("edge_color", _color, None)
+    lit_edges = table.get("lit_edges", _boolean, False)
+    two_sided = table.get("two_sided", _boolean, None)  # None: each part's (glTF doubleSided)
+    if shading != "wireframe" and (table.has("edge_color") or table.has("lit_edges")):
+        key = "edge_color" if table.has("edge_color") else "lit_edges"
+        raise SceneError(source, table.key(key), f"only applies to shading = \"wireframe\" "
+                         f"(this object is {shading!r})")
     table.finish(allowed_extra=("material", "transform"))
     return [replace(obj, material=override_material(obj.material, given, keys),
-                    name=f"{name}:{obj.name}" if len(asset.parts) > 1 else name)
+                    name=f"{name}:{obj.name}" if len(asset.parts) > 1 else name,
+                    edge_color=edge_color, lit_edges=lit_edges,
+                    two_sided=obj.two_sided if two_sided is None else two_sided)
             for obj in asset_objects(asset, shading, transform)]
 
 

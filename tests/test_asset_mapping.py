@@ -266,9 +266,25 @@ def test_scene_file_gets_one_object_per_material_and_overrides_named_fields(
     assert hub.material.diffuse == (0.9, 0.4, 0.08) and hub.material.emission == (0.05, 0.02, 0)
     scene_file.write_text(f'[[objects]]\nmesh = "{ASSETS / "link.obj"}"\nmaterial = "gold"\n')
     assert load_scene(scene_file).objects[0].material.kind == "metal"
+    scene_file.write_text(f'[[objects]]\nmesh = "{ASSETS / "scene.gltf"}"\ntwo_sided = false\n'
+                          'shading = "wireframe"\nedge_color = [1, 0, 0]\n')
+    with pytest.warns(AssetWarning):
+        parts = load_scene(scene_file).objects
+    assert [o.two_sided for o in parts] == [False, False] and parts[1].edge_color == (1, 0, 0)
     scene_file.write_text(f'[[objects]]\nmesh = "{ASSETS / "link.obj"}"\ncrease = 3\n')
     with pytest.raises(SceneError, match="unknown key"):
         load_scene(scene_file)
+
+
+def test_blender_mtl_through_the_trimesh_route_stays_dark(tmp_path: Path) -> None:
+    # Kd 0.003 read as 0-1 (trimesh keeps 8 bits: 1/255), never as 0-255 (a white blob);
+    # a negative Ns clamped to 0 rather than passed on.
+    (tmp_path / "b.mtl").write_text("newmtl b\nKd 0.003 0.003 0.003\nKs 0.003906 0.003906 "
+                                    "0.003906\nNs -1.96\n")
+    (tmp_path / "b.obj").write_text(f"mtllib b.mtl\n{TRIANGLE}usemtl b\nf 1//1 2//1 3//1\n")
+    material = scene_from_trimesh(trimesh.load(tmp_path / "b.obj")).objects[0].material
+    assert max(material.diffuse) <= 1 / 255 and max(material.specular) <= 1 / 255
+    assert material.shininess == 0.0
 
 
 def test_latin1_obj_and_bad_files(tmp_path: Path) -> None:
