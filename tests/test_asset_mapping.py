@@ -291,7 +291,7 @@ def test_latin1_obj_and_bad_files(tmp_path: Path) -> None:
     asset = load_asset(ASSETS / "tetra_colours.obj")
     assert asset.parts[0].material_name == "mat\xe9riau"   # decoded, its MTL found
     (tmp_path / "cut.ply").write_bytes((ASSETS / "scan_float.ply").read_bytes()[:-40])
-    with pytest.raises(MeshError, match="cut.ply"):
+    with pytest.raises(MeshError, match=r"cut\.ply"):
         load_asset(tmp_path / "cut.ply")
     (tmp_path / "points.obj").write_text("v 0 0 0\nv 1 0 0\np 1 2\n")
     with pytest.raises(MeshError, match="holds no triangles"):
