@@ -200,11 +200,13 @@ def _render(args: argparse.Namespace) -> int:
     from .render import get_renderer, save_png
     from .scene import load_scene
 
-    if args.scene.suffix.lower() in MESH_SUFFIXES:
-        from .assets.command import render_model
-        return render_model(args)
+
     started = time.perf_counter()
-    scene = load_scene(args.scene)
+    if args.scene.suffix.lower() in MESH_SUFFIXES:
+        from .assets.command import model_scene
+        scene = model_scene(args)  # framed and lit unless the file has a camera and lights
+    else:
+        scene = load_scene(args.scene)
     image: Any
     if args.reference:
         from .reference.image import render_reference

@@ -3,41 +3,29 @@
 from __future__ import annotations
 
 import argparse
-import time
 import warnings
-from typing import Any
+from typing import TYPE_CHECKING
 
 from . import load_asset
 from .compose import asset_scene
 from .info import describe
 from .model import AssetWarning
 
+if TYPE_CHECKING:
+    from ..scene import Scene
 
-def render_model(args: argparse.Namespace) -> int:
-    """Render a mesh file framed and lit (unless it brings its own camera and lights)."""
-    from ..render import get_renderer, save_png
 
-    started = time.perf_counter()
+def model_scene(args: argparse.Namespace) -> Scene:
+    """The scene `pyshade render MODEL` draws (:func:`.compose.asset_scene`), with the
+    notes on skipped content printed once each."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", AssetWarning)  # printed below, once each
         asset = load_asset(args.scene, args.crease_angle)
     for note in asset.notes:
         print(f"pyshade: {args.scene}: {note}")
-    scene = asset_scene(asset, args.size, args.azimuth, args.elevation, args.shading)
-    image: Any
-    if args.reference:
-        from ..reference.image import render_reference
-        image = render_reference(scene).color
-        how = "NumPy reference"
-    else:
-        renderer = get_renderer(args.backend)
-        image = renderer.render(scene, dtype=args.dtype, samples=args.samples).color
-        how = renderer.backend
-    path = save_png(image, args.output)
-    height, width = image.shape[:2]
-    print(f"wrote {path} ({width}x{height}, {asset.triangle_count} triangles, {how}, "
-          f"{time.perf_counter() - started:.2f} s)")
-    return 0
+    print(f"pyshade: {args.scene}: {len(asset.parts)} part(s), {asset.triangle_count} "
+          "triangles")
+    return asset_scene(asset, args.size, args.azimuth, args.elevation, args.shading)
 
 
 def info(args: argparse.Namespace) -> int:

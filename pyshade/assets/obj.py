@@ -16,7 +16,7 @@ from .model import Asset, AssetPart
 from .normals import DEFAULT_CREASE_ANGLE
 from .text import read_text
 
-IGNORED = {"o", "g", "s", "mg"}  # grouping and smoothing groups: parts go by material
+GROUPING = {"o", "g", "mg"}  # object and group names: parts go by material (noted)
 
 
 def _index(token: str, count: int, line: int, path: Path) -> int:
@@ -43,6 +43,8 @@ def read_obj(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     material = ""
     libraries: list[str] = []
     skipped: dict[str, int] = {}
+    smoothing = False
+    groups_named = 0
     for number, raw in enumerate(text.splitlines(), 1):
         line = raw.split("#", 1)[0].strip()
         if not line:
@@ -74,13 +76,20 @@ def read_obj(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
                 material = rest.strip()
             elif keyword == "mtllib":
                 libraries.append(rest.strip())
-            elif keyword not in IGNORED:
+            elif keyword == "s":
+                smoothing = smoothing or rest.lower() not in ("off", "0")
+            elif keyword in GROUPING:
+                groups_named += 1
+            else:
                 skipped[keyword] = skipped.get(keyword, 0) + 1
         except (ValueError, IndexError):
             raise MeshError(f"{path}: line {number}: cannot read {line!r}") from None
     for keyword, count in skipped.items():
         what = {"l": "line", "p": "point"}.get(keyword, f"{keyword!r} statement")
         asset.skip(f"{count} {what}(s) skipped: pyshade draws triangles only")
+    if groups_named > 1:
+        asset.notes.append(f"{groups_named} o/g groups: parts are made per material "
+                           "(usemtl), not per group")
     library = _materials(path, libraries, asset)
     if colours and len(colours) != len(positions):
         asset.skip("vertex colours given for some vertices only: all ignored")
@@ -104,6 +113,9 @@ def read_obj(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
         label = name or "default"
         mesh, how = corner_mesh(f"{path.name}:{label}", keys, positions,
                                 normals or None, uvs or None, colour_array, crease_angle)
+        if smoothing and how != "file":
+            asset.skip(f"part {label!r}: smoothing groups (s) not used; normals computed "
+                       "with the crease angle instead")
         asset.parts.append(AssetPart(mesh, material_value, np.eye(4), label, how,
                                      material_name=name))
     if not asset.parts:
