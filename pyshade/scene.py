@@ -1047,17 +1047,10 @@ def _mesh(source: str, table: _Table, base_dir: Path) -> Mesh:
         if not all(size):
             raise SceneError(source, table.key("size"), f"must be positive, got {list(size)}")
         return meshes.plane((size[0], size[1]), table.get("segments", _int_pair(1, 4096), (1, 1)))
-    path = Path(spec)
-    if path.suffix.lower() not in meshes.MESH_SUFFIXES:
-        raise SceneError(source, table.key("mesh"), f"{spec!r} is neither a built-in shape nor "
-                         "a mesh file", ", ".join(meshes.BUILTIN_SHAPES) + ", or a path ending "
-                         + "/".join(meshes.MESH_SUFFIXES))
-    if not path.is_absolute():
-        path = base_dir / path
-    try:
-        return meshes.load_mesh(path)
-    except MeshError as exc:
-        raise SceneError(source, table.key("mesh"), str(exc)) from None
+    # Mesh files never get here: _objects reads them (one object per part).
+    raise SceneError(source, table.key("mesh"), f"{spec!r} is neither a built-in shape nor "
+                     "a mesh file", ", ".join(meshes.BUILTIN_SHAPES) + ", or a path ending "
+                     + "/".join(meshes.MESH_SUFFIXES))
 
 
 def _gl21_light(source: str, index: int, data: Any) -> Light:
