@@ -157,8 +157,11 @@ def gltf(path: Path) -> tuple[list[GltfPart], dict]:
                     continue
                 at = primitive["attributes"]
                 order = _accessor(document, data, primitive["indices"]).astype(int).ravel()
-                corner = {"positions": _accessor(document, data, at["POSITION"])[order],
-                          "normals": _accessor(document, data, at["NORMAL"])[order],
+                positions = _accessor(document, data, at["POSITION"])
+                corner = {"positions": positions[order],
+                          "normals": (_accessor(document, data, at["NORMAL"])[order]
+                                      if "NORMAL" in at else
+                                      crease_normals(positions, order.reshape(-1, 3))),
                           "uvs": None, "colors": None}
                 if "TEXCOORD_0" in at:
                     uv = _accessor(document, data, at["TEXCOORD_0"])[order]
@@ -245,3 +248,20 @@ def crease_normals(positions: np.ndarray, faces: np.ndarray, crease: float = 30.
             total = sum(weight[g][f[g].index(point)] * normal[g] for g in fan)
             out.append(total / np.linalg.norm(total))
     return np.array(out)
+
+
+def stl_binary(path: Path) -> np.ndarray:
+    """(3 F, 3) corner positions of a binary STL: 80-byte header, count, 50-byte records."""
+    raw = path.read_bytes()
+    count = struct.unpack_from("<I", raw, 80)[0]
+    return np.array([struct.unpack_from("<9f", raw, 84 + 50 * i + 12) for i in range(count)],
+                    float).reshape(-1, 3)
+
+
+def off(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """COFF with integer RGBA per vertex and triangles: positions, faces, colours / 255."""
+    words = path.read_text().split()
+    vertices, faces = int(words[1]), int(words[2])
+    rows = np.array(words[4:4 + 7 * vertices], float).reshape(vertices, 7)
+    tail = np.array(words[4 + 7 * vertices:4 + 7 * vertices + 4 * faces], int).reshape(-1, 4)
+    return rows[:, :3], tail[:, 1:], rows[:, 3:] / 255

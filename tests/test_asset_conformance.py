@@ -112,12 +112,17 @@ def _gltf_material(m: dict, document: dict) -> Material:
     texture = (_gltf_texture(document, pbr["baseColorTexture"])
                if "baseColorTexture" in pbr else None)
     alpha = rough * rough
+    unlit = "KHR_materials_unlit" in m.get("extensions", {})
+    if unlit:  # colour only: rho_d = base
+        return Material(diffuse=tuple(base[:3]), specular=(0.0, 0.0, 0.0), shininess=0.0,
+                        unlit=True)  # type: ignore[arg-type]
     return Material(diffuse=tuple(c * (1 - metallic) for c in base[:3]),
                     specular=tuple(0.04 + (c - 0.04) * metallic for c in base[:3]),
                     shininess=2 / alpha ** 2 - 2, kind="metal" if metallic >= 0.5 else "plastic",
                     emission=tuple(e * strength for e in m.get("emissiveFactor", [0, 0, 0])),
                     texture=texture, opacity=base[3],
-                    alpha_mode=m.get("alphaMode", "OPAQUE").lower())  # type: ignore[arg-type]
+                    alpha_mode=m.get("alphaMode", "OPAQUE").lower(),  # type: ignore[arg-type]
+                    alpha_cutoff=m.get("alphaCutoff", 0.5), unlit=unlit)
 
 
 def _gltf_objects(path: Path) -> list[SceneObject]:
@@ -139,7 +144,23 @@ def _binary_ply_objects(path: Path) -> list[SceneObject]:
                              colors=colours[corners]))]
 
 
-CASES = {"link.obj": _obj_objects, "quad.obj": _obj_objects,
+def _stl_objects(path: Path) -> list[SceneObject]:
+    corners = asset_reader.stl_binary(path)
+    faces = np.arange(len(corners)).reshape(-1, 3)
+    return [SceneObject(Mesh(corners, asset_reader.crease_normals(corners, faces), faces,
+                             path.name))]
+
+
+def _off_objects(path: Path) -> list[SceneObject]:
+    positions, faces, colours = asset_reader.off(path)
+    corners = faces.reshape(-1)
+    return [SceneObject(Mesh(positions[corners], asset_reader.crease_normals(positions, faces),
+                             np.arange(len(corners)).reshape(-1, 3), path.name,
+                             colors=colours[corners]))]
+
+
+CASES = {"link.obj": _obj_objects, "ball.stl": _stl_objects, "ball.off": _off_objects,
+         "alpha.gltf": _gltf_objects, "far_camera.gltf": _gltf_objects, "quad.obj": _obj_objects,
          "tetra_colours.obj": _obj_objects, "scan.ply": _ply_objects,
          "scene.gltf": _gltf_objects,
          # Public sample models (tests/assets/LICENSES.md)

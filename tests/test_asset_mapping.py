@@ -298,6 +298,17 @@ def test_latin1_obj_and_bad_files(tmp_path: Path) -> None:
         load_asset(tmp_path / "points.obj")
 
 
+def test_load_mesh_joins_the_parts_where_one_mesh_is_wanted() -> None:
+    from pyshade.meshes import load_mesh
+    with pytest.warns(AssetWarning):
+        joined = load_mesh(ASSETS / "scene.gltf")
+    parts = load_asset(ASSETS / "scene.gltf").parts
+    assert joined.triangle_count == sum(p.mesh.triangle_count for p in parts)
+    arm = parts[1]
+    placed = arm.mesh.positions.astype(float) @ arm.matrix[:3, :3].T + arm.matrix[:3, 3]
+    np.testing.assert_allclose(joined.positions[-len(placed):], placed, atol=1e-6)
+
+
 def test_info_reports_what_was_read(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["info", str(ASSETS / "scene.gltf")]) == 0
     out = capsys.readouterr().out

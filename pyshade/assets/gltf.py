@@ -16,6 +16,7 @@ import base64
 import json
 import math
 import struct
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -211,7 +212,6 @@ def _material(f: _File, index: int | None, asset: Asset
     else:
         diffuse, specular, shininess, kind = pbr_to_classic(base, metallic, roughness)
     if base_texture is not None and kind == "metal":
-        from dataclasses import replace
         base_texture = replace(base_texture, modulate_specular=True)
     alpha_mode = str(material_json.get("alphaMode", "OPAQUE")).lower()
     if alpha_mode not in ("opaque", "mask", "blend"):
@@ -309,7 +309,6 @@ def read_gltf(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
             if material.texture is not None and mesh.uvs is None:
                 asset.skip(f"mesh {mesh_name!r} primitive {p}: material {material_name!r} has "
                            f"a texture but the primitive no TEXCOORD_{tex_coord}: untextured")
-                from dataclasses import replace
                 material = replace(material, texture=None, emission_texture=None)
             asset.parts.append(AssetPart(mesh, material, world, f"{mesh_name}[{p}]", how,
                                          two_sided=double_sided, material_name=material_name))
