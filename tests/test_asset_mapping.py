@@ -255,6 +255,29 @@ def test_vertex_colours_of_ply_and_off_by_declared_type() -> None:
     assert list(floats[0, :3]) == pytest.approx(struct.unpack_from("<6f", header)[3:])
 
 
+def test_face_colours_of_ply_and_off_are_drawn_per_face(tmp_path: Path) -> None:
+    points = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+    faces = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
+    rgb = [(255, 0, 0), (0, 255, 0), (0, 0, 255), (255, 255, 0)]
+    (tmp_path / "t.ply").write_text(
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+        "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n" + points
+        + "".join(f"3 {a} {b} {c} {r} {g} {bl}\n" for (a, b, c), (r, g, bl) in
+                  zip(faces, rgb, strict=True)))
+    (tmp_path / "t.off").write_text("OFF\n4 4 0\n" + points + "".join(
+        f"3 {a} {b} {c} {r} {g} {bl}\n" for (a, b, c), (r, g, bl) in zip(faces, rgb, strict=True)))
+    for name in ("t.ply", "t.off"):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", AssetWarning)  # nothing skipped
+            mesh = load_asset(tmp_path / name).parts[0].mesh
+        assert mesh.colors is not None and mesh.closed
+        per_face = mesh.colors[mesh.faces][:, :, :3]
+        assert (per_face == per_face[:, :1]).all()  # one colour per face
+        assert sorted(map(tuple, per_face[:, 0].tolist())) == sorted(
+            tuple(c / 255 for c in colour) for colour in rgb)
+
+
 def test_scene_file_gets_one_object_per_material_and_overrides_named_fields(
         tmp_path: Path) -> None:
     scene_file = tmp_path / "s.toml"

@@ -40,21 +40,34 @@ def read_off(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
                    else None)
         first_colour = 6 if has_normals else 3
         colours = None
-        if "C" in kind[:-3] or any(len(r) > first_colour for r in rows):
+        if all(len(r) >= first_colour + 3 for r in rows):
             colours = np.clip(np.array([_colour(r[first_colour:first_colour + 4])
                                         for r in rows]), 0.0, 1.0)
+        elif any(len(r) > first_colour for r in rows):
+            asset.skip("colours given for some vertices only: all ignored")
         faces = body[1 + vertex_count:1 + vertex_count + face_count]
         sizes = np.array([int(f[0]) for f in faces], np.int64)
         flat = np.array([int(t) for f in faces for t in f[1:1 + int(f[0])]], np.int64)
-        face_colours = sum(len(f) > 1 + int(f[0]) for f in faces)
+        tails = [f[1 + int(f[0]):] for f in faces]
+        face_colours = (np.clip(np.array([_colour(t[:4]) for t in tails]), 0.0, 1.0)
+                        if all(len(t) >= 3 for t in tails) else None)
     except (ValueError, IndexError):
         raise MeshError(f"{path}: the OFF body does not match its counts") from None
-    if face_colours:
-        asset.skip(f"{face_colours} face colour(s) skipped (per-face values are not drawn)")
-    corners, _ = fan(sizes)
+    if any(tails) and (face_colours is None or colours is not None):
+        asset.skip(f"{sum(1 for t in tails if t)} face colour(s) skipped (drawn only where "
+                   "every face has one and the vertices have none)")
+        face_colours = None
+    corners, polygon = fan(sizes)
     if not len(corners):
         raise MeshError(f"mesh file {str(path)!r} holds no triangles")
-    mesh, how = indexed_mesh(path.name, positions, flat[corners], normals, None, colours,
-                             crease_angle)
+    if face_colours is not None:  # each face its own colour: one vertex per corner
+        corner = flat[corners].reshape(-1)
+        mesh, how = indexed_mesh(path.name, positions[corner],
+                                 np.arange(len(corner)).reshape(-1, 3),
+                                 None if normals is None else normals[corner], None,
+                                 np.repeat(face_colours[polygon], 3, axis=0), crease_angle)
+    else:
+        mesh, how = indexed_mesh(path.name, positions, flat[corners], normals, None, colours,
+                                 crease_angle)
     asset.parts.append(AssetPart(mesh, Material(), np.eye(4), path.stem, how))
     return asset

@@ -72,6 +72,8 @@ def _read_binary(data: bytes, offset: int, element: Element, order: str
                  ) -> tuple[dict[str, npt.NDArray[np.generic]], int]:
     """One element's columns; list properties come back as (count, k) arrays when every
     row has k entries, else as a flat array with the counts under name + '#'."""
+    if element.count == 0:
+        return {p.name: np.zeros(0, p.type) for p in element.properties}, offset
     if all(p.count_type is None for p in element.properties):
         dtype = np.dtype([(p.name, order + p.type) for p in element.properties])
         rows = np.frombuffer(data, dtype, element.count, offset)
@@ -201,9 +203,15 @@ def read_ply(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     index_name = next((n for n in ("vertex_indices", "vertex_index") if n in face), None)
     if index_name is None:
         raise MeshError(f"{path}: the face element has no vertex_indices list")
+    face_colours = _colours(face, face_element)
+    use_face_colours = face_colours is not None and colours is None and "texcoord" not in face
+    colour_names = {"red", "green", "blue", "alpha", "r", "g", "b", "a", "diffuse_red",
+                    "diffuse_green", "diffuse_blue"}
     for p in face_element.properties:
-        if p.name not in (index_name, "texcoord"):
-            asset.skip(f"face property {p.name!r} skipped (per-face values are not drawn)")
+        if p.name in (index_name, "texcoord") or (use_face_colours and p.name in colour_names):
+            continue
+        asset.skip(f"face property {p.name!r} skipped (per-face values are drawn only as "
+                   "colours, where the vertices have none)")
     indices = face[index_name]
     if indices.ndim == 2:
         sizes = np.full(len(indices), indices.shape[1])
@@ -215,8 +223,9 @@ def read_ply(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     if indices.ndim == 2 and indices.shape[1] == 3:
         triangles = flat.reshape(-1, 3)
         corners = None
+        polygon = np.arange(len(triangles))
     else:
-        corners, _ = fan(sizes)
+        corners, polygon = fan(sizes)
         triangles = flat[corners]
     if len(triangles) == 0:
         raise MeshError(f"mesh file {str(path)!r} holds no triangles")
@@ -228,6 +237,15 @@ def read_ply(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
         corner_normals = None if normals is None else normals[triangles.reshape(-1)]
         mesh, how = corner_mesh(path.name, keys, positions, corner_normals,
                                 corner_uv[order_], colours, crease_angle)
+    elif use_face_colours and face_colours is not None:
+        # Each face its own colour: one vertex per corner (normals still smooth over the
+        # welded positions where the file has none).
+        corner = triangles.reshape(-1)
+        mesh, how = indexed_mesh(path.name, positions[corner],
+                                 np.arange(len(corner)).reshape(-1, 3),
+                                 None if normals is None else normals[corner],
+                                 None if uvs is None else uvs[corner],
+                                 np.repeat(face_colours[polygon], 3, axis=0), crease_angle)
     else:
         mesh, how = indexed_mesh(path.name, positions, triangles, normals, uvs, colours,
                                  crease_angle)
