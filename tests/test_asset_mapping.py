@@ -313,6 +313,8 @@ def test_blender_mtl_through_the_trimesh_route_stays_dark(tmp_path: Path) -> Non
 def test_latin1_obj_and_bad_files(tmp_path: Path) -> None:
     asset = load_asset(ASSETS / "tetra_colours.obj")
     assert asset.parts[0].material_name == "mat\xe9riau"   # decoded, its MTL found
+    # trimesh's own OBJ loader needs charset-normalizer for it (a pyshade dependency).
+    assert len(scene_from_trimesh(trimesh.load(ASSETS / "tetra_colours.obj")).objects) == 1
     (tmp_path / "cut.ply").write_bytes((ASSETS / "scan_float.ply").read_bytes()[:-40])
     with pytest.raises(MeshError, match=r"cut\.ply"):
         load_asset(tmp_path / "cut.ply")
