@@ -343,3 +343,22 @@ def test_info_reports_what_was_read(capsys: pytest.CaptureFixture[str]) -> None:
     assert "texture: checker (embedded, sRGB, nearest, clamp)" in out
     lines = describe(load_asset(ASSETS / "ball.stl"))
     assert any("computed (crease angle 30 deg)" in line for line in lines)
+
+
+@pytest.mark.parametrize("crease", [10.0, 30.0, 60.0])
+def test_crease_normals_match_the_plain_rule(crease: float) -> None:
+    # The vectorised rule (fast path, fans by edge) against the face-by-face reading in
+    # tests/asset_reader.py, on shapes with sharp and smooth edges and bumps.
+    from pyshade.assets.normals import crease_normals
+
+    from . import asset_reader
+    rng = np.random.default_rng(7)
+    cylinder = trimesh.creation.cylinder(radius=1.0, height=1.5, sections=14)  # 25.7 deg
+    bumpy = trimesh.creation.icosphere(subdivisions=2)
+    bumpy.vertices *= rng.uniform(0.85, 1.15, (len(bumpy.vertices), 1))
+    for shape in (cylinder, bumpy, trimesh.creation.box()):
+        positions, faces = np.asarray(shape.vertices), np.asarray(shape.faces)
+        p, n, f, _ = crease_normals(positions, faces, crease)
+        np.testing.assert_allclose(p[f.reshape(-1)], positions[faces.reshape(-1)])
+        expected = asset_reader.crease_normals(positions, faces, crease)
+        np.testing.assert_allclose(n[f.reshape(-1)], expected, atol=2e-6)
