@@ -362,3 +362,23 @@ def test_crease_normals_match_the_plain_rule(crease: float) -> None:
         np.testing.assert_allclose(p[f.reshape(-1)], positions[faces.reshape(-1)])
         expected = asset_reader.crease_normals(positions, faces, crease)
         np.testing.assert_allclose(n[f.reshape(-1)], expected, atol=2e-6)
+
+
+def test_gltf_external_buffer_and_orthographic_camera(tmp_path: Path) -> None:
+    document = json.loads((ASSETS / "far_camera.gltf").read_text())
+    data = base64.b64decode(document["buffers"][0]["uri"].split(",", 1)[1])
+    (tmp_path / "box data.bin").write_bytes(data)
+    document["buffers"][0]["uri"] = "box%20data.bin"  # a relative, percent-encoded URI
+    document["cameras"] = [{"type": "orthographic", "orthographic": {
+        "xmag": 3.0, "ymag": 1.5, "znear": 0.1, "zfar": 100.0}}]
+    (tmp_path / "ortho.gltf").write_text(json.dumps(document))
+    asset = load_asset(tmp_path / "ortho.gltf")
+    np.testing.assert_array_equal(asset.parts[0].mesh.positions,
+                                  load_asset(ASSETS / "far_camera.gltf").parts[0].mesh.positions)
+    from pyshade.assets.compose import asset_scene
+    camera = asset_scene(asset).camera
+    assert camera.projection == "orthographic" and camera.ortho_height == 3.0
+    assert camera.size == (1024, 512) and (camera.near, camera.far) == (0.1, 100.0)
+    (tmp_path / "box data.bin").unlink()
+    with pytest.raises(MeshError, match=r"box%20data\.bin"):
+        load_asset(tmp_path / "ortho.gltf")
