@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import replace
 from pathlib import Path
 
-from ..errors import MeshError, SceneError
+from ..errors import SceneError
 from ..scene import Scene, load_scene
 
 MESH_SUFFIXES = (".obj", ".glb", ".gltf", ".ply", ".stl", ".off")
@@ -24,21 +24,11 @@ def load_view_source(path: Path) -> Scene:
 
 
 def scene_of_mesh_file(path: Path) -> Scene:
-    """The one place a mesh file becomes a scene (swap it for a richer importer here):
-    trimesh reads the file with its node transforms and materials, and
-    ``scene_from_trimesh`` frames it with a camera and lights."""
-    if not path.is_file():
-        raise MeshError(f"mesh file {str(path)!r} does not exist; check the path")
-    import trimesh  # here, not at the top: its import costs 0.8 s
+    """The one place a mesh file becomes a scene: read by :mod:`pyshade.assets` as the file
+    says (normals, materials, textures, vertex colours, node placement, one object per
+    part), with the file's camera and lights, else a camera framing it and a key light, as
+    ``pyshade render MODEL`` draws it (docs/mesh-files.md)."""
+    from ..assets import load_asset
+    from ..assets.compose import asset_scene
 
-    from ..trimesh_scene import scene_from_trimesh
-
-    try:
-        loaded = trimesh.load(str(path))
-    except Exception as exc:  # trimesh raises many kinds; each means "cannot read this file"
-        raise MeshError(f"mesh file {str(path)!r} could not be read by trimesh: "
-                        f"{type(exc).__name__}: {exc}") from None
-    if not isinstance(loaded, trimesh.Scene | trimesh.Trimesh):
-        raise MeshError(f"mesh file {str(path)!r} holds no triangles (trimesh read a "
-                        f"{type(loaded).__name__}); export a triangle mesh")
-    return replace(scene_from_trimesh(loaded), source=str(path))
+    return replace(asset_scene(load_asset(path)), source=str(path))
