@@ -13,7 +13,7 @@ import io
 import os
 import time
 from collections import OrderedDict
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
@@ -38,6 +38,7 @@ from .culling import back_faces_hidden
 from .errors import RenderError, SceneError
 from .files import write_atomically
 from .meshes import Mesh, with_uvs
+from .readback import OutputPlan, PlanKey, PlanTarget, coverage, plan_target_bytes
 from .scene import (
     MAX_IMAGE_SIDE,
     MAX_SHADOW_LIGHTS,
@@ -100,8 +101,9 @@ OUTPUTS: dict[str, str] = {
     "position": "world-space position, (H, W, 3) float32 [0, 0, 0]",
     "mask": "object id, i + 1 for scene.objects[i], (H, W) int32 [0]",
     "alpha": "coverage in [0, 1] (fractional at edges with MSAA), (H, W) float32 [0]",
+    "uv": "texture coordinates as the shader sampled them, (H, W, 2) float32 [0, 0]",
 }
-_SURFACE_OUTPUTS = {"depth", "normal", "position", "mask"}
+_SURFACE_OUTPUTS = {"depth", "normal", "position", "mask", "uv"}
 SURFACE_PLANES = 3  # position + object id, normal + primitive id, texture coordinates
 # Texture units: the material's image, then one per shadow-casting light (a scene has at
 # most MAX_SHADOW_LIGHTS), then the environment cube map.
@@ -272,6 +274,12 @@ class Renderer:
                                    tuple[moderngl.Texture, moderngl.Renderbuffer,
                                          moderngl.Framebuffer]] = {}
         self._blank: moderngl.Texture | None = None
+        # Render targets holding exactly one output plan's attachments (pyshade.readback).
+        self._plan_targets: OrderedDict[PlanKey, PlanTarget] = OrderedDict()
+        # What each shadow map holds now (its light and the objects drawn into it): a map
+        # whose light and casters did not change is not drawn again, whatever the camera.
+        self._shadow_contents: dict[tuple[int, tuple[int, int]], object] = {}
+        self.shadow_passes = 0  # shadow maps drawn so far (one per light per redraw)
         self._depth = 0
         with self.current():
             self._max_side = min(
@@ -394,15 +402,17 @@ class Renderer:
         With ``scene``: what that scene's frame uses (its meshes, its target in ``dtype``
         with ``samples``); without: everything this renderer holds now.
         """
+        planned = 0
         if scene is None:
             meshes = [(gpu.vbo.size, gpu.ibo.size) for gpu in self._meshes.values()]
             targets = list(self._targets)
+            planned = sum(plan_target_bytes(key) for key in self._plan_targets)
         else:
             unique = {obj.mesh.key: obj.mesh for obj in scene.objects}.values()
             meshes = [(m.positions.nbytes + m.normals.nbytes, m.faces.nbytes) for m in unique]
             targets = [_TargetKey(*scene.camera.size, dtype, False, samples)]
         return {"buffers": sum(v + i for v, i in meshes),
-                "render_targets": sum(_target_bytes(key) for key in targets)}
+                "render_targets": sum(_target_bytes(key) for key in targets) + planned}
 
     def _mesh(self, mesh: Mesh) -> _GpuMesh:
         gpu = self._meshes.get(mesh.key)
@@ -484,6 +494,10 @@ class Renderer:
         meshes = sum(2 + len(gpu.vertex_arrays) for gpu in self._meshes.values())
         targets = sum(1 + len(t.attachments) + (t.resolve is not None)
                       for t in self._targets.values())
+        targets += sum(1 + len(p.attachments) + (p.resolve is not None)
+                       + sum(len(ring) * len(ring[0].buffers)
+                             for ring in p.pixel_buffers.values())
+                       for p in self._plan_targets.values())
         return (len(self._programs) + meshes + targets + len(self._blocks) + len(self._textures)
                 + 2 * len(self._shadow_maps) + len(self._cubes) + 3 * len(self._mirror_targets)
                 + (self._blank is not None))
@@ -506,6 +520,8 @@ class Renderer:
                 gpu.release()
             for target in self._targets.values():
                 target.release()
+            for plan_target in self._plan_targets.values():
+                plan_target.release()
             for program in self._programs.values():
                 program.release()
             for buffer in self._blocks.values():
@@ -527,6 +543,8 @@ class Renderer:
         self._mirror_targets.clear()
         self._cubes.clear()
         self._shadow_maps.clear()
+        self._shadow_contents.clear()
+        self._plan_targets.clear()
         self._blocks.clear()
         self._textures.clear()
         self._meshes.clear()
@@ -549,6 +567,11 @@ class Renderer:
         size, scene = self._check(scene, size, dtype, samples, uber)
         wanted = _check_outputs(outputs, samples, scene)
         surface = surface_outputs or bool(wanted & _SURFACE_OUTPUTS)
+        if not surface_outputs:
+            plan = OutputPlan.of(wanted)
+            with self.current():
+                planned = self._draw_planned(scene, size, dtype, samples, uber, plan)
+                return planned_frame(planned.read(plan), plan, scene, self.backend)
         if surface and samples:
             raise RenderError("depth, normal, position and mask are per-sample values that "
                               "cannot be resolved; render them with samples=0")
@@ -563,10 +586,55 @@ class Renderer:
                     size[1], size[0])).copy()
         return _with_outputs(frame, scene, wanted, window_depth)
 
-    def render_views(self, scene: Scene, **kwargs: object) -> dict[str, Frame]:
-        """Render ``scene`` from each of its cameras (``scene.views()``), by camera name."""
-        return {camera.name: self.render(scene.seen_by(camera), **kwargs)  # type: ignore[arg-type]
-                for camera in scene.views()}
+    def render_views(self, scene: Scene, cameras: Iterable[Camera] | None = None,
+                     **kwargs: Any) -> dict[str, Frame]:
+        """Render ``scene`` from each camera (default: its own, ``scene.views()``), by
+        camera name; see :meth:`iter_views` (camera names must differ)."""
+        frames: dict[str, Frame] = {}
+        for frame in self.iter_views(scene, cameras, **kwargs):
+            if frame.camera in frames:
+                raise RenderError(f"two cameras are named {frame.camera!r}; give each its "
+                                  "own name, or use iter_views, which keeps the order")
+            frames[frame.camera] = frame
+        return frames
+
+    def iter_views(self, scene: Scene, cameras: Iterable[Camera] | None = None,
+                   **kwargs: Any) -> Iterator[Frame]:
+        """Frames of ``scene`` seen by each camera in turn, each equal to ``render`` of
+        ``scene.seen_by(camera)``; what does not depend on the camera (uploaded meshes,
+        programs, materials, shadow maps) is kept, and view k is read back while view
+        k + 1 is drawn (pyshade.views)."""
+        from .views import iter_views
+
+        return iter_views(self, scene, cameras, **kwargs)
+
+    def _draw_planned(self, scene: Scene, size: tuple[int, int], dtype: str, samples: int,
+                      uber: bool, plan: OutputPlan) -> PlanTarget:
+        """Draw a checked, prepared scene into the target of ``plan`` (resolved with
+        MSAA); the caller reads it back."""
+        if plan.data and samples:
+            raise RenderError("depth, normal, position, mask and uv are per-sample values "
+                              "that cannot be resolved; render them with samples=0")
+        target = self._plan_target(PlanKey(size[0], size[1], dtype, samples, plan.data))
+        self._draw(scene, size, target.framebuffer, bool(plan.data), uber, outputs=plan.data)
+        target.resolve_samples(self.ctx)
+        return target
+
+    def _plan_target(self, key: PlanKey) -> PlanTarget:
+        target = self._plan_targets.get(key)
+        if target is not None:
+            self._plan_targets.move_to_end(key)
+            return target
+        if not (0 < key.width <= self._max_side and 0 < key.height <= self._max_side):
+            raise RenderError(
+                f"image size {key.width}x{key.height} is impossible on this GL driver "
+                f"({self.backend}: at most {self._max_side} pixels a side); choose a smaller "
+                "size")
+        target = PlanTarget.create(self.ctx, key)
+        self._plan_targets[key] = target
+        while len(self._plan_targets) > self.max_targets:
+            self._plan_targets.popitem(last=False)[1].release()
+        return target
 
     def draw(self, scene: Scene, *, size: tuple[int, int] | None = None,
              dtype: OutputType = "uint8", uber: bool = False, samples: int = 0) -> None:
@@ -633,6 +701,7 @@ class Renderer:
             return maps  # no shadow resources for a scene without a shadow-casting light
         program = self.program(ShaderFeatures(light_types=(), shadow_pass=True))
         bounds = _scene_bounds(scene)
+        casters = tuple((obj.mesh.key, obj.transform) for obj in scene.objects)
         for k, light in enumerate(casting):
             size = light.shadow_map_size
             if light.type == "point":
@@ -648,6 +717,13 @@ class Renderer:
                 views = [(lookup, (0, 0))]
                 near = far = 0.0
                 texture, framebuffer = self._shadow_map(k, (size, size))
+            maps.append(_ShadowMap(_matrix_bytes(lookup), texture, light.shadow_bias,
+                                   1.0 / size, (near, far)))
+            key, content = (k, (texture.width, texture.height)), (light, casters)
+            if self._shadow_contents.get(key) == content:
+                continue  # this light and its casters are already in the map
+            self._shadow_contents[key] = content
+            self.shadow_passes += 1
             framebuffer.use()
             framebuffer.clear(depth=1.0)
             self.ctx.enable(moderngl.DEPTH_TEST)
@@ -662,8 +738,6 @@ class Renderer:
                     _set(program, "u_model", model)
                     self._vertex_array(self._mesh(obj.mesh), program).render(moderngl.TRIANGLES)
             self.ctx.polygon_offset = (0.0, 0.0)
-            maps.append(_ShadowMap(_matrix_bytes(lookup), texture, light.shadow_bias,
-                                   1.0 / size, (near, far)))
         return maps
 
     def _shadow_map(self, index: int, size: tuple[int, int]
@@ -714,18 +788,22 @@ class Renderer:
 
     def _draw(self, scene: Scene, size: tuple[int, int], fbo: moderngl.Framebuffer,
               surface: bool, uber: bool = False,
-              clip_plane: npt.NDArray[np.float64] | None = None) -> None:
+              clip_plane: npt.NDArray[np.float64] | None = None,
+              outputs: tuple[str, ...] = ()) -> None:
+        """Draw into ``fbo``: with ``surface``, the three raw surface planes after colour,
+        or with ``outputs`` the data attachments of an output plan instead."""
         ctx = self.ctx
         mirror_image = self._mirror_pass(scene, size, uber)
         shadow_maps = self._shadow_pass(scene)
         fbo.use()
         fbo.viewport = (0, 0, *size)
+        planes = len(outputs) if outputs else SURFACE_PLANES
         if surface:
             # Surface planes clear to 0 (object id 0 = background), colour to the background.
             fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-            _color_mask(fbo, [True] + [False] * SURFACE_PLANES)
+            _color_mask(fbo, [True] + [False] * planes)
             fbo.clear(*scene.background)
-            _color_mask(fbo, [True] * (1 + SURFACE_PLANES))
+            _color_mask(fbo, [True] * (1 + planes))
         else:
             fbo.clear(*scene.background, depth=1.0)
         ctx.enable(moderngl.DEPTH_TEST)
@@ -746,7 +824,7 @@ class Renderer:
             ctx.enable_direct(GL_CLIP_DISTANCE0)
         try:
             self._draw_objects(scene, fbo, surface, uber, clip_plane, shadow_maps,
-                               mirror_image, view_projection)
+                               mirror_image, view_projection, outputs)
         finally:
             if clip_plane is not None:  # even when a draw raised: later passes do not clip
                 ctx.disable_direct(GL_CLIP_DISTANCE0)
@@ -754,10 +832,10 @@ class Renderer:
     def _draw_objects(self, scene: Scene, fbo: moderngl.Framebuffer, surface: bool,
                       uber: bool, clip_plane: npt.NDArray[np.float64] | None,
                       shadow_maps: list[_ShadowMap], mirror_image: moderngl.Texture | None,
-                      view_projection: bytes) -> None:
+                      view_projection: bytes, outputs: tuple[str, ...] = ()) -> None:
         ctx = self.ctx
         camera = scene.camera
-        attachments = 1 + SURFACE_PLANES if surface else 1
+        attachments = 1 + (len(outputs) if outputs else SURFACE_PLANES) if surface else 1
         # Every object's material in one buffer written once, each draw binding its range:
         # writing a buffer that queued draws still read makes llvmpipe flush them first.
         stride = -(-MATERIAL_BYTES // self._block_alignment) * self._block_alignment
@@ -767,10 +845,13 @@ class Renderer:
         viewport_half = (fbo.viewport[2] / 2.0, fbo.viewport[3] / 2.0)
         for index, obj in enumerate(scene.objects):
             features = features_for(scene, obj, surface)
+            if outputs:
+                features = features.with_outputs(outputs)
             if clip_plane is not None:
                 features = replace(features, clip_plane=True)
             if uber:
-                program = self.program(ShaderFeatures.uber_program(surface))
+                program = self.program(ShaderFeatures.uber_program(surface).with_outputs(outputs)
+                                       if outputs else ShaderFeatures.uber_program(surface))
                 _set_switches(program, features, len(scene.directed_lights()))
             else:
                 program = self.program(features)
@@ -1181,6 +1262,8 @@ def _with_outputs(frame: Frame, scene: Scene, wanted: set[str],
         camera = scene.camera
         along = (frame.position.astype(np.float64) - camera.eye) @ camera.forward()
         outputs["depth"] = np.where(covered, along, 0.0).astype(np.float32)
+    if "uv" in wanted and frame.uv is not None and covered is not None:
+        outputs["uv"] = np.where(covered[..., None], frame.uv, 0.0).astype(np.float32)
     if window_depth is not None:
         outputs["window_depth"] = window_depth
     if "alpha" in wanted:
@@ -1191,6 +1274,26 @@ def _with_outputs(frame: Frame, scene: Scene, wanted: set[str],
         outputs["alpha"] = np.clip((alpha - background) / (1.0 - background), 0.0, 1.0).astype(
             np.float32)
     return replace(frame, outputs=outputs, camera=scene.camera.name)
+
+
+def planned_frame(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan, scene: Scene,
+                  backend: str) -> Frame:
+    """The Frame of an output plan's read-back planes (pyshade.readback.finish_planes):
+    every output already in its final form, alpha from the colour's alpha. Without
+    colour or alpha asked for, ``color`` is an empty (0, 0, 4) array."""
+    color = planes.get("color")
+    outputs = {name: planes[name] for name in ("color", *plan.data, "window_depth")
+               if name in planes and (name != "color" or plan.color_output)}
+    if color is None:
+        color = _NO_COLOR
+    elif plan.alpha:
+        outputs["alpha"] = coverage(color, scene.background[3])
+    return Frame(color=color, backend=backend, outputs=outputs,  # type: ignore[arg-type]
+                 camera=scene.camera.name)
+
+
+_NO_COLOR = np.zeros((0, 0, 4), np.uint8)
+_NO_COLOR.flags.writeable = False
 
 
 def _encoded(texels: npt.NDArray[np.float32], srgb: bool) -> npt.NDArray[np.float64]:

@@ -10,7 +10,7 @@ original file, not in the assembled text.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
@@ -169,6 +169,9 @@ class ShaderFeatures:
     texture_mirror: bool = False
     textured_specular: bool = False
     surface_outputs: bool = False
+    # The data outputs drawn besides colour, in attachment order (pyshade.readback's
+    # OutputPlan.data); empty with surface_outputs: the three raw planes tests read.
+    outputs: tuple[str, ...] = ()
     uber: bool = False
     shadow_pass: bool = False  # the depth-only program of the shadow maps
 
@@ -176,6 +179,10 @@ class ShaderFeatures:
     def uber_program(cls, surface_outputs: bool = False) -> ShaderFeatures:
         """The uber variant: everything behind uniforms (one per output layout)."""
         return cls(light_types=(), uber=True, surface_outputs=surface_outputs)
+
+    def with_outputs(self, outputs: tuple[str, ...]) -> ShaderFeatures:
+        """This variant drawing the data outputs ``outputs`` (in attachment order)."""
+        return replace(self, surface_outputs=bool(outputs), outputs=outputs)
 
     @property
     def num_lights(self) -> int:
@@ -233,6 +240,11 @@ class ShaderFeatures:
                             f"{_glsl_bool(self.textured_specular)}"]
         if self.surface_outputs:
             defines.append("PYSHADE_SURFACE_OUTPUTS")
+        if self.outputs:
+            # The attachments of pyshade.readback.OutputPlan: colour at 0, then these.
+            defines.append("PYSHADE_OUTPUT_PLAN")
+            defines += [f"PYSHADE_OUT_{name.upper()} {location}"
+                        for location, name in enumerate(self.outputs, start=1)]
         return tuple(defines)
 
 

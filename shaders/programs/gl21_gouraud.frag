@@ -23,9 +23,7 @@ uniform vec2 u_texture_scale;
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
-layout(location = 1) out vec4 out_position;
-layout(location = 2) out vec4 out_normal;
-layout(location = 3) out vec4 out_uv;
+#include "outputs/surface_outputs.glsl"
 #endif
 
 void main() {
@@ -39,8 +37,6 @@ void main() {
 #endif
     out_color = vec4(clamp(primary + secondary, 0.0, 1.0), u_alpha);
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    out_position = vec4(v_position, float(u_object_id + 1));
-    out_normal = vec4(v_normal, float(gl_PrimitiveID));
-    out_uv = vec4(uv, 1.0, 0.0);  // z: visibility (no shadows here)
+    surface_outputs(v_position, v_normal, u_object_id, uv, 1.0);
 #endif
 }

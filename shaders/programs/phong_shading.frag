@@ -41,9 +41,7 @@ uniform int u_object_id;
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
-layout(location = 1) out vec4 out_position;
-layout(location = 2) out vec4 out_normal;
-layout(location = 3) out vec4 out_uv;
+#include "outputs/surface_outputs.glsl"
 #endif
 
 void main() {
@@ -78,8 +76,6 @@ void main() {
 #endif
     out_color = vec4(color, u_alpha);
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    out_position = vec4(v_position, float(u_object_id + 1));
-    out_normal = vec4(v_normal, float(gl_PrimitiveID));
-    out_uv = vec4(uv, shown_visibility, 0.0);  // z: the first shadowed light's visibility
+    surface_outputs(v_position, v_normal, u_object_id, uv, shown_visibility);
 #endif
 }

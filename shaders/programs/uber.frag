@@ -44,9 +44,7 @@ uniform int u_shading;
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
-layout(location = 1) out vec4 out_position;
-layout(location = 2) out vec4 out_normal;
-layout(location = 3) out vec4 out_uv;
+#include "outputs/surface_outputs.glsl"
 #endif
 
 void main() {
@@ -101,8 +99,6 @@ void main() {
     }
     out_color = vec4(color, u_alpha);
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    out_position = vec4(g_position, float(u_object_id + 1));
-    out_normal = vec4(g_normal, float(gl_PrimitiveID));
-    out_uv = vec4(u_with_texture ? g_uv : vec2(0.0), shown_visibility, 0.0);
+    surface_outputs(g_position, g_normal, u_object_id, u_with_texture ? g_uv : vec2(0.0), shown_visibility);
 #endif
 }

@@ -1,0 +1,224 @@
+"""Which attachments a frame draws and reads back: only the outputs asked for.
+
+An :class:`OutputPlan` turns a set of requested outputs (see ``pyshade.render.OUTPUTS``)
+into render-target attachments: colour at attachment 0, then one float attachment per
+data output in :data:`DATA_OUTPUTS` order (metric depth and the mask as one float plane
+each, normal and position as RGBA32F, uv as RG32F), with the fragment stage's
+``PYSHADE_OUT_*`` defines naming each one's location. A :class:`PlanTarget` holds those
+attachments and preallocated staging arrays; :meth:`PlanTarget.read` reads exactly the
+planned planes, and :class:`PixelBuffers` does the same through GL pixel buffer objects
+so that a caller can start view k's transfer, draw view k + 1 and only then collect
+view k (the transfer overlaps the next draw on GPUs that copy asynchronously).
+
+Every conversion is a whole-plane NumPy operation; nothing loops over pixels in Python.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import moderngl
+import numpy as np
+import numpy.typing as npt
+
+from .errors import RenderError
+
+# Data outputs in attachment order: (components read back, components stored). Three-
+# component float targets are not colour-renderable everywhere, so normal and position
+# are stored RGBA and read as RGB.
+DATA_OUTPUTS: dict[str, tuple[int, int]] = {
+    "depth": (1, 1),
+    "normal": (3, 4),
+    "position": (3, 4),
+    "mask": (1, 1),
+    "uv": (2, 2),
+}
+_GL_DTYPES = {"uint8": "f1", "float16": "f2", "float32": "f4"}
+_NUMPY_DTYPES = {"uint8": np.uint8, "float16": np.float16, "float32": np.float32}
+
+
+@dataclass(frozen=True)
+class OutputPlan:
+    """The attachments and readbacks one set of requested outputs needs.
+
+    ``color``: read the colour plane (asked for as ``color`` or ``alpha``); ``data``: the
+    data attachments 1, 2, ... in this order; ``window_depth``: read the depth buffer.
+    """
+
+    color: bool
+    data: tuple[str, ...]
+    window_depth: bool
+    alpha: bool
+    color_output: bool
+
+    @classmethod
+    def of(cls, wanted: set[str] | frozenset[str]) -> OutputPlan:
+        return cls(color="color" in wanted or "alpha" in wanted,
+                   data=tuple(name for name in DATA_OUTPUTS if name in wanted),
+                   window_depth="window_depth" in wanted, alpha="alpha" in wanted,
+                   color_output="color" in wanted)
+
+    def location(self, name: str) -> int:
+        """The colour attachment (and fragment output location) of a data output: the
+        order ShaderFeatures.with_outputs(plan.data) numbers them in."""
+        return 1 + self.data.index(name)
+
+
+@dataclass(frozen=True)
+class PlanKey:
+    width: int
+    height: int
+    dtype: str
+    samples: int
+    data: tuple[str, ...]
+
+
+def plan_target_bytes(key: PlanKey) -> int:
+    """GPU bytes of a plan's target: colour and data attachments and depth per sample,
+    plus the single-sample resolve buffer with MSAA."""
+    colour = 4 * np.dtype(_NUMPY_DTYPES[key.dtype]).itemsize
+    data = sum(4 * DATA_OUTPUTS[name][1] for name in key.data)
+    resolve = colour if key.samples else 0
+    return key.width * key.height * ((colour + data + 4) * max(key.samples, 1) + resolve)
+
+
+@dataclass
+class PlanTarget:
+    """A render target holding exactly a plan's attachments, with staging arrays."""
+
+    key: PlanKey
+    framebuffer: moderngl.Framebuffer
+    attachments: list[moderngl.Renderbuffer]
+    resolve: moderngl.Framebuffer | None
+    staging: dict[str, npt.NDArray[np.generic]] = field(default_factory=dict)
+    # pyshade.views' pixel buffer sets per plan, released with the target.
+    pixel_buffers: dict[OutputPlan, list[PixelBuffers]] = field(default_factory=dict)
+
+    @classmethod
+    def create(cls, ctx: moderngl.Context, key: PlanKey) -> PlanTarget:
+        size = (key.width, key.height)
+        gl_dtype = _GL_DTYPES[key.dtype]
+        created: list[moderngl.Renderbuffer] = []
+        try:
+            colour = [ctx.renderbuffer(size, 4, samples=key.samples, dtype=gl_dtype)]
+            colour += [ctx.renderbuffer(size, DATA_OUTPUTS[name][1], samples=key.samples,
+                                        dtype="f4") for name in key.data]
+            created += colour
+            depth = ctx.depth_renderbuffer(size, samples=key.samples)
+            created.append(depth)
+            framebuffer = ctx.framebuffer(color_attachments=colour, depth_attachment=depth)
+            resolve = None
+            if key.samples:
+                single = ctx.renderbuffer(size, 4, dtype=gl_dtype)
+                created.append(single)
+                resolve = ctx.framebuffer(color_attachments=[single])
+        except moderngl.Error as exc:
+            for renderbuffer in created:
+                renderbuffer.release()
+            raise RenderError(f"could not allocate a {key.width}x{key.height} render target "
+                              f"({key.dtype}, {key.samples} samples, outputs "
+                              f"{', '.join(key.data) or 'colour'}): {exc}; choose a smaller "
+                              "size") from None
+        staging: dict[str, npt.NDArray[np.generic]] = {
+            "color": np.empty((key.height, key.width, 4), _NUMPY_DTYPES[key.dtype])}
+        for name in key.data:
+            staging[name] = np.empty((key.height, key.width, DATA_OUTPUTS[name][0]), np.float32)
+        staging["window_depth"] = np.empty((key.height, key.width), np.float32)
+        return cls(key, framebuffer, created, resolve, staging)
+
+    @property
+    def read_framebuffer(self) -> moderngl.Framebuffer:
+        """What colour is read from: the resolved copy with MSAA."""
+        return self.resolve if self.resolve is not None else self.framebuffer
+
+    def resolve_samples(self, ctx: moderngl.Context) -> None:
+        if self.resolve is not None:
+            ctx.copy_framebuffer(self.resolve, self.framebuffer)
+
+    def planes(self, plan: OutputPlan) -> list[tuple[str, moderngl.Framebuffer, int, int, str]]:
+        """(name, framebuffer, attachment, components, GL dtype) of each plane to read."""
+        planes = []
+        if plan.color:
+            planes.append(("color", self.read_framebuffer, 0, 4, _GL_DTYPES[self.key.dtype]))
+        for name in plan.data:
+            planes.append((name, self.framebuffer, plan.location(name),
+                           DATA_OUTPUTS[name][0], "f4"))
+        if plan.window_depth:
+            planes.append(("window_depth", self.framebuffer, -1, 1, "f4"))
+        return planes
+
+    def read(self, plan: OutputPlan) -> dict[str, npt.NDArray[np.generic]]:
+        """Read the plan's planes into the staging arrays; return top-row-first copies."""
+        for name, framebuffer, attachment, components, dtype in self.planes(plan):
+            framebuffer.read_into(self.staging[name], components=components,
+                                  attachment=attachment, dtype=dtype)
+        return finish_planes(self.staging, plan)
+
+    def release(self) -> None:
+        for ring in self.pixel_buffers.values():
+            for buffers in ring:
+                buffers.release()
+        self.pixel_buffers.clear()
+        self.framebuffer.release()
+        if self.resolve is not None:
+            self.resolve.release()
+        for attachment in self.attachments:
+            attachment.release()
+
+
+class PixelBuffers:
+    """One pixel buffer object per planned plane: ``start`` queues the framebuffer's
+    transfer into them (glReadPixels into a bound PBO returns at once where the driver
+    copies asynchronously), ``collect`` waits for it and returns the arrays."""
+
+    def __init__(self, ctx: moderngl.Context, target: PlanTarget, plan: OutputPlan) -> None:
+        self.target, self.plan = target, plan
+        self.staging = {name: np.empty_like(array) for name, array in target.staging.items()}
+        self.buffers = {name: ctx.buffer(reserve=self.staging[name].nbytes)
+                        for name, *_ in target.planes(plan)}
+
+    def start(self) -> None:
+        for name, framebuffer, attachment, components, dtype in self.target.planes(self.plan):
+            framebuffer.read_into(self.buffers[name], components=components,
+                                  attachment=attachment, dtype=dtype)
+
+    def collect(self) -> dict[str, npt.NDArray[np.generic]]:
+        for name, buffer in self.buffers.items():
+            buffer.read_into(self.staging[name])
+        return finish_planes(self.staging, self.plan)
+
+    def release(self) -> None:
+        for buffer in self.buffers.values():
+            buffer.release()
+
+
+def finish_planes(staging: dict[str, npt.NDArray[np.generic]], plan: OutputPlan
+                  ) -> dict[str, npt.NDArray[np.generic]]:
+    """Top-row-first copies of the read planes (GL reads the bottom row first): colour as
+    read (float16 widened to float32), depth, mask (as int32), window depth as (H, W)."""
+    planes: dict[str, npt.NDArray[np.generic]] = {}
+    if plan.color:
+        color = staging["color"][::-1]
+        planes["color"] = color.astype(np.float32) if color.dtype == np.float16 \
+            else color.copy()
+    for name in plan.data:
+        plane = staging[name][::-1]
+        if name == "mask":
+            planes[name] = plane[..., 0].astype(np.int32)  # exact: ids are whole floats
+        elif DATA_OUTPUTS[name][0] == 1:
+            planes[name] = plane[..., 0].copy()
+        else:
+            planes[name] = plane.copy()
+    if plan.window_depth:
+        planes["window_depth"] = staging["window_depth"][::-1].copy()
+    return planes
+
+
+def coverage(color: npt.NDArray[np.generic], background_alpha: float) -> npt.NDArray[np.float32]:
+    """Alpha coverage from the colour's alpha a over a background alpha b < 1:
+    clamp((a - b) / (1 - b), 0, 1) (fractional at MSAA edges), in float64 then float32."""
+    alpha = color[..., 3].astype(np.float64)
+    if color.dtype == np.uint8:
+        alpha /= 255.0
+    return np.clip((alpha - background_alpha) / (1.0 - background_alpha), 0.0, 1.0).astype(
+        np.float32)

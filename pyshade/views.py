@@ -1,0 +1,125 @@
+"""Many cameras, one scene: frames drawn back to back with their readback pipelined.
+
+What does not depend on the camera is done once per scene and kept: the scene's checks
+and preparation, uploaded meshes, compiled programs, packed materials and lights, and the
+shadow maps (``Renderer`` redraws a map only when its light or casters change, so a
+second camera finds it drawn). Each view's planes go into pixel buffer objects
+(pyshade.readback.PixelBuffers, two sets used in turn): view k's transfer is queued, view
+k + 1 is drawn, then view k is collected, so on a GPU the copy overlaps the next draw.
+:func:`save_views` writes each view's files on background threads while the next views
+render, as ``render_batch`` does for turntables.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from .errors import RenderError
+from .readback import OutputPlan, PixelBuffers, PlanTarget
+from .render import (
+    Frame,
+    OutputType,
+    Renderer,
+    _check_outputs,
+    _check_size,
+    planned_frame,
+)
+from .scene import Camera, Scene
+
+PIPELINE_DEPTH = 2  # pixel buffer sets in turn: one being filled while one is collected
+
+
+def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | None = None, *,
+               size: tuple[int, int] | None = None, dtype: OutputType = "uint8",
+               surface_outputs: bool = False, uber: bool = False, samples: int = 0,
+               outputs: tuple[str, ...] = ("color",),
+               pipelined: bool = True) -> Iterator[Frame]:
+    """Yield ``renderer.render(scene.seen_by(camera), ...)`` for each camera, in order.
+
+    ``cameras`` defaults to ``scene.views()``. ``pipelined=False`` reads each view back
+    before drawing the next (the same pixels; for comparison).
+    """
+    cameras = scene.views() if cameras is None else tuple(cameras)
+    for camera in cameras:
+        if not isinstance(camera, Camera):
+            raise RenderError(f"cameras must be pyshade Camera objects, got "
+                              f"{type(camera).__name__}")
+    if surface_outputs:
+        # The raw surface planes of the twin tests: one view after another.
+        for camera in cameras:
+            yield renderer.render(scene.seen_by(camera), size=size, dtype=dtype,
+                                  surface_outputs=True, uber=uber, samples=samples,
+                                  outputs=outputs)
+        return
+    if not cameras:
+        return
+    # Everything but the camera is checked and prepared once.
+    _, prepared = renderer._check(scene.seen_by(cameras[0]), size, dtype, samples,
+                                           uber)
+    plan = OutputPlan.of(_check_outputs(outputs, samples, prepared))
+    pending: tuple[PixelBuffers, Scene] | None = None
+    for camera in cameras:
+        seen = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
+        view_size = _check_size(size or camera.size)
+        with renderer.current():
+            target = renderer._draw_planned(seen, view_size, dtype, samples, uber, plan)
+            if not pipelined:
+                yield planned_frame(target.read(plan), plan, seen, renderer.backend)
+                continue
+            buffers = _next_buffers(renderer, target, plan)
+            buffers.start()
+            done = pending
+            pending = (buffers, seen)
+            frame = None if done is None else planned_frame(
+                done[0].collect(), plan, done[1], renderer.backend)
+        if frame is not None:
+            yield frame
+    if pending is not None:
+        with renderer.current():
+            frame = planned_frame(pending[0].collect(), plan, pending[1], renderer.backend)
+        yield frame
+
+
+def _prepared_camera(camera: Camera, scene: Scene) -> Camera:
+    """The camera as ``render`` would check it: through ``scene.seen_by`` and the scene's
+    rules (a bad camera gets the same error as a single render)."""
+    from .render import _check_scene
+
+    _check_scene(scene.seen_by(camera))
+    return camera
+
+
+def _next_buffers(renderer: Renderer, target: PlanTarget, plan: OutputPlan) -> PixelBuffers:
+    """The next of the target's PIPELINE_DEPTH pixel buffer sets for ``plan``, created
+    on first use (they live and die with the target)."""
+    ring = target.pixel_buffers.get(plan)
+    if ring is None:
+        ring = [PixelBuffers(renderer.ctx, target, plan) for _ in range(PIPELINE_DEPTH)]
+        target.pixel_buffers[plan] = ring
+    ring.append(ring.pop(0))
+    return ring[-1]
+
+
+def save_views(renderer: Renderer, scene: Scene, stem: Callable[[Frame, int], str | Path],
+               cameras: Iterable[Camera] | None = None, *, writers: int = 2,
+               color_bits: int = 8, **kwargs: Any) -> list[Path]:
+    """Render every view and write its outputs (pyshade.outputs.save_outputs) next to
+    ``stem(frame, index)`` on ``writers`` background threads; at most ``4 * writers``
+    views wait in memory. Returns the written paths in view order."""
+    from .outputs import save_outputs
+
+    pending: list[Future[list[Path]]] = []
+    paths: list[Path] = []
+    with ThreadPoolExecutor(max_workers=max(writers, 1)) as pool:
+        for index, frame in enumerate(iter_views(renderer, scene, cameras, **kwargs)):
+            pending.append(pool.submit(save_outputs, frame, stem(frame, index),
+                                       color_bits=color_bits))
+            while len(pending) >= 4 * max(writers, 1):
+                paths += pending.pop(0).result()
+        for future in pending:
+            paths += future.result()
+    return paths
