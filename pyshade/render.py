@@ -39,6 +39,7 @@ from .errors import RenderError, SceneError
 from .files import write_atomically
 from .meshes import Mesh, with_uvs
 from .readback import OutputPlan, PlanKey, PlanTarget, coverage, plan_target_bytes
+from .reference.outputs import view_depth
 from .scene import (
     MAX_IMAGE_SIDE,
     MAX_SHADOW_LIGHTS,
@@ -1260,7 +1261,7 @@ def _with_outputs(frame: Frame, scene: Scene, wanted: set[str],
         outputs["normal"] = unit.astype(np.float32)
     if "depth" in wanted and frame.position is not None and covered is not None:
         camera = scene.camera
-        along = (frame.position.astype(np.float64) - camera.eye) @ camera.forward()
+        along = view_depth(frame.position, camera.eye, camera.forward())
         outputs["depth"] = np.where(covered, along, 0.0).astype(np.float32)
     if "uv" in wanted and frame.uv is not None and covered is not None:
         outputs["uv"] = np.where(covered[..., None], frame.uv, 0.0).astype(np.float32)
