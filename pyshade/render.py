@@ -790,23 +790,25 @@ class Renderer:
     def _draw(self, scene: Scene, size: tuple[int, int], fbo: moderngl.Framebuffer,
               surface: bool, uber: bool = False,
               clip_plane: npt.NDArray[np.float64] | None = None,
-              outputs: tuple[str, ...] = ()) -> None:
+              outputs: tuple[str, ...] = (), corner: tuple[int, int] = (0, 0)) -> None:
         """Draw into ``fbo``: with ``surface``, the three raw surface planes after colour,
-        or with ``outputs`` the data attachments of an output plan instead."""
+        or with ``outputs`` the data attachments of an output plan instead; ``corner``:
+        the lower-left pixel of the tile drawn into (an atlas of views, pyshade.views)."""
         ctx = self.ctx
         mirror_image = self._mirror_pass(scene, size, uber)
         shadow_maps = self._shadow_pass(scene)
         fbo.use()
-        fbo.viewport = (0, 0, *size)
+        fbo.viewport = (*corner, *size)
+        tile = None if corner == (0, 0) else (*corner, *size)  # clear only the tile
         planes = len(outputs) if outputs else SURFACE_PLANES
         if surface:
             # Surface planes clear to 0 (object id 0 = background), colour to the background.
-            fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+            fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0, viewport=tile)
             _color_mask(fbo, [True] + [False] * planes)
-            fbo.clear(*scene.background)
+            fbo.clear(*scene.background, viewport=tile)
             _color_mask(fbo, [True] * (1 + planes))
         else:
-            fbo.clear(*scene.background, depth=1.0)
+            fbo.clear(*scene.background, depth=1.0, viewport=tile)
         ctx.enable(moderngl.DEPTH_TEST)
         ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
         ctx.depth_func = "<"

@@ -12,6 +12,7 @@ render, as ``render_batch`` does for turntables.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import replace
@@ -19,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from .errors import RenderError
-from .readback import OutputPlan, PixelBuffers, PlanTarget
+from .readback import OutputPlan, PixelBuffers, PlanKey, PlanTarget, finish_planes
 from .render import (
     Frame,
     OutputType,
@@ -37,11 +38,13 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
                size: tuple[int, int] | None = None, dtype: OutputType = "uint8",
                surface_outputs: bool = False, uber: bool = False, samples: int = 0,
                outputs: tuple[str, ...] = ("color",),
-               pipelined: bool = True) -> Iterator[Frame]:
+               pipelined: bool = True, atlas: int = 0) -> Iterator[Frame]:
     """Yield ``renderer.render(scene.seen_by(camera), ...)`` for each camera, in order.
 
     ``cameras`` defaults to ``scene.views()``. ``pipelined=False`` reads each view back
-    before drawing the next (the same pixels; for comparison).
+    before drawing the next (the same pixels; for comparison). ``atlas=N`` draws N views
+    at a time into the tiles of one target and reads them back together (not for a
+    scene with a planar mirror, whose reflection is looked up by window position).
     """
     cameras = scene.views() if cameras is None else tuple(cameras)
     for camera in cameras:
@@ -61,6 +64,14 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
     _, prepared = renderer._check(scene.seen_by(cameras[0]), size, dtype, samples,
                                            uber)
     plan = OutputPlan.of(_check_outputs(outputs, samples, prepared))
+    if atlas > 1:
+        if prepared.mirror_index() is not None:
+            raise RenderError("a scene with a planar mirror cannot be drawn into an atlas "
+                              "(its reflection is looked up by window position); use atlas=0")
+        for start in range(0, len(cameras), atlas):
+            yield from _atlas_views(renderer, scene, prepared, cameras[start:start + atlas],
+                                    size, dtype, samples, uber, plan)
+        return
     pending: tuple[PixelBuffers, Scene] | None = None
     for camera in cameras:
         seen = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
@@ -82,6 +93,40 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
         with renderer.current():
             frame = planned_frame(pending[0].collect(), plan, pending[1], renderer.backend)
         yield frame
+
+
+def _atlas_views(renderer: Renderer, scene: Scene, prepared: Scene, cameras: tuple[Camera, ...],
+                 size: tuple[int, int] | None, dtype: str, samples: int, uber: bool,
+                 plan: OutputPlan) -> Iterator[Frame]:
+    """Views of one size drawn into the tiles of one target (columns x rows, row 0 at
+    the bottom as GL counts), one readback for all, each tile's planes cut out."""
+    sizes = {_check_size(size or camera.size) for camera in cameras}
+    if len(sizes) > 1:
+        raise RenderError("an atlas holds views of one size; give size= or cameras of one "
+                          "size")
+    width, height = sizes.pop()
+    columns = math.ceil(math.sqrt(len(cameras)))
+    rows = math.ceil(len(cameras) / columns)
+    if plan.data and samples:
+        raise RenderError("depth, normal, position, mask and uv are per-sample values "
+                          "that cannot be resolved; render them with samples=0")
+    seen = []
+    with renderer.current():
+        target = renderer._plan_target(PlanKey(width * columns, height * rows, dtype, samples,
+                                               plan.data))
+        for index, camera in enumerate(cameras):
+            view = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
+            corner = (width * (index % columns), height * (index // columns))
+            renderer._draw(view, (width, height), target.framebuffer, bool(plan.data), uber,
+                           outputs=plan.data, corner=corner)
+            seen.append((view, corner))
+        target.resolve_samples(renderer.ctx)
+        for name, framebuffer, attachment, components, gl_dtype in target.planes(plan):
+            framebuffer.read_into(target.staging[name], components=components,
+                                  attachment=attachment, dtype=gl_dtype)
+    for view, (x, y) in seen:
+        tile = {name: array[y:y + height, x:x + width] for name, array in target.staging.items()}
+        yield planned_frame(finish_planes(tile, plan), plan, view, renderer.backend)
 
 
 def _prepared_camera(camera: Camera, scene: Scene) -> Camera:

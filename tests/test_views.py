@@ -122,3 +122,33 @@ def test_bad_cameras_get_one_clear_error(renderer: Renderer) -> None:
     with pytest.raises(RenderError, match="named"):
         renderer.render_views(scene, twice)
     assert list(renderer.iter_views(scene, [])) == []
+
+
+@pytest.mark.parametrize("shading", ["gouraud", "phong"])
+def test_atlas_views_equal_their_single_renders(renderer: Renderer, shading: str) -> None:
+    scene = load_scene(SCENES / "shadows.toml").with_size((40, 32))
+    scene = replace(scene, objects=tuple(replace(o, shading=shading) for o in scene.objects))
+    cameras = _orbit(scene, 7)  # 4 to an atlas: 2 x 2 tiles, then 3 views in 2 x 2
+    frames = list(renderer.iter_views(scene, cameras, outputs=OUTPUTS + ("window_depth",),
+                                      atlas=4))
+    assert [f.camera for f in frames] == [c.name for c in cameras]
+    for camera, frame in zip(cameras, frames, strict=True):
+        single = renderer.render(scene.seen_by(camera), outputs=OUTPUTS + ("window_depth",))
+        # Coverage and 8-bit colour are the same; attributes interpolated from window
+        # coordinates offset by the tile's corner round differently in float32.
+        for name in ("color", "mask"):
+            np.testing.assert_array_equal(frame.outputs[name], single.outputs[name], name)
+        # (measured: depth 3e-6, normals 1.5e-5 at most).
+        for name, atol in (("depth", 1e-5), ("normal", 5e-5), ("window_depth", 1e-6)):
+            np.testing.assert_allclose(frame.outputs[name], single.outputs[name], atol=atol,
+                                       err_msg=name)
+
+
+def test_atlas_refuses_what_it_cannot_hold(renderer: Renderer) -> None:
+    mirror = load_scene(SCENES / "mirror.toml").with_size((16, 16))
+    with pytest.raises(RenderError, match="planar mirror"):
+        list(renderer.iter_views(mirror, _orbit(mirror, 2), atlas=2))
+    scene = load_scene(SCENES / "spot.toml")
+    mixed = [replace(scene.camera, size=(16, 16)), replace(scene.camera, size=(24, 16))]
+    with pytest.raises(RenderError, match="one size"):
+        list(renderer.iter_views(scene, mixed, atlas=2))
