@@ -41,8 +41,9 @@ _NUMPY_DTYPES = {"uint8": np.uint8, "float16": np.float16, "float32": np.float32
 class OutputPlan:
     """The attachments and readbacks one set of requested outputs needs.
 
-    ``color``: read the colour plane (asked for as ``color`` or ``alpha``); ``data``: the
-    data attachments 1, 2, ... in this order; ``window_depth``: read the depth buffer.
+    ``color``: read the colour plane (asked for as ``color`` or ``alpha``, or nothing
+    asked for at all: then ``Frame.color`` alone comes back); ``data``: the data
+    attachments 1, 2, ... in this order; ``window_depth``: read the depth buffer.
     """
 
     color: bool
@@ -53,7 +54,7 @@ class OutputPlan:
 
     @classmethod
     def of(cls, wanted: set[str] | frozenset[str]) -> OutputPlan:
-        return cls(color="color" in wanted or "alpha" in wanted,
+        return cls(color=not wanted or "color" in wanted or "alpha" in wanted,
                    data=tuple(name for name in DATA_OUTPUTS if name in wanted),
                    window_depth="window_depth" in wanted, alpha="alpha" in wanted,
                    color_output="color" in wanted)

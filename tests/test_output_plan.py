@@ -121,3 +121,17 @@ def test_data_outputs_refuse_msaa(renderer: Renderer) -> None:
         renderer.render(scene, outputs=("color", "depth"), samples=4)
     colour = renderer.render(scene, outputs=("color",), samples=4).outputs["color"]
     assert colour.shape == (16, 16, 4)
+
+
+def test_plans_name_their_attachments() -> None:
+    plan = OutputPlan.of({"color", "normal", "depth"})
+    assert plan.data == ("depth", "normal") and plan.color and not plan.window_depth
+    assert (plan.location("depth"), plan.location("normal")) == (1, 2)
+    from pyshade.shaders import ShaderFeatures
+
+    defines = ShaderFeatures().with_outputs(plan.data).defines()
+    assert "PYSHADE_OUT_DEPTH 1" in defines and "PYSHADE_OUT_NORMAL 2" in defines
+    assert "PYSHADE_OUTPUT_PLAN" in defines and "PYSHADE_SURFACE_OUTPUTS" in defines
+    # Nothing asked for: the colour image alone, as before.
+    assert OutputPlan.of(set()) == OutputPlan(True, (), False, False, False)
+    assert not OutputPlan.of({"mask"}).color

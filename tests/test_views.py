@@ -129,11 +129,11 @@ def test_atlas_views_equal_their_single_renders(renderer: Renderer, shading: str
     scene = load_scene(SCENES / "shadows.toml").with_size((40, 32))
     scene = replace(scene, objects=tuple(replace(o, shading=shading) for o in scene.objects))
     cameras = _orbit(scene, 7)  # 4 to an atlas: 2 x 2 tiles, then 3 views in 2 x 2
-    frames = list(renderer.iter_views(scene, cameras, outputs=OUTPUTS + ("window_depth",),
+    frames = list(renderer.iter_views(scene, cameras, outputs=(*OUTPUTS, "window_depth"),
                                       atlas=4))
     assert [f.camera for f in frames] == [c.name for c in cameras]
     for camera, frame in zip(cameras, frames, strict=True):
-        single = renderer.render(scene.seen_by(camera), outputs=OUTPUTS + ("window_depth",))
+        single = renderer.render(scene.seen_by(camera), outputs=(*OUTPUTS, "window_depth"))
         # Coverage and 8-bit colour are the same; attributes interpolated from window
         # coordinates offset by the tile's corner round differently in float32.
         for name in ("color", "mask"):
