@@ -243,17 +243,24 @@ def _render(args: argparse.Namespace) -> int:
 
 def _render_outputs(args: argparse.Namespace, renderer: Any, scene: Any,
                     outputs: tuple[str, ...], started: float) -> int:
-    from .outputs import save_outputs
+    from .views import save_views
 
-    frames = renderer.render_views(scene, outputs=outputs, dtype=args.dtype,
-                                   samples=args.samples)
-    stem = args.output.with_suffix("")
-    for name, frame in frames.items():
-        view_stem = stem if len(frames) == 1 else stem.with_name(f"{stem.name}.{name}")
-        for path in save_outputs(frame, view_stem, color_bits=args.color_bits):
-            print(f"wrote {path}")
+    cameras = scene.views()
+    names = [camera.name for camera in cameras]
+    if len(set(names)) < len(names):
+        raise PyshadeError(f"two cameras share a name ({', '.join(names)}); give each its own "
+                          "name, as the files are named after them")
+    stem: Path = args.output.with_suffix("")
+
+    def view_stem(frame: Any, index: int) -> Path:
+        return stem if len(cameras) == 1 else stem.with_name(f"{stem.name}.{frame.camera}")
+
+    # Each view's files are written on background threads while the next views render.
+    for path in save_views(renderer, scene, view_stem, cameras, outputs=outputs,
+                           dtype=args.dtype, samples=args.samples, color_bits=args.color_bits):
+        print(f"wrote {path}")
     elapsed = time.perf_counter() - started
-    print(f"{len(frames)} view(s), outputs {', '.join(outputs)}, {renderer.backend}, "
+    print(f"{len(cameras)} view(s), outputs {', '.join(outputs)}, {renderer.backend}, "
           f"{elapsed:.2f} s")
     return 0
 
