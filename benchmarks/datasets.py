@@ -7,9 +7,10 @@ A UV sphere of 8,064 or 101,888 triangles, one directional light, seen by an orb
 cameras at 128 x 128 and 512 x 512; each view's outputs read back into NumPy arrays:
 colour; colour + metric depth; colour + depth + object mask + normal. Renderers:
 
-- pyshade gouraud / phong: ``Renderer.iter_views`` (pipelined readback), the same with
-  ``pipelined=False`` (each view read back before the next is drawn), and with
-  ``atlas=16`` (16 views drawn into the 4 x 4 tiles of one target, read back at once);
+- pyshade gouraud / phong: ``Renderer.iter_views`` (double-buffered targets: view k - 1
+  read while view k is drawn); on the 8k mesh also with ``pipelined=False`` (each view
+  read back before the next is drawn) and ``atlas=16`` (16 views drawn into the 4 x 4
+  tiles of one target, read back at once);
 - floor: the same mesh drawn with a constant-colour fragment stage into the same
   attachments (pyshade.readback.PlanTarget) and read back the same way, one uniform and
   one draw per view, back faces culled as pyshade culls a closed mesh's hidden ones:
@@ -245,10 +246,11 @@ def child(spec: dict[str, object]) -> None:
     else:
         shading = str(name).split()[1]
         rates = time_pyshade(shading, mesh, size, views)
-        plain = time_pyshade(shading, mesh, size, views, pipelined=False)
-        rates.update({f"{k} (not pipelined)": v for k, v in plain.items()})
-        tiles = time_pyshade(shading, mesh, size, views, atlas=ATLAS)
-        rates.update({f"{k} (atlas)": v for k, v in tiles.items()})
+        if mesh == "8k":  # the variants on the small mesh only (time)
+            plain = time_pyshade(shading, mesh, size, views, pipelined=False)
+            rates.update({f"{k} (not pipelined)": v for k, v in plain.items()})
+            tiles = time_pyshade(shading, mesh, size, views, atlas=ATLAS)
+            rates.update({f"{k} (atlas)": v for k, v in tiles.items()})
     print(json.dumps(rates))
 
 

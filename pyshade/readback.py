@@ -6,9 +6,7 @@ data output in :data:`DATA_OUTPUTS` order (metric depth and the mask as one floa
 each, normal and position as RGBA32F, uv as RG32F), with the fragment stage's
 ``PYSHADE_OUT_*`` defines naming each one's location. A :class:`PlanTarget` holds those
 attachments and preallocated staging arrays; :meth:`PlanTarget.read` reads exactly the
-planned planes, and :class:`PixelBuffers` does the same through GL pixel buffer objects
-so that a caller can start view k's transfer, draw view k + 1 and only then collect
-view k (the transfer overlaps the next draw on GPUs that copy asynchronously).
+planned planes, one ``glReadPixels`` each, and hands back top-row-first copies.
 
 Every conversion is a whole-plane NumPy operation; nothing loops over pixels in Python.
 """
@@ -72,6 +70,7 @@ class PlanKey:
     dtype: str
     samples: int
     data: tuple[str, ...]
+    slot: int = 0  # double-buffered targets: view k draws into slot k % 2
 
 
 def plan_target_bytes(key: PlanKey) -> int:
@@ -92,8 +91,6 @@ class PlanTarget:
     attachments: list[moderngl.Renderbuffer]
     resolve: moderngl.Framebuffer | None
     staging: dict[str, npt.NDArray[np.generic]] = field(default_factory=dict)
-    # pyshade.views' pixel buffer sets per plan, released with the target.
-    pixel_buffers: dict[OutputPlan, list[PixelBuffers]] = field(default_factory=dict)
 
     @classmethod
     def create(cls, ctx: moderngl.Context, key: PlanKey) -> PlanTarget:
@@ -156,41 +153,11 @@ class PlanTarget:
         return finish_planes(self.staging, plan)
 
     def release(self) -> None:
-        for ring in self.pixel_buffers.values():
-            for buffers in ring:
-                buffers.release()
-        self.pixel_buffers.clear()
         self.framebuffer.release()
         if self.resolve is not None:
             self.resolve.release()
         for attachment in self.attachments:
             attachment.release()
-
-
-class PixelBuffers:
-    """One pixel buffer object per planned plane: ``start`` queues the framebuffer's
-    transfer into them (glReadPixels into a bound PBO returns at once where the driver
-    copies asynchronously), ``collect`` waits for it and returns the arrays."""
-
-    def __init__(self, ctx: moderngl.Context, target: PlanTarget, plan: OutputPlan) -> None:
-        self.target, self.plan = target, plan
-        self.staging = {name: np.empty_like(array) for name, array in target.staging.items()}
-        self.buffers = {name: ctx.buffer(reserve=self.staging[name].nbytes)
-                        for name, *_ in target.planes(plan)}
-
-    def start(self) -> None:
-        for name, framebuffer, attachment, components, dtype in self.target.planes(self.plan):
-            framebuffer.read_into(self.buffers[name], components=components,
-                                  attachment=attachment, dtype=dtype)
-
-    def collect(self) -> dict[str, npt.NDArray[np.generic]]:
-        for name, buffer in self.buffers.items():
-            buffer.read_into(self.staging[name])
-        return finish_planes(self.staging, self.plan)
-
-    def release(self) -> None:
-        for buffer in self.buffers.values():
-            buffer.release()
 
 
 def finish_planes(staging: dict[str, npt.NDArray[np.generic]], plan: OutputPlan

@@ -496,8 +496,6 @@ class Renderer:
         targets = sum(1 + len(t.attachments) + (t.resolve is not None)
                       for t in self._targets.values())
         targets += sum(1 + len(p.attachments) + (p.resolve is not None)
-                       + sum(len(ring) * len(ring[0].buffers)
-                             for ring in p.pixel_buffers.values())
                        for p in self._plan_targets.values())
         return (len(self._programs) + meshes + targets + len(self._blocks) + len(self._textures)
                 + 2 * len(self._shadow_maps) + len(self._cubes) + 3 * len(self._mirror_targets)
@@ -603,20 +601,20 @@ class Renderer:
                    **kwargs: Any) -> Iterator[Frame]:
         """Frames of ``scene`` seen by each camera in turn, each equal to ``render`` of
         ``scene.seen_by(camera)``; what does not depend on the camera (uploaded meshes,
-        programs, materials, shadow maps) is kept, and view k is read back while view
-        k + 1 is drawn (pyshade.views)."""
+        programs, materials, shadow maps) is kept, and view k - 1 is read back while view
+        k is drawn (double-buffered targets; pyshade.views)."""
         from .views import iter_views
 
         return iter_views(self, scene, cameras, **kwargs)
 
     def _draw_planned(self, scene: Scene, size: tuple[int, int], dtype: str, samples: int,
-                      uber: bool, plan: OutputPlan) -> PlanTarget:
+                      uber: bool, plan: OutputPlan, slot: int = 0) -> PlanTarget:
         """Draw a checked, prepared scene into the target of ``plan`` (resolved with
-        MSAA); the caller reads it back."""
+        MSAA); the caller reads it back. ``slot``: which of a double-buffered pair."""
         if plan.data and samples:
             raise RenderError("depth, normal, position, mask and uv are per-sample values "
                               "that cannot be resolved; render them with samples=0")
-        target = self._plan_target(PlanKey(size[0], size[1], dtype, samples, plan.data))
+        target = self._plan_target(PlanKey(size[0], size[1], dtype, samples, plan.data, slot))
         self._draw(scene, size, target.framebuffer, bool(plan.data), uber, outputs=plan.data)
         target.resolve_samples(self.ctx)
         return target

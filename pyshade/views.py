@@ -3,11 +3,11 @@
 What does not depend on the camera is done once per scene and kept: the scene's checks
 and preparation, uploaded meshes, compiled programs, packed materials and lights, and the
 shadow maps (``Renderer`` redraws a map only when its light or casters change, so a
-second camera finds it drawn). Each view's planes go into pixel buffer objects
-(pyshade.readback.PixelBuffers, two sets used in turn): view k's transfer is queued, view
-k + 1 is drawn, then view k is collected, so on a GPU the copy overlaps the next draw.
-:func:`save_views` writes each view's files on background threads while the next views
-render, as ``render_batch`` does for turntables.
+second camera finds it drawn). Targets are double-buffered: view k is drawn into one,
+then view k - 1 is read from the other, so the GPU (or llvmpipe's rasteriser threads)
+draws view k while view k - 1 is read back and converted. :func:`save_views` writes each
+view's files on background threads while the next views render, as ``render_batch``
+does for turntables.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from .errors import RenderError
-from .readback import OutputPlan, PixelBuffers, PlanKey, PlanTarget, finish_planes
+from .readback import OutputPlan, PlanKey, PlanTarget, finish_planes
 from .render import (
     Frame,
     OutputType,
@@ -30,8 +30,6 @@ from .render import (
     planned_frame,
 )
 from .scene import Camera, Scene
-
-PIPELINE_DEPTH = 2  # pixel buffer sets in turn: one being filled while one is collected
 
 
 def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | None = None, *,
@@ -61,8 +59,7 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
     if not cameras:
         return
     # Everything but the camera is checked and prepared once.
-    _, prepared = renderer._check(scene.seen_by(cameras[0]), size, dtype, samples,
-                                           uber)
+    _, prepared = renderer._check(scene.seen_by(cameras[0]), size, dtype, samples, uber)
     plan = OutputPlan.of(_check_outputs(outputs, samples, prepared))
     if atlas > 1:
         if prepared.mirror_index() is not None:
@@ -72,26 +69,38 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
             yield from _atlas_views(renderer, scene, prepared, cameras[start:start + atlas],
                                     size, dtype, samples, uber, plan)
         return
-    pending: tuple[PixelBuffers, Scene] | None = None
-    for camera in cameras:
+    if not pipelined:
+        for camera in cameras:
+            seen = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
+            with renderer.current():
+                target = renderer._draw_planned(seen, _check_size(size or camera.size), dtype,
+                                                samples, uber, plan)
+                frame = planned_frame(target.read(plan), plan, seen, renderer.backend)
+            yield frame
+        return
+    yield from _double_buffered(renderer, scene, prepared, cameras, size, dtype, samples, uber,
+                                plan)
+
+
+def _double_buffered(renderer: Renderer, scene: Scene, prepared: Scene,
+                     cameras: tuple[Camera, ...], size: tuple[int, int] | None, dtype: str,
+                     samples: int, uber: bool, plan: OutputPlan) -> Iterator[Frame]:
+    """View k drawn into target k % 2, then view k - 1 read from the other: the GPU (or
+    llvmpipe's rasteriser threads) works on view k while view k - 1 is read back."""
+    pending: tuple[PlanTarget, Scene] | None = None
+    for index, camera in enumerate(cameras):
         seen = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
-        view_size = _check_size(size or camera.size)
         with renderer.current():
-            target = renderer._draw_planned(seen, view_size, dtype, samples, uber, plan)
-            if not pipelined:
-                yield planned_frame(target.read(plan), plan, seen, renderer.backend)
-                continue
-            buffers = _next_buffers(renderer, target, plan)
-            buffers.start()
-            done = pending
-            pending = (buffers, seen)
-            frame = None if done is None else planned_frame(
-                done[0].collect(), plan, done[1], renderer.backend)
+            target = renderer._draw_planned(seen, _check_size(size or camera.size), dtype,
+                                            samples, uber, plan, slot=index % 2)
+            done, pending = pending, (target, seen)
+            frame = None if done is None else planned_frame(done[0].read(plan), plan, done[1],
+                                                            renderer.backend)
         if frame is not None:
             yield frame
     if pending is not None:
         with renderer.current():
-            frame = planned_frame(pending[0].collect(), plan, pending[1], renderer.backend)
+            frame = planned_frame(pending[0].read(plan), plan, pending[1], renderer.backend)
         yield frame
 
 
@@ -136,17 +145,6 @@ def _prepared_camera(camera: Camera, scene: Scene) -> Camera:
 
     _check_scene(scene.seen_by(camera))
     return camera
-
-
-def _next_buffers(renderer: Renderer, target: PlanTarget, plan: OutputPlan) -> PixelBuffers:
-    """The next of the target's PIPELINE_DEPTH pixel buffer sets for ``plan``, created
-    on first use (they live and die with the target)."""
-    ring = target.pixel_buffers.get(plan)
-    if ring is None:
-        ring = [PixelBuffers(renderer.ctx, target, plan) for _ in range(PIPELINE_DEPTH)]
-        target.pixel_buffers[plan] = ring
-    ring.append(ring.pop(0))
-    return ring[-1]
 
 
 def save_views(renderer: Renderer, scene: Scene, stem: Callable[[Frame, int], str | Path],
