@@ -2,6 +2,7 @@
 
     .venv/bin/pip install -e '.[dev,peers]'      # pyrender (optional extra)
     .venv/bin/python benchmarks/datasets.py [--views 60] [--rounds 3] [--markdown F]
+    .venv/bin/python benchmarks/datasets.py --profile 200     # where a view's time goes
 
 A UV sphere of 8,064 or 101,888 triangles, one directional light, seen by an orbit of
 cameras at 128 x 128 and 512 x 512; each view's outputs read back into NumPy arrays:
@@ -222,6 +223,50 @@ def time_pyrender(mesh: str, size: int, views: int) -> dict[str, float]:
     return rates
 
 
+def profile(views: int, shading: str = "gouraud") -> str:
+    """cProfile of ``views`` colour + depth views (8k sphere, 128 x 128): the share of
+    time in GL calls (readback, which waits for the frame, and the draw call) and the
+    Python functions that take the rest."""
+    import cProfile
+    import pstats
+
+    from pyshade.render import Renderer
+
+    scene, cameras = scene_and_cameras("8k", 128, views)
+    scene = replace(scene, objects=tuple(replace(o, shading=shading)  # type: ignore[attr-defined]
+                                         for o in scene.objects))  # type: ignore[attr-defined]
+    renderer = Renderer("egl")
+    list(renderer.iter_views(scene, cameras[:WARMUP], outputs=("color", "depth")))
+    profiler = cProfile.Profile()
+    started = time.perf_counter()
+    profiler.enable()
+    for _ in renderer.iter_views(scene, cameras, outputs=("color", "depth")):
+        pass
+    profiler.disable()
+    wall = time.perf_counter() - started
+    stats = pstats.Stats(profiler).stats  # type: ignore[attr-defined]
+    own = {f"{Path(file).name}:{line}({name})" if file != "~" else name: tottime
+           for (file, line, name), (_, _, tottime, _, _) in stats.items()}
+    total = sum(own.values())
+    gl = {"glReadPixels (waits for the frame)": sum(v for k, v in own.items()
+                                                    if "'read_into' of 'mgl.Framebuffer'" in k),
+          "draw call (vertex stage, binning)": sum(v for k, v in own.items()
+                                                   if "'render' of 'mgl.VertexArray'" in k)}
+    python = total - sum(gl.values())
+    lines = [f"{views} views in {wall:.2f} s with the profiler on ({views / wall:.0f} views/s; "
+             f"{1000 * wall / views:.1f} ms a view):", "",
+             "| where | share | ms a view |", "|---|---|---|"]
+    for label, seconds in (*gl.items(), ("Python (everything else)", python)):
+        lines.append(f"| {label} | {100 * seconds / total:.0f} % | "
+                     f"{1000 * seconds / views:.2f} |")
+    lines += ["", "The Python share's largest parts (own time):", ""]
+    mgl_calls = ("'read_into' of 'mgl.Framebuffer'", "'render' of 'mgl.VertexArray'")
+    ranked = sorted(((v, k) for k, v in own.items() if not any(c in k for c in mgl_calls)),
+                    reverse=True)
+    lines += [f"- {k}: {1000 * v / views:.3f} ms a view" for v, k in ranked[:10]]
+    return "\n".join(lines)
+
+
 def child(spec: dict[str, object]) -> None:
     """Run one measurement in this fresh process and print its JSON."""
     name, mesh, size, views = (spec["renderer"], str(spec["mesh"]), int(spec["size"]),  # type: ignore[call-overload]
@@ -285,10 +330,16 @@ def main() -> None:
     parser.add_argument("--meshes", default=",".join(MESHES))
     parser.add_argument("--sizes", default=",".join(str(s) for s in SIZES))
     parser.add_argument("--markdown", type=Path)
+    parser.add_argument("--profile", type=int, metavar="VIEWS",
+                        help="profile VIEWS colour + depth views instead (8k, 128 x 128)")
     parser.add_argument("--child", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         child(json.loads(args.child))
+        return
+    if args.profile:
+        print(f"CPU: {cpu_name()}; GL: Mesa llvmpipe (EGL)\n")
+        print(profile(args.profile))
         return
     renderers = args.renderers.split(",")
     cases = [(m, int(s)) for m in args.meshes.split(",") for s in args.sizes.split(",")]

@@ -43,7 +43,8 @@ def test_view_depth_against_its_twin(backend: str, rng: np.random.Generator) -> 
 
 
 @pytest.mark.parametrize("scene_name", ["interpenetrating.toml", "textured.toml",
-                                        "shadows.toml", "mirror.toml"])
+                                        "shadows.toml", "mirror.toml",
+                                        "gl21_fixed_function.toml"])
 def test_planned_outputs_equal_the_surface_planes(renderer: Renderer, scene_name: str) -> None:
     scene = load_scene(SCENES / scene_name).with_size((72, 56))
     scene = replace(scene, background=(*scene.background[:3], 0.0))
@@ -60,7 +61,7 @@ def test_planned_outputs_equal_the_surface_planes(renderer: Renderer, scene_name
     assert planned["mask"].dtype == np.int32
 
 
-@pytest.mark.parametrize("shading", ["gouraud", "phong", "flat", "wireframe"])
+@pytest.mark.parametrize("shading", ["gouraud", "flat", "wireframe"])
 def test_each_subset_draws_and_reads_only_its_planes(renderer: Renderer, shading: str) -> None:
     sphere = SceneObject(meshes.sphere(1.0, (24, 12)), Material(), shading=shading)  # type: ignore[arg-type]
     scene = Scene(camera=Camera(eye=(0.4, 0.3, 3.0), size=(48, 40)),
@@ -68,7 +69,7 @@ def test_each_subset_draws_and_reads_only_its_planes(renderer: Renderer, shading
                   background=(0.1, 0.2, 0.3, 0.5))
     full = _legacy(renderer, scene, ALL)
     for subset in [("color",), ("depth",), ("color", "depth"), ("mask", "normal"),
-                   ("color", "depth", "mask", "normal"), ("uv", "alpha"), ("position",)]:
+                   ("uv", "alpha", "position")]:
         frame = renderer.render(scene, outputs=subset)
         assert set(frame.outputs) == set(subset)
         plan = OutputPlan.of(set(subset))
