@@ -3,6 +3,7 @@
     .venv/bin/pip install -e '.[dev,peers]'      # pyrender (optional extra)
     .venv/bin/python benchmarks/datasets.py [--views 60] [--rounds 3] [--markdown F]
     .venv/bin/python benchmarks/datasets.py --profile 200     # where a view's time goes
+    .venv/bin/python benchmarks/datasets.py --ratios --views 40 --rounds 5   # planes' cost
 
 A UV sphere of 8,064 or 101,888 triangles, one directional light, seen by an orbit of
 cameras at 128 x 128 and 512 x 512; each view's outputs read back into NumPy arrays:
@@ -267,6 +268,36 @@ def profile(views: int, shading: str = "gouraud") -> str:
     return "\n".join(lines)
 
 
+def output_ratios(views: int, rounds: int) -> str:
+    """Each output set's time a view over colour alone's, in one process with the sets
+    alternating (so load drifts hit all alike): the cost of the extra planes alone."""
+    from pyshade.render import Renderer
+
+    renderer = Renderer("egl")
+    lines = ["| mesh | size | shading | colour ms | colour + depth | "
+             "colour + depth + mask + normal |", "|---|---|---|---|---|---|"]
+    for mesh, size in (("8k", 128), ("8k", 512)):
+        for shading in ("gouraud", "phong"):
+            scene, cameras = scene_and_cameras(mesh, size, views)
+            scene = replace(scene, objects=tuple(  # type: ignore[attr-defined]
+                replace(o, shading=shading) for o in scene.objects))  # type: ignore[attr-defined]
+            times: dict[str, list[float]] = {label: [] for label in OUTPUT_SETS}
+            for outputs in OUTPUT_SETS.values():
+                list(renderer.iter_views(scene, cameras[:WARMUP], outputs=outputs))
+            for _ in range(rounds):
+                for label, outputs in OUTPUT_SETS.items():
+                    started = time.perf_counter()
+                    for _frame in renderer.iter_views(scene, cameras, outputs=outputs):
+                        pass
+                    times[label].append((time.perf_counter() - started) / views)
+            base = statistics.median(times["colour"])
+            cells = [f"{statistics.median(times[label]) / base:.2f}x"
+                     for label in list(OUTPUT_SETS)[1:]]
+            lines.append(f"| {mesh} | {size} | {shading} | {1000 * base:.1f} | "
+                         + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def child(spec: dict[str, object]) -> None:
     """Run one measurement in this fresh process and print its JSON."""
     name, mesh, size, views = (spec["renderer"], str(spec["mesh"]), int(spec["size"]),  # type: ignore[call-overload]
@@ -332,10 +363,17 @@ def main() -> None:
     parser.add_argument("--markdown", type=Path)
     parser.add_argument("--profile", type=int, metavar="VIEWS",
                         help="profile VIEWS colour + depth views instead (8k, 128 x 128)")
+    parser.add_argument("--ratios", action="store_true",
+                        help="instead: each output set's time over colour's, in one process")
     parser.add_argument("--child", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         child(json.loads(args.child))
+        return
+    if args.ratios:
+        print(f"CPU: {cpu_name()}; GL: Mesa llvmpipe (EGL); {args.views} views, median of "
+              f"{args.rounds} alternating rounds, one process\n")
+        print(output_ratios(args.views, args.rounds))
         return
     if args.profile:
         print(f"CPU: {cpu_name()}; GL: Mesa llvmpipe (EGL)\n")
