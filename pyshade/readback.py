@@ -70,7 +70,6 @@ class PlanKey:
     dtype: str
     samples: int
     data: tuple[str, ...]
-    slot: int = 0  # double-buffered targets: view k draws into slot k % 2
 
 
 def plan_target_bytes(key: PlanKey) -> int:

@@ -608,13 +608,15 @@ class Renderer:
         return iter_views(self, scene, cameras, **kwargs)
 
     def _draw_planned(self, scene: Scene, size: tuple[int, int], dtype: str, samples: int,
-                      uber: bool, plan: OutputPlan, slot: int = 0) -> PlanTarget:
-        """Draw a checked, prepared scene into the target of ``plan`` (resolved with
-        MSAA); the caller reads it back. ``slot``: which of a double-buffered pair."""
+                      uber: bool, plan: OutputPlan, target: PlanTarget | None = None
+                      ) -> PlanTarget:
+        """Draw a checked, prepared scene into ``target`` (default: the renderer's own for
+        ``plan``), resolved with MSAA; the caller reads it back."""
         if plan.data and samples:
             raise RenderError("depth, normal, position, mask and uv are per-sample values "
                               "that cannot be resolved; render them with samples=0")
-        target = self._plan_target(PlanKey(size[0], size[1], dtype, samples, plan.data, slot))
+        if target is None:
+            target = self._plan_target(PlanKey(size[0], size[1], dtype, samples, plan.data))
         self._draw(scene, size, target.framebuffer, bool(plan.data), uber, outputs=plan.data)
         target.resolve_samples(self.ctx)
         return target
@@ -624,16 +626,21 @@ class Renderer:
         if target is not None:
             self._plan_targets.move_to_end(key)
             return target
+        target = self.new_plan_target(key)
+        self._plan_targets[key] = target
+        while len(self._plan_targets) > self.max_targets:
+            self._plan_targets.popitem(last=False)[1].release()
+        return target
+
+    def new_plan_target(self, key: PlanKey) -> PlanTarget:
+        """A render target for an output plan that the caller owns and releases."""
         if not (0 < key.width <= self._max_side and 0 < key.height <= self._max_side):
             raise RenderError(
                 f"image size {key.width}x{key.height} is impossible on this GL driver "
                 f"({self.backend}: at most {self._max_side} pixels a side); choose a smaller "
                 "size")
-        target = PlanTarget.create(self.ctx, key)
-        self._plan_targets[key] = target
-        while len(self._plan_targets) > self.max_targets:
-            self._plan_targets.popitem(last=False)[1].release()
-        return target
+        with self.current():
+            return PlanTarget.create(self.ctx, key)
 
     def draw(self, scene: Scene, *, size: tuple[int, int] | None = None,
              dtype: OutputType = "uint8", uber: bool = False, samples: int = 0) -> None:

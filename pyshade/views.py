@@ -86,22 +86,37 @@ def _double_buffered(renderer: Renderer, scene: Scene, prepared: Scene,
                      cameras: tuple[Camera, ...], size: tuple[int, int] | None, dtype: str,
                      samples: int, uber: bool, plan: OutputPlan) -> Iterator[Frame]:
     """View k drawn into target k % 2, then view k - 1 read from the other: the GPU (or
-    llvmpipe's rasteriser threads) works on view k while view k - 1 is read back."""
+    llvmpipe's rasteriser threads) works on view k while view k - 1 is read back. The
+    two targets belong to this generator (released when it ends), so renders between
+    its frames cannot overwrite the view it still has to read."""
+    pairs: dict[tuple[int, int], tuple[PlanTarget, PlanTarget]] = {}
     pending: tuple[PlanTarget, Scene] | None = None
-    for index, camera in enumerate(cameras):
-        seen = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
-        with renderer.current():
-            target = renderer._draw_planned(seen, _check_size(size or camera.size), dtype,
-                                            samples, uber, plan, slot=index % 2)
-            done, pending = pending, (target, seen)
-            frame = None if done is None else planned_frame(done[0].read(plan), plan, done[1],
-                                                            renderer.backend)
-        if frame is not None:
+    try:
+        for index, camera in enumerate(cameras):
+            seen = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
+            view_size = _check_size(size or camera.size)
+            with renderer.current():
+                pair = pairs.get(view_size)
+                if pair is None:
+                    key = PlanKey(*view_size, dtype, samples, plan.data)
+                    pair = pairs[view_size] = (renderer.new_plan_target(key),
+                                               renderer.new_plan_target(key))
+                target = renderer._draw_planned(seen, view_size, dtype, samples, uber, plan,
+                                                target=pair[index % 2])
+                done, pending = pending, (target, seen)
+                frame = None if done is None else planned_frame(
+                    done[0].read(plan), plan, done[1], renderer.backend)
+            if frame is not None:
+                yield frame
+        if pending is not None:
+            with renderer.current():
+                frame = planned_frame(pending[0].read(plan), plan, pending[1], renderer.backend)
             yield frame
-    if pending is not None:
+    finally:
         with renderer.current():
-            frame = planned_frame(pending[0].read(plan), plan, pending[1], renderer.backend)
-        yield frame
+            for pair in pairs.values():
+                for owned in pair:
+                    owned.release()
 
 
 def _atlas_views(renderer: Renderer, scene: Scene, prepared: Scene, cameras: tuple[Camera, ...],

@@ -152,3 +152,18 @@ def test_atlas_refuses_what_it_cannot_hold(renderer: Renderer) -> None:
     mixed = [replace(scene.camera, size=(16, 16)), replace(scene.camera, size=(24, 16))]
     with pytest.raises(RenderError, match="one size"):
         list(renderer.iter_views(scene, mixed, atlas=2))
+
+
+def test_renders_between_frames_do_not_disturb_the_pipeline(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "spot.toml").with_size((32, 24))
+    cameras = _orbit(scene, 5)
+    outputs = ("color", "depth")
+    expected = [renderer.render(scene.seen_by(c), outputs=outputs).outputs for c in cameras]
+    other = scene.seen_by(replace(cameras[2], eye=(0.5, 3.0, 2.0)))
+    held = renderer.live_objects()
+    views = renderer.iter_views(scene, cameras, outputs=outputs)
+    for frame, want in zip(views, expected, strict=True):
+        # The same size and outputs as the views: a render while a view is still pending.
+        renderer.render(other, outputs=outputs)
+        _assert_same(frame.outputs, want)
+    assert renderer.live_objects() == held  # the pipeline's own targets are released
