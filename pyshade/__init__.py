@@ -17,6 +17,7 @@ from .errors import (
     ShaderCompileError,
 )
 from .meshes import Mesh, load_mesh
+from .notebook import show
 from .render import Frame, Renderer, get_renderer, render, render_frame, save_png
 from .scene import (
     Camera,
@@ -37,6 +38,6 @@ __all__ = [
     "ShaderCompileError", "Transform", "available_backends", "choose_setting", "get_context",
     "get_renderer", "load_mesh", "load_scene", "render", "render_frame",
     "render_within_error", "save_png", "scene_from_dict", "scene_from_trimesh",
-    "shader_source",
+    "shader_source", "show",
 ]
 __version__ = "0.1.0"

@@ -76,7 +76,7 @@ def render_batch(renderer: Renderer, scenes: Iterable[Scene], directory: str | P
         for index, scene in enumerate(scenes):
             image = renderer.render(scene).color
             path = directory / pattern.format(index=index)
-            pending.append(pool.submit(save_png, image, path))
+            pending.append(pool.submit(save_png, image, path, encoding=scene.output_encoding))
             while len(pending) >= 4 * max(writers, 1):
                 paths.append(pending.pop(0).result())
             done += 1

@@ -43,6 +43,14 @@ def _devices(text: str) -> tuple[int, ...]:
 
 _BACKEND_HELP = ("headless GL backend: egl, egl:N (EGL device N, see `pyshade devices`), "
                  "osmesa or auto (default: PYSHADE_BACKEND, else auto: EGL then OSMesa)")
+_ENCODING_HELP = ("8/16-bit colour encoding: linear (round(clamp(I) * 255)) or srgb "
+                  "(IEC 61966-2-1); default: the scene's render.output_encoding, else linear")
+
+
+def _with_encoding(scene: Any, encoding: str | None) -> Any:
+    from dataclasses import replace
+
+    return scene if encoding is None else replace(scene, output_encoding=encoding)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -66,6 +74,8 @@ def _parser() -> argparse.ArgumentParser:
     render.add_argument("--color-bits", type=int, choices=(8, 16), default=8,
                         help="colour PNG bit depth (16 needs --dtype float16/float32)")
     render.add_argument("--samples", type=int, default=0, help="MSAA samples (0, 2, 4, 8)")
+    render.add_argument("--encoding", choices=("linear", "srgb"), default=None,
+                        help=_ENCODING_HELP)
     render.add_argument("--explain", action="store_true",
                         help="print each object's shader variant: features, defines, source "
                         "size, and whether it came from the program cache")
@@ -151,6 +161,8 @@ def _parser() -> argparse.ArgumentParser:
     spin.add_argument("--turns", type=float, default=1.0)
     spin.add_argument("--size", type=_size, default=None)
     spin.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
+    spin.add_argument("--encoding", choices=("linear", "srgb"), default=None,
+                      help=_ENCODING_HELP)
 
     _add_view_parser(commands)
 
@@ -207,6 +219,7 @@ def _render(args: argparse.Namespace) -> int:
         scene = model_scene(args)  # framed and lit unless the file has a camera and lights
     else:
         scene = load_scene(args.scene)
+    scene = _with_encoding(scene, args.encoding)
     image: Any
     if args.reference:
         from .reference.image import render_reference
@@ -234,7 +247,7 @@ def _render(args: argparse.Namespace) -> int:
         else:
             image = renderer.render(scene, dtype=args.dtype, samples=args.samples).color
         how = renderer.backend
-    path = save_png(image, args.output)
+    path = save_png(image, args.output, encoding=scene.output_encoding)
     height, width = image.shape[:2]
     elapsed = time.perf_counter() - started
     print(f"wrote {path} ({width}x{height}, {how}, {elapsed:.2f} s)")
@@ -300,7 +313,7 @@ def _compare(args: argparse.Namespace) -> int:
     if result.ok:
         return 0
     heatmap = args.heatmap or args.actual.with_name(f"{args.actual.stem}-diff.png")
-    save_png(diff_heatmap(result), heatmap)
+    save_png(diff_heatmap(result), heatmap, encoding=None)  # false colour, not light
     print(f"wrote {heatmap}")
     if not np.isfinite(result.max_difference):
         return 2
@@ -453,7 +466,7 @@ def _turntable(args: argparse.Namespace) -> int:
 
     if args.frames < 1:
         raise PyshadeError(f"--frames must be at least 1, got {args.frames}")
-    scene = load_scene(args.scene)
+    scene = _with_encoding(load_scene(args.scene), args.encoding)
     if args.size:
         scene = scene.with_size(args.size)
     result = render_batch(get_renderer(args.backend), turntable(scene, args.frames, args.turns),

@@ -2,7 +2,8 @@
 
 - colour: ``STEM.png``, 8-bit RGBA; ``color_bits=16`` writes 16-bit RGBA from a float
   target (Pillow writes 16-bit PNGs only for one channel, so RGBA16 goes through the small
-  writer below, on the standard library's zlib);
+  writer below, on the standard library's zlib); either in the frame's output encoding
+  (pyshade.encoding), tagged with its colour chunk (gAMA 1.0 for linear, sRGB for srgb);
 - depth: ``STEM.depth.png``, 16-bit millimetres (scene units taken as metres; 0 where
   there is no surface or the depth passes 65.535 m, the usual "no depth" value), and
   ``STEM.depth.npy``, float32 scene units;
@@ -20,20 +21,23 @@ from __future__ import annotations
 import io
 import struct
 import zlib
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
 import numpy.typing as npt
 from PIL import Image
 
+from .encoding import png_colour_chunks, quantize
 from .errors import RenderError
 from .files import write_atomically
 from .render import Frame, save_png
 
 
-def png16_bytes(array: npt.NDArray[np.uint16]) -> bytes:
-    """A 16-bit PNG (grey, grey+alpha, RGB or RGBA by the channel count) of (H, W[, C])."""
+def png16_bytes(array: npt.NDArray[np.uint16],
+                chunks: Sequence[tuple[bytes, bytes]] = ()) -> bytes:
+    """A 16-bit PNG (grey, grey+alpha, RGB or RGBA by the channel count) of (H, W[, C]);
+    ``chunks`` (type, data) go between IHDR and IDAT, where colour-space chunks belong."""
     if array.ndim == 2:
         array = array[..., None]
     height, width, channels = array.shape
@@ -47,8 +51,9 @@ def png16_bytes(array: npt.NDArray[np.uint16]) -> bytes:
                 + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
 
     header = struct.pack(">IIBBBBB", width, height, 16, colour_type, 0, 0, 0)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw, 6))
-            + chunk(b"IEND", b""))
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
+            + b"".join(chunk(kind, data) for kind, data in chunks)
+            + chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b""))
 
 
 def depth_millimetres(depth: npt.NDArray[np.floating], scale: float = 1000.0
@@ -103,10 +108,12 @@ def save_outputs(frame: Frame, stem: str | Path, *, color_bits: int = 8,
                 if array.dtype == np.uint8:
                     raise RenderError("a 16-bit colour PNG needs a float target; render with "
                                       "dtype='float16' or 'float32'")
-                data = png16_bytes(np.round(np.clip(array, 0, 1) * 65535).astype(np.uint16))
+                data = png16_bytes(quantize(array, frame.encoding, 16),  # type: ignore[arg-type]
+                                   png_colour_chunks(frame.encoding))
                 written.append(write_atomically(target(".png"), _raw(data)))
             else:
-                written.append(save_png(array, target(".png")))  # type: ignore[arg-type]
+                written.append(save_png(array, target(".png"),  # type: ignore[arg-type]
+                                        encoding=frame.encoding))
         elif name == "depth":
             mm = depth_millimetres(array, depth_scale)  # type: ignore[arg-type]
             written.append(write_atomically(target(".depth.png"), _png(Image.fromarray(mm))))

@@ -24,6 +24,7 @@ import moderngl
 import numpy as np
 import numpy.typing as npt
 from PIL import Image
+from PIL.PngImagePlugin import PngInfo
 
 from .blocks import (
     BINDINGS,
@@ -35,6 +36,8 @@ from .blocks import (
 )
 from .context import get_context, resolve_backend
 from .culling import back_faces_hidden
+from .encode_pass import SrgbPass
+from .encoding import Encoding, check_encoding
 from .errors import RenderError, SceneError
 from .files import write_atomically
 from .meshes import Mesh, with_uvs
@@ -90,6 +93,19 @@ class Frame:
     # The outputs asked for with ``outputs=`` (see OUTPUTS), by name.
     outputs: dict[str, npt.NDArray[np.generic]] = field(default_factory=dict)
     camera: str = "camera"
+    # The output encoding asked for (pyshade.encoding): 8-bit ``color`` holds it; float
+    # ``color`` stays linear, and 8/16-bit files written from it apply it.
+    encoding: Encoding = "linear"
+
+    def _repr_png_(self) -> bytes:
+        from .notebook import frame_png
+
+        return frame_png(self)
+
+    def _repr_html_(self) -> str:
+        from .notebook import frame_html
+
+        return frame_html(self)
 
 
 # What ``render(..., outputs=...)`` can return; background values in brackets:
@@ -281,6 +297,7 @@ class Renderer:
         # whose light and casters did not change is not drawn again, whatever the camera.
         self._shadow_contents: dict[tuple[int, tuple[int, int]], object] = {}
         self.shadow_passes = 0  # shadow maps drawn so far (one per light per redraw)
+        self._srgb_pass: SrgbPass | None = None
         self._depth = 0
         with self.current():
             self._max_side = min(
@@ -499,7 +516,8 @@ class Renderer:
                        for p in self._plan_targets.values())
         return (len(self._programs) + meshes + targets + len(self._blocks) + len(self._textures)
                 + 2 * len(self._shadow_maps) + len(self._cubes) + 3 * len(self._mirror_targets)
-                + (self._blank is not None))
+                + (self._blank is not None)
+                + (self._srgb_pass.live_objects() if self._srgb_pass else 0))
 
     def forget_images(self) -> None:
         """Release the GPU copies of textures and environment maps, so the next frame
@@ -538,7 +556,10 @@ class Renderer:
                 texture.release()
             if self._blank is not None:
                 self._blank.release()
+            if self._srgb_pass is not None:
+                self._srgb_pass.release()
         self._blank = None
+        self._srgb_pass = None
         self._mirror_targets.clear()
         self._cubes.clear()
         self._shadow_maps.clear()
@@ -554,7 +575,8 @@ class Renderer:
     def render(self, scene: Scene, *, size: tuple[int, int] | None = None,
                dtype: OutputType = "uint8", surface_outputs: bool = False,
                uber: bool = False, samples: int = 0,
-               outputs: tuple[str, ...] = ("color",)) -> Frame:
+               outputs: tuple[str, ...] = ("color",), encoding: Encoding | None = None
+               ) -> Frame:
         """Render ``scene``; ``size`` (width, height) overrides the camera's size.
 
         ``dtype``: the render target, RGBA8 (``uint8``, clamped), RGBA16F or RGBA32F
@@ -562,9 +584,13 @@ class Renderer:
         before readback. ``outputs``: any of OUTPUTS, written by the same pass into
         several render targets and returned in ``Frame.outputs``. ``uber=True`` draws
         with the one program that holds every feature behind uniforms (same pixels).
+        ``encoding``: "linear" or "srgb" (None: the scene's ``output_encoding``); an 8-bit
+        sRGB image is drawn in float32 and encoded on the GPU (pyshade.encode_pass).
         """
         size, scene = self._check(scene, size, dtype, samples, uber)
         wanted = _check_outputs(outputs, samples, scene)
+        encoding = _check_encoding(scene.output_encoding if encoding is None else encoding)
+        srgb8 = encoding == "srgb" and dtype == "uint8"
         surface = surface_outputs or bool(wanted & _SURFACE_OUTPUTS)
         if not surface_outputs:
             plan = OutputPlan.of(wanted)
@@ -575,9 +601,9 @@ class Renderer:
             raise RenderError("depth, normal, position and mask are per-sample values that "
                               "cannot be resolved; render them with samples=0")
         with self.current():
-            target = self._target(size, dtype, surface, samples)
+            target = self._target(size, "float32" if srgb8 else dtype, surface, samples)
             self._draw(scene, size, target.framebuffer, surface, uber)
-            frame = self._read(target, surface)
+            frame = replace(self._read(target, surface, srgb=srgb8), encoding=encoding)
             window_depth = None
             if "window_depth" in wanted:
                 raw = target.framebuffer.read(components=1, attachment=-1, dtype="f4")
@@ -1023,15 +1049,21 @@ class Renderer:
             ctx.wireframe = False
             ctx.depth_func = "<"
 
-    def _read(self, target: _Target, surface: bool, resolved: bool = False) -> Frame:
+    def _read(self, target: _Target, surface: bool, resolved: bool = False,
+              srgb: bool = False) -> Frame:
         fbo = target.framebuffer
         if target.resolve is not None:
             if not resolved:
                 self._resolve(target)
             fbo = target.resolve
-        fbo.read_into(target.color, components=4, attachment=0,
-                      dtype=_GL_DTYPES[target.key.dtype])
-        color = np.flipud(target.color)
+        if srgb:  # the float colour, encoded to 8-bit sRGB on the GPU
+            if self._srgb_pass is None:
+                self._srgb_pass = SrgbPass(self.ctx)
+            color = np.flipud(self._srgb_pass.encode(fbo))
+        else:
+            fbo.read_into(target.color, components=4, attachment=0,
+                          dtype=_GL_DTYPES[target.key.dtype])
+            color = np.flipud(target.color)
         # float16 targets come back as float32, like float32 ones.
         color = color.astype(np.float32) if color.dtype == np.float16 else color.copy()
         if not surface:
@@ -1314,6 +1346,13 @@ def _encoded(texels: npt.NDArray[np.float32], srgb: bool) -> npt.NDArray[np.floa
     return values
 
 
+def _check_encoding(encoding: object) -> Encoding:
+    try:
+        return check_encoding(encoding)
+    except ValueError as exc:
+        raise RenderError(str(exc)) from None
+
+
 def _check_uber(scene: Scene) -> None:
     if any(light.casts_shadows for light in scene.lights) and any(
             o.shading in ("gouraud", "flat") for o in scene.objects):
@@ -1397,10 +1436,12 @@ def _as_scene(scene: Any) -> Scene:
 
 def render_frame(scene: Any, *, size: tuple[int, int] | None = None,
                  backend: str | None = None, dtype: OutputType = "uint8", samples: int = 0,
-                 outputs: tuple[str, ...] = ("color",), surface_outputs: bool = False) -> Frame:
+                 outputs: tuple[str, ...] = ("color",), surface_outputs: bool = False,
+                 encoding: Encoding | None = None) -> Frame:
     """Render a scene (a Scene, a TOML file, or a trimesh Scene / Trimesh) on the shared
     renderer of ``backend`` and return the :class:`Frame` (``outputs`` in
-    ``Frame.outputs``; see :data:`OUTPUTS`).
+    ``Frame.outputs``; see :data:`OUTPUTS`). ``encoding``: "linear" or "srgb" for 8-bit
+    colour (None: the scene's ``output_encoding``; float colour stays linear).
 
     >>> import pyshade
     >>> frame = pyshade.render_frame("scenes/spot.toml", size=(32, 24), outputs=("depth",))
@@ -1409,41 +1450,52 @@ def render_frame(scene: Any, *, size: tuple[int, int] | None = None,
     """
     return get_renderer(backend).render(_as_scene(scene), size=size, dtype=dtype,
                                         samples=samples, outputs=outputs,
-                                        surface_outputs=surface_outputs)
+                                        surface_outputs=surface_outputs, encoding=encoding)
 
 
 def render(scene: Any, *, size: tuple[int, int] | None = None, backend: str | None = None,
-           dtype: OutputType = "uint8",
-           samples: int = 0) -> npt.NDArray[np.uint8] | npt.NDArray[np.float32]:
+           dtype: OutputType = "uint8", samples: int = 0,
+           encoding: Encoding | None = None) -> npt.NDArray[np.uint8] | npt.NDArray[np.float32]:
     """Render a scene and return its colour image, (H, W, 4), row 0 at the top.
 
     8-bit output is ``round(clamp(I, 0, 1) * 255)``; ``dtype="float16"`` or ``"float32"``
-    keeps the unclamped intensities; ``samples`` is MSAA (0, 2, 4, 8).
+    keeps the unclamped intensities; ``samples`` is MSAA (0, 2, 4, 8). ``encoding="srgb"``
+    makes 8-bit output ``round(encode_srgb(clamp(I, 0, 1)) * 255)`` (None: the scene's
+    ``output_encoding``, "linear" by default; float output stays linear).
 
     >>> import pyshade
     >>> image = pyshade.render("scenes/showcase.toml", size=(64, 48))
     >>> image.shape, image.dtype
     ((48, 64, 4), dtype('uint8'))
     """
-    return render_frame(scene, size=size, backend=backend, dtype=dtype, samples=samples).color
+    return render_frame(scene, size=size, backend=backend, dtype=dtype, samples=samples,
+                        encoding=encoding).color
 
 
 def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.floating[Any]],
-             path: str | Path) -> Path:
+             path: str | Path, *, encoding: Encoding | None = "linear") -> Path:
     """Write an (H, W, 4) image to a PNG atomically (a temporary name, then a rename).
 
-    Float images are clamped to [0, 1] and rounded to 8 bits.
+    Float images are linear: clamped to [0, 1], encoded by ``encoding`` and rounded to 8
+    bits; 8-bit images are written as they are, ``encoding`` naming what they hold. The
+    PNG carries the matching chunk (gAMA 1.0 for linear, sRGB for srgb; None: neither,
+    for pictures that are not light, such as heat-maps).
     """
+    from .encoding import png_colour_chunks, quantize
+
     path = Path(path)
     array = np.asarray(image)
     if array.ndim != 3 or array.shape[2] not in (3, 4):
         raise RenderError(f"an image to save must be (H, W, 3|4), got shape {array.shape}")
     if array.dtype != np.uint8:
-        array = np.round(np.clip(array, 0.0, 1.0) * 255.0).astype(np.uint8)
+        array = quantize(array, _check_encoding(encoding or "linear"), 8)
     picture = Image.fromarray(cast(npt.NDArray[np.uint8], array))
+    info = PngInfo()
+    for kind, data in png_colour_chunks(_check_encoding(encoding)) if encoding else ():
+        info.add(kind, data)
 
     def write(stream: io.BufferedWriter) -> None:
-        picture.save(stream, format="PNG")
+        picture.save(stream, format="PNG", pnginfo=info)
 
     write_atomically(path, write)
     return path

@@ -21,6 +21,7 @@ import numpy.typing as npt
 import pyrr
 
 from . import meshes
+from .encoding import ENCODINGS
 from .errors import MeshError, SceneError
 from .meshes import Mesh
 
@@ -1202,6 +1203,7 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
         lighting=lighting,
         separate_specular=settings.get("separate_specular", _boolean, False),
         environment=settings.get("environment", _environment(base), None),
+        output_encoding=settings.get("output_encoding", _choice(ENCODINGS), "linear"),
         source=source,
     )
     settings.finish()

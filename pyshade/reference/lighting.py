@@ -282,8 +282,14 @@ def face_normal(p0: ArrayLike, p1: ArrayLike, p2: ArrayLike, winding_sign: float
     return normal
 
 
-def to_unorm8(color: ArrayLike) -> npt.NDArray[np.uint8]:
-    """8-bit output: round(clamp(I, 0, 1) * 255)."""
+def to_unorm8(color: ArrayLike, encoding: str = "linear") -> npt.NDArray[np.uint8]:
+    """8-bit output: round(clamp(I, 0, 1) * 255); with ``encoding="srgb"``
+    round(encode_srgb(clamp(I, 0, 1)) * 255) on R, G, B (pyshade.encoding; a fourth
+    channel, alpha, is never encoded)."""
+    if encoding != "linear":
+        from ..encoding import check_encoding, quantize
+
+        return quantize(_vec(color), check_encoding(encoding), 8)  # type: ignore[return-value]
     return np.round(np.clip(_vec(color), 0.0, 1.0) * 255.0).astype(np.uint8)
 
 
