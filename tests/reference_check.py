@@ -30,7 +30,7 @@ def check_against_reference(renderer: Renderer, scene: Scene, name: str) -> None
     assert frame.object_id is not None
     gpu = frame.color
     reference = render_reference(scene)
-    expected = to_unorm8(reference.color)
+    expected = to_unorm8(reference.color, scene.output_encoding)
     wire_ids = [i + 1 for i, o in enumerate(scene.objects) if o.shading == "wireframe"]
     # Lines may sit a pixel apart (DDA vs the diamond-exit rule): they are matched with a
     # one-pixel position tolerance and kept out of the per-pixel comparison.
