@@ -162,10 +162,12 @@ class FixedFunction(Peer):
     compatibility-profile context, through PyOpenGL."""
 
     def __init__(self, cull: bool = False, texture: Texture | None = None,
-                 separate_specular: bool = False) -> None:
+                 separate_specular: bool = False, shade_model: str = "smooth") -> None:
         from OpenGL import EGL
 
         self.cull = cull
+        # glShadeModel: GL_SMOOTH, or GL_FLAT for the test of compatibility mode's flat.
+        self.shade_model = shade_model
         # For the tests of compatibility mode: GL_MODULATE with this texture, and
         # GL_SEPARATE_SPECULAR_COLOR.
         self.texture, self.separate_specular = texture, separate_specular
@@ -272,7 +274,7 @@ class FixedFunction(Peer):
         GL.glMatrixMode(GL.GL_MODELVIEW)
         GL.glLoadMatrixf(self.view)  # lights are given in world space, after the view
         GL.glEnable(GL.GL_LIGHTING)
-        GL.glShadeModel(GL.GL_SMOOTH)
+        GL.glShadeModel(GL.GL_FLAT if self.shade_model == "flat" else GL.GL_SMOOTH)
         GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (0.0, 0.0, 0.0, 1.0))
         GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL,
                          GL.GL_SEPARATE_SPECULAR_COLOR if self.separate_specular

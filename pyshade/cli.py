@@ -348,7 +348,8 @@ def _bench_scenes(args: argparse.Namespace) -> list[tuple[str, Any]]:
     for path in paths:
         scene = load_scene(path)
         if scene.lighting == "gl21":
-            print(f"skipped {path}: lighting = gl21 has one shading model (Gouraud)")
+            print(f"skipped {path}: lighting = gl21 reproduces fixed-function GL, held to "
+                  "Mesa's own by tests/test_batch_and_peers.py")
             continue
         if any(o.material.reflectivity > 0 for o in scene.objects):
             # The exact ray-cast reference has no environment map, and reflections need Phong.

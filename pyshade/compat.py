@@ -3,9 +3,10 @@
 Code ported from legacy GL keeps its look: :func:`fixed_function_scene` takes glLight,
 glMaterial and glLightModel parameters under their GL names and returns a scene with
 ``lighting = "gl21"``, which renders with the OpenGL 2.1 specification's lighting
-equation (section 2.14.1, ``shaders/lighting/gl21_light_sum.glsl``), Gouraud shading,
-per-vertex colour clamping, the front or back colour chosen by winding, and
-GL_SEPARATE_SPECULAR_COLOR on request.
+equation (section 2.14.1, ``shaders/lighting/gl21_light_sum.glsl``), Gouraud shading
+(glShadeModel(GL_SMOOTH)) or GL_FLAT (``shade_model="flat"``: the provoking, last,
+vertex's lit colour over the whole triangle), per-vertex colour clamping, the front or
+back colour chosen by winding, and GL_SEPARATE_SPECULAR_COLOR on request.
 
 Light positions and spot directions are taken in world coordinates, as if glLight was
 called right after the viewing transform was loaded (the usual idiom); pass
@@ -105,8 +106,13 @@ def fixed_function_scene(
     model: GLLightModel | None = None,
     camera: Camera | None = None,
     background: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0),
+    shade_model: Literal["smooth", "flat"] = "smooth",
 ) -> Scene:
-    """A scene lit the way OpenGL 2.1's fixed function lights it (GL_LIGHTi in order)."""
+    """A scene lit the way OpenGL 2.1's fixed function lights it (GL_LIGHTi in order),
+    shaded as glShadeModel(GL_SMOOTH) or (``shade_model="flat"``) GL_FLAT."""
+    if shade_model not in ("smooth", "flat"):
+        raise ValueError(f"shade_model must be 'smooth' (GL_SMOOTH) or 'flat' (GL_FLAT), "
+                         f"got {shade_model!r}")
     model = model or GLLightModel()
     camera = camera or Camera()
     if len(lights) > 8:
@@ -116,7 +122,8 @@ def fixed_function_scene(
         mesh, material = item[0], item[1]
         transform = item[2] if len(item) == 3 else Transform()  # type: ignore[misc]
         scene_objects.append(SceneObject(mesh, material.to_material(), transform,
-                                         shading="gouraud", name=f"object {index}"))
+                                         shading="gouraud" if shade_model == "smooth"
+                                         else "flat", name=f"object {index}"))
     return Scene(
         camera=camera,
         lights=tuple(light.to_light(i, camera) for i, light in enumerate(lights)),

@@ -114,7 +114,8 @@ OUTPUTS: dict[str, str] = {
     "depth": "distance along the camera's viewing axis in scene units, (H, W) float32 [0]",
     "window_depth": "the depth buffer's normalised window depth in [0, 1], (H, W) float32 [1]",
     "normal": "unit world-space surface normal as modelled (the face normal for flat "
-              "shading; not flipped toward the eye), (H, W, 3) float32 [0, 0, 0]",
+              "shading, the interpolated vertex normal for compatibility mode's GL_FLAT; "
+              "not flipped toward the eye), (H, W, 3) float32 [0, 0, 0]",
     "position": "world-space position, (H, W, 3) float32 [0, 0, 0]",
     "mask": "object id, i + 1 for scene.objects[i], (H, W) int32 [0]",
     "alpha": "coverage in [0, 1] (fractional at edges with MSAA), (H, W) float32 [0]",
@@ -843,6 +844,9 @@ class Renderer:
         ctx.enable(moderngl.DEPTH_TEST)
         ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
         ctx.depth_func = "<"
+        # Compatibility mode's GL_FLAT takes the last vertex's colour, GL's default: set
+        # explicitly, whatever a host sharing the context chose.
+        ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION
         camera = scene.camera
         view_projection, view_direction = _camera_matrices(camera, size)
         # Uniform buffers: the lights and the frame once per frame, the material per object.

@@ -38,6 +38,8 @@ MATERIAL_KINDS: tuple[str, ...] = ("plastic", "metal")
 SHADING_MODELS: tuple[str, ...] = ("wireframe", "flat", "gouraud", "phong")
 VIEWERS: tuple[str, ...] = ("local", "infinite")
 LIGHTING_MODES: tuple[str, ...] = ("pyshade", "gl21")
+# glShadeModel's two models: GL_SMOOTH (Gouraud) and GL_FLAT (the provoking vertex's colour).
+GL21_SHADING: tuple[str, ...] = ("gouraud", "flat")
 Lighting = Literal["pyshade", "gl21"]
 MAX_IMAGE_SIDE = 16384
 MAX_SHADOW_LIGHTS = 4  # the Phong program declares this many shadow samplers
@@ -1252,10 +1254,10 @@ def check_scene(scene: Scene) -> None:
 def _check_gl21(scene: Scene) -> None:
     """GL 2.1's own limits, which compatibility mode keeps."""
     for i, obj in enumerate(scene.objects):
-        if obj.shading != "gouraud":
+        if obj.shading not in GL21_SHADING:
             raise SceneError(scene.source, f"objects[{i}].shading", f"is {obj.shading!r}; "
-                             "lighting = \"gl21\" reproduces fixed-function Gouraud shading",
-                             "gouraud")
+                             "lighting = \"gl21\" reproduces fixed-function Gouraud shading "
+                             "(glShadeModel GL_SMOOTH) and GL_FLAT", ", ".join(GL21_SHADING))
         material = obj.material
         if not 0 <= material.shininess <= 128:
             raise SceneError(scene.source, f"objects[{i}].material.shininess",

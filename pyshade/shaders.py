@@ -220,6 +220,8 @@ class ShaderFeatures:
             ]
             if self.separate_specular:
                 defines.append("PYSHADE_SEPARATE_SPECULAR")
+            if self.gl21 and self.shading == "flat":
+                defines.append("PYSHADE_GL21_FLAT")  # glShadeModel(GL_FLAT)
             if self.shadows:
                 defines.append(f"PYSHADE_NUM_SHADOWS {len(self.shadows)}")
                 listed = ", ".join(str(light) for light, _, _ in self.shadows)

@@ -116,3 +116,26 @@ def test_textured_compatibility_mode_matches_mesas_fixed_function(
     untextured = renderer.render(replace(scene, objects=tuple(
         replace(o, material=replace(o.material, texture=None)) for o in scene.objects)))
     assert np.abs(untextured.color.astype(int) - ours).max() > 50  # the texture shows
+
+
+@pytest.mark.parametrize("case_index", [0, 3])  # 1 and 4 directional lights
+def test_gl_flat_compatibility_mode_matches_mesas_fixed_function(
+        peers: ModuleType, renderer: Renderer, case_index: int) -> None:
+    # glShadeModel(GL_FLAT) on Mesa's own fixed function: each triangle in its last
+    # vertex's lit colour. Compatibility mode's flat must match it pixel for pixel
+    # (within 1/255), and differ from both GL_SMOOTH and pyshade's face-normal flat.
+    case = peers.CASES()[case_index]
+    fixed = peers.FixedFunction(shade_model="flat")
+    fixed.setup(case)
+    fixed.draw()
+    real = fixed.read().astype(int)
+    fixed.close()
+    scene = replace(case.scene("flat"), lighting="gl21", global_ambient=(0.0, 0.0, 0.0))
+    ours = renderer.render(scene).color.astype(int)
+    difference = np.abs(real - ours)[..., :3].max(axis=-1)
+    assert difference.max() <= 1, f"{int((difference > 1).sum())} pixels off by more than 1"
+    smooth = renderer.render(replace(case.scene("gouraud"), lighting="gl21",
+                                     global_ambient=(0.0, 0.0, 0.0))).color.astype(int)
+    face_normal_flat = renderer.render(case.scene("flat")).color.astype(int)
+    for other in (smooth, face_normal_flat):
+        assert (np.abs(other - ours)[..., :3].max(axis=-1) > 1).mean() > 0.05

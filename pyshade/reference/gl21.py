@@ -1,4 +1,5 @@
-"""The NumPy twin of ``shaders/lighting/gl21_light_sum.glsl``: OpenGL 2.1's lighting.
+"""The NumPy twin of ``shaders/lighting/gl21_light_sum.glsl``: OpenGL 2.1's lighting,
+and of ``gl21_color_interpolation.glsl``: glShadeModel's GL_FLAT.
 
 Same name, argument order and comments as the GLSL; vectorised over vertices.
 """
@@ -55,6 +56,20 @@ def gl21_light_sum(P: ArrayLike, n: ArrayLike, eye_vector: ArrayLike, material: 
         secondary += factor * (f * safe_pow(n_dot_h, material.shininess))[..., None] \
             * _vec(material.specular) * _vec(light.specular)
     return primary, secondary
+
+
+# GL_LAST_VERTEX_CONVENTION, OpenGL's default: a GL_TRIANGLES triangle's provoking vertex
+# is its third (OpenGL 3.2 core, table 2.12; OpenGL 2.1 names the last vertex too).
+PROVOKING_VERTEX = 2
+
+
+def gl21_flat_color(vertex_colors: ArrayLike, triangles: npt.ArrayLike) -> Array:
+    """GL_FLAT: every fragment of triangle (i0, i1, i2) takes the provoking vertex i2's
+    lit (and clamped) colour, whatever its weights. ``triangles`` (n, 3) holds each
+    fragment's source triangle, before clipping: a triangle the near plane cuts keeps
+    its provoking vertex's colour, as GL specifies."""
+    result: Array = _vec(vertex_colors)[np.asarray(triangles)[:, PROVOKING_VERTEX]]
+    return result
 
 
 def gl21_vertex_color(primary: ArrayLike, secondary: ArrayLike, *,

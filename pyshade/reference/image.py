@@ -6,7 +6,8 @@ objects in order, depth test LESS, and per shading model
 - ``phong``: the equation per pixel at the perspective-correct interpolated position and
   normal;
 - ``gouraud``: the equation per vertex, colours interpolated perspective-correctly;
-- ``flat``: the equation once per face at its centre with the true face normal;
+- ``flat``: the equation once per face at its centre with the true face normal (in
+  compatibility mode GL_FLAT instead: the provoking vertex's lit colour);
 - ``wireframe``: a depth-only fill pushed back by polygon offset, then the triangles'
   edges as one-pixel lines (depth test <=), in the edge colour or lit per fragment.
 
@@ -226,7 +227,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
         object_id[drawn] = index + 1
         primitive_id[drawn] = source
         position[drawn] = _interpolate(world.positions, corners, weights)
-        if obj.shading == "flat":
+        if obj.shading == "flat" and scene.lighting != "gl21":  # GL_FLAT: vertex normals
             p = world.positions[world.faces[source]]
             m = ref.face_normal(p[:, 0], p[:, 1], p[:, 2], world.winding_sign)
         else:
@@ -329,8 +330,9 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
 def _gl21_colors(scene: Scene, obj: SceneObject, world: _World,
                  corners: npt.NDArray[np.int64], weights: Array,
                  front_facing: npt.NDArray[np.bool_], texel: Array | None = None) -> Array:
-    """GL 2.1 fixed-function Gouraud: per-vertex colours clamped, interpolated, the primary
-    one modulated by the texel (GL_MODULATE), summed with the secondary, clamped."""
+    """GL 2.1 fixed-function Gouraud: per-vertex colours clamped, interpolated (GL_FLAT:
+    the provoking vertex's, gl21.gl21_flat_color), the primary one modulated by the texel
+    (GL_MODULATE), summed with the secondary, clamped."""
     camera = scene.camera
     eye = ref.view_vector(world.positions, camera.eye, camera.view_direction(),
                           infinite_viewer=scene.viewer == "infinite")
@@ -341,10 +343,15 @@ def _gl21_colors(scene: Scene, obj: SceneObject, world: _World,
             scene.directed_lights())
         primary, secondary = gl21.gl21_vertex_color(
             primary, secondary, separate_specular=scene.separate_specular)
-        modulated = _interpolate(primary, corners, weights)
+        if obj.shading == "flat":
+            modulated = gl21.gl21_flat_color(primary, corners)
+            added = gl21.gl21_flat_color(secondary, corners)
+        else:
+            modulated = _interpolate(primary, corners, weights)
+            added = _interpolate(secondary, corners, weights)
         if texel is not None:
             modulated = modulated * texel
-        return modulated + _interpolate(secondary, corners, weights)
+        return modulated + added
 
     front = side(world.normals)
     back = side(-world.normals) if scene.two_sided else front

@@ -1,15 +1,16 @@
 /*
 OpenGL 2.1 fixed-function lighting, fragment stage: the front or back colour by
-winding; with PYSHADE_WITH_TEXTURE the texture environment GL_MODULATE, primary times
-the texel (OpenGL 2.1, table 3.22; GL_SEPARATE_SPECULAR_COLOR keeps the specular sum out
-of it); then GL's colour sum (primary + secondary), clamped as a fixed-point framebuffer
-would.
+winding (interpolated, or the provoking vertex's with GL_FLAT); with
+PYSHADE_WITH_TEXTURE the texture environment GL_MODULATE, primary times the texel
+(OpenGL 2.1, table 3.22; GL_SEPARATE_SPECULAR_COLOR keeps the specular sum out of it);
+then GL's colour sum (primary + secondary), clamped as a fixed-point framebuffer would.
 */
 #include "lighting/sample_texture.glsl"
-in vec3 v_front_primary;
-in vec3 v_front_secondary;
-in vec3 v_back_primary;
-in vec3 v_back_secondary;
+#include "lighting/gl21_color_interpolation.glsl"
+PYSHADE_GL21_COLOR in vec3 v_front_primary;
+PYSHADE_GL21_COLOR in vec3 v_front_secondary;
+PYSHADE_GL21_COLOR in vec3 v_back_primary;
+PYSHADE_GL21_COLOR in vec3 v_back_secondary;
 in vec3 v_position;
 in vec3 v_normal;
 

@@ -5,12 +5,15 @@ transform), colours clamped to [0, 1] per vertex as GL does before interpolation
 With PYSHADE_SEPARATE_SPECULAR the specular sum travels as GL's secondary colour;
 with PYSHADE_WITH_TWO_SIDED a back colour is lit with -n too, chosen by winding.
 With PYSHADE_WITH_TEXTURE the texture coordinates pass through (GL_MODULATE, fragment).
+With PYSHADE_GL21_FLAT (glShadeModel(GL_FLAT)) the colours are flat varyings: the
+triangle's provoking (last) vertex's lit colours, lit with that vertex's own normal.
 */
 #include "lighting/light.glsl"
 #include "lighting/material.glsl"
 #include "lighting/view_vector.glsl"
 #include "lighting/gl21_light_sum.glsl"
 #include "lighting/uniform_blocks.glsl"
+#include "lighting/gl21_color_interpolation.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -19,10 +22,10 @@ uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
 
-out vec3 v_front_primary;
-out vec3 v_front_secondary;
-out vec3 v_back_primary;
-out vec3 v_back_secondary;
+PYSHADE_GL21_COLOR out vec3 v_front_primary;
+PYSHADE_GL21_COLOR out vec3 v_front_secondary;
+PYSHADE_GL21_COLOR out vec3 v_back_primary;
+PYSHADE_GL21_COLOR out vec3 v_back_secondary;
 out vec3 v_position;
 out vec3 v_normal;
 #ifdef PYSHADE_WITH_TEXTURE
