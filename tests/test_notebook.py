@@ -112,7 +112,7 @@ def _python_blocks(page: Path) -> list[str]:
     return re.findall(r"^```python\n(.*?)^```", page.read_text(), re.MULTILINE | re.DOTALL)
 
 
-@pytest.mark.parametrize("page", ["notebooks.md", "output-encoding.md"])
+@pytest.mark.parametrize("page", ["notebooks.md", "output-encoding.md", "compatibility.md"])
 def test_documentation_examples_run_as_written(page: str, tmp_path: Path,
                                                monkeypatch: pytest.MonkeyPatch) -> None:
     # In a folder of its own (the examples write out/...), with the repository's scenes.
