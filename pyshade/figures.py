@@ -78,7 +78,7 @@ def twin_heatmaps(renderer: Renderer, scene: Scene, size: tuple[int, int]) -> Pi
     for model in models:
         shaded = _with(scene, model)
         gpu = renderer.render(shaded).color.astype(np.uint8)
-        expected = to_unorm8(render_reference(shaded).color)
+        expected = to_unorm8(render_reference(shaded).color, shaded.output_encoding)
         result = compare_images(gpu, expected, channels=4)
         tiles.append([labelled(gpu, f"{model}: GPU"),
                       labelled(diff_heatmap(result, scale=255 / 50),
