@@ -7,6 +7,7 @@ A manifest (TOML, or JSONL with one job per line) lists jobs::
     size = [256, 256]
     dtype = "uint8"                  # render target
     samples = 0                      # MSAA
+    encoding = "srgb"                # 8/16-bit colour: linear or srgb (default: the scene's)
 
     [[jobs]]
     scene = "scenes/spot.toml"       # relative to the manifest
@@ -48,6 +49,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+from .encoding import ENCODINGS
 from .errors import PyshadeError, SceneError
 from .render import OUTPUT_TYPES, OUTPUTS
 
@@ -71,6 +73,7 @@ class Job:
     camera: tuple[tuple[str, Any], ...] = ()   # overrides of the scene camera's fields
     turntable: tuple[int, int] | None = None   # (frame index, frame count)
     turns: float = 1.0
+    encoding: str | None = None  # None: the scene's output_encoding
 
     def files(self) -> list[Path]:
         """The files this job writes (as pyshade.outputs.save_outputs names them)."""
@@ -151,7 +154,7 @@ def _bad(source: Path, key: str, problem: str, allowed: str | None = None) -> Sc
 def _job_fields(source: Path, key: str, table: dict[str, Any], defaults: dict[str, Any],
                 base: Path) -> list[Job]:
     known = {"scene", "output", "outputs", "size", "dtype", "samples", "camera", "turntable",
-             "turns", "name"}
+             "turns", "name", "encoding"}
     for name in table:
         if name not in known:
             raise _bad(source, f"{key}.{name}", "unknown key", ", ".join(sorted(known)))
@@ -176,6 +179,9 @@ def _job_fields(source: Path, key: str, table: dict[str, Any], defaults: dict[st
     samples = merged.get("samples", 0)
     if samples not in (0, 2, 4, 8):
         raise _bad(source, f"{key}.samples", f"{samples!r}", "0, 2, 4, 8")
+    encoding = merged.get("encoding")
+    if encoding is not None and encoding not in ENCODINGS:
+        raise _bad(source, f"{key}.encoding", f"unknown value {encoding!r}", ", ".join(ENCODINGS))
     camera = merged.get("camera", {})
     if not isinstance(camera, dict):
         raise _bad(source, f"{key}.camera", "must be a table of camera fields")
@@ -189,7 +195,7 @@ def _job_fields(source: Path, key: str, table: dict[str, Any], defaults: dict[st
     common = {"scene": scene, "outputs": tuple(outputs),
               "size": tuple(size) if size else None, "dtype": dtype, "samples": samples,
               "camera": tuple(sorted((k, _frozen(v)) for k, v in camera.items())),
-              "turns": float(merged.get("turns", 1.0))}
+              "turns": float(merged.get("turns", 1.0)), "encoding": encoding}
     name = merged.get("name", key)
     if frames is None:
         return [Job(id=str(name), stem=stem, **common)]  # type: ignore[arg-type]
@@ -281,7 +287,8 @@ def render_job(job: Job) -> JobResult:
         renderer = get_renderer(current_backend())
         frame = renderer.render(scene, outputs=job.outputs,  # type: ignore[arg-type]
                                 dtype=job.dtype,  # type: ignore[arg-type]
-                                samples=job.samples)
+                                samples=job.samples,
+                                encoding=job.encoding)  # type: ignore[arg-type]
     files = save_outputs(frame, job.stem)
     return JobResult(job.id, tuple(str(f) for f in files), time.perf_counter() - started,
                      os.getpid(), renderer.backend)

@@ -228,3 +228,20 @@ def test_cli_encoding(tmp_path: Path, backend: str, renderer: Renderer) -> None:
                  "--frames", "2", "--size", "24x16", "--encoding", "srgb",
                  "--backend", backend]) == 0
     assert all(b"sRGB" in _chunk_types(p) for p in (tmp_path / "spin").glob("*.png"))
+
+
+def test_manifest_jobs_take_an_encoding(tmp_path: Path) -> None:
+    from pyshade.jobs import load_manifest, run_batch
+
+    manifest = tmp_path / "jobs.toml"
+    spot = SCENES / "spot.toml"
+    manifest.write_text(f'[defaults]\nsize = [24, 16]\n\n[[jobs]]\nscene = "{spot}"\n'
+                        'output = "out/srgb"\nencoding = "srgb"\n\n'
+                        f'[[jobs]]\nscene = "{spot}"\noutput = "out/plain"\n')
+    summary = run_batch(load_manifest(manifest), workers=1, progress=False)
+    assert summary.rendered == 2 and not summary.failures
+    assert b"sRGB" in _chunk_types(tmp_path / "out" / "srgb.png")
+    assert _chunk_types(tmp_path / "out" / "plain.png")[b"gAMA"] == struct.pack(">I", 100000)
+    manifest.write_text(manifest.read_text().replace('"srgb"', '"gamma22"'))
+    with pytest.raises(SceneError, match=r"jobs\[0\]\.encoding: unknown value 'gamma22'"):
+        load_manifest(manifest)
