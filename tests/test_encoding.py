@@ -224,6 +224,14 @@ def test_cli_encoding(tmp_path: Path, backend: str, renderer: Renderer) -> None:
                                       renderer.render(scene, encoding="srgb").color)
     with Image.open(tmp_path / "b.png") as picture:
         np.testing.assert_array_equal(np.asarray(picture), renderer.render(scene).color)
+    # The twin's image (float64, linear) is encoded as it is written.
+    assert main(["render", str(SCENES / "spot.toml"), "-o", str(tmp_path / "twin.png"),
+                 "--encoding", "srgb", "--reference", "--size", "40x30"]) == 0
+    with Image.open(tmp_path / "twin.png") as picture:
+        assert picture.info["srgb"] == 0
+        twin = np.asarray(picture).astype(int)
+    gpu = renderer.render(scene, encoding="srgb").color.astype(int)
+    assert (np.abs(twin - gpu).max(axis=-1) <= 1).mean() > 0.97  # edges may differ
     assert main(["turntable", str(SCENES / "spot.toml"), "-o", str(tmp_path / "spin"),
                  "--frames", "2", "--size", "24x16", "--encoding", "srgb",
                  "--backend", backend]) == 0
