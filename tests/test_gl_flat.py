@@ -89,3 +89,22 @@ def test_scene_files_take_flat_in_compatibility_mode() -> None:
     with pytest.raises(ValueError, match="GL_FLAT"):
         fixed_function_scene([OVERHEAD], [(_triangle((0, 1, 2)), MATERIAL)],
                              shade_model="faceted")  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("last", [0, 2])
+def test_a_triangle_the_near_plane_cuts_keeps_its_provoking_colour(renderer: Renderer,
+                                                                  last: int) -> None:
+    # Two corners behind the camera: GL clips the triangle into a new polygon, and the
+    # colour stays that of the source triangle's provoking vertex (clipped away or not).
+    positions = np.array([[-1.0, 0.0, 3.0], [1.0, 0.0, 3.0], [0.0, 0.0, -3.0]])
+    order = (0, 1, 2) if last == 2 else (1, 2, 0)
+    mesh = Mesh(positions, NORMALS, [order], name="long triangle")
+    camera = Camera(eye=(0.0, 0.6, 1.0), target=(0.0, 0.0, -2.0), near=0.1, far=10.0,
+                    size=(48, 48))
+    scene = fixed_function_scene([OVERHEAD], [(mesh, MATERIAL)], GLLightModel(ambient=(0, 0, 0)),
+                                 camera, shade_model="flat")
+    frame = renderer.render(scene, dtype="float32", surface_outputs=True)
+    assert frame.object_id is not None
+    covered = frame.object_id > 0
+    assert covered.sum() > 300 and not covered[0].any() and covered[-1].any()  # cut
+    np.testing.assert_allclose(frame.color[covered][:, :3], 0.8 * NORMALS[last][1], atol=2e-6)
