@@ -54,12 +54,11 @@ class SrgbPass:
             self._targets[size] = target
         return target
 
-    def encode(self, source: moderngl.Framebuffer, into: npt.NDArray[np.uint8] | None = None
-               ) -> npt.NDArray[np.uint8]:
+    def encode(self, source: moderngl.Framebuffer) -> npt.NDArray[np.uint8]:
         """``source``'s first colour attachment (single-sample, linear float) as 8-bit
         sRGB, (H, W, 4) in GL's row order (row 0 at the bottom)."""
         width, height = source.size
-        linear, copy, _, encoded = self._target((width, height))
+        linear, linear_framebuffer, _, encoded_framebuffer = self._target((width, height))
         # Renderbuffers cannot be sampled: copy the image into a texture first (exact,
         # same format and size). The copy takes framebuffers with as many attachments:
         # a render target with surface planes is viewed through its colour alone.
@@ -67,27 +66,27 @@ class SrgbPass:
         single = self.ctx.framebuffer(color_attachments=[attachments[0]]) \
             if len(attachments) > 1 else None
         try:
-            self.ctx.copy_framebuffer(copy, single or source)
+            self.ctx.copy_framebuffer(linear_framebuffer, single or source)
         finally:
             if single is not None:
                 single.release()
-        encoded.use()
-        encoded.viewport = (0, 0, width, height)
+        encoded_framebuffer.use()
+        encoded_framebuffer.viewport = (0, 0, width, height)
         linear.use(location=_UNIT)
         # Every pixel written as computed (the renderer sets its own state per frame).
         self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND | moderngl.CULL_FACE)
         self.vertex_array.render(moderngl.TRIANGLES, vertices=3)
-        out = np.empty((height, width, 4), np.uint8) if into is None else into
-        encoded.read_into(out, components=4, dtype="f1")
+        out = np.empty((height, width, 4), np.uint8)
+        encoded_framebuffer.read_into(out, components=4, dtype="f1")
         return out
 
     @staticmethod
     def _release(target: tuple[moderngl.Texture, moderngl.Framebuffer, moderngl.Renderbuffer,
                                moderngl.Framebuffer]) -> None:
-        linear, copy, encoded, encoded_framebuffer = target
+        linear, linear_framebuffer, encoded, encoded_framebuffer = target
         encoded_framebuffer.release()
         encoded.release()
-        copy.release()
+        linear_framebuffer.release()
         linear.release()
 
     def live_objects(self) -> int:
