@@ -28,6 +28,7 @@ figures: $(STAMP) system-deps
 	$(BIN)/pyshade render scenes/showcase.toml -o docs/images/showcase.png
 	$(BIN)/pyshade figure shading-comparison -o docs/images/shading-comparison.png
 	$(BIN)/pyshade render scenes/textured.toml -o docs/images/textured.png
+	$(BIN)/pyshade render scenes/textured.toml -o docs/images/textured-srgb.png --encoding srgb
 	$(BIN)/pyshade render scenes/shadows.toml -o docs/images/shadows.png --size 384x288
 	$(BIN)/pyshade render scenes/lantern.toml -o docs/images/lantern.png --size 384x288
 	$(BIN)/pyshade render scenes/reflections.toml -o docs/images/reflections.png
