@@ -13,6 +13,8 @@ too; and the float outputs must stay linear anyway. One small pass is exact ever
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import moderngl
 import numpy as np
 import numpy.typing as npt
@@ -27,11 +29,11 @@ class SrgbPass:
 
     max_sizes = 2
 
-    def __init__(self, ctx: moderngl.Context) -> None:
+    def __init__(self, ctx: moderngl.Context, shader_root: Path | None = None) -> None:
         self.ctx = ctx
         self.program = compile_program(ctx, {
-            "vertex_shader": assemble("programs/encode_srgb.vert"),
-            "fragment_shader": assemble("programs/encode_srgb.frag")})
+            "vertex_shader": assemble("programs/encode_srgb.vert", (), shader_root),
+            "fragment_shader": assemble("programs/encode_srgb.frag", (), shader_root)})
         sampler = self.program["u_linear"]
         assert isinstance(sampler, moderngl.Uniform)
         sampler.value = _UNIT

@@ -1062,7 +1062,7 @@ class Renderer:
             fbo = target.resolve
         if srgb:  # the float colour, encoded to 8-bit sRGB on the GPU
             if self._srgb_pass is None:
-                self._srgb_pass = SrgbPass(self.ctx)
+                self._srgb_pass = SrgbPass(self.ctx, self.shader_root)
             color = np.flipud(self._srgb_pass.encode(fbo))
         else:
             fbo.read_into(target.color, components=4, attachment=0,

@@ -21,7 +21,7 @@ import numpy.typing as npt
 import pytest
 from PIL import Image
 
-from pyshade.reference.encoding import srgb_encode
+from pyshade.encoding import encode_srgb
 from pyshade.render import Renderer, get_renderer
 from pyshade.scene import Scene, load_scene
 from pyshade.view.model import load_view_source
@@ -191,7 +191,7 @@ def test_an_srgb_scene_is_encoded_in_the_window(display: str, headless: Renderer
                     tmp_path)
     linear = headless.render(load_scene(SCENES / "textured.toml"), size=SIZE,
                              dtype="float32").color
-    encoded = np.round(srgb_encode(np.clip(linear[..., :3], 0.0, 1.0)) * 255.0)
+    encoded = np.round(encode_srgb(np.clip(linear[..., :3], 0.0, 1.0)) * 255.0)
     _assert_matches(_shot(tmp_path / "srgb.png"), encoded)
     assert _shot(tmp_path / "srgb.png").mean() > linear[..., :3].mean() * 255 + 20  # brighter
 

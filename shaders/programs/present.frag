@@ -3,7 +3,7 @@ Presenting an sRGB scene's image in a window, fragment stage: the float image's 
 under the pixel (no filtering: the image has the window's size), clamped to [0, 1] as an
 8-bit target clamps, then sRGB-encoded; the window's 8-bit framebuffer rounds it.
 */
-#include "output/srgb_encode.glsl"
+#include "output/encode_srgb.glsl"
 
 uniform sampler2D u_image;
 
@@ -11,5 +11,5 @@ out vec4 frag_color;
 
 void main() {
     vec4 texel = clamp(texelFetch(u_image, ivec2(gl_FragCoord.xy), 0), 0.0, 1.0);
-    frag_color = vec4(srgb_encode(texel.rgb), texel.a);
+    frag_color = vec4(encode_srgb(texel.rgb), texel.a);
 }
