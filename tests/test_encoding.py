@@ -253,3 +253,16 @@ def test_manifest_jobs_take_an_encoding(tmp_path: Path) -> None:
     manifest.write_text(manifest.read_text().replace('"srgb"', '"gamma22"'))
     with pytest.raises(SceneError, match=r"jobs\[0\]\.encoding: unknown value 'gamma22'"):
         load_manifest(manifest)
+
+
+def test_speed_accuracy_scores_the_linear_intensities_of_an_srgb_scene(
+        renderer: Renderer) -> None:
+    # The ideal is linear: an sRGB scene's settings are scored on their linear images.
+    from pyshade.trade.measure import reference, score
+    from pyshade.trade.setting import Setting
+
+    scene = load_scene(SCENES / "spot.toml").with_size((32, 24))
+    ideal = reference(scene)
+    linear = score(renderer, scene, Setting(), ideal, ("mean",))
+    srgb = score(renderer, replace(scene, output_encoding="srgb"), Setting(), ideal, ("mean",))
+    assert srgb == linear

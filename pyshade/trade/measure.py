@@ -106,7 +106,10 @@ def score(renderer: Renderer, scene: Scene, setting: Setting, ideal: Reference,
     ``covered``: the setting's :func:`coverage`, computed here when not given.
     """
     applied = setting.apply(scene)
-    frame = renderer.render(applied, dtype=setting.dtype, samples=setting.samples)
+    # Errors are of the linear intensities the ideal holds, whatever the scene's output
+    # encoding asks of its images.
+    frame = renderer.render(applied, dtype=setting.dtype, samples=setting.samples,
+                            encoding="linear")
     interior = None
     if ideal.object_index is not None:
         if covered is None:
