@@ -593,11 +593,12 @@ class Renderer:
         encoding = _check_encoding(scene.output_encoding if encoding is None else encoding)
         srgb8 = encoding == "srgb" and dtype == "uint8"
         surface = surface_outputs or bool(wanted & _SURFACE_OUTPUTS)
-        if not surface_outputs:
+        if not surface_outputs and not srgb8:  # 8-bit sRGB: the encoding pass, below
             plan = OutputPlan.of(wanted)
             with self.current():
                 planned = self._draw_planned(scene, size, dtype, samples, uber, plan)
-                return planned_frame(planned.read(plan), plan, scene, self.backend)
+                return replace(planned_frame(planned.read(plan), plan, scene, self.backend),
+                               encoding=encoding)
         if surface and samples:
             raise RenderError("depth, normal, position and mask are per-sample values that "
                               "cannot be resolved; render them with samples=0")

@@ -36,7 +36,8 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
                size: tuple[int, int] | None = None, dtype: OutputType = "uint8",
                surface_outputs: bool = False, uber: bool = False, samples: int = 0,
                outputs: tuple[str, ...] = ("color",),
-               pipelined: bool = True, atlas: int = 0) -> Iterator[Frame]:
+               pipelined: bool = True, atlas: int = 0,
+               encoding: str | None = None) -> Iterator[Frame]:
     """Yield ``renderer.render(scene.seen_by(camera), ...)`` for each camera, in order.
 
     ``cameras`` defaults to ``scene.views()``. ``pipelined=False`` reads each view back
@@ -49,12 +50,15 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
         if not isinstance(camera, Camera):
             raise RenderError(f"cameras must be pyshade Camera objects, got "
                               f"{type(camera).__name__}")
-    if surface_outputs:
-        # The raw surface planes of the twin tests: one view after another.
+    srgb = (encoding or scene.output_encoding) == "srgb"
+    if surface_outputs or srgb:
+        # The raw surface planes of the twin tests, and sRGB images (their encoding
+        # pass): one view after another.
         for camera in cameras:
             yield renderer.render(scene.seen_by(camera), size=size, dtype=dtype,
-                                  surface_outputs=True, uber=uber, samples=samples,
-                                  outputs=outputs)
+                                  surface_outputs=surface_outputs, uber=uber,
+                                  samples=samples, outputs=outputs,
+                                  encoding=encoding)  # type: ignore[arg-type]
         return
     if not cameras:
         return

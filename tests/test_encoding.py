@@ -266,3 +266,20 @@ def test_speed_accuracy_scores_the_linear_intensities_of_an_srgb_scene(
     linear = score(renderer, scene, Setting(), ideal, ("mean",))
     srgb = score(renderer, replace(scene, output_encoding="srgb"), Setting(), ideal, ("mean",))
     assert srgb == linear
+
+
+def test_outputs_and_views_keep_the_encoding(renderer: Renderer, tmp_path: Path,
+                                             backend: str) -> None:
+    # The multi-output path (render_views, as `--outputs` uses it) encodes as render does.
+    scene = load_scene(SCENES / "spot.toml").with_size((32, 24))
+    single = renderer.render(scene, encoding="srgb").color
+    (view,) = renderer.render_views(scene, encoding="srgb").values()
+    assert view.encoding == "srgb"
+    np.testing.assert_array_equal(view.color, single)
+    assert main(["render", str(SCENES / "spot.toml"), "-o", str(tmp_path / "o.png"),
+                 "--outputs", "color,depth", "--encoding", "srgb", "--size", "32x24",
+                 "--backend", backend]) == 0
+    assert b"sRGB" in _chunk_types(tmp_path / "o.png")
+    with Image.open(tmp_path / "o.png") as picture:
+        np.testing.assert_array_equal(np.asarray(picture), single)
+    assert renderer.render(scene, dtype="float32", encoding="srgb").encoding == "srgb"
