@@ -53,12 +53,14 @@ from .scene import (
     load_scene,
 )
 from .shaders import (
+    ALPHA_MODE_IDS,
     SHADING_IDS,
     UBER_MAX_LIGHTS,
     ShaderFeatures,
     compile_program,
     variant_sources,
 )
+from .transparency import alpha_mode, back_to_front, draw_order
 
 OutputType = Literal["uint8", "float16", "float32"]
 OUTPUT_TYPES: tuple[str, ...] = ("uint8", "float16", "float32")
@@ -109,6 +111,9 @@ TEXTURE_UNIT = 0
 FIRST_SHADOW_UNIT = 1
 ENVIRONMENT_UNIT = FIRST_SHADOW_UNIT + MAX_SHADOW_LIGHTS
 MIRROR_UNIT = ENVIRONMENT_UNIT + 1  # the planar mirror's reflection pass
+# The material's further maps (emission, specular, opacity), after the mirror's unit.
+MAP_UNITS = {"emission": MIRROR_UNIT + 1, "specular": MIRROR_UNIT + 2,
+             "opacity": MIRROR_UNIT + 3}
 GL_CLIP_DISTANCE0 = 0x3000  # moderngl names no constant for it
 MATERIAL_BYTES = MATERIAL_DTYPE.itemsize  # PyshadeMaterial's std140 size
 
@@ -131,6 +136,9 @@ class VariantReport:
         where = "from the in-process cache" if self.cached else \
             f"compiled now in {1000 * self.compile_seconds:.0f} ms"
         lights = ", ".join(f.light_types) or "none (one dark slot)"
+        maps = [name for name, on in (("emission", f.emission_texture),
+                                      ("specular", f.specular_texture),
+                                      ("opacity", f.opacity_texture)) if on]
         return [
             f"{self.object_name}: program {self.program} ({sizes}), {where}",
             f"  features: shading={f.shading} lights=[{lights}] attenuation={f.attenuation} "
@@ -139,7 +147,8 @@ class VariantReport:
             f"gated_specular={f.gated_specular} gl21={f.gl21} "
             f"surface_outputs={f.surface_outputs} texture={f.texture} "
             f"shadows={[light for light, _, _ in f.shadows]} reflection={f.reflection} "
-            f"mirror={f.mirror} clip_plane={f.clip_plane}",
+            f"mirror={f.mirror} clip_plane={f.clip_plane} vertex_colors={f.vertex_colors} "
+            f"alpha_mode={f.alpha_mode} unlit={f.unlit} maps={maps}",
             "  defines: " + "; ".join(self.defines),
         ]
 
@@ -150,6 +159,7 @@ class _GpuMesh:
     ibo: moderngl.Buffer
     vertex_arrays: dict[int, moderngl.VertexArray]
     has_uvs: bool = False
+    has_colors: bool = False
 
     def release(self) -> None:
         for vao in self.vertex_arrays.values():
@@ -206,8 +216,10 @@ def _target_bytes(key: _TargetKey) -> int:
 def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> ShaderFeatures:
     """The shader variant an object of a scene needs (the scene as ``prepared()``)."""
     lights = scene.directed_lights()
-    # Unlit wireframe edges take no texture.
-    texture = None if obj.shading == "wireframe" and not obj.lit_edges else obj.material.texture
+    # Unlit wireframe edges take no texture, no maps and no vertex colours.
+    edges = obj.shading == "wireframe" and not obj.lit_edges
+    material = obj.material
+    texture = None if edges else material.texture
     return ShaderFeatures(
         shading=obj.shading,
         lit_edges=obj.lit_edges,
@@ -216,7 +228,7 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
                         for light in lights),
         specular_model=obj.material.specular_model,
         infinite_viewer=scene.viewer == "infinite",
-        two_sided=scene.two_sided,
+        two_sided=scene.two_sided_for(obj),
         gated_specular=scene.gated_specular,
         fresnel=obj.material.fresnel,
         gl21=scene.lighting == "gl21",
@@ -232,6 +244,12 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
         texture=texture is not None,
         texture_mirror=texture is not None and texture.wrap == "mirror",
         textured_specular=texture is not None and texture.modulate_specular,
+        vertex_colors=obj.mesh.colors is not None and not edges,
+        alpha_mode=alpha_mode(obj),
+        unlit=material.unlit and not edges,
+        emission_texture=material.emission_texture is not None and not edges,
+        specular_texture=material.specular_texture is not None and not edges,
+        opacity_texture=material.opacity_texture is not None and not edges,
         surface_outputs=surface_outputs,
     )
 
@@ -327,6 +345,7 @@ class Renderer:
                 # (samplers of different types may not share one).
                 units = {"u_texture": TEXTURE_UNIT, "u_environment": ENVIRONMENT_UNIT,
                          "u_mirror_image": MIRROR_UNIT}
+                units.update({f"u_{name}_texture": unit for name, unit in MAP_UNITS.items()})
                 units.update({f"u_shadow_map_{k}": FIRST_SHADOW_UNIT + k
                               for k in range(MAX_SHADOW_LIGHTS)})
                 for name, unit in units.items():
@@ -409,30 +428,39 @@ class Renderer:
         if gpu is not None:
             self._meshes.move_to_end(mesh.key)
             return gpu
-        columns = [mesh.positions, mesh.normals] + ([mesh.uvs] if mesh.uvs is not None else [])
+        columns = [mesh.positions, mesh.normals] + ([mesh.uvs] if mesh.uvs is not None else []) \
+            + ([mesh.colors] if mesh.colors is not None else [])
         interleaved = np.hstack(columns).astype(np.float32)
         gpu = _GpuMesh(self.ctx.buffer(interleaved.tobytes()),
-                       self.ctx.buffer(mesh.faces.tobytes()), {}, mesh.uvs is not None)
+                       self.ctx.buffer(mesh.faces.tobytes()), {}, mesh.uvs is not None,
+                       mesh.colors is not None)
         self._meshes[mesh.key] = gpu
         while len(self._meshes) > self.max_meshes:
             self._meshes.popitem(last=False)[1].release()
         return gpu
 
-    def _vertex_array(self, gpu: _GpuMesh, program: moderngl.Program) -> moderngl.VertexArray:
-        vao = gpu.vertex_arrays.get(program.glo)
+    def _vertex_array(self, gpu: _GpuMesh, program: moderngl.Program,
+                      index_buffer: moderngl.Buffer | None = None) -> moderngl.VertexArray:
+        """The mesh's vertex array for a program (cached), or with another index buffer (a
+        blended object's triangles sorted for this view; the caller releases it)."""
+        vao = gpu.vertex_arrays.get(program.glo) if index_buffer is None else None
         if vao is None:
             # Attributes a program's compiler dropped (flat shading's in_normal, an
             # untextured variant's in_uv) are skipped in the interleaved buffer.
             formats, names = ["3f"], ["in_position"]
-            for name, width in (("in_normal", 3), ("in_uv", 2))[:2 if gpu.has_uvs else 1]:
+            attributes = [("in_normal", 3)] + ([("in_uv", 2)] if gpu.has_uvs else []) \
+                + ([("in_color", 4)] if gpu.has_colors else [])
+            for name, width in attributes:
                 if name in program:
                     formats.append(f"{width}f")
                     names.append(name)
                 else:
                     formats.append(f"{width}x4")
             vao = self.ctx.vertex_array(program, [(gpu.vbo, " ".join(formats), *names)],
-                                        index_buffer=gpu.ibo, index_element_size=4)
-            gpu.vertex_arrays[program.glo] = vao
+                                        index_buffer=index_buffer or gpu.ibo,
+                                        index_element_size=4)
+            if index_buffer is None:
+                gpu.vertex_arrays[program.glo] = vao
         return vao
 
     def _target(self, size: tuple[int, int], dtype: str, surface: bool,
@@ -765,7 +793,10 @@ class Renderer:
             _packed_material(obj.material).ljust(stride, b"\0") for obj in scene.objects))
         materials = self._blocks["PyshadeMaterial"]
         viewport_half = (fbo.viewport[2] / 2.0, fbo.viewport[3] / 2.0)
-        for index, obj in enumerate(scene.objects):
+        # Opaque and masked objects in scene order, then blended ones back to front
+        # (pyshade.transparency); ``index`` stays the object's place in the scene.
+        for index in draw_order(scene):
+            obj = scene.objects[index]
             features = features_for(scene, obj, surface)
             if clip_plane is not None:
                 features = replace(features, clip_plane=True)
@@ -780,7 +811,8 @@ class Renderer:
             _set(program, "u_view_projection", view_projection)
             _set(program, "u_model", model)
             _set(program, "u_normal_matrix", normal_matrix)
-            _set(program, "u_alpha", 1.0)
+            _set(program, "u_alpha", float(obj.material.opacity))
+            _set(program, "u_alpha_cutoff", float(obj.material.alpha_cutoff))
             _set(program, "u_object_id", index)
             if clip_plane is not None:
                 _set(program, "u_clip_plane", tuple(float(c) for c in clip_plane))
@@ -832,7 +864,13 @@ class Renderer:
                 self._texture(texture).use(location=TEXTURE_UNIT)
                 _set(program, "u_texture", TEXTURE_UNIT)
                 _set(program, "u_texture_scale", tuple(texture.scale))
+            if features.uv:
                 mesh = with_uvs(mesh)
+            self._bind_maps(program, obj.material, features)
+            if features.alpha_mode == "blend":
+                # Seen through: every face drawn (none culled), farthest first.
+                self._draw_blended(scene, obj, mesh, program, fbo, attachments)
+                continue
             vao = self._vertex_array(self._mesh(mesh), program)
             culled = obj.shading != "wireframe" and self.cull_hidden_back_faces \
                 and clip_plane is None and back_faces_hidden(obj, camera)
@@ -857,6 +895,46 @@ class Renderer:
                     _set(program, "u_cull_winding", 0.0)
             else:
                 vao.render(moderngl.TRIANGLES)
+
+    def _bind_maps(self, program: moderngl.Program, material: Material,
+                   features: ShaderFeatures) -> None:
+        """Bind the material's emission, specular and opacity maps the variant samples."""
+        for name, used in (("emission", features.emission_texture),
+                           ("specular", features.specular_texture),
+                           ("opacity", features.opacity_texture)):
+            texture = getattr(material, f"{name}_texture")
+            if not used or texture is None:
+                continue
+            self._texture(texture).use(location=MAP_UNITS[name])
+            _set(program, f"u_{name}_texture", MAP_UNITS[name])
+            _set(program, f"u_{name}_texture_scale", tuple(texture.scale))
+            _set(program, f"u_{name}_texture_mirror", texture.wrap == "mirror")
+
+    def _draw_blended(self, scene: Scene, obj: SceneObject, mesh: Mesh,
+                      program: moderngl.Program, fbo: moderngl.Framebuffer,
+                      attachments: int) -> None:
+        """A blended object: its triangles sorted far to near for this view in an index
+        buffer of the frame, C = a C_src + (1 - a) C_dst and A = a + (1 - a) A_dst, depth
+        tested but not written; the surface planes keep the opaque surface under it."""
+        ctx = self.ctx
+        model = obj.transform.matrix()
+        world = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
+        faces = np.ascontiguousarray(mesh.faces[back_to_front(world, mesh.faces, scene)])
+        index_buffer = ctx.buffer(faces.tobytes())
+        vao = self._vertex_array(self._mesh(mesh), program, index_buffer)
+        ctx.enable(moderngl.BLEND)
+        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,  # type: ignore[assignment]
+                          moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+        fbo.depth_mask = False
+        _color_mask(fbo, [True] + [False] * (attachments - 1))
+        try:
+            vao.render(moderngl.TRIANGLES)
+        finally:
+            ctx.disable(moderngl.BLEND)
+            fbo.depth_mask = True
+            _color_mask(fbo, [True] * attachments)
+            vao.release()
+            index_buffer.release()
 
     def _texture(self, texture: Texture) -> moderngl.Texture:
         """The GPU texture of ``texture`` (created once; least recently used evicted).
@@ -1243,6 +1321,13 @@ def _set_switches(program: moderngl.Program, features: ShaderFeatures, lights: i
     padded = (*features.shadows, *[(0, 1, False)] * MAX_SHADOW_LIGHTS)[:MAX_SHADOW_LIGHTS]
     for name, column in (("u_shadow_light", 0), ("u_shadow_pcf", 1), ("u_shadow_cube", 2)):
         _set(program, name, tuple(entry[column] for entry in padded))
+    _set(program, "u_with_vertex_color", features.vertex_colors)
+    _set(program, "u_with_uv", features.uv)
+    _set(program, "u_with_emission_texture", features.emission_texture)
+    _set(program, "u_with_specular_texture", features.specular_texture)
+    _set(program, "u_with_opacity_texture", features.opacity_texture)
+    _set(program, "u_unlit", features.unlit)
+    _set(program, "u_alpha_mode", ALPHA_MODE_IDS[features.alpha_mode])
     _set(program, "u_with_environment", features.reflection)
     _set(program, "u_with_mirror", features.mirror)
     _set(program, "u_reflect_fresnel", features.reflect_fresnel)

@@ -448,6 +448,10 @@ class Scene:
     # round(clamp(I) * 255); "srgb" applies IEC 61966-2-1's transfer function first.
     output_encoding: Literal["linear", "srgb"] = "linear"
 
+    def two_sided_for(self, obj: SceneObject) -> bool:
+        """Two-sided lighting for ``obj``: its own ``two_sided``, else the scene's."""
+        return self.two_sided if obj.two_sided is None else obj.two_sided
+
     def views(self) -> tuple[Camera, ...]:
         """Every camera of the scene, ``camera`` first."""
         return (self.camera, *self.cameras)
@@ -1261,6 +1265,21 @@ def _check_gl21(scene: Scene) -> None:
         if material.fresnel:
             raise SceneError(scene.source, f"objects[{i}].material.fresnel",
                              "GL 2.1's fixed function has no Fresnel term")
+        if obj.mesh.colors is not None:
+            raise SceneError(scene.source, f"objects[{i}].mesh", "has vertex colours, which "
+                             "compatibility mode does not draw (GL 2.1's GL_COLOR_MATERIAL "
+                             "replaces the material's colour instead of multiplying it); use "
+                             "lighting = \"pyshade\"")
+        for name, off in (("opacity", material.opacity == 1.0),
+                          ("alpha_mode", material.alpha_mode == "opaque"),
+                          ("unlit", not material.unlit),
+                          ("emission_texture", material.emission_texture is None),
+                          ("specular_texture", material.specular_texture is None),
+                          ("opacity_texture", material.opacity_texture is None)):
+            if not off:
+                raise SceneError(scene.source, f"objects[{i}].material.{name}",
+                                 "compatibility mode draws GL 2.1's opaque fixed-function "
+                                 "material only; use lighting = \"pyshade\" for it")
     for j, light in enumerate(scene.lights):
         if light.casts_shadows:
             raise SceneError(scene.source, f"lights[{j}].casts_shadows", "GL 2.1's fixed "

@@ -132,6 +132,8 @@ _PROGRAMS = {"phong": "phong_shading", "gouraud": "gouraud_shading", "flat": "fl
 STAGES = (("vert", "vertex_shader"), ("geom", "geometry_shader"), ("frag", "fragment_shader"))
 LIGHT_TYPE_IDS = {"directional": 0, "point": 1, "spot": 2}
 SHADING_IDS = {"wireframe": 0, "flat": 1, "gouraud": 2, "phong": 3}
+AlphaMode = Literal["opaque", "mask", "blend"]
+ALPHA_MODE_IDS = {"opaque": 0, "mask": 1, "blend": 2}  # lighting/alpha_test.glsl
 UBER_MAX_LIGHTS = 8
 
 
@@ -168,6 +170,12 @@ class ShaderFeatures:
     texture: bool = False
     texture_mirror: bool = False
     textured_specular: bool = False
+    vertex_colors: bool = False  # the mesh has RGBA per vertex (in_color)
+    alpha_mode: AlphaMode = "opaque"
+    unlit: bool = False
+    emission_texture: bool = False
+    specular_texture: bool = False
+    opacity_texture: bool = False
     surface_outputs: bool = False
     uber: bool = False
     shadow_pass: bool = False  # the depth-only program of the shadow maps
@@ -180,6 +188,12 @@ class ShaderFeatures:
     @property
     def num_lights(self) -> int:
         return UBER_MAX_LIGHTS if self.uber else max(len(self.light_types), 1)
+
+    @property
+    def uv(self) -> bool:
+        """Whether some map samples texture coordinates (the mesh needs them)."""
+        return (self.texture or self.emission_texture or self.specular_texture
+                or self.opacity_texture)
 
     @property
     def program(self) -> str:
@@ -231,6 +245,19 @@ class ShaderFeatures:
                             f"PYSHADE_WITH_TEXTURE_MIRROR {_glsl_bool(self.texture_mirror)}",
                             "PYSHADE_WITH_TEXTURED_SPECULAR "
                             f"{_glsl_bool(self.textured_specular)}"]
+            if self.uv:
+                defines.append("PYSHADE_WITH_UV")
+            for present, name in ((self.emission_texture, "EMISSION"),
+                                  (self.specular_texture, "SPECULAR"),
+                                  (self.opacity_texture, "OPACITY")):
+                if present:
+                    defines.append(f"PYSHADE_WITH_{name}_TEXTURE")
+            if self.vertex_colors:
+                defines.append("PYSHADE_WITH_VERTEX_COLOR")
+            if self.unlit:
+                defines.append("PYSHADE_WITH_UNLIT true")
+            if self.alpha_mode != "opaque":
+                defines.append(f"PYSHADE_ALPHA_MODE {ALPHA_MODE_IDS[self.alpha_mode]}")
         if self.surface_outputs:
             defines.append("PYSHADE_SURFACE_OUTPUTS")
         return tuple(defines)

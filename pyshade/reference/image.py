@@ -10,6 +10,15 @@ objects in order, depth test LESS, and per shading model
 - ``wireframe``: a depth-only fill pushed back by polygon offset, then the triangles'
   edges as one-pixel lines (depth test <=), in the edge colour or lit per fragment.
 
+Vertex colours multiply rho_a and rho_d (per fragment for Phong, per vertex for Gouraud,
+the face's mean RGBA for flat shading), texels after them; alpha = opacity x texel alpha x
+opacity texel x vertex alpha. Objects are drawn in pyshade.transparency's order: masked
+ones discard fragments below the cut-off before the depth test resolves, blended ones
+(triangles sorted far to near) combine every fragment in front of the opaque depth with
+C = a C_src + (1 - a) C_dst, A = a + (1 - a) A_dst, without writing depth. With several
+blended fragments on one pixel, a trilinear texture's level of detail is taken from the
+coordinates of the last one drawn there.
+
 A planar mirror is drawn as the GPU draws it: first the scene reflected in its plane
 (``Scene.mirrored``), triangles clipped at the plane as GL clips by gl_ClipDistance, then
 the mirror's fragments mix in that image's pixel under them (``planar_reflection``).
@@ -20,7 +29,7 @@ edges (object id, primitive id, window depth), row 0 at the top like the GPU's i
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import numpy.typing as npt
@@ -28,6 +37,7 @@ import numpy.typing as npt
 from ..culling import back_faces_hidden
 from ..meshes import with_uvs
 from ..scene import Material, Scene, SceneObject
+from ..transparency import alpha_mode, back_to_front, draw_order
 from . import gl21
 from . import lighting as ref
 from . import texture as tex
@@ -35,9 +45,12 @@ from .environment import environment_reflection, planar_reflection
 from .raster import (
     ClippedTriangles,
     Coverage,
+    Fragments,
     clip_by_distances,
     clip_near_far,
+    nearest,
     rasterize,
+    rasterize_fragments,
     then,
     to_window,
 )
@@ -69,26 +82,40 @@ class _World:
     faces: npt.NDArray[np.int64]
     winding_sign: float
     uvs: Array | None = None
+    colors: Array | None = None  # (N, 4) RGBA per vertex
+
+
+def _unlit_edges(obj: SceneObject) -> bool:
+    return obj.shading == "wireframe" and not obj.lit_edges
 
 
 def _textured(obj: SceneObject) -> bool:
-    unlit_edges = obj.shading == "wireframe" and not obj.lit_edges
-    return obj.material.texture is not None and not unlit_edges
+    return obj.material.texture is not None and not _unlit_edges(obj)
+
+
+def _mapped(obj: SceneObject) -> bool:
+    """Whether some map samples texture coordinates (the texture or a further map)."""
+    m = obj.material
+    return not _unlit_edges(obj) and any(
+        t is not None for t in (m.texture, m.emission_texture, m.specular_texture,
+                                m.opacity_texture))
 
 
 def _world(obj: SceneObject) -> _World:
-    mesh = with_uvs(obj.mesh) if _textured(obj) else obj.mesh  # as the renderer draws it
+    mesh = with_uvs(obj.mesh) if _mapped(obj) else obj.mesh  # as the renderer draws it
     model = obj.transform.matrix()
     positions = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
     normal_matrix = np.linalg.inv(model[:3, :3]).T
     normals = mesh.normals.astype(np.float64) @ normal_matrix.T
     uvs = None if mesh.uvs is None else mesh.uvs.astype(np.float64)
+    colors = None if mesh.colors is None or _unlit_edges(obj) else \
+        mesh.colors.astype(np.float64)
     return _World(positions, normals, mesh.faces.astype(np.int64),
-                  float(np.sign(np.linalg.det(model[:3, :3]))), uvs)
+                  float(np.sign(np.linalg.det(model[:3, :3]))), uvs, colors)
 
 
 def _options(scene: Scene, obj: SceneObject) -> dict[str, object]:
-    return {"two_sided": scene.two_sided, "specular_model": obj.material.specular_model,
+    return {"two_sided": scene.two_sided_for(obj), "specular_model": obj.material.specular_model,
             "gated_specular": scene.gated_specular, "fresnel": obj.material.fresnel}
 
 
@@ -164,8 +191,14 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
 
     # GL rows, as drawn
     seen = {j: np.flipud(np.asarray(image, np.float64)) for j, image in (visibility or {}).items()}
-    for index, obj in enumerate(scene.objects):
+    # Opaque and masked objects in scene order, then blended ones far to near.
+    for index in draw_order(scene):
+        obj = scene.objects[index]
         world = _world(obj)
+        mode = alpha_mode(obj)
+        if mode == "blend":
+            world = replace(world, faces=world.faces[back_to_front(world.positions,
+                                                                   world.faces, scene)])
         homogeneous = np.hstack([world.positions, np.ones((len(world.positions), 1))])
         clip = (homogeneous @ view_projection.T)[world.faces]  # (T, 3, 4)
         if clip_plane is None:
@@ -175,7 +208,8 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
                 world.faces])
             clipped = then(cut, clip_near_far(cut.clip))
         window = to_window(clipped.clip, (width, height))
-        if cull_hidden_back_faces and clip_plane is None and back_faces_hidden(obj, camera):
+        if cull_hidden_back_faces and clip_plane is None and mode != "blend" \
+                and back_faces_hidden(obj, camera):
             # GL's facing: the sign of the window-space area, flipped by a mirroring model.
             x, y = window[..., 0], window[..., 1]
             area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) \
@@ -184,9 +218,26 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
             clipped = ClippedTriangles(clipped.clip[front], clipped.source[front],
                                        clipped.weights[front])
             window = window[front]
+        surface = _Surface(scene, obj, world, clipped, (width, height),
+                           {j: s_.reshape(-1) for j, s_ in seen.items()},
+                           reflected.reshape(-1, 4) if reflection is not None
+                           and index == scene.mirror_index() else None)
+        if mode == "blend":
+            _blend(color, surface, rasterize_fragments(window, (width, height),
+                                                       depth_buffer=depth))
+            continue
         if obj.shading == "wireframe":
             depth = _fill_depth(window, (width, height), depth)
             coverage = _rasterize_edges(window, (width, height), depth)
+        elif mode == "mask":
+            fragments = rasterize_fragments(window, (width, height), depth_buffer=depth)
+            _, alpha = surface.shade(fragments.triangle, fragments.barycentric,
+                                     fragments.pixel, fragments.front_facing, colour=False)
+            kept = ref.alpha_test(alpha, ref.ALPHA_MASK, obj.material.alpha_cutoff)
+            coverage = nearest(Fragments(fragments.pixel[kept], fragments.triangle[kept],
+                                         fragments.barycentric[kept], fragments.depth[kept],
+                                         fragments.front_facing[kept]),
+                               (width, height), depth)
         else:
             coverage = rasterize(window, (width, height), depth_buffer=depth)
         drawn = coverage.triangle >= 0
@@ -194,33 +245,11 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
             continue
         triangle = coverage.triangle[drawn]
         source = clipped.source[triangle]
-        # Weights over the source triangle's vertices: fragment barycentrics through the
-        # clipped corners' own weights.
+        pixels = np.flatnonzero(drawn.reshape(-1))
+        color[drawn, :3], _ = surface.shade(triangle, coverage.barycentric[drawn], pixels,
+                                            coverage.front_facing[drawn])
         weights = np.einsum("ni,nij->nj", coverage.barycentric[drawn], clipped.weights[triangle])
         corners = world.faces[source]  # (n, 3) vertex indices
-        texel = None
-        if _textured(obj) and world.uvs is not None:
-            texture = obj.material.texture
-            assert texture is not None
-            uv = _interpolate(world.uvs, corners, weights)
-            uv_image = np.zeros((height, width, 2))
-            uv_image[drawn] = uv
-            lod = tex.level_of_detail(texture, uv_image, drawn)[drawn]
-            texel = tex.sample_texture(texture, uv, lod)[:, :3]
-        if scene.lighting == "gl21":
-            color[drawn, :3] = _gl21_colors(scene, obj, world, corners, weights,
-                                            coverage.front_facing[drawn], texel)
-        else:
-            color[drawn, :3] = _fragment_colors(scene, obj, world, corners, source, weights,
-                                                texel, {j: s[drawn] for j, s in seen.items()})
-            if reflection is not None and index == scene.mirror_index():
-                P = _interpolate(world.positions, corners, weights)
-                v = ref.view_vector(P, camera.eye, camera.view_direction(),
-                                    infinite_viewer=scene.viewer == "infinite")
-                color[drawn, :3] = planar_reflection(
-                    color[drawn, :3], reflected[drawn, :3], v,
-                    _interpolate(world.normals, corners, weights),
-                    obj.material.reflectivity, obj.material.reflect_fresnel, scene.two_sided)
         color[drawn, 3] = 1.0
         depth[drawn] = coverage.depth[drawn]
         object_id[drawn] = index + 1
@@ -244,6 +273,112 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
                           reflection)
 
 
+class _Surface:
+    """One object's fragments as the GPU shades them: colour and alpha from the fragment's
+    rasterised weights (vertex colour, texels and maps, lighting or unlit)."""
+
+    def __init__(self, scene: Scene, obj: SceneObject, world: _World,
+                 clipped: ClippedTriangles, size: tuple[int, int],
+                 visibility: dict[int, Array], reflected: Array | None) -> None:
+        self.scene, self.obj, self.world, self.clipped = scene, obj, world, clipped
+        self.size, self.visibility, self.reflected = size, visibility, reflected
+
+    def _lod(self, texture: object, uv: Array, pixels: npt.NDArray[np.int64]) -> Array:
+        """Per-fragment level of detail from the image of these fragments' coordinates."""
+        width, height = self.size
+        uv_image = np.zeros((height * width, 2))
+        uv_image[pixels] = uv
+        covered = np.zeros(height * width, bool)
+        covered[pixels] = True
+        lod: Array = tex.level_of_detail(texture, uv_image.reshape(height, width, 2),  # type: ignore[arg-type]
+                                         covered.reshape(height, width)).reshape(-1)[pixels]
+        return lod
+
+    def shade(self, triangle: npt.NDArray[np.int64], barycentric: Array,
+              pixels: npt.NDArray[np.int64], front_facing: npt.NDArray[np.bool_],
+              colour: bool = True) -> tuple[Array, Array]:
+        """RGB (n, 3) and alpha (n,) of fragments of the rasterised triangles ``triangle``
+        with perspective-correct ``barycentric`` weights at GL pixels ``pixels`` (y W + x);
+        ``colour=False`` computes the alpha only (for the alpha test)."""
+        scene, obj, world = self.scene, self.obj, self.world
+        material = obj.material
+        source = self.clipped.source[triangle]
+        # Weights over the source triangle's vertices: fragment barycentrics through the
+        # clipped corners' own weights.
+        weights = np.einsum("ni,nij->nj", barycentric, self.clipped.weights[triangle])
+        corners = world.faces[source]  # (n, 3) vertex indices
+        n = len(source)
+        uv = np.zeros((n, 2)) if world.uvs is None else _interpolate(world.uvs, corners, weights)
+
+        def sampled(texture: object) -> Array:
+            lod = self._lod(texture, uv, pixels) if getattr(texture, "filter", "") == \
+                "trilinear" else None
+            return tex.sample_texture(texture, uv, lod)  # type: ignore[arg-type]
+
+        texel = sampled(material.texture) if _textured(obj) and world.uvs is not None else None
+        vertex_color = np.ones((n, 4))
+        if world.colors is not None:
+            vertex_color = (world.colors[world.faces[source]].mean(axis=1)
+                            if obj.shading == "flat"
+                            else _interpolate(world.colors, corners, weights))
+        mapped = _mapped(obj)
+        opacity_texel = sampled(material.opacity_texture)[:, 0] \
+            if mapped and material.opacity_texture is not None else np.ones(n)
+        alpha = ref.surface_alpha(material.opacity, 1.0 if texel is None else texel[:, 3],
+                                  opacity_texel, vertex_color[:, 3])
+        if not colour:
+            return np.zeros((n, 3)), alpha
+        emission_texel = sampled(material.emission_texture)[:, :3] \
+            if mapped and material.emission_texture is not None else np.ones((n, 3))
+        specular_texel = sampled(material.specular_texture)[:, :3] \
+            if mapped and material.specular_texture is not None else np.ones((n, 3))
+        rgb_texel = None if texel is None else texel[:, :3]
+        if material.unlit and not _unlit_edges(obj):
+            unlit = ref.vertex_colored(material, vertex_color[:, :3])
+            diffuse = np.asarray(unlit.diffuse) * (1.0 if rgb_texel is None else rgb_texel)
+            emission = np.asarray(material.emission) * emission_texel
+            return ref.unlit_color(replace(unlit, diffuse=diffuse,  # type: ignore[arg-type]
+                                           emission=emission)), alpha  # type: ignore[arg-type]
+        if scene.lighting == "gl21":
+            return _gl21_colors(scene, obj, world, corners, weights, front_facing,
+                                rgb_texel), alpha
+        seen = {j: s_[pixels] for j, s_ in self.visibility.items()}
+        maps = (emission_texel, specular_texel) if mapped else None
+        rgb = _fragment_colors(scene, obj, world, corners, source, weights, rgb_texel, seen,
+                               maps)
+        if self.reflected is not None:
+            camera = scene.camera
+            P = _interpolate(world.positions, corners, weights)
+            v = ref.view_vector(P, camera.eye, camera.view_direction(),
+                                infinite_viewer=scene.viewer == "infinite")
+            rgb = planar_reflection(rgb, self.reflected[pixels, :3], v,
+                                    _interpolate(world.normals, corners, weights),
+                                    material.reflectivity, material.reflect_fresnel,
+                                    scene.two_sided_for(obj))
+        return rgb, alpha
+
+
+def _blend(color: Array, surface: _Surface, fragments: Fragments) -> None:
+    """Blend every fragment into ``color`` (H, W, 4, GL rows) in drawing order:
+    C = a C_src + (1 - a) C_dst, A = a + (1 - a) A_dst."""
+    if not fragments.pixel.size:
+        return
+    rgb, alpha = surface.shade(fragments.triangle, fragments.barycentric, fragments.pixel,
+                               fragments.front_facing)
+    flat = color.reshape(-1, 4)
+    # Fragments are in drawing order; the k-th one at each pixel is blended in round k.
+    order = np.argsort(fragments.pixel, kind="stable")
+    pixel = fragments.pixel[order]
+    starts = np.flatnonzero(np.r_[True, pixel[1:] != pixel[:-1]])
+    rank = np.arange(pixel.size) - np.repeat(starts, np.diff(np.r_[starts, pixel.size]))
+    for k in range(int(rank.max()) + 1):
+        chosen = order[rank == k]
+        a = alpha[chosen][:, None]
+        where = fragments.pixel[chosen]
+        flat[where, :3] = a * rgb[chosen] + (1.0 - a) * flat[where, :3]
+        flat[where, 3] = a[:, 0] + (1.0 - a[:, 0]) * flat[where, 3]
+
+
 def _interpolate(values: Array, corners: npt.NDArray[np.int64], weights: Array) -> Array:
     result: Array = np.einsum("nj,njk->nk", weights, values[corners])
     return result
@@ -252,30 +387,31 @@ def _interpolate(values: Array, corners: npt.NDArray[np.int64], weights: Array) 
 def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
                      corners: npt.NDArray[np.int64], source: npt.NDArray[np.int64],
                      weights: Array, texel: Array | None = None,
-                     visibility: dict[int, Array] | None = None) -> Array:
-    """Colours of the drawn fragments; with a texture, ``texel`` (n, 3) modulates rho_a and
-    rho_d per fragment (Gouraud and flat carry the two sums of textured.glsl); with
-    ``visibility`` (per light, (n,)) shadows scale the shadow-casting lights per fragment."""
+                     visibility: dict[int, Array] | None = None,
+                     maps: tuple[Array, Array] | None = None) -> Array:
+    """Colours of the drawn fragments. Vertex colours (``world.colors``) multiply rho_a and
+    rho_d first: interpolated per fragment (Phong), per vertex (Gouraud), the face's mean
+    (flat). With a texture, ``texel`` (n, 3) modulates rho_a and rho_d per fragment; with
+    ``maps`` (emission texel, specular texel), each (n, 3), emission and rho_s are scaled.
+    Gouraud and flat with any map carry the two sums of textured.glsl,
+    I = emission E + texel modulated + S specular; with ``visibility`` (per light, (n,))
+    shadows scale the shadow-casting lights per fragment."""
     material = obj.material
+    colors = world.colors
     shadowed = bool(visibility) and obj.shading in ("phong", "gouraud", "flat")
-    if shadowed and obj.shading == "gouraud":
-        assert visibility is not None
-        if texel is None:
-            return _shaded_sum(scene, obj, world.positions, world.normals, visibility,
-                               corners, weights, None)
-        modulated = _shaded_sum(scene, obj, world.positions, world.normals, visibility,
-                                corners, weights, None, tex.modulated_part(material))
-        specular = _shaded_sum(scene, obj, world.positions, world.normals, visibility,
-                               corners, weights, None, tex.unmodulated_part(material))
-        textured: Array = np.asarray(material.emission) + texel * modulated + specular
-        return textured
     if obj.shading == "wireframe" and not obj.lit_edges:
         return np.broadcast_to(np.asarray(obj.wire_color, float), (len(source), 3))
     if obj.shading in ("phong", "wireframe"):
         P = _interpolate(world.positions, corners, weights)
         m = _interpolate(world.normals, corners, weights)
+        if colors is not None:
+            material = ref.vertex_colored(material, _interpolate(colors, corners, weights))
         if texel is not None:
             material = tex.textured_material(material, texel)
+        if maps is not None:
+            material = replace(material,
+                               emission=np.asarray(material.emission) * maps[0],  # type: ignore[arg-type]
+                               specular=np.asarray(material.specular) * maps[1])  # type: ignore[arg-type]
         colour = _shade(scene, obj, P, m, material, visibility if shadowed else None)
         if obj.material.reflectivity > 0 and not obj.material.mirror \
                 and scene.environment is not None:
@@ -286,43 +422,61 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
                                             scene.environment.filter, v, m,
                                             obj.material.reflectivity,
                                             scene.environment.orientation,
-                                            obj.material.reflect_fresnel, scene.two_sided)
+                                            obj.material.reflect_fresnel,
+                                            scene.two_sided_for(obj))
         return colour
+    two_sums = texel is not None or maps is not None
+    t: Array | float = 1.0 if texel is None else texel
+    e_t, s_t = maps if maps is not None else (1.0, 1.0)
+    emission = np.asarray(material.emission) * e_t
     if obj.shading == "gouraud":
-        if texel is None:
-            vertex_colors = _shade(scene, obj, world.positions, world.normals)
+        # Per vertex: the vertex's colour multiplies the material before the equation.
+        lit = material if colors is None else ref.vertex_colored(material, colors)
+        if shadowed:
+            assert visibility is not None
+            if not two_sums:
+                return _shaded_sum(scene, obj, world.positions, world.normals, visibility,
+                                   corners, weights, None, lit)
+            modulated = _shaded_sum(scene, obj, world.positions, world.normals, visibility,
+                                    corners, weights, None, tex.modulated_part(lit))
+            specular = _shaded_sum(scene, obj, world.positions, world.normals, visibility,
+                                   corners, weights, None, tex.unmodulated_part(lit))
+            textured: Array = emission + t * modulated + s_t * specular
+            return textured
+        if not two_sums:
+            vertex_colors = _shade(scene, obj, world.positions, world.normals, lit)
             return _interpolate(vertex_colors, corners, weights)
-        modulated = _shade(scene, obj, world.positions, world.normals,
-                           tex.modulated_part(material))
-        specular = _shade(scene, obj, world.positions, world.normals,
-                          tex.unmodulated_part(material))
-        result: Array = (np.asarray(material.emission) + texel
-                         * _interpolate(modulated, corners, weights)
-                         + _interpolate(specular, corners, weights))
+        modulated = _shade(scene, obj, world.positions, world.normals, tex.modulated_part(lit))
+        specular = _shade(scene, obj, world.positions, world.normals, tex.unmodulated_part(lit))
+        result: Array = (emission + t * _interpolate(modulated, corners, weights)
+                         + s_t * _interpolate(specular, corners, weights))
         return result
-    # flat: once per face, at its centre, with the true face normal
+    # flat: once per face, at its centre, with the true face normal and the face's mean
+    # vertex colour
     p = world.positions[world.faces]
     faces_used, inverse = np.unique(source, return_inverse=True)
     p0, p1, p2 = p[faces_used, 0], p[faces_used, 1], p[faces_used, 2]
     m = ref.face_normal(p0, p1, p2, world.winding_sign)
     centre = (p0 + p1 + p2) / 3.0
+    lit = material if colors is None else \
+        ref.vertex_colored(material, colors[world.faces[faces_used]].mean(axis=1))
+    picked = inverse.reshape(-1)
     if shadowed:
         assert visibility is not None
-        if texel is None:
-            return _shaded_sum(scene, obj, centre, m, visibility, None, None,
-                               inverse.reshape(-1))
-        modulated = _shaded_sum(scene, obj, centre, m, visibility, None, None,
-                                inverse.reshape(-1), tex.modulated_part(material))
-        specular = _shaded_sum(scene, obj, centre, m, visibility, None, None,
-                               inverse.reshape(-1), tex.unmodulated_part(material))
-        faced: Array = np.asarray(material.emission) + texel * modulated + specular
+        if not two_sums:
+            return _shaded_sum(scene, obj, centre, m, visibility, None, None, picked, lit)
+        modulated = _shaded_sum(scene, obj, centre, m, visibility, None, None, picked,
+                                tex.modulated_part(lit))
+        specular = _shaded_sum(scene, obj, centre, m, visibility, None, None, picked,
+                               tex.unmodulated_part(lit))
+        faced: Array = emission + t * modulated + s_t * specular
         return faced
-    if texel is None:
-        face_colors: Array = _shade(scene, obj, centre, m)[inverse.reshape(-1)]
+    if not two_sums:
+        face_colors: Array = _shade(scene, obj, centre, m, lit)[picked]
         return face_colors
-    modulated = _shade(scene, obj, centre, m, tex.modulated_part(material))[inverse.reshape(-1)]
-    specular = _shade(scene, obj, centre, m, tex.unmodulated_part(material))[inverse.reshape(-1)]
-    flat: Array = np.asarray(material.emission) + texel * modulated + specular
+    modulated = _shade(scene, obj, centre, m, tex.modulated_part(lit))[picked]
+    specular = _shade(scene, obj, centre, m, tex.unmodulated_part(lit))[picked]
+    flat: Array = emission + t * modulated + s_t * specular
     return flat
 
 
@@ -347,7 +501,7 @@ def _gl21_colors(scene: Scene, obj: SceneObject, world: _World,
         return modulated + _interpolate(secondary, corners, weights)
 
     front = side(world.normals)
-    back = side(-world.normals) if scene.two_sided else front
+    back = side(-world.normals) if scene.two_sided_for(obj) else front
     result: Array = np.clip(np.where(front_facing[:, None], front, back), 0.0, 1.0)
     return result
 

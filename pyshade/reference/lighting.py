@@ -322,3 +322,42 @@ def shadowed_sum(base: ArrayLike, direct: Sequence[ArrayLike],
     for part, seen in zip(direct, s, strict=True):
         color = color + np.asarray(seen, np.float64)[..., None] * np.asarray(part, np.float64)
     return color
+
+
+def vertex_colored(material: Material, color: ArrayLike) -> Material:
+    """The material at a vertex colour c (RGB): rho_a' = c rho_a, rho_d' = c rho_d, before
+    the lighting equation; rho_s and emission are left alone. A texel modulates the result
+    the same way afterwards (GL_MODULATE). ``color`` (..., 3) makes the coefficients arrays."""
+    from dataclasses import replace
+
+    c = _vec(color)[..., :3]
+    return replace(material, ambient=np.asarray(material.rho_a) * c,  # type: ignore[arg-type]
+                   diffuse=np.asarray(material.diffuse) * c)  # type: ignore[arg-type]
+
+
+def surface_alpha(opacity: ArrayLike, texel_alpha: ArrayLike, opacity_texel: ArrayLike,
+                  vertex_alpha: ArrayLike) -> Array:
+    """The coverage of a surface point,
+    alpha = opacity x texel alpha x opacity texel (its first channel) x vertex alpha,
+    each factor 1 where the material or mesh has none."""
+    alpha: Array = _vec(opacity) * _vec(texel_alpha) * _vec(opacity_texel) * _vec(vertex_alpha)
+    return alpha
+
+
+ALPHA_OPAQUE, ALPHA_MASK, ALPHA_BLEND = 0, 1, 2
+
+
+def alpha_test(alpha: ArrayLike, mode: int, cutoff: float) -> npt.NDArray[np.bool_]:
+    """Whether fragments are kept under the alpha mode: only "mask" drops them, where
+    alpha < cutoff; "opaque" ignores alpha, "blend" weighs by it when blending."""
+    a = _vec(alpha)
+    kept: npt.NDArray[np.bool_] = np.ones(a.shape, bool) if mode != ALPHA_MASK else a >= cutoff
+    return kept
+
+
+def unlit_color(material: Material) -> Array:
+    """A material drawn without lighting (MTL illum 0, glTF KHR_materials_unlit):
+    I = rho_d + emission, with rho_d already multiplied by the vertex colour and the
+    texel, and emission by the emission texel; no ambient, no lights, no specular."""
+    color: Array = _vec(material.diffuse) + _vec(material.emission)
+    return color

@@ -167,25 +167,10 @@ def rasterize(window: Array, size: tuple[int, int], *, depth_offset: Array | Non
     best_bary = np.zeros((height * width, 3))
     best_front = np.zeros(height * width, bool)
 
-    x, y = window[..., 0], window[..., 1]
-    area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
-    x0 = np.clip(np.floor(x.min(axis=1) - 0.5).astype(np.int64), 0, width)
-    x1 = np.clip(np.ceil(x.max(axis=1) - 0.5).astype(np.int64) + 1, 0, width)
-    y0 = np.clip(np.floor(y.min(axis=1) - 0.5).astype(np.int64), 0, height)
-    y1 = np.clip(np.ceil(y.max(axis=1) - 0.5).astype(np.int64) + 1, 0, height)
-    counts = np.where(area != 0, np.maximum(x1 - x0, 0) * np.maximum(y1 - y0, 0), 0)
-
-    start = 0
-    total = counts.size
-    while start < total:
-        stop = start + 1
-        budget = counts[start]
-        while stop < total and budget + counts[stop] <= _CHUNK_FRAGMENTS:
-            budget += counts[stop]
-            stop += 1
+    area, x0, y0, x1, counts = _bounding_boxes(window, size)
+    for start, stop in _chunks(counts):
         _rasterize_chunk(window, area, x0, y0, x1, counts, start, stop, size,
                          depth_offset, best_depth, best_triangle, best_bary, best_front)
-        start = stop
     return Coverage(best_triangle.reshape(height, width), best_bary.reshape(height, width, 3),
                     best_depth.reshape(height, width), best_front.reshape(height, width))
 
@@ -200,14 +185,84 @@ def _top_left(ax: Array, ay: Array, bx: Array, by: Array) -> npt.NDArray[np.bool
     return owned
 
 
-def _rasterize_chunk(window: Array, area: Array, x0: IntArray, y0: IntArray, x1: IntArray,
+@dataclass(frozen=True)
+class Fragments:
+    """Every fragment of a draw that passes the depth test against the buffer, in drawing
+    order (by triangle; within a triangle by pixel). Pixels are GL rows: y * W + x."""
+
+    pixel: IntArray        # (F,)
+    triangle: IntArray     # (F,) index into the rasterised triangles
+    barycentric: Array     # (F, 3) perspective-correct weights of the corners
+    depth: Array           # (F,) window depth
+    front_facing: npt.NDArray[np.bool_]  # (F,)
+
+
+def _bounding_boxes(window: Array, size: tuple[int, int]
+                    ) -> tuple[Array, IntArray, IntArray, IntArray, IntArray]:
+    width, height = size
+    x, y = window[..., 0], window[..., 1]
+    area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
+    x0 = np.clip(np.floor(x.min(axis=1) - 0.5).astype(np.int64), 0, width)
+    x1 = np.clip(np.ceil(x.max(axis=1) - 0.5).astype(np.int64) + 1, 0, width)
+    y0 = np.clip(np.floor(y.min(axis=1) - 0.5).astype(np.int64), 0, height)
+    y1 = np.clip(np.ceil(y.max(axis=1) - 0.5).astype(np.int64) + 1, 0, height)
+    counts = np.where(area != 0, np.maximum(x1 - x0, 0) * np.maximum(y1 - y0, 0), 0)
+    return area, x0, y0, x1, counts
+
+
+def _chunks(counts: IntArray) -> list[tuple[int, int]]:
+    """Consecutive triangle ranges of at most _CHUNK_FRAGMENTS candidate pixels each."""
+    ranges = []
+    start = 0
+    total = counts.size
+    while start < total:
+        stop = start + 1
+        budget = counts[start]
+        while stop < total and budget + counts[stop] <= _CHUNK_FRAGMENTS:
+            budget += counts[stop]
+            stop += 1
+        ranges.append((start, stop))
+        start = stop
+    return ranges
+
+
+def rasterize_fragments(window: Array, size: tuple[int, int], *,
+                        depth_buffer: Array | None = None) -> Fragments:
+    """Every fragment of (K, 3, 4) window-space triangles passing the depth test LESS
+    against ``depth_buffer`` (H, W) without writing it: what a draw with depth writes off
+    (blending) or with fragments still to be discarded (an alpha test) receives."""
+    width, height = size
+    buffer = np.ones(height * width) if depth_buffer is None else \
+        depth_buffer.reshape(-1).astype(np.float64)
+    area, x0, y0, x1, counts = _bounding_boxes(window, size)
+    parts = []
+    for start, stop in _chunks(counts):
+        found = _chunk_fragments(window, area, x0, y0, x1, counts, start, stop, size, None)
+        if found is not None:
+            pixel, depth, triangle, perspective, front = found
+            passed = depth < buffer[pixel]
+            parts.append((pixel[passed], triangle[passed], perspective[passed], depth[passed],
+                          front[passed]))
+    if not parts:
+        return Fragments(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, 3)),
+                         np.zeros(0), np.zeros(0, bool))
+    pixel, triangle, perspective, depth, front = (np.concatenate(column)
+                                                  for column in zip(*parts, strict=True))
+    order = np.lexsort((pixel, triangle))
+    return Fragments(pixel[order], triangle[order], perspective[order], depth[order],
+                     front[order])
+
+
+def _chunk_fragments(window: Array, area: Array, x0: IntArray, y0: IntArray, x1: IntArray,
                      counts: IntArray, start: int, stop: int, size: tuple[int, int],
-                     depth_offset: Array | None, best_depth: Array, best_triangle: IntArray,
-                     best_bary: Array, best_front: npt.NDArray[np.bool_]) -> None:
+                     depth_offset: Array | None
+                     ) -> tuple[IntArray, Array, IntArray, Array, npt.NDArray[np.bool_]] | None:
+    """The covered pixels of triangles start..stop with depth in [0, 1]: (pixel, depth,
+    triangle, perspective-correct weights, front facing), or None."""
     width, _ = size
     chunk_counts = counts[start:stop]
     if chunk_counts.sum() == 0:
-        return
+        return None
     triangle = np.repeat(np.arange(start, stop), chunk_counts)
     offsets = np.repeat(np.cumsum(chunk_counts) - chunk_counts, chunk_counts)
     local = np.arange(triangle.size) - offsets
@@ -231,7 +286,7 @@ def _rasterize_chunk(window: Array, area: Array, x0: IntArray, y0: IntArray, x1:
         inside &= (e > 0) | ((e == 0) & owned)
         edges.append(e)
     if not inside.any():
-        return
+        return None
     keep = np.flatnonzero(inside)
     lam = np.stack([e[keep] for e in edges], axis=1)
     lam /= lam.sum(axis=1, keepdims=True)
@@ -246,10 +301,21 @@ def _rasterize_chunk(window: Array, area: Array, x0: IntArray, y0: IntArray, x1:
     back = np.argsort(order[keep], axis=1)
     perspective = np.take_along_axis(perspective, back, axis=1)
     pixel = py[keep] * width + px[keep]
-    # GL clips depth to [0, 1]; a fragment must also beat the buffer (LESS).
+    # GL clips depth to [0, 1].
     valid = (depth >= 0.0) & (depth <= 1.0)
-    pixel, depth, triangle = pixel[valid], depth[valid], triangle[valid]
-    perspective, front = perspective[valid], ccw[keep][valid]
+    return (pixel[valid], depth[valid], triangle[valid], perspective[valid],
+            ccw[keep][valid])
+
+
+def _rasterize_chunk(window: Array, area: Array, x0: IntArray, y0: IntArray, x1: IntArray,
+                     counts: IntArray, start: int, stop: int, size: tuple[int, int],
+                     depth_offset: Array | None, best_depth: Array, best_triangle: IntArray,
+                     best_bary: Array, best_front: npt.NDArray[np.bool_]) -> None:
+    found = _chunk_fragments(window, area, x0, y0, x1, counts, start, stop, size,
+                             depth_offset)
+    if found is None:
+        return
+    pixel, depth, triangle, perspective, front = found
     # Smallest depth per pixel, ties to the earlier triangle; then against the buffer.
     sort = np.lexsort((triangle, depth, pixel))
     pixel, depth = pixel[sort], depth[sort]
@@ -263,3 +329,29 @@ def _rasterize_chunk(window: Array, area: Array, x0: IntArray, y0: IntArray, x1:
     best_triangle[pixel] = triangle[chosen]
     best_bary[pixel] = perspective[chosen]
     best_front[pixel] = front[chosen]
+
+
+def nearest(fragments: Fragments, size: tuple[int, int],
+            depth_buffer: Array | None = None) -> Coverage:
+    """The winning fragment of every pixel among ``fragments`` (those an alpha test kept):
+    the smallest depth, ties to the earlier triangle, as :func:`rasterize` decides."""
+    width, height = size
+    best_depth = np.full(height * width, 1.0) if depth_buffer is None else \
+        depth_buffer.reshape(-1).astype(np.float64).copy()
+    best_triangle = np.full(height * width, -1, np.int64)
+    best_bary = np.zeros((height * width, 3))
+    best_front = np.zeros(height * width, bool)
+    sort = np.lexsort((fragments.triangle, fragments.depth, fragments.pixel))
+    pixel = fragments.pixel[sort]
+    first = np.ones(pixel.size, bool)
+    first[1:] = pixel[1:] != pixel[:-1]
+    chosen = sort[first]
+    pixel = pixel[first]
+    wins = fragments.depth[chosen] < best_depth[pixel]
+    chosen, pixel = chosen[wins], pixel[wins]
+    best_depth[pixel] = fragments.depth[chosen]
+    best_triangle[pixel] = fragments.triangle[chosen]
+    best_bary[pixel] = fragments.barycentric[chosen]
+    best_front[pixel] = fragments.front_facing[chosen]
+    return Coverage(best_triangle.reshape(height, width), best_bary.reshape(height, width, 3),
+                    best_depth.reshape(height, width), best_front.reshape(height, width))

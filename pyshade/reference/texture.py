@@ -160,3 +160,29 @@ def textured_material(material: Material, texel: npt.ArrayLike) -> Material:
     return replace(material, ambient=np.asarray(material.rho_a) * texel,  # type: ignore[arg-type]
                    diffuse=np.asarray(material.diffuse) * texel,  # type: ignore[arg-type]
                    specular=specular)  # type: ignore[arg-type]
+
+
+def _map(texture: Texture | None, uv: npt.ArrayLike, lod: npt.ArrayLike | None,
+         channels: slice) -> Array:
+    n = len(np.asarray(uv))
+    if texture is None:
+        return np.ones((n, channels.stop - (channels.start or 0)))
+    return sample_texture(texture, uv, lod)[:, channels]
+
+
+def emission_map(material: Material, uv: npt.ArrayLike, lod: npt.ArrayLike | None = None
+                 ) -> Array:
+    """The emission texel (N, 3) at uv: emission x texel; 1 without an emission map."""
+    return _map(material.emission_texture, uv, lod, slice(0, 3))
+
+
+def specular_map(material: Material, uv: npt.ArrayLike, lod: npt.ArrayLike | None = None
+                 ) -> Array:
+    """The specular texel (N, 3) at uv: rho_s x texel; 1 without a specular map."""
+    return _map(material.specular_texture, uv, lod, slice(0, 3))
+
+
+def opacity_map(material: Material, uv: npt.ArrayLike, lod: npt.ArrayLike | None = None
+                ) -> Array:
+    """The opacity texel's first channel (N,) at uv; 1 without an opacity map."""
+    return _map(material.opacity_texture, uv, lod, slice(0, 1))[:, 0]

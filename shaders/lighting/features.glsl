@@ -14,6 +14,13 @@ Switches (pyshade.shaders.ShaderFeatures.defines() writes them):
   PYSHADE_WITH_FRESNEL             Schlick's Fresnel in place of rho_s
   PYSHADE_WITH_TWO_SIDED           back faces lit with the normal flipped toward the eye
   PYSHADE_WITH_INFINITE_VIEWER     v is the constant view direction
+  PYSHADE_WITH_UNLIT               colour only: rho_d (x texel x vertex colour) + emission
+  PYSHADE_ALPHA_MODE               ALPHA_OPAQUE, ALPHA_MASK or ALPHA_BLEND (alpha_test.glsl)
+Presence switches of the specialised variants (the uber program has the inputs always and
+asks u_with_vertex_color, u_with_emission_texture, ...):
+  PYSHADE_WITH_VERTEX_COLOR        the mesh has an RGBA colour per vertex (in_color)
+  PYSHADE_WITH_UV                  some map needs texture coordinates (in_uv)
+  PYSHADE_WITH_EMISSION_TEXTURE, PYSHADE_WITH_SPECULAR_TEXTURE, PYSHADE_WITH_OPACITY_TEXTURE
 */
 #ifndef PYSHADE_FEATURES
 #define PYSHADE_FEATURES
@@ -30,6 +37,15 @@ uniform bool u_with_texture;
 uniform bool u_texture_mirror;
 uniform bool u_textured_specular;
 uniform bool u_reflect_fresnel;
+uniform bool u_with_vertex_color;
+uniform bool u_with_uv;  // some map is sampled: Gouraud and flat carry two sums
+uniform bool u_with_emission_texture;
+uniform bool u_with_specular_texture;
+uniform bool u_with_opacity_texture;
+uniform bool u_unlit;
+uniform int u_alpha_mode;
+#define PYSHADE_WITH_UNLIT u_unlit
+#define PYSHADE_ALPHA_MODE u_alpha_mode
 #define PYSHADE_WITH_REFLECT_FRESNEL u_reflect_fresnel
 #define PYSHADE_WITH_TEXTURE_MIRROR u_texture_mirror
 #define PYSHADE_WITH_TEXTURED_SPECULAR u_textured_specular
@@ -69,6 +85,13 @@ uniform bool u_reflect_fresnel;
 #endif
 #ifndef PYSHADE_WITH_INFINITE_VIEWER
 #define PYSHADE_WITH_INFINITE_VIEWER false
+#endif
+
+#ifndef PYSHADE_WITH_UNLIT
+#define PYSHADE_WITH_UNLIT false
+#endif
+#ifndef PYSHADE_ALPHA_MODE
+#define PYSHADE_ALPHA_MODE 0
 #endif
 
 #endif

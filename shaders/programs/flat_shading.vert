@@ -13,16 +13,23 @@ uniform vec4 u_clip_plane;
 #endif
 
 out vec3 v_position;
-#ifdef PYSHADE_WITH_TEXTURE
+#ifdef PYSHADE_WITH_UV
 in vec2 in_uv;
 out vec2 v_uv;
+#endif
+#ifdef PYSHADE_WITH_VERTEX_COLOR
+in vec4 in_color;
+out vec4 v_vertex_color;  // the geometry stage takes the face's mean
 #endif
 
 void main() {
     vec4 world = u_model * vec4(in_position, 1.0);
     v_position = world.xyz;
-#ifdef PYSHADE_WITH_TEXTURE
+#ifdef PYSHADE_WITH_UV
     v_uv = in_uv;
+#endif
+#ifdef PYSHADE_WITH_VERTEX_COLOR
+    v_vertex_color = in_color;
 #endif
 #ifdef PYSHADE_WITH_CLIP_PLANE
     gl_ClipDistance[0] = dot(u_clip_plane, world);

@@ -11,13 +11,23 @@ visibility at this fragment.
 #endif
 #include "lighting/uniform_blocks.glsl"
 #include "lighting/textured.glsl"
+#include "lighting/vertex_colored.glsl"
+#include "lighting/material_maps.glsl"
+#include "lighting/surface_alpha.glsl"
+#include "lighting/alpha_test.glsl"
+#include "lighting/unlit_color.glsl"
 
 in vec3 v_color;
-#ifdef PYSHADE_WITH_TEXTURE
+#ifdef PYSHADE_WITH_UV
 in vec2 v_uv;
 in vec3 v_specular;
+#endif
+#ifdef PYSHADE_WITH_TEXTURE
 uniform sampler2D u_texture;
 uniform vec2 u_texture_scale;
+#endif
+#ifdef PYSHADE_WITH_VERTEX_COLOR
+in vec4 v_vertex_color;
 #endif
 #if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
 in vec3 v_position;
@@ -27,12 +37,13 @@ in vec3 v_normal;
 #endif
 #ifdef PYSHADE_NUM_SHADOWS
 in vec3 v_shadowed[PYSHADE_NUM_SHADOWS];
-#ifdef PYSHADE_WITH_TEXTURE
+#ifdef PYSHADE_WITH_UV
 in vec3 v_shadowed_specular[PYSHADE_NUM_SHADOWS];
 #endif
 #endif
 
-uniform float u_alpha;
+uniform float u_alpha;         // the material's opacity
+uniform float u_alpha_cutoff;  // alpha mode "mask": fragments below it are discarded
 uniform int u_object_id;
 
 layout(location = 0) out vec4 out_color;
@@ -51,18 +62,33 @@ void main() {
     shown_visibility = visibility[0];
     color = shadowed_sum(v_color, v_shadowed, visibility);
 #endif
+    vec4 vertex_color = vec4(1.0);
+#ifdef PYSHADE_WITH_VERTEX_COLOR
+    vertex_color = v_vertex_color;
+#endif
+    vec4 texel = vec4(1.0);
 #ifdef PYSHADE_WITH_TEXTURE
+    texel = sample_texture(u_texture, v_uv, u_texture_scale, PYSHADE_WITH_TEXTURE_MIRROR);
+#endif
+#ifdef PYSHADE_WITH_UV
     uv = v_uv;
-    vec3 texel = sample_texture(u_texture, v_uv, u_texture_scale,
-                                PYSHADE_WITH_TEXTURE_MIRROR).rgb;
     vec3 specular = v_specular;
 #ifdef PYSHADE_NUM_SHADOWS
     specular = shadowed_sum(v_specular, v_shadowed_specular, visibility);
 #endif
-    out_color = vec4(u_material.emission + texel * color + specular, u_alpha);
-#else
-    out_color = vec4(color, u_alpha);
+    color = u_material.emission * emission_map(uv) + texel.rgb * color
+            + specular_map(uv) * specular;
 #endif
+    float alpha = surface_alpha(u_alpha, texel.a, opacity_map(uv), vertex_color.a);
+    if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;
+    if (PYSHADE_WITH_UNLIT) {
+        // Colour only, per fragment: the interpolated vertex colour and the texel.
+        Material material = vertex_colored(u_material, vertex_color.rgb);
+        material.diffuse *= texel.rgb;
+        material.emission *= emission_map(uv);
+        color = unlit_color(material);
+    }
+    out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
     out_normal = vec4(v_normal, float(gl_PrimitiveID));

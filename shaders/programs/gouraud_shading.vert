@@ -13,6 +13,7 @@ for the fragment stage to scale by their visibility there.
 #include "lighting/illumination.glsl"
 #include "lighting/uniform_blocks.glsl"
 #include "lighting/textured.glsl"
+#include "lighting/vertex_colored.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -27,7 +28,11 @@ uniform vec4 u_clip_plane;
 #endif
 
 out vec3 v_color;
-#ifdef PYSHADE_WITH_TEXTURE
+#ifdef PYSHADE_WITH_VERTEX_COLOR
+in vec4 in_color;
+out vec4 v_vertex_color;  // for the fragment's alpha (and unlit colour)
+#endif
+#ifdef PYSHADE_WITH_UV
 in vec2 in_uv;
 out vec2 v_uv;
 out vec3 v_specular;
@@ -42,7 +47,7 @@ out vec3 v_normal;
 #endif
 #ifdef PYSHADE_NUM_SHADOWS
 out vec3 v_shadowed[PYSHADE_NUM_SHADOWS];
-#ifdef PYSHADE_WITH_TEXTURE
+#ifdef PYSHADE_WITH_UV
 out vec3 v_shadowed_specular[PYSHADE_NUM_SHADOWS];
 #endif
 #endif
@@ -51,25 +56,31 @@ void main() {
     vec4 world = u_model * vec4(in_position, 1.0);
     vec3 normal = u_normal_matrix * in_normal;
     vec3 v = view_vector(world.xyz, u_eye, u_view_direction);
-#if defined(PYSHADE_WITH_TEXTURE) && defined(PYSHADE_NUM_SHADOWS)
+    Material material = u_material;
+#ifdef PYSHADE_WITH_VERTEX_COLOR
+    material = vertex_colored(material, in_color.rgb);  // per vertex, before the equation
+    v_vertex_color = in_color;
+#endif
+#if defined(PYSHADE_WITH_UV) && defined(PYSHADE_NUM_SHADOWS)
     // Two sums for the texel, each split for the shadows.
-    shadowed_split(world.xyz, normal, v, modulated_part(u_material), u_global_ambient,
+    shadowed_split(world.xyz, normal, v, modulated_part(material), u_global_ambient,
                    u_lights, v_color, v_shadowed);
-    shadowed_split(world.xyz, normal, v, unmodulated_part(u_material), u_global_ambient,
+    shadowed_split(world.xyz, normal, v, unmodulated_part(material), u_global_ambient,
                    u_lights, v_specular, v_shadowed_specular);
     v_uv = in_uv;
-#elif defined(PYSHADE_WITH_TEXTURE)
-    // Two sums, so the texel can modulate ambient and diffuse per fragment.
-    v_color = illumination(world.xyz, normal, v, modulated_part(u_material), u_global_ambient,
+#elif defined(PYSHADE_WITH_UV)
+    // Two sums, so the texel can modulate ambient and diffuse per fragment (and a
+    // specular map the specular sum).
+    v_color = illumination(world.xyz, normal, v, modulated_part(material), u_global_ambient,
                            u_lights);
-    v_specular = illumination(world.xyz, normal, v, unmodulated_part(u_material),
+    v_specular = illumination(world.xyz, normal, v, unmodulated_part(material),
                               u_global_ambient, u_lights);
     v_uv = in_uv;
 #elif defined(PYSHADE_NUM_SHADOWS)
-    shadowed_split(world.xyz, normal, v, u_material, u_global_ambient, u_lights, v_color,
+    shadowed_split(world.xyz, normal, v, material, u_global_ambient, u_lights, v_color,
                    v_shadowed);
 #else
-    v_color = illumination(world.xyz, normal, v, u_material, u_global_ambient, u_lights);
+    v_color = illumination(world.xyz, normal, v, material, u_global_ambient, u_lights);
 #endif
 #if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
     v_position = world.xyz;

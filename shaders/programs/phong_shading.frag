@@ -1,6 +1,7 @@
 /*
 Phong shading, fragment stage: the lighting equation once per fragment with the
-interpolated normal, re-normalised (illumination() divides by |m| itself).
+interpolated normal, re-normalised (illumination() divides by |m| itself), with the
+material as the fragment's vertex colour and maps make it; alpha as surface_alpha.
 With PYSHADE_SURFACE_OUTPUTS it also writes the exact inputs it lit with, so tests can
 evaluate the NumPy twin on them: world position (w = object id + 1) and the interpolated
 normal before re-normalisation.
@@ -27,16 +28,27 @@ uniform float u_reflectivity;
 #endif
 #include "lighting/uniform_blocks.glsl"
 #include "lighting/textured.glsl"
+#include "lighting/vertex_colored.glsl"
+#include "lighting/material_maps.glsl"
+#include "lighting/surface_alpha.glsl"
+#include "lighting/alpha_test.glsl"
+#include "lighting/unlit_color.glsl"
 
 in vec3 v_position;
 in vec3 v_normal;
-#ifdef PYSHADE_WITH_TEXTURE
+#ifdef PYSHADE_WITH_UV
 in vec2 v_uv;
+#endif
+#ifdef PYSHADE_WITH_TEXTURE
 uniform sampler2D u_texture;
 uniform vec2 u_texture_scale;
 #endif
+#ifdef PYSHADE_WITH_VERTEX_COLOR
+in vec4 v_vertex_color;
+#endif
 
-uniform float u_alpha;
+uniform float u_alpha;         // the material's opacity
+uniform float u_alpha_cutoff;  // alpha mode "mask": fragments below it are discarded
 uniform int u_object_id;
 
 layout(location = 0) out vec4 out_color;
@@ -57,26 +69,40 @@ void main() {
     }
     shown_visibility = visibility[0];
 #endif
-    Material material = u_material;
-    vec2 uv = vec2(0.0);
-#ifdef PYSHADE_WITH_TEXTURE
-    uv = v_uv;
-    vec3 texel = sample_texture(u_texture, v_uv, u_texture_scale,
-                                PYSHADE_WITH_TEXTURE_MIRROR).rgb;
-    material.ambient *= texel;
-    material.diffuse *= texel;
-    if (PYSHADE_WITH_TEXTURED_SPECULAR) material.specular *= texel;
+    vec4 vertex_color = vec4(1.0);
+#ifdef PYSHADE_WITH_VERTEX_COLOR
+    vertex_color = v_vertex_color;
 #endif
-    vec3 color = illumination(v_position, v_normal, v, material, u_global_ambient, u_lights);
+    // The vertex colour first, then the texel (GL_MODULATE), then the further maps.
+    Material material = vertex_colored(u_material, vertex_color.rgb);
+    vec2 uv = vec2(0.0);
+#ifdef PYSHADE_WITH_UV
+    uv = v_uv;
+#endif
+    vec4 texel = vec4(1.0);
+#ifdef PYSHADE_WITH_TEXTURE
+    texel = sample_texture(u_texture, v_uv, u_texture_scale, PYSHADE_WITH_TEXTURE_MIRROR);
+    material.ambient *= texel.rgb;
+    material.diffuse *= texel.rgb;
+    if (PYSHADE_WITH_TEXTURED_SPECULAR) material.specular *= texel.rgb;
+#endif
+    material.emission *= emission_map(uv);
+    material.specular *= specular_map(uv);
+    float alpha = surface_alpha(u_alpha, texel.a, opacity_map(uv), vertex_color.a);
+    if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;
+    vec3 color = unlit_color(material);
+    if (!PYSHADE_WITH_UNLIT) {
+        color = illumination(v_position, v_normal, v, material, u_global_ambient, u_lights);
 #ifdef PYSHADE_WITH_ENVIRONMENT
-    color = environment_reflection(color, u_environment, v, v_normal, u_reflectivity,
-                                   u_environment_orientation);
+        color = environment_reflection(color, u_environment, v, v_normal, u_reflectivity,
+                                       u_environment_orientation);
 #endif
 #ifdef PYSHADE_WITH_MIRROR
-    vec3 reflected = texelFetch(u_mirror_image, ivec2(gl_FragCoord.xy), 0).rgb;
-    color = planar_reflection(color, reflected, v, v_normal, u_reflectivity);
+        vec3 reflected = texelFetch(u_mirror_image, ivec2(gl_FragCoord.xy), 0).rgb;
+        color = planar_reflection(color, reflected, v, v_normal, u_reflectivity);
 #endif
-    out_color = vec4(color, u_alpha);
+    }
+    out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(v_position, float(u_object_id + 1));
     out_normal = vec4(v_normal, float(gl_PrimitiveID));

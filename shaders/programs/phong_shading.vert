@@ -1,6 +1,7 @@
 /*
 Phong shading, vertex stage: transforms to world space and hands the fragment stage the
-world position and the (unnormalised) world normal to interpolate.
+world position and the (unnormalised) world normal to interpolate, and the texture
+coordinates and vertex colour where the variant has them.
 */
 in vec3 in_position;
 in vec3 in_normal;
@@ -16,17 +17,24 @@ uniform vec4 u_clip_plane;
 
 out vec3 v_position;
 out vec3 v_normal;
-#ifdef PYSHADE_WITH_TEXTURE
+#ifdef PYSHADE_WITH_UV
 in vec2 in_uv;
 out vec2 v_uv;
+#endif
+#ifdef PYSHADE_WITH_VERTEX_COLOR
+in vec4 in_color;
+out vec4 v_vertex_color;  // interpolated (perspective-correct) like the other attributes
 #endif
 
 void main() {
     vec4 world = u_model * vec4(in_position, 1.0);
     v_position = world.xyz;
     v_normal = u_normal_matrix * in_normal;
-#ifdef PYSHADE_WITH_TEXTURE
+#ifdef PYSHADE_WITH_UV
     v_uv = in_uv;
+#endif
+#ifdef PYSHADE_WITH_VERTEX_COLOR
+    v_vertex_color = in_color;
 #endif
 #ifdef PYSHADE_WITH_CLIP_PLANE
     gl_ClipDistance[0] = dot(u_clip_plane, world);

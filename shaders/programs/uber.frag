@@ -13,6 +13,11 @@ unlit wireframe edges their edge colour.
 #include "lighting/planar_reflection.glsl"
 #include "lighting/shading_models.glsl"
 #include "lighting/textured.glsl"
+#include "lighting/vertex_colored.glsl"
+#include "lighting/material_maps.glsl"
+#include "lighting/surface_alpha.glsl"
+#include "lighting/alpha_test.glsl"
+#include "lighting/unlit_color.glsl"
 #include "lighting/uniform_blocks.glsl"
 
 in vec3 g_position;
@@ -20,6 +25,8 @@ in vec3 g_normal;
 in vec3 g_color;
 in vec3 g_specular;
 in vec2 g_uv;
+in vec4 g_vertex_color;
+flat in vec4 g_face_vertex_color;
 flat in vec3 g_face_color;
 flat in vec3 g_face_specular;
 
@@ -38,7 +45,8 @@ uniform sampler2D u_mirror_image;  // a mirror's reflection pass, one texel per 
 uniform float u_reflectivity;
 
 uniform vec3 u_edge_color;
-uniform float u_alpha;
+uniform float u_alpha;         // the material's opacity
+uniform float u_alpha_cutoff;  // alpha mode "mask": fragments below it are discarded
 uniform int u_object_id;
 uniform int u_shading;
 
@@ -53,19 +61,28 @@ void main() {
     for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) pyshade_visibility[j] = 1.0;
     float shown_visibility = 1.0;
     vec3 color = u_edge_color;
-    vec3 texel = vec3(1.0);
+    vec4 vertex_color = u_shading == SHADING_FLAT ? g_face_vertex_color : g_vertex_color;
+    vec2 uv = u_with_uv ? g_uv : vec2(0.0);
+    vec4 texel = vec4(1.0);
     if (u_with_texture) {
-        texel = sample_texture(u_texture, g_uv, u_texture_scale,
-                               PYSHADE_WITH_TEXTURE_MIRROR).rgb;
+        texel = sample_texture(u_texture, g_uv, u_texture_scale, PYSHADE_WITH_TEXTURE_MIRROR);
     }
-    if (u_shading == SHADING_PHONG) {
+    float alpha = surface_alpha(u_alpha, texel.a, opacity_map(uv), vertex_color.a);
+    if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;
+    if (u_unlit && u_shading != SHADING_WIREFRAME) {
+        Material material = vertex_colored(u_material, vertex_color.rgb);
+        material.diffuse *= texel.rgb;
+        material.emission *= emission_map(uv);
+        color = unlit_color(material);
+    } else if (u_shading == SHADING_PHONG) {
         vec3 v = view_vector(g_position, u_eye, u_view_direction);
-        Material material = u_material;
-        if (u_with_texture) {
-            material.ambient *= texel;
-            material.diffuse *= texel;
-            if (PYSHADE_WITH_TEXTURED_SPECULAR) material.specular *= texel;
-        }
+        // The vertex colour first, then the texel (GL_MODULATE), then the further maps.
+        Material material = vertex_colored(u_material, vertex_color.rgb);
+        material.ambient *= texel.rgb;
+        material.diffuse *= texel.rgb;
+        if (PYSHADE_WITH_TEXTURED_SPECULAR) material.specular *= texel.rgb;
+        material.emission *= emission_map(uv);
+        material.specular *= specular_map(uv);
         // Sampler arrays take only constant indices in GLSL 3.30: one block per map.
         if (u_shadow_count > 0) {
             pyshade_visibility[u_shadow_light[0]] = light_visibility(
@@ -94,15 +111,18 @@ void main() {
             color = planar_reflection(color, reflected, v, g_normal, u_reflectivity);
         }
     } else if (u_shading == SHADING_GOURAUD) {
-        color = u_with_texture ? u_material.emission + texel * g_color + g_specular : g_color;
+        color = u_with_uv ? u_material.emission * emission_map(uv) + texel.rgb * g_color
+                            + specular_map(uv) * g_specular
+                          : g_color;
     } else if (u_shading == SHADING_FLAT) {
-        color = u_with_texture ? u_material.emission + texel * g_face_color + g_face_specular
-                               : g_face_color;
+        color = u_with_uv ? u_material.emission * emission_map(uv) + texel.rgb * g_face_color
+                            + specular_map(uv) * g_face_specular
+                          : g_face_color;
     }
-    out_color = vec4(color, u_alpha);
+    out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
 #ifdef PYSHADE_SURFACE_OUTPUTS
     out_position = vec4(g_position, float(u_object_id + 1));
     out_normal = vec4(g_normal, float(gl_PrimitiveID));
-    out_uv = vec4(u_with_texture ? g_uv : vec2(0.0), shown_visibility, 0.0);
+    out_uv = vec4(uv, shown_visibility, 0.0);
 #endif
 }

@@ -10,6 +10,7 @@ flat shading, passes the vertices through otherwise.
 #include "lighting/face_normal.glsl"
 #include "lighting/shading_models.glsl"
 #include "lighting/textured.glsl"
+#include "lighting/vertex_colored.glsl"
 #include "lighting/uniform_blocks.glsl"
 #include "raster/surely_culled.glsl"
 
@@ -21,6 +22,7 @@ in vec3 v_normal[];
 in vec3 v_color[];
 in vec3 v_specular[];
 in vec2 v_uv[];
+in vec4 v_vertex_color[];
 
 uniform float u_winding_sign;
 uniform int u_shading;
@@ -34,6 +36,8 @@ out vec3 g_normal;
 out vec3 g_color;
 out vec3 g_specular;
 out vec2 g_uv;
+out vec4 g_vertex_color;
+flat out vec4 g_face_vertex_color;  // flat shading: the mean of the face's corners
 flat out vec3 g_face_color;
 flat out vec3 g_face_specular;
 
@@ -42,17 +46,19 @@ void main() {
                       u_cull_winding, u_viewport_half)) return;
     vec3 face_color = vec3(0.0);
     vec3 face_specular = vec3(0.0);
+    vec4 face_vertex_color = (v_vertex_color[0] + v_vertex_color[1] + v_vertex_color[2]) / 3.0;
     if (u_shading == SHADING_FLAT) {
         vec3 m = face_normal(v_position[0], v_position[1], v_position[2], u_winding_sign);
         vec3 face_centre = (v_position[0] + v_position[1] + v_position[2]) / 3.0;
         vec3 v = view_vector(face_centre, u_eye, u_view_direction);
-        if (u_with_texture) {
-            face_color = illumination(face_centre, m, v, modulated_part(u_material),
+        Material material = vertex_colored(u_material, face_vertex_color.rgb);
+        if (u_with_uv) {
+            face_color = illumination(face_centre, m, v, modulated_part(material),
                                       u_global_ambient, u_lights);
-            face_specular = illumination(face_centre, m, v, unmodulated_part(u_material),
+            face_specular = illumination(face_centre, m, v, unmodulated_part(material),
                                          u_global_ambient, u_lights);
         } else {
-            face_color = illumination(face_centre, m, v, u_material, u_global_ambient,
+            face_color = illumination(face_centre, m, v, material, u_global_ambient,
                                       u_lights);
         }
     }
@@ -65,6 +71,8 @@ void main() {
         g_color = v_color[i];
         g_specular = v_specular[i];
         g_uv = v_uv[i];
+        g_vertex_color = v_vertex_color[i];
+        g_face_vertex_color = face_vertex_color;
         g_face_color = face_color;
         g_face_specular = face_specular;
         EmitVertex();

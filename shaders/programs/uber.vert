@@ -10,11 +10,13 @@ comparison with the specialised variants. Gouraud lights here; the others pass t
 #include "lighting/illumination.glsl"
 #include "lighting/shading_models.glsl"
 #include "lighting/textured.glsl"
+#include "lighting/vertex_colored.glsl"
 #include "lighting/uniform_blocks.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
 in vec2 in_uv;  // (0, 0) for untextured meshes, which bind no texture coordinates
+in vec4 in_color;  // read only with u_with_vertex_color (unbound: GL's (0, 0, 0, 1))
 
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
@@ -27,6 +29,7 @@ out vec3 v_normal;
 out vec3 v_color;
 out vec3 v_specular;
 out vec2 v_uv;
+out vec4 v_vertex_color;
 
 void main() {
     vec4 world = u_model * vec4(in_position, 1.0);
@@ -35,15 +38,17 @@ void main() {
     v_color = vec3(0.0);
     v_specular = vec3(0.0);
     v_uv = in_uv;
+    v_vertex_color = u_with_vertex_color ? in_color : vec4(1.0);
     if (u_shading == SHADING_GOURAUD) {
         vec3 v = view_vector(v_position, u_eye, u_view_direction);
-        if (u_with_texture) {
-            v_color = illumination(v_position, v_normal, v, modulated_part(u_material),
+        Material material = vertex_colored(u_material, v_vertex_color.rgb);
+        if (u_with_uv) {
+            v_color = illumination(v_position, v_normal, v, modulated_part(material),
                                    u_global_ambient, u_lights);
-            v_specular = illumination(v_position, v_normal, v, unmodulated_part(u_material),
+            v_specular = illumination(v_position, v_normal, v, unmodulated_part(material),
                                       u_global_ambient, u_lights);
         } else {
-            v_color = illumination(v_position, v_normal, v, u_material, u_global_ambient,
+            v_color = illumination(v_position, v_normal, v, material, u_global_ambient,
                                    u_lights);
         }
     }
