@@ -163,7 +163,8 @@ def _shaded_sum(scene: Scene, obj: SceneObject, P: Array, m: Array,
 def render_reference(scene: Scene, size: tuple[int, int] | None = None,
                      clip_plane: npt.ArrayLike | None = None, *,
                      cull_hidden_back_faces: bool = True,
-                     visibility: dict[int, npt.ArrayLike] | None = None) -> ReferenceFrame:
+                     visibility: dict[int, npt.ArrayLike] | None = None,
+                     fixed_point: bool = False) -> ReferenceFrame:
     """Render ``scene`` with the reference rasteriser and the lighting twin (float64).
 
     ``clip_plane`` (4,): keep only where dot(plane, (x, y, z, 1)) >= 0 (a mirror's pass).
@@ -224,7 +225,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
                            and index == scene.mirror_index() else None)
         if mode == "blend":
             _blend(color, surface, rasterize_fragments(window, (width, height),
-                                                       depth_buffer=depth))
+                                                       depth_buffer=depth), fixed_point)
             continue
         if obj.shading == "wireframe":
             depth = _fill_depth(window, (width, height), depth)
@@ -358,14 +359,25 @@ class _Surface:
         return rgb, alpha
 
 
-def _blend(color: Array, surface: _Surface, fragments: Fragments) -> None:
+def _blend(color: Array, surface: _Surface, fragments: Fragments,
+           fixed_point: bool = False) -> None:
     """Blend every fragment into ``color`` (H, W, 4, GL rows) in drawing order:
-    C = a C_src + (1 - a) C_dst, A = a + (1 - a) A_dst."""
+    C = a C_src + (1 - a) C_dst, A = a + (1 - a) A_dst (``fixed_point``: sources clamped
+    to [0, 1], the buffer stored in 8 bits before and after every blend)."""
     if not fragments.pixel.size:
         return
     rgb, alpha = surface.shade(fragments.triangle, fragments.barycentric, fragments.pixel,
                                fragments.front_facing)
     flat = color.reshape(-1, 4)
+
+    def stored(values: Array) -> Array:
+        result: Array = np.round(np.clip(values, 0.0, 1.0) * 255.0) / 255.0 \
+            if fixed_point else values
+        return result
+
+    if fixed_point:
+        rgb, alpha = np.clip(rgb, 0.0, 1.0), np.clip(alpha, 0.0, 1.0)
+        flat[:] = stored(flat)
     # Fragments are in drawing order; the k-th one at each pixel is blended in round k.
     order = np.argsort(fragments.pixel, kind="stable")
     pixel = fragments.pixel[order]
@@ -375,8 +387,8 @@ def _blend(color: Array, surface: _Surface, fragments: Fragments) -> None:
         chosen = order[rank == k]
         a = alpha[chosen][:, None]
         where = fragments.pixel[chosen]
-        flat[where, :3] = a * rgb[chosen] + (1.0 - a) * flat[where, :3]
-        flat[where, 3] = a[:, 0] + (1.0 - a[:, 0]) * flat[where, 3]
+        flat[where, :3] = stored(a * rgb[chosen] + (1.0 - a) * flat[where, :3])
+        flat[where, 3] = stored(a[:, 0] + (1.0 - a[:, 0]) * flat[where, 3])
 
 
 def _interpolate(values: Array, corners: npt.NDArray[np.int64], weights: Array) -> Array:

@@ -1,0 +1,192 @@
+"""Transparency: alpha = opacity x texel alpha x opacity texel x vertex alpha; "mask"
+discards below the cut-off, "blend" draws after the opaque objects, back to front by
+object and by triangle, C = a C_src + (1 - a) C_dst, A = a + (1 - a) A_dst, without depth
+writes. Held against the twin's rasteriser (which draws the same order with the same
+blend) and against the blend worked out by hand."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from pyshade import meshes
+from pyshade.compare import compare_edge_tolerant, edge_pixels, write_failure_images
+from pyshade.reference.image import render_reference
+from pyshade.reference.lighting import to_unorm8
+from pyshade.render import Renderer
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, Transform
+from pyshade.transparency import back_to_front, draw_order
+
+from .conftest import ARTIFACTS
+from .test_vertex_colors import coloured
+
+BACKGROUND = (0.1, 0.2, 0.3, 0.25)
+
+
+def _edges(scene: Scene) -> np.ndarray:
+    """Silhouettes and depth edges of every object, each drawn alone and opaque (a blended
+    surface's edges lie over whatever is behind it)."""
+    edges = np.zeros(scene.camera.size[::-1], bool)
+    for obj in scene.objects:
+        alone = replace(scene, objects=(replace(obj, material=replace(
+            obj.material, alpha_mode="opaque")),))
+        frame = render_reference(alone, cull_hidden_back_faces=False)
+        edges |= edge_pixels(frame.object_id, frame.depth, near=scene.camera.near,
+                             far=scene.camera.far, primitive_id=np.where(
+                                 obj.shading == "flat", frame.primitive_id, -1))
+    return edges
+
+
+def check_blended(renderer: Renderer, scene: Scene, name: str, dtype: str = "float32",
+                  levels: int = 1) -> None:
+    """The GPU's image within ``levels`` / 255 of the twin's away from every edge."""
+    gpu = renderer.render(scene, dtype=dtype).color  # type: ignore[arg-type]
+    gpu8 = to_unorm8(gpu) if gpu.dtype != np.uint8 else gpu
+    reference = render_reference(scene, fixed_point=dtype == "uint8")
+    expected = to_unorm8(reference.color)
+    edges = _edges(scene)
+    covered = np.ones(edges.shape, bool)
+    result = compare_edge_tolerant(gpu8, expected, edges, covered)
+    interior = (np.abs(gpu8[..., :4].astype(int) - expected[..., :4]).max(axis=-1) > levels) \
+        & ~edges
+    if interior.any() or result.edge_mismatch_fraction > 0.01:
+        write_failure_images(ARTIFACTS, f"{name}-{renderer.backend}", gpu8, expected,
+                             result.comparison)
+    assert not interior.any(), (int(interior.sum()), result.summary())
+    assert result.edge_mismatch_fraction <= 0.01
+
+
+def _quad(z: float, colour: tuple[float, float, float], opacity: float, size: float = 1.2,
+          x: float = 0.0, mode: str = "blend") -> SceneObject:
+    """An unlit square facing +z: it shows exactly its colour, with ``opacity``."""
+    return SceneObject(meshes.plane((size, size)),
+                       Material(diffuse=colour, specular=(0.0, 0.0, 0.0), unlit=True,
+                                opacity=opacity, alpha_mode=mode),  # type: ignore[arg-type]
+                       Transform(translate=(x, 0.0, z), rotate=(90.0, 0.0, 0.0)),
+                       name=f"quad at z={z}")
+
+
+def _camera() -> Camera:
+    return Camera(eye=(0.0, 0.0, 4.0), size=(48, 40))
+
+
+def test_an_unlit_quad_of_opacity_half_blends_exactly_over_the_background(
+        renderer: Renderer) -> None:
+    scene = Scene(camera=_camera(), background=BACKGROUND,
+                  objects=(_quad(0.0, (0.9, 0.6, 0.1), 0.5),))
+    image = renderer.render(scene, dtype="float32").color
+    centre = image[20, 24].astype(np.float64)
+    colour = 0.5 * np.array([0.9, 0.6, 0.1]) + 0.5 * np.array(BACKGROUND[:3])
+    assert centre[:3] == pytest.approx(colour, abs=1e-6)
+    assert centre[3] == pytest.approx(0.5 + 0.5 * BACKGROUND[3], abs=1e-6)
+    assert image[0, 0] == pytest.approx(BACKGROUND, abs=1e-7)  # untouched
+
+
+def test_blended_objects_are_drawn_back_to_front_whatever_the_scene_order(
+        renderer: Renderer) -> None:
+    near = _quad(1.0, (1.0, 0.0, 0.0), 0.6)
+    far = _quad(0.0, (0.0, 0.0, 1.0), 0.3)
+    opaque = _quad(-1.0, (0.0, 1.0, 0.0), 1.0, size=3.0, mode="opaque")
+    expected = np.array([0.0, 1.0, 0.0])
+    expected = 0.3 * np.array([0.0, 0.0, 1.0]) + 0.7 * expected
+    expected = 0.6 * np.array([1.0, 0.0, 0.0]) + 0.4 * expected
+    for objects in ((near, far, opaque), (far, opaque, near), (opaque, near, far)):
+        scene = Scene(camera=_camera(), background=BACKGROUND, objects=objects)
+        assert [scene.objects[i].name for i in draw_order(scene)] == [
+            "quad at z=-1.0", "quad at z=0.0", "quad at z=1.0"]
+        centre = renderer.render(scene, dtype="float32").color[20, 24].astype(np.float64)
+        assert centre[:3] == pytest.approx(expected, abs=1e-6)
+        assert centre[3] == pytest.approx(1.0, abs=1e-6)  # over an opaque surface
+
+
+def test_blended_surfaces_behind_an_opaque_one_are_hidden_and_write_no_depth(
+        renderer: Renderer) -> None:
+    # The blended quad in front writes no depth: the opaque quad behind it, drawn first
+    # anyway, shows through; the blended one behind the opaque quad is hidden.
+    scene = Scene(camera=_camera(), background=BACKGROUND, objects=(
+        _quad(1.0, (1.0, 0.0, 0.0), 0.5), _quad(0.0, (0.0, 1.0, 0.0), 1.0, mode="opaque"),
+        _quad(-1.0, (0.0, 0.0, 1.0), 0.9, size=3.0)))
+    image = renderer.render(scene, dtype="float32").color.astype(np.float64)
+    assert image[20, 24, :3] == pytest.approx([0.5, 0.5, 0.0], abs=1e-6)
+    far = 0.9 * np.array([0.0, 0.0, 1.0]) + 0.1 * np.array(BACKGROUND[:3])
+    assert image[20, 12, :3] == pytest.approx(far, abs=1e-6)  # beside the others
+
+
+def test_triangles_of_one_object_sort_by_centroid_depth() -> None:
+    scene = Scene(camera=_camera(), objects=(_quad(0.0, (1.0, 1.0, 1.0), 0.5),))
+    positions = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0],
+                          [0, 0, -2], [1, 0, -2], [0, 1, -2],
+                          [0, 0, 1], [1, 0, 1], [0, 1, 1]], float)
+    faces = np.array([[0, 1, 2], [3, 4, 5], [6, 7, 8]])
+    assert back_to_front(positions, faces, scene).tolist() == [1, 0, 2]
+
+
+def _scene(mode: str, shading: str = "phong") -> Scene:
+    """Opaque objects behind a vertex-coloured (alpha varying) sphere, a blended torus and
+    a masked plane with a checker opacity map."""
+    opacity = Texture(checker=(4, 4), checker_colors=((1.0, 1.0, 1.0), (0.2, 0.2, 0.2)),
+                      filter="nearest", srgb=False)
+    return Scene(
+        camera=Camera(eye=(0.0, 0.6, 3.4), size=(72, 56)),
+        lights=(Light(type="directional", direction=(1.0, 1.0, 1.0)),
+                Light(type="point", position=(-1.5, 1.0, 2.0), diffuse=(0.5, 0.4, 0.6))),
+        global_ambient=(0.15, 0.15, 0.15), background=BACKGROUND,
+        objects=(
+            SceneObject(meshes.cube(1.0), Material(diffuse=(0.7, 0.7, 0.2)),
+                        Transform(translate=(0.0, -0.1, -1.2), rotate=(10, 30, 0)),
+                        shading=shading, name="opaque cube"),
+            SceneObject(coloured(meshes.sphere(0.6, (24, 12)), alpha=None),
+                        Material(diffuse=(0.9, 0.9, 0.9), opacity=0.8,
+                                 alpha_mode=mode),  # type: ignore[arg-type]
+                        Transform(translate=(-0.6, 0.0, 0.3)), shading=shading,
+                        name="coloured sphere"),
+            SceneObject(meshes.torus(0.45, 0.15, (32, 12)),
+                        Material(diffuse=(0.2, 0.5, 0.9), opacity=0.5, alpha_mode="blend"),
+                        Transform(translate=(0.7, 0.1, 0.4), rotate=(60, 0, 0)),
+                        shading=shading, name="blended torus"),
+            SceneObject(meshes.plane((1.0, 1.0)),
+                        Material(diffuse=(0.9, 0.3, 0.3), opacity_texture=opacity,
+                                 alpha_mode="mask", alpha_cutoff=0.5),
+                        Transform(translate=(0.1, -0.3, 0.9), rotate=(70, 0, 0)),
+                        shading=shading, name="masked plane"),
+        ))
+
+
+@pytest.mark.parametrize("shading", ["phong", "gouraud", "flat"])
+@pytest.mark.parametrize("mode", ["blend", "mask"])
+def test_transparent_scene_matches_the_twin(renderer: Renderer, mode: str,
+                                            shading: str) -> None:
+    check_blended(renderer, _scene(mode, shading), f"transparency-{mode}-{shading}")
+
+
+def test_blending_on_an_8_bit_target_stays_within_the_rounding_of_each_layer(
+        renderer: Renderer) -> None:
+    # An 8-bit target stores (rounds) the colour after every blended layer, and its blend
+    # unit rounds a C_src + (1 - a) C_dst in fixed point (measured: up to 2/255 off the
+    # twin's exact product of the stored values, on a few pixels).
+    check_blended(renderer, _scene("blend"), "transparency-8-bit", dtype="uint8", levels=2)
+
+
+@pytest.mark.parametrize("mode", ["blend", "mask"])
+def test_the_uber_program_blends_and_masks_as_the_variants(renderer: Renderer,
+                                                           mode: str) -> None:
+    scene = _scene(mode)
+    specialised = renderer.render(scene, dtype="float32").color
+    uber = renderer.render(scene, dtype="float32", uber=True).color
+    assert np.abs(specialised - uber).max() <= 2e-4
+
+
+def test_opaque_mode_ignores_alpha(renderer: Renderer) -> None:
+    scene = _scene("opaque")
+    solid = replace(scene, objects=tuple(
+        replace(o, material=replace(o.material, opacity=1.0, opacity_texture=None,
+                                    alpha_mode="opaque"),
+                mesh=meshes.Mesh(o.mesh.positions, o.mesh.normals, o.mesh.faces,
+                                 shape=o.mesh.shape,
+                                 colors=None if o.mesh.colors is None else np.hstack([
+                                     o.mesh.colors[:, :3], np.ones((len(o.mesh.colors), 1))])))
+        for o in scene.objects[:2]))
+    ignored = replace(scene, objects=scene.objects[:2])
+    assert np.array_equal(renderer.render(solid).color, renderer.render(ignored).color)
