@@ -920,7 +920,10 @@ GL_DEFAULT_MATERIAL = Material(diffuse=(0.8, 0.8, 0.8), ambient=(0.2, 0.2, 0.2),
                                specular=(0.0, 0.0, 0.0), shininess=0.0)
 
 
-def _texture(source: str, key: str, data: Any, base_dir: Path) -> Texture:
+def _texture(source: str, key: str, data: Any, base_dir: Path,
+             colour: bool = True) -> Texture:
+    """A texture table (or "file" / "checker"); ``colour`` False for data maps (opacity),
+    whose images are not sRGB-encoded unless the table says srgb = true."""
     if isinstance(data, str):  # texture = "wood.png" or "checker"
         data = {"checker": [8, 8]} if data == "checker" else {"image": data}
     table = _Table(source, key, data)
@@ -939,7 +942,7 @@ def _texture(source: str, key: str, data: Any, base_dir: Path) -> Texture:
         image=image, checker=checker, checker_colors=colors,
         filter=table.get("filter", _choice(TEXTURE_FILTERS), "bilinear"),
         wrap=table.get("wrap", _choice(TEXTURE_WRAPS), "repeat"),
-        srgb=table.get("srgb", _boolean, image is not None),
+        srgb=table.get("srgb", _boolean, image is not None and colour),
         scale=table.get("scale", _vector(2), (1.0, 1.0)),
         modulate_specular=table.get("modulate_specular", _boolean, False),
     )
@@ -995,8 +998,16 @@ def _material(source: str, prefix: str, data: Any, gl21: bool = False,
         reflectivity=table.get("reflectivity", _ranged(0, 1), 0.0),
         reflect_fresnel=table.get("reflect_fresnel", _boolean, False),
         mirror=table.get("mirror", _boolean, False),
+        opacity=table.get("opacity", _ranged(0, 1), 1.0),
+        alpha_mode=table.get("alpha_mode", _choice(ALPHA_MODES), "opaque"),
+        alpha_cutoff=table.get("alpha_cutoff", _ranged(0, 1), 0.5),
+        unlit=table.get("unlit", _boolean, False),
+        **{f"{name}_texture": _texture(source, table.key(f"{name}_texture"),
+                                       table.data[f"{name}_texture"], base_dir,
+                                       colour=name != "opacity")
+           for name in ("emission", "specular", "opacity") if table.has(f"{name}_texture")},
     )
-    table.used.add("texture")
+    table.used.update({"texture", "emission_texture", "specular_texture", "opacity_texture"})
     table.finish()
     if material.fresnel and material.kind != "metal":
         raise SceneError(source, table.key("fresnel"), "applies to metals only; set kind = "
@@ -1154,6 +1165,7 @@ def _object(source: str, index: int, data: Any, base_dir: Path,
         name=table.get("name", _string, f"object {index}"),
         edge_color=table.get("edge_color", _color, None),
         lit_edges=table.get("lit_edges", _boolean, False),
+        two_sided=table.get("two_sided", _boolean, None),
     )
     if obj.shading != "wireframe" and (table.has("edge_color") or table.has("lit_edges")):
         key = "edge_color" if table.has("edge_color") else "lit_edges"
@@ -1221,6 +1233,8 @@ def check_scene(scene: Scene) -> None:
     limits in compatibility mode). Scene files are held to them on loading, scenes built
     in code when rendered; raises :class:`SceneError` naming the first broken one."""
     source, objects = scene.source, scene.objects
+    for i, obj in enumerate(objects):
+        _check_coverage(source, f"objects[{i}].material", obj.material)
     reflective = [i for i, o in enumerate(objects) if o.material.reflectivity > 0]
     for i in reflective:
         if objects[i].shading != "phong":
@@ -1249,6 +1263,29 @@ def check_scene(scene: Scene) -> None:
     elif scene.separate_specular:
         raise SceneError(source, "render.separate_specular", "applies to lighting = \"gl21\" "
                          "(GL_SEPARATE_SPECULAR_COLOR) only")
+
+
+def _check_coverage(source: str, key: str, material: Material) -> None:
+    """A material's opacity, alpha mode and cut-off, and its maps, as a file would be held
+    to them (materials built in code pass through here when rendered)."""
+    def shown(value: object) -> object:  # as a scene file's parser shows it
+        return float(value) if isinstance(value, int) and not isinstance(value, bool) \
+            else value
+
+    if not (isinstance(material.opacity, int | float) and 0.0 <= material.opacity <= 1.0):
+        raise SceneError(source, f"{key}.opacity", f"{shown(material.opacity)!r} is out of "
+                         "range", "[0, 1]")
+    if material.alpha_mode not in ALPHA_MODES:
+        raise SceneError(source, f"{key}.alpha_mode", f"unknown value "
+                         f"{material.alpha_mode!r}", ", ".join(ALPHA_MODES))
+    if not (isinstance(material.alpha_cutoff, int | float)
+            and 0.0 <= material.alpha_cutoff <= 1.0):
+        raise SceneError(source, f"{key}.alpha_cutoff",
+                         f"{shown(material.alpha_cutoff)!r} is out of range", "[0, 1]")
+    if material.specular_texture is not None and material.texture is not None \
+            and material.texture.modulate_specular:
+        raise SceneError(source, f"{key}.specular_texture", "and texture.modulate_specular "
+                         "both scale rho_s; keep one of them")
 
 
 def _check_gl21(scene: Scene) -> None:
