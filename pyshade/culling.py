@@ -42,8 +42,11 @@ def _corners(bounds: tuple[float, ...], transform: Transform) -> npt.NDArray[np.
 
 
 def back_faces_hidden(obj: SceneObject, camera: Camera) -> bool:
-    """True when drawing ``obj``'s back faces cannot change the image from ``camera``."""
-    if not obj.mesh.closed or obj.shading == "wireframe":
+    """True when drawing ``obj``'s back faces cannot change the image from ``camera``.
+
+    Never for a masked or blended material: its back faces show through its holes and
+    through its translucent front."""
+    if not obj.mesh.closed or obj.shading == "wireframe" or obj.material.alpha_mode != "opaque":
         return False
     low, high = obj.mesh.bounds
     return _box_beyond_near_plane((*low, *high), obj.transform, camera)

@@ -7,9 +7,11 @@ blend) and against the blend worked out by hand."""
 from __future__ import annotations
 
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
+from PIL import Image
 
 from pyshade import meshes
 from pyshade.compare import compare_edge_tolerant, edge_pixels, write_failure_images
@@ -40,8 +42,9 @@ def _edges(scene: Scene) -> np.ndarray:
 
 
 def check_blended(renderer: Renderer, scene: Scene, name: str, dtype: str = "float32",
-                  levels: int = 1) -> None:
-    """The GPU's image within ``levels`` / 255 of the twin's away from every edge."""
+                  levels: int = 1, allowed: float = 0.0) -> None:
+    """The GPU's image within ``levels`` / 255 of the twin's away from every edge (but for
+    a share ``allowed`` of the pixels)."""
     gpu = renderer.render(scene, dtype=dtype).color  # type: ignore[arg-type]
     gpu8 = to_unorm8(gpu) if gpu.dtype != np.uint8 else gpu
     reference = render_reference(scene, fixed_point=dtype == "uint8")
@@ -51,10 +54,10 @@ def check_blended(renderer: Renderer, scene: Scene, name: str, dtype: str = "flo
     result = compare_edge_tolerant(gpu8, expected, edges, covered)
     interior = (np.abs(gpu8[..., :4].astype(int) - expected[..., :4]).max(axis=-1) > levels) \
         & ~edges
-    if interior.any() or result.edge_mismatch_fraction > 0.01:
+    if interior.mean() > allowed or result.edge_mismatch_fraction > 0.01:
         write_failure_images(ARTIFACTS, f"{name}-{renderer.backend}", gpu8, expected,
                              result.comparison)
-    assert not interior.any(), (int(interior.sum()), result.summary())
+    assert interior.mean() <= allowed, (int(interior.sum()), result.summary())
     assert result.edge_mismatch_fraction <= 0.01
 
 
@@ -190,3 +193,63 @@ def test_opaque_mode_ignores_alpha(renderer: Renderer) -> None:
         for o in scene.objects[:2]))
     ignored = replace(scene, objects=scene.objects[:2])
     assert np.array_equal(renderer.render(solid).color, renderer.render(ignored).color)
+
+
+def test_masked_and_blended_closed_meshes_show_their_back_faces(renderer: Renderer) -> None:
+    # A closed sphere whose front is cut away by the mask: its inside shows through, so
+    # neither the GPU nor the twin may cull its back faces.
+    holes = Texture(checker=(8, 4), checker_colors=((1.0, 1.0, 1.0), (0.0, 0.0, 0.0)),
+                    filter="nearest", srgb=False)
+    sphere = SceneObject(meshes.sphere(0.8, (32, 16)),
+                         Material(diffuse=(0.8, 0.5, 0.3), opacity_texture=holes,
+                                  alpha_mode="mask"),
+                         name="sphere with holes")
+    scene = Scene(camera=Camera(eye=(0.0, 0.3, 3.0), size=(48, 40)),
+                  lights=(Light(type="directional", direction=(0.2, 1.0, 1.0)),),
+                  global_ambient=(0.3, 0.3, 0.3), background=BACKGROUND, objects=(sphere,))
+    frame = renderer.render(scene, surface_outputs=True)
+    assert frame.normal is not None and frame.object_id is not None and frame.position is not None
+    seen = frame.object_id == 1
+    # Inner faces: the surface point lies on the far half of the sphere.
+    far_half = (frame.position.astype(float) @ np.array([0.0, 0.1, 1.0])) < 0
+    assert (seen & far_half).sum() > 50
+    # A texture coordinate on a texel boundary of the mask may take either texel, float32
+    # against float64 (as for textures): measured 1 pixel of 1,756.
+    check_blended(renderer, scene, "mask-holes", allowed=0.002)
+    check_blended(renderer, replace(scene, objects=(replace(sphere, material=replace(
+        sphere.material, opacity_texture=None, opacity=0.5, alpha_mode="blend")),)),
+        "blend-sphere")
+
+
+def test_texel_alpha_multiplies_the_opacity(renderer: Renderer, tmp_path: Path) -> None:
+    picture = Image.new("RGBA", (2, 1), (255, 255, 255, 51))  # alpha 0.2 ...
+    picture.putpixel((1, 0), (255, 255, 255, 255))            # ... and 1
+    picture.save(tmp_path / "alpha.png")
+    quad = _quad(0.0, (0.9, 0.6, 0.1), 0.5)
+    texture = Texture(image=str(tmp_path / "alpha.png"), filter="nearest", srgb=False)
+    scene = Scene(camera=_camera(), background=BACKGROUND, objects=(replace(
+        quad, material=replace(quad.material, texture=texture)),))
+    image = renderer.render(scene, dtype="float32").color.astype(np.float64)
+    for column, alpha in ((20, 0.5 * 51 / 255), (28, 0.5)):
+        colour = alpha * np.array([0.9, 0.6, 0.1]) + (1 - alpha) * np.array(BACKGROUND[:3])
+        assert image[20, column, :3] == pytest.approx(colour, abs=1e-6)
+    check_blended(renderer, scene, "texel-alpha")
+
+
+def test_blended_objects_stay_out_of_the_surface_outputs(renderer: Renderer) -> None:
+    scene = Scene(camera=_camera(), background=BACKGROUND, objects=(
+        _quad(1.0, (1.0, 0.0, 0.0), 0.5), _quad(0.0, (0.0, 1.0, 0.0), 1.0, size=3.0,
+                                               mode="opaque")))
+    frame = renderer.render(scene, outputs=("mask", "depth"))
+    assert frame.outputs["mask"][20, 24] == 2  # the opaque quad behind the blended one
+    assert frame.outputs["depth"][20, 24] == pytest.approx(4.0, abs=1e-4)
+
+
+def test_explain_names_the_new_switches(renderer: Renderer) -> None:
+    report = renderer.explain(_scene("mask"))
+    lines = {r.object_name: " ".join(r.lines()) for r in report}
+    assert "vertex_colors=True alpha_mode=mask" in lines["coloured sphere"]
+    assert "PYSHADE_WITH_VERTEX_COLOR" in lines["coloured sphere"]
+    assert "alpha_mode=blend" in lines["blended torus"]
+    assert "maps=['opacity']" in lines["masked plane"]
+    assert "PYSHADE_WITH_OPACITY_TEXTURE" in lines["masked plane"]
