@@ -32,6 +32,7 @@ figures: $(STAMP) system-deps
 	$(BIN)/pyshade render scenes/lantern.toml -o docs/images/lantern.png --size 384x288
 	$(BIN)/pyshade render scenes/reflections.toml -o docs/images/reflections.png
 	$(BIN)/pyshade render scenes/mirror.toml -o docs/images/mirror.png --size 384x288
+	$(BIN)/pyshade render scenes/transparency.toml -o docs/images/transparency.png
 	$(BIN)/pyshade figure twin-heatmaps -o docs/images/twin-heatmaps.png --size 160x128
 	$(BIN)/pyshade render tests/assets/Duck.glb -o docs/images/model-duck.png --size 256x256 \
 		--elevation 15

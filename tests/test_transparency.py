@@ -18,10 +18,19 @@ from pyshade.compare import compare_edge_tolerant, edge_pixels, write_failure_im
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, Transform
+from pyshade.scene import (
+    Camera,
+    Light,
+    Material,
+    Scene,
+    SceneObject,
+    Texture,
+    Transform,
+    load_scene,
+)
 from pyshade.transparency import back_to_front, draw_order
 
-from .conftest import ARTIFACTS
+from .conftest import ARTIFACTS, SCENES
 from .test_vertex_colors import coloured
 
 BACKGROUND = (0.1, 0.2, 0.3, 0.25)
@@ -253,3 +262,17 @@ def test_explain_names_the_new_switches(renderer: Renderer) -> None:
     assert "alpha_mode=blend" in lines["blended torus"]
     assert "maps=['opacity']" in lines["masked plane"]
     assert "PYSHADE_WITH_OPACITY_TEXTURE" in lines["masked plane"]
+
+
+def test_the_transparency_scene_matches_the_twin(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "transparency.toml").with_size((96, 64))
+    torus = next(o for o in scene.objects if o.name == "painted torus")
+    assert torus.mesh.colors is not None  # the PLY's 8-bit colours, read as n / 255
+    assert set(np.unique(np.round(torus.mesh.colors * 255, 6))) <= set(range(256))
+    # The floor untextured here: its checker, filtered at grazing angles, is texturing's to
+    # test (test_textures, with its own stated tolerances), not transparency's.
+    floor = scene.objects[0]
+    scene = replace(scene, objects=(replace(floor, material=replace(floor.material,
+                                                                    texture=None)),
+                                    *scene.objects[1:]))
+    check_blended(renderer, scene, "transparency-scene")
