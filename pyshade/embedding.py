@@ -27,7 +27,11 @@ UNIFORMS: dict[str, str] = {
     "u_model": "mat4: object to world",
     "u_normal_matrix": "mat3: inverse transpose of u_model's upper 3 x 3",
     "u_view_projection": "mat4: world to clip (projection x view)",
-    "u_alpha": "float: the alpha written with the colour",
+    "u_alpha": "float, with alpha_mode mask or blend: the material's opacity (alpha = "
+               "u_alpha x texel alpha x opacity texel x vertex alpha); opaque variants "
+               "write alpha 1 and do not have it",
+    "u_alpha_cutoff": "float, with alpha_mode mask: fragments with alpha below it are "
+                      "discarded",
     "u_winding_sign": "float: sign(det(u_model)); flat shading flips the face normal by it",
     "u_edge_color": "vec3: unlit wireframe edges' colour",
     "u_object_id": "int: written to the surface outputs (object id - 1)",
@@ -71,5 +75,10 @@ def shader_source(features: ShaderFeatures | None = None, **fields: Any) -> Shad
         raise TypeError("give a ShaderFeatures or its fields, not both")
     stages = variant_sources(features)
     geometry = stages.get("geometry_shader")
+    attributes = dict(ATTRIBUTES)
+    if features.uv:
+        attributes["in_uv"] = "vec2: texture coordinates, (0, 0) at the image's bottom left"
+    if features.vertex_colors:
+        attributes["in_color"] = "vec4: linear RGBA in [0, 1]; RGB multiplies rho_a and rho_d"
     return ShaderSource(stages["vertex_shader"].text, stages["fragment_shader"].text,
-                        geometry.text if geometry else None, features)
+                        geometry.text if geometry else None, features, attributes)

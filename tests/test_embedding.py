@@ -106,7 +106,8 @@ def test_a_host_program_from_shader_source_draws_the_same_pixels(renderer: Rende
                                  ("u_normal_matrix", np.linalg.inv(model[:3, :3]).T)):
                 assert name in UNIFORMS
                 program[name].write(np.ascontiguousarray(matrix.T, np.float32).tobytes())
-            program["u_alpha"].value = 1.0
+            if "u_alpha" in program:  # only variants that mask or blend read the opacity
+                program["u_alpha"].value = obj.material.opacity
             data = np.hstack([obj.mesh.positions, obj.mesh.normals]).astype(np.float32)
             vbo, ibo = ctx.buffer(data.tobytes()), ctx.buffer(obj.mesh.faces.tobytes())
             vao = ctx.vertex_array(program, [(vbo, "3f 3f", "in_position", "in_normal")],

@@ -15,8 +15,15 @@ from PIL import Image
 
 from pyshade import meshes
 from pyshade.compare import compare_edge_tolerant, edge_pixels, write_failure_images
+from pyshade.glsl_eval import run_glsl_function
 from pyshade.reference.image import render_reference
-from pyshade.reference.lighting import to_unorm8
+from pyshade.reference.lighting import (
+    ALPHA_BLEND,
+    ALPHA_MASK,
+    alpha_test,
+    surface_alpha,
+    to_unorm8,
+)
 from pyshade.render import Renderer
 from pyshade.scene import (
     Camera,
@@ -276,3 +283,14 @@ def test_the_transparency_scene_matches_the_twin(renderer: Renderer) -> None:
                                                                     texture=None)),
                                     *scene.objects[1:]))
     check_blended(renderer, scene, "transparency-scene")
+
+
+def test_surface_alpha_glsl_against_its_twin(backend: str, rng: np.random.Generator) -> None:
+    columns = {name: ("float", rng.uniform(0.0, 1.0, 500).astype(np.float32))
+               for name in ("opacity", "texel_alpha", "opacity_texel", "vertex_alpha")}
+    gpu = run_glsl_function("lighting/surface_alpha.glsl", "surface_alpha", "float", columns,
+                            backend=backend)
+    twin = surface_alpha(*(values.astype(np.float64) for _, values in columns.values()))
+    np.testing.assert_allclose(gpu, twin, rtol=1e-6, atol=1e-7)
+    assert alpha_test(np.array([0.2, 0.5, 0.7]), ALPHA_MASK, 0.5).tolist() == [False, True, True]
+    assert alpha_test(np.array([0.0, 0.2]), ALPHA_BLEND, 0.5).all()
