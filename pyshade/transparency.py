@@ -57,8 +57,10 @@ def back_to_front(world_positions: npt.ArrayLike, faces: npt.ArrayLike, scene: S
     """The permutation of ``faces`` (M, 3) that draws them farthest first: by the view depth
     (x - eye) . forward of each triangle's centroid, ties in index order."""
     p = np.asarray(world_positions, np.float64)
-    f = np.asarray(faces, np.int64)
-    centroids = p[f].mean(axis=1)
-    depth = (centroids - np.asarray(scene.camera.eye, np.float64)) @ scene.camera.forward()
-    order: npt.NDArray[np.int64] = np.argsort(-depth, kind="stable")
+    f = np.asarray(faces, np.intp)
+    # View depth is linear: the centroid's is the mean of its corners' (3 per triangle
+    # gathered instead of 9 coordinates).
+    depth = (p - np.asarray(scene.camera.eye, np.float64)) @ scene.camera.forward()
+    centroid = depth[f].sum(axis=1) / 3.0
+    order: npt.NDArray[np.int64] = np.argsort(-centroid, kind="stable")
     return order

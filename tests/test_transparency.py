@@ -294,3 +294,15 @@ def test_surface_alpha_glsl_against_its_twin(backend: str, rng: np.random.Genera
     np.testing.assert_allclose(gpu, twin, rtol=1e-6, atol=1e-7)
     assert alpha_test(np.array([0.2, 0.5, 0.7]), ALPHA_MASK, 0.5).tolist() == [False, True, True]
     assert alpha_test(np.array([0.0, 0.2]), ALPHA_BLEND, 0.5).all()
+
+
+def test_blended_and_masked_objects_in_a_planar_mirror(renderer: Renderer) -> None:
+    # The mirror's pass draws the reflected scene in the same order (its own sort).
+    scene = load_scene(SCENES / "mirror.toml").with_size((80, 60))
+    objects = list(scene.objects)
+    objects[1] = replace(objects[1], material=replace(objects[1].material, opacity=0.5,
+                                                      alpha_mode="blend"))
+    objects[2] = replace(objects[2], mesh=coloured(objects[2].mesh, alpha=None),
+                         material=replace(objects[2].material, alpha_mode="mask",
+                                          alpha_cutoff=0.6))
+    check_blended(renderer, replace(scene, objects=tuple(objects)), "mirror-blend")
