@@ -418,7 +418,9 @@ class Renderer:
             targets = list(self._targets)
         else:
             unique = {obj.mesh.key: obj.mesh for obj in scene.objects}.values()
-            meshes = [(m.positions.nbytes + m.normals.nbytes, m.faces.nbytes) for m in unique]
+            meshes = [(m.positions.nbytes + m.normals.nbytes
+                       + sum(a.nbytes for a in (m.uvs, m.colors) if a is not None),
+                       m.faces.nbytes) for m in unique]
             targets = [_TargetKey(*scene.camera.size, dtype, False, samples)]
         return {"buffers": sum(v + i for v, i in meshes),
                 "render_targets": sum(_target_bytes(key) for key in targets)}

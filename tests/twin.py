@@ -45,7 +45,7 @@ def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
             visibility[first] = frame.visibility[covered].astype(np.float64)
         color = ref.illumination(
             P, m, v, material, scene.total_global_ambient(), lights, visibility=visibility,
-            two_sided=scene.two_sided, specular_model=obj.material.specular_model,
+            two_sided=scene.two_sided_for(obj), specular_model=obj.material.specular_model,
             gated_specular=scene.gated_specular, fresnel=obj.material.fresnel,
         )
         if obj.material.reflectivity > 0 and scene.environment is not None:
@@ -53,7 +53,7 @@ def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
                                            scene.environment.filter, v, m,
                                            obj.material.reflectivity,
                                            scene.environment.orientation,
-                                           obj.material.reflect_fresnel, scene.two_sided)
+                                           obj.material.reflect_fresnel, scene.two_sided_for(obj))
         image[covered, :3] = color
         image[covered, 3] = 1.0
     return image
