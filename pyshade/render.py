@@ -941,8 +941,9 @@ class Renderer:
     def _texture(self, texture: Texture) -> moderngl.Texture:
         """The GPU texture of ``texture`` (created once; least recently used evicted).
 
-        Images go up as their 8-bit texels, in an sRGB format when ``srgb`` so the GPU
-        decodes them (before filtering, as GL specifies); checkers as float32 texels.
+        Images (files, or encoded bytes embedded in a model: ``data``) go up as their 8-bit
+        texels, in an sRGB format when ``srgb`` so the GPU decodes them (before filtering,
+        as GL specifies); checkers as float32 texels.
         """
         gpu = self._textures.get(texture)
         if gpu is not None:
@@ -950,7 +951,7 @@ class Renderer:
             return gpu
         texels = texture.texels()
         height, width = texels.shape[:2]
-        if texture.image is not None:
+        if texture.image is not None or texture.data is not None:  # a file's or embedded
             data = np.round(np.clip(_encoded(texels, texture.srgb), 0, 1) * 255).astype(np.uint8)
             gpu = self.ctx.texture((width, height), 4, data.tobytes(),
                                    internal_format=0x8C43 if texture.srgb else None)

@@ -110,12 +110,14 @@ def test_embedded_images_draw_as_the_same_image_from_a_file(renderer: Renderer,
                                                              tmp_path: Path) -> None:
     data = _png((200, 120, 40, 255))
     (tmp_path / "t.png").write_bytes(data)
-    from_file = Texture(image=str(tmp_path / "t.png"), filter="nearest")
-    embedded = Texture(image="inside a model file", data=data, filter="nearest")
+    from_file = Texture(image=str(tmp_path / "t.png"), filter="bilinear")
+    embedded = Texture(image="inside a model file", data=data, filter="bilinear")
     scene = _scene("phong", Material(texture=from_file))
     inline = _scene("phong", Material(texture=embedded))
     image = renderer.render(scene).color
     assert np.array_equal(image, renderer.render(inline).color)
+    unnamed = _scene("phong", Material(texture=replace(embedded, image=None)))
+    assert np.array_equal(image, renderer.render(unnamed).color)
     check_against_reference(renderer, inline, "embedded-image")
 
 
