@@ -61,7 +61,12 @@ void main() {
     for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) pyshade_visibility[j] = 1.0;
     float shown_visibility = 1.0;
     vec3 color = u_edge_color;
-    vec4 vertex_color = u_shading == SHADING_FLAT ? g_face_vertex_color : g_vertex_color;
+    // Exactly 1 without vertex colours (an interpolated constant 1 may come out 1 - ulp,
+    // which moves an alpha of 0.5 across an 8-bit blend unit's rounding).
+    vec4 vertex_color = vec4(1.0);
+    if (u_with_vertex_color) {
+        vertex_color = u_shading == SHADING_FLAT ? g_face_vertex_color : g_vertex_color;
+    }
     vec2 uv = u_with_uv ? g_uv : vec2(0.0);
     vec4 texel = vec4(1.0);
     if (u_with_texture) {
