@@ -15,7 +15,8 @@ or infinite viewer, two-sided lighting, achromatic scenes, the wireframe, flat, 
 and Phong shading models (hidden-line wireframes included) and OpenGL 2.1 compatibility
 lighting; the same pixels as the headless render for scenes made of those.
 What it does not draw: textures, shadow maps, environment reflections, the planar mirror,
-MSAA and sRGB output encoding. Each needs host-side work (texture units, extra passes,
+vertex colours, transparency, emission / specular / opacity maps, MSAA and sRGB output
+encoding. Each needs host-side work (texture units, extra passes,
 render targets) that ``pyshade.render.Renderer`` does and this example leaves out to stay
 short; when the loaded scene uses any of them it prints a warning naming them, and draws
 those objects with their plain material.
@@ -46,7 +47,9 @@ from pyshade.scene import Scene, load_scene
 
 # The features features_for may switch on that this example does not draw.
 UNDRAWN = {"texture": False, "texture_mirror": False, "textured_specular": False,
-           "shadows": (), "reflection": False, "mirror": False}
+           "shadows": (), "reflection": False, "mirror": False, "vertex_colors": False,
+           "alpha_mode": "opaque", "emission_texture": False, "specular_texture": False,
+           "opacity_texture": False}
 
 
 def undrawn_features(scene: Scene) -> list[str]:
@@ -68,6 +71,17 @@ def undrawn_features(scene: Scene) -> list[str]:
                   if o.material.reflectivity > 0 and not o.material.mirror]
     if reflecting and scene.environment is not None:
         found.append(f"environment reflections (on {names(reflecting)})")
+    coloured = [o for o in scene.objects if o.mesh.colors is not None]
+    if coloured:
+        found.append(f"vertex colours (on {names(coloured)})")
+    see_through = [o for o in scene.objects if o.material.alpha_mode != "opaque"]
+    if see_through:
+        found.append(f"transparency (on {names(see_through)})")
+    mapped = [o for o in scene.objects if any(
+        t is not None for t in (o.material.emission_texture, o.material.specular_texture,
+                                o.material.opacity_texture))]
+    if mapped:
+        found.append(f"emission, specular and opacity maps (on {names(mapped)})")
     if scene.output_encoding != "linear":
         found.append(f"{scene.output_encoding} output encoding")
     return found
