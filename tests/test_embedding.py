@@ -175,3 +175,7 @@ def test_undrawn_features_names_each_feature_and_where() -> None:
     assert len(reflections) == 1 and reflections[0].startswith("environment reflections")
     srgb = replace(load_scene(SCENES / "materials.toml"), output_encoding="srgb")
     assert viewer.undrawn_features(srgb) == ["srgb output encoding"]
+    assert viewer.undrawn_features(load_scene(SCENES / "transparency.toml"))[1:] == [
+        "vertex colours (on painted torus)",
+        "transparency (on glass sphere, tinted pane, perforated card)",
+        "emission, specular and opacity maps (on perforated card)"]
