@@ -15,6 +15,10 @@ from pyshade.scene import load_scene
 
 from .conftest import ROOT, SCENES
 
+# Phong fragment stage's last colour write, and a darker edit of it.
+LIT_OUTPUT = "out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);"
+DARKER_OUTPUT = LIT_OUTPUT.replace("vec4(color,", "vec4(color * 0.5,")
+
 SIZE = (48, 48)
 
 
@@ -27,8 +31,7 @@ def test_reload_shaders_recompiles_all_or_nothing(backend: str, tmp_path: Path) 
     renderer = Renderer(backend, shader_root=shaders)
     try:
         before = renderer.render(scene, size=SIZE, dtype="float32").color
-        program.write_text(good.replace("out_color = vec4(color, u_alpha);",
-                                        "out_color = vec4(color * 0.5, u_alpha);"))
+        program.write_text(good.replace(LIT_OUTPUT, DARKER_OUTPUT))
         assert renderer.reload_shaders() == 1
         darker = renderer.render(scene, size=SIZE, dtype="float32").color
         np.testing.assert_allclose(darker[..., :3], before[..., :3] * 0.5, atol=1e-6)

@@ -26,6 +26,10 @@ from pyshade.render import Renderer, get_renderer
 from pyshade.scene import Scene, load_scene
 from pyshade.view.model import load_view_source
 
+# Phong fragment stage's last colour write, and a darker edit of it.
+LIT_OUTPUT = "out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);"
+DARKER_OUTPUT = LIT_OUTPUT.replace("vec4(color,", "vec4(color * 0.5,")
+
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "scenes"
 SIZE = (96, 72)
@@ -208,8 +212,7 @@ def test_watch_reloads_the_scene_and_glsl_and_keeps_the_last_good(
     main_line = next(i for i, line in enumerate(lines, 1) if line.startswith("void main()"))
     broken_glsl = "".join([*lines[:main_line], "    undeclared_name = 1.0;\n",
                            *lines[main_line:]])
-    darker_glsl = good_glsl.replace("out_color = vec4(color, u_alpha);",
-                                    "out_color = vec4(color * 0.5, u_alpha);")
+    darker_glsl = good_glsl.replace(LIT_OUTPUT, DARKER_OUTPUT)
     assert darker_glsl != good_glsl
     greener = original.replace("diffuse = [0.7, 0.5, 0.3]", "diffuse = [0.2, 0.8, 0.3]")
     steps = [{"shot": "start"},
