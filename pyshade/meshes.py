@@ -193,8 +193,9 @@ def with_uvs(mesh: Mesh) -> Mesh:
         uvs = np.stack([a / (2 * half) + 0.5, b / (2 * half) + 0.5], axis=1)
     else:  # plane
         uvs = np.stack([p[:, 0] / shape.size[0] + 0.5, 0.5 - p[:, 2] / shape.size[1]], axis=1)
+    colors = None if mesh.colors is None else mesh.colors[corners]
     return Mesh(p, mesh.normals[corners], np.arange(len(corners)).reshape(-1, 3),
-                f"{mesh.name} with uvs", shape, uvs, closed=mesh.closed)
+                f"{mesh.name} with uvs", shape, uvs, closed=mesh.closed, colors=colors)
 
 
 def _grid_faces(rows: int, columns: int, wrap_columns: bool) -> npt.NDArray[np.int64]:
