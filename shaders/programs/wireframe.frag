@@ -5,7 +5,6 @@ in vec3 v_position;
 in vec3 v_normal;
 
 uniform vec3 u_edge_color;
-uniform float u_alpha;
 uniform int u_object_id;
 
 layout(location = 0) out vec4 out_color;
@@ -14,7 +13,7 @@ layout(location = 0) out vec4 out_color;
 #endif
 
 void main() {
-    out_color = vec4(u_edge_color, u_alpha);
+    out_color = vec4(u_edge_color, 1.0);  // edges ignore alpha modes: drawn opaque
 #ifdef PYSHADE_SURFACE_OUTPUTS
     surface_outputs(v_position, v_normal, u_object_id, vec2(0.0), 1.0);
 #endif
