@@ -623,12 +623,15 @@ class Renderer:
         encoding = _check_encoding(scene.output_encoding if encoding is None else encoding)
         srgb8 = encoding == "srgb" and dtype == "uint8"
         surface = surface_outputs or bool(wanted & _SURFACE_OUTPUTS)
-        if not surface_outputs and not srgb8:  # 8-bit sRGB: the encoding pass, below
+        if not surface_outputs:
+            # 8-bit sRGB is drawn in float32 and its colour encoded by the GPU pass; the
+            # other planes are the linear render's, whatever the encoding.
             plan = OutputPlan.of(wanted)
             with self.current():
-                planned = self._draw_planned(scene, size, dtype, samples, uber, plan)
-                return replace(planned_frame(planned.read(plan), plan, scene, self.backend),
-                               encoding=encoding)
+                planned = self._draw_planned(scene, size, "float32" if srgb8 else dtype,
+                                             samples, uber, plan)
+                planes = self.read_plan(planned, plan, srgb8)
+            return replace(planned_frame(planes, plan, scene, self.backend), encoding=encoding)
         if surface and samples:
             raise RenderError("depth, normal, position and mask are per-sample values that "
                               "cannot be resolved; render them with samples=0")
@@ -678,6 +681,18 @@ class Renderer:
         self._draw(scene, size, target.framebuffer, bool(plan.data), uber, outputs=plan.data)
         target.resolve_samples(self.ctx)
         return target
+
+    def read_plan(self, target: PlanTarget, plan: OutputPlan, srgb8: bool
+                  ) -> dict[str, npt.NDArray[np.generic]]:
+        """Read ``plan``'s planes from a drawn ``target``; with ``srgb8`` the (float) colour
+        comes back encoded to 8-bit sRGB on the GPU (pyshade.encode_pass) instead."""
+        if not (srgb8 and plan.color):
+            return target.read(plan)
+        planes = target.read(replace(plan, color=False))
+        if self._srgb_pass is None:
+            self._srgb_pass = SrgbPass(self.ctx, self.shader_root)
+        planes["color"] = self._srgb_pass.encode(target.read_framebuffer)[::-1].copy()
+        return planes
 
     def _plan_target(self, key: PlanKey) -> PlanTarget:
         target = self._plan_targets.get(key)

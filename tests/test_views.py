@@ -167,3 +167,25 @@ def test_renders_between_frames_do_not_disturb_the_pipeline(renderer: Renderer) 
         renderer.render(other, outputs=outputs)
         _assert_same(frame.outputs, want)
     assert renderer.live_objects() == held  # the pipeline's own targets are released
+
+
+def test_srgb_views_are_encoded_like_single_srgb_renders(renderer: Renderer) -> None:
+    """An sRGB scene's views come back encoded (8-bit) or labelled (float), each equal to
+    the single render of its camera, and differ from the linear views."""
+    scene = load_scene(SCENES / "showcase.toml").with_size((40, 32))
+    srgb = replace(scene, output_encoding="srgb")
+    cameras = _orbit(scene, 3)
+    frames = renderer.render_views(srgb, cameras, outputs=("color", "depth"))
+    linear = renderer.render_views(scene, cameras, outputs=("color", "depth"))
+    for camera in cameras:
+        single = renderer.render(srgb.seen_by(camera), outputs=("color", "depth"))
+        assert frames[camera.name].encoding == "srgb"
+        _assert_same(frames[camera.name].outputs, single.outputs)
+        assert not np.array_equal(frames[camera.name].color, linear[camera.name].color)
+        np.testing.assert_array_equal(frames[camera.name].outputs["depth"],
+                                      linear[camera.name].outputs["depth"])
+    floats = renderer.render_views(srgb, cameras, dtype="float32")
+    for camera in cameras:
+        assert floats[camera.name].encoding == "srgb"  # saved encoded; the floats linear
+        single = renderer.render(scene.seen_by(camera), dtype="float32")
+        np.testing.assert_array_equal(floats[camera.name].color, single.color)
