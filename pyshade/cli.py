@@ -10,7 +10,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from .errors import PyshadeError
+from .errors import PyshadeError, RenderError
 
 
 def _size(text: str) -> tuple[int, int]:
@@ -55,13 +55,18 @@ def _with_encoding(scene: Any, encoding: str | None) -> Any:
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="pyshade", description=__doc__)
+    from . import __version__
+
+    parser.add_argument("--version", action="version", version=f"pyshade {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
     render = commands.add_parser("render", help="render a TOML scene or a mesh file to a PNG")
     render.add_argument("scene", type=Path, help="the scene file (TOML), or a mesh file "
                         "(.obj .gltf .glb .ply .stl .off), framed and lit unless it brings "
                         "its own camera and lights")
     _model_arguments(render)
-    render.add_argument("-o", "--output", type=Path, required=True, help="the PNG to write")
+    render.add_argument("-o", "--output", type=Path, default=None,
+                        help="the image to write: .png, or .jpg/.jpeg (JPEG through Pillow, "
+                        "no alpha); optional with --explain alone")
     render.add_argument("--size", type=_size, help="image size WIDTHxHEIGHT (default: the "
                         "scene camera's size)")
     render.add_argument("--backend", type=_backend, default=None, help=_BACKEND_HELP)
@@ -209,11 +214,15 @@ def _model_arguments(render: argparse.ArgumentParser) -> None:
 
 def _render(args: argparse.Namespace) -> int:
     from .meshes import MESH_SUFFIXES
-    from .render import get_renderer, save_png
+    from .render import get_renderer, image_format, save_png
     from .scene import load_scene
 
-
     started = time.perf_counter()
+    if args.output is None and not args.explain:
+        raise RenderError("render needs -o/--output (the image to write), unless it is "
+                           "asked only to --explain the shader variants")
+    if args.output is not None:
+        image_format(args.output)  # an unknown suffix stops before anything is rendered
     if args.scene.suffix.lower() in MESH_SUFFIXES:
         from .assets.command import model_scene
         scene = model_scene(args)  # framed and lit unless the file has a camera and lights
@@ -231,6 +240,8 @@ def _render(args: argparse.Namespace) -> int:
         if args.explain:
             for report in renderer.explain(scene):
                 print("\n".join(report.lines()))
+            if args.output is None:
+                return 0
         if args.size:
             scene = scene.with_size(args.size)
         outputs = tuple(name.strip() for name in args.outputs.split(",") if name.strip())

@@ -1580,9 +1580,22 @@ def render(scene: Any, *, size: tuple[int, int] | None = None, backend: str | No
                         encoding=encoding).color
 
 
+IMAGE_FORMATS: dict[str, str] = {".png": "PNG", ".jpg": "JPEG", ".jpeg": "JPEG"}
+
+
+def image_format(path: str | Path) -> str:
+    """The Pillow format a file name's suffix asks for: PNG, or JPEG for .jpg/.jpeg."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in IMAGE_FORMATS:
+        raise RenderError(f"{path}: cannot write images as {suffix or 'a file without a suffix'!r}"
+                          f"; name the file with one of {', '.join(IMAGE_FORMATS)}")
+    return IMAGE_FORMATS[suffix]
+
+
 def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.floating[Any]],
              path: str | Path, *, encoding: Encoding | None = "linear") -> Path:
-    """Write an (H, W, 4) image to a PNG atomically (a temporary name, then a rename).
+    """Write an (H, W, 4) image atomically (a temporary name, then a rename), as a PNG, or
+    as a JPEG (quality 95, alpha dropped) where the name ends in .jpg or .jpeg.
 
     Float images are linear: clamped to [0, 1], encoded by ``encoding`` and rounded to 8
     bits; 8-bit images are written as they are, ``encoding`` naming what they hold. The
@@ -1592,6 +1605,7 @@ def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.floating[Any]],
     from .encoding import png_colour_chunks, quantize
 
     path = Path(path)
+    file_format = image_format(path)
     array = np.asarray(image)
     if array.ndim != 3 or array.shape[2] not in (3, 4):
         raise RenderError(f"an image to save must be (H, W, 3|4), got shape {array.shape}")
@@ -1603,7 +1617,10 @@ def save_png(image: npt.NDArray[np.uint8] | npt.NDArray[np.floating[Any]],
         info.add(kind, data)
 
     def write(stream: io.BufferedWriter) -> None:
-        picture.save(stream, format="PNG", pnginfo=info)
+        if file_format == "JPEG":  # no alpha and no colour chunks in JPEG
+            picture.convert("RGB").save(stream, format="JPEG", quality=95)
+        else:
+            picture.save(stream, format="PNG", pnginfo=info)
 
     write_atomically(path, write)
     return path

@@ -90,3 +90,50 @@ def test_figures(tmp_path: Path, name: str, backend: str) -> None:
     assert main(["figure", name, "-o", str(out), "--size", "64x48", "--backend", backend]) == 0
     image = np.asarray(Image.open(out))
     assert image.shape[0] >= 2 * 48 if name == "shading-comparison" else image.shape[0] >= 48
+
+
+def test_version_prints_the_package_version(capsys: pytest.CaptureFixture[str]) -> None:
+    import pyshade
+
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0
+    assert capsys.readouterr().out.strip() == f"pyshade {pyshade.__version__}"
+
+
+def test_explain_without_output_prints_the_variants_and_writes_nothing(
+        tmp_path: Path, backend: str, capsys: pytest.CaptureFixture[str],
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    code = main(["render", str(SCENES / "showcase.toml"), "--explain", "--backend", backend])
+    assert code == 0
+    out = capsys.readouterr().out
+    assert "phong_shading" in out and "wrote" not in out
+    assert list(tmp_path.iterdir()) == []
+    # Without --explain, -o is still needed: one line, exit 2.
+    assert main(["render", str(SCENES / "showcase.toml")]) == 2
+    assert "-o/--output" in capsys.readouterr().err
+
+
+def test_output_format_follows_the_suffix(tmp_path: Path, backend: str,
+                                          capsys: pytest.CaptureFixture[str]) -> None:
+    scene = str(SCENES / "showcase.toml")
+    jpeg = tmp_path / "out.jpg"
+    assert main(["render", scene, "-o", str(jpeg), "--size", "48x32", "--backend", backend]) == 0
+    with Image.open(jpeg) as picture:
+        assert picture.format == "JPEG" and picture.size == (48, 32)
+        assert picture.mode == "RGB"
+    png = tmp_path / "out.png"
+    assert main(["render", scene, "-o", str(png), "--size", "48x32", "--backend", backend]) == 0
+    with Image.open(png) as picture:
+        assert picture.format == "PNG"
+        reference = np.asarray(picture.convert("RGB"), np.float64)
+    with Image.open(jpeg) as picture:
+        lossy = np.asarray(picture, np.float64)
+    assert np.abs(lossy - reference).mean() < 8  # the same picture, JPEG-compressed
+    capsys.readouterr()
+    bad = tmp_path / "out.tga"
+    assert main(["render", scene, "-o", str(bad), "--backend", backend]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and ".tga" in error and ".png, .jpg, .jpeg" in error
+    assert not bad.exists()
