@@ -4,6 +4,7 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+RUN_STAMP := $(VENV)/.installed-run
 
 .PHONY: demo test lint system-deps figures clean
 
@@ -13,10 +14,17 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
+# What rendering needs and nothing more (no test, lint or benchmark tools): for `make demo`.
+$(RUN_STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e .
+	touch $(RUN_STAMP)
+
 system-deps:
 	bash scripts/system-deps.sh
 
-demo: $(STAMP) system-deps
+demo: $(RUN_STAMP) system-deps
 	$(BIN)/pyshade render scenes/showcase.toml -o out/showcase.png
 
 # Every image in the README, from the commands quoted under it (the speed/accuracy plots
