@@ -19,6 +19,7 @@ import pytest
 from PIL import Image
 
 from pyshade.cli import main
+from pyshade.jobs import SCHEDULER_TIMEOUT_S
 from pyshade.render import Renderer
 from pyshade.scene import load_scene
 
@@ -105,16 +106,15 @@ def test_an_unreachable_scheduler_is_one_line_and_exit_2(tmp_path: Path) -> None
         port = probe.getsockname()[1]
     manifest = tmp_path / "m.toml"
     manifest.write_text(f"[[jobs]]\nscene = '{SCENES / 'spot.toml'}'\noutput = 'out/a'\n")
-    started = time.monotonic()
+    # pyshade gives up on a scheduler after its own short connect timeout, not Dask's
+    # 30 s default; the subprocess timeout is only a hang guard (TimeoutExpired fails).
+    assert SCHEDULER_TIMEOUT_S < 30
     done = subprocess.run([sys.executable, "-m", "pyshade", "batch", str(manifest),
                            "--scheduler", f"tcp://127.0.0.1:{port}"], cwd=ROOT,
-                          capture_output=True, text=True, timeout=120)
-    elapsed = time.monotonic() - started
+                          capture_output=True, text=True, timeout=25)
     assert done.returncode == 2
     assert done.stderr.count("\n") == 1, done.stderr
     assert done.stderr.startswith(f"pyshade: error: no Dask scheduler answered at "
                                   f"tcp://127.0.0.1:{port}")
     assert "`dask scheduler`" in done.stderr
-    # A hang guard, not a speed check: Dask's own default waits 30 s, then a traceback.
-    assert elapsed < 25, elapsed
     assert not (tmp_path / "out").exists()
