@@ -58,14 +58,15 @@ from .scene import (
     load_scene,
 )
 from .shaders import (
-    ALPHA_MODE_IDS,
-    SHADING_IDS,
     UBER_MAX_LIGHTS,
     ShaderFeatures,
     compile_program,
     variant_sources,
 )
 from .transparency import alpha_mode, back_to_front, draw_order
+from .variants import VariantReport
+from .variants import set_switches as _set_switches
+from .variants import set_uniform as _set
 
 OutputType = Literal["uint8", "float16", "float32"]
 OUTPUT_TYPES: tuple[str, ...] = ("uint8", "float16", "float32")
@@ -136,42 +137,6 @@ MAP_UNITS = {"emission": MIRROR_UNIT + 1, "specular": MIRROR_UNIT + 2,
              "opacity": MIRROR_UNIT + 3}
 GL_CLIP_DISTANCE0 = 0x3000  # moderngl names no constant for it
 MATERIAL_BYTES = MATERIAL_DTYPE.itemsize  # PyshadeMaterial's std140 size
-
-@dataclass(frozen=True)
-class VariantReport:
-    """``Renderer.explain``'s answer for one object."""
-
-    object_name: str
-    features: ShaderFeatures
-    defines: tuple[str, ...]
-    program: str
-    source_bytes: dict[str, int]
-    cached: bool
-    compile_seconds: float
-
-    def lines(self) -> list[str]:
-        f = self.features
-        sizes = ", ".join(f"{stage.split('_')[0]} {size / 1024:.1f} KiB"
-                          for stage, size in self.source_bytes.items())
-        where = "from the in-process cache" if self.cached else \
-            f"compiled now in {1000 * self.compile_seconds:.0f} ms"
-        lights = ", ".join(f.light_types) or "none (one dark slot)"
-        maps = [name for name, on in (("emission", f.emission_texture),
-                                      ("specular", f.specular_texture),
-                                      ("opacity", f.opacity_texture)) if on]
-        return [
-            f"{self.object_name}: program {self.program} ({sizes}), {where}",
-            f"  features: shading={f.shading} lights=[{lights}] attenuation={f.attenuation} "
-            f"specular={f.specular_model} fresnel={f.fresnel} two_sided={f.two_sided} "
-            f"viewer={'infinite' if f.infinite_viewer else 'local'} "
-            f"gated_specular={f.gated_specular} gl21={f.gl21} "
-            f"surface_outputs={f.surface_outputs} texture={f.texture} "
-            f"shadows={[light for light, _, _ in f.shadows]} reflection={f.reflection} "
-            f"mirror={f.mirror} clip_plane={f.clip_plane} vertex_colors={f.vertex_colors} "
-            f"alpha_mode={f.alpha_mode} unlit={f.unlit} maps={maps}",
-            "  defines: " + "; ".join(self.defines),
-        ]
-
 
 @dataclass
 class _GpuMesh:
@@ -1353,17 +1318,6 @@ def _matrix_bytes(matrix: npt.NDArray[np.float64]) -> bytes:
     return np.ascontiguousarray(matrix.T, dtype=np.float32).tobytes()
 
 
-def _set(program: moderngl.Program, name: str, value: object) -> None:
-    # The GLSL compiler drops unused uniforms (u_view_direction for a local viewer, ...).
-    member = program.get(name, None)
-    if not isinstance(member, moderngl.Uniform):
-        return
-    if isinstance(value, bytes):
-        member.write(value)
-    else:
-        member.value = value
-
-
 def _check_outputs(outputs: tuple[str, ...], samples: int, scene: Scene) -> set[str]:
     if isinstance(outputs, str):
         outputs = (outputs,)
@@ -1473,37 +1427,6 @@ def _check_scene(scene: Scene) -> None:
         check_scene(scene)
     except SceneError as exc:
         raise RenderError(str(exc)) from None
-
-
-def _set_switches(program: moderngl.Program, features: ShaderFeatures, lights: int) -> None:
-    """The uber program's run-time choices for one object: features.glsl's switches."""
-    shading = "phong" if features.shading == "wireframe" and features.lit_edges \
-        else features.shading
-    _set(program, "u_shading", SHADING_IDS[shading])
-    _set(program, "u_light_count", lights)
-    _set(program, "u_attenuation", features.attenuation)
-    _set(program, "u_specular_phong", features.specular_model == "phong")
-    _set(program, "u_ungated_specular", not features.gated_specular)
-    _set(program, "u_fresnel", features.fresnel)
-    _set(program, "u_two_sided", features.two_sided)
-    _set(program, "u_infinite_viewer", features.infinite_viewer)
-    _set(program, "u_with_texture", features.texture)
-    _set(program, "u_texture_mirror", features.texture_mirror)
-    _set(program, "u_textured_specular", features.textured_specular)
-    _set(program, "u_shadow_count", len(features.shadows))
-    padded = (*features.shadows, *[(0, 1, False)] * MAX_SHADOW_LIGHTS)[:MAX_SHADOW_LIGHTS]
-    for name, column in (("u_shadow_light", 0), ("u_shadow_pcf", 1), ("u_shadow_cube", 2)):
-        _set(program, name, tuple(entry[column] for entry in padded))
-    _set(program, "u_with_vertex_color", features.vertex_colors)
-    _set(program, "u_with_uv", features.uv)
-    _set(program, "u_with_emission_texture", features.emission_texture)
-    _set(program, "u_with_specular_texture", features.specular_texture)
-    _set(program, "u_with_opacity_texture", features.opacity_texture)
-    _set(program, "u_unlit", features.unlit)
-    _set(program, "u_alpha_mode", ALPHA_MODE_IDS[features.alpha_mode])
-    _set(program, "u_with_environment", features.reflection)
-    _set(program, "u_with_mirror", features.mirror)
-    _set(program, "u_reflect_fresnel", features.reflect_fresnel)
 
 
 _renderers: dict[str, Renderer] = {}
