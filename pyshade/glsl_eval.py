@@ -69,6 +69,19 @@ def run_glsl_function(
     """
     if returns not in _COMPONENTS:
         raise ValueError(f"returns must be one of {sorted(_COMPONENTS)}, got {returns!r}")
+    columns = _argument_columns(arguments)
+    fragment = _evaluation_source(include, function, returns, arguments, defines)
+    renderer = get_renderer(backend)
+    with renderer.current():
+        out = _evaluate(renderer, _program(renderer, fragment), list(arguments), columns)
+    values = out.reshape(-1, 4)[:len(columns[0]), : _COMPONENTS[returns]].copy()
+    return values[:, 0] if returns == "float" else values
+
+
+def _argument_columns(arguments: Mapping[str, tuple[str, npt.ArrayLike]]
+                      ) -> list[npt.NDArray[np.float32]]:
+    """Each argument as an (N, components) float32 array; every argument has N rows,
+    N at least 1."""
     columns: list[npt.NDArray[np.float32]] = []
     for name, (glsl_type, values) in arguments.items():
         if glsl_type not in _COMPONENTS:
@@ -80,10 +93,15 @@ def run_glsl_function(
         columns.append(array)
     if not columns or columns[0].shape[0] == 0:
         raise ValueError("give at least one argument with at least one row")
-    count = columns[0].shape[0]
-    width = min(count, 1024)
-    height = math.ceil(count / width)
+    return columns
 
+
+def _evaluation_source(include: str, function: str, returns: str,
+                       arguments: Mapping[str, tuple[str, npt.ArrayLike]],
+                       defines: tuple[str, ...]) -> AssembledSource:
+    """The fragment shader: ``include``'s library, then a main that fetches each argument
+    from its texture (sampler ``u_arg_NAME``) at the pixel's texel, calls ``function`` and
+    writes the result widened to a vec4."""
     samplers = "\n".join(f"uniform sampler2D u_arg_{name};" for name in arguments)
     fetches = ", ".join(
         f"texelFetch(u_arg_{name}, texel, 0){_SWIZZLE[_COMPONENTS[t]]}"
@@ -95,35 +113,39 @@ def run_glsl_function(
             "void main() {\n    ivec2 texel = ivec2(gl_FragCoord.xy);\n"
             f"    out_value = {widen.format(f'{function}({fetches})')};\n}}\n")
     library = assemble(include, defines)
-    fragment = AssembledSource(library.text + main, library.origins)
+    return AssembledSource(library.text + main, library.origins)
 
-    renderer = get_renderer(backend)
-    with renderer.current():
-        ctx = renderer.ctx
-        program = _program(renderer, fragment)
-        resources: list[moderngl.Texture | moderngl.Framebuffer | moderngl.VertexArray] = []
-        try:
-            for unit, (name, array) in enumerate(zip(arguments, columns, strict=True)):
-                padded = np.zeros((width * height, 4), np.float32)
-                padded[:count, : array.shape[1]] = array
-                texture = ctx.texture((width, height), 4, padded.tobytes(), dtype="f4")
-                texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-                resources.append(texture)
-                texture.use(unit)
-                member = program.get(f"u_arg_{name}", None)
-                if isinstance(member, moderngl.Uniform):
-                    member.value = unit
-            target = ctx.texture((width, height), 4, dtype="f4")
-            framebuffer = ctx.framebuffer(color_attachments=[target])
-            vao = ctx.vertex_array(program, [])
-            resources += [target, framebuffer, vao]
-            framebuffer.use()
-            framebuffer.viewport = (0, 0, width, height)
-            ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
-            vao.render(moderngl.TRIANGLES, vertices=3)
-            out = np.frombuffer(framebuffer.read(components=4, dtype="f4"), np.float32)
-        finally:
-            for resource in reversed(resources):
-                resource.release()
-    values = out.reshape(-1, 4)[:count, : _COMPONENTS[returns]].copy()
-    return values[:, 0] if returns == "float" else values
+
+def _evaluate(renderer: Renderer, program: moderngl.Program, names: list[str],
+              columns: list[npt.NDArray[np.float32]]) -> npt.NDArray[np.float32]:
+    """Upload each column as a float32 texture (rows of at most 1024 texels), draw one
+    full-screen triangle into a float32 target and read it back: (texels * 4,) float32,
+    the first N texels the results. Every GL object made here is released."""
+    ctx = renderer.ctx
+    count = columns[0].shape[0]
+    width = min(count, 1024)
+    height = math.ceil(count / width)
+    resources: list[moderngl.Texture | moderngl.Framebuffer | moderngl.VertexArray] = []
+    try:
+        for unit, (name, array) in enumerate(zip(names, columns, strict=True)):
+            padded = np.zeros((width * height, 4), np.float32)
+            padded[:count, : array.shape[1]] = array
+            texture = ctx.texture((width, height), 4, padded.tobytes(), dtype="f4")
+            texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+            resources.append(texture)
+            texture.use(unit)
+            member = program.get(f"u_arg_{name}", None)
+            if isinstance(member, moderngl.Uniform):
+                member.value = unit
+        target = ctx.texture((width, height), 4, dtype="f4")
+        framebuffer = ctx.framebuffer(color_attachments=[target])
+        vao = ctx.vertex_array(program, [])
+        resources += [target, framebuffer, vao]
+        framebuffer.use()
+        framebuffer.viewport = (0, 0, width, height)
+        ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
+        vao.render(moderngl.TRIANGLES, vertices=3)
+        return np.frombuffer(framebuffer.read(components=4, dtype="f4"), np.float32)
+    finally:
+        for resource in reversed(resources):
+            resource.release()

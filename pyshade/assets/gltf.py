@@ -16,6 +16,7 @@ import base64
 import json
 import math
 import struct
+from collections.abc import Iterator
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -186,6 +187,37 @@ def _material(f: _File, index: int | None, asset: Asset
     for extension in extensions:
         if extension not in SUPPORTED_EXTENSIONS:
             asset.skip(f"{what}: extension {extension} not supported: ignored")
+    base_texture, emission_texture, tex_coord = _material_textures(f, material_json, what,
+                                                                   asset)
+    emissive = _emissive(material_json)
+    base = (factor[0], factor[1], factor[2])
+    if unlit:
+        diffuse, specular, shininess, kind = base, (0.0, 0.0, 0.0), 0.0, "plastic"
+    else:
+        diffuse, specular, shininess, kind = pbr_to_classic(base, metallic, roughness)
+    if base_texture is not None and kind == "metal":
+        base_texture = replace(base_texture, modulate_specular=True)
+    alpha_mode = _alpha_mode(material_json, what, asset)
+    material = Material(
+        diffuse=diffuse, specular=specular, shininess=shininess, kind=kind,  # type: ignore[arg-type]
+        emission=(emissive[0], emissive[1], emissive[2]), texture=base_texture,
+        emission_texture=emission_texture, opacity=min(max(factor[3], 0.0), 1.0),
+        alpha_mode=alpha_mode, alpha_cutoff=float(material_json.get("alphaCutoff", 0.5)),  # type: ignore[arg-type]
+        unlit=unlit)
+    asset.materials[name] = {"baseColorFactor": factor, "metallicFactor": metallic,
+                             "roughnessFactor": roughness, "emissiveFactor": emissive,
+                             "alphaMode": alpha_mode.upper(),
+                             "doubleSided": bool(material_json.get("doubleSided", False)),
+                             "unlit": unlit}
+    return material, bool(material_json.get("doubleSided", False)), tex_coord, name
+
+
+def _material_textures(f: _File, material_json: dict[str, Any], what: str, asset: Asset
+                       ) -> tuple[Texture | None, Texture | None, int]:
+    """(baseColorTexture, emissiveTexture, the texCoord set they are drawn with). A mesh
+    has one UV set, so an emissive map on another set than the base colour's is skipped;
+    the maps with no term in the classic model are noted as ignored."""
+    pbr = material_json.get("pbrMetallicRoughness", {})
     base_texture, tex_coord = _texture(f, pbr.get("baseColorTexture"), True,
                                        f"{what} baseColorTexture", asset)
     emission_texture, emissive_coord = _texture(f, material_json.get("emissiveTexture"), True,
@@ -202,33 +234,26 @@ def _material(f: _File, index: int | None, asset: Asset
     if "metallicRoughnessTexture" in pbr:
         asset.skip(f"{what}: metallicRoughnessTexture ignored (one metallic and roughness "
                    "per material: the factors)")
+    return base_texture, emission_texture, tex_coord
+
+
+def _emissive(material_json: dict[str, Any]) -> list[float]:
+    """Ke = emissiveFactor x KHR_materials_emissive_strength, each channel at most
+    MAX_INTENSITY."""
+    extensions = material_json.get("extensions", {})
     strength = float(extensions.get("KHR_materials_emissive_strength", {})
                      .get("emissiveStrength", 1.0))
-    emissive = [min(float(v) * strength, MAX_INTENSITY)
-                for v in material_json.get("emissiveFactor", [0, 0, 0])]
-    base = (factor[0], factor[1], factor[2])
-    if unlit:
-        diffuse, specular, shininess, kind = base, (0.0, 0.0, 0.0), 0.0, "plastic"
-    else:
-        diffuse, specular, shininess, kind = pbr_to_classic(base, metallic, roughness)
-    if base_texture is not None and kind == "metal":
-        base_texture = replace(base_texture, modulate_specular=True)
+    return [min(float(v) * strength, MAX_INTENSITY)
+            for v in material_json.get("emissiveFactor", [0, 0, 0])]
+
+
+def _alpha_mode(material_json: dict[str, Any], what: str, asset: Asset) -> str:
+    """alphaMode in lower case: opaque, mask or blend; an unknown one is drawn opaque."""
     alpha_mode = str(material_json.get("alphaMode", "OPAQUE")).lower()
     if alpha_mode not in ("opaque", "mask", "blend"):
         asset.skip(f"{what}: alphaMode {alpha_mode!r} unknown: drawn opaque")
         alpha_mode = "opaque"
-    material = Material(
-        diffuse=diffuse, specular=specular, shininess=shininess, kind=kind,  # type: ignore[arg-type]
-        emission=(emissive[0], emissive[1], emissive[2]), texture=base_texture,
-        emission_texture=emission_texture, opacity=min(max(factor[3], 0.0), 1.0),
-        alpha_mode=alpha_mode, alpha_cutoff=float(material_json.get("alphaCutoff", 0.5)),  # type: ignore[arg-type]
-        unlit=unlit)
-    asset.materials[name] = {"baseColorFactor": factor, "metallicFactor": metallic,
-                             "roughnessFactor": roughness, "emissiveFactor": emissive,
-                             "alphaMode": alpha_mode.upper(),
-                             "doubleSided": bool(material_json.get("doubleSided", False)),
-                             "unlit": unlit}
-    return material, bool(material_json.get("doubleSided", False)), tex_coord, name
+    return alpha_mode
 
 
 def _triangles(mode: int, indices: npt.NDArray[np.int64]) -> npt.NDArray[np.int64]:
@@ -248,33 +273,71 @@ def read_gltf(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     """A glTF 2.0 file (see the module docstring)."""
     asset = Asset(str(path), "glTF 2.0")
     f = _File(path)
+    _check_extensions(f, asset)
+    reader = _SceneReader(f, asset, crease_angle)
+    for index, node, world in _walk(f.json.get("nodes", []), _scene_roots(f.json, asset)):
+        reader.node(index, node, world)
+    if not asset.parts:
+        raise MeshError(f"mesh file {str(path)!r} holds no triangles in its scene")
+    return asset
+
+
+def _check_extensions(f: _File, asset: Asset) -> None:
+    """A required extension pyshade does not read stops the read; a used one is noted."""
     document = f.json
     for extension in document.get("extensionsRequired", []):
         if extension not in SUPPORTED_EXTENSIONS:
-            raise MeshError(f"{path}: requires extension {extension}, which pyshade does not "
-                            "read (for KHR_draco_mesh_compression / EXT_meshopt_compression: "
-                            "re-export uncompressed)")
+            raise MeshError(f"{f.path}: requires extension {extension}, which pyshade does "
+                            "not read (for KHR_draco_mesh_compression / "
+                            "EXT_meshopt_compression: re-export uncompressed)")
     for extension in document.get("extensionsUsed", []):
         if extension not in SUPPORTED_EXTENSIONS and extension not in \
                 document.get("extensionsRequired", []):
             asset.skip(f"extension {extension} is used by the file but not read by pyshade")
+
+
+def _scene_roots(document: dict[str, Any], asset: Asset) -> list[int]:
+    """The root nodes of the scene drawn: ``scene`` (default 0), or, in a file without
+    scenes, every node no other node lists as a child; other scenes are noted skipped."""
     nodes = document.get("nodes", [])
     scene_index = document.get("scene", 0)
     scenes = document.get("scenes", [])
-    roots = scenes[scene_index]["nodes"] if scenes else [
+    roots: list[int] = scenes[scene_index]["nodes"] if scenes else [
         i for i in range(len(nodes)) if not any(i in n.get("children", []) for n in nodes)]
     if len(scenes) > 1:
         asset.skip(f"{len(scenes) - 1} other scene(s) in the file skipped (scene "
                    f"{scene_index} drawn)")
-    materials: dict[int | None, tuple[Material, bool, int, str]] = {}
-    lights_json = document.get("extensions", {}).get("KHR_lights_punctual", {}).get("lights", [])
+    return roots
+
+
+def _walk(nodes: list[dict[str, Any]], roots: list[int]
+          ) -> Iterator[tuple[int, dict[str, Any], npt.NDArray[np.float64]]]:
+    """Every node under ``roots``, depth first in file order, with its model-to-world
+    matrix (its parents' matrices times its own)."""
     stack = [(root, np.eye(4)) for root in reversed(roots)]
-    mesh_cache: dict[tuple[int, int, int], tuple[Any, str]] = {}
     while stack:
         index, parent = stack.pop()
         node = nodes[index]
         world = parent @ _node_matrix(node)
         stack.extend((child, world) for child in reversed(node.get("children", [])))
+        yield index, node, world
+
+
+class _SceneReader:
+    """Turns the scene's nodes into the asset's parts, cameras and lights; each material
+    is converted once, each (mesh, primitive, UV set) built once however many nodes use
+    it."""
+
+    def __init__(self, f: _File, asset: Asset, crease_angle: float) -> None:
+        self.f, self.asset, self.crease_angle = f, asset, crease_angle
+        self.materials: dict[int | None, tuple[Material, bool, int, str]] = {}
+        self.meshes: dict[tuple[int, int, int], tuple[Any, str]] = {}
+        self.lights = (f.json.get("extensions", {}).get("KHR_lights_punctual", {})
+                       .get("lights", []))
+
+    def node(self, index: int, node: dict[str, Any], world: npt.NDArray[np.float64]) -> None:
+        """One node's camera, light and mesh primitives, placed by ``world``."""
+        document, asset = self.f.json, self.asset
         if "skin" in node or "weights" in node:
             asset.skip(f"node {index}: skinning / morph weights not applied (bind pose drawn)")
         if "camera" in node:
@@ -282,39 +345,42 @@ def read_gltf(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
                                          node.get("name") or f"camera {node['camera']}"))
         light_ref = node.get("extensions", {}).get("KHR_lights_punctual")
         if light_ref is not None:
-            asset.lights.append(_light(lights_json[light_ref["light"]], world, asset))
+            asset.lights.append(_light(self.lights[light_ref["light"]], world, asset))
         if "mesh" not in node:
-            continue
+            return
         mesh_json = document["meshes"][node["mesh"]]
         mesh_name = mesh_json.get("name") or f"mesh {node['mesh']}"
         for p, primitive in enumerate(mesh_json["primitives"]):
-            mode = primitive.get("mode", 4)
-            if mode not in (4, 5, 6):
-                asset.skip(f"mesh {mesh_name!r} primitive {p}: mode {MODES.get(mode, mode)} "
-                           "skipped (pyshade draws triangles)")
-                continue
-            if primitive.get("targets"):
-                asset.skip(f"mesh {mesh_name!r} primitive {p}: morph targets not applied")
-            material_index = primitive.get("material")
-            if material_index not in materials:
-                materials[material_index] = _material(f, material_index, asset)
-            material, double_sided, tex_coord, material_name = materials[material_index]
-            key = (node["mesh"], p, tex_coord)
-            if key not in mesh_cache:
-                mesh_cache[key] = _primitive(f, primitive, f"{mesh_name}[{p}]", tex_coord,
-                                             crease_angle, asset)
-            mesh, how = mesh_cache[key]
-            if mesh is None:
-                continue
-            if material.texture is not None and mesh.uvs is None:
-                asset.skip(f"mesh {mesh_name!r} primitive {p}: material {material_name!r} has "
-                           f"a texture but the primitive no TEXCOORD_{tex_coord}: untextured")
-                material = replace(material, texture=None, emission_texture=None)
-            asset.parts.append(AssetPart(mesh, material, world, f"{mesh_name}[{p}]", how,
-                                         two_sided=double_sided, material_name=material_name))
-    if not asset.parts:
-        raise MeshError(f"mesh file {str(path)!r} holds no triangles in its scene")
-    return asset
+            self.primitive(node["mesh"], mesh_name, p, primitive, world)
+
+    def primitive(self, mesh_index: int, mesh_name: str, p: int, primitive: dict[str, Any],
+                  world: npt.NDArray[np.float64]) -> None:
+        """One primitive as a part, unless it draws no triangles (noted)."""
+        asset = self.asset
+        mode = primitive.get("mode", 4)
+        if mode not in (4, 5, 6):
+            asset.skip(f"mesh {mesh_name!r} primitive {p}: mode {MODES.get(mode, mode)} "
+                       "skipped (pyshade draws triangles)")
+            return
+        if primitive.get("targets"):
+            asset.skip(f"mesh {mesh_name!r} primitive {p}: morph targets not applied")
+        material_index = primitive.get("material")
+        if material_index not in self.materials:
+            self.materials[material_index] = _material(self.f, material_index, asset)
+        material, double_sided, tex_coord, material_name = self.materials[material_index]
+        key = (mesh_index, p, tex_coord)
+        if key not in self.meshes:
+            self.meshes[key] = _primitive(self.f, primitive, f"{mesh_name}[{p}]", tex_coord,
+                                          self.crease_angle, asset)
+        mesh, how = self.meshes[key]
+        if mesh is None:
+            return
+        if material.texture is not None and mesh.uvs is None:
+            asset.skip(f"mesh {mesh_name!r} primitive {p}: material {material_name!r} has "
+                       f"a texture but the primitive no TEXCOORD_{tex_coord}: untextured")
+            material = replace(material, texture=None, emission_texture=None)
+        asset.parts.append(AssetPart(mesh, material, world, f"{mesh_name}[{p}]", how,
+                                     two_sided=double_sided, material_name=material_name))
 
 
 def _primitive(f: _File, primitive: dict[str, Any], name: str, tex_coord: int,

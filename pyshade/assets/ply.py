@@ -16,6 +16,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import MeshError
+from ..meshes import Mesh
 from ..scene import Material
 from .build import corner_mesh, fan, indexed_mesh
 from .model import Asset, AssetPart
@@ -161,15 +162,62 @@ def _colours(columns: dict[str, npt.NDArray[np.generic]], element: Element
     return np.clip(np.stack(channels, axis=1), 0.0, 1.0)
 
 
+_Columns = dict[str, npt.NDArray[np.generic]]
+COLOUR_NAMES = {"red", "green", "blue", "alpha", "r", "g", "b", "a", "diffuse_red",
+                "diffuse_green", "diffuse_blue"}
+
+
+@dataclass(frozen=True)
+class _Vertices:
+    """The vertex element's columns pyshade draws: (n, 3) positions, normals where given,
+    (n, 2) UVs where given, (n, 4) RGBA colours where given."""
+
+    positions: npt.NDArray[np.float64]
+    normals: npt.NDArray[np.float64] | None
+    uvs: npt.NDArray[np.float64] | None
+    colours: npt.NDArray[np.float64] | None
+
+
+@dataclass(frozen=True)
+class _Faces:
+    """The face element as triangles: ``triangles`` (t, 3) vertex indices; ``flat`` every
+    corner's vertex in file order; ``corners`` (t, 3) indices into ``flat`` (None when every
+    face is a triangle, read as is); ``polygon`` the face of each triangle; ``colours`` the
+    per-face RGBA drawn where the vertices have none (else None)."""
+
+    triangles: npt.NDArray[np.int64]
+    flat: npt.NDArray[np.int64]
+    corners: npt.NDArray[np.int64] | None
+    polygon: npt.NDArray[np.int64]
+    colours: npt.NDArray[np.float64] | None
+
+
 def read_ply(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     """A PLY file (see the module docstring)."""
     asset = Asset(str(path), "PLY")
-    data = path.read_bytes()
+    read = _read_elements(path, path.read_bytes())
+    for name in read:
+        if name not in ("vertex", "face"):
+            asset.skip(f"element {name!r} ({read[name][0].count}) skipped: pyshade draws "
+                       "triangles from 'vertex' and 'face'")
+    if "vertex" not in read or "face" not in read or read["face"][0].count == 0:
+        raise MeshError(f"mesh file {str(path)!r} holds no triangles (no 'face' element); "
+                        "point clouds are not drawn")
+    vertices = _vertices(*read["vertex"], asset)
+    face_element, face = read["face"]
+    faces = _faces(path, face_element, face, vertices, asset)
+    mesh, how = _mesh(path, vertices, faces, face, crease_angle)
+    asset.parts.append(AssetPart(mesh, Material(), np.eye(4), path.stem, how))
+    return asset
+
+
+def _read_elements(path: Path, data: bytes) -> dict[str, tuple[Element, _Columns]]:
+    """Every element of the file by name, with its columns (ASCII or binary body)."""
     fmt, elements, offset = _header(path, data)
     tokens = data[offset:].decode("ascii", "replace").split() if fmt == "ascii" else []
     cursor = 0
     order = "<" if fmt == "binary_little_endian" else ">"
-    read: dict[str, tuple[Element, dict[str, npt.NDArray[np.generic]]]] = {}
+    read: dict[str, tuple[Element, _Columns]] = {}
     try:
         for element in elements:
             if fmt == "ascii":
@@ -179,36 +227,39 @@ def read_ply(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
             read[element.name] = (element, columns)
     except (ValueError, IndexError) as exc:
         raise MeshError(f"{path}: the PLY body does not match its header ({exc})") from None
-    for name in read:
-        if name not in ("vertex", "face"):
-            asset.skip(f"element {name!r} ({read[name][0].count}) skipped: pyshade draws "
-                       "triangles from 'vertex' and 'face'")
-    if "vertex" not in read or "face" not in read or read["face"][0].count == 0:
-        raise MeshError(f"mesh file {str(path)!r} holds no triangles (no 'face' element); "
-                        "point clouds are not drawn")
-    vertex_element, vertex = read["vertex"]
-    face_element, face = read["face"]
+    return read
+
+
+def _vertices(element: Element, vertex: _Columns, asset: Asset) -> _Vertices:
+    """Positions, normals (nx ny nz), UVs (the first of UV_NAMES present) and colours;
+    every other vertex property is noted as skipped."""
     positions = np.stack([vertex[c].astype(np.float64) for c in "xyz"], axis=1)
     normals = (np.stack([vertex[c].astype(np.float64) for c in ("nx", "ny", "nz")], axis=1)
                if all(c in vertex for c in ("nx", "ny", "nz")) else None)
     uv_names = next((n for n in UV_NAMES if all(c in vertex for c in n)), None)
     uvs = (np.stack([vertex[c].astype(np.float64) for c in uv_names], axis=1)
            if uv_names else None)
-    colours = _colours(vertex, vertex_element)
-    used = {"x", "y", "z", "nx", "ny", "nz", *(uv_names or ()), "red", "green", "blue",
-            "alpha", "r", "g", "b", "a", "diffuse_red", "diffuse_green", "diffuse_blue"}
-    for p in vertex_element.properties:
+    colours = _colours(vertex, element)
+    used = {"x", "y", "z", "nx", "ny", "nz", *(uv_names or ()), *COLOUR_NAMES}
+    for p in element.properties:
         if p.name not in used:
             asset.skip(f"vertex property {p.name!r} skipped")
+    return _Vertices(positions, normals, uvs, colours)
+
+
+def _faces(path: Path, element: Element, face: _Columns, vertices: _Vertices,
+           asset: Asset) -> _Faces:
+    """The faces' vertex index lists fanned into triangles (all-triangle files as they
+    are); per-face colours kept only where the vertices have none and no texcoord list
+    splits them; every other face property is noted as skipped."""
     index_name = next((n for n in ("vertex_indices", "vertex_index") if n in face), None)
     if index_name is None:
         raise MeshError(f"{path}: the face element has no vertex_indices list")
-    face_colours = _colours(face, face_element)
-    use_face_colours = face_colours is not None and colours is None and "texcoord" not in face
-    colour_names = {"red", "green", "blue", "alpha", "r", "g", "b", "a", "diffuse_red",
-                    "diffuse_green", "diffuse_blue"}
-    for p in face_element.properties:
-        if p.name in (index_name, "texcoord") or (use_face_colours and p.name in colour_names):
+    face_colours = _colours(face, element)
+    use_face_colours = (face_colours is not None and vertices.colours is None
+                        and "texcoord" not in face)
+    for p in element.properties:
+        if p.name in (index_name, "texcoord") or (use_face_colours and p.name in COLOUR_NAMES):
             continue
         asset.skip(f"face property {p.name!r} skipped (per-face values are drawn only as "
                    "colours, where the vertices have none)")
@@ -220,6 +271,7 @@ def read_ply(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     flat = indices.reshape(-1).astype(np.int64)
     if (sizes < 3).any():
         asset.skip(f"{int((sizes < 3).sum())} face(s) with fewer than 3 corners skipped")
+    corners: npt.NDArray[np.int64] | None
     if indices.ndim == 2 and indices.shape[1] == 3:
         triangles = flat.reshape(-1, 3)
         corners = None
@@ -229,26 +281,32 @@ def read_ply(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
         triangles = flat[corners]
     if len(triangles) == 0:
         raise MeshError(f"mesh file {str(path)!r} holds no triangles")
+    return _Faces(triangles, flat, corners, polygon, face_colours if use_face_colours else None)
+
+
+def _mesh(path: Path, vertices: _Vertices, faces: _Faces, face: _Columns,
+          crease_angle: float) -> tuple[Mesh, str]:
+    """The mesh and where its normals came from: per-corner UVs (a face texcoord list)
+    split vertices; per-face colours give each corner its own vertex; else the file's
+    vertices are indexed as they are."""
+    positions, normals, uvs, colours = (vertices.positions, vertices.normals, vertices.uvs,
+                                        vertices.colours)
+    triangles, corners = faces.triangles, faces.corners
     if "texcoord" in face:  # per-corner UVs: the corner path splits vertices
         corner_uv = face["texcoord"].reshape(-1, 2).astype(np.float64)
-        order_ = corners.reshape(-1) if corners is not None else np.arange(len(flat))
+        order_ = corners.reshape(-1) if corners is not None else np.arange(len(faces.flat))
         keys = np.stack([triangles.reshape(-1), np.arange(len(order_)) if normals is not None
                          else np.full(len(order_), -1), np.arange(len(order_))], axis=1)
         corner_normals = None if normals is None else normals[triangles.reshape(-1)]
-        mesh, how = corner_mesh(path.name, keys, positions, corner_normals,
-                                corner_uv[order_], colours, crease_angle)
-    elif use_face_colours and face_colours is not None:
+        return corner_mesh(path.name, keys, positions, corner_normals,
+                           corner_uv[order_], colours, crease_angle)
+    if faces.colours is not None:
         # Each face its own colour: one vertex per corner (normals still smooth over the
         # welded positions where the file has none).
         corner = triangles.reshape(-1)
-        mesh, how = indexed_mesh(path.name, positions[corner],
-                                 np.arange(len(corner)).reshape(-1, 3),
-                                 None if normals is None else normals[corner],
-                                 None if uvs is None else uvs[corner],
-                                 np.repeat(face_colours[polygon], 3, axis=0), crease_angle)
-    else:
-        mesh, how = indexed_mesh(path.name, positions, triangles, normals, uvs, colours,
-                                 crease_angle)
-    asset.parts.append(AssetPart(mesh, Material(), np.eye(4), path.stem, how))
-    return asset
-
+        return indexed_mesh(path.name, positions[corner],
+                            np.arange(len(corner)).reshape(-1, 3),
+                            None if normals is None else normals[corner],
+                            None if uvs is None else uvs[corner],
+                            np.repeat(faces.colours[faces.polygon], 3, axis=0), crease_angle)
+    return indexed_mesh(path.name, positions, triangles, normals, uvs, colours, crease_angle)
