@@ -1,0 +1,23 @@
+"""``pyshade info``: what pyshade reads from a mesh file (pyshade.assets.command.info)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .options import Commands
+
+
+def add_parser(commands: Commands) -> None:
+    info = commands.add_parser("info", help="print what pyshade reads from a mesh file")
+    info.set_defaults(run=run)
+    info.add_argument("model", type=Path)
+    info.add_argument("--crease-angle", type=float, default=30.0)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..assets.command import info
+
+    return info(args)

@@ -1,0 +1,163 @@
+"""``pyshade render``: a TOML scene or a mesh file to an image (or its --outputs, or the
+--explain report of its shader variants)."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from ..errors import PyshadeError, RenderError
+from .options import BACKEND_HELP, ENCODING_HELP, backend, size, with_encoding
+
+if TYPE_CHECKING:
+    from .options import Commands
+
+
+def add_parser(commands: Commands) -> None:
+    render = commands.add_parser("render", help="render a TOML scene or a mesh file to a PNG")
+    render.set_defaults(run=run)
+    render.add_argument("scene", type=Path, help="the scene file (TOML), or a mesh file "
+                        "(.obj .gltf .glb .ply .stl .off), framed and lit unless it brings "
+                        "its own camera and lights")
+    _model_arguments(render)
+    render.add_argument("-o", "--output", type=Path, default=None,
+                        help="the image to write: .png, or .jpg/.jpeg (JPEG through Pillow, "
+                        "no alpha); optional with --explain alone")
+    render.add_argument("--size", type=size, help="image size WIDTHxHEIGHT (default: the "
+                        "scene camera's size)")
+    render.add_argument("--backend", type=backend, default=None, help=BACKEND_HELP)
+    render.add_argument("--outputs", default="color",
+                        help="comma-separated: color, depth, window_depth, normal, position, "
+                        "mask, alpha; files are named after -o (out.png, out.depth.png, "
+                        "out.depth.npy, out.mask.png, out.npz, ...)")
+    render.add_argument("--dtype", choices=("uint8", "float16", "float32"), default="uint8",
+                        help="render target (default uint8)")
+    render.add_argument("--color-bits", type=int, choices=(8, 16), default=8,
+                        help="colour PNG bit depth (16 needs --dtype float16/float32)")
+    render.add_argument("--samples", type=int, default=0, help="MSAA samples (0, 2, 4, 8)")
+    render.add_argument("--encoding", choices=("linear", "srgb"), default=None,
+                        help=ENCODING_HELP)
+    render.add_argument("--explain", action="store_true",
+                        help="print each object's shader variant: features, defines, source "
+                        "size, and whether it came from the program cache")
+    _quality_arguments(render)
+    render.add_argument("--reference", action="store_true",
+                        help="render with the NumPy twin (reference rasteriser, float64) "
+                        "instead of the GPU")
+
+
+def _model_arguments(render: argparse.ArgumentParser) -> None:
+    """Options of `pyshade render MODEL` (pyshade.assets.command)."""
+    render.add_argument("--azimuth", type=float, help="mesh files: camera angle about +y "
+                        "from +z, degrees (default 30, or the file's camera)")
+    render.add_argument("--elevation", type=float, help="mesh files: camera angle above "
+                        "the horizon, degrees (default 20)")
+    render.add_argument("--shading", choices=("flat", "gouraud", "phong", "wireframe"),
+                        default="phong", help="mesh files: shading model (default phong)")
+    render.add_argument("--crease-angle", type=float, default=30.0, help="mesh files "
+                        "without normals: edges sharper than this stay sharp (degrees)")
+
+
+def _quality_arguments(render: argparse.ArgumentParser) -> None:
+    """Options of `pyshade render --max-error` (pyshade.trade)."""
+    render.add_argument("--max-error", type=float, metavar="E",
+                        help="measure the default grid of settings on this scene and render "
+                        "with the fastest Pareto-front setting whose error (--metric, against "
+                        "the exact surface) is at most E; where timing intervals overlap the "
+                        "more accurate wins")
+    render.add_argument("--metric", choices=("mean", "max", "interior_max", "ssim", "flip",
+                                             "share"), default="mean",
+                        help="error measure for --max-error (default: mean absolute error; "
+                        "ssim's error is 1 - SSIM)")
+
+
+def _scene(args: argparse.Namespace) -> Any:
+    """The scene of ``args.scene``: a TOML scene file, or a mesh file framed and lit unless
+    it has a camera and lights; with --encoding applied."""
+    from ..meshes import MESH_SUFFIXES
+    from ..scene import load_scene
+
+    if args.scene.suffix.lower() in MESH_SUFFIXES:
+        from ..assets.command import model_scene
+        scene = model_scene(args)
+    else:
+        scene = load_scene(args.scene)
+    return with_encoding(scene, args.encoding)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..render import get_renderer, image_format, save_png
+
+    started = time.perf_counter()
+    if args.output is None and not args.explain:
+        raise RenderError("render needs -o/--output (the image to write), unless it is "
+                           "asked only to --explain the shader variants")
+    if args.output is not None:
+        image_format(args.output)  # an unknown suffix stops before anything is rendered
+    scene = _scene(args)
+    image: Any
+    if args.reference:
+        from ..reference.image import render_reference
+
+        image = render_reference(scene.with_size(args.size) if args.size else scene).color
+        how = "NumPy reference"
+    else:
+        renderer = get_renderer(args.backend)
+        if args.explain:
+            for report in renderer.explain(scene):
+                print("\n".join(report.lines()))
+            if args.output is None:
+                return 0
+        if args.size:
+            scene = scene.with_size(args.size)
+        outputs = tuple(name.strip() for name in args.outputs.split(",") if name.strip())
+        if args.max_error is not None:
+            image = _within_error(args, renderer, scene)
+        elif outputs != ("color",) or args.color_bits != 8 or len(scene.views()) > 1:
+            return _render_outputs(args, renderer, scene, outputs, started)
+        else:
+            image = renderer.render(scene, dtype=args.dtype, samples=args.samples).color
+        how = renderer.backend
+    path = save_png(image, args.output, encoding=scene.output_encoding)
+    height, width = image.shape[:2]
+    elapsed = time.perf_counter() - started
+    print(f"wrote {path} ({width}x{height}, {how}, {elapsed:.2f} s)")
+    return 0
+
+
+def _within_error(args: argparse.Namespace, renderer: Any, scene: Any) -> Any:
+    """The image of the fastest setting within --max-error (its choice printed), measured
+    with a progress bar."""
+    from ..trade import Progress, grid, render_within_error
+
+    bar = Progress(len(grid(scene, renderer.max_samples)) * 4, title="measuring: ")
+    image, choice = render_within_error(renderer, scene, args.max_error,
+                                        metric=args.metric, on_step=bar.step)
+    print(choice.summary())
+    return image
+
+
+def _render_outputs(args: argparse.Namespace, renderer: Any, scene: Any,
+                    outputs: tuple[str, ...], started: float) -> int:
+    from ..views import save_views
+
+    cameras = scene.views()
+    names = [camera.name for camera in cameras]
+    if len(set(names)) < len(names):
+        raise PyshadeError(f"two cameras share a name ({', '.join(names)}); give each its own "
+                          "name, as the files are named after them")
+    stem: Path = args.output.with_suffix("")
+
+    def view_stem(frame: Any, index: int) -> Path:
+        return stem if len(cameras) == 1 else stem.with_name(f"{stem.name}.{frame.camera}")
+
+    # Each view's files are written on background threads while the next views render.
+    for path in save_views(renderer, scene, view_stem, cameras, outputs=outputs,
+                           dtype=args.dtype, samples=args.samples, color_bits=args.color_bits):
+        print(f"wrote {path}")
+    elapsed = time.perf_counter() - started
+    print(f"{len(cameras)} view(s), outputs {', '.join(outputs)}, {renderer.backend}, "
+          f"{elapsed:.2f} s")
+    return 0
