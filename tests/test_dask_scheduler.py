@@ -98,6 +98,12 @@ def test_manifest_relative_paths_reach_a_worker_in_another_folder(
         np.testing.assert_array_equal(np.asarray(Image.open(png)), renderer.render(view).color)
         assert (project / f"out/spot/frame_{index:05d}.mask.png").is_file()
     assert not (tmp_path / "elsewhere/out").exists()
+    # Run again: nothing left to do, the scheduler is still asked, nothing is rewritten.
+    first = (project / "out/spot/frame_00000.png").stat().st_mtime_ns
+    assert main(["batch", "manifest.toml", "--scheduler", cluster]) == 0
+    out = capsys.readouterr().out
+    assert "0 frames rendered, 12 already complete, 0 failed" in out, out
+    assert (project / "out/spot/frame_00000.png").stat().st_mtime_ns == first
 
 
 def test_an_unreachable_scheduler_is_one_line_and_exit_2(tmp_path: Path) -> None:
@@ -118,3 +124,28 @@ def test_an_unreachable_scheduler_is_one_line_and_exit_2(tmp_path: Path) -> None
                                   f"tcp://127.0.0.1:{port}")
     assert "`dask scheduler`" in done.stderr
     assert not (tmp_path / "out").exists()
+
+
+def _closed_port() -> int:
+    with socket.socket() as probe:  # a port nothing listens on once this closes
+        probe.bind(("127.0.0.1", 0))
+        return int(probe.getsockname()[1])
+
+
+def test_an_unreachable_scheduler_is_reported_with_nothing_to_do(tmp_path: Path) -> None:
+    # Every job of the manifest is already complete: no work, but the address is still
+    # checked, so a wrong --scheduler is said now rather than on the first real batch.
+    port = _closed_port()
+    manifest = tmp_path / "m.toml"
+    manifest.write_text(f"[[jobs]]\nscene = '{SCENES / 'spot.toml'}'\noutput = 'out/a'\n")
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out/a.png").write_bytes(b"complete")
+    done = subprocess.run([sys.executable, "-m", "pyshade", "batch", str(manifest),
+                           "--scheduler", f"tcp://127.0.0.1:{port}"], cwd=ROOT,
+                          capture_output=True, text=True, timeout=25)  # a hang guard only
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert done.stderr.count("\n") == 1, done.stderr
+    assert done.stderr.startswith(f"pyshade: error: no Dask scheduler answered at "
+                                  f"tcp://127.0.0.1:{port}")
+    assert "already complete" not in done.stdout
+    assert (tmp_path / "out/a.png").read_bytes() == b"complete"
