@@ -1,7 +1,9 @@
-"""The README's example of a user's shader test, run as part of pyshade's own suite.
+"""docs/testing-plugin.md's example of a user's shader test, run as part of pyshade's own
+suite (tests/test_doc_snippets.py checks that the page shows this file as it is).
 
 It uses only the pytest plugin's fixtures (``glsl_function``, ``pyshade_renderer``) and
-``assert_images_close``, as a user's test file would.
+``assert_images_close``, as a user's test file would, and needs no file of pyshade's: its
+scene is built in code.
 """
 
 from pathlib import Path
@@ -11,6 +13,20 @@ import pytest
 
 import pyshade
 from pyshade.testing import assert_images_close
+
+# A spot light on a floor and a cube, as a scene file's tables would say it.
+MY_SCENE = {
+    "camera": {"eye": [0.0, 3.0, 3.0], "target": [0.0, 0.0, 0.0], "size": [96, 96]},
+    "lights": [{"type": "spot", "position": [0.0, 2.0, 0.5], "direction": [0.0, -1.0, -0.2],
+                "cutoff": 35, "exponent": 4, "attenuation": [1.0, 0.0, 0.05]}],
+    "objects": [
+        {"mesh": "plane", "size": [4.0, 4.0], "segments": [16, 16],
+         "material": {"diffuse": [0.7, 0.7, 0.7], "specular": 0.3, "shininess": 16}},
+        {"mesh": "cube", "size": 0.6,
+         "transform": {"translate": [0.3, 0.3, 0.0], "rotate": [0.0, 35.0, 0.0]},
+         "material": {"diffuse": [0.2, 0.6, 0.3], "shininess": 50}},
+    ],
+}
 
 MY_SHADER = """
 // A user's own GLSL function, in a file of theirs: a wrapped-Lambert diffuse factor.
@@ -50,8 +66,8 @@ def test_pyshade_blinn_matches_numpy(glsl_function) -> None:
     np.testing.assert_allclose(gpu, expected, atol=1e-6)
 
 
-def test_my_render_matches_a_reference(pyshade_renderer, tmp_path: Path) -> None:
-    scene = pyshade.load_scene(Path(__file__).parent.parent / "scenes" / "spot.toml")
+def test_my_render_matches_a_reference(pyshade_renderer) -> None:
+    scene = pyshade.scene_from_dict(MY_SCENE)
     image = pyshade_renderer.render(scene).color
     reference = pyshade.render(scene, backend=pyshade_renderer.backend)
     assert_images_close(image, reference, threshold=1)
