@@ -1,4 +1,4 @@
-"""The GPU computes DESIGN.md's lighting equation: shading-only comparison with the twin.
+"""The GPU computes the lighting equation of docs/lighting.md: shading only, against the twin.
 
 The GPU writes, per pixel, the position and interpolated normal it lit with; the NumPy
 twin evaluates the equation on exactly those inputs in float64. 8-bit colours must agree

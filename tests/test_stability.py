@@ -3,7 +3,8 @@
 Property tests (hypothesis) draw batches of vectors whose magnitudes span 1e-15..1e15,
 with zero vectors, grazing angles and opposite pairs mixed in, and compare each GLSL
 function with its float64 twin evaluated on the same float32 inputs. Fixed cases pin
-the documented rule of every extreme (README: "Extremes"). Nothing may be NaN or Inf.
+the documented rule of every extreme (docs/lighting.md: "Degenerate cases and extremes").
+Nothing may be NaN or Inf.
 """
 
 from __future__ import annotations
