@@ -4,7 +4,16 @@
 >>> scene = pyshade.load_scene("scenes/showcase.toml")
 >>> pyshade.render(scene, size=(32, 32)).shape
 (32, 32, 4)
+
+``pyshade.outputs``, ``pyshade.batch`` and ``pyshade.compat`` are there after ``import pyshade``
+too, imported on first use so that ``import pyshade`` does not pay for them:
+
+>>> pyshade.compat.GLLight().position
+(0.0, 0.0, 1.0, 0.0)
 """
+
+from importlib import import_module
+from types import ModuleType
 
 from .context import available_backends, get_context
 from .embedding import shader_source
@@ -41,3 +50,17 @@ __all__ = [
     "shader_source", "show",
 ]
 __version__ = "0.1.0"
+
+# Submodules reachable as attributes of the package without importing them by name; each is
+# imported on first use (PEP 562), which keeps `import pyshade` as fast as without them.
+LAZY_SUBMODULES = ("batch", "compat", "outputs")
+
+
+def __getattr__(name: str) -> ModuleType:
+    if name in LAZY_SUBMODULES:
+        return import_module(f".{name}", __name__)
+    raise AttributeError(f"module 'pyshade' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *LAZY_SUBMODULES})

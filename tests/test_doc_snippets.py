@@ -13,11 +13,14 @@ from __future__ import annotations
 
 import doctest
 import re
+import subprocess
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 
+import pyshade
 from pyshade.context import get_context
 from pyshade.errors import BackendError
 
@@ -31,6 +34,11 @@ FENCE = re.compile(r"^(?P<indent>[ \t]*)```(?P<lang>[^\n`]*)\n(?P<body>.*?)^(?P=
 # What the repository's text must not point at: places outside it and its tracker.
 OUTSIDE = re.compile(r"\.\./shared|the\s+seed\b|DESIGN\.md|\bissues?\s+#?\d+", re.IGNORECASE)
 TEXT_SUFFIXES = {".md", ".py", ".glsl", ".vert", ".frag", ".geom", ".toml", ".sh", ".txt"}
+# Pages whose text promises runnable cells keep at least this many (a page that lost its
+# examples would otherwise pass by running nothing).
+MIN_PYTHON_BLOCKS = {"README.md": 1, "docs/notebooks.md": 4, "docs/output-encoding.md": 1,
+                     "docs/compatibility.md": 1, "docs/viewer.md": 1, "docs/lighting.md": 1,
+                     "docs/testing-plugin.md": 1}
 LINK = re.compile(r"!?\[[^\]]*\]\((?P<target>[^)\s]+)\)")
 
 
@@ -108,6 +116,35 @@ def test_every_python_snippet_runs(page: Path, gl_available: None, sandbox: Path
     # Nothing a snippet wrote went through the links into the repository.
     for name in ("scenes", "tests", "docs"):
         assert (sandbox / name).is_symlink()
+
+
+def test_snippets_reach_only_the_submodules_import_pyshade_gives() -> None:
+    # Run in the suite's process, a snippet could use a submodule some other test imported;
+    # a user's fresh interpreter has only what `import pyshade` loads (and the lazy ones).
+    fresh = subprocess.run(
+        [sys.executable, "-c", "import sys, pyshade; print(*sorted({m.split('.')[1] for m in "
+         "sys.modules if m.startswith('pyshade.')}))"],
+        capture_output=True, text=True, check=True, cwd=ROOT).stdout.split()
+    reachable = {*fresh, *pyshade.LAZY_SUBMODULES}
+    package = ROOT / "pyshade"
+    submodules = {p.stem for p in package.glob("*.py")} | {
+        p.name for p in package.iterdir() if (p / "__init__.py").exists()}
+    unreachable = []
+    for page in PAGES:
+        imported: set[str] = set()
+        for block in python_blocks(page):
+            imported |= set(re.findall(r"(?:from|import)\s+pyshade\.(\w+)", block.text))
+            for names in re.findall(r"from\s+pyshade\s+import\s+\(?([\w\s,]+)", block.text):
+                imported |= {name.strip() for name in names.split(",")}
+            unreachable += [f"{block.where}: pyshade.{name}" for name in
+                            re.findall(r"\bpyshade\.(\w+)\.", block.text)
+                            if name in submodules and name not in reachable | imported]
+    assert not unreachable, f"used without an import that loads them: {unreachable}"
+
+
+def test_pages_keep_their_examples() -> None:
+    counts = {name: len(python_blocks(ROOT / name)) for name in MIN_PYTHON_BLOCKS}
+    assert all(counts[name] >= least for name, least in MIN_PYTHON_BLOCKS.items()), counts
 
 
 def test_every_block_names_its_language() -> None:

@@ -1,5 +1,6 @@
-"""Frames in notebooks: their PNG and HTML displays, pyshade.show in and out of a kernel,
-and the documentation pages' examples, run as written."""
+"""Frames in notebooks: their PNG and HTML displays, pyshade.show in and out of a kernel.
+
+docs/notebooks.md's cells run as written in tests/test_doc_snippets.py."""
 
 from __future__ import annotations
 
@@ -8,7 +9,6 @@ import io
 import re
 import sys
 import types
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,7 +19,7 @@ from pyshade.encoding import png_chunks
 from pyshade.notebook import depth_picture, mask_picture, normal_picture
 from pyshade.render import Renderer
 
-from .conftest import ROOT, SCENES
+from .conftest import SCENES
 
 
 def _pictures(html: str) -> dict[str, np.ndarray]:
@@ -106,20 +106,3 @@ def test_show_in_a_kernel_displays(monkeypatch: pytest.MonkeyPatch,
     ipython.get_ipython = lambda: types.SimpleNamespace()  # type: ignore[attr-defined]
     pyshade.show(frame)
     assert shown == [frame] and "nothing is displayed" in capsys.readouterr().out
-
-
-def _python_blocks(page: Path) -> list[str]:
-    return re.findall(r"^```python\n(.*?)^```", page.read_text(), re.MULTILINE | re.DOTALL)
-
-
-@pytest.mark.parametrize("page", ["notebooks.md", "output-encoding.md", "compatibility.md"])
-def test_documentation_examples_run_as_written(page: str, tmp_path: Path,
-                                               monkeypatch: pytest.MonkeyPatch) -> None:
-    # In a folder of its own (the examples write out/...), with the repository's scenes.
-    (tmp_path / "scenes").symlink_to(SCENES)
-    monkeypatch.chdir(tmp_path)
-    blocks = _python_blocks(ROOT / "docs" / page)
-    assert len(blocks) >= (4 if page == "notebooks.md" else 1)
-    namespace: dict[str, object] = {"__name__": f"docs/{page}"}
-    for number, block in enumerate(blocks, start=1):
-        exec(compile(block, f"docs/{page} (python block {number})", "exec"), namespace)

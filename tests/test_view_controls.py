@@ -185,19 +185,6 @@ def test_file_watcher_sees_edits_creation_and_deletion(tmp_path: Path) -> None:
     assert not watcher.changed()
 
 
-def test_the_viewer_docs_python_runs_as_written() -> None:
-    text = (SCENES.parent / "docs" / "viewer.md").read_text()
-    blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]
-    assert blocks
-    cwd = os.getcwd()
-    os.chdir(SCENES.parent)  # the snippets name scenes/ relative to the repository
-    try:
-        for block in blocks:
-            exec(compile(block, "docs/viewer.md", "exec"), {})
-    finally:
-        os.chdir(cwd)
-
-
 def test_scene_files_are_the_scene_and_the_images_it_names(tmp_path: Path) -> None:
     from PIL import Image
 
