@@ -207,6 +207,17 @@ def test_every_image_is_shown_with_the_command_that_makes_it() -> None:
     for image in sorted((ROOT / "docs" / "images").glob("*.png")):
         assert image.resolve() in shown, f"{image.name} is on no page"
         assert f"docs/images/{image.name}" in makefile, f"make figures does not draw {image.name}"
+    # ... and under each picture (within its caption) stands the command that writes it.
+    uncaptioned = []
+    for page in PAGES:
+        lines = page.read_text().splitlines()
+        for number, line in enumerate(lines):
+            for match in re.finditer(r"!\[[^\]]*\]\((?P<target>[^)\s]+)\)", line):
+                name = Path(match["target"]).name
+                caption = LINK.sub("", "\n".join(lines[number:number + 12]))
+                if f"docs/images/{name}" not in caption:
+                    uncaptioned.append(f"{page.relative_to(ROOT)}:{number + 1}: {name}")
+    assert not uncaptioned, f"pictures without the command that draws them: {uncaptioned}"
 
 
 def test_nothing_refers_outside_the_repository() -> None:
