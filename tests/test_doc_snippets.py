@@ -220,6 +220,24 @@ def test_every_image_is_shown_with_the_command_that_makes_it() -> None:
     assert not uncaptioned, f"pictures without the command that draws them: {uncaptioned}"
 
 
+def _table_rows(text: str) -> list[str]:
+    return [line for line in text.splitlines() if line.startswith("| ") and "---" not in line]
+
+
+def test_performance_page_copies_the_generated_reports_as_they_are() -> None:
+    # performance.md shows the peers table and the bench fronts beside the CPU and command;
+    # the reports are rewritten by their commands, so the copies must follow them.
+    page = (ROOT / "docs" / "performance.md").read_text()
+    rows = set(_table_rows(page))
+    for report in ("peers.md", "bench.md", "bench-shadows-textures.md"):
+        text = (ROOT / "docs" / report).read_text()
+        if "## Every setting" in text:
+            text = text[:text.index("## Every setting")]  # the fronts only
+        missing = [row for row in _table_rows(text) if row not in rows]
+        assert not missing, (f"docs/performance.md lacks {len(missing)} rows of docs/{report}"
+                             f" (copy them again after regenerating it): {missing[:2]}")
+
+
 def test_nothing_refers_outside_the_repository() -> None:
     offending = []
     for folder in ("docs", "pyshade", "shaders", "examples", "tests", "benchmarks", "scenes",
