@@ -27,7 +27,7 @@ system-deps:
 demo: $(RUN_STAMP) system-deps
 	$(BIN)/pyshade render scenes/showcase.toml -o out/showcase.png
 
-# Every image in the README, from the commands quoted under it (the speed/accuracy plots
+# Every image in README.md and docs/, from the commands quoted under it (the speed/accuracy plots
 # need the plot and metrics extras: pip install -e '.[plot,metrics]'; the benches take
 # about half an hour on a loaded 2-core machine). BENCH_NOTE goes into the bench reports'
 # header: say there what else loaded the machine.
