@@ -170,6 +170,16 @@ def test_readme_is_short_and_links_every_page() -> None:
     assert not missing, f"README.md does not link {missing}"
 
 
+def test_readme_command_table_names_every_subcommand() -> None:
+    usage = subprocess.run([sys.executable, "-m", "pyshade", "--help"], capture_output=True,
+                           text=True, check=True).stdout
+    subcommands = re.search(r"\{([a-z,]+)\}", usage)
+    assert subcommands, usage
+    readme = (ROOT / "README.md").read_text()
+    missing = [name for name in subcommands[1].split(",") if f"`pyshade {name}" not in readme]
+    assert not missing and "`pyshade --version`" in readme, f"README lacks pyshade {missing}"
+
+
 def _anchors(page: Path) -> set[str]:
     """The anchors GitHub gives a page's headings (lower case, punctuation dropped)."""
     text = FENCE.sub("", page.read_text())
