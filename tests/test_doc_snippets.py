@@ -251,9 +251,9 @@ def test_performance_page_copies_the_generated_reports_as_they_are() -> None:
 def test_nothing_refers_outside_the_repository() -> None:
     offending = []
     for folder in ("docs", "pyshade", "shaders", "examples", "tests", "benchmarks", "scenes",
-                   "scripts"):
+                   "scripts", ".ci"):
         for path in sorted((ROOT / folder).rglob("*")):
-            if path.suffix in TEXT_SUFFIXES and path.is_file():
+            if (path.suffix in TEXT_SUFFIXES or folder == ".ci") and path.is_file():
                 offending += [f"{path.relative_to(ROOT)}: {m.group(0)}"
                               for m in OUTSIDE.finditer(path.read_text(errors="replace"))]
     for name in ("README.md", "Makefile", "pyproject.toml"):
