@@ -41,6 +41,7 @@ from pyshade import meshes
 from pyshade.meshes import Mesh, with_uvs
 from pyshade.render import Renderer
 from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture
+from pyshade.texels import texture_texels
 
 ROOT = Path(__file__).resolve().parent.parent
 MATERIAL = Material(diffuse=(0.8, 0.5, 0.3), ambient=(0.8, 0.5, 0.3), specular=(0.5, 0.5, 0.5),
@@ -240,7 +241,7 @@ class FixedFunction(Peer):
         """A GL texture of the texture's linear float texels, filtered and wrapped alike."""
         from OpenGL import GL
 
-        texels = np.ascontiguousarray(texture.texels(), np.float32)
+        texels = np.ascontiguousarray(texture_texels(texture), np.float32)
         name = int(GL.glGenTextures(1))
         GL.glBindTexture(GL.GL_TEXTURE_2D, name)
         GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)

@@ -29,7 +29,17 @@ from typing import Literal
 import numpy as np
 
 from .meshes import Mesh
-from .scene import Camera, Light, Material, Scene, SceneObject, Transform, Vec3, _gl21_light
+from .model import (
+    Camera,
+    Light,
+    Material,
+    Scene,
+    SceneObject,
+    Transform,
+    Vec3,
+    gl21_light,
+    validate,
+)
 
 Vec4 = tuple[float, float, float, float]
 
@@ -57,20 +67,12 @@ class GLLight:
             to_world = np.linalg.inv(camera.view_matrix())
             position = to_world @ position
             direction = to_world[:3, :3] @ direction
-        table: dict[str, object] = {
-            "position": [float(v) for v in position],
-            "ambient": list(self.ambient),
-            "spot_direction": [float(v) for v in direction],
-            "spot_exponent": self.spot_exponent,
-            "spot_cutoff": self.spot_cutoff,
-            "attenuation": [self.constant_attenuation, self.linear_attenuation,
-                            self.quadratic_attenuation],
-        }
-        if self.diffuse is not None:
-            table["diffuse"] = list(self.diffuse)
-        if self.specular is not None:
-            table["specular"] = list(self.specular)
-        return _gl21_light(f"GL_LIGHT{index}", index, table)
+        return gl21_light(f"GL_LIGHT{index}", f"lights[{index}]", index, position=tuple(position),
+                          ambient=self.ambient, diffuse=self.diffuse, specular=self.specular,
+                          spot_direction=tuple(direction), spot_exponent=self.spot_exponent,
+                          spot_cutoff=self.spot_cutoff,
+                          attenuation=(self.constant_attenuation, self.linear_attenuation,
+                                       self.quadratic_attenuation))
 
 
 @dataclass(frozen=True)
@@ -84,8 +86,7 @@ class GLMaterial:
     shininess: float = 0.0  # 0..128
 
     def to_material(self) -> Material:
-        if not 0 <= self.shininess <= 128:
-            raise ValueError(f"GL_SHININESS must be in [0, 128], got {self.shininess}")
+        """The material; its GL_SHININESS range (0..128) is held by the scene's check."""
         return Material(diffuse=self.diffuse, ambient=self.ambient, specular=self.specular,
                         emission=self.emission, shininess=self.shininess)
 
@@ -124,7 +125,7 @@ def fixed_function_scene(
         scene_objects.append(SceneObject(mesh, material.to_material(), transform,
                                          shading="gouraud" if shade_model == "smooth"
                                          else "flat", name=f"object {index}"))
-    return Scene(
+    scene = Scene(
         camera=camera,
         lights=tuple(light.to_light(i, camera) for i, light in enumerate(lights)),
         objects=tuple(scene_objects),
@@ -136,6 +137,8 @@ def fixed_function_scene(
         separate_specular=model.color_control == "separate_specular_color",
         source="<fixed function>",
     )
+    validate(scene)
+    return scene
 
 
 __all__ = ["GLLight", "GLLightModel", "GLMaterial", "fixed_function_scene"]

@@ -38,9 +38,10 @@ from .context import get_context, resolve_backend
 from .culling import back_faces_hidden
 from .encode_pass import SrgbPass
 from .encoding import Encoding, check_encoding
-from .errors import RenderError, SceneError
+from .errors import RenderError
 from .files import write_atomically
 from .meshes import Mesh, with_uvs
+from .model import validate
 from .readback import OutputPlan, PlanKey, PlanTarget, coverage, plan_target_bytes
 from .reference.outputs import view_depth
 from .scene import (
@@ -54,7 +55,6 @@ from .scene import (
     SceneObject,
     Texture,
     Transform,
-    check_scene,
     load_scene,
 )
 from .shaders import (
@@ -63,6 +63,7 @@ from .shaders import (
     compile_program,
     variant_sources,
 )
+from .texels import environment_faces, texture_texels
 from .transparency import alpha_mode, back_to_front, draw_order
 from .variants import VariantReport
 from .variants import set_switches as _set_switches
@@ -1049,7 +1050,7 @@ class Renderer:
         if gpu is not None:
             self._textures.move_to_end(texture)
             return gpu
-        texels = texture.texels()
+        texels = texture_texels(texture)
         height, width = texels.shape[:2]
         if texture.image is not None or texture.data is not None:  # a file's or embedded
             data = np.round(np.clip(_encoded(texels, texture.srgb), 0, 1) * 255).astype(np.uint8)
@@ -1075,7 +1076,7 @@ class Renderer:
         environment = environment.unoriented()  # turning the map turns the lookup only
         cube = self._cubes.get(environment)
         if cube is None:
-            faces = environment.faces_texels()
+            faces = environment_faces(environment)
             size = faces.shape[1]
             cube = self.ctx.texture_cube((size, size), 4, faces.tobytes(), dtype="f4")
             cube.filter = ((moderngl.NEAREST, moderngl.NEAREST)
@@ -1422,11 +1423,9 @@ def _check_uber(scene: Scene) -> None:
 
 
 def _check_scene(scene: Scene) -> None:
-    """The scene files' rules (scene.check_scene), for scenes built in code too."""
-    try:
-        check_scene(scene)
-    except SceneError as exc:
-        raise RenderError(str(exc)) from None
+    """The scene rules (:func:`pyshade.model.validate`), for scenes built in code too: a
+    broken one raises the SceneError a scene file breaking it raises."""
+    validate(scene)
 
 
 _renderers: dict[str, Renderer] = {}

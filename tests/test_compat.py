@@ -16,7 +16,7 @@ import pytest
 from pyshade import meshes
 from pyshade.compare import compare_edge_tolerant, edge_pixels
 from pyshade.compat import GLLight, GLLightModel, GLMaterial, fixed_function_scene
-from pyshade.errors import RenderError, SceneError
+from pyshade.errors import SceneError
 from pyshade.reference.gl21 import gl21_vertex_color
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
@@ -140,7 +140,7 @@ def test_modulate_specular_is_refused_in_code_too(renderer: Renderer) -> None:
     texture = Texture(checker=(4, 4), modulate_specular=True)
     scene = replace(scene, objects=tuple(replace(o, material=replace(o.material, texture=texture))
                                          for o in scene.objects))
-    with pytest.raises(RenderError, match="GL_MODULATE textures the primary colour"):
+    with pytest.raises(SceneError, match="GL_MODULATE textures the primary colour"):
         renderer.render(scene)
 
 

@@ -12,7 +12,7 @@ import pytest
 from PIL import Image
 
 from pyshade import meshes
-from pyshade.errors import RenderError, SceneError
+from pyshade.errors import SceneError
 from pyshade.render import Renderer, features_for
 from pyshade.scene import (
     Camera,
@@ -25,6 +25,7 @@ from pyshade.scene import (
     check_scene,
     scene_from_dict,
 )
+from pyshade.texels import texture_texels
 
 from .reference_check import check_against_reference
 from .test_vertex_colors import coloured
@@ -179,7 +180,7 @@ def test_scene_file_keys_read_into_the_model(tmp_path: Path) -> None:
     assert m.emission_texture is not None and m.emission_texture.checker == (8, 8)
     assert m.specular_texture is not None and m.specular_texture.checker == (2, 2)
     assert m.opacity_texture is not None and not m.opacity_texture.srgb  # data, not colour
-    assert m.opacity_texture.texels()[0, 0, 0] == pytest.approx(128 / 255)
+    assert texture_texels(m.opacity_texture)[0, 0, 0] == pytest.approx(128 / 255)
 
 
 @pytest.mark.parametrize(("material", "key", "fragment"), [
@@ -228,5 +229,5 @@ def test_scenes_built_in_code_meet_the_same_rules(renderer: Renderer, change: di
         scene_from_dict({"objects": [{**GOOD, "material": {
             k: v for k, v in from_file.items() if k in change}}]}, "code")
     assert str(parsed.value) == str(info.value)
-    with pytest.raises(RenderError, match=key.replace("[", r"\[").replace("]", r"\]")):
+    with pytest.raises(SceneError, match=key.replace("[", r"\[").replace("]", r"\]")):
         renderer.render(scene)

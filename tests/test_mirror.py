@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from pyshade import meshes
-from pyshade.errors import RenderError, SceneError
+from pyshade.errors import SceneError
 from pyshade.glsl_eval import run_glsl_function
 from pyshade.reference.environment import planar_reflection, reflection_weight
 from pyshade.reference.image import render_reference
@@ -179,15 +179,15 @@ def test_bad_mirrors(change: object, fragment: str) -> None:
 def test_a_mirror_built_in_code_is_checked(renderer: Renderer) -> None:
     mirror = Material(reflectivity=0.5, mirror=True)
     curved = Scene(objects=(SceneObject(meshes.sphere(), material=mirror),))
-    with pytest.raises(RenderError, match="must be flat"):
+    with pytest.raises(SceneError, match="must be flat"):
         renderer.render(curved)
     gouraud = Scene(objects=(SceneObject(meshes.plane(), material=mirror, shading="gouraud"),))
-    with pytest.raises(RenderError, match="needs shading"):
+    with pytest.raises(SceneError, match="needs shading"):
         renderer.render(gouraud)
     flat = SceneObject(meshes.plane(), material=mirror)
-    with pytest.raises(RenderError, match="one planar mirror per scene"):
+    with pytest.raises(SceneError, match="one planar mirror per scene"):
         renderer.render(Scene(objects=(flat, flat)))
-    with pytest.raises(RenderError, match="must be flat"):
+    with pytest.raises(SceneError, match="must be flat"):
         renderer.explain(curved)
 
 

@@ -13,6 +13,7 @@ from pyshade.errors import SceneError
 from pyshade.reference.environment import cube_lookup, face_directions
 from pyshade.render import Renderer
 from pyshade.scene import Scene, scene_from_dict
+from pyshade.texels import environment_faces
 
 from .twin import twin_image
 
@@ -92,11 +93,11 @@ def test_environment_sources_and_bad_input(tmp_path: Path) -> None:
         Image.new("RGB", (8, 8), colour).save(tmp_path / f"f{i}.png")
     faces = [str(tmp_path / f"f{i}.png") for i in range(6)]
     scene = _scene({"faces": faces, "srgb": False})
-    texels = scene.environment.faces_texels()  # type: ignore[union-attr]
+    texels = environment_faces(scene.environment)  # type: ignore[union-attr]
     assert texels.shape == (6, 8, 8, 4) and texels[0, 0, 0, 0] == 1.0  # +x is red
     Image.new("RGB", (64, 32), (10, 200, 30)).save(tmp_path / "pano.png")
     pano = _scene({"equirect": str(tmp_path / "pano.png"), "size": 16, "srgb": False})
-    assert np.allclose(pano.environment.faces_texels()[..., 1], 200 / 255)  # type: ignore[union-attr]
+    assert np.allclose(environment_faces(pano.environment)[..., 1], 200 / 255)  # type: ignore[union-attr]
     Image.new("RGB", (4, 4)).save(tmp_path / "small.png")
     with pytest.raises(SceneError, match="square and of one size"):
         _scene({"faces": [*faces[:5], str(tmp_path / "small.png")]})

@@ -259,12 +259,12 @@ def test_shadow_maps_of_later_lights_and_of_several(renderer: Renderer, shading:
 
 def test_shadow_limits_hold_for_scenes_built_in_code(renderer: Renderer) -> None:
     key = replace(_scene().lights[0], shadow_map_size=64)
-    with pytest.raises(RenderError, match="at most four lights cast shadows"):
+    with pytest.raises(SceneError, match="at most four lights cast shadows"):
         renderer.render(replace(_scene(), lights=(key,) * 5))
-    with pytest.raises(RenderError, match="no shadow maps"):
+    with pytest.raises(SceneError, match="no shadow maps"):
         renderer.render(replace(_scene(), lighting="gl21", lights=(key,), objects=tuple(
             replace(o, shading="gouraud") for o in _scene().objects)))
-    with pytest.raises(RenderError, match="at most four lights cast shadows"):
+    with pytest.raises(SceneError, match="at most four lights cast shadows"):
         renderer.explain(replace(_scene(), lights=(key,) * 5))
 
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from pyshade.cli import main
-from pyshade.errors import RenderError
+from pyshade.errors import RenderError, SceneError
 from pyshade.readback import PlanKey
 from pyshade.render import Renderer, _TargetKey, features_for
 from pyshade.scene import Light, load_scene
@@ -36,8 +36,8 @@ def test_uber_program_gives_the_same_pixels(renderer: Renderer, name: str, shadi
                                              for o in scene.objects))
     try:
         special = renderer.render(scene).color.astype(int)
-    except RenderError as exc:  # mirrors need Phong: both programs refuse
-        with pytest.raises(RenderError, match=re.escape(str(exc)[:40])):
+    except SceneError as exc:  # mirrors need Phong: both programs refuse
+        with pytest.raises(SceneError, match=re.escape(str(exc)[:40])):
             renderer.render(scene, uber=True)
         return
     if shading in ("gouraud", "flat") and any(light.casts_shadows for light in scene.lights):

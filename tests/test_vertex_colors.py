@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from pyshade import meshes
-from pyshade.errors import RenderError
+from pyshade.errors import SceneError
 from pyshade.reference.image import render_reference
 from pyshade.render import Renderer
 from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, Transform
@@ -128,5 +128,5 @@ def test_vertex_colours_change_nothing_when_white(renderer: Renderer) -> None:
 
 def test_compatibility_mode_refuses_vertex_colours(renderer: Renderer) -> None:
     scene, _, _ = _flat_triangle("gouraud")
-    with pytest.raises(RenderError, match="vertex colours"):
+    with pytest.raises(SceneError, match="vertex colours"):
         renderer.render(replace(scene, lighting="gl21"))

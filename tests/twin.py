@@ -10,6 +10,7 @@ from pyshade.reference import texture as tex
 from pyshade.reference.environment import environment_reflection
 from pyshade.render import Frame
 from pyshade.scene import Scene
+from pyshade.texels import environment_faces
 
 
 def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
@@ -49,7 +50,7 @@ def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
             gated_specular=scene.gated_specular, fresnel=obj.material.fresnel,
         )
         if obj.material.reflectivity > 0 and scene.environment is not None:
-            color = environment_reflection(color, scene.environment.faces_texels(),
+            color = environment_reflection(color, environment_faces(scene.environment),
                                            scene.environment.filter, v, m,
                                            obj.material.reflectivity,
                                            scene.environment.orientation,

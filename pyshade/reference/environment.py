@@ -14,80 +14,18 @@ Filtering stays inside a face (GL's default, non-seamless cube maps).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import numpy as np
 import numpy.typing as npt
 
-from ..errors import SceneError
+# The faces themselves are texel decoding, shared with the GPU path.
+from ..texels import environment_faces, face_directions, sky_colour
 from .lighting import mirror, schlick_fresnel
-
-if TYPE_CHECKING:
-    from ..scene import Environment
 
 Array = npt.NDArray[np.float64]
 
-
-def face_directions(size: int) -> Array:
-    """(6, N, N, 3) unit directions through every texel centre of every face."""
-    centre = (np.arange(size) + 0.5) / size * 2 - 1
-    tc, sc = np.meshgrid(centre, centre, indexing="ij")  # row = t, column = s
-    one = np.ones_like(sc)
-    faces = [np.stack(d, -1) for d in (
-        (one, -tc, -sc), (-one, -tc, sc), (sc, one, tc),
-        (sc, -one, -tc), (sc, -tc, one), (-sc, -tc, -one))]
-    directions = np.stack(faces)
-    unit: Array = directions / np.linalg.norm(directions, axis=-1, keepdims=True)
-    return unit
-
-
-def sky_colour(directions: Array, zenith: npt.ArrayLike, horizon: npt.ArrayLike,
-               ground: npt.ArrayLike) -> Array:
-    """A procedural sky: horizon to zenith by sqrt(height), quickly to ground below."""
-    y = directions[..., 1:2]
-    up = np.asarray(horizon) + (np.asarray(zenith) - np.asarray(horizon)) * np.sqrt(
-        np.clip(y, 0, 1))
-    down = np.asarray(horizon) + (np.asarray(ground) - np.asarray(horizon)) * np.clip(
-        -y * 5, 0, 1)
-    result: Array = np.where(y >= 0, up, down)
-    return result
-
-
-def _image(path: str, srgb: bool) -> Array:
-    from PIL import Image, UnidentifiedImageError
-
-    from ..scene import srgb_to_linear
-
-    try:
-        with Image.open(path) as picture:
-            array = np.asarray(picture.convert("RGB"), np.float64) / 255.0
-    except (OSError, UnidentifiedImageError) as exc:
-        raise SceneError(path, "<image>", f"cannot be read as an image ({exc})") from None
-    return srgb_to_linear(array) if srgb else array
-
-
-def environment_faces(environment: Environment) -> npt.NDArray[np.float32]:
-    """(6, N, N, 4) linear RGBA faces of an environment."""
-    if environment.faces:
-        images = [_image(f, environment.srgb) for f in environment.faces]
-        shapes = {im.shape[:2] for im in images}
-        if len(shapes) != 1 or images[0].shape[0] != images[0].shape[1]:
-            sizes = ", ".join(f"{im.shape[1]}x{im.shape[0]}" for im in images)
-            raise SceneError(str(environment.faces[0]), "faces", f"cube faces must be square "
-                             f"and of one size, got {sizes}")
-        rgb = np.stack(images)
-    else:
-        directions = face_directions(environment.size)
-        if environment.equirect:
-            picture = _image(environment.equirect, environment.srgb)
-            h, w = picture.shape[:2]
-            u = (np.arctan2(directions[..., 0], -directions[..., 2]) / (2 * np.pi) + 0.5) * w
-            v = np.arccos(np.clip(directions[..., 1], -1, 1)) / np.pi * h
-            rgb = picture[np.clip(v.astype(int), 0, h - 1), np.mod(u.astype(int), w)]
-        else:
-            rgb = sky_colour(directions, *environment.sky)
-    alpha = np.ones((*rgb.shape[:3], 1))
-    return np.concatenate([rgb, alpha], axis=-1).astype(np.float32)
+__all__ = ["cube_face_coordinates", "cube_lookup", "environment_faces",
+           "environment_reflection", "face_directions", "planar_reflection",
+           "reflection_weight", "sky_colour"]
 
 
 def cube_face_coordinates(d: npt.ArrayLike) -> Array:

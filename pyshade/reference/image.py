@@ -42,7 +42,7 @@ from ..transparency import alpha_mode, back_to_front, draw_order
 from . import gl21
 from . import lighting as ref
 from . import texture as tex
-from .environment import environment_reflection, planar_reflection
+from .environment import environment_faces, environment_reflection, planar_reflection
 from .raster import (
     ClippedTriangles,
     Coverage,
@@ -431,7 +431,7 @@ def _fragment_colors(scene: Scene, obj: SceneObject, world: _World,
             camera = scene.camera
             v = ref.view_vector(P, camera.eye, camera.view_direction(),
                                 infinite_viewer=scene.viewer == "infinite")
-            colour = environment_reflection(colour, scene.environment.faces_texels(),
+            colour = environment_reflection(colour, environment_faces(scene.environment),
                                             scene.environment.filter, v, m,
                                             obj.material.reflectivity,
                                             scene.environment.orientation,

@@ -20,6 +20,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..scene import Material, Texture
+from ..texels import texture_texels
 
 Array = npt.NDArray[np.float64]
 
@@ -56,7 +57,7 @@ def _nearest(texels: Array, st: Array, repeat: bool) -> Array:
 
 @lru_cache(maxsize=8)
 def _levels(texture: Texture) -> tuple[Array, ...]:
-    levels = [texture.texels().astype(np.float64)]
+    levels = [texture_texels(texture).astype(np.float64)]
     while max(levels[-1].shape[:2]) > 1:
         top = levels[-1]
         h, w = max(top.shape[0] // 2, 1), max(top.shape[1] // 2, 1)
@@ -75,7 +76,7 @@ def sample_texture(texture: Texture, uv: npt.ArrayLike, lod: npt.ArrayLike | Non
     """
     st = fold(np.asarray(uv, np.float64) * np.asarray(texture.scale), texture.wrap == "mirror")
     repeat = texture.wrap == "repeat"
-    texels = texture.texels().astype(np.float64)
+    texels = texture_texels(texture).astype(np.float64)
     if texture.filter == "nearest":
         return _nearest(texels, st, repeat)
     if texture.filter == "bilinear" or lod is None:
@@ -101,7 +102,7 @@ def level_of_detail(texture: Texture, uv_image: npt.ArrayLike,
     previous one where the next is not covered (a GPU's helper pixels extrapolate the
     coordinates there; differences into the background would not).
     """
-    texels = texture.texels()
+    texels = texture_texels(texture)
     size = np.array([texels.shape[1], texels.shape[0]], np.float64)
     # The mirror fold flips the derivatives' signs, not their lengths: unfolded
     # coordinates give the same lambda.
