@@ -28,7 +28,7 @@ from .assets.materials import pbr_to_classic
 from .assets.model import AssetWarning
 from .errors import MeshError
 from .meshes import DEFAULT_CREASE_ANGLE, Mesh
-from .scene import (
+from .model import (
     MAX_INTENSITY,
     Camera,
     Light,
@@ -38,6 +38,8 @@ from .scene import (
     Texture,
     Transform,
     Vec3,
+    check_material,
+    validate,
 )
 
 if TYPE_CHECKING:
@@ -72,7 +74,14 @@ def _texture(image: Any, srgb: bool = True) -> Texture | None:
 
 def material_from_visual(visual: Any) -> Material:
     """The pyshade material of a trimesh visual's material (module docstring); plain
-    colour visuals get pyshade's default (their colours are drawn per vertex)."""
+    colour visuals get pyshade's default (their colours are drawn per vertex). One that
+    breaks a material rule (an alpha cut-off outside [0, 1], ...) raises SceneError."""
+    material = _material(visual)
+    check_material(material, "<trimesh>", "material")
+    return material
+
+
+def _material(visual: Any) -> Material:
     import trimesh
     material = getattr(visual, "material", None) if getattr(visual, "kind", None) in (
         "texture", None) else None
@@ -204,11 +213,13 @@ def scene_from_trimesh(source: trimesh.Scene | trimesh.Trimesh,
             warnings.warn(f"trimesh geometry {node!r} ({type(geometry).__name__}) skipped: "
                           "pyshade draws triangles", AssetWarning, stacklevel=2)
             continue
-        material = material_from_visual(geometry.visual)
+        material = _material(geometry.visual)
         objects.append(SceneObject(_mesh(geometry, str(node), crease_angle), material,
                                    Transform.from_matrix(transform), name=str(node)))
     if not objects:
         raise MeshError("the trimesh scene holds no triangles (only paths or points)")
     camera = _camera(scene, size, _world_bounds(objects))
-    return Scene(camera=camera, lights=_lights(scene) or default_lights(camera),
+    made = Scene(camera=camera, lights=_lights(scene) or default_lights(camera),
                  objects=tuple(objects), source="<trimesh>")
+    validate(made)  # the scene rules, as a scene file is held to them
+    return made

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ..scene import Material, Scene, SceneObject, Shading, Transform
+from ..model import Material, Scene, SceneObject, Shading, Transform, validate
 from .camera import DEFAULT_SIZE, default_lights, file_camera, orbit_camera
 from .model import Asset
 
@@ -46,4 +46,6 @@ def asset_scene(asset: Asset, size: tuple[int, int] | None = None, azimuth: floa
         camera = orbit_camera(bounds, size or DEFAULT_SIZE, 30.0 if azimuth is None else azimuth,
                               20.0 if elevation is None else elevation)
     lights = tuple(asset.lights) or default_lights(camera)
-    return Scene(camera=camera, lights=lights, objects=tuple(objects), source=asset.path)
+    scene = Scene(camera=camera, lights=lights, objects=tuple(objects), source=asset.path)
+    validate(scene)  # the scene rules, as a scene file is held to them
+    return scene

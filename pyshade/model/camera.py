@@ -166,15 +166,16 @@ def check_camera(camera: Camera, source: str, prefix: str = "camera") -> None:
         where = join(prefix, "intrinsics")
         if camera.projection == "orthographic":
             raise SceneError(source, where, "an orthographic camera has no pinhole intrinsics")
-        if not (k.fx > 0 and k.fy > 0):
-            raise SceneError(source, where, f"fx and fy must be positive, got {k.fx}, {k.fy}")
+        if k.fx == 0 or k.fy == 0:  # negative: a mirrored image, which code may ask for
+            raise SceneError(source, where, f"fx and fy must not be 0 (a pinhole camera has "
+                             f"a focal length), got {float(k.fx)}, {float(k.fy)}")
         if not (-0.5 <= k.cx <= width - 0.5 and -0.5 <= k.cy <= height - 0.5):
             raise SceneError(source, where, f"principal point ({k.cx}, {k.cy}) lies outside "
                              f"the {width}x{height} image; intrinsics and size disagree",
                              f"cx in [-0.5, {width - 0.5}], cy in [-0.5, {height - 0.5}]")
     if camera.far <= camera.near:
         raise SceneError(source, join(prefix, "far"), f"must be greater than {prefix}.near "
-                         f"({camera.near}), got {camera.far}")
+                         f"({float(camera.near)}), got {float(camera.far)}")
     view = np.subtract(camera.target, camera.eye)
     if not np.any(view):
         raise SceneError(source, join(prefix, "target"), f"equals {prefix}.eye; the camera "

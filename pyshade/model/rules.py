@@ -275,10 +275,12 @@ class Paths(Rule):
         return tuple(Text().parse(source, f"{key}[{i}]", v) for i, v in enumerate(value))
 
 
-def ruled(default: Any, rule: Rule, key: str | None = None) -> Any:
+def ruled(default: Any, rule: Rule, key: str | None = None, in_code: bool = True) -> Any:
     """A dataclass field with ``default`` whose values ``rule`` accepts; ``key`` is its
-    name in a scene file when that differs from the field's."""
-    return field(default=default, metadata={"rule": rule, "key": key})
+    name in a scene file when that differs from the field's. ``in_code`` False: a scene
+    file's value is read by the rule, a scene built in code is checked where the value is
+    used (a render parameter's default that the renderer checks with the parameter)."""
+    return field(default=default, metadata={"rule": rule, "key": key, "in_code": in_code})
 
 
 def rule_of(cls: type, name: str) -> Rule:
@@ -314,7 +316,7 @@ def check_fields(obj: Any, source: str, prefix: str) -> None:
     assert is_dataclass(obj)
     for f in fields(obj):
         rule = f.metadata.get("rule")
-        if rule is not None:
+        if rule is not None and f.metadata.get("in_code", True):
             rule.check(source, join(prefix, f.metadata.get("key") or f.name),
                        getattr(obj, f.name))
 

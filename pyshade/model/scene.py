@@ -49,7 +49,9 @@ class Scene:
     environment: Environment | None = None
     # How 8-bit and 16-bit images encode the linear intensities: "linear" writes
     # round(clamp(I) * 255); "srgb" applies IEC 61966-2-1's transfer function first.
-    output_encoding: Literal["linear", "srgb"] = ruled("linear", Choice(ENCODINGS))
+    # The default of render(encoding=...), checked with that argument when rendering.
+    output_encoding: Literal["linear", "srgb"] = ruled("linear", Choice(ENCODINGS),
+                                                       in_code=False)
 
     def two_sided_for(self, obj: SceneObject) -> bool:
         """Two-sided lighting for ``obj``: its own ``two_sided``, else the scene's."""

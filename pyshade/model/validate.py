@@ -109,7 +109,7 @@ def _check_gl21_object(obj: SceneObject, source: str, prefix: str) -> None:
                          "GL_SMOOTH) and GL_FLAT", ", ".join(GL21_SHADING))
     material = obj.material
     if material.shininess > (GL_SHININESS.high or 0):
-        raise SceneError(source, f"{prefix}.material.shininess", f"{material.shininess} is "
+        raise SceneError(source, f"{prefix}.material.shininess", f"{float(material.shininess)} is "
                          "outside GL_SHININESS's range", GL_SHININESS.span())
     if material.fresnel:
         raise SceneError(source, f"{prefix}.material.fresnel",

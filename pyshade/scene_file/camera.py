@@ -34,10 +34,15 @@ def camera(source: str, data: Any, prefix: str = "camera", name: str = "camera")
     made = Camera(**values, intrinsics=table.get("intrinsics", intrinsics, None),
                   name=table.take(Camera, "name", name))
     table.finish()
-    if made.intrinsics is not None and made.projection != "orthographic" \
-            and table.has("fov_y"):
-        raise SceneError(source, table.key("fov_y"), "conflicts with intrinsics (they fix "
-                         "the field of view); give one of them")
+    k = made.intrinsics
+    if k is not None and made.projection != "orthographic":
+        if table.has("fov_y"):
+            raise SceneError(source, table.key("fov_y"), "conflicts with intrinsics (they fix "
+                             "the field of view); give one of them")
+        # A file records a calibration in OpenCV's convention, where both are positive.
+        if not (k.fx > 0 and k.fy > 0):
+            raise SceneError(source, table.key("intrinsics"), f"fx and fy must be positive, "
+                             f"got {k.fx}, {k.fy}")
     check_camera(made, source, prefix)
     return made
 

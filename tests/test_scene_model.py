@@ -1,0 +1,235 @@
+"""The scene model's rules hold however a scene was made: a scene built in code, a scene
+file, the compatibility-mode builder and the trimesh import break a rule with the same
+SceneError (same key, same problem); and the model itself reads no file and imports no
+twin."""
+
+from __future__ import annotations
+
+import ast
+from collections.abc import Callable
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+import trimesh
+
+from pyshade import meshes
+from pyshade.compat import GLLight, GLMaterial, fixed_function_scene
+from pyshade.errors import SceneError
+from pyshade.model import (
+    Camera,
+    Environment,
+    Light,
+    Material,
+    Scene,
+    SceneObject,
+    Texture,
+    Transform,
+    validate,
+)
+from pyshade.render import Renderer
+from pyshade.scene import load_scene
+from pyshade.trimesh_scene import material_from_visual, scene_from_trimesh
+
+MODEL = Path(__file__).resolve().parents[1] / "pyshade" / "model"
+BALL = meshes.sphere(1.0, (8, 4))
+KEY_LIGHT = Light("directional", direction=(0.0, 1.0, 1.0))
+TOML_LIGHT = '[[lights]]\ntype = "directional"\ndirection = [0, 1, 1]\n'
+
+
+def _object(**fields: object) -> SceneObject:
+    return SceneObject(BALL, **fields)  # type: ignore[arg-type]
+
+
+def _scene(*objects: SceneObject, lights: tuple[Light, ...] = (KEY_LIGHT,),
+           **settings: object) -> Scene:
+    return Scene(objects=objects or (_object(),), lights=lights, **settings)  # type: ignore[arg-type]
+
+
+def _toml(objects: str = "", lights: str = TOML_LIGHT, head: str = "") -> str:
+    ball = '[[objects]]\nmesh = "sphere"\nsegments = [8, 4]\n'
+    return head + lights + ball + objects
+
+
+SPOT = '[[lights]]\ntype = "spot"\nposition = [0, 2, 0]\ndirection = [0, -1, 0]\n'
+
+# (what is wrong, the scene built in code, the same scene as a TOML file, key, problem)
+BAD_SCENES: list[tuple[str, Callable[[], Scene], str, str, str]] = [
+    ("negative shininess", lambda: _scene(_object(material=Material(shininess=-5))),
+     _toml("[objects.material]\nshininess = -5\n"),
+     "objects[0].material.shininess", "-5.0 is out of range"),
+    ("Fresnel on a plastic", lambda: _scene(_object(material=Material(fresnel=True))),
+     _toml("[objects.material]\nfresnel = true\n"),
+     "objects[0].material.fresnel", "applies to metals only"),
+    ("a point light attenuated by (0, 0, 0)",
+     lambda: _scene(lights=(Light("point", position=(0, 2, 0), attenuation=(0, 0, 0)),)),
+     _toml(lights='[[lights]]\ntype = "point"\nposition = [0, 2, 0]\n'
+                  'attenuation = [0, 0, 0]\n'),
+     "lights[0].attenuation", "must not be all zero"),
+    ("an even PCF kernel", lambda: _scene(lights=(replace(KEY_LIGHT, shadow_pcf=4),)),
+     _toml(lights=TOML_LIGHT + "shadow_pcf = 4\n"),
+     "lights[0].shadow_pcf", "4 is not an odd kernel size"),
+    ("a spot cone of 120 degrees",
+     lambda: _scene(lights=(Light("spot", position=(0, 2, 0), direction=(0, -1, 0),
+                                  spot_cutoff=120),)),
+     _toml(lights=SPOT + "cutoff = 120\n"), "lights[0].cutoff", "120.0 is out of range"),
+    ("an edge colour on a Phong object", lambda: _scene(_object(edge_color=(1, 0, 0))),
+     _toml('edge_color = [1, 0, 0]\n'), "objects[0].edge_color",
+     "only applies to shading = \"wireframe\""),
+    ("opacity above 1", lambda: _scene(_object(material=Material(opacity=1.5))),
+     _toml("[objects.material]\nopacity = 1.5\n"), "objects[0].material.opacity",
+     "1.5 is out of range"),
+    ("a mirror that reflects nothing", lambda: _scene(_object(material=Material(mirror=True))),
+     _toml("[objects.material]\nmirror = true\n"), "objects[0].material.mirror",
+     "a mirror needs reflectivity > 0"),
+    ("a texture with no texels", lambda: _scene(_object(material=Material(texture=Texture()))),
+     _toml("[objects.material.texture]\nfilter = \"nearest\"\n"),
+     "objects[0].material.texture", "needs either image"),
+    ("a flattening scale", lambda: _scene(_object(transform=Transform(scale=(1, 0, 1)))),
+     _toml("[objects.transform]\nscale = [1, 0, 1]\n"), "objects[0].transform.scale",
+     "must not contain 0"),
+    ("a field of view of 200 degrees", lambda: _scene(camera=Camera(fov_y=200)),
+     _toml(head="[camera]\nfov_y = 200\n"), "camera.fov_y", "200.0 is out of range"),
+    ("a background alpha of 2", lambda: _scene(background=(0, 0, 0, 2)),
+     _toml(head="[render]\nbackground = [0, 0, 0, 2]\n"), "render.background",
+     "must lie in [0, 1]"),
+    ("an environment face size of 100",
+     lambda: _scene(_object(material=Material(reflectivity=0.5)),
+                    environment=Environment(size=100)),
+     _toml("[objects.material]\nreflectivity = 0.5\n",
+           head="[render]\nenvironment = { size = 100 }\n"),
+     "render.environment.size", "100 is not a positive power of two"),
+    ("five shadow-casting lights",
+     lambda: _scene(lights=(replace(KEY_LIGHT, casts_shadows=True, shadow_map_size=64),) * 5),
+     _toml(lights=(TOML_LIGHT + "casts_shadows = true\nshadow_map_size = 64\n") * 5),
+     "lights[4].casts_shadows", "at most four lights cast shadows"),
+    ("GL_SHININESS above 128",
+     lambda: _scene(_object(material=Material(shininess=200), shading="gouraud"),
+                    lights=(), lighting="gl21"),
+     _toml("[objects.material]\nshininess = 200\n", lights="",
+           head="[render]\nlighting = \"gl21\"\n"),
+     "objects[0].material.shininess", "outside GL_SHININESS's range"),
+]
+IDS = [case[0] for case in BAD_SCENES]
+
+
+def _from_file(tmp_path: Path, text: str) -> SceneError:
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    with pytest.raises(SceneError) as info:
+        load_scene(path)
+    return info.value
+
+
+@pytest.mark.parametrize(("what", "built", "text", "key", "problem"), BAD_SCENES, ids=IDS)
+def test_a_rule_reads_the_same_from_code_and_from_a_file(
+        tmp_path: Path, what: str, built: Callable[[], Scene], text: str, key: str,
+        problem: str) -> None:
+    from_file = _from_file(tmp_path, text)
+    scene = replace(built(), source=str(tmp_path / "bad.toml"))
+    with pytest.raises(SceneError) as in_code:
+        validate(scene)
+    assert from_file.key == key, str(from_file)
+    assert problem in from_file.problem, str(from_file)
+    assert str(in_code.value) == str(from_file)
+
+
+@pytest.mark.parametrize(("what", "built", "text", "key", "problem"), BAD_SCENES, ids=IDS)
+def test_the_renderer_refuses_a_bad_scene_built_in_code(
+        renderer: Renderer, what: str, built: Callable[[], Scene], text: str, key: str,
+        problem: str) -> None:
+    scene = replace(built(), source="code")
+    with pytest.raises(SceneError) as rendering:
+        renderer.render(scene.with_size((8, 8)))
+    assert rendering.value.key == key and problem in rendering.value.problem
+    with pytest.raises(SceneError) as explaining:
+        renderer.explain(scene)
+    assert str(explaining.value) == str(rendering.value)
+
+
+def test_a_good_scene_passes_every_route(tmp_path: Path) -> None:
+    validate(_scene())
+    path = tmp_path / "good.toml"
+    path.write_text(_toml())
+    scene = load_scene(path)
+    assert scene.objects[0].material.rho_a == Material().rho_a and scene.lights == (KEY_LIGHT,)
+
+
+def test_compatibility_mode_reports_like_its_scene_files(tmp_path: Path) -> None:
+    gl_file = '[render]\nlighting = "gl21"\n[[objects]]\nmesh = "cube"\n'
+    from_file = _from_file(tmp_path, gl_file + "[objects.material]\nshininess = 200\n")
+    with pytest.raises(SceneError) as in_code:
+        fixed_function_scene([], [(meshes.cube(), GLMaterial(shininess=200))])
+    assert (in_code.value.key, in_code.value.problem) == (from_file.key, from_file.problem)
+    light = '[[lights]]\nposition = [0, 1, 0, 1]\nspot_cutoff = 120\n'
+    from_file = _from_file(tmp_path, gl_file + light)
+    with pytest.raises(SceneError) as in_code:
+        fixed_function_scene([GLLight(position=(0, 1, 0, 1), spot_cutoff=120)],
+                             [(meshes.cube(), GLMaterial())])
+    assert (in_code.value.key, in_code.value.problem) == (from_file.key, from_file.problem)
+    assert in_code.value.key == "lights[0].spot_cutoff"
+
+
+def _cut_off_at(cutoff: float) -> trimesh.visual.TextureVisuals:
+    material = trimesh.visual.material.PBRMaterial(baseColorFactor=[0.5, 0.5, 0.5, 1.0],
+                                                   alphaMode="MASK", alphaCutoff=cutoff)
+    return trimesh.visual.TextureVisuals(material=material)
+
+
+def test_the_trimesh_import_rejects_a_bad_material() -> None:
+    with pytest.raises(SceneError) as info:
+        material_from_visual(_cut_off_at(2.0))
+    assert info.value.key == "material.alpha_cutoff" and "out of range" in info.value.problem
+    box = trimesh.creation.box(extents=[1.0, 1.0, 1.0])
+    box.visual = _cut_off_at(2.0)
+    with pytest.raises(SceneError) as info:
+        scene_from_trimesh(box)
+    assert info.value.key == "objects[0].material.alpha_cutoff"
+    box.visual = _cut_off_at(0.25)
+    assert scene_from_trimesh(box).objects[0].material.alpha_cutoff == 0.25
+
+
+# What would make the model read files or depend on the twin: file and image modules, the
+# texel decoder, the mesh loader, and the reference package.
+FORBIDDEN_MODULES = ("pyshade.reference", "pyshade.texels", "pyshade.meshes",
+                     "pyshade.scene_file", "PIL", "io", "os", "pathlib", "tomllib", "shutil")
+FORBIDDEN_CALLS = ("open", "read_bytes", "read_text", "write_bytes", "write_text", "stat",
+                   "exists", "is_file")
+
+
+def _imports(tree: ast.Module, package: str) -> list[tuple[str, bool]]:
+    """(module, only for type checking) of every import in a module of ``package``."""
+    typing_only: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+            typing_only |= {id(inner) for inner in ast.walk(node)}
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found += [(alias.name, id(node) in typing_only) for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
+            name = f"{base}.{node.module}" if node.level and node.module else \
+                (node.module or base)
+            found.append((name, id(node) in typing_only))
+    return found
+
+
+@pytest.mark.parametrize("module", sorted(p.name for p in MODEL.glob("*.py")))
+def test_the_model_reads_no_file_and_imports_no_twin(module: str) -> None:
+    tree = ast.parse((MODEL / module).read_text())
+    for name, typing_only in _imports(tree, "pyshade.model"):
+        bad = [f for f in FORBIDDEN_MODULES if name == f or name.startswith(f + ".")]
+        assert typing_only or not bad, f"pyshade/model/{module} imports {name}"
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call):
+            called = node.func.attr if isinstance(node.func, ast.Attribute) else \
+                getattr(node.func, "id", "")
+            assert called not in FORBIDDEN_CALLS, \
+                f"pyshade/model/{module} line {node.lineno} calls {called}()"
+
+
+def test_the_import_scan_sees_a_forbidden_import() -> None:
+    tree = ast.parse("from ..reference import lighting\nfrom ..meshes import Mesh\n")
+    assert [name for name, _ in _imports(tree, "pyshade.model")] == \
+        ["pyshade.reference", "pyshade.meshes"]
