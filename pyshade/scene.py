@@ -55,8 +55,8 @@ from .model import (
     mirror_plane,
     validate,
 )
-from .model import grey as _grey
-from .model import matrix3 as _matrix3
+from .model import grey as _grey  # noqa: F401
+from .model import matrix3 as _matrix3  # noqa: F401
 from .model.rules import (
     COLOR,
     RGB,
@@ -74,25 +74,25 @@ from .model.rules import (
     nonzero,
     number,
 )
-from .model.rules import kind_of as _kind
+from .model.rules import kind_of as _kind  # noqa: F401
 from .scene_file import load_scene, parse_size, scene_from_dict
-from .scene_file.camera import camera as _camera
-from .scene_file.camera import cameras as _cameras
-from .scene_file.camera import intrinsics as _intrinsics
-from .scene_file.environment import environment as _environment
-from .scene_file.light import gl21 as _gl21_light
-from .scene_file.light import light as _light
-from .scene_file.material import material as _material
-from .scene_file.material import texture as _texture
-from .scene_file.objects import _file_objects, _object
-from .scene_file.objects import mesh as _mesh
-from .scene_file.objects import objects as _objects
-from .scene_file.objects import transform as _transform
-from .scene_file.table import Table as _Table
-from .scene_file.table import array_of_tables as _array_of_tables
+from .scene_file.camera import camera as _camera  # noqa: F401
+from .scene_file.camera import cameras as _cameras  # noqa: F401
+from .scene_file.camera import intrinsics as _intrinsics  # noqa: F401
+from .scene_file.environment import environment as _environment  # noqa: F401
+from .scene_file.light import gl21 as _gl21_light  # noqa: F401
+from .scene_file.light import light as _light  # noqa: F401
+from .scene_file.material import material as _material  # noqa: F401
+from .scene_file.material import texture as _texture  # noqa: F401
+from .scene_file.objects import _file_objects, _object  # noqa: F401
+from .scene_file.objects import mesh as _mesh  # noqa: F401
+from .scene_file.objects import objects as _objects  # noqa: F401
+from .scene_file.objects import transform as _transform  # noqa: F401
+from .scene_file.table import Table as _Table  # noqa: F401
+from .scene_file.table import array_of_tables as _array_of_tables  # noqa: F401
 from .texels import srgb_to_linear
 
-# The loader's former private parsers, under their old names, for code that reached in.
+# Former private names of this module (its parsers and helpers), for code that reached in.
 _number = number
 _not_degenerate = nonzero
 _vec3 = VEC3.parse
@@ -134,6 +134,3 @@ __all__ = [
     "TextureFilter", "TextureWrap", "Transform", "Vec3", "check_scene", "load_scene",
     "mirror_plane", "parse_size", "scene_from_dict", "srgb_to_linear", "validate",
 ]
-_PRIVATE = (_grey, _matrix3, _kind, _camera, _cameras, _intrinsics, _environment, _gl21_light,
-            _light, _material, _texture, _file_objects, _object, _mesh, _objects, _transform,
-            _Table, _array_of_tables)

@@ -27,6 +27,7 @@ from pyshade.model import (
     Transform,
     validate,
 )
+from pyshade.model.catalogue import rule_rows
 from pyshade.render import Renderer
 from pyshade.scene import load_scene
 from pyshade.trimesh_scene import material_from_visual, scene_from_trimesh
@@ -233,3 +234,12 @@ def test_the_import_scan_sees_a_forbidden_import() -> None:
     tree = ast.parse("from ..reference import lighting\nfrom ..meshes import Mesh\n")
     assert [name for name, _ in _imports(tree, "pyshade.model")] == \
         ["pyshade.reference", "pyshade.meshes"]
+
+
+def test_the_guide_lists_every_field_rule() -> None:
+    guide = (Path(__file__).resolve().parents[1] / "docs" / "scene-model.md").read_text()
+    table = guide.split("<!-- rules table: generated from pyshade.model.catalogue.rule_rows -->")[1]
+    table = table.split("<!-- end of rules table -->")[0]
+    listed = [tuple(cell.strip() for cell in line.strip("|").split(" | "))
+              for line in table.strip().splitlines()[2:]]
+    assert listed == [(f"`{key}`", accepts) for key, accepts in rule_rows()]

@@ -61,6 +61,9 @@ class IntrinsicsRule(Rule):
                           for name in ("fx", "fy", "cx", "cy"))
         return Intrinsics(fx, fy, cx, cy)
 
+    def describe(self) -> str:
+        return "fx, fy (not 0), cx, cy: the principal point inside the image"
+
 
 _POSITIVE = Ranged(0, MAX_COORDINATE, low_open=True)
 

@@ -21,8 +21,8 @@ from .rules import (
     Rule,
     Text,
     check_fields,
+    is_number,
     join,
-    number,
     ruled,
 )
 from .types import SHADING_MODELS, Matrix, Shading, Vec3
@@ -35,12 +35,15 @@ class Scale(Rule):
     """Per-axis scale factors, none 0; a scene file may give one number for all three."""
 
     def parse(self, source: str, key: str, value: Any) -> tuple[float, ...]:
-        if number_like(value):
+        if is_number(value):
             value = [value] * 3
         return self._nonzero(source, key, VEC3.parse(source, key, value))
 
     def check(self, source: str, key: str, value: Any) -> None:
         self._nonzero(source, key, VEC3.parse(source, key, value))
+
+    def describe(self) -> str:
+        return "3 numbers, none 0 (a file: or one number for all three)"
 
     @staticmethod
     def _nonzero(source: str, key: str, vector: tuple[float, ...]) -> tuple[float, ...]:
@@ -48,14 +51,6 @@ class Scale(Rule):
             raise SceneError(source, key, f"must not contain 0 (a flat object has no normal), "
                              f"got {list(vector)}")
         return vector
-
-
-def number_like(value: Any) -> bool:
-    try:
-        number("", "", value)
-    except SceneError:
-        return False
-    return True
 
 
 @dataclass(frozen=True)

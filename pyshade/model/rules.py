@@ -39,13 +39,13 @@ def kind_of(value: Any) -> str:
                 type(value), type(value).__name__)
 
 
-def _is_number(value: Any) -> bool:
+def is_number(value: Any) -> bool:
     return isinstance(value, numbers.Real) and not isinstance(value, bool | np.bool_)
 
 
 def number(source: str, key: str, value: Any) -> float:
     """A finite number (integers become floats)."""
-    if not _is_number(value):
+    if not is_number(value):
         raise SceneError(source, key, f"must be a number, got {kind_of(value)} {value!r}")
     if not math.isfinite(value):
         raise SceneError(source, key, f"must be finite, got {value!r}")
@@ -62,6 +62,10 @@ class Rule(ABC):
     @abstractmethod
     def parse(self, source: str, key: str, value: Any) -> Any:
         """The model's value of a scene file's ``value``; SceneError when it breaks the rule."""
+
+    @abstractmethod
+    def describe(self) -> str:
+        """What the rule accepts, in words (the scene-model guide's table)."""
 
     def check(self, source: str, key: str, value: Any) -> None:
         self.parse(source, key, value)
@@ -81,6 +85,12 @@ class Ranged(Rule):
         lowest = "-inf" if self.low is None else self.low
         highest = "inf" if self.high is None else self.high
         return f"{left}{lowest}, {highest}{right}"
+
+    def describe(self) -> str:
+        left, right = "(" if self.low_open else "[", ")" if self.high_open else "]"
+        lowest = "-inf" if self.low is None else f"{self.low:g}"
+        highest = "inf" if self.high is None else f"{self.high:g}"
+        return f"a number in {left}{lowest}, {highest}{right}"
 
     def parse(self, source: str, key: str, value: Any) -> float:
         n = number(source, key, value)
@@ -103,6 +113,9 @@ class Choice(Rule):
             raise SceneError(source, key, f"unknown value {value!r}", ", ".join(self.choices))
         return value
 
+    def describe(self) -> str:
+        return " / ".join(f"`{c}`" for c in self.choices)
+
 
 @dataclass(frozen=True)
 class Boolean(Rule):
@@ -111,6 +124,9 @@ class Boolean(Rule):
             raise SceneError(source, key, f"must be true or false, got {kind_of(value)} "
                              f"{value!r}")
         return bool(value)
+
+    def describe(self) -> str:
+        return "true or false"
 
 
 @dataclass(frozen=True)
@@ -122,6 +138,9 @@ class Text(Rule):
             raise SceneError(source, key, f"must be a non-empty string, got {kind_of(value)} "
                              f"{value!r}")
         return value
+
+    def describe(self) -> str:
+        return "a non-empty string"
 
 
 @dataclass(frozen=True)
@@ -146,6 +165,10 @@ class Vector(Rule):
                              "shading", f"magnitudes up to {self.limit:g}")
         return values
 
+    def describe(self) -> str:
+        sign = " >= 0" if self.non_negative else ""
+        return f"{self.length} numbers{sign}, magnitudes up to {self.limit:g}"
+
 
 VEC3 = Vector(3)
 RGB = Vector(3, non_negative=True, limit=MAX_INTENSITY)
@@ -156,7 +179,7 @@ class Color(Rule):
     """An RGB colour [r, g, b] >= 0; a scene file may give one number for a grey."""
 
     def parse(self, source: str, key: str, value: Any) -> tuple[float, float, float]:
-        if _is_number(value):
+        if is_number(value):
             grey = Ranged(0, MAX_INTENSITY).parse(source, key, value)
             return (grey, grey, grey)
         r, g, b = RGB.parse(source, key, value)
@@ -164,6 +187,9 @@ class Color(Rule):
 
     def check(self, source: str, key: str, value: Any) -> None:
         RGB.parse(source, key, value)
+
+    def describe(self) -> str:
+        return f"RGB, each in [0, {MAX_INTENSITY:g}] (a file may give one number: a grey)"
 
 
 COLOR = Color()
@@ -178,6 +204,9 @@ class Rgba(Rule):
         if any(n > 1 for n in values):
             raise SceneError(source, key, f"must lie in [0, 1], got {list(values)}")
         return values
+
+    def describe(self) -> str:
+        return "4 numbers in [0, 1]"
 
 
 @dataclass(frozen=True)
@@ -197,6 +226,9 @@ class Colors(Rule):
             raise SceneError(source, key, f"must be {self.meaning}, got {value!r}")
         for i, v in enumerate(value):
             COLOR.check(source, f"{key}[{i}]", v)
+
+    def describe(self) -> str:
+        return self.meaning
 
 
 def _is_int(value: Any) -> bool:
@@ -218,6 +250,9 @@ class IntPair(Rule):
                              f"integers {self.low}..{self.high}")
         return (int(value[0]), int(value[1]))
 
+    def describe(self) -> str:
+        return f"2 integers, {self.low}..{self.high}"
+
 
 SIZE = IntPair(1, MAX_IMAGE_SIDE)
 
@@ -236,6 +271,9 @@ class PowerOfTwo(Rule):
                              f"{self.low}, {self.low * 2}, ..., {self.high}")
         return int(value)
 
+    def describe(self) -> str:
+        return f"a power of two, {self.low}..{self.high}"
+
 
 @dataclass(frozen=True)
 class OddKernel(Rule):
@@ -246,6 +284,9 @@ class OddKernel(Rule):
             raise SceneError(source, key, f"{value!r} is not an odd kernel size",
                              "1, 3, 5, 7, 9")
         return int(value)
+
+    def describe(self) -> str:
+        return "1, 3, 5, 7 or 9"
 
 
 @dataclass(frozen=True)
@@ -261,6 +302,9 @@ class OrNone(Rule):
         if value is not None:
             self.rule.check(source, key, value)
 
+    def describe(self) -> str:
+        return f"unset, or {self.rule.describe()}"
+
 
 @dataclass(frozen=True)
 class Paths(Rule):
@@ -273,6 +317,9 @@ class Paths(Rule):
         if not _sequence(value) or len(value) != self.count:
             raise SceneError(source, key, f"must list {self.meaning}")
         return tuple(Text().parse(source, f"{key}[{i}]", v) for i, v in enumerate(value))
+
+    def describe(self) -> str:
+        return self.meaning
 
 
 def ruled(default: Any, rule: Rule, key: str | None = None, in_code: bool = True) -> Any:
