@@ -51,7 +51,8 @@ def _scene(name: str, variant: str) -> Scene:
         scene = replace(scene, viewer="infinite")
     elif variant == "infinite-viewer-fresnel":
         scene = replace(scene, viewer="infinite", objects=tuple(
-            replace(o, material=replace(o.material, fresnel=True)) for o in scene.objects))
+            replace(o, material=replace(o.material, kind="metal", fresnel=True))
+            for o in scene.objects))
     elif variant == "two-sided":
         scene = replace(scene, two_sided=True)
     elif variant == "ungated":

@@ -16,8 +16,8 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import SceneError
-from ..model import Scene, validate
-from ..model.rules import SIZE
+from ..model import Scene, SceneObject, validate
+from ..model.rules import SIZE, rule_of
 from .camera import cameras
 from .environment import environment
 from .light import gl21, light
@@ -43,7 +43,9 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
     settings = Table(source, "render", top.data.get("render", {}))
     lighting = settings.take(Scene, "lighting")
     is_gl21 = lighting == "gl21"
-    default_shading: Any = settings.get("shading", _shading, "gouraud" if is_gl21 else "phong")
+    # [render] shading: every object's default, a choice of SceneObject.shading's.
+    default_shading: Any = settings.get("shading", rule_of(SceneObject, "shading").parse,
+                                        "gouraud" if is_gl21 else "phong")
     parse_light = gl21 if is_gl21 else light
     lights = tuple(parse_light(source, i, item) for i, item in
                    enumerate(top.get("lights", array_of_tables, no_tables)))
@@ -66,13 +68,6 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
     validate(scene)
     top.finish(allowed_extra=("camera", "cameras", "render"))
     return scene
-
-
-def _shading(source: str, key: str, value: Any) -> Any:
-    from ..model import SceneObject
-    from ..model.rules import rule_of
-
-    return rule_of(SceneObject, "shading").parse(source, key, value)
 
 
 def load_scene(path: str | Path) -> Scene:
