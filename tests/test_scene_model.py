@@ -7,11 +7,13 @@ from __future__ import annotations
 
 import ast
 from collections.abc import Callable
-from dataclasses import replace
+from dataclasses import fields, replace
 from pathlib import Path
 
 import pytest
 import trimesh
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from pyshade import meshes
 from pyshade.compat import GLLight, GLMaterial, fixed_function_scene
@@ -28,8 +30,9 @@ from pyshade.model import (
     validate,
 )
 from pyshade.model.catalogue import rule_rows
+from pyshade.model.rules import Ranged
 from pyshade.render import Renderer
-from pyshade.scene import load_scene
+from pyshade.scene import load_scene, scene_from_dict
 from pyshade.trimesh_scene import material_from_visual, scene_from_trimesh
 
 MODEL = Path(__file__).resolve().parents[1] / "pyshade" / "model"
@@ -243,3 +246,28 @@ def test_the_guide_lists_every_field_rule() -> None:
     listed = [tuple(cell.strip() for cell in line.strip("|").split(" | "))
               for line in table.strip().splitlines()[2:]]
     assert listed == [(f"`{key}`", accepts) for key, accepts in rule_rows()]
+
+
+RANGED_MATERIAL = [f.name for f in fields(Material) if isinstance(f.metadata.get("rule"), Ranged)]
+
+
+def _outcome(make: Callable[[], object]) -> str | None:
+    try:
+        make()
+    except SceneError as error:
+        return str(error)
+    return None
+
+
+@settings(max_examples=60, deadline=None)
+@given(name=st.sampled_from(RANGED_MATERIAL),
+       value=st.one_of(st.integers(-10, 10), st.floats(-2e6, 2e6, allow_nan=False)))
+def test_any_number_reads_alike_from_code_and_from_a_file(name: str, value: float) -> None:
+    # One rule, two routes: a number in a material's ranged field is refused (with one
+    # text) or accepted by the file reader exactly when it is in code.
+    material = {"kind": "metal", name: value}
+    from_file = _outcome(lambda: scene_from_dict(
+        {"objects": [{"mesh": "cube", "material": material}]}, "s.toml"))
+    in_code = _outcome(lambda: validate(Scene(source="s.toml", objects=(
+        SceneObject(meshes.cube(), Material(kind="metal", **{name: value})),))))
+    assert from_file == in_code
