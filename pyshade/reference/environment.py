@@ -1,4 +1,4 @@
-"""Environment maps: building the six cube faces, and the twin of GL's cube-map lookup.
+"""Environment maps: the twin of GL's cube-map lookup and of the reflections that use it.
 
 GL picks the face by the direction's largest component and maps the other two to (s, t)
 (OpenGL 3.3, table 3.23):
@@ -7,8 +7,9 @@ GL picks the face by the direction's largest component and maps the other two to
     -y: s = +x, t = -z    +z: s = +x, t = -y    -z: s = -x, t = -y
     then s = (s / |major| + 1) / 2, t likewise; texel row = t * N.
 
-Faces here are stored in that order (+x, -x, +y, -y, +z, -z), row t * N, so the sky and
-equirectangular faces made here and the lookup agree with the GPU by construction.
+Faces are stored in that order (+x, -x, +y, -y, +z, -z), row t * N, so the sky and
+equirectangular faces (built by :mod:`pyshade.texels`, for the GPU and the twin alike;
+re-exported here) and the lookup agree with the GPU by construction.
 Filtering stays inside a face (GL's default, non-seamless cube maps).
 """
 
