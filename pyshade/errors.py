@@ -8,7 +8,9 @@ class PyshadeError(Exception):
 
 
 class SceneError(PyshadeError, ValueError):
-    """A scene (file or dict) is malformed: the message names the file, the key and the fix."""
+    """A scene breaks a scene rule, whether it was read from a file or a dict or built in
+    code (:func:`pyshade.model.validate`): the message names the source, the scene file's
+    key path and the fix."""
 
     def __init__(self, source: str, key: str, problem: str, allowed: str | None = None) -> None:
         self.source = source
