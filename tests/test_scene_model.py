@@ -193,12 +193,15 @@ def test_the_trimesh_import_rejects_a_bad_material() -> None:
     assert scene_from_trimesh(box).objects[0].material.alpha_cutoff == 0.25
 
 
-# What would make the model read files or depend on the twin: file and image modules, the
-# texel decoder, the mesh loader, and the reference package.
-FORBIDDEN_MODULES = ("pyshade.reference", "pyshade.texels", "pyshade.meshes",
-                     "pyshade.scene_file", "PIL", "io", "os", "pathlib", "tomllib", "shutil")
+# All the model may import at run time: the standard library's pure modules, NumPy and
+# pyrr for its matrices, pyshade's errors and encoding names, and itself. No file, image,
+# mesh-loading or twin module (pyshade.reference, pyshade.texels, pyshade.meshes, PIL, os,
+# pathlib, io, tomllib ...) is on the list; type-checking-only imports do not run.
+ALLOWED_MODULES = ("__future__", "abc", "collections.abc", "dataclasses", "math", "numbers",
+                   "typing", "numpy", "numpy.typing", "pyrr", "pyshade.errors",
+                   "pyshade.encoding")
 FORBIDDEN_CALLS = ("open", "read_bytes", "read_text", "write_bytes", "write_text", "stat",
-                   "exists", "is_file")
+                   "exists", "is_file", "__import__", "import_module")
 
 
 def _imports(tree: ast.Module, package: str) -> list[tuple[str, bool]]:
@@ -223,8 +226,8 @@ def _imports(tree: ast.Module, package: str) -> list[tuple[str, bool]]:
 def test_the_model_reads_no_file_and_imports_no_twin(module: str) -> None:
     tree = ast.parse((MODEL / module).read_text())
     for name, typing_only in _imports(tree, "pyshade.model"):
-        bad = [f for f in FORBIDDEN_MODULES if name == f or name.startswith(f + ".")]
-        assert typing_only or not bad, f"pyshade/model/{module} imports {name}"
+        allowed = name in ALLOWED_MODULES or (name + ".").startswith("pyshade.model.")
+        assert typing_only or allowed, f"pyshade/model/{module} imports {name}"
     for node in ast.walk(tree):
         if isinstance(node, ast.Call):
             called = node.func.attr if isinstance(node.func, ast.Attribute) else \
@@ -233,10 +236,13 @@ def test_the_model_reads_no_file_and_imports_no_twin(module: str) -> None:
                 f"pyshade/model/{module} line {node.lineno} calls {called}()"
 
 
-def test_the_import_scan_sees_a_forbidden_import() -> None:
-    tree = ast.parse("from ..reference import lighting\nfrom ..meshes import Mesh\n")
-    assert [name for name, _ in _imports(tree, "pyshade.model")] == \
-        ["pyshade.reference", "pyshade.meshes"]
+def test_the_import_scan_names_what_is_imported() -> None:
+    tree = ast.parse("from ..reference import lighting\nfrom . import rules\n"
+                     "from .types import Vec3\nimport PIL.Image\n"
+                     "if TYPE_CHECKING:\n    from ..meshes import Mesh\n")
+    assert sorted(_imports(tree, "pyshade.model")) == [
+        ("PIL.Image", False), ("pyshade.meshes", True), ("pyshade.model", False),
+        ("pyshade.model.types", False), ("pyshade.reference", False)]
 
 
 def test_the_guide_lists_every_field_rule() -> None:
