@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -23,21 +24,17 @@ def texture(source: str, key: str, data: Any, base_dir: Path, colour: bool = Tru
         data = {"checker": [8, 8]} if data == "checker" else {"image": data}
     table = Table(source, key, data)
     image = table.take(Texture, "image")
-    checker = table.take(Texture, "checker")
-    if (image is None) == (checker is None):
-        raise SceneError(source, key, "needs either image = \"file\" or checker = [u, v]")
+    made = Texture(image=image, checker=table.take(Texture, "checker"),
+                   srgb=table.take(Texture, "srgb", image is not None and colour),
+                   **{name: table.take(Texture, name) for name in TEXTURE_FIELDS})
+    table.finish()
+    check_texture(made, source, key)
     if image is not None:
         path = Path(image) if Path(image).is_absolute() else base_dir / image
         if not path.is_file():
             raise SceneError(source, table.key("image"), f"texture file {str(path)!r} does not "
                              "exist (paths are relative to the scene file)")
-        image = str(path)
-    made = Texture(image=image, checker=checker,
-                   srgb=table.take(Texture, "srgb", image is not None and colour),
-                   **{name: table.take(Texture, name) for name in TEXTURE_FIELDS})
-    table.finish()
-    check_texture(made, source, key)
-    if made.image is not None:
+        made = replace(made, image=str(path))
         try:
             texture_texels(made)
         except SceneError as exc:
