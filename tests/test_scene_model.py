@@ -30,7 +30,7 @@ from pyshade.model import (
     validate,
 )
 from pyshade.model.catalogue import rule_rows
-from pyshade.model.rules import Ranged
+from pyshade.model.rules import Ranged, key_of
 from pyshade.render import Renderer
 from pyshade.scene import load_scene, scene_from_dict
 from pyshade.trimesh_scene import material_from_visual, scene_from_trimesh
@@ -254,7 +254,8 @@ def test_the_guide_lists_every_field_rule() -> None:
     assert listed == [(f"`{key}`", accepts) for key, accepts in rule_rows()]
 
 
-RANGED_MATERIAL = [f.name for f in fields(Material) if isinstance(f.metadata.get("rule"), Ranged)]
+def _ranged(cls: type) -> list[str]:
+    return [f.name for f in fields(cls) if isinstance(f.metadata.get("rule"), Ranged)]
 
 
 def _outcome(make: Callable[[], object]) -> str | None:
@@ -265,15 +266,34 @@ def _outcome(make: Callable[[], object]) -> str | None:
     return None
 
 
-@settings(max_examples=60, deadline=None)
-@given(name=st.sampled_from(RANGED_MATERIAL),
-       value=st.one_of(st.integers(-10, 10), st.floats(-2e6, 2e6, allow_nan=False)))
-def test_any_number_reads_alike_from_code_and_from_a_file(name: str, value: float) -> None:
-    # One rule, two routes: a number in a material's ranged field is refused (with one
-    # text) or accepted by the file reader exactly when it is in code.
-    material = {"kind": "metal", name: value}
-    from_file = _outcome(lambda: scene_from_dict(
-        {"objects": [{"mesh": "cube", "material": material}]}, "s.toml"))
-    in_code = _outcome(lambda: validate(Scene(source="s.toml", objects=(
-        SceneObject(meshes.cube(), Material(kind="metal", **{name: value})),))))
+SPOT_LIGHT = {"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0]}
+FileScene = Callable[[str, float], dict]
+CodeScene = Callable[[str, float], Scene]
+# (a part, the file's scene with one of its keys at a value, the same scene built in code)
+RANGED_PARTS: list[tuple[type, FileScene, CodeScene]] = [
+    (Material,
+     lambda key, v: {"objects": [{"mesh": "cube", "material": {"kind": "metal", key: v}}]},
+     lambda name, v: Scene(objects=(SceneObject(meshes.cube(), Material(
+         kind="metal", **{name: v})),))),
+    (Light,
+     lambda key, v: {"objects": [{"mesh": "cube"}], "lights": [{**SPOT_LIGHT, key: v}]},
+     lambda name, v: Scene(objects=(SceneObject(meshes.cube()),), lights=(Light(
+         "spot", position=(0, 2, 0), direction=(0, -1, 0), **{name: v}),))),
+    (Camera,
+     lambda key, v: {"objects": [{"mesh": "cube"}], "camera": {key: v}},
+     lambda name, v: Scene(objects=(SceneObject(meshes.cube()),), camera=Camera(**{name: v}))),
+]
+
+
+@settings(max_examples=80, deadline=None)
+@given(part=st.sampled_from(RANGED_PARTS), data=st.data(),
+       value=st.one_of(st.integers(-10, 200), st.floats(-2e12, 2e12, allow_nan=False)))
+def test_any_number_reads_alike_from_code_and_from_a_file(
+        part: tuple[type, FileScene, CodeScene], data: st.DataObject, value: float) -> None:
+    # One rule, two routes: a number in a ranged field of a material, a light or a camera
+    # is refused (with one text) or accepted by the file reader exactly when it is in code.
+    cls, as_file, as_code = part
+    name = data.draw(st.sampled_from(_ranged(cls)))
+    from_file = _outcome(lambda: scene_from_dict(as_file(key_of(cls, name), value), "s.toml"))
+    in_code = _outcome(lambda: validate(replace(as_code(name, value), source="s.toml")))
     assert from_file == in_code

@@ -145,8 +145,7 @@ class Text(Rule):
 
 @dataclass(frozen=True)
 class Vector(Rule):
-    """``length`` finite numbers, magnitudes up to ``limit`` (``non_negative``: >= 0;
-    ``nonzero``: no component 0)."""
+    """``length`` finite numbers, magnitudes up to ``limit`` (``non_negative``: >= 0)."""
 
     length: int
     non_negative: bool = False
