@@ -197,8 +197,8 @@ def test_the_trimesh_import_rejects_a_bad_material() -> None:
 # pyrr for its matrices, pyshade's errors and encoding names, and itself. No file, image,
 # mesh-loading or twin module (pyshade.reference, pyshade.texels, pyshade.meshes, PIL, os,
 # pathlib, io, tomllib ...) is on the list; type-checking-only imports do not run.
-ALLOWED_MODULES = ("__future__", "abc", "collections.abc", "dataclasses", "math", "numbers",
-                   "typing", "numpy", "numpy.typing", "pyrr", "pyshade.errors",
+ALLOWED_MODULES = ("__future__", "abc", "collections.abc", "dataclasses", "functools", "math",
+                   "numbers", "typing", "numpy", "numpy.typing", "pyrr", "pyshade.errors",
                    "pyshade.encoding")
 FORBIDDEN_CALLS = ("open", "read_bytes", "read_text", "write_bytes", "write_text", "stat",
                    "exists", "is_file", "__import__", "import_module")

@@ -17,6 +17,7 @@ import numbers
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import MISSING, dataclass, field, fields, is_dataclass
+from functools import cache
 from typing import Any
 
 import numpy as np
@@ -40,6 +41,9 @@ def kind_of(value: Any) -> str:
 
 
 def is_number(value: Any) -> bool:
+    """A real number, not a boolean (Python's or NumPy's)."""
+    if type(value) in (float, int):  # the common case, before the slower ABC check
+        return True
     return isinstance(value, numbers.Real) and not isinstance(value, bool | np.bool_)
 
 
@@ -357,14 +361,20 @@ def join(prefix: str, key: str) -> str:
     return f"{prefix}.{key}" if prefix else key
 
 
+@cache
+def _checked_fields(cls: type) -> tuple[tuple[str, str, Rule], ...]:
+    """(field name, scene-file key, rule) of every field of ``cls`` checked in code."""
+    return tuple((f.name, f.metadata.get("key") or f.name, f.metadata["rule"])
+                 for f in fields(cls)
+                 if "rule" in f.metadata and f.metadata.get("in_code", True))
+
+
 def check_fields(obj: Any, source: str, prefix: str) -> None:
     """Hold every field of dataclass ``obj`` that declares a rule to it (in field order)."""
     assert is_dataclass(obj)
-    for f in fields(obj):
-        rule = f.metadata.get("rule")
-        if rule is not None and f.metadata.get("in_code", True):
-            rule.check(source, join(prefix, f.metadata.get("key") or f.name),
-                       getattr(obj, f.name))
+    cls: type = type(obj)
+    for name, key, rule in _checked_fields(cls):
+        rule.check(source, join(prefix, key), getattr(obj, name))
 
 
 def nonzero(source: str, key: str, vector: Sequence[float]) -> None:
