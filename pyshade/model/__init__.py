@@ -4,6 +4,14 @@ Nothing here reads a file or imports the NumPy twin. Each field declares what it
 beside it (:func:`.rules.ruled`); :func:`validate` holds a whole scene to those rules and
 to the ones spanning objects and lights, raising :class:`~pyshade.errors.SceneError` with
 a scene file's key path, whether the scene was read from a file or built in code.
+
+>>> from pyshade import meshes
+>>> from pyshade.model import Light, Scene, SceneObject, validate
+>>> spot = Light("spot", position=(0, 2, 0), direction=(0, -1, 0), spot_cutoff=120)
+>>> validate(Scene(objects=(SceneObject(meshes.cube()),), lights=(spot,)))
+Traceback (most recent call last):
+    ...
+pyshade.errors.SceneError: <scene>: lights[0].cutoff: 120.0 is out of range (allowed: [0, 90])
 """
 
 from __future__ import annotations
