@@ -18,7 +18,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import MISSING, dataclass, field, fields, is_dataclass
 from functools import cache
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -29,6 +29,8 @@ from ..errors import SceneError
 MAX_COORDINATE = 1e12
 MAX_INTENSITY = 1e6
 MAX_IMAGE_SIDE = 16384
+
+T = TypeVar("T")
 
 
 def kind_of(value: Any) -> str:
@@ -325,12 +327,13 @@ class Paths(Rule):
         return self.meaning
 
 
-def ruled(default: Any, rule: Rule, key: str | None = None, in_code: bool = True) -> Any:
+def ruled(default: T, rule: Rule, key: str | None = None, in_code: bool = True) -> T:
     """A dataclass field with ``default`` whose values ``rule`` accepts; ``key`` is its
     name in a scene file when that differs from the field's. ``in_code`` False: a scene
     file's value is read by the rule, a scene built in code is checked where the value is
     used (a render parameter's default that the renderer checks with the parameter)."""
-    return field(default=default, metadata={"rule": rule, "key": key, "in_code": in_code})
+    made: T = field(default=default, metadata={"rule": rule, "key": key, "in_code": in_code})
+    return made
 
 
 def rule_of(cls: type, name: str) -> Rule:
