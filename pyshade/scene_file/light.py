@@ -6,7 +6,6 @@ from typing import Any
 
 from ..errors import SceneError
 from ..model import LIGHT_TYPES, Light, check_light, gl21_light
-from ..model.rules import Choice
 from .table import Table, raw
 
 SHADOW_FIELDS = ("casts_shadows", "shadow_map_size", "shadow_filter", "shadow_pcf",
@@ -21,7 +20,7 @@ def _required(table: Table, name: str, problem: str) -> None:
 def light(source: str, index: int, data: Any) -> Light:
     """A light of one of LIGHT_TYPES, with the keys its type uses."""
     table = Table(source, f"lights[{index}]", data)
-    kind: Any = table.get("type", Choice(LIGHT_TYPES).parse, None)
+    kind: Any = table.take(Light, "type", None)
     if kind is None:
         raise SceneError(source, table.key("type"), "is missing", ", ".join(LIGHT_TYPES))
     fields = ["ambient"]

@@ -9,7 +9,7 @@ from typing import Any
 
 from ..errors import SceneError
 from ..model import GL_DEFAULT_MATERIAL, Material, Texture, check_material, check_texture
-from ..model.rules import Boolean, Text
+from ..model.rules import Text
 from ..texels import texture_texels
 from .table import Table
 
@@ -90,7 +90,7 @@ def material(source: str, prefix: str, data: Any, gl21: bool = False,
         emission=table.take(Material, "emission", base.emission),
         shininess=table.take(Material, "shininess", base.shininess),
         specular_model=table.take(Material, "specular_model", base.specular_model),
-        fresnel=table.get("fresnel", Boolean().parse, False),
+        fresnel=table.take(Material, "fresnel", False),  # off unless given, named or not
         **{field: table.take(Material, field) for field in (
             "reflectivity", "reflect_fresnel", "mirror", "opacity", "alpha_mode",
             "alpha_cutoff", "unlit")},
