@@ -40,6 +40,8 @@ from .encode_pass import SrgbPass
 from .encoding import Encoding, check_encoding
 from .errors import RenderError
 from .files import write_atomically
+from .gpu.gl_state import GlState
+from .gpu.registry import Registry
 from .meshes import Mesh, with_uvs
 from .model import validate
 from .readback import OutputPlan, PlanKey, PlanTarget, coverage, plan_target_bytes
@@ -263,6 +265,8 @@ class Renderer:
             self.ctx, self.backend = context, "window"
         self._external = context is not None
         self.shader_root = shader_root
+        self.caches = Registry()  # every long-lived GL object, in one named cache each
+        self.gl_state = GlState(self.ctx)  # what the passes enabled (pyshade.gpu.gl_state)
         self._programs: dict[ShaderFeatures, moderngl.Program] = {}
         self._meshes: OrderedDict[str, _GpuMesh] = OrderedDict()
         self._targets: OrderedDict[_TargetKey, _Target] = OrderedDict()
