@@ -100,13 +100,16 @@ def _with_stage(renderer: Renderer, scene: Scene, stage: str, body: str | None,
         for block, binding in BINDINGS.items():
             if block in program:
                 program[block].binding = binding
-    renderer._programs[features] = program
-    renderer._meshes.clear()  # vertex arrays are per program: rebuild them
+    programs, meshes = renderer.programs.cache, renderer.meshes.cache
+    programs.take(features)  # the original stays alive, to be put back
+    programs.add(features, program)
+    meshes.clear()  # vertex arrays are per program: rebuild them
     try:
         return _median_ms(renderer, scene, frames)
     finally:
-        renderer._programs[features] = original
-        renderer._meshes.clear()
+        programs.take(features)  # released below
+        programs.add(features, original)
+        meshes.clear()
         with renderer.current():
             program.release()
 

@@ -19,9 +19,21 @@ import moderngl
 import numpy as np
 import numpy.typing as npt
 
+from .gpu.gl_state import GlState
+from .gpu.registry import Cache
 from .shaders import assemble, compile_program
 
 _UNIT = 0
+_EncodeTarget = tuple[moderngl.Texture, moderngl.Framebuffer, moderngl.Renderbuffer,
+                      moderngl.Framebuffer]
+
+
+def _release(target: _EncodeTarget) -> None:
+    linear, linear_framebuffer, encoded, encoded_framebuffer = target
+    encoded_framebuffer.release()
+    encoded.release()
+    linear_framebuffer.release()
+    linear.release()
 
 
 class SrgbPass:
@@ -29,8 +41,10 @@ class SrgbPass:
 
     max_sizes = 2
 
-    def __init__(self, ctx: moderngl.Context, shader_root: Path | None = None) -> None:
+    def __init__(self, ctx: moderngl.Context, shader_root: Path | None = None,
+                 state: GlState | None = None) -> None:
         self.ctx = ctx
+        self.state = state or GlState(ctx)  # the context's owner's record (pyshade.gpu)
         self.program = compile_program(ctx, {
             "vertex_shader": assemble("programs/encode_srgb.vert", (), shader_root),
             "fragment_shader": assemble("programs/encode_srgb.frag", (), shader_root)})
@@ -38,65 +52,54 @@ class SrgbPass:
         assert isinstance(sampler, moderngl.Uniform)
         sampler.value = _UNIT
         self.vertex_array = ctx.vertex_array(self.program, [])
-        self._targets: dict[tuple[int, int], tuple[moderngl.Texture, moderngl.Framebuffer,
-                                                   moderngl.Renderbuffer,
-                                                   moderngl.Framebuffer]] = {}
+        # Per image size: the float copy (a texture, to sample) and the 8-bit target.
+        self.targets: Cache[tuple[int, int], _EncodeTarget] = Cache(
+            "srgb_targets", _release, policy="fifo", limit=self.max_sizes,
+            objects=lambda _: 4, nbytes=lambda size, _: (16 + 4) * size[0] * size[1])
 
-    def _target(self, size: tuple[int, int]) -> tuple[moderngl.Texture, moderngl.Framebuffer,
-                                                      moderngl.Renderbuffer, moderngl.Framebuffer]:
-        target = self._targets.get(size)
-        if target is None:
-            while len(self._targets) >= self.max_sizes:
-                self._release(self._targets.pop(next(iter(self._targets))))
+    def _target(self, size: tuple[int, int]) -> _EncodeTarget:
+        def create() -> _EncodeTarget:
             linear = self.ctx.texture(size, 4, dtype="f4")
             linear.filter = (moderngl.NEAREST, moderngl.NEAREST)
             encoded = self.ctx.renderbuffer(size, 4, dtype="f1")
-            target = (linear, self.ctx.framebuffer(color_attachments=[linear]), encoded,
-                      self.ctx.framebuffer(color_attachments=[encoded]))
-            self._targets[size] = target
-        return target
+            return (linear, self.ctx.framebuffer(color_attachments=[linear]), encoded,
+                    self.ctx.framebuffer(color_attachments=[encoded]))
+
+        return self.targets.use_or_add(size, create)
 
     def encode(self, source: moderngl.Framebuffer) -> npt.NDArray[np.uint8]:
-        """``source``'s first colour attachment (single-sample, linear float) as 8-bit
-        sRGB, (H, W, 4) in GL's row order (row 0 at the bottom)."""
+        """``source``'s colour (single-sample, linear float, its only attachment: see
+        PlanTarget.colour_framebuffer) as 8-bit sRGB, (H, W, 4) in GL's row order (row 0
+        at the bottom)."""
+        if len(source.color_attachments) != 1:
+            raise ValueError(f"the sRGB pass copies from a framebuffer of one colour "
+                             f"attachment, this one has {len(source.color_attachments)}; "
+                             "pass PlanTarget.colour_framebuffer(ctx)")
         width, height = source.size
         linear, linear_framebuffer, _, encoded_framebuffer = self._target((width, height))
         # Renderbuffers cannot be sampled: copy the image into a texture first (exact,
-        # same format and size). The copy takes framebuffers with as many attachments:
-        # a render target with surface planes is viewed through its colour alone.
-        attachments = source.color_attachments
-        single = self.ctx.framebuffer(color_attachments=[attachments[0]]) \
-            if len(attachments) > 1 else None
-        try:
-            self.ctx.copy_framebuffer(linear_framebuffer, single or source)
-        finally:
-            if single is not None:
-                single.release()
+        # same format and size).
+        self.ctx.copy_framebuffer(linear_framebuffer, source)
         encoded_framebuffer.use()
         encoded_framebuffer.viewport = (0, 0, width, height)
         linear.use(location=_UNIT)
-        # Every pixel written as computed (the renderer sets its own state per frame).
-        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND | moderngl.CULL_FACE)
-        self.vertex_array.render(moderngl.TRIANGLES, vertices=3)
+        # Every pixel written as computed.
+        with self.state.flag(moderngl.DEPTH_TEST, False), \
+                self.state.flag(moderngl.BLEND, False), \
+                self.state.flag(moderngl.CULL_FACE, False):
+            self.vertex_array.render(moderngl.TRIANGLES, vertices=3)
         out = np.empty((height, width, 4), np.uint8)
         encoded_framebuffer.read_into(out, components=4, dtype="f1")
         return out
 
-    @staticmethod
-    def _release(target: tuple[moderngl.Texture, moderngl.Framebuffer, moderngl.Renderbuffer,
-                               moderngl.Framebuffer]) -> None:
-        linear, linear_framebuffer, encoded, encoded_framebuffer = target
-        encoded_framebuffer.release()
-        encoded.release()
-        linear_framebuffer.release()
-        linear.release()
-
     def live_objects(self) -> int:
-        return 2 + 4 * len(self._targets)
+        """GL objects held: the program, its vertex array and the per-size targets."""
+        return 2 + self.targets.live_objects()
+
+    def nbytes(self) -> int:
+        return self.targets.nbytes() or 0
 
     def release(self) -> None:
-        for target in self._targets.values():
-            self._release(target)
-        self._targets.clear()
+        self.targets.clear()
         self.vertex_array.release()
         self.program.release()

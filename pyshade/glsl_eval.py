@@ -21,6 +21,8 @@ import moderngl
 import numpy as np
 import numpy.typing as npt
 
+from .gpu import gl_state
+from .gpu.registry import Cache
 from .render import Renderer, get_renderer
 from .shaders import AssembledSource, assemble, compile_program
 
@@ -35,22 +37,28 @@ void main() {
 """
 
 
-# Compiled evaluation programs, per renderer and fragment source (bounded).
-_PROGRAMS: dict[tuple[int, str], moderngl.Program] = {}
+# Compiled evaluation programs by fragment source, in a cache of the renderer's registry:
+# released with the renderer and counted in its live_objects (oldest evicted past 64).
 _MAX_PROGRAMS = 64
 
 
+def _release(program: moderngl.Program) -> None:
+    program.release()
+
+
+def _programs(renderer: Renderer) -> Cache[str, moderngl.Program]:
+    return renderer.caches.ensure(
+        "glsl_eval_programs", lambda: Cache("glsl_eval_programs", _release, policy="fifo",
+                                            limit=_MAX_PROGRAMS))
+
+
 def _program(renderer: Renderer, fragment: AssembledSource) -> moderngl.Program:
-    key = (id(renderer), fragment.text)
-    program = _PROGRAMS.get(key)
-    if program is None:
+    def compile_fragment() -> moderngl.Program:
         vertex = AssembledSource(_VERTEX, ())
-        program = compile_program(renderer.ctx, {"vertex_shader": vertex,
-                                                 "fragment_shader": fragment})
-        if len(_PROGRAMS) >= _MAX_PROGRAMS:
-            _PROGRAMS.pop(next(iter(_PROGRAMS))).release()
-        _PROGRAMS[key] = program
-    return program
+        return compile_program(renderer.ctx, {"vertex_shader": vertex,
+                                              "fragment_shader": fragment})
+
+    return _programs(renderer).use_or_add(fragment.text, compile_fragment)
 
 
 def run_glsl_function(
@@ -141,10 +149,10 @@ def _evaluate(renderer: Renderer, program: moderngl.Program, names: list[str],
         framebuffer = ctx.framebuffer(color_attachments=[target])
         vao = ctx.vertex_array(program, [])
         resources += [target, framebuffer, vao]
-        framebuffer.use()
-        framebuffer.viewport = (0, 0, width, height)
-        ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
-        vao.render(moderngl.TRIANGLES, vertices=3)
+        state = renderer.gl_state
+        with gl_state.drawing_into(ctx, framebuffer, (0, 0, width, height)), \
+                state.flag(moderngl.DEPTH_TEST, False), state.flag(moderngl.BLEND, False):
+            vao.render(moderngl.TRIANGLES, vertices=3)
         return np.frombuffer(framebuffer.read(components=4, dtype="f4"), np.float32)
     finally:
         for resource in reversed(resources):

@@ -8,6 +8,12 @@ each, normal and position as RGBA32F, uv as RG32F), with the fragment stage's
 attachments and preallocated staging arrays; :meth:`PlanTarget.read` reads exactly the
 planned planes, one ``glReadPixels`` each, and hands back top-row-first copies.
 
+A plan with ``surface`` draws the three raw surface planes instead of data outputs (the
+twin tests' route, ``render(..., surface_outputs=True)``): world position and object id,
+the interpolated normal and primitive id, texture coordinates and the first shadow's
+visibility, RGBA32F each; :func:`surface_outputs` derives the requested outputs from them
+on the CPU, an independent route to the values the data attachments hold.
+
 Every conversion is a whole-plane NumPy operation; nothing loops over pixels in Python.
 """
 
@@ -20,6 +26,7 @@ import numpy as np
 import numpy.typing as npt
 
 from .errors import RenderError
+from .reference.outputs import view_depth
 
 # Data outputs in attachment order: (components read back, components stored). Three-
 # component float targets are not colour-renderable everywhere, so normal and position
@@ -31,6 +38,8 @@ DATA_OUTPUTS: dict[str, tuple[int, int]] = {
     "mask": (1, 1),
     "uv": (2, 2),
 }
+RAW_SURFACE_PLANES: tuple[str, ...] = ("surface_position", "surface_normal", "surface_uv")
+_ATTACHMENTS = {**DATA_OUTPUTS, **{name: (4, 4) for name in RAW_SURFACE_PLANES}}
 _GL_DTYPES = {"uint8": "f1", "float16": "f2", "float32": "f4"}
 _NUMPY_DTYPES = {"uint8": np.uint8, "float16": np.float16, "float32": np.float32}
 
@@ -41,7 +50,9 @@ class OutputPlan:
 
     ``color``: read the colour plane (asked for as ``color`` or ``alpha``, or nothing
     asked for at all: then ``Frame.color`` alone comes back); ``data``: the data
-    attachments 1, 2, ... in this order; ``window_depth``: read the depth buffer.
+    attachments 1, 2, ... in this order; ``window_depth``: read the depth buffer;
+    ``surface``: the raw surface planes are attachments 1, 2, 3 instead, colour is
+    always read, and ``derived`` names the data outputs computed from those planes.
     """
 
     color: bool
@@ -49,22 +60,34 @@ class OutputPlan:
     window_depth: bool
     alpha: bool
     color_output: bool
+    surface: bool = False
+    derived: tuple[str, ...] = ()
 
     @classmethod
-    def of(cls, wanted: set[str] | frozenset[str]) -> OutputPlan:
-        return cls(color=not wanted or "color" in wanted or "alpha" in wanted,
-                   data=tuple(name for name in DATA_OUTPUTS if name in wanted),
+    def of(cls, wanted: set[str] | frozenset[str], surface: bool = False) -> OutputPlan:
+        data = tuple(name for name in DATA_OUTPUTS if name in wanted)
+        return cls(color=surface or not wanted or "color" in wanted or "alpha" in wanted,
+                   data=() if surface else data,
                    window_depth="window_depth" in wanted, alpha="alpha" in wanted,
-                   color_output="color" in wanted)
+                   color_output="color" in wanted, surface=surface,
+                   derived=data if surface else ())
+
+    @property
+    def attachments(self) -> tuple[str, ...]:
+        """The planes drawn after colour, in attachment order."""
+        return RAW_SURFACE_PLANES if self.surface else self.data
 
     def location(self, name: str) -> int:
-        """The colour attachment (and fragment output location) of a data output: the
-        order ShaderFeatures.with_outputs(plan.data) numbers them in."""
-        return 1 + self.data.index(name)
+        """The colour attachment (and fragment output location) of a data output or raw
+        surface plane: the order ShaderFeatures.with_outputs(plan.data) numbers them in."""
+        return 1 + self.attachments.index(name)
 
 
 @dataclass(frozen=True)
 class PlanKey:
+    """A render target's size, colour format, MSAA samples and planes after colour
+    (``OutputPlan.attachments``)."""
+
     width: int
     height: int
     dtype: str
@@ -76,7 +99,7 @@ def plan_target_bytes(key: PlanKey) -> int:
     """GPU bytes of a plan's target: colour and data attachments and depth per sample,
     plus the single-sample resolve buffer with MSAA."""
     colour = 4 * np.dtype(_NUMPY_DTYPES[key.dtype]).itemsize
-    data = sum(4 * DATA_OUTPUTS[name][1] for name in key.data)
+    data = sum(4 * _ATTACHMENTS[name][1] for name in key.data)
     resolve = colour if key.samples else 0
     return key.width * key.height * ((colour + data + 4) * max(key.samples, 1) + resolve)
 
@@ -90,6 +113,9 @@ class PlanTarget:
     attachments: list[moderngl.Renderbuffer]
     resolve: moderngl.Framebuffer | None
     staging: dict[str, npt.NDArray[np.generic]] = field(default_factory=dict)
+    # The colour attachment alone, for copies that take single-attachment framebuffers
+    # (the sRGB pass): made on first use, kept and released with the target.
+    colour_view: moderngl.Framebuffer | None = None
 
     @classmethod
     def create(cls, ctx: moderngl.Context, key: PlanKey) -> PlanTarget:
@@ -98,7 +124,7 @@ class PlanTarget:
         created: list[moderngl.Renderbuffer] = []
         try:
             colour = [ctx.renderbuffer(size, 4, samples=key.samples, dtype=gl_dtype)]
-            colour += [ctx.renderbuffer(size, DATA_OUTPUTS[name][1], samples=key.samples,
+            colour += [ctx.renderbuffer(size, _ATTACHMENTS[name][1], samples=key.samples,
                                         dtype="f4") for name in key.data]
             created += colour
             depth = ctx.depth_renderbuffer(size, samples=key.samples)
@@ -119,7 +145,8 @@ class PlanTarget:
         staging: dict[str, npt.NDArray[np.generic]] = {
             "color": np.empty((key.height, key.width, 4), _NUMPY_DTYPES[key.dtype])}
         for name in key.data:
-            staging[name] = np.empty((key.height, key.width, DATA_OUTPUTS[name][0]), np.float32)
+            staging[name] = np.empty((key.height, key.width, _ATTACHMENTS[name][0]),
+                                     np.float32)
         staging["window_depth"] = np.empty((key.height, key.width), np.float32)
         return cls(key, framebuffer, created, resolve, staging)
 
@@ -127,6 +154,21 @@ class PlanTarget:
     def read_framebuffer(self) -> moderngl.Framebuffer:
         """What colour is read from: the resolved copy with MSAA."""
         return self.resolve if self.resolve is not None else self.framebuffer
+
+    def colour_framebuffer(self, ctx: moderngl.Context) -> moderngl.Framebuffer:
+        """The read colour as a framebuffer of that one attachment."""
+        source = self.read_framebuffer
+        if len(source.color_attachments) == 1:
+            return source
+        if self.colour_view is None:
+            self.colour_view = ctx.framebuffer(color_attachments=[source.color_attachments[0]])
+        return self.colour_view
+
+    @property
+    def objects(self) -> int:
+        """GL objects held: framebuffers and renderbuffers."""
+        return (1 + len(self.attachments) + (self.resolve is not None)
+                + (self.colour_view is not None))
 
     def resolve_samples(self, ctx: moderngl.Context) -> None:
         if self.resolve is not None:
@@ -137,9 +179,9 @@ class PlanTarget:
         planes = []
         if plan.color:
             planes.append(("color", self.read_framebuffer, 0, 4, _GL_DTYPES[self.key.dtype]))
-        for name in plan.data:
+        for name in plan.attachments:
             planes.append((name, self.framebuffer, plan.location(name),
-                           DATA_OUTPUTS[name][0], "f4"))
+                           _ATTACHMENTS[name][0], "f4"))
         if plan.window_depth:
             planes.append(("window_depth", self.framebuffer, -1, 1, "f4"))
         return planes
@@ -152,6 +194,8 @@ class PlanTarget:
         return finish_planes(self.staging, plan)
 
     def release(self) -> None:
+        if self.colour_view is not None:
+            self.colour_view.release()
         self.framebuffer.release()
         if self.resolve is not None:
             self.resolve.release()
@@ -162,17 +206,18 @@ class PlanTarget:
 def finish_planes(staging: dict[str, npt.NDArray[np.generic]], plan: OutputPlan
                   ) -> dict[str, npt.NDArray[np.generic]]:
     """Top-row-first copies of the read planes (GL reads the bottom row first): colour as
-    read (float16 widened to float32), depth, mask (as int32), window depth as (H, W)."""
+    read (float16 widened to float32), depth, mask (as int32), window depth as (H, W),
+    raw surface planes as read."""
     planes: dict[str, npt.NDArray[np.generic]] = {}
     if plan.color:
         color = staging["color"][::-1]
         planes["color"] = color.astype(np.float32) if color.dtype == np.float16 \
             else color.copy()
-    for name in plan.data:
+    for name in plan.attachments:
         plane = staging[name][::-1]
         if name == "mask":
             planes[name] = plane[..., 0].astype(np.int32)  # exact: ids are whole floats
-        elif DATA_OUTPUTS[name][0] == 1:
+        elif _ATTACHMENTS[name][0] == 1:
             planes[name] = plane[..., 0].copy()
         else:
             planes[name] = plane.copy()
@@ -189,3 +234,39 @@ def coverage(color: npt.NDArray[np.generic], background_alpha: float) -> npt.NDA
         alpha /= 255.0
     return np.clip((alpha - background_alpha) / (1.0 - background_alpha), 0.0, 1.0).astype(
         np.float32)
+
+
+def surface_outputs(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan,
+                    eye: tuple[float, ...], forward: npt.ArrayLike, background_alpha: float
+                    ) -> dict[str, npt.NDArray[np.generic]]:
+    """A surface plan's outputs from its finished planes, computed on the CPU: float32,
+    background 0 (object id 0): the mask as the rounded id, the normal re-normalised,
+    depth along ``forward`` from ``eye`` (view_depth), alpha as :func:`coverage`."""
+    color = planes["color"]
+    position = planes["surface_position"]
+    covered = np.rint(position[..., 3]).astype(np.int32) > 0
+    outputs: dict[str, npt.NDArray[np.generic]] = {}
+    if plan.color_output:
+        outputs["color"] = color
+    if "mask" in plan.derived:
+        outputs["mask"] = np.rint(position[..., 3]).astype(np.int32)
+    if "position" in plan.derived:
+        outputs["position"] = np.where(covered[..., None], position[..., :3], 0.0).astype(
+            np.float32)
+    if "normal" in plan.derived:
+        n = planes["surface_normal"][..., :3].astype(np.float64)
+        length = np.linalg.norm(n, axis=-1, keepdims=True)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            unit = np.where(covered[..., None] & (length > 0), n / length, 0.0)
+        outputs["normal"] = unit.astype(np.float32)
+    if "depth" in plan.derived:
+        along = view_depth(position[..., :3].copy(), eye, forward)
+        outputs["depth"] = np.where(covered, along, 0.0).astype(np.float32)
+    if "uv" in plan.derived:
+        uv = planes["surface_uv"][..., :2]
+        outputs["uv"] = np.where(covered[..., None], uv, 0.0).astype(np.float32)
+    if plan.window_depth:
+        outputs["window_depth"] = planes["window_depth"]
+    if plan.alpha:
+        outputs["alpha"] = coverage(color, background_alpha)
+    return outputs

@@ -11,10 +11,9 @@ from __future__ import annotations
 
 import io
 import os
-import time
 from collections import OrderedDict
 from collections.abc import Iterable, Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
@@ -29,7 +28,6 @@ from PIL.PngImagePlugin import PngInfo
 from .blocks import (
     BINDINGS,
     LIGHT_DTYPE,
-    MATERIAL_DTYPE,
     pack_frame,
     pack_lights,
     pack_material,
@@ -40,32 +38,48 @@ from .encode_pass import SrgbPass
 from .encoding import Encoding, check_encoding
 from .errors import RenderError
 from .files import write_atomically
-from .gpu.gl_state import GlState
-from .gpu.registry import Registry
+from .gpu import gl_state
+from .gpu.gl_state import GL_CLIP_DISTANCE0, GlState
+from .gpu.meshes import GpuMeshes
+from .gpu.programs import Programs
+from .gpu.registry import Cache, CacheLimit, CacheStats, Registry
+from .gpu.targets import Targets, mirror_target_cache, shadow_map_cache
+from .gpu.textures import GpuTextures
+from .gpu.uniforms import UniformBlocks
+from .gpu.units import (
+    ENVIRONMENT_UNIT,
+    FIRST_SHADOW_UNIT,
+    MAP_UNITS,
+    MATERIAL_BYTES,
+    MIRROR_UNIT,
+    TEXTURE_UNIT,
+)
 from .meshes import Mesh, with_uvs
 from .model import validate
-from .readback import OutputPlan, PlanKey, PlanTarget, coverage, plan_target_bytes
-from .reference.outputs import view_depth
+from .readback import (
+    RAW_SURFACE_PLANES,
+    OutputPlan,
+    PlanKey,
+    PlanTarget,
+    coverage,
+    plan_target_bytes,
+    surface_outputs,
+)
 from .scene import (
     MAX_IMAGE_SIDE,
-    MAX_SHADOW_LIGHTS,
     Camera,
-    Environment,
     Light,
     Material,
     Scene,
     SceneObject,
-    Texture,
     Transform,
     load_scene,
 )
 from .shaders import (
     UBER_MAX_LIGHTS,
     ShaderFeatures,
-    compile_program,
     variant_sources,
 )
-from .texels import environment_faces, texture_texels
 from .transparency import alpha_mode, back_to_front, draw_order
 from .variants import VariantReport
 from .variants import set_switches as _set_switches
@@ -127,59 +141,11 @@ OUTPUTS: dict[str, str] = {
     "alpha": "coverage in [0, 1] (fractional at edges with MSAA), (H, W) float32 [0]",
     "uv": "texture coordinates as the shader sampled them, (H, W, 2) float32 [0, 0]",
 }
-_SURFACE_OUTPUTS = {"depth", "normal", "position", "mask", "uv"}
-SURFACE_PLANES = 3  # position + object id, normal + primitive id, texture coordinates
-# Texture units: the material's image, then one per shadow-casting light (a scene has at
-# most MAX_SHADOW_LIGHTS), then the environment cube map.
-TEXTURE_UNIT = 0
-FIRST_SHADOW_UNIT = 1
-ENVIRONMENT_UNIT = FIRST_SHADOW_UNIT + MAX_SHADOW_LIGHTS
-MIRROR_UNIT = ENVIRONMENT_UNIT + 1  # the planar mirror's reflection pass
-# The material's further maps (emission, specular, opacity), after the mirror's unit.
-MAP_UNITS = {"emission": MIRROR_UNIT + 1, "specular": MIRROR_UNIT + 2,
-             "opacity": MIRROR_UNIT + 3}
-GL_CLIP_DISTANCE0 = 0x3000  # moderngl names no constant for it
-MATERIAL_BYTES = MATERIAL_DTYPE.itemsize  # PyshadeMaterial's std140 size
-
-@dataclass
-class _GpuMesh:
-    vbo: moderngl.Buffer
-    ibo: moderngl.Buffer
-    vertex_arrays: dict[int, moderngl.VertexArray]
-    has_uvs: bool = False
-    has_colors: bool = False
-
-    def release(self) -> None:
-        for vao in self.vertex_arrays.values():
-            vao.release()
-        self.vbo.release()
-        self.ibo.release()
-
-
-@dataclass(frozen=True)
-class _TargetKey:
-    width: int
-    height: int
-    dtype: str
-    surface: bool
-    samples: int
-
-
-@dataclass
-class _Target:
-    key: _TargetKey
-    framebuffer: moderngl.Framebuffer      # drawn into (multisampled with MSAA)
-    attachments: list[moderngl.Renderbuffer]
-    color: npt.NDArray[np.generic]         # readback buffer, preallocated
-    surface: list[npt.NDArray[np.float32]]
-    resolve: moderngl.Framebuffer | None = None  # single-sample copy read back with MSAA
-
-    def release(self) -> None:
-        self.framebuffer.release()
-        if self.resolve is not None:
-            self.resolve.release()
-        for attachment in self.attachments:
-            attachment.release()
+SURFACE_PLANES = len(RAW_SURFACE_PLANES)  # position + id, normal + primitive id, uv
+# Texture units, uniform-block bindings (pyshade.gpu.units) and GL_CLIP_DISTANCE0
+# (pyshade.gpu.gl_state) are re-exported here, where passes and users found them.
+__all__ = ["ENVIRONMENT_UNIT", "FIRST_SHADOW_UNIT", "GL_CLIP_DISTANCE0", "MAP_UNITS",
+           "MATERIAL_BYTES", "MIRROR_UNIT", "TEXTURE_UNIT"]
 
 
 class _ShadowMap(NamedTuple):
@@ -190,15 +156,6 @@ class _ShadowMap(NamedTuple):
     bias: float
     texel: float  # one texel of a face, in texture coordinates of the face
     depth_range: tuple[float, float]  # a point light's near and far planes (else unused)
-
-
-def _target_bytes(key: _TargetKey) -> int:
-    """GPU bytes of a render target: colour (+ surface planes) and depth per sample, plus
-    the single-sample resolve buffer with MSAA."""
-    colour = 4 * np.dtype(_NUMPY_DTYPES[key.dtype]).itemsize
-    per_sample = colour + (16 * SURFACE_PLANES if key.surface else 0) + 4  # + 24-bit depth
-    resolve = colour if key.samples else 0
-    return key.width * key.height * (per_sample * max(key.samples, 1) + resolve)
 
 
 def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> ShaderFeatures:
@@ -243,11 +200,12 @@ def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> Shade
 
 
 class Renderer:
-    """Renders scenes on one headless context, keeping GPU resources across frames."""
+    """Renders scenes on one headless context, keeping GPU resources across frames.
 
-    max_meshes = 32
-    max_targets = 4
-    max_textures = 16
+    Every long-lived GL object is in one named cache of :attr:`caches` (pyshade.gpu):
+    ``live_objects``, ``gpu_memory``, ``cache_stats`` and ``release`` read that registry.
+    """
+
     # Skip back faces where they are hidden anyway (pyshade.culling): same pixels, less
     # work. False draws every face, as a naive renderer would (for comparisons).
     cull_hidden_back_faces = True
@@ -265,28 +223,6 @@ class Renderer:
             self.ctx, self.backend = context, "window"
         self._external = context is not None
         self.shader_root = shader_root
-        self.caches = Registry()  # every long-lived GL object, in one named cache each
-        self.gl_state = GlState(self.ctx)  # what the passes enabled (pyshade.gpu.gl_state)
-        self._programs: dict[ShaderFeatures, moderngl.Program] = {}
-        self._meshes: OrderedDict[str, _GpuMesh] = OrderedDict()
-        self._targets: OrderedDict[_TargetKey, _Target] = OrderedDict()
-        self._compile_seconds: dict[ShaderFeatures, float] = {}
-        self._blocks: dict[str, moderngl.Buffer] = {}
-        self._textures: OrderedDict[Texture, moderngl.Texture] = OrderedDict()
-        self._cubes: OrderedDict[Environment, moderngl.TextureCube] = OrderedDict()
-        self._shadow_maps: dict[tuple[int, tuple[int, int]],
-                                tuple[moderngl.Texture, moderngl.Framebuffer]] = {}
-        self._mirror_targets: dict[tuple[tuple[int, int], str],
-                                   tuple[moderngl.Texture, moderngl.Renderbuffer,
-                                         moderngl.Framebuffer]] = {}
-        self._blank: moderngl.Texture | None = None
-        # Render targets holding exactly one output plan's attachments (pyshade.readback).
-        self._plan_targets: OrderedDict[PlanKey, PlanTarget] = OrderedDict()
-        # What each shadow map holds now (its light and the objects drawn into it): a map
-        # whose light and casters did not change is not drawn again, whatever the camera.
-        self._shadow_contents: dict[tuple[int, tuple[int, int]], object] = {}
-        self.shadow_passes = 0  # shadow maps drawn so far (one per light per redraw)
-        self._srgb_pass: SrgbPass | None = None
         self._depth = 0
         with self.current():
             self._max_side = min(
@@ -297,6 +233,22 @@ class Renderer:
             self._max_texture = int(self.ctx.info["GL_MAX_TEXTURE_SIZE"])
             self._block_alignment = int(self.ctx.info["GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT"])
             self._max_block_bytes = int(self.ctx.info["GL_MAX_UNIFORM_BLOCK_SIZE"])
+        self.caches = Registry()  # every long-lived GL object, in one named cache each
+        self.gl_state = GlState(self.ctx)  # what the passes enabled (pyshade.gpu.gl_state)
+        self.programs = Programs(self.ctx, self.caches, shader_root)
+        self.meshes = GpuMeshes(self.ctx, self.caches)
+        self.targets = Targets(self.ctx, self.caches, self._max_side, self.backend)
+        self.textures = GpuTextures(self.ctx, self.caches)
+        self.blocks = UniformBlocks(self.ctx, self.caches)
+        self._shadow_maps = self.caches.add(shadow_map_cache())
+        self._mirror_targets = self.caches.add(mirror_target_cache())
+        self._encode_passes: Cache[str, SrgbPass] = self.caches.add(Cache(
+            "encode_passes", SrgbPass.release, policy="keep", objects=SrgbPass.live_objects,
+            nbytes=lambda _, encode: encode.nbytes(), memory="render_targets"))
+        # What each shadow map holds now (its light and the objects drawn into it): a map
+        # whose light and casters did not change is not drawn again, whatever the camera.
+        self._shadow_contents: dict[tuple[int, tuple[int, int]], object] = {}
+        self.shadow_passes = 0  # shadow maps drawn so far (one per light per redraw)
 
     @contextmanager
     def current(self) -> Iterator[None]:
@@ -320,59 +272,68 @@ class Renderer:
                 self._depth = 0
 
     # ------------------------------------------------------------------ resources
+    # The cache limits, settable (a lower one takes effect at the cache's next addition).
+    max_meshes = CacheLimit("meshes")  # meshes' buffers kept (least recently used evicted)
+    max_targets = CacheLimit("targets")  # render targets kept (the same)
+    max_textures = CacheLimit("textures")  # textures kept (the same)
+
     def program(self, features: ShaderFeatures) -> moderngl.Program:
         """The compiled program for a variant, compiled on first use only."""
-        program = self._programs.get(features)
-        if program is None:
-            started = time.perf_counter()
-            program = self._compile(features)
-            self._compile_seconds[features] = time.perf_counter() - started
-            self._programs[features] = program
-        return program
-
-    def _compile(self, features: ShaderFeatures) -> moderngl.Program:
         with self.current():
-            program = compile_program(self.ctx, variant_sources(features, self.shader_root))
-            for name, binding in BINDINGS.items():
-                block = program.get(name, None)
-                if isinstance(block, moderngl.UniformBlock):
-                    block.binding = binding
-            if features.uber:
-                # Every sampler is live in the uber program: each needs its own unit
-                # (samplers of different types may not share one).
-                units = {"u_texture": TEXTURE_UNIT, "u_environment": ENVIRONMENT_UNIT,
-                         "u_mirror_image": MIRROR_UNIT}
-                units.update({f"u_{name}_texture": unit for name, unit in MAP_UNITS.items()})
-                units.update({f"u_shadow_map_{k}": FIRST_SHADOW_UNIT + k
-                              for k in range(MAX_SHADOW_LIGHTS)})
-                for name, unit in units.items():
-                    _set(program, name, unit)
-        return program
+            return self.programs.get(features)
 
     def reload_shaders(self) -> int:
         """Recompile every program this renderer holds from the GLSL files as they are now
         and return how many. All or nothing: if one fails, the
         :class:`~pyshade.errors.ShaderCompileError` (naming the original file and line)
         propagates and every old program stays in use."""
-        variant_sources.cache_clear()  # its texts were read from the files before
-        fresh: dict[ShaderFeatures, moderngl.Program] = {}
         with self.current():
-            try:
-                for features in self._programs:
-                    fresh[features] = self._compile(features)
-            except Exception:
-                for program in fresh.values():
-                    program.release()
-                raise
-            for features, program in fresh.items():
-                old = self._programs[features]
-                for gpu in self._meshes.values():  # vertex arrays are bound to a program
-                    vao = gpu.vertex_arrays.pop(old.glo, None)
-                    if vao is not None:
-                        vao.release()
-                old.release()
-                self._programs[features] = program
-        return len(fresh)
+            # Vertex arrays are bound to a program: those of a replaced one go with it.
+            return self.programs.reload(self.meshes.forget_program)
+
+    def gpu_memory(self, scene: Scene | None = None, *, dtype: OutputType = "uint8",
+                   samples: int = 0, pipelined: bool = False) -> dict[str, int]:
+        """Bytes of GPU resources: vertex/index buffers and render targets.
+
+        With ``scene``: what that scene's frame uses (its meshes, its target in ``dtype``
+        with ``samples``; with ``pipelined``, the two targets ``iter_views`` draws and
+        reads alternately); without: everything this renderer holds now, by kind
+        ("buffers": mesh and uniform buffers, "render_targets": every target including
+        shadow maps and targets lent to a pipeline, "textures").
+        """
+        if scene is None:
+            return {"buffers": 0, "render_targets": 0, **self.caches.memory()}
+        unique = {obj.mesh.key: obj.mesh for obj in scene.objects}.values()
+        buffers = sum(m.positions.nbytes + m.normals.nbytes + m.faces.nbytes
+                      + sum(a.nbytes for a in (m.uvs, m.colors) if a is not None)
+                      for m in unique)
+        target = plan_target_bytes(PlanKey(*scene.camera.size, dtype, samples, ()))
+        return {"buffers": buffers, "render_targets": target * (2 if pipelined else 1)}
+
+    def live_objects(self) -> int:
+        """The number of GL objects this renderer holds (programs, buffers, targets, ...)."""
+        return self.caches.live_objects()
+
+    def cache_stats(self) -> dict[str, CacheStats]:
+        """Each cache's limit, policy, hits, misses, evictions, entries, GL objects and
+        bytes (where known), by cache name."""
+        return self.caches.stats()
+
+    def forget_images(self) -> None:
+        """Release the GPU copies of textures and environment maps, so the next frame
+        uploads them from their files again (for a file changed under the same name)."""
+        with self.current():
+            self.textures.forget()
+
+    def release(self) -> None:
+        """Release every GL object this renderer created (the context stays)."""
+        with self.current():
+            self.caches.release()
+        self._shadow_contents.clear()
+
+    def _encode_pass(self) -> SrgbPass:
+        return self._encode_passes.use_or_add(
+            "srgb", lambda: SrgbPass(self.ctx, self.shader_root, self.gl_state))
 
     def explain(self, scene: Scene, *, surface_outputs: bool = False) -> list[VariantReport]:
         """What each object of ``scene`` is drawn with, and whether it was compiled now.
@@ -393,184 +354,15 @@ class Renderer:
             drawn.append(("shadow maps", ShaderFeatures(light_types=(), shadow_pass=True)))
         reports = []
         for name, features in drawn:
-            cached = features in self._programs
+            cached = features in self.programs.cache
             self.program(features)
             sources = variant_sources(features)
             reports.append(VariantReport(
                 object_name=name, features=features, defines=features.defines(),
                 program=features.program,
                 source_bytes={stage: len(src.text) for stage, src in sources.items()},
-                cached=cached, compile_seconds=self._compile_seconds.get(features, 0.0)))
+                cached=cached, compile_seconds=self.programs.compile_seconds.get(features, 0.0)))
         return reports
-
-    def gpu_memory(self, scene: Scene | None = None, *, dtype: OutputType = "uint8",
-                   samples: int = 0) -> dict[str, int]:
-        """Bytes of GPU resources: vertex/index buffers and render targets.
-
-        With ``scene``: what that scene's frame uses (its meshes, its target in ``dtype``
-        with ``samples``); without: everything this renderer holds now.
-        """
-        planned = 0
-        if scene is None:
-            meshes = [(gpu.vbo.size, gpu.ibo.size) for gpu in self._meshes.values()]
-            targets = list(self._targets)
-            planned = sum(plan_target_bytes(key) for key in self._plan_targets)
-        else:
-            unique = {obj.mesh.key: obj.mesh for obj in scene.objects}.values()
-            meshes = [(m.positions.nbytes + m.normals.nbytes
-                       + sum(a.nbytes for a in (m.uvs, m.colors) if a is not None),
-                       m.faces.nbytes) for m in unique]
-            targets = [_TargetKey(*scene.camera.size, dtype, False, samples)]
-        return {"buffers": sum(v + i for v, i in meshes),
-                "render_targets": sum(_target_bytes(key) for key in targets) + planned}
-
-    def _mesh(self, mesh: Mesh) -> _GpuMesh:
-        gpu = self._meshes.get(mesh.key)
-        if gpu is not None:
-            self._meshes.move_to_end(mesh.key)
-            return gpu
-        columns = [mesh.positions, mesh.normals] + ([mesh.uvs] if mesh.uvs is not None else []) \
-            + ([mesh.colors] if mesh.colors is not None else [])
-        interleaved = np.hstack(columns).astype(np.float32)
-        gpu = _GpuMesh(self.ctx.buffer(interleaved.tobytes()),
-                       self.ctx.buffer(mesh.faces.tobytes()), {}, mesh.uvs is not None,
-                       mesh.colors is not None)
-        self._meshes[mesh.key] = gpu
-        while len(self._meshes) > self.max_meshes:
-            self._meshes.popitem(last=False)[1].release()
-        return gpu
-
-    def _vertex_array(self, gpu: _GpuMesh, program: moderngl.Program,
-                      index_buffer: moderngl.Buffer | None = None) -> moderngl.VertexArray:
-        """The mesh's vertex array for a program (cached), or with another index buffer (a
-        blended object's triangles sorted for this view; the caller releases it)."""
-        vao = gpu.vertex_arrays.get(program.glo) if index_buffer is None else None
-        if vao is None:
-            # Attributes a program's compiler dropped (flat shading's in_normal, an
-            # untextured variant's in_uv) are skipped in the interleaved buffer.
-            formats, names = ["3f"], ["in_position"]
-            attributes = [("in_normal", 3)] + ([("in_uv", 2)] if gpu.has_uvs else []) \
-                + ([("in_color", 4)] if gpu.has_colors else [])
-            for name, width in attributes:
-                if name in program:
-                    formats.append(f"{width}f")
-                    names.append(name)
-                else:
-                    formats.append(f"{width}x4")
-            vao = self.ctx.vertex_array(program, [(gpu.vbo, " ".join(formats), *names)],
-                                        index_buffer=index_buffer or gpu.ibo,
-                                        index_element_size=4)
-            if index_buffer is None:
-                gpu.vertex_arrays[program.glo] = vao
-        return vao
-
-    def _target(self, size: tuple[int, int], dtype: str, surface: bool,
-                samples: int = 0) -> _Target:
-        key = _TargetKey(size[0], size[1], dtype, surface, samples)
-        target = self._targets.get(key)
-        if target is not None:
-            self._targets.move_to_end(key)
-            return target
-        width, height = size
-        if not (0 < width <= self._max_side and 0 < height <= self._max_side):
-            raise RenderError(
-                f"image size {width}x{height} is impossible on this GL driver ({self.backend}: "
-                f"at most {self._max_side} pixels a side); choose a smaller size"
-            )
-        gl_dtype = _GL_DTYPES[dtype]
-        created: list[moderngl.Renderbuffer] = []
-        try:
-            colour = [self.ctx.renderbuffer(size, 4, samples=samples, dtype=gl_dtype)]
-            if surface:
-                colour += [self.ctx.renderbuffer(size, 4, samples=samples, dtype="f4")
-                           for _ in range(SURFACE_PLANES)]
-            created += colour
-            depth = self.ctx.depth_renderbuffer(size, samples=samples)
-            created.append(depth)
-            framebuffer = self.ctx.framebuffer(color_attachments=colour, depth_attachment=depth)
-            resolve = None
-            if samples:
-                single = self.ctx.renderbuffer(size, 4, dtype=gl_dtype)
-                created.append(single)
-                resolve = self.ctx.framebuffer(color_attachments=[single])
-        except moderngl.Error as exc:
-            for renderbuffer in created:
-                renderbuffer.release()
-            raise RenderError(f"could not allocate a {width}x{height} render target "
-                              f"({dtype}, {samples} samples): {exc}; choose a smaller "
-                              "size") from None
-        color = np.empty((height, width, 4), _NUMPY_DTYPES[dtype])
-        planes = [np.empty((height, width, 4), np.float32)
-                  for _ in range(SURFACE_PLANES if surface else 0)]
-        target = _Target(key, framebuffer, created, color, planes, resolve)
-        self._targets[key] = target
-        while len(self._targets) > self.max_targets:
-            self._targets.popitem(last=False)[1].release()
-        return target
-
-    def live_objects(self) -> int:
-        """The number of GL objects this renderer holds (programs, buffers, targets)."""
-        meshes = sum(2 + len(gpu.vertex_arrays) for gpu in self._meshes.values())
-        targets = sum(1 + len(t.attachments) + (t.resolve is not None)
-                      for t in self._targets.values())
-        targets += sum(1 + len(p.attachments) + (p.resolve is not None)
-                       for p in self._plan_targets.values())
-        return (len(self._programs) + meshes + targets + len(self._blocks) + len(self._textures)
-                + 2 * len(self._shadow_maps) + len(self._cubes) + 3 * len(self._mirror_targets)
-                + (self._blank is not None)
-                + (self._srgb_pass.live_objects() if self._srgb_pass else 0))
-
-    def forget_images(self) -> None:
-        """Release the GPU copies of textures and environment maps, so the next frame
-        uploads them from their files again (for a file changed under the same name)."""
-        with self.current():
-            for texture in self._textures.values():
-                texture.release()
-            for cube in self._cubes.values():
-                cube.release()
-        self._textures.clear()
-        self._cubes.clear()
-
-    def release(self) -> None:
-        """Release every GL object this renderer created (the context stays)."""
-        with self.current():
-            for gpu in self._meshes.values():
-                gpu.release()
-            for target in self._targets.values():
-                target.release()
-            for plan_target in self._plan_targets.values():
-                plan_target.release()
-            for program in self._programs.values():
-                program.release()
-            for buffer in self._blocks.values():
-                buffer.release()
-            for texture in self._textures.values():
-                texture.release()
-            for cube in self._cubes.values():
-                cube.release()
-            for depth_map, framebuffer in self._shadow_maps.values():
-                framebuffer.release()
-                depth_map.release()
-            for texture, depth, mirror_framebuffer in self._mirror_targets.values():
-                mirror_framebuffer.release()
-                depth.release()
-                texture.release()
-            if self._blank is not None:
-                self._blank.release()
-            if self._srgb_pass is not None:
-                self._srgb_pass.release()
-        self._blank = None
-        self._srgb_pass = None
-        self._mirror_targets.clear()
-        self._cubes.clear()
-        self._shadow_maps.clear()
-        self._shadow_contents.clear()
-        self._plan_targets.clear()
-        self._blocks.clear()
-        self._textures.clear()
-        self._meshes.clear()
-        self._targets.clear()
-        self._programs.clear()
 
     # ------------------------------------------------------------------ drawing
     def render(self, scene: Scene, *, size: tuple[int, int] | None = None,
@@ -592,29 +384,19 @@ class Renderer:
         wanted = _check_outputs(outputs, samples, scene)
         encoding = _check_encoding(scene.output_encoding if encoding is None else encoding)
         srgb8 = encoding == "srgb" and dtype == "uint8"
-        surface = surface_outputs or bool(wanted & _SURFACE_OUTPUTS)
-        if not surface_outputs:
-            # 8-bit sRGB is drawn in float32 and its colour encoded by the GPU pass; the
-            # other planes are the linear render's, whatever the encoding.
-            plan = OutputPlan.of(wanted)
-            with self.current():
-                planned = self._draw_planned(scene, size, "float32" if srgb8 else dtype,
-                                             samples, uber, plan)
-                planes = self.read_plan(planned, plan, srgb8)
-            return replace(planned_frame(planes, plan, scene, self.backend), encoding=encoding)
-        if surface and samples:
+        if surface_outputs and samples:
             raise RenderError("depth, normal, position and mask are per-sample values that "
                               "cannot be resolved; render them with samples=0")
+        # 8-bit sRGB is drawn in float32 and its colour encoded by the GPU pass; the other
+        # planes are the linear render's, whatever the encoding.
+        plan = OutputPlan.of(wanted, surface=surface_outputs)
         with self.current():
-            target = self._target(size, "float32" if srgb8 else dtype, surface, samples)
-            self._draw(scene, size, target.framebuffer, surface, uber)
-            frame = replace(self._read(target, surface, srgb=srgb8), encoding=encoding)
-            window_depth = None
-            if "window_depth" in wanted:
-                raw = target.framebuffer.read(components=1, attachment=-1, dtype="f4")
-                window_depth = np.flipud(np.frombuffer(raw, np.float32).reshape(
-                    size[1], size[0])).copy()
-        return _with_outputs(frame, scene, wanted, window_depth)
+            target = self._draw_planned(scene, size, "float32" if srgb8 else dtype, samples,
+                                        uber, plan)
+            planes = self.read_plan(target, plan, srgb8)
+        frame = (surface_frame if surface_outputs else planned_frame)(
+            planes, plan, scene, self.backend)
+        return replace(frame, encoding=encoding)
 
     def render_views(self, scene: Scene, cameras: Iterable[Camera] | None = None,
                      **kwargs: Any) -> dict[str, Frame]:
@@ -647,8 +429,10 @@ class Renderer:
             raise RenderError("depth, normal, position, mask and uv are per-sample values "
                               "that cannot be resolved; render them with samples=0")
         if target is None:
-            target = self._plan_target(PlanKey(size[0], size[1], dtype, samples, plan.data))
-        self._draw(scene, size, target.framebuffer, bool(plan.data), uber, outputs=plan.data)
+            target = self.targets.get(PlanKey(size[0], size[1], dtype, samples,
+                                              plan.attachments))
+        self._draw(scene, size, target.framebuffer, bool(plan.attachments), uber,
+                   outputs=plan.data)
         target.resolve_samples(self.ctx)
         return target
 
@@ -659,31 +443,9 @@ class Renderer:
         if not (srgb8 and plan.color):
             return target.read(plan)
         planes = target.read(replace(plan, color=False))
-        if self._srgb_pass is None:
-            self._srgb_pass = SrgbPass(self.ctx, self.shader_root)
-        planes["color"] = self._srgb_pass.encode(target.read_framebuffer)[::-1].copy()
+        encoded = self._encode_pass().encode(target.colour_framebuffer(self.ctx))
+        planes["color"] = encoded[::-1].copy()
         return planes
-
-    def _plan_target(self, key: PlanKey) -> PlanTarget:
-        target = self._plan_targets.get(key)
-        if target is not None:
-            self._plan_targets.move_to_end(key)
-            return target
-        target = self.new_plan_target(key)
-        self._plan_targets[key] = target
-        while len(self._plan_targets) > self.max_targets:
-            self._plan_targets.popitem(last=False)[1].release()
-        return target
-
-    def new_plan_target(self, key: PlanKey) -> PlanTarget:
-        """A render target for an output plan that the caller owns and releases."""
-        if not (0 < key.width <= self._max_side and 0 < key.height <= self._max_side):
-            raise RenderError(
-                f"image size {key.width}x{key.height} is impossible on this GL driver "
-                f"({self.backend}: at most {self._max_side} pixels a side); choose a smaller "
-                "size")
-        with self.current():
-            return PlanTarget.create(self.ctx, key)
 
     def draw(self, scene: Scene, *, size: tuple[int, int] | None = None,
              dtype: OutputType = "uint8", uber: bool = False, samples: int = 0) -> None:
@@ -693,17 +455,15 @@ class Renderer:
         """
         size, scene = self._check(scene, size, dtype, samples, uber)
         with self.current():
-            target = self._target(size, dtype, False, samples)
-            self._draw(scene, size, target.framebuffer, False, uber)
-            self._resolve(target)
+            self._draw_planned(scene, size, dtype, samples, uber, _COLOUR_ONLY)
             self.ctx.finish()
 
     def read_back(self, *, size: tuple[int, int], dtype: OutputType = "uint8",
                   samples: int = 0) -> Frame:
         """Read back the last ``draw`` of that size and format (for timing readback alone)."""
         with self.current():
-            return self._read(self._target(_check_size(size), dtype, False, samples), False,
-                              resolved=True)
+            planes = self._drawn(size, dtype, samples).read(_COLOUR_ONLY)
+        return Frame(color=planes["color"], backend=self.backend)  # type: ignore[arg-type]
 
     def drawn_framebuffer(self, *, size: tuple[int, int], dtype: OutputType = "uint8",
                           samples: int = 0) -> moderngl.Framebuffer:
@@ -711,8 +471,11 @@ class Renderer:
         (resolved with MSAA), for a host to copy into its window with
         ``ctx.copy_framebuffer(ctx.screen, ...)`` instead of reading it back."""
         with self.current():
-            target = self._target(_check_size(size), dtype, False, samples)
-            return target.resolve if target.resolve is not None else target.framebuffer
+            return self._drawn(size, dtype, samples).read_framebuffer
+
+    def _drawn(self, size: tuple[int, int], dtype: str, samples: int) -> PlanTarget:
+        width, height = _check_size(size)
+        return self.targets.get(PlanKey(width, height, dtype, samples, ()))
 
     def _check(self, scene: Scene, size: tuple[int, int] | None, dtype: str, samples: int,
                uber: bool) -> tuple[tuple[int, int], Scene]:
@@ -736,10 +499,6 @@ class Renderer:
                 f"{self._max_block_bytes} ({most} lights of {LIGHT_DTYPE.itemsize} bytes); "
                 "use fewer lights (ambient lights do not count: they merge into one term)")
         return size, scene
-
-    def _resolve(self, target: _Target) -> None:
-        if target.resolve is not None:
-            self.ctx.copy_framebuffer(target.resolve, target.framebuffer)
 
     def _shadow_pass(self, scene: Scene) -> list[_ShadowMap]:
         """Render each shadow-casting light's depth map (a point light's six cube faces as
@@ -775,18 +534,17 @@ class Renderer:
             self.shadow_passes += 1
             framebuffer.use()
             framebuffer.clear(depth=1.0)
-            self.ctx.enable(moderngl.DEPTH_TEST)
-            self.ctx.depth_func = "<"
             # Slope-scaled bias against acne: the map's depths pushed back by the slope.
-            self.ctx.polygon_offset = (light.shadow_slope_bias, 1.0)
-            for matrix, corner in views:
-                framebuffer.viewport = (*corner, size, size)
-                _set(program, "u_light_view_projection", _matrix_bytes(matrix))
-                for obj in scene.objects:
-                    model, _, _ = _model_matrices(obj.transform)
-                    _set(program, "u_model", model)
-                    self._vertex_array(self._mesh(obj.mesh), program).render(moderngl.TRIANGLES)
-            self.ctx.polygon_offset = (0.0, 0.0)
+            with gl_state.depth_test(self.gl_state, "<"), \
+                    gl_state.polygon_offset(self.ctx, light.shadow_slope_bias, 1.0):
+                for matrix, corner in views:
+                    framebuffer.viewport = (*corner, size, size)
+                    _set(program, "u_light_view_projection", _matrix_bytes(matrix))
+                    for obj in scene.objects:
+                        model, _, _ = _model_matrices(obj.transform)
+                        _set(program, "u_model", model)
+                        self.meshes.vertex_array(self.meshes.upload(obj.mesh), program).render(
+                            moderngl.TRIANGLES)
         return maps
 
     def _shadow_map(self, index: int, size: tuple[int, int]
@@ -815,25 +573,14 @@ class Renderer:
         if key not in self._mirror_targets:
             texture = self.ctx.texture(size, 4, dtype="f4")
             depth = self.ctx.depth_renderbuffer(size)
-            self._mirror_targets[key] = (texture, depth, self.ctx.framebuffer(
-                color_attachments=[texture], depth_attachment=depth))
-            while len(self._mirror_targets) > 2:
-                old_texture, old_depth, old_framebuffer = self._mirror_targets.pop(
-                    next(iter(self._mirror_targets)))
-                old_framebuffer.release()
-                old_depth.release()
-                old_texture.release()
+            self._mirror_targets.add(key, (texture, depth, self.ctx.framebuffer(
+                color_attachments=[texture], depth_attachment=depth)))
         texture, _, framebuffer = self._mirror_targets[key]
         # Last frame's reflection is still on the mirror unit: drawing into it while the
         # (uber) program samples it would be a feedback loop.
-        self._blank_texture().use(location=MIRROR_UNIT)
+        self.textures.blank().use(location=MIRROR_UNIT)
         self._draw(mirrored, size, framebuffer, False, uber, clip_plane=plane)
         return texture
-
-    def _blank_texture(self) -> moderngl.Texture:
-        if self._blank is None:
-            self._blank = self.ctx.texture((1, 1), 4, bytes(4))
-        return self._blank
 
     def _draw(self, scene: Scene, size: tuple[int, int], fbo: moderngl.Framebuffer,
               surface: bool, uber: bool = False,
@@ -842,7 +589,6 @@ class Renderer:
         """Draw into ``fbo``: with ``surface``, the three raw surface planes after colour,
         or with ``outputs`` the data attachments of an output plan instead; ``corner``:
         the lower-left pixel of the tile drawn into (an atlas of views, pyshade.views)."""
-        ctx = self.ctx
         mirror_image = self._mirror_pass(scene, size, uber)
         shadow_maps = self._shadow_pass(scene)
         fbo.use()
@@ -852,17 +598,14 @@ class Renderer:
         if surface:
             # Surface planes clear to 0 (object id 0 = background), colour to the background.
             fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0, viewport=tile)
-            _color_mask(fbo, [True] + [False] * planes)
-            fbo.clear(*scene.background, viewport=tile)
-            _color_mask(fbo, [True] * (1 + planes))
+            with gl_state.color_writes(fbo, [True] + [False] * planes):
+                fbo.clear(*scene.background, viewport=tile)
         else:
             fbo.clear(*scene.background, depth=1.0, viewport=tile)
-        ctx.enable(moderngl.DEPTH_TEST)
-        ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
-        ctx.depth_func = "<"
-        # Compatibility mode's GL_FLAT takes the last vertex's colour, GL's default: set
-        # explicitly, whatever a host sharing the context chose.
-        ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION
+        # Depth test "<", no blending or culling, GL_FLAT from the last vertex (GL's
+        # default, which compatibility mode's flat shading takes), whatever a host sharing
+        # the context chose.
+        self.gl_state.frame()
         camera = scene.camera
         view_projection, view_direction = _camera_matrices(camera, size)
         # Uniform buffers: the lights and the frame once per frame, the material per object.
@@ -870,32 +613,26 @@ class Renderer:
         slots = max(len(lights), 1, UBER_MAX_LIGHTS if uber else 1)
         # The lights' halfway vectors are constant, and packed, only for an infinite viewer
         # (the uber program too reads them only then).
-        self._write_block("PyshadeLights", _packed_lights(
+        self.blocks.write("PyshadeLights", _packed_lights(
             lights, slots, view_direction if scene.viewer == "infinite" else None))
-        self._write_block("PyshadeFrame", _packed_frame(camera.eye, view_direction,
+        self.blocks.write("PyshadeFrame", _packed_frame(camera.eye, view_direction,
                                                         tuple(scene.total_global_ambient())))
-        if clip_plane is not None:
-            ctx.enable_direct(GL_CLIP_DISTANCE0)
-        try:
+        # Even when a draw raises, later passes do not clip.
+        with gl_state.clip_distance(self.gl_state) if clip_plane is not None else nullcontext():
             self._draw_objects(scene, fbo, surface, uber, clip_plane, shadow_maps,
                                mirror_image, view_projection, outputs)
-        finally:
-            if clip_plane is not None:  # even when a draw raised: later passes do not clip
-                ctx.disable_direct(GL_CLIP_DISTANCE0)
 
     def _draw_objects(self, scene: Scene, fbo: moderngl.Framebuffer, surface: bool,
                       uber: bool, clip_plane: npt.NDArray[np.float64] | None,
                       shadow_maps: list[_ShadowMap], mirror_image: moderngl.Texture | None,
                       view_projection: bytes, outputs: tuple[str, ...] = ()) -> None:
-        ctx = self.ctx
         camera = scene.camera
         attachments = 1 + (len(outputs) if outputs else SURFACE_PLANES) if surface else 1
         # Every object's material in one buffer written once, each draw binding its range:
         # writing a buffer that queued draws still read makes llvmpipe flush them first.
         stride = -(-MATERIAL_BYTES // self._block_alignment) * self._block_alignment
-        self._write_block("PyshadeMaterial", b"".join(
+        materials = self.blocks.write("PyshadeMaterial", b"".join(
             _packed_material(obj.material).ljust(stride, b"\0") for obj in scene.objects))
-        materials = self._blocks["PyshadeMaterial"]
         viewport_half = (fbo.viewport[2] / 2.0, fbo.viewport[3] / 2.0)
         # Opaque and masked objects in scene order, then blended ones back to front
         # (pyshade.transparency); ``index`` stays the object's place in the scene.
@@ -959,7 +696,7 @@ class Renderer:
                         array.value = tuple(padded) if count > 1 else padded[0]
             if features.reflection:
                 assert scene.environment is not None
-                self._environment(scene.environment).use(location=ENVIRONMENT_UNIT)
+                self.textures.environment(scene.environment).use(location=ENVIRONMENT_UNIT)
                 _set(program, "u_environment", ENVIRONMENT_UNIT)
                 _set(program, "u_environment_orientation", _matrix_bytes(
                     np.asarray(scene.environment.orientation, np.float64)))
@@ -968,7 +705,7 @@ class Renderer:
             if features.texture:
                 texture = obj.material.texture
                 assert texture is not None
-                self._texture(texture).use(location=TEXTURE_UNIT)
+                self.textures.image(texture).use(location=TEXTURE_UNIT)
                 _set(program, "u_texture", TEXTURE_UNIT)
                 _set(program, "u_texture_scale", tuple(texture.scale))
             if features.uv:
@@ -978,7 +715,7 @@ class Renderer:
                 # Seen through: every face drawn (none culled), farthest first.
                 self._draw_blended(scene, obj, mesh, program, fbo, attachments)
                 continue
-            vao = self._vertex_array(self._mesh(mesh), program)
+            vao = self.meshes.vertex_array(self.meshes.upload(mesh), program)
             culled = obj.shading != "wireframe" and self.cull_hidden_back_faces \
                 and clip_plane is None and back_faces_hidden(obj, camera)
             if obj.shading == "wireframe":
@@ -986,17 +723,15 @@ class Renderer:
             elif culled:
                 # A mirroring transform turns the outside's winding clockwise on screen: cull
                 # the counter-clockwise faces then, leaving gl_FrontFacing as GL defines it.
-                ctx.cull_face = "back" if winding > 0 else "front"
-                ctx.enable(moderngl.CULL_FACE)
                 # The flat and uber geometry stages drop what GL will cull before lighting
                 # it (u_cull_winding is 0 otherwise: GL's default, and reset below).
                 _set(program, "u_cull_winding", float(winding))
                 _set(program, "u_viewport_half", viewport_half)
                 try:
-                    vao.render(moderngl.TRIANGLES)
+                    with gl_state.face_culling(self.gl_state,
+                                               "back" if winding > 0 else "front"):
+                        vao.render(moderngl.TRIANGLES)
                 finally:
-                    ctx.disable(moderngl.CULL_FACE)
-                    ctx.cull_face = "back"
                     # Programs are shared (Renderer.program): whoever draws with this one
                     # next without GL culling must not lose faces in its geometry stage.
                     _set(program, "u_cull_winding", 0.0)
@@ -1012,7 +747,7 @@ class Renderer:
             texture = getattr(material, f"{name}_texture")
             if not used or texture is None:
                 continue
-            self._texture(texture).use(location=MAP_UNITS[name])
+            self.textures.image(texture).use(location=MAP_UNITS[name])
             _set(program, f"u_{name}_texture", MAP_UNITS[name])
             _set(program, f"u_{name}_texture_scale", tuple(texture.scale))
             _set(program, f"u_{name}_texture_mirror", texture.wrap == "mirror")
@@ -1028,140 +763,26 @@ class Renderer:
         world = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
         faces = np.ascontiguousarray(mesh.faces[back_to_front(world, mesh.faces, scene)])
         index_buffer = ctx.buffer(faces.tobytes())
-        vao = self._vertex_array(self._mesh(mesh), program, index_buffer)
-        ctx.enable(moderngl.BLEND)
-        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,  # type: ignore[assignment]
-                          moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
-        fbo.depth_mask = False
-        _color_mask(fbo, [True] + [False] * (attachments - 1))
+        vao = self.meshes.vertex_array(self.meshes.upload(mesh), program, index_buffer)
         try:
-            vao.render(moderngl.TRIANGLES)
+            with gl_state.blending(self.gl_state, gl_state.OVER), \
+                    gl_state.depth_writes(fbo, False), \
+                    gl_state.color_writes(fbo, [True] + [False] * (attachments - 1)):
+                vao.render(moderngl.TRIANGLES)
         finally:
-            ctx.disable(moderngl.BLEND)
-            fbo.depth_mask = True
-            _color_mask(fbo, [True] * attachments)
             vao.release()
             index_buffer.release()
-
-    def _texture(self, texture: Texture) -> moderngl.Texture:
-        """The GPU texture of ``texture`` (created once; least recently used evicted).
-
-        Images (files, or encoded bytes embedded in a model: ``data``) go up as their 8-bit
-        texels, in an sRGB format when ``srgb`` so the GPU decodes them (before filtering,
-        as GL specifies); checkers as float32 texels.
-        """
-        gpu = self._textures.get(texture)
-        if gpu is not None:
-            self._textures.move_to_end(texture)
-            return gpu
-        texels = texture_texels(texture)
-        height, width = texels.shape[:2]
-        if texture.image is not None or texture.data is not None:  # a file's or embedded
-            data = np.round(np.clip(_encoded(texels, texture.srgb), 0, 1) * 255).astype(np.uint8)
-            gpu = self.ctx.texture((width, height), 4, data.tobytes(),
-                                   internal_format=0x8C43 if texture.srgb else None)
-        else:
-            gpu = self.ctx.texture((width, height), 4, texels.tobytes(), dtype="f4")
-        if texture.filter == "trilinear":
-            gpu.build_mipmaps()
-            gpu.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
-        elif texture.filter == "bilinear":
-            gpu.filter = (moderngl.LINEAR, moderngl.LINEAR)
-        else:
-            gpu.filter = (moderngl.NEAREST, moderngl.NEAREST)
-        gpu.repeat_x = gpu.repeat_y = texture.wrap == "repeat"  # mirror: folded in GLSL
-        self._textures[texture] = gpu
-        while len(self._textures) > self.max_textures:
-            self._textures.popitem(last=False)[1].release()
-        return gpu
-
-    def _environment(self, environment: Environment) -> moderngl.TextureCube:
-        """The cube map of an environment (created once per environment value)."""
-        environment = environment.unoriented()  # turning the map turns the lookup only
-        cube = self._cubes.get(environment)
-        if cube is None:
-            faces = environment_faces(environment)
-            size = faces.shape[1]
-            cube = self.ctx.texture_cube((size, size), 4, faces.tobytes(), dtype="f4")
-            cube.filter = ((moderngl.NEAREST, moderngl.NEAREST)
-                           if environment.filter == "nearest"
-                           else (moderngl.LINEAR, moderngl.LINEAR))
-            while len(self._cubes) >= 4:
-                self._cubes.popitem(last=False)[1].release()
-            self._cubes[environment] = cube
-        return cube
-
-    def _write_block(self, name: str, data: bytes) -> None:
-        """Fill uniform buffer ``name`` (grown when needed) and bind it to its binding."""
-        buffer = self._blocks.get(name)
-        if buffer is None or buffer.size < len(data):
-            if buffer is not None:
-                buffer.release()
-            buffer = self.ctx.buffer(reserve=max(len(data), 256), dynamic=True)
-            self._blocks[name] = buffer
-        buffer.write(data)
-        buffer.bind_to_uniform_block(BINDINGS[name])
 
     def _draw_wireframe(self, vao: moderngl.VertexArray, fbo: moderngl.Framebuffer,
                         attachments: int) -> None:
         ctx = self.ctx
         # Hidden lines: fill the depth buffer first, pushed back by polygon offset so the
         # mesh's own visible edges pass, then draw the edges with depth test <=.
-        _color_mask(fbo, [False] * attachments)
-        ctx.polygon_offset = (1.0, 1.0)
-        vao.render(moderngl.TRIANGLES)
-        ctx.polygon_offset = (0.0, 0.0)
-        _color_mask(fbo, [True] * attachments)
-        ctx.wireframe = True
-        ctx.depth_func = "<="
-        try:
+        with gl_state.color_writes(fbo, [False] * attachments), \
+                gl_state.polygon_offset(ctx, 1.0, 1.0):
             vao.render(moderngl.TRIANGLES)
-        finally:
-            ctx.wireframe = False
-            ctx.depth_func = "<"
-
-    def _read(self, target: _Target, surface: bool, resolved: bool = False,
-              srgb: bool = False) -> Frame:
-        fbo = target.framebuffer
-        if target.resolve is not None:
-            if not resolved:
-                self._resolve(target)
-            fbo = target.resolve
-        if srgb:  # the float colour, encoded to 8-bit sRGB on the GPU
-            if self._srgb_pass is None:
-                self._srgb_pass = SrgbPass(self.ctx, self.shader_root)
-            color = np.flipud(self._srgb_pass.encode(fbo))
-        else:
-            fbo.read_into(target.color, components=4, attachment=0,
-                          dtype=_GL_DTYPES[target.key.dtype])
-            color = np.flipud(target.color)
-        # float16 targets come back as float32, like float32 ones.
-        color = color.astype(np.float32) if color.dtype == np.float16 else color.copy()
-        if not surface:
-            return Frame(color=color, backend=self.backend)
-        for index, plane in enumerate(target.surface, start=1):
-            fbo.read_into(plane, components=4, attachment=index, dtype="f4")
-        position = np.flipud(target.surface[0])
-        normal = np.flipud(target.surface[1])
-        uv = np.flipud(target.surface[2])
-        return Frame(
-            color=color,
-            backend=self.backend,
-            position=position[..., :3].copy(),
-            normal=normal[..., :3].copy(),
-            object_id=np.rint(position[..., 3]).astype(np.int32),
-            uv=uv[..., :2].copy(),
-            visibility=uv[..., 2].copy(),
-        )
-
-
-def _color_mask(fbo: moderngl.Framebuffer, writes: list[bool]) -> None:
-    """Enable or disable writes per colour attachment."""
-    masks = [(write,) * 4 for write in writes]
-    # moderngl wants one tuple for one attachment and a list of tuples for several (its
-    # stub only knows the first form).
-    fbo.color_mask = masks[0] if len(masks) == 1 else masks  # type: ignore[assignment]
-    fbo.use()  # moderngl applies the mask to draw calls when the framebuffer is bound
+        with gl_state.wireframe(ctx), gl_state.depth_test(self.gl_state, "<="):
+            vao.render(moderngl.TRIANGLES)
 
 
 def _check_size(size: tuple[int, int]) -> tuple[int, int]:
@@ -1340,42 +961,6 @@ def _check_outputs(outputs: tuple[str, ...], samples: int, scene: Scene) -> set[
     return wanted
 
 
-def _with_outputs(frame: Frame, scene: Scene, wanted: set[str],
-                  window_depth: npt.NDArray[np.float32] | None) -> Frame:
-    """Frame.outputs from the read-back planes: everything in float32, background defined."""
-    outputs: dict[str, npt.NDArray[np.generic]] = {}
-    if "color" in wanted:
-        outputs["color"] = frame.color
-    covered = frame.object_id > 0 if frame.object_id is not None else None
-    if "mask" in wanted and frame.object_id is not None:
-        outputs["mask"] = frame.object_id
-    if "position" in wanted and frame.position is not None and covered is not None:
-        outputs["position"] = np.where(covered[..., None], frame.position, 0.0).astype(
-            np.float32)
-    if "normal" in wanted and frame.normal is not None and covered is not None:
-        n = frame.normal.astype(np.float64)
-        length = np.linalg.norm(n, axis=-1, keepdims=True)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            unit = np.where(covered[..., None] & (length > 0), n / length, 0.0)
-        outputs["normal"] = unit.astype(np.float32)
-    if "depth" in wanted and frame.position is not None and covered is not None:
-        camera = scene.camera
-        along = view_depth(frame.position, camera.eye, camera.forward())
-        outputs["depth"] = np.where(covered, along, 0.0).astype(np.float32)
-    if "uv" in wanted and frame.uv is not None and covered is not None:
-        outputs["uv"] = np.where(covered[..., None], frame.uv, 0.0).astype(np.float32)
-    if window_depth is not None:
-        outputs["window_depth"] = window_depth
-    if "alpha" in wanted:
-        alpha = frame.color[..., 3].astype(np.float64)
-        if frame.color.dtype == np.uint8:
-            alpha /= 255.0
-        background = scene.background[3]
-        outputs["alpha"] = np.clip((alpha - background) / (1.0 - background), 0.0, 1.0).astype(
-            np.float32)
-    return replace(frame, outputs=outputs, camera=scene.camera.name)
-
-
 def planned_frame(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan, scene: Scene,
                   backend: str) -> Frame:
     """The Frame of an output plan's read-back planes (pyshade.readback.finish_planes):
@@ -1394,16 +979,26 @@ def planned_frame(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan, 
 
 _NO_COLOR = np.zeros((0, 0, 4), np.uint8)
 _NO_COLOR.flags.writeable = False
+_COLOUR_ONLY = OutputPlan.of(set())  # draw and read_back: colour alone
 
 
-def _encoded(texels: npt.NDArray[np.float32], srgb: bool) -> npt.NDArray[np.float64]:
-    """Linear texels back to the image's encoding (exact inverse of the decode on 8 bits)."""
-    values = texels.astype(np.float64)
-    if srgb:
-        rgb = values[..., :3]
-        values[..., :3] = np.where(rgb <= 0.0031308, rgb * 12.92,
-                                   1.055 * np.power(np.maximum(rgb, 0.0), 1 / 2.4) - 0.055)
-    return values
+def surface_frame(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan, scene: Scene,
+                  backend: str) -> Frame:
+    """The Frame of a surface plan's read-back planes: colour, the raw surface planes
+    (position, normal, object id, uv, visibility) and the outputs asked for, derived from
+    them on the CPU (pyshade.readback.surface_outputs)."""
+    position, normal, uv = (planes[name] for name in RAW_SURFACE_PLANES)
+    camera = scene.camera
+    outputs = surface_outputs(planes, plan, camera.eye, camera.forward(), scene.background[3])
+    return Frame(
+        color=planes["color"],  # type: ignore[arg-type]
+        backend=backend,
+        position=position[..., :3].copy(),  # type: ignore[arg-type]
+        normal=normal[..., :3].copy(),  # type: ignore[arg-type]
+        object_id=np.rint(position[..., 3]).astype(np.int32),
+        uv=uv[..., :2].copy(),  # type: ignore[arg-type]
+        visibility=uv[..., 2].copy(),  # type: ignore[arg-type]
+        outputs=outputs, camera=camera.name)
 
 
 def _check_encoding(encoding: object) -> Encoding:

@@ -91,7 +91,7 @@ def _double_buffered(renderer: Renderer, scene: Scene, prepared: Scene,
                      samples: int, uber: bool, plan: OutputPlan) -> Iterator[Frame]:
     """View k drawn into target k % 2, then view k - 1 read from the other: the GPU (or
     llvmpipe's rasteriser threads) works on view k while view k - 1 is read back. The
-    two targets belong to this generator (released when it ends), so renders between
+    two targets are lent to this generator (given back when it ends), so renders between
     its frames cannot overwrite the view it still has to read."""
     pairs: dict[tuple[int, int], tuple[PlanTarget, PlanTarget]] = {}
     pending: tuple[PlanTarget, Scene] | None = None
@@ -103,8 +103,8 @@ def _double_buffered(renderer: Renderer, scene: Scene, prepared: Scene,
                 pair = pairs.get(view_size)
                 if pair is None:
                     key = PlanKey(*view_size, dtype, samples, plan.data)
-                    pair = pairs[view_size] = (renderer.new_plan_target(key),
-                                               renderer.new_plan_target(key))
+                    pair = pairs[view_size] = (renderer.targets.lend(key),
+                                               renderer.targets.lend(key))
                 target = renderer._draw_planned(seen, view_size, dtype, samples, uber, plan,
                                                 target=pair[index % 2])
                 done, pending = pending, (target, seen)
@@ -120,7 +120,7 @@ def _double_buffered(renderer: Renderer, scene: Scene, prepared: Scene,
         with renderer.current():
             for pair in pairs.values():
                 for owned in pair:
-                    owned.release()
+                    renderer.targets.give_back(owned)
 
 
 def _atlas_views(renderer: Renderer, scene: Scene, prepared: Scene, cameras: tuple[Camera, ...],
@@ -140,8 +140,8 @@ def _atlas_views(renderer: Renderer, scene: Scene, prepared: Scene, cameras: tup
                           "that cannot be resolved; render them with samples=0")
     seen = []
     with renderer.current():
-        target = renderer._plan_target(PlanKey(width * columns, height * rows, dtype, samples,
-                                               plan.data))
+        target = renderer.targets.get(PlanKey(width * columns, height * rows, dtype, samples,
+                                              plan.data))
         for index, camera in enumerate(cameras):
             view = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
             corner = (width * (index % columns), height * (index // columns))

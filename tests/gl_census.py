@@ -26,7 +26,7 @@ def live_gl_objects(renderer: Renderer) -> dict[str, int]:
         probe = renderer.ctx.buffer(reserve=4)
         # Names are small integers handed out upward, per kind: vertex arrays (one per
         # program and mesh) can run ahead of buffers, so start from the highest name held.
-        held = [probe.glo] + [vao.glo for gpu in renderer._meshes.values()
+        held = [probe.glo] + [vao.glo for gpu in renderer.meshes.cache.values()
                               for vao in gpu.vertex_arrays.values()]
         top = max(held) + 256  # slack for names freed or leaked above them
         probe.release()

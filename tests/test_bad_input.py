@@ -126,7 +126,7 @@ def test_impossible_sizes_at_render(renderer: Renderer, size: tuple) -> None:
 
 
 def test_size_beyond_the_driver_limit(renderer: Renderer, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(renderer, "_max_side", 64)
+    monkeypatch.setattr(renderer.targets, "max_side", 64)
     scene = scene_from_dict({"objects": [GOOD_OBJECT]})
     with pytest.raises(RenderError, match=r"65x8 is impossible on this GL driver.*at most 64"):
         renderer.render(scene, size=(65, 8))

@@ -13,7 +13,7 @@ from pyshade import meshes
 from pyshade.glsl_eval import run_glsl_function
 from pyshade.readback import DATA_OUTPUTS, OutputPlan
 from pyshade.reference.outputs import view_depth
-from pyshade.render import OUTPUTS, Renderer, _with_outputs
+from pyshade.render import OUTPUTS, Renderer
 from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene
 
 from .conftest import SCENES
@@ -73,7 +73,7 @@ def test_each_subset_draws_and_reads_only_its_planes(renderer: Renderer, shading
         frame = renderer.render(scene, outputs=subset)
         assert set(frame.outputs) == set(subset)
         plan = OutputPlan.of(set(subset))
-        target = renderer._plan_targets[next(reversed(renderer._plan_targets))]
+        target = renderer.targets.cache[next(reversed(renderer.targets.cache))]
         # Colour plus exactly the data outputs asked for, plus depth.
         assert target.key.data == plan.data == tuple(n for n in DATA_OUTPUTS if n in subset)
         assert len(target.attachments) == 2 + len(plan.data)
@@ -109,8 +109,7 @@ def test_orthographic_and_mirrored_depth(renderer: Renderer) -> None:
     frame = renderer.render(scene, outputs=("depth", "mask", "normal"))
     assert (frame.outputs["mask"] == 1).all()
     np.testing.assert_allclose(frame.outputs["depth"], 3.0, rtol=1e-6)
-    legacy = _with_outputs(renderer.render(scene, surface_outputs=True), scene,
-                           {"normal"}, None).outputs["normal"]
+    legacy = _legacy(renderer, scene, ("normal",))["normal"]
     np.testing.assert_allclose(frame.outputs["normal"], legacy, atol=2e-7)
 
 

@@ -72,8 +72,9 @@ def test_a_rotated_environment_turns_the_lookup(renderer: Renderer) -> None:
     assert (error > 1e-4).mean() <= 0.005, (error > 1e-4).mean()
     upright = renderer.render(_scene({"filter": "nearest", "size": 64}), dtype="float32")
     assert (np.abs(upright.color - frame.color)[covered].max(-1) > 0.05).mean() > 0.3
-    assert len(renderer._cubes) >= 1 and all(  # one cube map serves every orientation
-        key.orientation == type(key).orientation for key in renderer._cubes)
+    cubes = renderer.textures.cubes
+    assert len(cubes) >= 1 and all(  # one cube map serves every orientation
+        key.orientation == type(key).orientation for key in cubes)
 
 
 def test_bilinear_reflections_match_the_twin(renderer: Renderer) -> None:

@@ -45,7 +45,7 @@ def test_500_renders_leave_gl_objects_and_memory_flat(renderer: Renderer) -> Non
     objects_before = renderer.live_objects()
     census_before = live_gl_objects(renderer)
     rss_before = _rss_bytes()
-    programs_before = len(renderer._programs)
+    programs_before = len(renderer.programs.cache)
 
     for i in range(3 * CYCLE, 8 * CYCLE):  # 600 renders: new scenes and re-renders
         frame = renderer.render(_scene(i))
@@ -58,21 +58,18 @@ def test_500_renders_leave_gl_objects_and_memory_flat(renderer: Renderer) -> Non
     growth = _rss_bytes() - rss_before
     assert growth < 16 * 2**20, f"resident memory grew by {growth / 2**20:.1f} MiB"
     # Programs are per variant (light count x specular model), not per frame.
-    assert len(renderer._programs) == programs_before
+    assert len(renderer.programs.cache) == programs_before
 
 
 def test_rerender_reuses_programs_buffers_and_targets(renderer: Renderer) -> None:
     scene = _scene(10_000)
     first = renderer.render(scene).color
-    programs = dict(renderer._programs)
-    meshes_held = dict(renderer._meshes)
-    targets = dict(renderer._targets)
+    held = {name: dict(renderer.caches[name]) for name in ("programs", "meshes", "targets")}
     for _ in range(20):
         again = renderer.render(scene).color
     np.testing.assert_array_equal(first, again)
-    assert all(renderer._programs[k] is v for k, v in programs.items())
-    assert all(renderer._meshes[k] is v for k, v in meshes_held.items())
-    assert all(renderer._targets[k] is v for k, v in targets.items())
+    for name, entries in held.items():
+        assert all(renderer.caches[name][k] is v for k, v in entries.items()), name
 
 
 def test_mesh_cache_is_bounded_and_evicts_oldest(renderer: Renderer) -> None:
@@ -80,5 +77,5 @@ def test_mesh_cache_is_bounded_and_evicts_oldest(renderer: Renderer) -> None:
     for n in range(renderer.max_meshes + 10):
         obj = replace(base.objects[0], mesh=meshes.sphere(1.0, (50 + n, 9)))
         renderer.render(replace(base, objects=(obj,)))
-    assert len(renderer._meshes) == renderer.max_meshes
-    assert meshes.sphere(1.0, (50, 9)).key not in renderer._meshes
+    assert len(renderer.meshes.cache) == renderer.max_meshes
+    assert meshes.sphere(1.0, (50, 9)).key not in renderer.meshes.cache

@@ -11,8 +11,8 @@ import pytest
 
 from pyshade.cli import main
 from pyshade.errors import RenderError, SceneError
-from pyshade.readback import PlanKey
-from pyshade.render import Renderer, _TargetKey, features_for
+from pyshade.readback import RAW_SURFACE_PLANES, PlanKey
+from pyshade.render import Renderer, features_for
 from pyshade.scene import Light, load_scene
 
 from .conftest import SCENES
@@ -74,14 +74,16 @@ def test_resources_exist_only_for_features_in_use(renderer: Renderer) -> None:
     renderer.render(scene)
     # Colour alone: an output plan's target with no data attachments.
     plain = PlanKey(40, 30, "uint8", 0, ())
-    assert plain in renderer._plan_targets
-    assert len(renderer._plan_targets[plain].attachments) == 2  # colour, depth
-    assert _TargetKey(40, 30, "uint8", True, 0) not in renderer._targets
+    targets = renderer.targets.cache
+    assert plain in targets
+    assert len(targets[plain].attachments) == 2  # colour, depth
+    surface = PlanKey(40, 30, "uint8", 0, RAW_SURFACE_PLANES)
+    assert surface not in targets
     renderer.render(scene, surface_outputs=True)
     # colour, position, normal, texture coordinates, depth
-    assert len(renderer._targets[_TargetKey(40, 30, "uint8", True, 0)].attachments) == 5
+    assert len(targets[surface].attachments) == 5
     renderer.render(scene, samples=4)
-    multisampled = renderer._plan_targets[PlanKey(40, 30, "uint8", 4, ())]
+    multisampled = targets[PlanKey(40, 30, "uint8", 4, ())]
     assert len(multisampled.attachments) == 3 and multisampled.resolve is not None
     memory = renderer.gpu_memory(scene)
     assert memory["render_targets"] == 40 * 30 * 8  # RGBA8 + 24-bit depth (padded to 32)

@@ -16,11 +16,11 @@ from __future__ import annotations
 from collections import OrderedDict
 from collections.abc import Callable, Hashable, Iterator, Mapping
 from dataclasses import dataclass
-from typing import Generic, Literal, TypeVar
+from typing import Any, Generic, Literal, TypeVar
 
 K = TypeVar("K", bound=Hashable)
 V = TypeVar("V")
-C = TypeVar("C", bound="Cache[object, object]")
+C = TypeVar("C", bound="Cache[Any, Any]")
 
 # "lru": a use moves the entry to the back; "fifo": entries leave in the order they came;
 # "keep": no limit (one entry per value a frame can need, such as one per variant).
@@ -186,7 +186,7 @@ class Registry:
     """Every cache of one GL context's owner, by name, in the order they were added."""
 
     def __init__(self) -> None:
-        self._caches: dict[str, Cache[object, object]] = {}
+        self._caches: dict[str, Cache[Any, Any]] = {}
 
     def add(self, cache: C) -> C:
         """Register ``cache`` under its name (names are unique) and return it."""
@@ -203,14 +203,14 @@ class Registry:
             cache = self.add(make())
         return cache  # type: ignore[return-value]
 
-    def __getitem__(self, name: str) -> Cache[object, object]:
+    def __getitem__(self, name: str) -> Cache[Any, Any]:
         try:
             return self._caches[name]
         except KeyError:
             raise KeyError(f"no cache named {name!r}; caches are "
                            f"{', '.join(self._caches)}") from None
 
-    def __iter__(self) -> Iterator[Cache[object, object]]:
+    def __iter__(self) -> Iterator[Cache[Any, Any]]:
         return iter(list(self._caches.values()))
 
     def __contains__(self, name: object) -> bool:
@@ -239,3 +239,28 @@ class Registry:
         """Release every cache's values, in the order the caches were added."""
         for cache in self:
             cache.clear()
+
+
+class CacheLimit:
+    """A settable attribute of a registry's owner that is one cache's limit:
+    ``max_meshes = CacheLimit("meshes")`` reads and sets ``owner.caches["meshes"].limit``."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+
+    def __get__(self, owner: object, kind: type | None = None) -> int:
+        if owner is None:
+            raise AttributeError(f"the {self.name} cache's limit is per instance")
+        limit = _caches_of(owner)[self.name].limit
+        assert limit is not None  # a limited cache's
+        return limit
+
+    def __set__(self, owner: object, value: int) -> None:
+        _caches_of(owner)[self.name].limit = value
+
+
+def _caches_of(owner: object) -> Registry:
+    caches = getattr(owner, "caches", None)
+    if not isinstance(caches, Registry):
+        raise TypeError(f"{type(owner).__name__} has no cache registry (.caches)")
+    return caches

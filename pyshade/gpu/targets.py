@@ -1,0 +1,86 @@
+"""Render targets: the output plans' (pyshade.readback.PlanTarget), one per key with the
+least recently used evicted, those lent to a caller for as long as it needs them (the
+double buffers of pyshade.views), and the passes' own: the planar mirror's float image
+and the shadow maps.
+
+Every target lives in a registry cache, so ``live_objects``, ``gpu_memory`` and
+``release`` see the lent ones too.
+"""
+
+from __future__ import annotations
+
+import moderngl
+
+from ..errors import RenderError
+from ..readback import PlanKey, PlanTarget, plan_target_bytes
+from .registry import Cache, Registry
+
+ShadowMap = tuple[moderngl.Texture, moderngl.Framebuffer]
+MirrorTarget = tuple[moderngl.Texture, moderngl.Renderbuffer, moderngl.Framebuffer]
+
+
+def _release_target(target: PlanTarget) -> None:
+    target.release()
+
+
+def _release_all(objects: tuple[moderngl.Framebuffer | moderngl.Texture
+                                | moderngl.Renderbuffer, ...]) -> None:
+    # Framebuffers first: they reference the attachments.
+    for item in sorted(objects, key=lambda o: not isinstance(o, moderngl.Framebuffer)):
+        item.release()
+
+
+def shadow_map_cache() -> Cache[tuple[int, tuple[int, int]], ShadowMap]:
+    """Depth textures and their framebuffers by (light index, size): one per shadow-
+    casting light of the largest scene drawn (24-bit depth, stored in 4 bytes)."""
+    return Cache("shadow_maps", _release_all, policy="keep", objects=lambda _: 2,
+                 nbytes=lambda key, _: 4 * key[1][0] * key[1][1], memory="render_targets")
+
+
+def mirror_target_cache() -> Cache[tuple[tuple[int, int], str], MirrorTarget]:
+    """The mirror pass's RGBA32F image, its depth and framebuffer, by size (two kept)."""
+    return Cache("mirror_targets", _release_all, policy="fifo", limit=2, objects=lambda _: 3,
+                 nbytes=lambda key, _: (16 + 4) * key[0][0] * key[0][1],
+                 memory="render_targets")
+
+
+class Targets:
+    """The registry's ``targets`` (by plan key, least recently used evicted past
+    ``limit``) and ``lent_targets`` caches."""
+
+    def __init__(self, ctx: moderngl.Context, caches: Registry, max_side: int, backend: str,
+                 limit: int = 4) -> None:
+        self.ctx = ctx
+        self.max_side = max_side  # the driver's largest renderbuffer and viewport side
+        self.backend = backend
+        self.cache: Cache[PlanKey, PlanTarget] = caches.add(Cache(
+            "targets", _release_target, policy="lru", limit=limit,
+            objects=lambda target: target.objects,
+            nbytes=lambda key, _: plan_target_bytes(key), memory="render_targets"))
+        self.lent: Cache[int, PlanTarget] = caches.add(Cache(
+            "lent_targets", _release_target, policy="keep",
+            objects=lambda target: target.objects,
+            nbytes=lambda _, target: plan_target_bytes(target.key), memory="render_targets"))
+
+    def get(self, key: PlanKey) -> PlanTarget:
+        """The renderer's own target for ``key`` (made on first use)."""
+        return self.cache.use_or_add(key, lambda: self.create(key))
+
+    def lend(self, key: PlanKey) -> PlanTarget:
+        """A target for ``key`` that no render but the borrower's draws into, until it is
+        handed back with :meth:`give_back` (or the renderer is released)."""
+        target = self.create(key)
+        self.lent.add(id(target), target)
+        return target
+
+    def give_back(self, target: PlanTarget) -> None:
+        """Release a lent target."""
+        self.lent.discard(id(target))
+
+    def create(self, key: PlanKey) -> PlanTarget:
+        if not (0 < key.width <= self.max_side and 0 < key.height <= self.max_side):
+            raise RenderError(
+                f"image size {key.width}x{key.height} is impossible on this GL driver "
+                f"({self.backend}: at most {self.max_side} pixels a side); choose a smaller "
+                "size")
+        return PlanTarget.create(self.ctx, key)
