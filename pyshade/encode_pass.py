@@ -19,7 +19,7 @@ import moderngl
 import numpy as np
 import numpy.typing as npt
 
-from .gpu.gl_state import GlState
+from .gpu.gl_state import GlState, drawing_into
 from .gpu.registry import Cache
 from .shaders import assemble, compile_program
 
@@ -80,11 +80,10 @@ class SrgbPass:
         # Renderbuffers cannot be sampled: copy the image into a texture first (exact,
         # same format and size).
         self.ctx.copy_framebuffer(linear_framebuffer, source)
-        encoded_framebuffer.use()
-        encoded_framebuffer.viewport = (0, 0, width, height)
         linear.use(location=_UNIT)
         # Every pixel written as computed.
-        with self.state.flag(moderngl.DEPTH_TEST, False), \
+        with drawing_into(self.ctx, encoded_framebuffer, (0, 0, width, height)), \
+                self.state.flag(moderngl.DEPTH_TEST, False), \
                 self.state.flag(moderngl.BLEND, False), \
                 self.state.flag(moderngl.CULL_FACE, False):
             self.vertex_array.render(moderngl.TRIANGLES, vertices=3)

@@ -532,11 +532,11 @@ class Renderer:
                 continue  # this light and its casters are already in the map
             self._shadow_contents[key] = content
             self.shadow_passes += 1
-            framebuffer.use()
-            framebuffer.clear(depth=1.0)
             # Slope-scaled bias against acne: the map's depths pushed back by the slope.
-            with gl_state.depth_test(self.gl_state, "<"), \
+            with gl_state.drawing_into(self.ctx, framebuffer), \
+                    gl_state.depth_test(self.gl_state, "<"), \
                     gl_state.polygon_offset(self.ctx, light.shadow_slope_bias, 1.0):
+                framebuffer.clear(depth=1.0)
                 for matrix, corner in views:
                     framebuffer.viewport = (*corner, size, size)
                     _set(program, "u_light_view_projection", _matrix_bytes(matrix))
@@ -591,36 +591,38 @@ class Renderer:
         the lower-left pixel of the tile drawn into (an atlas of views, pyshade.views)."""
         mirror_image = self._mirror_pass(scene, size, uber)
         shadow_maps = self._shadow_pass(scene)
-        fbo.use()
-        fbo.viewport = (*corner, *size)
-        tile = None if corner == (0, 0) else (*corner, *size)  # clear only the tile
-        planes = len(outputs) if outputs else SURFACE_PLANES
-        if surface:
-            # Surface planes clear to 0 (object id 0 = background), colour to the background.
-            fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0, viewport=tile)
-            with gl_state.color_writes(fbo, [True] + [False] * planes):
-                fbo.clear(*scene.background, viewport=tile)
-        else:
-            fbo.clear(*scene.background, depth=1.0, viewport=tile)
-        # Depth test "<", no blending or culling, GL_FLAT from the last vertex (GL's
-        # default, which compatibility mode's flat shading takes), whatever a host sharing
-        # the context chose.
-        self.gl_state.frame()
-        camera = scene.camera
-        view_projection, view_direction = _camera_matrices(camera, size)
-        # Uniform buffers: the lights and the frame once per frame, the material per object.
-        lights = scene.directed_lights()
-        slots = max(len(lights), 1, UBER_MAX_LIGHTS if uber else 1)
-        # The lights' halfway vectors are constant, and packed, only for an infinite viewer
-        # (the uber program too reads them only then).
-        self.blocks.write("PyshadeLights", _packed_lights(
-            lights, slots, view_direction if scene.viewer == "infinite" else None))
-        self.blocks.write("PyshadeFrame", _packed_frame(camera.eye, view_direction,
-                                                        tuple(scene.total_global_ambient())))
-        # Even when a draw raises, later passes do not clip.
-        with gl_state.clip_distance(self.gl_state) if clip_plane is not None else nullcontext():
-            self._draw_objects(scene, fbo, surface, uber, clip_plane, shadow_maps,
-                               mirror_image, view_projection, outputs)
+        # Bound for the pass, then the framebuffer bound before (a host's, say) again.
+        with gl_state.drawing_into(self.ctx, fbo, (*corner, *size)):
+            tile = None if corner == (0, 0) else (*corner, *size)  # clear only the tile
+            planes = len(outputs) if outputs else SURFACE_PLANES
+            if surface:
+                # Surface planes clear to 0 (object id 0 = background), colour to the background.
+                fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0, viewport=tile)
+                with gl_state.color_writes(fbo, [True] + [False] * planes):
+                    fbo.clear(*scene.background, viewport=tile)
+            else:
+                fbo.clear(*scene.background, depth=1.0, viewport=tile)
+            # Depth test "<", no blending or culling, GL_FLAT from the last vertex (GL's
+            # default, which compatibility mode's flat shading takes), whatever a host sharing
+            # the context chose.
+            self.gl_state.frame()
+            camera = scene.camera
+            view_projection, view_direction = _camera_matrices(camera, size)
+            # Uniform buffers: the lights and the frame once per frame, the material per object.
+            lights = scene.directed_lights()
+            slots = max(len(lights), 1, UBER_MAX_LIGHTS if uber else 1)
+            # The lights' halfway vectors are constant, and packed, only for an infinite viewer
+            # (the uber program too reads them only then).
+            self.blocks.write("PyshadeLights", _packed_lights(
+                lights, slots, view_direction if scene.viewer == "infinite" else None))
+            self.blocks.write("PyshadeFrame", _packed_frame(camera.eye, view_direction,
+                                                            tuple(scene.total_global_ambient())))
+            # Even when a draw raises, later passes do not clip.
+            clipping = gl_state.clip_distance(self.gl_state) if clip_plane is not None \
+                else nullcontext()
+            with clipping:
+                self._draw_objects(scene, fbo, surface, uber, clip_plane, shadow_maps,
+                                   mirror_image, view_projection, outputs)
 
     def _draw_objects(self, scene: Scene, fbo: moderngl.Framebuffer, surface: bool,
                       uber: bool, clip_plane: npt.NDArray[np.float64] | None,
