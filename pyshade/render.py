@@ -43,7 +43,13 @@ from .gpu.gl_state import GL_CLIP_DISTANCE0, GlState
 from .gpu.meshes import GpuMeshes
 from .gpu.programs import Programs
 from .gpu.registry import Cache, CacheLimit, CacheStats, Registry
-from .gpu.targets import Targets, mirror_target_cache, shadow_map_cache
+from .gpu.targets import (
+    Targets,
+    mirror_target_cache,
+    new_mirror_target,
+    new_shadow_map,
+    shadow_map_cache,
+)
 from .gpu.textures import GpuTextures
 from .gpu.uniforms import UniformBlocks
 from .gpu.units import (
@@ -549,18 +555,8 @@ class Renderer:
 
     def _shadow_map(self, index: int, size: tuple[int, int]
                     ) -> tuple[moderngl.Texture, moderngl.Framebuffer]:
-        key = (index, size)
-        if key not in self._shadow_maps:
-            if max(size) > self._max_texture:
-                raise RenderError(f"a {size[0]} x {size[1]} shadow map exceeds this driver's "
-                                  f"largest texture ({self._max_texture}); lower "
-                                  "shadow_map_size (a point light's map is 3 x 2 faces)")
-            texture = self.ctx.depth_texture(size)
-            texture.compare_func = "<="  # a sampler2DShadow: 1 where ref <= stored depth
-            texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-            texture.repeat_x = texture.repeat_y = False
-            self._shadow_maps[key] = (texture, self.ctx.framebuffer(depth_attachment=texture))
-        return self._shadow_maps[key]
+        return self._shadow_maps.use_or_add(
+            (index, size), lambda: new_shadow_map(self.ctx, size, self._max_texture))
 
     def _mirror_pass(self, scene: Scene, size: tuple[int, int],
                      uber: bool = False) -> moderngl.Texture | None:
@@ -569,13 +565,8 @@ class Renderer:
         if scene.mirror_index() is None:
             return None
         mirrored, plane = scene.mirrored()
-        key = (size, "mirror")
-        if key not in self._mirror_targets:
-            texture = self.ctx.texture(size, 4, dtype="f4")
-            depth = self.ctx.depth_renderbuffer(size)
-            self._mirror_targets.add(key, (texture, depth, self.ctx.framebuffer(
-                color_attachments=[texture], depth_attachment=depth)))
-        texture, _, framebuffer = self._mirror_targets[key]
+        texture, _, framebuffer = self._mirror_targets.use_or_add(
+            (size, "mirror"), lambda: new_mirror_target(self.ctx, size))
         # Last frame's reflection is still on the mirror unit: drawing into it while the
         # (uber) program samples it would be a feedback loop.
         self.textures.blank().use(location=MIRROR_UNIT)

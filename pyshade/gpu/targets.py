@@ -44,6 +44,29 @@ def mirror_target_cache() -> Cache[tuple[tuple[int, int], str], MirrorTarget]:
                  memory="render_targets")
 
 
+def new_shadow_map(ctx: moderngl.Context, size: tuple[int, int], max_texture: int
+                   ) -> ShadowMap:
+    """A depth texture read as a sampler2DShadow (1 where ref <= the stored depth, texels
+    unfiltered, not repeated) and its framebuffer."""
+    if max(size) > max_texture:
+        raise RenderError(f"a {size[0]} x {size[1]} shadow map exceeds this driver's "
+                          f"largest texture ({max_texture}); lower "
+                          "shadow_map_size (a point light's map is 3 x 2 faces)")
+    texture = ctx.depth_texture(size)
+    texture.compare_func = "<="
+    texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+    texture.repeat_x = texture.repeat_y = False
+    return texture, ctx.framebuffer(depth_attachment=texture)
+
+
+def new_mirror_target(ctx: moderngl.Context, size: tuple[int, int]) -> MirrorTarget:
+    """The mirror pass's linear RGBA32F image (sampled by the mirror), depth and
+    framebuffer."""
+    texture = ctx.texture(size, 4, dtype="f4")
+    depth = ctx.depth_renderbuffer(size)
+    return texture, depth, ctx.framebuffer(color_attachments=[texture], depth_attachment=depth)
+
+
 class Targets:
     """The registry's ``targets`` (by plan key, least recently used evicted past
     ``limit``) and ``lent_targets`` caches."""
