@@ -1,10 +1,11 @@
 """The GPU renderer: a scene in, an (H, W, 4) NumPy image out.
 
 One :class:`Renderer` per backend and process holds the GL context's long-lived
-resources: compiled programs (one per :class:`~pyshade.shaders.ShaderFeatures`), vertex
-and index buffers (one per mesh, least recently used evicted past a limit) and render
-targets (one per size and format, the same). A frame sets uniforms, draws and reads back
-into preallocated arrays; nothing per frame is proportional to the mesh size.
+resources, each kind in a named cache of its registry (pyshade.gpu): compiled programs
+(one per :class:`~pyshade.shaders.ShaderFeatures`), vertex and index buffers (one per
+mesh, least recently used evicted past a limit), render targets (one per output plan,
+size and format, the same), textures, shadow maps. A frame sets uniforms, draws and reads
+back into preallocated arrays; nothing per frame is proportional to the mesh size.
 """
 
 from __future__ import annotations
@@ -39,7 +40,8 @@ from .encoding import Encoding, check_encoding
 from .errors import RenderError
 from .files import write_atomically
 from .gpu import gl_state
-from .gpu.gl_state import GL_CLIP_DISTANCE0, GlState
+from .gpu.gl_state import GL_CLIP_DISTANCE0 as GL_CLIP_DISTANCE0  # importable here as before
+from .gpu.gl_state import GlState
 from .gpu.meshes import GpuMeshes
 from .gpu.programs import Programs
 from .gpu.registry import Cache, CacheLimit, CacheStats, Registry
@@ -148,10 +150,6 @@ OUTPUTS: dict[str, str] = {
     "uv": "texture coordinates as the shader sampled them, (H, W, 2) float32 [0, 0]",
 }
 SURFACE_PLANES = len(RAW_SURFACE_PLANES)  # position + id, normal + primitive id, uv
-# Texture units, uniform-block bindings (pyshade.gpu.units) and GL_CLIP_DISTANCE0
-# (pyshade.gpu.gl_state) are re-exported here, where passes and users found them.
-__all__ = ["ENVIRONMENT_UNIT", "FIRST_SHADOW_UNIT", "GL_CLIP_DISTANCE0", "MAP_UNITS",
-           "MATERIAL_BYTES", "MIRROR_UNIT", "TEXTURE_UNIT"]
 
 
 class _ShadowMap(NamedTuple):
