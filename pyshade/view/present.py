@@ -14,15 +14,18 @@ from pathlib import Path
 
 import moderngl
 
+from ..gpu.gl_state import GlState, drawing_into
 from ..shaders import assemble, compile_program
 
 
 class Presenter:
     """Copies or encodes one rendered image into ``ctx.screen``."""
 
-    def __init__(self, ctx: moderngl.Context, shader_root: Path | None = None) -> None:
+    def __init__(self, ctx: moderngl.Context, shader_root: Path | None = None,
+                 state: GlState | None = None) -> None:
         self.ctx = ctx
         self.shader_root = shader_root
+        self.state = state or GlState(ctx)  # the renderer's record of the shared context
         self.program = self._compile()
         self.vao = ctx.vertex_array(self.program, [])
         self._image: tuple[moderngl.Texture, moderngl.Framebuffer] | None = None
@@ -48,14 +51,15 @@ class Presenter:
             return
         texture, framebuffer = self._float_image(size)
         self.ctx.copy_framebuffer(framebuffer, image)
-        screen.use()
-        screen.viewport = (0, 0, *size)
-        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND | moderngl.CULL_FACE)
         texture.use(location=0)
         sampler = self.program["u_image"]
         assert isinstance(sampler, moderngl.Uniform)
         sampler.value = 0
-        self.vao.render(moderngl.TRIANGLES, vertices=3)
+        state = self.state
+        with drawing_into(self.ctx, screen, (0, 0, *size)), \
+                state.flag(moderngl.DEPTH_TEST, False), state.flag(moderngl.BLEND, False), \
+                state.flag(moderngl.CULL_FACE, False):
+            self.vao.render(moderngl.TRIANGLES, vertices=3)
 
     def _float_image(self, size: tuple[int, int]) -> tuple[moderngl.Texture, moderngl.Framebuffer]:
         if self._image is None or self._image[0].size != size:

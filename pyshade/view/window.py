@@ -85,7 +85,7 @@ class Viewer:
         self.ctx = moderngl.create_context(require=330)
         self.shader_root = shader_root or default_shader_root()
         self.renderer = Renderer(context=self.ctx, shader_root=shader_root)
-        self.presenter = Presenter(self.ctx, shader_root)
+        self.presenter = Presenter(self.ctx, shader_root, self.renderer.gl_state)
         self.state = ViewState(samples=samples)
         self._good: tuple[Scene, ViewState] | None = None  # the last state that drew
         self.watchers = (FileWatcher(lambda: scene_files(self.source, self.scene)),
