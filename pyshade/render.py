@@ -327,7 +327,7 @@ class Renderer:
         """Release the GPU copies of textures and environment maps, so the next frame
         uploads them from their files again (for a file changed under the same name)."""
         with self.current():
-            self.textures.forget()
+            self.caches.release(memory="textures")  # images, cube maps (and the blank)
 
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""

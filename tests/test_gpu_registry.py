@@ -116,5 +116,7 @@ def test_registry_iterates_every_cache() -> None:
     assert registry.ensure("things", lambda: _cache()[0]) is first
     with pytest.raises(KeyError, match="caches are things, others"):
         registry["nothing"]
+    registry.release(memory="buffers")  # only the caches measured as buffers
+    assert released == ["ab"] and len(second) == 1
     registry.release()
     assert sorted(released) == ["ab", "c"] and registry.live_objects() == 0

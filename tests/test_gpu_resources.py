@@ -182,3 +182,17 @@ def test_state_is_restored_after_a_draw_raises_in_a_pass(
     assert {k: v for k, v in after.items() if k not in ignore} == \
         {k: v for k, v in before.items() if k not in ignore}
     np.testing.assert_array_equal(renderer.render(scene).color, expected)
+
+
+def test_forget_images_releases_the_texture_caches_only(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "reflections.toml").with_size((32, 24))
+    renderer.render(scene)
+    before = renderer.cache_stats()
+    assert before["environment_cubes"].entries >= 1
+    renderer.forget_images()
+    after = renderer.cache_stats()
+    for name, stats in after.items():
+        if renderer.caches[name].memory == "textures":
+            assert stats.entries == 0, name
+        else:
+            assert stats.entries == before[name].entries, name

@@ -235,10 +235,12 @@ class Registry:
     def stats(self) -> dict[str, CacheStats]:
         return {cache.name: cache.stats() for cache in self}
 
-    def release(self) -> None:
-        """Release every cache's values, in the order the caches were added."""
+    def release(self, memory: str | None = None) -> None:
+        """Release every cache's values, in the order the caches were added (with
+        ``memory``: only those of the caches whose bytes count under that entry)."""
         for cache in self:
-            cache.clear()
+            if memory is None or cache.memory == memory:
+                cache.clear()
 
 
 class CacheLimit:

@@ -106,8 +106,3 @@ class GpuTextures:
     def blank(self) -> moderngl.Texture:
         """A 1 x 1 transparent black texture."""
         return self.blanks.use_or_add(_BLANK, lambda: self.ctx.texture((1, 1), 4, bytes(4)))
-
-    def forget(self) -> None:
-        """Release the images and cube maps, so the next frame uploads them again."""
-        self.images.clear()
-        self.cubes.clear()
