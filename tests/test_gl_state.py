@@ -76,3 +76,8 @@ def test_nested_scopes_unwind_in_order(renderer: Renderer) -> None:
                     raise _DrawFailed
         assert driver_state(renderer) == before
         assert state.depth_func == "<" and moderngl.BLEND not in state.enabled
+
+
+def test_only_recorded_flags_switch(renderer: Renderer) -> None:
+    with pytest.raises(ValueError, match="one at a time"):
+        renderer.gl_state.switch(moderngl.DEPTH_TEST | moderngl.BLEND, False)

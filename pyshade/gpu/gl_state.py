@@ -5,8 +5,8 @@ the depth test and its function as they were before the block. moderngl cannot r
 the enable flags, the depth function or the blend function, so :class:`GlState` records
 them, with the face culled, as pyshade sets them (starting from GL's defaults, or from
 :meth:`GlState.frame`'s baseline, which every pass sets first); the state moderngl can
-read (polygon offset and mode, colour and depth masks, the bound framebuffer and its viewport) is
-read back from moderngl itself.
+read (polygon offset and mode, colour and depth masks, the bound framebuffer and its
+viewport) is read back from moderngl itself.
 """
 
 from __future__ import annotations
@@ -39,8 +39,12 @@ class GlState:
         self.cull_face = "back"
 
     def switch(self, flag: int, on: bool) -> None:
-        """Enable or disable one flag (a moderngl flag or GL_CLIP_DISTANCE0)."""
+        """Enable or disable one flag: DEPTH_TEST, BLEND, CULL_FACE or GL_CLIP_DISTANCE0
+        (one at a time: a record of combined moderngl flags could not be undone)."""
         direct = flag == GL_CLIP_DISTANCE0
+        if not direct and flag not in _FLAGS:
+            raise ValueError(f"GlState records moderngl.DEPTH_TEST, BLEND and CULL_FACE, "
+                             f"one at a time, and GL_CLIP_DISTANCE0; got flag {flag!r}")
         if on:
             self.ctx.enable_direct(flag) if direct else self.ctx.enable(flag)
             self.enabled.add(flag)
