@@ -206,8 +206,9 @@ class PlanTarget:
 def finish_planes(staging: dict[str, npt.NDArray[np.generic]], plan: OutputPlan
                   ) -> dict[str, npt.NDArray[np.generic]]:
     """Top-row-first copies of the read planes (GL reads the bottom row first): colour as
-    read (float16 widened to float32), depth, mask (as int32), window depth as (H, W),
-    raw surface planes as read."""
+    read (float16 widened to float32), depth, mask (as int32), window depth as (H, W).
+    Raw surface planes come back as flipped views of the staging arrays, not copies:
+    their consumer (render.surface_frame) copies the parts it keeps, once."""
     planes: dict[str, npt.NDArray[np.generic]] = {}
     if plan.color:
         color = staging["color"][::-1]
@@ -215,7 +216,9 @@ def finish_planes(staging: dict[str, npt.NDArray[np.generic]], plan: OutputPlan
             else color.copy()
     for name in plan.attachments:
         plane = staging[name][::-1]
-        if name == "mask":
+        if name in RAW_SURFACE_PLANES:
+            planes[name] = plane
+        elif name == "mask":
             planes[name] = plane[..., 0].astype(np.int32)  # exact: ids are whole floats
         elif _ATTACHMENTS[name][0] == 1:
             planes[name] = plane[..., 0].copy()
@@ -236,6 +239,12 @@ def coverage(color: npt.NDArray[np.generic], background_alpha: float) -> npt.NDA
         np.float32)
 
 
+def object_ids(position: npt.NDArray[np.generic]) -> npt.NDArray[np.int32]:
+    """The object ids of a raw position plane (its w, written as whole floats)."""
+    ids: npt.NDArray[np.int32] = np.rint(position[..., 3]).astype(np.int32)
+    return ids
+
+
 def surface_outputs(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan,
                     eye: tuple[float, ...], forward: npt.ArrayLike, background_alpha: float
                     ) -> dict[str, npt.NDArray[np.generic]]:
@@ -244,12 +253,13 @@ def surface_outputs(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan
     depth along ``forward`` from ``eye`` (view_depth), alpha as :func:`coverage`."""
     color = planes["color"]
     position = planes["surface_position"]
-    covered = np.rint(position[..., 3]).astype(np.int32) > 0
+    ids = object_ids(position)
+    covered = ids > 0
     outputs: dict[str, npt.NDArray[np.generic]] = {}
     if plan.color_output:
         outputs["color"] = color
     if "mask" in plan.derived:
-        outputs["mask"] = np.rint(position[..., 3]).astype(np.int32)
+        outputs["mask"] = ids
     if "position" in plan.derived:
         outputs["position"] = np.where(covered[..., None], position[..., :3], 0.0).astype(
             np.float32)

@@ -70,6 +70,7 @@ from .readback import (
     PlanKey,
     PlanTarget,
     coverage,
+    object_ids,
     plan_target_bytes,
     surface_outputs,
 )
@@ -986,7 +987,7 @@ def surface_frame(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan, 
         backend=backend,
         position=position[..., :3].copy(),  # type: ignore[arg-type]
         normal=normal[..., :3].copy(),  # type: ignore[arg-type]
-        object_id=np.rint(position[..., 3]).astype(np.int32),
+        object_id=object_ids(position),
         uv=uv[..., :2].copy(),  # type: ignore[arg-type]
         visibility=uv[..., 2].copy(),  # type: ignore[arg-type]
         outputs=outputs, camera=camera.name)
