@@ -14,7 +14,7 @@ import io
 import os
 from collections import OrderedDict
 from collections.abc import Iterable, Iterator
-from contextlib import contextmanager, nullcontext
+from contextlib import AbstractContextManager, nullcontext
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
@@ -40,6 +40,7 @@ from .encoding import Encoding, check_encoding
 from .errors import RenderError
 from .files import write_atomically
 from .gpu import gl_state
+from .gpu.current import CurrentContext
 from .gpu.gl_state import GL_CLIP_DISTANCE0 as GL_CLIP_DISTANCE0  # importable here as before
 from .gpu.gl_state import GlState
 from .gpu.meshes import GpuMeshes
@@ -226,9 +227,8 @@ class Renderer:
             self.ctx, self.backend = get_context(backend)
         else:
             self.ctx, self.backend = context, "window"
-        self._external = context is not None
         self.shader_root = shader_root
-        self._depth = 0
+        self._current = CurrentContext(self.ctx, external=context is not None)
         with self.current():
             self._max_side = min(
                 int(self.ctx.info["GL_MAX_RENDERBUFFER_SIZE"]),
@@ -255,26 +255,9 @@ class Renderer:
         self._shadow_contents: dict[tuple[int, tuple[int, int]], object] = {}
         self.shadow_passes = 0  # shadow maps drawn so far (one per light per redraw)
 
-    @contextmanager
-    def current(self) -> Iterator[None]:
-        """Make the context current for the block; re-entrant.
-
-        moderngl's ``with ctx:`` makes the context current and, on leaving, restores the
-        previous one (none): nesting it would leave the outer block without a context.
-        """
-        if self._depth or self._external:  # the host keeps its own context current
-            self._depth += 1
-            try:
-                yield
-            finally:
-                self._depth -= 1
-            return
-        with self.ctx:
-            self._depth = 1
-            try:
-                yield
-            finally:
-                self._depth = 0
+    def current(self) -> AbstractContextManager[None]:
+        """Make the context current for the block; re-entrant (pyshade.gpu.current)."""
+        return self._current()
 
     # ------------------------------------------------------------------ resources
     # The cache limits, settable (a lower one takes effect at the cache's next addition).
@@ -484,26 +467,8 @@ class Renderer:
 
     def _check(self, scene: Scene, size: tuple[int, int] | None, dtype: str, samples: int,
                uber: bool) -> tuple[tuple[int, int], Scene]:
-        if dtype not in OUTPUT_TYPES:
-            raise RenderError(f"dtype {dtype!r} is not supported; use one of "
-                              + ", ".join(repr(t) for t in OUTPUT_TYPES))
-        if samples not in MSAA_SAMPLES or samples > self.max_samples:
-            raise RenderError(f"samples={samples!r}: MSAA takes 0, 2, 4 or 8 samples (this "
-                              f"driver: at most {self.max_samples})")
-        size = _check_size(size or scene.camera.size)
-        scene = scene.prepared()
-        if uber:
-            _check_uber(scene)
-        _check_scene(scene)
-        lights = len(scene.directed_lights())
-        if lights * LIGHT_DTYPE.itemsize > self._max_block_bytes:
-            most = self._max_block_bytes // LIGHT_DTYPE.itemsize
-            raise RenderError(
-                f"the scene has {lights} lights: their uniform block needs "
-                f"{lights * LIGHT_DTYPE.itemsize} bytes and this GL driver's hold at most "
-                f"{self._max_block_bytes} ({most} lights of {LIGHT_DTYPE.itemsize} bytes); "
-                "use fewer lights (ambient lights do not count: they merge into one term)")
-        return size, scene
+        return _checked(scene, size, dtype, samples, uber, self.max_samples,
+                        self._max_block_bytes)
 
     def _shadow_pass(self, scene: Scene) -> list[_ShadowMap]:
         """Render each shadow-casting light's depth map (a point light's six cube faces as
@@ -991,6 +956,32 @@ def surface_frame(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan, 
         uv=uv[..., :2].copy(),  # type: ignore[arg-type]
         visibility=uv[..., 2].copy(),  # type: ignore[arg-type]
         outputs=outputs, camera=camera.name)
+
+
+def _checked(scene: Scene, size: tuple[int, int] | None, dtype: str, samples: int, uber: bool,
+             max_samples: int, max_block_bytes: int) -> tuple[tuple[int, int], Scene]:
+    """The size to draw and the prepared scene, once the arguments, the scene's rules and
+    the driver's limits (MSAA samples, uniform block bytes) allow them."""
+    if dtype not in OUTPUT_TYPES:
+        raise RenderError(f"dtype {dtype!r} is not supported; use one of "
+                          + ", ".join(repr(t) for t in OUTPUT_TYPES))
+    if samples not in MSAA_SAMPLES or samples > max_samples:
+        raise RenderError(f"samples={samples!r}: MSAA takes 0, 2, 4 or 8 samples (this "
+                          f"driver: at most {max_samples})")
+    size = _check_size(size or scene.camera.size)
+    scene = scene.prepared()
+    if uber:
+        _check_uber(scene)
+    _check_scene(scene)
+    lights = len(scene.directed_lights())
+    if lights * LIGHT_DTYPE.itemsize > max_block_bytes:
+        most = max_block_bytes // LIGHT_DTYPE.itemsize
+        raise RenderError(
+            f"the scene has {lights} lights: their uniform block needs "
+            f"{lights * LIGHT_DTYPE.itemsize} bytes and this GL driver's hold at most "
+            f"{max_block_bytes} ({most} lights of {LIGHT_DTYPE.itemsize} bytes); "
+            "use fewer lights (ambient lights do not count: they merge into one term)")
+    return size, scene
 
 
 def _check_encoding(encoding: object) -> Encoding:
