@@ -18,6 +18,11 @@ from typing import Literal
 import moderngl
 
 from .errors import ShaderCompileError
+from .switch_table import ALPHA_MODE_IDS as ALPHA_MODE_IDS  # re-exported: GLSL's ids
+from .switch_table import LIGHT_TYPE_IDS as LIGHT_TYPE_IDS
+from .switch_table import SHADING_IDS as SHADING_IDS
+from .switch_table import UBER_MAX_LIGHTS as UBER_MAX_LIGHTS
+from .switch_table import variant_defines
 
 GLSL_VERSION = "#version 330 core"
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
@@ -130,15 +135,7 @@ LightType = Literal["directional", "point", "spot"]
 _PROGRAMS = {"phong": "phong_shading", "gouraud": "gouraud_shading", "flat": "flat_shading",
              "wireframe": "wireframe"}
 STAGES = (("vert", "vertex_shader"), ("geom", "geometry_shader"), ("frag", "fragment_shader"))
-LIGHT_TYPE_IDS = {"directional": 0, "point": 1, "spot": 2}
-SHADING_IDS = {"wireframe": 0, "flat": 1, "gouraud": 2, "phong": 3}
 AlphaMode = Literal["opaque", "mask", "blend"]
-ALPHA_MODE_IDS = {"opaque": 0, "mask": 1, "blend": 2}  # lighting/alpha_test.glsl
-UBER_MAX_LIGHTS = 8
-
-
-def _glsl_bool(value: bool) -> str:
-    return "true" if value else "false"
 
 
 @dataclass(frozen=True)
@@ -216,65 +213,8 @@ class ShaderFeatures:
         return _PROGRAMS[self.shading]
 
     def defines(self) -> tuple[str, ...]:
-        if self.uber:
-            defines = ["PYSHADE_UBER", f"PYSHADE_NUM_LIGHTS {UBER_MAX_LIGHTS}"]
-        else:
-            # A scene lit only by ambient light still has one (dark) light slot.
-            types = [LIGHT_TYPE_IDS[t] for t in self.light_types] or [0]
-            listed = ", ".join(str(t) for t in types)
-            defines = [
-                f"PYSHADE_NUM_LIGHTS {len(types)}",
-                f"PYSHADE_LIGHT_TYPE(j, light) int[{len(types)}]({listed})[j]",
-                f"PYSHADE_WITH_ATTENUATION {_glsl_bool(self.attenuation)}",
-                f"PYSHADE_WITH_SPECULAR_PHONG {_glsl_bool(self.specular_model == 'phong')}",
-                f"PYSHADE_WITH_UNGATED_SPECULAR {_glsl_bool(not self.gated_specular)}",
-                f"PYSHADE_WITH_FRESNEL {_glsl_bool(self.fresnel)}",
-                f"PYSHADE_WITH_TWO_SIDED {_glsl_bool(self.two_sided)}",
-                f"PYSHADE_WITH_INFINITE_VIEWER {_glsl_bool(self.infinite_viewer)}",
-            ]
-            if self.separate_specular:
-                defines.append("PYSHADE_SEPARATE_SPECULAR")
-            if self.gl21 and self.shading == "flat":
-                defines.append("PYSHADE_GL21_FLAT")  # glShadeModel(GL_FLAT)
-            if self.shadows:
-                defines.append(f"PYSHADE_NUM_SHADOWS {len(self.shadows)}")
-                listed = ", ".join(str(light) for light, _, _ in self.shadows)
-                defines.append(f"PYSHADE_SHADOW_LIGHTS int[{len(self.shadows)}]({listed})")
-                for k, (_, kernel, cube) in enumerate(self.shadows):
-                    defines += [f"PYSHADE_SHADOW_PCF_{k} {kernel}",
-                                f"PYSHADE_SHADOW_CUBE_{k} {_glsl_bool(cube)}"]
-            if self.reflection or self.mirror:
-                defines += ["PYSHADE_WITH_ENVIRONMENT" if self.reflection
-                            else "PYSHADE_WITH_MIRROR",
-                            f"PYSHADE_WITH_REFLECT_FRESNEL {_glsl_bool(self.reflect_fresnel)}"]
-            if self.clip_plane:
-                defines.append("PYSHADE_WITH_CLIP_PLANE")
-            if self.texture:
-                defines += ["PYSHADE_WITH_TEXTURE",
-                            f"PYSHADE_WITH_TEXTURE_MIRROR {_glsl_bool(self.texture_mirror)}",
-                            "PYSHADE_WITH_TEXTURED_SPECULAR "
-                            f"{_glsl_bool(self.textured_specular)}"]
-            if self.uv:
-                defines.append("PYSHADE_WITH_UV")
-            for present, name in ((self.emission_texture, "EMISSION"),
-                                  (self.specular_texture, "SPECULAR"),
-                                  (self.opacity_texture, "OPACITY")):
-                if present:
-                    defines.append(f"PYSHADE_WITH_{name}_TEXTURE")
-            if self.vertex_colors:
-                defines.append("PYSHADE_WITH_VERTEX_COLOR")
-            if self.unlit:
-                defines.append("PYSHADE_WITH_UNLIT true")
-            if self.alpha_mode != "opaque":
-                defines.append(f"PYSHADE_ALPHA_MODE {ALPHA_MODE_IDS[self.alpha_mode]}")
-        if self.surface_outputs:
-            defines.append("PYSHADE_SURFACE_OUTPUTS")
-        if self.outputs:
-            # The attachments of pyshade.readback.OutputPlan: colour at 0, then these.
-            defines.append("PYSHADE_OUTPUT_PLAN")
-            defines += [f"PYSHADE_OUT_{name.upper()} {location}"
-                        for location, name in enumerate(self.outputs, start=1)]
-        return tuple(defines)
+        """The ``#define`` lines this variant is compiled with (pyshade.switch_table)."""
+        return variant_defines(self)
 
 
 @lru_cache(maxsize=256)
