@@ -28,9 +28,9 @@ from collections.abc import Sequence
 import numpy as np
 import numpy.typing as npt
 
-from .reference.lighting import safe_normalize, unit_halfway
 from .scene import Light, Material
 from .shaders import LIGHT_TYPE_IDS
+from .vectors import HALFWAY_EPSILON, normalized, unit_sum
 
 BINDINGS = {"PyshadeLights": 0, "PyshadeMaterial": 1, "PyshadeFrame": 2}
 
@@ -66,20 +66,21 @@ def pack_lights(lights: Sequence[Light], count: int | None = None, *,
     shaders would otherwise recompute per fragment: ``unit_direction =
     safe_normalize(direction)`` and, for a directional light under an infinite viewer,
     ``halfway = unit_halfway(unit_direction, safe_normalize(view_direction))``, the
-    halfway vector it has at every point (the twin's functions compute both). With None
+    halfway vector it has at every point (pyshade.vectors computes both, the math of
+    the twin's functions of those names). With None
     ``halfway`` is 0: a local viewer's halfway vectors vary per point and are computed
     there, so the block need not change when only the camera moves.
     """
     count = len(lights) if count is None else count
     if len(lights) > count:
         raise ValueError(f"{len(lights)} lights do not fit a block of {count}")
-    view = None if view_direction is None else safe_normalize(view_direction)
+    view = None if view_direction is None else normalized(view_direction)
     packed: npt.NDArray[np.void] = np.zeros(count, LIGHT_DTYPE)
     for i, light in enumerate(lights):
         if light.type == "ambient":
             raise ValueError("ambient lights go into PyshadeFrame's u_global_ambient")
-        unit_direction = safe_normalize(light.direction)
-        halfway = (unit_halfway(light, unit_direction, view)
+        unit_direction = normalized(light.direction)
+        halfway = (unit_sum(unit_direction, view, HALFWAY_EPSILON)
                    if light.type == "directional" and view is not None else np.zeros(3))
         packed[i] = (light.position, LIGHT_TYPE_IDS[light.type], light.direction,
                      light.spot_cos_cutoff, light.ambient, light.spot_exponent,
@@ -101,6 +102,6 @@ def pack_frame(eye: npt.ArrayLike, view_direction: npt.ArrayLike,
     """``PyshadeFrame``: the eye, the unit direction toward it (normalised here: the
     shaders use an infinite viewer's direction as given), the global ambient."""
     packed = np.zeros(1, FRAME_DTYPE)
-    packed[0] = (np.asarray(eye, np.float32), safe_normalize(view_direction).astype(np.float32),
+    packed[0] = (np.asarray(eye, np.float32), normalized(view_direction).astype(np.float32),
                  np.asarray(global_ambient, np.float32))
     return packed.tobytes()

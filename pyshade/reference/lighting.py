@@ -15,6 +15,9 @@ import numpy as np
 import numpy.typing as npt
 
 from ..scene import Light, Material
+from ..vectors import FLOAT32_TINY as FLOAT32_TINY
+from ..vectors import HALFWAY_EPSILON as HALFWAY_EPSILON
+from ..vectors import as_array, dot, length, normalized, unit_sum
 
 Array = npt.NDArray[np.float64]
 ArrayLike = npt.ArrayLike
@@ -25,23 +28,10 @@ LIGHT_SPOT = 2
 _LIGHT_TYPES = {"directional": LIGHT_DIRECTIONAL, "point": LIGHT_POINT, "spot": LIGHT_SPOT}
 
 
-def _vec(a: ArrayLike) -> Array:
-    array: Array = np.asarray(a, dtype=np.float64)
-    return array
-
-
-def _dot(a: Array, b: Array) -> Array:
-    product: Array = np.einsum("...i,...i->...", a, b)
-    return product
-
-
-def _length(a: Array) -> Array:
-    return np.sqrt(_dot(a, a))
-
-
-# The GPU flushes float32 subnormals to zero: components below this count as 0 there.
-FLOAT32_TINY = float(np.finfo(np.float32).tiny)
-HALFWAY_EPSILON = 1e-4
+# The vector math the host code shares (pyshade.vectors), under the twin's names.
+_vec = as_array
+_dot = dot
+_length = length
 
 
 def safe_normalize(a: ArrayLike) -> Array:
@@ -49,13 +39,7 @@ def safe_normalize(a: ArrayLike) -> Array:
 
     Components below float32's smallest normal number count as 0, as on the GPU.
     """
-    a = _vec(a)
-    largest = np.abs(a).max(axis=-1, keepdims=True)
-    zero = largest < FLOAT32_TINY
-    with np.errstate(invalid="ignore", divide="ignore"):
-        scaled = a / largest
-        unit = scaled / _length(scaled)[..., None]
-    return np.where(zero, 0.0, unit)
+    return normalized(a)
 
 
 def safe_cosine(a: ArrayLike, b: ArrayLike) -> Array:
@@ -144,13 +128,10 @@ def unit_halfway(light: Light, s_unit: ArrayLike, v_unit: ArrayLike) -> Array:
     """h / |h| for h = s_unit + v_unit (unit vectors); 0 where |h| < HALFWAY_EPSILON.
 
     GLSL reads a directional light's h under an infinite viewer from the block
-    (light.halfway), which :func:`pyshade.blocks.pack_lights` computes with this function.
+    (light.halfway), which :func:`pyshade.blocks.pack_lights` computes with the same
+    :func:`pyshade.vectors.unit_sum`.
     """
-    h = _vec(s_unit) + _vec(v_unit)
-    length_h = _length(h)[..., None]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        unit = h / length_h
-    return np.where(length_h < HALFWAY_EPSILON, 0.0, unit)
+    return unit_sum(s_unit, v_unit, HALFWAY_EPSILON)
 
 
 def attenuation(light: Light, d: ArrayLike) -> Array:

@@ -4,7 +4,8 @@ expression: a constant in a specialised variant, so the compiler folds it and dr
 dead code, or a uniform in the uber program (PYSHADE_UBER), chosen at run time. The
 library tests them with plain `if`, so one source serves both.
 
-Switches (pyshade.shaders.ShaderFeatures.defines() writes them):
+Switches (the rows of pyshade.switch_table write them; tests/test_switch_table.py holds
+this file to that table):
   PYSHADE_NUM_LIGHTS          size of the light array (the uber program: its maximum)
   PYSHADE_LIGHT_COUNT         lights actually summed (the uber program: u_light_count)
   PYSHADE_LIGHT_TYPE(j, l)    light j's type (specialised: a constant per index)
@@ -26,6 +27,7 @@ asks u_with_vertex_color, u_with_emission_texture, ...):
 #define PYSHADE_FEATURES
 
 #ifdef PYSHADE_UBER
+uniform int u_shading;  // SHADING_* of shading_models.glsl
 uniform int u_light_count;
 uniform bool u_attenuation;
 uniform bool u_specular_phong;
@@ -44,6 +46,12 @@ uniform bool u_with_specular_texture;
 uniform bool u_with_opacity_texture;
 uniform bool u_unlit;
 uniform int u_alpha_mode;
+uniform int u_shadow_count;     // shadow maps in use, 0 to 4 (pyshade.scene.MAX_SHADOW_LIGHTS)
+uniform int u_shadow_light[4];  // the light of shadow map k
+uniform bool u_shadow_cube[4];  // whether map k holds a point light's six faces
+uniform int u_shadow_pcf[4];    // its kernel
+uniform bool u_with_environment;
+uniform bool u_with_mirror;
 #define PYSHADE_WITH_UNLIT u_unlit
 #define PYSHADE_ALPHA_MODE u_alpha_mode
 #define PYSHADE_WITH_REFLECT_FRESNEL u_reflect_fresnel

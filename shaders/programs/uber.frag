@@ -33,14 +33,8 @@ flat in vec3 g_face_specular;
 uniform sampler2D u_texture;
 uniform vec2 u_texture_scale;
 
-uniform int u_shadow_count;     // shadow maps in use, 0 to 4
-uniform int u_shadow_light[4];  // the light of shadow map k
-uniform bool u_shadow_cube[4];  // whether map k holds a point light's six faces
-uniform int u_shadow_pcf[4];    // its kernel
-uniform bool u_with_environment;
 uniform samplerCube u_environment;
 uniform mat3 u_environment_orientation;  // world to map directions
-uniform bool u_with_mirror;
 uniform sampler2D u_mirror_image;  // a mirror's reflection pass, one texel per pixel
 uniform float u_reflectivity;
 
@@ -48,7 +42,6 @@ uniform vec3 u_edge_color;
 uniform float u_alpha;         // the material's opacity
 uniform float u_alpha_cutoff;  // alpha mode "mask": fragments below it are discarded
 uniform int u_object_id;
-uniform int u_shading;
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS

@@ -25,7 +25,6 @@ in vec2 v_uv[];
 in vec4 v_vertex_color[];
 
 uniform float u_winding_sign;
-uniform int u_shading;
 // Faces GL will cull after this stage are dropped here, unlit and unemitted (0: the
 // renderer does not cull the object; else the winding it culls).
 uniform float u_cull_winding;

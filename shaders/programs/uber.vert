@@ -21,7 +21,6 @@ in vec4 in_color;  // read only with u_with_vertex_color (unbound: GL's (0, 0, 0
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
-uniform int u_shading;
 uniform vec4 u_clip_plane;  // a mirror's reflection pass (GL_CLIP_DISTANCE0 on only there)
 
 out vec3 v_position;
