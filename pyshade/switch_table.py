@@ -144,7 +144,7 @@ SWITCHES: tuple[Switch, ...] = (
          read_in=("programs/gl21_gouraud.vert",)),
     Flag(label="gl21", fields=("gl21",), define="PYSHADE_GL21_FLAT",  # glShadeModel(GL_FLAT)
          on=lambda f: f.gl21 and f.shading == "flat",
-         read_in=("programs/gl21_gouraud.vert", "lighting/gl21_color_interpolation.glsl")),
+         read_in=("lighting/gl21_color_interpolation.glsl",)),
     ShadowSwitch(
         label="shadows", fields=("shadows",),
         glsl=("PYSHADE_NUM_SHADOWS", "PYSHADE_SHADOW_LIGHTS", *_SHADOWS),
@@ -165,7 +165,7 @@ SWITCHES: tuple[Switch, ...] = (
          on=lambda f: f.clip_plane, read_in=(*_VERTEX_INPUTS, "programs/wireframe.vert")),
     Flag(label="texture", fields=("texture",), define="PYSHADE_WITH_TEXTURE",
          uniform="u_with_texture", on=lambda f: f.texture,
-         read_in=("lighting/textured.glsl", *_PROGRAMS)),
+         read_in=_PROGRAMS),
     Toggle(label="texture_mirror", fields=("texture_mirror",),
            define="PYSHADE_WITH_TEXTURE_MIRROR", uniform="u_texture_mirror",
            on=lambda f: f.texture_mirror, only_if=lambda f: f.texture),
@@ -194,7 +194,7 @@ SWITCHES: tuple[Switch, ...] = (
            uniform="u_alpha_mode", ids=ALPHA_MODE_IDS, unwritten="opaque"),
     Flag(label="surface_outputs", fields=("surface_outputs",), define="PYSHADE_SURFACE_OUTPUTS",
          on=lambda f: f.surface_outputs, in_uber=True,
-         read_in=("outputs/surface_outputs.glsl", *_PROGRAMS)),
+         read_in=(*_PROGRAMS, "programs/wireframe.frag")),
     OutputPlanSwitch(
         label="outputs", fields=("outputs",),
         glsl=("PYSHADE_OUTPUT_PLAN", *(f"PYSHADE_OUT_{name.upper()}" for name in DATA_OUTPUTS)),
