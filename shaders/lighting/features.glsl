@@ -17,8 +17,10 @@ this file to that table):
   PYSHADE_WITH_INFINITE_VIEWER     v is the constant view direction
   PYSHADE_WITH_UNLIT               colour only: rho_d (x texel x vertex colour) + emission
   PYSHADE_ALPHA_MODE               ALPHA_OPAQUE, ALPHA_MASK or ALPHA_BLEND (alpha_test.glsl)
-Presence switches of the specialised variants (the uber program has the inputs always and
-asks u_with_vertex_color, u_with_emission_texture, ...):
+The uber program also declares here what its stages ask directly: u_shading, the shadow
+maps (u_shadow_count, u_shadow_light, u_shadow_pcf, u_shadow_cube), u_with_environment and
+u_with_mirror. Presence switches of the specialised variants (the uber program has the
+inputs always and asks u_with_vertex_color, u_with_emission_texture, ...):
   PYSHADE_WITH_VERTEX_COLOR        the mesh has an RGBA colour per vertex (in_color)
   PYSHADE_WITH_UV                  some map needs texture coordinates (in_uv)
   PYSHADE_WITH_EMISSION_TEXTURE, PYSHADE_WITH_SPECULAR_TEXTURE, PYSHADE_WITH_OPACITY_TEXTURE
