@@ -124,25 +124,23 @@ class Flag(Switch):
 
 @dataclass(frozen=True, kw_only=True)
 class FlagGroup(Switch):
-    """Flags reported together as ``label=[names of those on]`` (the material maps)."""
+    """Flags reported together as ``label=[labels of those on]`` (the material maps)."""
 
-    members: tuple[tuple[str, Flag], ...]  # (name in the report, flag)
+    members: tuple[Flag, ...]
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "glsl", tuple(n for _, flag in self.members for n in flag.glsl))
-        object.__setattr__(self, "uniform_names", tuple(
-            n for _, flag in self.members for n in flag.uniform_names))
-        object.__setattr__(self, "fields", tuple(
-            n for _, flag in self.members for n in flag.fields))
+        for name in ("glsl", "uniform_names", "fields"):
+            object.__setattr__(self, name, tuple(
+                value for flag in self.members for value in getattr(flag, name)))
 
     def defines(self, f: ShaderFeatures) -> tuple[str, ...]:
-        return tuple(d for _, flag in self.members for d in flag.defines(f))
+        return tuple(d for flag in self.members for d in flag.defines(f))
 
     def uniforms(self, f: ShaderFeatures, lights: int) -> Uniforms:
-        return tuple(u for _, flag in self.members for u in flag.uniforms(f, lights))
+        return tuple(u for flag in self.members for u in flag.uniforms(f, lights))
 
     def shown(self, f: ShaderFeatures) -> str:
-        return str([name for name, flag in self.members if flag.on(f)])
+        return str([flag.label for flag in self.members if flag.on(f)])
 
 
 @dataclass(frozen=True, kw_only=True)
