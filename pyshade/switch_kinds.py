@@ -71,38 +71,46 @@ class Switch:
 
 
 @dataclass(frozen=True, kw_only=True)
-class Toggle(Switch):
-    """``DEFINE true|false`` in every specialised variant (``only_if`` holds), a bool
-    uniform in the uber program: a branch the shading code takes or skips."""
+class OnOff(Switch):
+    """A row that is on or off: ``on`` (default: its bool field) says which; ``only_if``
+    limits where its define is written (a group's members, where the head is on)."""
 
     define: str
+    on: FeatureTest | None = None
+    only_if: FeatureTest | None = None
+
+    def is_on(self, f: ShaderFeatures) -> bool:
+        return self.on(f) if self.on is not None else bool(getattr(f, self.fields[0]))
+
+    def written(self, f: ShaderFeatures) -> bool:
+        return self.only_if is None or self.only_if(f)
+
+
+@dataclass(frozen=True, kw_only=True)
+class Toggle(OnOff):
+    """``DEFINE true|false`` in every specialised variant, a bool uniform in the uber
+    program: a branch the shading code takes or skips."""
+
     uniform: str
-    on: FeatureTest
-    only_if: FeatureTest | None = None  # written only where this holds (a group's head)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "glsl", (self.define,))
         object.__setattr__(self, "uniform_names", (self.uniform,))
 
     def defines(self, f: ShaderFeatures) -> tuple[str, ...]:
-        if self.only_if is not None and not self.only_if(f):
-            return ()
-        return (f"{self.define} {glsl_bool(self.on(f))}",)
+        return (f"{self.define} {glsl_bool(self.is_on(f))}",) if self.written(f) else ()
 
     def uniforms(self, f: ShaderFeatures, lights: int) -> Uniforms:
-        return ((self.uniform, self.on(f)),)
+        return ((self.uniform, self.is_on(f)),)
 
 
 @dataclass(frozen=True, kw_only=True)
-class Flag(Switch):
-    """``DEFINE`` (or ``DEFINE constant``) present only where ``on`` holds: it adds
-    inputs, samplers or outputs to a specialised variant. In the uber program a bool
-    uniform (``uniform``), or, with ``in_uber``, the same define (a layout choice)."""
+class Flag(OnOff):
+    """``DEFINE`` (or ``DEFINE constant``) present only where on: it adds inputs,
+    samplers or outputs to a specialised variant. In the uber program a bool uniform
+    (``uniform``), or, with ``in_uber``, the same define (a layout choice)."""
 
-    define: str
-    on: FeatureTest
     uniform: str | None = None
-    only_if: FeatureTest | None = None
     constant: str = ""  # written after the name: "true" for a switch tested with `if`
     in_uber: bool = False
 
@@ -111,7 +119,7 @@ class Flag(Switch):
         object.__setattr__(self, "uniform_names", (self.uniform,) if self.uniform else ())
 
     def defines(self, f: ShaderFeatures) -> tuple[str, ...]:
-        if not self.on(f) or (self.only_if is not None and not self.only_if(f)):
+        if not (self.is_on(f) and self.written(f)):
             return ()
         return (f"{self.define} {self.constant}" if self.constant else self.define,)
 
@@ -119,7 +127,7 @@ class Flag(Switch):
         return self.defines(f) if self.in_uber else ()
 
     def uniforms(self, f: ShaderFeatures, lights: int) -> Uniforms:
-        return ((self.uniform, self.on(f)),) if self.uniform else ()
+        return ((self.uniform, self.is_on(f)),) if self.uniform else ()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -140,7 +148,7 @@ class FlagGroup(Switch):
         return tuple(u for flag in self.members for u in flag.uniforms(f, lights))
 
     def shown(self, f: ShaderFeatures) -> str:
-        return str([flag.label for flag in self.members if flag.on(f)])
+        return str([flag.label for flag in self.members if flag.is_on(f)])
 
 
 @dataclass(frozen=True, kw_only=True)
