@@ -20,23 +20,27 @@ TWIN_USERS = {
     "pyshade.figures": "draws the GPU and the twin side by side",
     "pyshade.trade": "measures the GPU against the twin and the exact surfaces",
     "pyshade.cli": "`render --reference` renders with the twin on request",
-    # Not by design: metric depth of the surface outputs is computed with the twin's
-    # view_depth; the render-target code is to take its own.
-    "pyshade.render": "view_depth of the surface outputs (to move out of the twin)",
-    # Not by design: Environment.faces_texels decodes a cube map through the twin; texel
-    # decoding is to get a module of its own.
-    "pyshade.scene": "Environment.faces_texels (to move out of the twin)",
+}
+# Not by design: twin modules production code still imports, named by what it takes and
+# where that is to go. Any module may import these until then (render.py or the readback
+# code takes view_depth, scene.py environment_faces).
+STILL_IMPORTED = {
+    "pyshade.reference.outputs": "view_depth, the surface outputs' metric depth: the "
+                                 "render-target code is to compute its own",
+    "pyshade.reference.environment": "environment_faces, Environment.faces_texels: texel "
+                                     "decoding is to get a module of its own",
 }
 
 
-def _module_name(path: Path) -> str:
-    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+def _module_name(path: Path, root: Path = PACKAGE.parent) -> str:
+    parts = path.relative_to(root).with_suffix("").parts
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
-def _imported(path: Path) -> set[str]:
-    """Every module ``path`` imports, at the top or inside a function, made absolute."""
-    module = _module_name(path)
+def _imported(path: Path, root: Path = PACKAGE.parent) -> set[str]:
+    """Every module ``path`` imports, at the top or inside a function, made absolute
+    (a ``from X import name`` also as ``X.name``: the name may be a submodule)."""
+    module = _module_name(path, root)
     package = module if path.name == "__init__.py" else module.rpartition(".")[0]
     names = set()
     for node in ast.walk(ast.parse(path.read_text(), str(path))):
@@ -53,27 +57,37 @@ def _imported(path: Path) -> set[str]:
     return names
 
 
+def _twin_imports(path: Path, root: Path = PACKAGE.parent) -> list[str]:
+    """The twin modules ``path`` imports, less those STILL_IMPORTED names."""
+    return sorted(name for name in _imported(path, root)
+                  if (name == "pyshade.reference" or name.startswith("pyshade.reference."))
+                  and not any(name == m or name.startswith(m + ".") for m in STILL_IMPORTED))
+
+
 def _allowed(module: str) -> bool:
     return any(module == user or module.startswith(user + ".") for user in TWIN_USERS)
 
 
 def test_production_modules_do_not_import_the_twin() -> None:
-    offenders = {}
-    for path in sorted(PACKAGE.rglob("*.py")):
-        module = _module_name(path)
-        twin = sorted(name for name in _imported(path)
-                      if name == "pyshade.reference" or name.startswith("pyshade.reference."))
-        if twin and not _allowed(module):
-            offenders[module] = twin
+    offenders = {_module_name(path): twin for path in sorted(PACKAGE.rglob("*.py"))
+                 if (twin := _twin_imports(path)) and not _allowed(_module_name(path))}
     assert not offenders, (
         f"production modules import the NumPy twin: {offenders}; move the shared math to "
         "pyshade.vectors (or another neutral module), or list the module in TWIN_USERS "
         "with the reason")
 
 
-def test_the_scan_sees_relative_and_nested_imports() -> None:
-    """The scanner resolves ``from .reference...`` and imports inside functions."""
-    assert "pyshade.reference.image" in _imported(PACKAGE / "cli.py")  # inside a function
-    assert "pyshade.vectors" in _imported(PACKAGE / "blocks.py")
-    assert "pyshade.vectors" in _imported(PACKAGE / "reference" / "lighting.py")  # `..vectors`
-    assert not _allowed("pyshade.blocks") and _allowed("pyshade.trade.measure")
+def test_the_scan_sees_relative_nested_and_absolute_imports(tmp_path: Path) -> None:
+    package = tmp_path / "pyshade" / "gpu"
+    package.mkdir(parents=True)
+    probe = package / "probe.py"
+    probe.write_text("from ..vectors import normalized\n"
+                     "import pyshade.reference.raster\n"
+                     "def later():\n"
+                     "    from ..reference import lighting\n"
+                     "    from ..reference.outputs import view_depth\n")
+    assert _module_name(probe, tmp_path) == "pyshade.gpu.probe"
+    assert _twin_imports(probe, tmp_path) == [
+        "pyshade.reference", "pyshade.reference.lighting", "pyshade.reference.raster"]
+    assert "pyshade.vectors.normalized" in _imported(probe, tmp_path)
+    assert not _allowed("pyshade.gpu.probe") and _allowed("pyshade.trade.measure")
