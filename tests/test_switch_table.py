@@ -18,7 +18,7 @@ import pytest
 
 from pyshade.render import Renderer
 from pyshade.scene import MAX_SHADOW_LIGHTS
-from pyshade.shaders import ShaderFeatures, variant_sources
+from pyshade.shaders import ShaderFeatures, shader_root, variant_sources
 from pyshade.switch_table import SWITCHES, report_features, uber_uniforms
 from pyshade.variants import set_switches
 
@@ -207,6 +207,15 @@ def test_features_glsl_names_only_switches_of_the_table() -> None:
         f"declared in features.glsl only: {declared - table_uniforms}; "
         f"table uniforms features.glsl does not declare: {table_uniforms - declared}")
     assert glsl.uniforms(glsl.uber_block(FEATURES_GLSL)) == declared  # the uber program's
+
+
+def test_features_glsl_documents_names_that_exist() -> None:
+    """Its header comment lists switches and uniforms: each is the table's."""
+    text = (shader_root() / "lighting" / "features.glsl").read_text()
+    header = text[:text.index("*/")]
+    table = {name for row in SWITCHES for name in (*row.glsl, *row.uniform_names)}
+    named = glsl.pyshade_names(header) | set(re.findall(r"\bu_\w+", header))
+    assert named and named <= table, f"documented but no row's: {named - table}"
 
 
 def test_every_row_is_read_by_the_shaders() -> None:
