@@ -39,6 +39,8 @@ class VariantReport:
 
 
 def set_uniform(program: moderngl.Program, name: str, value: object) -> None:
+    """``program[name] = value`` (bytes written raw); nothing if the program has no such
+    uniform."""
     # The GLSL compiler drops unused uniforms (u_view_direction for a local viewer, ...).
     member = program.get(name, None)
     if not isinstance(member, moderngl.Uniform):

@@ -83,6 +83,8 @@ def test_every_features_field_has_one_row() -> None:
     owners = [name for row in SWITCHES for name in row.fields]
     assert sorted(owners) == sorted(f.name for f in fields(ShaderFeatures)), \
         "each ShaderFeatures field belongs to exactly one row of pyshade.switch_table.SWITCHES"
+    labels = [row.label for row in SWITCHES]
+    assert len(set(labels)) == len(labels), "two rows report under one label"
 
 
 @pytest.mark.parametrize("features", SAMPLE, ids=[str(i) for i in range(len(SAMPLE))])
