@@ -89,7 +89,7 @@ def _median_ms(renderer: Renderer, scene: Scene, frames: int) -> float:
 def _with_stage(renderer: Renderer, scene: Scene, stage: str, body: str | None,
                 frames: int) -> float:
     """Frame time with one stage's main() replaced by ``body`` (None: pyshade's own)."""
-    features = features_for(scene, scene.objects[0], False)
+    features = features_for(scene, scene.objects[0], "main")
     original = renderer.program(features)
     if body is None:
         return _median_ms(renderer, scene, frames)

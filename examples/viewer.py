@@ -203,7 +203,7 @@ class Viewer:
         self.block("PyshadeFrame", blocks.pack_frame(camera.eye, camera.view_direction(),
                                                      scene.total_global_ambient()))
         for index, obj in enumerate(scene.objects):
-            features = replace(features_for(scene, obj, surface_outputs=False), **UNDRAWN)
+            features = replace(features_for(scene, obj, "main"), **UNDRAWN)
             program = self.program(features)
             model = obj.transform.matrix()
             uniforms = {

@@ -12,13 +12,11 @@ from __future__ import annotations
 
 import io
 import os
-from collections import OrderedDict
 from collections.abc import Iterable, Iterator
-from contextlib import AbstractContextManager, nullcontext
+from contextlib import AbstractContextManager
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
 from pathlib import Path
-from typing import Any, Literal, NamedTuple, cast
+from typing import Any, Literal, cast
 
 import moderngl
 import numpy as np
@@ -27,43 +25,34 @@ from PIL import Image
 from PIL.PngImagePlugin import PngInfo
 
 from .blocks import (
-    BINDINGS,
     LIGHT_DTYPE,
-    pack_frame,
-    pack_lights,
-    pack_material,
 )
 from .context import get_context, resolve_backend
-from .culling import back_faces_hidden
+from .draw import execute_plan
 from .encode_pass import SrgbPass
 from .encoding import Encoding, check_encoding
 from .errors import RenderError
 from .files import write_atomically
-from .gpu import gl_state
+from .frame import FramePlan, plan_frame
+from .frame import features_for as features_for
+from .frame import light_view_projection as light_view_projection
+from .frame import point_light_faces as point_light_faces
+from .frame.light_views import CUBE_FACE_AXES as CUBE_FACE_AXES
 from .gpu.current import CurrentContext
 from .gpu.gl_state import GL_CLIP_DISTANCE0 as GL_CLIP_DISTANCE0  # importable here as before
 from .gpu.gl_state import GlState
 from .gpu.meshes import GpuMeshes
 from .gpu.programs import Programs
 from .gpu.registry import Cache, CacheLimit, CacheStats, Registry
-from .gpu.targets import (
-    Targets,
-    mirror_target_cache,
-    new_mirror_target,
-    new_shadow_map,
-    shadow_map_cache,
-)
+from .gpu.targets import Targets, mirror_target_cache, new_shadow_map, shadow_map_cache
 from .gpu.textures import GpuTextures
 from .gpu.uniforms import UniformBlocks
-from .gpu.units import (
-    ENVIRONMENT_UNIT,
-    FIRST_SHADOW_UNIT,
-    MAP_UNITS,
-    MATERIAL_BYTES,
-    MIRROR_UNIT,
-    TEXTURE_UNIT,
-)
-from .meshes import Mesh, with_uvs
+from .gpu.units import ENVIRONMENT_UNIT as ENVIRONMENT_UNIT
+from .gpu.units import FIRST_SHADOW_UNIT as FIRST_SHADOW_UNIT
+from .gpu.units import MAP_UNITS as MAP_UNITS
+from .gpu.units import MATERIAL_BYTES as MATERIAL_BYTES
+from .gpu.units import MIRROR_UNIT as MIRROR_UNIT
+from .gpu.units import TEXTURE_UNIT as TEXTURE_UNIT
 from .model import validate
 from .readback import (
     RAW_SURFACE_PLANES,
@@ -78,22 +67,14 @@ from .readback import (
 from .scene import (
     MAX_IMAGE_SIDE,
     Camera,
-    Light,
-    Material,
     Scene,
-    SceneObject,
-    Transform,
     load_scene,
 )
 from .shaders import (
     UBER_MAX_LIGHTS,
     ShaderFeatures,
-    variant_sources,
 )
-from .transparency import alpha_mode, back_to_front, draw_order
 from .variants import VariantReport
-from .variants import set_switches as _set_switches
-from .variants import set_uniform as _set
 
 OutputType = Literal["uint8", "float16", "float32"]
 OUTPUT_TYPES: tuple[str, ...] = ("uint8", "float16", "float32")
@@ -152,57 +133,6 @@ OUTPUTS: dict[str, str] = {
     "uv": "texture coordinates as the shader sampled them, (H, W, 2) float32 [0, 0]",
 }
 SURFACE_PLANES = len(RAW_SURFACE_PLANES)  # position + id, normal + primitive id, uv
-
-
-class _ShadowMap(NamedTuple):
-    """One light's shadow map as the main pass reads it."""
-
-    matrix: bytes  # world to the light's clip space (a point light: to the offset from it)
-    texture: moderngl.Texture
-    bias: float
-    texel: float  # one texel of a face, in texture coordinates of the face
-    depth_range: tuple[float, float]  # a point light's near and far planes (else unused)
-
-
-def features_for(scene: Scene, obj: SceneObject, surface_outputs: bool) -> ShaderFeatures:
-    """The shader variant an object of a scene needs (the scene as ``prepared()``)."""
-    lights = scene.directed_lights()
-    # Unlit wireframe edges take no texture, no maps and no vertex colours.
-    edges = obj.shading == "wireframe" and not obj.lit_edges
-    material = obj.material
-    texture = None if edges else material.texture
-    return ShaderFeatures(
-        shading=obj.shading,
-        lit_edges=obj.lit_edges,
-        light_types=tuple(light.type for light in lights),  # type: ignore[misc]
-        attenuation=any(light.type != "directional" and light.attenuation != (1.0, 0.0, 0.0)
-                        for light in lights),
-        specular_model=obj.material.specular_model,
-        infinite_viewer=scene.viewer == "infinite",
-        two_sided=scene.two_sided_for(obj),
-        gated_specular=scene.gated_specular,
-        fresnel=obj.material.fresnel,
-        gl21=scene.lighting == "gl21",
-        separate_specular=scene.separate_specular,
-        shadows=tuple((j, light.shadow_pcf if light.shadow_filter == "pcf" else 1,
-                       light.type == "point")
-                      for j, light in enumerate(lights) if light.casts_shadows)
-        if obj.shading in ("phong", "gouraud", "flat") and scene.lighting != "gl21" else (),
-        reflection=obj.shading == "phong" and obj.material.reflectivity > 0
-        and not obj.material.mirror and scene.environment is not None,
-        mirror=obj.shading == "phong" and obj.material.mirror and obj.material.reflectivity > 0,
-        reflect_fresnel=obj.material.reflect_fresnel,
-        texture=texture is not None,
-        texture_mirror=texture is not None and texture.wrap == "mirror",
-        textured_specular=texture is not None and texture.modulate_specular,
-        vertex_colors=obj.mesh.colors is not None and not edges,
-        alpha_mode=alpha_mode(obj),
-        unlit=material.unlit and not edges,
-        emission_texture=material.emission_texture is not None and not edges,
-        specular_texture=material.specular_texture is not None and not edges,
-        opacity_texture=material.opacity_texture is not None and not edges,
-        surface_outputs=surface_outputs,
-    )
 
 
 class Renderer:
@@ -324,33 +254,18 @@ class Renderer:
             "srgb", lambda: SrgbPass(self.ctx, self.shader_root, self.gl_state))
 
     def explain(self, scene: Scene, *, surface_outputs: bool = False) -> list[VariantReport]:
-        """What each object of ``scene`` is drawn with, and whether it was compiled now.
+        """What each draw of ``scene``'s frame plan is drawn with, and whether it was
+        compiled now: the main pass's objects, the mirror pass's (named "... (in the
+        mirror)"), then one entry for the shadow maps (one program draws them all).
 
         Call before rendering to see cache state: ``cached`` is true when this process
         had already compiled the variant.
         """
+        from .draw.explain import explain_plan
+
         scene = scene.prepared()
         _check_scene(scene)
-        drawn = [(obj.name, features_for(scene, obj, surface_outputs)) for obj in scene.objects]
-        if scene.mirror_index() is not None:
-            # The mirror's pass: the other objects again, reflected and clipped at its plane.
-            mirrored, _ = scene.mirrored()
-            drawn += [(f"{obj.name} (in the mirror)",
-                       replace(features_for(mirrored, obj, False), clip_plane=True))
-                      for obj in mirrored.objects]
-        if any(light.casts_shadows for light in scene.lights):
-            drawn.append(("shadow maps", ShaderFeatures(light_types=(), shadow_pass=True)))
-        reports = []
-        for name, features in drawn:
-            cached = features in self.programs.cache
-            self.program(features)
-            sources = variant_sources(features)
-            reports.append(VariantReport(
-                object_name=name, features=features, defines=features.defines(),
-                program=features.program,
-                source_bytes={stage: len(src.text) for stage, src in sources.items()},
-                cached=cached, compile_seconds=self.programs.compile_seconds.get(features, 0.0)))
-        return reports
+        return explain_plan(self, self.frame_plan(scene, surface=surface_outputs))
 
     # ------------------------------------------------------------------ drawing
     def render(self, scene: Scene, *, size: tuple[int, int] | None = None,
@@ -420,7 +335,7 @@ class Renderer:
             target = self.targets.get(PlanKey(size[0], size[1], dtype, samples,
                                               plan.attachments))
         self._draw(scene, size, target.framebuffer, bool(plan.attachments), uber,
-                   outputs=plan.data)
+                   outputs=plan.data, readback=plan)
         target.resolve_samples(self.ctx)
         return target
 
@@ -470,276 +385,27 @@ class Renderer:
         return _checked(scene, size, dtype, samples, uber, self.max_samples,
                         self._max_block_bytes)
 
-    def _shadow_pass(self, scene: Scene) -> list[_ShadowMap]:
-        """Render each shadow-casting light's depth map (a point light's six cube faces as
-        a 3 x 2 grid of tiles in one texture)."""
-        maps: list[_ShadowMap] = []
-        casting = [light for light in scene.directed_lights() if light.casts_shadows]
-        if not casting:
-            return maps  # no shadow resources for a scene without a shadow-casting light
-        program = self.program(ShaderFeatures(light_types=(), shadow_pass=True))
-        bounds = _scene_bounds(scene)
-        casters = tuple((obj.mesh.key, obj.transform) for obj in scene.objects)
-        for k, light in enumerate(casting):
-            size = light.shadow_map_size
-            if light.type == "point":
-                faces, near, far = point_light_faces(light, bounds)
-                views = [(matrix, (size * (f % 3), size * (f // 3))) for f, matrix in
-                         enumerate(faces)]
-                texture, framebuffer = self._shadow_map(k, (3 * size, 2 * size))
-                # The main pass takes points to light space: their offset from the light.
-                lookup = np.eye(4)
-                lookup[:3, 3] = -np.asarray(light.position, np.float64)
-            else:
-                lookup = light_view_projection(light, bounds)
-                views = [(lookup, (0, 0))]
-                near = far = 0.0
-                texture, framebuffer = self._shadow_map(k, (size, size))
-            maps.append(_ShadowMap(_matrix_bytes(lookup), texture, light.shadow_bias,
-                                   1.0 / size, (near, far)))
-            key, content = (k, (texture.width, texture.height)), (light, casters)
-            if self._shadow_contents.get(key) == content:
-                continue  # this light and its casters are already in the map
-            self._shadow_contents[key] = content
-            self.shadow_passes += 1
-            # Slope-scaled bias against acne: the map's depths pushed back by the slope.
-            with gl_state.drawing_into(self.ctx, framebuffer), \
-                    gl_state.depth_test(self.gl_state, "<"), \
-                    gl_state.polygon_offset(self.ctx, light.shadow_slope_bias, 1.0):
-                framebuffer.clear(depth=1.0)
-                for matrix, corner in views:
-                    framebuffer.viewport = (*corner, size, size)
-                    _set(program, "u_light_view_projection", _matrix_bytes(matrix))
-                    for obj in scene.objects:
-                        model, _, _ = _model_matrices(obj.transform)
-                        _set(program, "u_model", model)
-                        self.meshes.vertex_array(self.meshes.upload(obj.mesh), program).render(
-                            moderngl.TRIANGLES)
-        return maps
-
     def _shadow_map(self, index: int, size: tuple[int, int]
                     ) -> tuple[moderngl.Texture, moderngl.Framebuffer]:
         return self._shadow_maps.use_or_add(
             (index, size), lambda: new_shadow_map(self.ctx, size, self._max_texture))
 
-    def _mirror_pass(self, scene: Scene, size: tuple[int, int],
-                     uber: bool = False) -> moderngl.Texture | None:
-        """Draw what a scene's planar mirror shows into a float texture (linear colour, so
-        the mirror mixes unclamped intensities as the twin does); None without a mirror."""
-        if scene.mirror_index() is None:
-            return None
-        mirrored, plane = scene.mirrored()
-        texture, _, framebuffer = self._mirror_targets.use_or_add(
-            (size, "mirror"), lambda: new_mirror_target(self.ctx, size))
-        # Last frame's reflection is still on the mirror unit: drawing into it while the
-        # (uber) program samples it would be a feedback loop.
-        self.textures.blank().use(location=MIRROR_UNIT)
-        self._draw(mirrored, size, framebuffer, False, uber, clip_plane=plane)
-        return texture
-
     def _draw(self, scene: Scene, size: tuple[int, int], fbo: moderngl.Framebuffer,
-              surface: bool, uber: bool = False,
-              clip_plane: npt.NDArray[np.float64] | None = None,
-              outputs: tuple[str, ...] = (), corner: tuple[int, int] = (0, 0)) -> None:
-        """Draw into ``fbo``: with ``surface``, the three raw surface planes after colour,
-        or with ``outputs`` the data attachments of an output plan instead; ``corner``:
-        the lower-left pixel of the tile drawn into (an atlas of views, pyshade.views)."""
-        mirror_image = self._mirror_pass(scene, size, uber)
-        shadow_maps = self._shadow_pass(scene)
-        # Bound for the pass, then the framebuffer bound before (a host's, say) again.
-        with gl_state.drawing_into(self.ctx, fbo, (*corner, *size)):
-            tile = None if corner == (0, 0) else (*corner, *size)  # clear only the tile
-            planes = len(outputs) if outputs else SURFACE_PLANES
-            if surface:
-                # Surface planes clear to 0 (object id 0 = background), colour to the background.
-                fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0, viewport=tile)
-                with gl_state.color_writes(fbo, [True] + [False] * planes):
-                    fbo.clear(*scene.background, viewport=tile)
-            else:
-                fbo.clear(*scene.background, depth=1.0, viewport=tile)
-            # Depth test "<", no blending or culling, GL_FLAT from the last vertex (GL's
-            # default, which compatibility mode's flat shading takes), whatever a host sharing
-            # the context chose.
-            self.gl_state.frame()
-            camera = scene.camera
-            view_projection, view_direction = _camera_matrices(camera, size)
-            # Uniform buffers: the lights and the frame once per frame, the material per object.
-            lights = scene.directed_lights()
-            slots = max(len(lights), 1, UBER_MAX_LIGHTS if uber else 1)
-            # The lights' halfway vectors are constant, and packed, only for an infinite viewer
-            # (the uber program too reads them only then).
-            self.blocks.write("PyshadeLights", _packed_lights(
-                lights, slots, view_direction if scene.viewer == "infinite" else None))
-            self.blocks.write("PyshadeFrame", _packed_frame(camera.eye, view_direction,
-                                                            tuple(scene.total_global_ambient())))
-            # Even when a draw raises, later passes do not clip.
-            clipping = gl_state.clip_distance(self.gl_state) if clip_plane is not None \
-                else nullcontext()
-            with clipping:
-                self._draw_objects(scene, fbo, surface, uber, clip_plane, shadow_maps,
-                                   mirror_image, view_projection, outputs)
+              surface: bool, uber: bool = False, outputs: tuple[str, ...] = (),
+              corner: tuple[int, int] = (0, 0), readback: OutputPlan | None = None) -> None:
+        """Draw a checked, prepared scene's frame plan into ``fbo``: with ``surface``, the
+        raw surface planes after colour, or with ``outputs`` the data attachments of an
+        output plan instead; ``corner``: the lower-left pixel of the tile drawn into (an
+        atlas of views, pyshade.views)."""
+        plan = self.frame_plan(scene, surface=surface, outputs=outputs, readback=readback)
+        execute_plan(self, plan, size, fbo, uber, corner)
 
-    def _draw_objects(self, scene: Scene, fbo: moderngl.Framebuffer, surface: bool,
-                      uber: bool, clip_plane: npt.NDArray[np.float64] | None,
-                      shadow_maps: list[_ShadowMap], mirror_image: moderngl.Texture | None,
-                      view_projection: bytes, outputs: tuple[str, ...] = ()) -> None:
-        camera = scene.camera
-        attachments = 1 + (len(outputs) if outputs else SURFACE_PLANES) if surface else 1
-        # Every object's material in one buffer written once, each draw binding its range:
-        # writing a buffer that queued draws still read makes llvmpipe flush them first.
-        stride = -(-MATERIAL_BYTES // self._block_alignment) * self._block_alignment
-        materials = self.blocks.write("PyshadeMaterial", b"".join(
-            _packed_material(obj.material).ljust(stride, b"\0") for obj in scene.objects))
-        viewport_half = (fbo.viewport[2] / 2.0, fbo.viewport[3] / 2.0)
-        # Opaque and masked objects in scene order, then blended ones back to front
-        # (pyshade.transparency); ``index`` stays the object's place in the scene.
-        for index in draw_order(scene):
-            obj = scene.objects[index]
-            features = features_for(scene, obj, surface)
-            if outputs:
-                features = features.with_outputs(outputs)
-            if clip_plane is not None:
-                features = replace(features, clip_plane=True)
-            if uber:
-                program = self.program(ShaderFeatures.uber_program(surface).with_outputs(outputs)
-                                       if outputs else ShaderFeatures.uber_program(surface))
-                _set_switches(program, features, len(scene.directed_lights()))
-            else:
-                program = self.program(features)
-            model, normal_matrix, winding = _model_matrices(obj.transform)
-            _set(program, "u_winding_sign", winding)
-            _set(program, "u_edge_color", tuple(obj.wire_color))
-            _set(program, "u_view_projection", view_projection)
-            _set(program, "u_model", model)
-            _set(program, "u_normal_matrix", normal_matrix)
-            _set(program, "u_alpha", float(obj.material.opacity))
-            _set(program, "u_alpha_cutoff", float(obj.material.alpha_cutoff))
-            _set(program, "u_object_id", index)
-            if clip_plane is not None:
-                _set(program, "u_clip_plane", tuple(float(c) for c in clip_plane))
-            elif uber:
-                # The uber program always writes gl_ClipDistance[0], and llvmpipe clips by
-                # it even with GL_CLIP_DISTANCE0 off: a zero plane keeps everything.
-                _set(program, "u_clip_plane", (0.0, 0.0, 0.0, 0.0))
-            if features.mirror and mirror_image is not None:
-                mirror_image.use(location=MIRROR_UNIT)
-                _set(program, "u_mirror_image", MIRROR_UNIT)
-                _set(program, "u_reflectivity", float(obj.material.reflectivity))
-            materials.bind_to_uniform_block(BINDINGS["PyshadeMaterial"], offset=index * stride,
-                                            size=MATERIAL_BYTES)
-            if features.shadows:
-                member = program.get("u_shadow_matrix", None)
-                if isinstance(member, moderngl.Uniform):
-                    # The compiler keeps only the array elements the shader reads.
-                    # (the uber program keeps all four: the rest are padding)
-                    matrices = b"".join(m.matrix for m in shadow_maps).ljust(
-                        64 * member.array_length, b"\0")
-                    member.write(matrices[:64 * member.array_length])
-                for k, shadow_map in enumerate(shadow_maps):
-                    shadow_map.texture.use(location=FIRST_SHADOW_UNIT + k)
-                    _set(program, f"u_shadow_map_{k}", FIRST_SHADOW_UNIT + k)
-                member = program.get("u_shadow_depth_range", None)
-                if isinstance(member, moderngl.Uniform):
-                    ranges = np.zeros((max(member.array_length, len(shadow_maps)), 2),
-                                      np.float32)
-                    ranges[:len(shadow_maps)] = [m.depth_range for m in shadow_maps]
-                    member.write(ranges[:member.array_length].tobytes())
-                for name, values in (("u_shadow_bias", [m.bias for m in shadow_maps]),
-                                     ("u_shadow_texel", [m.texel for m in shadow_maps])):
-                    array = program.get(name, None)
-                    if isinstance(array, moderngl.Uniform):  # one member for the whole array
-                        count = max(array.array_length, 1)
-                        padded = (values + [0.0] * count)[:count]
-                        array.value = tuple(padded) if count > 1 else padded[0]
-            if features.reflection:
-                assert scene.environment is not None
-                self.textures.environment(scene.environment).use(location=ENVIRONMENT_UNIT)
-                _set(program, "u_environment", ENVIRONMENT_UNIT)
-                _set(program, "u_environment_orientation", _matrix_bytes(
-                    np.asarray(scene.environment.orientation, np.float64)))
-                _set(program, "u_reflectivity", float(obj.material.reflectivity))
-            mesh = obj.mesh
-            if features.texture:
-                texture = obj.material.texture
-                assert texture is not None
-                self.textures.image(texture).use(location=TEXTURE_UNIT)
-                _set(program, "u_texture", TEXTURE_UNIT)
-                _set(program, "u_texture_scale", tuple(texture.scale))
-            if features.uv:
-                mesh = with_uvs(mesh)
-            self._bind_maps(program, obj.material, features)
-            if features.alpha_mode == "blend":
-                # Seen through: every face drawn (none culled), farthest first.
-                self._draw_blended(scene, obj, mesh, program, fbo, attachments)
-                continue
-            vao = self.meshes.vertex_array(self.meshes.upload(mesh), program)
-            culled = obj.shading != "wireframe" and self.cull_hidden_back_faces \
-                and clip_plane is None and back_faces_hidden(obj, camera)
-            if obj.shading == "wireframe":
-                self._draw_wireframe(vao, fbo, attachments)
-            elif culled:
-                # A mirroring transform turns the outside's winding clockwise on screen: cull
-                # the counter-clockwise faces then, leaving gl_FrontFacing as GL defines it.
-                # The flat and uber geometry stages drop what GL will cull before lighting
-                # it (u_cull_winding is 0 otherwise: GL's default, and reset below).
-                _set(program, "u_cull_winding", float(winding))
-                _set(program, "u_viewport_half", viewport_half)
-                try:
-                    with gl_state.face_culling(self.gl_state,
-                                               "back" if winding > 0 else "front"):
-                        vao.render(moderngl.TRIANGLES)
-                finally:
-                    # Programs are shared (Renderer.program): whoever draws with this one
-                    # next without GL culling must not lose faces in its geometry stage.
-                    _set(program, "u_cull_winding", 0.0)
-            else:
-                vao.render(moderngl.TRIANGLES)
-
-    def _bind_maps(self, program: moderngl.Program, material: Material,
-                   features: ShaderFeatures) -> None:
-        """Bind the material's emission, specular and opacity maps the variant samples."""
-        for name, used in (("emission", features.emission_texture),
-                           ("specular", features.specular_texture),
-                           ("opacity", features.opacity_texture)):
-            texture = getattr(material, f"{name}_texture")
-            if not used or texture is None:
-                continue
-            self.textures.image(texture).use(location=MAP_UNITS[name])
-            _set(program, f"u_{name}_texture", MAP_UNITS[name])
-            _set(program, f"u_{name}_texture_scale", tuple(texture.scale))
-            _set(program, f"u_{name}_texture_mirror", texture.wrap == "mirror")
-
-    def _draw_blended(self, scene: Scene, obj: SceneObject, mesh: Mesh,
-                      program: moderngl.Program, fbo: moderngl.Framebuffer,
-                      attachments: int) -> None:
-        """A blended object: its triangles sorted far to near for this view in an index
-        buffer of the frame, C = a C_src + (1 - a) C_dst and A = a + (1 - a) A_dst, depth
-        tested but not written; the surface planes keep the opaque surface under it."""
-        ctx = self.ctx
-        model = obj.transform.matrix()
-        world = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
-        faces = np.ascontiguousarray(mesh.faces[back_to_front(world, mesh.faces, scene)])
-        index_buffer = ctx.buffer(faces.tobytes())
-        vao = self.meshes.vertex_array(self.meshes.upload(mesh), program, index_buffer)
-        try:
-            with gl_state.blending(self.gl_state, gl_state.OVER), \
-                    gl_state.depth_writes(fbo, False), \
-                    gl_state.color_writes(fbo, [True] + [False] * (attachments - 1)):
-                vao.render(moderngl.TRIANGLES)
-        finally:
-            vao.release()
-            index_buffer.release()
-
-    def _draw_wireframe(self, vao: moderngl.VertexArray, fbo: moderngl.Framebuffer,
-                        attachments: int) -> None:
-        ctx = self.ctx
-        # Hidden lines: fill the depth buffer first, pushed back by polygon offset so the
-        # mesh's own visible edges pass, then draw the edges with depth test <=.
-        with gl_state.color_writes(fbo, [False] * attachments), \
-                gl_state.polygon_offset(ctx, 1.0, 1.0):
-            vao.render(moderngl.TRIANGLES)
-        with gl_state.wireframe(ctx), gl_state.depth_test(self.gl_state, "<="):
-            vao.render(moderngl.TRIANGLES)
+    def frame_plan(self, scene: Scene, *, surface: bool = False, outputs: tuple[str, ...] = (),
+                   readback: OutputPlan | None = None) -> FramePlan:
+        """The passes this renderer draws ``scene`` (checked, prepared) in: see
+        pyshade.frame.plan_frame."""
+        return plan_frame(scene, surface=surface, outputs=outputs, readback=readback,
+                          cull_hidden_back_faces=self.cull_hidden_back_faces)
 
 
 def _check_size(size: tuple[int, int]) -> tuple[int, int]:
@@ -752,153 +418,6 @@ def _check_size(size: tuple[int, int]) -> tuple[int, int]:
         raise RenderError(f"size {width}x{height} is impossible: each side must be 1.."
                           f"{MAX_IMAGE_SIDE} pixels")
     return (width, height)
-
-
-# World boxes by (mesh.key, transform): keyed on the mesh's digest, so the cache keeps no
-# mesh (and its arrays) alive.
-_MESH_BOUNDS: OrderedDict[tuple[str, Transform], npt.NDArray[np.float64]] = OrderedDict()
-_MAX_MESH_BOUNDS = 256
-
-
-def _mesh_bounds(mesh: Mesh, transform: Transform) -> npt.NDArray[np.float64]:
-    """(2, 3) exact world-space box of the mesh's vertices under ``transform``."""
-    key = (mesh.key, transform)
-    bounds = _MESH_BOUNDS.get(key)
-    if bounds is None:
-        model = transform.matrix()
-        points = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
-        bounds = np.array([points.min(axis=0), points.max(axis=0)])
-        bounds.flags.writeable = False
-        _MESH_BOUNDS[key] = bounds
-        while len(_MESH_BOUNDS) > _MAX_MESH_BOUNDS:
-            _MESH_BOUNDS.popitem(last=False)
-    else:
-        _MESH_BOUNDS.move_to_end(key)
-    return bounds
-
-
-def _scene_bounds(scene: Scene) -> npt.NDArray[np.float64]:
-    """(2, 3) world-space box around every object (cached per mesh and transform)."""
-    boxes = np.array([_mesh_bounds(o.mesh, o.transform) for o in scene.objects])
-    return np.array([boxes[:, 0].min(axis=0), boxes[:, 1].max(axis=0)])
-
-
-def _bounding_sphere(bounds: npt.NDArray[np.float64]) -> tuple[npt.NDArray[np.float64], float]:
-    """Centre and radius of the sphere through a (2, 3) box's corners (radius >= 1e-6)."""
-    return bounds.mean(axis=0), max(float(np.linalg.norm(bounds[1] - bounds[0]) / 2), 1e-6)
-
-
-# The six faces of a point light's shadow map, in GL's cube-map order (+x, -x, +y, -y, +z,
-# -z): the axis each looks along and the axes its s and t run along (table 3.23, see
-# lighting/cube_face_coordinates.glsl), so a face's image is that cube face.
-CUBE_FACE_AXES = (
-    ((1, 0, 0), (0, 0, -1), (0, -1, 0)),
-    ((-1, 0, 0), (0, 0, 1), (0, -1, 0)),
-    ((0, 1, 0), (1, 0, 0), (0, 0, 1)),
-    ((0, -1, 0), (1, 0, 0), (0, 0, -1)),
-    ((0, 0, 1), (1, 0, 0), (0, -1, 0)),
-    ((0, 0, -1), (-1, 0, 0), (0, -1, 0)),
-)
-
-
-def point_light_faces(light: Light, bounds: npt.NDArray[np.float64]
-                      ) -> tuple[list[npt.NDArray[np.float64]], float, float]:
-    """World to clip space of the six 90-degree faces around a point light, and their near
-    and far planes. A face measures depth along its axis, the offset's largest component,
-    which lies between |offset| / sqrt(3) and |offset|: far reaches the scene's bounding
-    sphere, near is where the sphere can begin along any axis (at least 2 % of far, for
-    depth precision)."""
-    import pyrr
-
-    centre, radius = _bounding_sphere(bounds)
-    eye = np.asarray(light.position, np.float64)
-    distance = float(np.linalg.norm(centre - eye))
-    far = distance + radius
-    near = max((distance - radius) / np.sqrt(3.0), far * 0.02)
-    projection = np.asarray(pyrr.matrix44.create_perspective_projection(90.0, 1.0, near, far),
-                            np.float64).T
-    matrices = []
-    for forward, right, up in CUBE_FACE_AXES:
-        view = np.eye(4)
-        view[0, :3], view[1, :3], view[2, :3] = right, up, -np.asarray(forward, np.float64)
-        view[:3, 3] = -view[:3, :3] @ eye
-        matrices.append(projection @ view)
-    return matrices, near, far
-
-
-def light_view_projection(light: Light, bounds: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
-    """World to the light's clip space: an orthographic box around the scene's bounding
-    sphere for a directional light, a perspective frustum of the cone for a spot."""
-    import pyrr
-
-    centre, radius = _bounding_sphere(bounds)
-    if light.type == "directional":
-        toward = np.asarray(light.direction, float) / np.linalg.norm(light.direction)
-        eye = centre + toward * 2 * radius
-        target = centre
-        near, far = radius * 0.5, radius * 3.5
-    else:
-        eye = np.asarray(light.position, float)
-        axis = np.asarray(light.direction, float) / np.linalg.norm(light.direction)
-        target = eye + axis
-        reach = float(np.linalg.norm(centre - eye)) + radius
-        # Depth precision goes with far / near: start where the scene can begin.
-        near = max(float(np.linalg.norm(centre - eye)) - radius, reach * 0.02)
-        far = reach
-    forward = target - eye
-    up = np.array([0.0, 1.0, 0.0])
-    if np.linalg.norm(np.cross(forward, up)) < 1e-6 * np.linalg.norm(forward):
-        up = np.array([1.0, 0.0, 0.0])
-    view = np.asarray(pyrr.matrix44.create_look_at(eye, target, up), np.float64).T
-    if light.type == "directional":
-        projection = pyrr.matrix44.create_orthogonal_projection(
-            -radius, radius, -radius, radius, near, far)
-    else:
-        projection = pyrr.matrix44.create_perspective_projection(
-            min(2 * light.spot_cutoff + 2.0, 179.0), 1.0, near, far)
-    result: npt.NDArray[np.float64] = np.asarray(projection, np.float64).T @ view
-    return result
-
-
-# The uniform blocks' bytes, packed once per value (lights, materials and frames are frozen
-# or tuples; a frame of an animation packs only what changed).
-@lru_cache(maxsize=256)
-def _packed_lights(lights: tuple[Light, ...], slots: int,
-                   view_direction: tuple[float, ...] | None) -> bytes:
-    return pack_lights(lights, slots, view_direction=view_direction)
-
-
-@lru_cache(maxsize=1024)
-def _packed_material(material: Material) -> bytes:
-    return pack_material(material)
-
-
-@lru_cache(maxsize=256)
-def _packed_frame(eye: tuple[float, ...], view_direction: tuple[float, ...],
-                  global_ambient: tuple[float, ...]) -> bytes:
-    return pack_frame(eye, view_direction, global_ambient)
-
-
-@lru_cache(maxsize=256)
-def _camera_matrices(camera: Camera, size: tuple[int, int]) -> tuple[bytes, tuple[float, ...]]:
-    """The view-projection uniform (bytes) and the view direction, computed once per camera
-    (cameras are frozen; a turntable's are each used once, a re-render's again)."""
-    view_projection = camera.projection_matrix(size) @ camera.view_matrix()
-    return _matrix_bytes(view_projection), tuple(float(v) for v in camera.view_direction())
-
-
-@lru_cache(maxsize=1024)
-def _model_matrices(transform: Transform) -> tuple[bytes, bytes, float]:
-    """u_model, u_normal_matrix (bytes) and the winding sign of a (frozen) transform."""
-    model = transform.matrix()
-    normal_matrix = np.linalg.inv(model[:3, :3]).T.astype(np.float64)
-    winding = float(np.sign(np.linalg.det(model[:3, :3])))
-    return _matrix_bytes(model), _matrix_bytes(normal_matrix), winding
-
-
-def _matrix_bytes(matrix: npt.NDArray[np.float64]) -> bytes:
-    # GLSL matrices are column-major: write the transpose's rows.
-    return np.ascontiguousarray(matrix.T, dtype=np.float32).tobytes()
 
 
 def _check_outputs(outputs: tuple[str, ...], samples: int, scene: Scene) -> set[str]:

@@ -93,7 +93,7 @@ def test_a_host_program_from_shader_source_draws_the_same_pixels(renderer: Rende
                                                      scene.total_global_ambient()))
         view_projection = camera.projection_matrix() @ camera.view_matrix()
         for obj in scene.objects:
-            source = shader_source(features_for(scene, obj, surface_outputs=False))
+            source = shader_source(features_for(scene, obj, "main"))
             assert set(source.attributes) == set(ATTRIBUTES)
             program = ctx.program(**source.program_kwargs())
             resources.append(program)

@@ -151,7 +151,7 @@ def _back_faces(two_sided: tuple[bool | None, bool | None], scene_two_sided: boo
 def test_two_sided_lighting_per_object(renderer: Renderer, sides: tuple[bool | None, ...],
                                        scene_two_sided: bool, lighting: str) -> None:
     scene = _back_faces(sides, scene_two_sided, lighting)  # type: ignore[arg-type]
-    assert [features_for(scene, o, False).two_sided for o in scene.objects] == [
+    assert [features_for(scene, o, "main").two_sided for o in scene.objects] == [
         sides[0], scene_two_sided]
     check_against_reference(renderer, scene, f"two-sided-{lighting}-{scene_two_sided}")
     image = renderer.render(scene, dtype="float32").color

@@ -53,19 +53,19 @@ def test_uber_program_gives_the_same_pixels(renderer: Renderer, name: str, shadi
 
 def test_features_follow_the_scene() -> None:
     scene = load_scene(SCENES / "showcase.toml")
-    features = features_for(scene, scene.objects[2], surface_outputs=False)
+    features = features_for(scene, scene.objects[2], "main")
     assert features.light_types == ("directional", "directional", "point", "spot")
     assert features.attenuation  # the point light is attenuated
     assert features.specular_model == "phong" and not features.fresnel
     directional_only = replace(scene, lights=tuple(
         light for light in scene.lights if light.type == "directional"))
-    lean = features_for(directional_only, scene.objects[0], surface_outputs=False)
+    lean = features_for(directional_only, scene.objects[0], "main")
     assert lean.light_types == ("directional", "directional") and not lean.attenuation
     assert "PYSHADE_WITH_ATTENUATION false" in lean.defines()
     unattenuated_point = replace(scene, lights=(Light("point", position=(0, 1, 0)),))
-    assert not features_for(unattenuated_point, scene.objects[0], False).attenuation
+    assert not features_for(unattenuated_point, scene.objects[0], "main").attenuation
     materials = load_scene(SCENES / "materials.toml")
-    assert [features_for(materials, o, False).fresnel for o in materials.objects] == [
+    assert [features_for(materials, o, "main").fresnel for o in materials.objects] == [
         False, False, True, False]
 
 
