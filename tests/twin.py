@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
+from pyshade.frame import plan_frame
 from pyshade.reference import lighting as ref
 from pyshade.reference import texture as tex
 from pyshade.reference.environment import environment_reflection
@@ -14,7 +15,8 @@ from pyshade.texels import environment_faces
 
 
 def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
-    """Float64 RGBA image: the lighting equation at each covered pixel's P and m."""
+    """Float64 RGBA image: the lighting equation at each covered pixel's P and m, for
+    every draw of the frame plan's main pass with the features it is drawn with."""
     assert frame.position is not None and frame.normal is not None
     assert frame.object_id is not None
     height, width = frame.object_id.shape
@@ -22,39 +24,41 @@ def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:
     image = np.zeros((height, width, 4), np.float64)
     image[...] = scene.background
     camera = scene.camera
-    for index, obj in enumerate(scene.objects):
-        covered = frame.object_id == index + 1
+    lights = scene.directed_lights()
+    for draw in plan_frame(scene, surface=True).main.draws:
+        covered = frame.object_id == draw.index + 1
         if not covered.any():
             continue
+        obj, features = draw.obj, draw.features
         P = frame.position[covered].astype(np.float64)
         m = frame.normal[covered].astype(np.float64)
         material = obj.material
-        if material.texture is not None and frame.uv is not None and obj.shading == "phong":
+        if features.texture and frame.uv is not None and features.shading == "phong":
+            assert material.texture is not None
             uv = frame.uv.astype(np.float64)
             lod = tex.level_of_detail(material.texture, uv, covered)[covered]
             texel = tex.sample_texture(material.texture, uv[covered], lod)
             material = tex.textured_material(material, texel)
         v = ref.view_vector(P, camera.eye, camera.view_direction(),
-                            infinite_viewer=scene.viewer == "infinite")
-        lights = scene.directed_lights()
+                            infinite_viewer=features.infinite_viewer)
         visibility = None
-        if frame.visibility is not None and any(light.casts_shadows for light in lights):
-            # The GPU's own visibility of the (one) shadow-casting light: the lighting
+        if frame.visibility is not None and features.shadows:
+            # The GPU's own visibility of the first shadow-casting light: the lighting
             # is checked here, the shadow map against exact shadows elsewhere.
-            first = next(i for i, light in enumerate(lights) if light.casts_shadows)
             visibility = [1.0] * len(lights)
-            visibility[first] = frame.visibility[covered].astype(np.float64)
+            visibility[features.shadows[0][0]] = frame.visibility[covered].astype(np.float64)
         color = ref.illumination(
             P, m, v, material, scene.total_global_ambient(), lights, visibility=visibility,
-            two_sided=scene.two_sided_for(obj), specular_model=obj.material.specular_model,
-            gated_specular=scene.gated_specular, fresnel=obj.material.fresnel,
+            two_sided=features.two_sided, specular_model=features.specular_model,
+            gated_specular=features.gated_specular, fresnel=features.fresnel,
         )
-        if obj.material.reflectivity > 0 and scene.environment is not None:
+        if features.reflection:
+            assert scene.environment is not None
             color = environment_reflection(color, environment_faces(scene.environment),
                                            scene.environment.filter, v, m,
                                            obj.material.reflectivity,
                                            scene.environment.orientation,
-                                           obj.material.reflect_fresnel, scene.two_sided_for(obj))
+                                           features.reflect_fresnel, features.two_sided)
         image[covered, :3] = color
         image[covered, 3] = 1.0
     return image
