@@ -22,13 +22,11 @@ TWIN_USERS = {
     "pyshade.cli": "`render --reference` renders with the twin on request",
 }
 # Not by design: twin modules production code still imports, named by what it takes and
-# where that is to go. Any module may import these until then (render.py or the readback
-# code takes view_depth, scene.py environment_faces).
+# where that is to go. Any module may import these until then (pyshade/readback.py takes
+# view_depth).
 STILL_IMPORTED = {
     "pyshade.reference.outputs": "view_depth, the surface outputs' metric depth: the "
                                  "render-target code is to compute its own",
-    "pyshade.reference.environment": "environment_faces, Environment.faces_texels: texel "
-                                     "decoding is to get a module of its own",
 }
 
 
