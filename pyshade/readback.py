@@ -26,7 +26,6 @@ import numpy as np
 import numpy.typing as npt
 
 from .errors import RenderError
-from .reference.outputs import view_depth
 
 # Data outputs in attachment order: (components read back, components stored). Three-
 # component float targets are not colour-renderable everywhere, so normal and position
@@ -270,7 +269,9 @@ def surface_outputs(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan
             unit = np.where(covered[..., None] & (length > 0), n / length, 0.0)
         outputs["normal"] = unit.astype(np.float32)
     if "depth" in plan.derived:
-        along = view_depth(position[..., :3].copy(), eye, forward)
+        # dot(P - eye, forward) in float64, shaders/outputs/view_depth.glsl's formula
+        offset = position[..., :3].astype(np.float64) - np.asarray(eye, np.float64)
+        along = offset @ np.asarray(forward, np.float64)
         outputs["depth"] = np.where(covered, along, 0.0).astype(np.float32)
     if "uv" in plan.derived:
         uv = planes["surface_uv"][..., :2]

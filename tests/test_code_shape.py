@@ -71,3 +71,10 @@ def test_the_command_prints_one_line_each_and_exits_1(tmp_path: Path,
     assert capsys.readouterr().out == f"{tmp_path / 'pkg/long.py'}:1 long 70 lines\n"
     assert code_shape.main([str(tmp_path / "missing")]) == 2
     assert "no such file or folder" in capsys.readouterr().err
+
+
+def test_pyshade_has_no_function_over_60_lines_and_no_class_over_300() -> None:
+    # The rule the package is held to: a reader can hold any definition on one screen.
+    found = [str(o) for path in code_shape.python_files([ROOT / "pyshade"])
+             for o in code_shape.offenders_in(path, path.read_text(), 60, 300)]
+    assert found == [], "split these by concern:\n" + "\n".join(found)

@@ -22,12 +22,8 @@ TWIN_USERS = {
     "pyshade.cli": "`render --reference` renders with the twin on request",
 }
 # Not by design: twin modules production code still imports, named by what it takes and
-# where that is to go. Any module may import these until then (pyshade/readback.py takes
-# view_depth).
-STILL_IMPORTED = {
-    "pyshade.reference.outputs": "view_depth, the surface outputs' metric depth: the "
-                                 "render-target code is to compute its own",
-}
+# where that is to go. Empty: production code computes its own.
+STILL_IMPORTED: dict[str, str] = {}
 
 
 def _module_name(path: Path, root: Path = PACKAGE.parent) -> str:
@@ -86,6 +82,7 @@ def test_the_scan_sees_relative_nested_and_absolute_imports(tmp_path: Path) -> N
                      "    from ..reference.outputs import view_depth\n")
     assert _module_name(probe, tmp_path) == "pyshade.gpu.probe"
     assert _twin_imports(probe, tmp_path) == [
-        "pyshade.reference", "pyshade.reference.lighting", "pyshade.reference.raster"]
+        "pyshade.reference", "pyshade.reference.lighting", "pyshade.reference.outputs",
+        "pyshade.reference.outputs.view_depth", "pyshade.reference.raster"]
     assert "pyshade.vectors.normalized" in _imported(probe, tmp_path)
     assert not _allowed("pyshade.gpu.probe") and _allowed("pyshade.trade.measure")
