@@ -109,10 +109,24 @@ def test_explain_without_output_prints_the_variants_and_writes_nothing(
     assert code == 0
     out = capsys.readouterr().out
     assert "phong_shading" in out and "wrote" not in out
+    # Then the passes, as the frame plan lists them.
+    assert out.split("frame plan:\n", 1)[1].splitlines() == [
+        "  main: floor, red plastic sphere, gold torus, blue cube", "  readback: color"]
     assert list(tmp_path.iterdir()) == []
     # Without --explain, -o is still needed: one line, exit 2.
     assert main(["render", str(SCENES / "showcase.toml")]) == 2
     assert "-o/--output" in capsys.readouterr().err
+
+
+def test_explain_lists_the_shadow_and_mirror_passes_before_the_main_pass(
+        tmp_path: Path, backend: str, capsys: pytest.CaptureFixture[str]) -> None:
+    scene = tmp_path / "mirror_shadow.toml"
+    scene.write_text((SCENES / "mirror.toml").read_text().replace(
+        "[[lights]]", "[[lights]]\ncasts_shadows = true", 1))
+    assert main(["render", str(scene), "--explain", "--backend", backend]) == 0
+    passes = capsys.readouterr().out.split("frame plan:\n", 1)[1].splitlines()
+    assert [line.split(":")[0].strip() for line in passes] == [
+        "shadow", "mirror", "main", "readback"]
 
 
 def test_output_format_follows_the_suffix(tmp_path: Path, backend: str,

@@ -12,6 +12,8 @@ from ..errors import PyshadeError, RenderError
 from .options import BACKEND_HELP, ENCODING_HELP, backend, size, with_encoding
 
 if TYPE_CHECKING:
+    from ..render import Renderer
+    from ..scene import Scene
     from .options import Commands
 
 
@@ -87,6 +89,15 @@ def _scene(args: argparse.Namespace) -> Any:
     return with_encoding(scene, args.encoding)
 
 
+def _explain(renderer: Renderer, scene: Scene) -> None:
+    """Print each draw's variant, then the frame plan's passes in the order they run."""
+    for report in renderer.explain(scene):
+        print("\n".join(report.lines()))
+    print("frame plan:")
+    for line in renderer.frame_plan(scene.prepared()).describe():
+        print(f"  {line}")
+
+
 def run(args: argparse.Namespace) -> int:
     from ..render import get_renderer, image_format, save_png
 
@@ -106,8 +117,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         renderer = get_renderer(args.backend)
         if args.explain:
-            for report in renderer.explain(scene):
-                print("\n".join(report.lines()))
+            _explain(renderer, scene)
             if args.output is None:
                 return 0
         if args.size:
