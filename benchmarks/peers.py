@@ -175,6 +175,10 @@ class FixedFunction(Peer):
         # glEnable(GL_CULL_FACE): what a careful fixed-function user does for a closed mesh.
         self.name = "Mesa fixed function" + (", back faces culled" if cull else "")
         self.EGL = EGL
+        # Mesa reads EGL_PLATFORM when the display is opened, not when this module is
+        # imported: a caller that restored its environment since then (a test fixture)
+        # would otherwise get the X11 platform, and eglInitialize fails without a display.
+        os.environ.setdefault("EGL_PLATFORM", "surfaceless")
         display = EGL.eglGetDisplay(EGL.EGL_DEFAULT_DISPLAY)
         major, minor = EGL.EGLint(), EGL.EGLint()
         if not EGL.eglInitialize(display, ctypes.pointer(major), ctypes.pointer(minor)):
