@@ -69,16 +69,21 @@ def run_glsl_function(
     *,
     defines: tuple[str, ...] = (),
     backend: str | None = None,
+    call: str | None = None,
 ) -> npt.NDArray[np.float32]:
     """Evaluate ``function(arguments...)`` from the shader file ``include`` per input row.
 
     ``arguments`` maps each parameter, in the function's order, to (GLSL type, array);
     arrays have shape (N,) for float or (N, k) for veck. Returns (N,) or (N, k) float32.
+    ``call``, when given, is the GLSL expression evaluated instead, with each argument a
+    local variable of its name: a function taking or returning a struct is called as
+    ``"vertex_colored(Material(ambient, shininess, diffuse, specular, emission),
+    color).diffuse"``.
     """
     if returns not in _COMPONENTS:
         raise ValueError(f"returns must be one of {sorted(_COMPONENTS)}, got {returns!r}")
     columns = _argument_columns(arguments)
-    fragment = _evaluation_source(include, function, returns, arguments, defines)
+    fragment = _evaluation_source(include, function, returns, arguments, defines, call)
     renderer = get_renderer(backend)
     with renderer.current():
         out = _evaluate(renderer, _program(renderer, fragment), list(arguments), columns)
@@ -106,20 +111,25 @@ def _argument_columns(arguments: Mapping[str, tuple[str, npt.ArrayLike]]
 
 def _evaluation_source(include: str, function: str, returns: str,
                        arguments: Mapping[str, tuple[str, npt.ArrayLike]],
-                       defines: tuple[str, ...]) -> AssembledSource:
+                       defines: tuple[str, ...], call: str | None = None) -> AssembledSource:
     """The fragment shader: ``include``'s library, then a main that fetches each argument
-    from its texture (sampler ``u_arg_NAME``) at the pixel's texel, calls ``function`` and
-    writes the result widened to a vec4."""
+    from its texture (sampler ``u_arg_NAME``) at the pixel's texel, calls ``function`` (or
+    evaluates ``call`` over the arguments as locals) and writes the result widened to a
+    vec4."""
     samplers = "\n".join(f"uniform sampler2D u_arg_{name};" for name in arguments)
-    fetches = ", ".join(
-        f"texelFetch(u_arg_{name}, texel, 0){_SWIZZLE[_COMPONENTS[t]]}"
-        for name, (t, _) in arguments.items()
-    )
+    fetched = {name: f"texelFetch(u_arg_{name}, texel, 0){_SWIZZLE[_COMPONENTS[t]]}"
+               for name, (t, _) in arguments.items()}
+    locals_ = ""
+    if call is None:
+        call = f"{function}({', '.join(fetched.values())})"
+    else:
+        locals_ = "".join(f"    {t} {name} = {fetched[name]};\n"
+                          for name, (t, _) in arguments.items())
     widen = {"float": "vec4({}, 0.0, 0.0, 0.0)", "vec2": "vec4({}, 0.0, 0.0)",
              "vec3": "vec4({}, 0.0)", "vec4": "{}"}[returns]
     main = (f"{samplers}\nlayout(location = 0) out vec4 out_value;\n"
             "void main() {\n    ivec2 texel = ivec2(gl_FragCoord.xy);\n"
-            f"    out_value = {widen.format(f'{function}({fetches})')};\n}}\n")
+            f"{locals_}    out_value = {widen.format(call)};\n}}\n")
     library = assemble(include, defines)
     return AssembledSource(library.text + main, library.origins)
 

@@ -11,7 +11,9 @@ import pytest
 
 from pyshade import meshes
 from pyshade.errors import SceneError
+from pyshade.glsl_eval import run_glsl_function
 from pyshade.reference.image import render_reference
+from pyshade.reference.lighting import vertex_colored
 from pyshade.render import Renderer
 from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, Transform
 
@@ -81,6 +83,32 @@ def _flat_triangle(shading: str) -> tuple[Scene, np.ndarray, np.ndarray]:
                   global_ambient=(1.0, 1.0, 1.0),
                   objects=(SceneObject(mesh, material, shading=shading),))
     return scene, corners, colours
+
+
+@pytest.mark.parametrize("member", ["ambient", "diffuse", "specular", "emission",
+                                    "shininess"])
+def test_vertex_colored_glsl_against_its_twin(backend: str, rng: np.random.Generator,
+                                              member: str) -> None:
+    # Function by function, as the lighting functions are: the GLSL takes and returns a
+    # Material struct, so the call builds one from the columns and reads one member back.
+    n = 400
+    columns = {name: ("vec3", rng.uniform(0.0, 1.0, (n, 3)).astype(np.float32))
+               for name in ("ambient", "diffuse", "specular", "emission", "color")}
+    columns["shininess"] = ("float", rng.uniform(0.0, 128.0, n).astype(np.float32))
+    call = ("vertex_colored(Material(ambient, shininess, diffuse, specular, emission), "
+            f"color).{member}")
+    gpu = run_glsl_function("lighting/vertex_colored.glsl", "vertex_colored",
+                            "float" if member == "shininess" else "vec3", columns,
+                            backend=backend, call=call)
+    value = {name: values.astype(np.float64) for name, (_, values) in columns.items()}
+    twin = vertex_colored(Material(ambient=value["ambient"], diffuse=value["diffuse"],  # type: ignore[arg-type]
+                                   specular=value["specular"], emission=value["emission"],  # type: ignore[arg-type]
+                                   shininess=value["shininess"]),  # type: ignore[arg-type]
+                          value["color"])
+    expected = {"ambient": twin.rho_a, "diffuse": twin.diffuse, "specular": twin.specular,
+                "emission": twin.emission, "shininess": twin.shininess}[member]
+    np.testing.assert_allclose(gpu, np.broadcast_to(expected, gpu.shape), rtol=1e-6,
+                               atol=1e-7)
 
 
 @pytest.mark.parametrize("shading", ["phong", "gouraud"])
