@@ -44,7 +44,13 @@ from .gpu.gl_state import GlState
 from .gpu.meshes import GpuMeshes
 from .gpu.programs import Programs
 from .gpu.registry import Cache, CacheLimit, CacheStats, Registry
-from .gpu.targets import Targets, mirror_target_cache, new_shadow_map, shadow_map_cache
+from .gpu.targets import (
+    ShadowTarget,
+    Targets,
+    mirror_target_cache,
+    new_shadow_map,
+    shadow_map_cache,
+)
 from .gpu.textures import GpuTextures
 from .gpu.uniforms import UniformBlocks
 from .gpu.units import ENVIRONMENT_UNIT as ENVIRONMENT_UNIT
@@ -180,9 +186,6 @@ class Renderer:
         self._encode_passes: Cache[str, SrgbPass] = self.caches.add(Cache(
             "encode_passes", SrgbPass.release, policy="keep", objects=SrgbPass.live_objects,
             nbytes=lambda _, encode: encode.nbytes(), memory="render_targets"))
-        # What each shadow map holds now (its light and the objects drawn into it): a map
-        # whose light and casters did not change is not drawn again, whatever the camera.
-        self._shadow_contents: dict[tuple[int, tuple[int, int]], object] = {}
         self.shadow_passes = 0  # shadow maps drawn so far (one per light per redraw)
 
     def current(self) -> AbstractContextManager[None]:
@@ -207,7 +210,10 @@ class Renderer:
         propagates and every old program stays in use."""
         with self.current():
             # Vertex arrays are bound to a program: those of a replaced one go with it.
-            return self.programs.reload(self.meshes.forget_program)
+            reloaded = self.programs.reload(self.meshes.forget_program)
+            for shadow_map in self._shadow_maps.values():
+                shadow_map.holds = None  # drawn by the old depth program: draw them again
+            return reloaded
 
     def gpu_memory(self, scene: Scene | None = None, *, dtype: OutputType = "uint8",
                    samples: int = 0, pipelined: bool = False) -> dict[str, int]:
@@ -247,7 +253,6 @@ class Renderer:
         """Release every GL object this renderer created (the context stays)."""
         with self.current():
             self.caches.release()
-        self._shadow_contents.clear()
 
     def _encode_pass(self) -> SrgbPass:
         return self._encode_passes.use_or_add(
@@ -385,8 +390,12 @@ class Renderer:
         return _checked(scene, size, dtype, samples, uber, self.max_samples,
                         self._max_block_bytes)
 
-    def _shadow_map(self, index: int, size: tuple[int, int]
-                    ) -> tuple[moderngl.Texture, moderngl.Framebuffer]:
+    def _shadow_map(self, index: int, size: tuple[int, int]) -> ShadowTarget:
+        if (index, size) not in self._shadow_maps:
+            # One map per light: a new size replaces the light's old map, so the maps of
+            # every size a light ever had do not pile up on the GPU.
+            for stale in [key for key in self._shadow_maps if key[0] == index]:
+                self._shadow_maps.discard(stale)
         return self._shadow_maps.use_or_add(
             (index, size), lambda: new_shadow_map(self.ctx, size, self._max_texture))
 

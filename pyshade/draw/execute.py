@@ -21,6 +21,9 @@ def execute_plan(renderer: Renderer, plan: FramePlan, size: tuple[int, int],
     """Draw ``plan``'s passes into ``fbo`` (the main pass at ``corner``, the lower-left
     pixel of its tile); the readback is the caller's. Each light's shadow map is drawn
     at most once, and only when its light or casters changed since it was last drawn."""
+    # The shadow pass too draws from the baseline, not from what a host sharing the
+    # context left (face culling, wireframe, an offset).
+    renderer.gl_state.frame()
     shadow_maps = draw_shadow_maps(renderer, plan.shadows)
     mirror_image = None
     if plan.mirror is not None:

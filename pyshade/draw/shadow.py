@@ -34,25 +34,17 @@ def draw_shadow_maps(renderer: Renderer, shadows: tuple[ShadowPass, ...]) -> lis
         return maps  # no shadow resources for a scene without a shadow-casting light
     program = renderer.program(shadows[0].draws[0].features)
     for shadow in shadows:
-        texture, framebuffer = renderer._shadow_map(shadow.index, shadow.map_size)
-        maps.append(ShadowMap(matrix_bytes(shadow.lookup), texture, shadow.light.shadow_bias,
-                              1.0 / shadow.face_size, shadow.depth_range))
-        if _holds(renderer._shadow_contents, shadow, (texture.width, texture.height)):
+        target = renderer._shadow_map(shadow.index, shadow.map_size)
+        maps.append(ShadowMap(matrix_bytes(shadow.lookup), target.texture,
+                              shadow.light.shadow_bias, 1.0 / shadow.face_size,
+                              shadow.depth_range))
+        content = (shadow.light, shadow.casters)
+        if target.holds == content:
             continue  # this light and its casters are already in the map
-        _draw_depth(renderer, program, shadow, framebuffer)
+        target.holds = None  # until the draw finishes: one that raises leaves it unknown
+        _draw_depth(renderer, program, shadow, target.framebuffer)
+        target.holds = content
     return maps
-
-
-def _holds(contents: dict[tuple[int, tuple[int, int]], object], shadow: ShadowPass,
-           size: tuple[int, int]) -> bool:
-    """Whether map ``shadow.index`` of ``size`` holds this light and these casters (per
-    ``contents``, what each map holds now); if not, it is recorded as holding them, and
-    the caller draws them."""
-    key, content = (shadow.index, size), (shadow.light, shadow.casters)
-    if contents.get(key) == content:
-        return True
-    contents[key] = content
-    return False
 
 
 def _draw_depth(renderer: Renderer, program: moderngl.Program, shadow: ShadowPass,

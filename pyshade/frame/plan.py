@@ -107,8 +107,8 @@ def shadow_passes(scene: Scene) -> tuple[ShadowPass, ...]:
     """One pass per shadow-casting light, every object a caster (in scene order)."""
     casting = [(j, light) for j, light in enumerate(scene.directed_lights())
                if light.casts_shadows]
-    if not casting:
-        return ()
+    if not casting or not scene.objects:
+        return ()  # nothing casts, nothing is shadowed: an empty scene has no bounds to fit
     bounds = scene_bounds(scene)
     draws = tuple(Draw(i, obj, SHADOW_FEATURES) for i, obj in enumerate(scene.objects))
     passes = []

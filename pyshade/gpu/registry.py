@@ -68,7 +68,8 @@ class Cache(Mapping[K, V], Generic[K, V]):
     def __init__(self, name: str, release: Callable[[V], None], *, policy: Policy = "lru",
                  limit: int | None = None, objects: Callable[[V], int] = _one,
                  nbytes: Callable[[K, V], int] | None = None,
-                 memory: str | None = None) -> None:
+                 memory: str | None = None, minimum: int = 1,
+                 why_minimum: str = "") -> None:
         if policy not in POLICIES:
             raise ValueError(f"cache {name!r}: policy must be one of {', '.join(POLICIES)}, "
                              f"got {policy!r}")
@@ -77,6 +78,9 @@ class Cache(Mapping[K, V], Generic[K, V]):
                              + ("no limit" if policy == "keep" else "a limit"))
         self.name = name
         self.policy: Policy = policy
+        # The fewest entries one draw may need at once: a lower limit would release, while
+        # binding, an entry the same draw has just bound.
+        self.minimum, self._why_minimum = minimum, why_minimum
         self._limit = limit
         self._release = release
         self._objects = objects
@@ -112,9 +116,10 @@ class Cache(Mapping[K, V], Generic[K, V]):
         # A lower limit takes effect at the next add: nothing is released behind a draw.
         if self.policy == "keep" and value is not None:
             raise ValueError(f"cache {self.name!r} keeps every entry; it takes no limit")
-        if self.policy != "keep" and (value is None or value < 1):
-            raise ValueError(f"cache {self.name!r}: the limit must be at least 1, "
-                             f"got {value!r}")
+        if self.policy != "keep" and (value is None or value < self.minimum):
+            why = f" ({self._why_minimum})" if self._why_minimum else ""
+            raise ValueError(f"cache {self.name!r}: the limit must be at least "
+                             f"{self.minimum}{why}, got {value!r}")
         self._limit = value
 
     def use(self, key: K) -> V | None:

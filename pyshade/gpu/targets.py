@@ -9,13 +9,28 @@ Every target lives in a registry cache, so ``live_objects``, ``gpu_memory`` and
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import moderngl
 
 from ..errors import RenderError
 from ..readback import PlanKey, PlanTarget, plan_target_bytes
 from .registry import Cache, Registry
 
-ShadowMap = tuple[moderngl.Texture, moderngl.Framebuffer]
+
+@dataclass(eq=False)
+class ShadowTarget:
+    """One light's depth map and its framebuffer, with what was last drawn into it."""
+
+    texture: moderngl.Texture
+    framebuffer: moderngl.Framebuffer
+    # The light and casters of the last draw that finished (None: none did). Kept with
+    # the map, so a map released and made again is drawn again.
+    holds: object = None
+
+    def release(self) -> None:
+        self.framebuffer.release()  # first: it references the texture
+        self.texture.release()
 MirrorTarget = tuple[moderngl.Texture, moderngl.Renderbuffer, moderngl.Framebuffer]
 
 
@@ -30,10 +45,11 @@ def _release_all(objects: tuple[moderngl.Framebuffer | moderngl.Texture
         item.release()
 
 
-def shadow_map_cache() -> Cache[tuple[int, tuple[int, int]], ShadowMap]:
-    """Depth textures and their framebuffers by (light index, size): one per shadow-
-    casting light of the largest scene drawn (24-bit depth, stored in 4 bytes)."""
-    return Cache("shadow_maps", _release_all, policy="keep", objects=lambda _: 2,
+def shadow_map_cache() -> Cache[tuple[int, tuple[int, int]], ShadowTarget]:
+    """Depth maps by (light index, size): one per shadow-casting light of the largest
+    scene drawn, a new size replacing a light's old map (24-bit depth, stored in 4
+    bytes)."""
+    return Cache("shadow_maps", ShadowTarget.release, policy="keep", objects=lambda _: 2,
                  nbytes=lambda key, _: 4 * key[1][0] * key[1][1], memory="render_targets")
 
 
@@ -45,7 +61,7 @@ def mirror_target_cache() -> Cache[tuple[tuple[int, int], str], MirrorTarget]:
 
 
 def new_shadow_map(ctx: moderngl.Context, size: tuple[int, int], max_texture: int
-                   ) -> ShadowMap:
+                   ) -> ShadowTarget:
     """A depth texture read as a sampler2DShadow (1 where ref <= the stored depth, texels
     unfiltered, not repeated) and its framebuffer."""
     if max(size) > max_texture:
@@ -56,7 +72,7 @@ def new_shadow_map(ctx: moderngl.Context, size: tuple[int, int], max_texture: in
     texture.compare_func = "<="
     texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
     texture.repeat_x = texture.repeat_y = False
-    return texture, ctx.framebuffer(depth_attachment=texture)
+    return ShadowTarget(texture, ctx.framebuffer(depth_attachment=texture))
 
 
 def new_mirror_target(ctx: moderngl.Context, size: tuple[int, int]) -> MirrorTarget:

@@ -15,6 +15,7 @@ import numpy.typing as npt
 from ..scene import Environment, Texture
 from ..texels import environment_faces, texture_texels
 from .registry import Cache, Registry
+from .units import MAP_UNITS
 
 GL_SRGB8_ALPHA8 = 0x8C43
 _BLANK = "blank"
@@ -58,7 +59,10 @@ class GpuTextures:
         self.ctx = ctx
         self.images: Cache[Texture, moderngl.Texture] = caches.add(Cache(
             "textures", _release, policy="lru", limit=limit,
-            nbytes=lambda _, gpu: texture_bytes(gpu), memory="textures"))
+            nbytes=lambda _, gpu: texture_bytes(gpu), memory="textures",
+            minimum=1 + len(MAP_UNITS),
+            why_minimum="one draw binds its texture and its emission, specular and "
+                        "opacity maps"))
         self.cubes: Cache[Environment, moderngl.TextureCube] = caches.add(Cache(
             "environment_cubes", _release_cube, policy="fifo", limit=cube_limit,
             nbytes=lambda _, cube: texture_bytes(cube, faces=6), memory="textures"))
