@@ -135,6 +135,7 @@ def test_explain_lists_the_passes_of_the_plan(renderer: Renderer) -> None:
 def test_a_mirror_draws_each_shadow_map_once_per_frame(renderer: Renderer, light: str) -> None:
     scene = _mirror_scene(light)
     moved = replace(scene, lights=(replace(scene.lights[0], diffuse=(0.8, 0.8, 0.8)),))
+    renderer.caches["shadow_maps"].clear()  # whatever earlier tests left in map 0
     before = renderer.shadow_passes
     renderer.render(scene)
     assert renderer.shadow_passes - before == 1  # not again for the mirror's pass
@@ -155,6 +156,12 @@ def test_the_twin_draws_the_plan_it_is_given(renderer: Renderer) -> None:
     bare = render_reference(scene, plan=replace(plan, mirror=None))
     assert bare.reflection is None
     assert (np.abs(bare.color - own.color).max(axis=-1) > 0.01)[own.object_id == 1].any()
+    # A draw left out of the main pass is not drawn: its pixels are the background's.
+    dropped = max(plan.main.draws, key=lambda d: int((own.object_id == d.index + 1).sum()))
+    kept = tuple(d for d in plan.main.draws if d is not dropped)
+    without = render_reference(scene, plan=replace(plan, main=replace(plan.main, draws=kept)))
+    assert not (without.object_id == dropped.index + 1).any()
+    assert (own.object_id == dropped.index + 1).any()
 
 
 def test_views_of_a_mirror_draw_each_shadow_map_once(renderer: Renderer) -> None:
