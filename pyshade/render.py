@@ -60,6 +60,7 @@ from .gpu.units import MATERIAL_BYTES as MATERIAL_BYTES
 from .gpu.units import MIRROR_UNIT as MIRROR_UNIT
 from .gpu.units import TEXTURE_UNIT as TEXTURE_UNIT
 from .model import validate
+from .model import validate as check_scene  # noqa: F401  (its name before the model)
 from .readback import (
     RAW_SURFACE_PLANES,
     OutputPlan,

@@ -12,6 +12,9 @@ from __future__ import annotations
 
 from typing import Any
 
+# Names this module exported before the model had a package of its own.
+from .errors import MeshError, SceneError  # noqa: F401
+from .meshes import Mesh  # noqa: F401
 from .model import (
     ALPHA_MODES,
     GL21_SHADING,
