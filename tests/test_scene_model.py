@@ -174,6 +174,34 @@ def test_compatibility_mode_reports_like_its_scene_files(tmp_path: Path) -> None
     assert in_code.value.key == "lights[0].spot_cutoff"
 
 
+_IDENTITY = ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 1.0, 0.0),
+             (0.0, 0.0, 0.0, 1.0))
+# (what is wrong, a model matrix given directly, what the error says)
+BAD_MODELS: list[tuple[str, object, str]] = [
+    ("NaN", ((float("nan"),) * 4,) * 4, "must be finite"),
+    ("all zero", ((0.0,) * 4,) * 4, "singular"),
+    ("3 x 3", tuple(r[:3] for r in _IDENTITY[:3]), "4 x 4"),
+    ("ragged", (_IDENTITY[0], _IDENTITY[1][:2]), "4 x 4"),
+    ("too large", ((1e13, 0.0, 0.0, 0.0), *_IDENTITY[1:]), "too large for float32"),
+]
+
+
+@pytest.mark.parametrize(("what", "model", "problem"), BAD_MODELS,
+                         ids=[case[0] for case in BAD_MODELS])
+def test_a_model_matrix_given_in_code_is_checked(what: str, model: object,
+                                                 problem: str) -> None:
+    scene = _scene(_object(transform=Transform(model=model)))  # type: ignore[arg-type]
+    with pytest.raises(SceneError) as info:
+        validate(scene)
+    assert info.value.key == "objects[0].transform" and problem in info.value.problem
+    with pytest.raises(ValueError, match=problem):  # from_matrix holds to the same rule
+        Transform.from_matrix(model)  # type: ignore[arg-type]
+
+
+def test_a_good_model_matrix_given_in_code_passes() -> None:
+    validate(_scene(_object(transform=Transform(model=_IDENTITY))))
+
+
 def _cut_off_at(cutoff: float) -> trimesh.visual.TextureVisuals:
     material = trimesh.visual.material.PBRMaterial(baseColorFactor=[0.5, 0.5, 0.5, 1.0],
                                                    alphaMode="MASK", alphaCutoff=cutoff)

@@ -14,6 +14,7 @@ from ..errors import SceneError
 from .material import Material, check_material
 from .rules import (
     COLOR,
+    MAX_COORDINATE,
     VEC3,
     Boolean,
     Choice,
@@ -53,6 +54,30 @@ class Scale(Rule):
         return vector
 
 
+def checked_model(matrix: Any) -> Matrix:
+    """``matrix`` as a float64 4 x 4 array; ValueError unless it is finite, its magnitudes
+    are up to MAX_COORDINATE and its upper 3 x 3 is invertible.
+
+    The one rule for a model matrix, whether from_matrix builds the Transform or a scene
+    built in code gives ``Transform(model=...)`` directly (check_object)."""
+    try:
+        m = np.asarray(matrix, np.float64)
+    except (TypeError, ValueError):
+        # A ragged or non-numeric value: report it the way the rule reports a bad shape.
+        raise ValueError(f"a model matrix must be a 4 x 4 array of numbers, got "
+                         f"{matrix!r}") from None
+    if m.shape != (4, 4):
+        raise ValueError(f"a model matrix must be a 4 x 4 array, got shape {m.shape}")
+    if not np.isfinite(m).all():
+        raise ValueError("a model matrix must be finite (it holds NaN or Inf)")
+    if float(np.abs(m).max()) > MAX_COORDINATE:
+        raise ValueError(f"the model matrix is too large for float32 shading (magnitudes "
+                         f"up to {MAX_COORDINATE:g})")
+    if abs(np.linalg.det(m[:3, :3])) < 1e-300:
+        raise ValueError("the model matrix is singular (it flattens the object)")
+    return m
+
+
 @dataclass(frozen=True)
 class Transform:
     """Scale, then rotate (degrees about x, then y, then z), then translate; or a whole
@@ -65,11 +90,7 @@ class Transform:
 
     @classmethod
     def from_matrix(cls, matrix: npt.ArrayLike) -> Transform:
-        m = np.asarray(matrix, np.float64)
-        if m.shape != (4, 4) or not np.isfinite(m).all():
-            raise ValueError(f"a model matrix must be a finite 4 x 4 array, got {m.shape}")
-        if abs(np.linalg.det(m[:3, :3])) < 1e-300:
-            raise ValueError("the model matrix is singular (it flattens the object)")
+        m = checked_model(matrix)
         rows = [(float(r[0]), float(r[1]), float(r[2]), float(r[3])) for r in m]
         return cls(model=tuple(rows))
 
@@ -126,6 +147,11 @@ def check_object(obj: SceneObject, source: str, prefix: str) -> None:
                          f"{type(obj.transform).__name__}")
     if obj.transform.model is None:
         check_fields(obj.transform, source, join(prefix, "transform"))
+    else:
+        try:
+            checked_model(obj.transform.model)
+        except ValueError as error:
+            raise SceneError(source, join(prefix, "transform"), str(error)) from None
     if obj.shading != "wireframe" and (obj.edge_color is not None or obj.lit_edges):
         key = "edge_color" if obj.edge_color is not None else "lit_edges"
         raise SceneError(source, join(prefix, key), "only applies to shading = \"wireframe\" "
