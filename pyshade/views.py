@@ -20,11 +20,13 @@ from pathlib import Path
 from typing import Any
 
 from .errors import RenderError
+from .model import validate
 from .readback import OutputPlan, PlanKey, PlanTarget, finish_planes
 from .render import (
     Frame,
     OutputType,
     Renderer,
+    _check_encoding,
     _check_outputs,
     _check_size,
     planned_frame,
@@ -50,15 +52,19 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
         if not isinstance(camera, Camera):
             raise RenderError(f"cameras must be pyshade Camera objects, got "
                               f"{type(camera).__name__}")
-    srgb = (encoding or scene.output_encoding) == "srgb"
-    if surface_outputs or srgb:
+    # The whole scene once, its cameras list with it: each view is checked as
+    # scene.seen_by(camera), which drops ``cameras``, so their rules (unique names, a bad
+    # one reported as cameras[i]) would not run. The encoding as render checks it: a bogus
+    # one is refused, not drawn as linear.
+    validate(scene)
+    checked = _check_encoding(scene.output_encoding if encoding is None else encoding)
+    if surface_outputs or checked == "srgb":
         # The raw surface planes of the twin tests, and sRGB images (their encoding
         # pass): one view after another.
         for camera in cameras:
             yield renderer.render(scene.seen_by(camera), size=size, dtype=dtype,
                                   surface_outputs=surface_outputs, uber=uber,
-                                  samples=samples, outputs=outputs,
-                                  encoding=encoding)  # type: ignore[arg-type]
+                                  samples=samples, outputs=outputs, encoding=checked)
         return
     if not cameras:
         return

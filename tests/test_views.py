@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from pyshade.batch import turntable
-from pyshade.errors import RenderError
+from pyshade.errors import RenderError, SceneError
 from pyshade.render import Renderer
 from pyshade.scene import Camera, Scene, load_scene
 from pyshade.views import iter_views, save_views
@@ -189,3 +189,23 @@ def test_srgb_views_are_encoded_like_single_srgb_renders(renderer: Renderer) -> 
         assert floats[camera.name].encoding == "srgb"  # saved encoded; the floats linear
         single = renderer.render(scene.seen_by(camera), dtype="float32")
         np.testing.assert_array_equal(floats[camera.name].color, single.color)
+
+
+def test_the_whole_scene_is_checked_before_its_views(renderer: Renderer, tmp_path: Path) -> None:
+    """The scene's own cameras are held to their rules as render holds them (each view is
+    drawn as scene.seen_by(camera), which drops them); a bogus encoding is refused."""
+    scene = load_scene(SCENES / "spot.toml").with_size((16, 16))
+    wide = replace(scene, cameras=(replace(scene.camera, name="wide", fov_y=200.0),))
+    with pytest.raises(SceneError) as info:
+        list(renderer.iter_views(wide))
+    assert info.value.key == "cameras[1].fov_y"
+    twice = replace(scene, cameras=(scene.camera,))
+    with pytest.raises(SceneError) as info:
+        save_views(renderer, twice, lambda frame, i: tmp_path / f"v{i}")
+    assert info.value.key == "cameras[1].name" and "used twice" in info.value.problem
+    assert not list(tmp_path.iterdir())
+    bogus = replace(scene, output_encoding="bogus")  # checked when rendering, as render does
+    with pytest.raises(RenderError, match="bogus"):
+        list(renderer.iter_views(bogus))
+    with pytest.raises(RenderError, match="bogus"):
+        list(renderer.iter_views(scene, encoding="bogus"))  # type: ignore[arg-type]
