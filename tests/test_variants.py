@@ -13,7 +13,7 @@ from pyshade.cli import main
 from pyshade.errors import RenderError, SceneError
 from pyshade.readback import RAW_SURFACE_PLANES, PlanKey
 from pyshade.render import Renderer, features_for
-from pyshade.scene import Light, load_scene
+from pyshade.scene import Environment, Light, load_scene
 
 from .conftest import SCENES
 
@@ -123,3 +123,23 @@ def test_explain_lists_the_mirror_and_shadow_passes(renderer: Renderer) -> None:
     lantern = renderer.explain(load_scene(SCENES / "lantern.toml"))
     assert lantern[-1].object_name == "shadow maps" and lantern[-1].program == "shadow_depth"
     assert lantern[0].features.shadows == ((0, 3, True),)  # light 0, PCF 3, six faces
+
+
+def test_reflect_fresnel_is_a_switch_only_where_a_reflection_is_drawn() -> None:
+    """With neither an environment reflection nor a mirror the define is omitted, so
+    reflect_fresnel must not split one variant into two (two cache keys, one source)."""
+    scene = load_scene(SCENES / "showcase.toml")
+    obj = scene.objects[0]
+    plain = replace(obj, material=replace(obj.material, reflectivity=0.0, mirror=False,
+                                          reflect_fresnel=False))
+    fresnel = replace(plain, material=replace(plain.material, reflect_fresnel=True))
+    unreflected = features_for(scene, fresnel, "main")
+    assert not unreflected.reflection and not unreflected.mirror
+    assert unreflected == features_for(scene, plain, "main")
+    assert unreflected.defines() == features_for(scene, plain, "main").defines()
+    shiny = replace(fresnel, material=replace(fresnel.material, reflectivity=0.5),
+                    shading="phong")
+    with_environment = features_for(replace(scene, environment=Environment()), shiny, "main")
+    assert with_environment.reflection and with_environment.reflect_fresnel
+    mirror = replace(shiny, material=replace(shiny.material, mirror=True))
+    assert features_for(scene, mirror, "main").reflect_fresnel

@@ -55,6 +55,9 @@ def surface_features(scene: Scene, obj: SceneObject, surface_outputs: bool) -> S
     edges = obj.shading == "wireframe" and not obj.lit_edges
     material = obj.material
     texture = None if edges else material.texture
+    reflection = obj.shading == "phong" and material.reflectivity > 0 \
+        and not material.mirror and scene.environment is not None
+    mirror = obj.shading == "phong" and material.mirror and material.reflectivity > 0
     return ShaderFeatures(
         shading=obj.shading,
         lit_edges=obj.lit_edges,
@@ -69,10 +72,11 @@ def surface_features(scene: Scene, obj: SceneObject, surface_outputs: bool) -> S
         gl21=scene.lighting == "gl21",
         separate_specular=scene.separate_specular,
         shadows=_shadows(scene, obj),
-        reflection=obj.shading == "phong" and material.reflectivity > 0
-        and not material.mirror and scene.environment is not None,
-        mirror=obj.shading == "phong" and material.mirror and material.reflectivity > 0,
-        reflect_fresnel=material.reflect_fresnel,
+        reflection=reflection,
+        mirror=mirror,
+        # Only where a reflection is drawn (the switch table's only_if): otherwise the
+        # define is omitted, and a second variant of the same source would be compiled.
+        reflect_fresnel=material.reflect_fresnel and (reflection or mirror),
         texture=texture is not None,
         texture_mirror=texture is not None and texture.wrap == "mirror",
         textured_specular=texture is not None and texture.modulate_specular,
