@@ -101,7 +101,10 @@ def _material(visual: Any) -> Material:
                         emission_texture=_texture(material.emissiveTexture),
                         opacity=_alpha(factor) if factor is not None else 1.0,
                         alpha_mode=mode if mode in ("opaque", "mask", "blend") else "opaque",  # type: ignore[arg-type]
-                        alpha_cutoff=float(material.alphaCutoff or 0.5))
+                        # glTF's default only when none is given: a cut-off of 0 keeps
+                        # every fragment and must stay 0.
+                        alpha_cutoff=0.5 if material.alphaCutoff is None
+                        else float(material.alphaCutoff))
     if isinstance(material, trimesh.visual.material.SimpleMaterial):
         shininess = float(np.clip(material.glossiness or 0.0, 0.0, MAX_INTENSITY))
         return Material(diffuse=_rgb(material.diffuse), ambient=_rgb(material.ambient),

@@ -221,6 +221,15 @@ def test_the_trimesh_import_rejects_a_bad_material() -> None:
     assert scene_from_trimesh(box).objects[0].material.alpha_cutoff == 0.25
 
 
+def test_the_trimesh_import_keeps_a_cut_off_of_zero() -> None:
+    # 0 is falsy: it must not be read as "not given" (glTF's default 0.5).
+    assert material_from_visual(_cut_off_at(0.0)).alpha_cutoff == 0.0
+    unset = trimesh.visual.material.PBRMaterial(baseColorFactor=[0.5, 0.5, 0.5, 1.0],
+                                                alphaMode="MASK")
+    visual = trimesh.visual.TextureVisuals(material=unset)
+    assert material_from_visual(visual).alpha_cutoff == 0.5
+
+
 # All the model may import at run time: the standard library's pure modules, NumPy and
 # pyrr for its matrices, pyshade's errors and encoding names, and itself. No file, image,
 # mesh-loading or twin module (pyshade.reference, pyshade.texels, pyshade.meshes, PIL, os,
