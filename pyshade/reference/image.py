@@ -206,7 +206,7 @@ def _coverage(buffers: _Buffers, draw: Draw, surface: Surface, window: Array,
               size: tuple[int, int]) -> Coverage:
     """Which triangle each pixel shows: wireframe edges over their pushed-back fill,
     masked fragments past the alpha test, or the nearest triangle."""
-    if draw.obj.shading == "wireframe":
+    if draw.features.shading == "wireframe":
         buffers.depth = fill_depth(window, size, buffers.depth)
         return rasterize_edges(window, size, buffers.depth)
     if draw.features.alpha_mode == "mask":

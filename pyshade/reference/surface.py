@@ -62,17 +62,17 @@ def _options(features: ShaderFeatures) -> dict[str, object]:
             "gated_specular": features.gated_specular, "fresnel": features.fresnel}
 
 
-def _view(scene: Scene, P: Array) -> Array:
+def _view(scene: Scene, features: ShaderFeatures, P: Array) -> Array:
     camera = scene.camera
     return ref.view_vector(P, camera.eye, camera.view_direction(),
-                           infinite_viewer=scene.viewer == "infinite")
+                           infinite_viewer=features.infinite_viewer)
 
 
 def _shade(scene: Scene, features: ShaderFeatures, P: Array, m: Array, material: Material,
            visibility: dict[int, Array] | None = None) -> Array:
     lights = scene.directed_lights()
     seen = None if not visibility else [visibility.get(j, 1.0) for j in range(len(lights))]
-    return ref.illumination(P, m, _view(scene, P), material, scene.total_global_ambient(),
+    return ref.illumination(P, m, _view(scene, features, P), material, scene.total_global_ambient(),
                             lights, visibility=seen, **_options(features))  # type: ignore[arg-type]
 
 
@@ -83,7 +83,7 @@ def _shaded_sum(scene: Scene, features: ShaderFeatures, P: Array, m: Array,
     at P, ``carried`` to the fragments like the colour they make, then
     base + sum_k s_k direct[k] with each fragment's visibility."""
     shadowed = [j for j, _, _ in features.shadows]
-    base, direct = ref.shadowed_split(P, m, _view(scene, P), material,
+    base, direct = ref.shadowed_split(P, m, _view(scene, features, P), material,
                                       scene.total_global_ambient(), scene.directed_lights(),
                                       shadowed, **_options(features))
     n = len(carried(base))
@@ -189,7 +189,7 @@ class Surface:
         rgb = self._fragment_colors(corners, source, weights, texels, seen)
         if self.reflected is not None:
             P = interpolate(world.positions, corners, weights)
-            rgb = planar_reflection(rgb, self.reflected[pixels, :3], _view(self.scene, P),
+            rgb = planar_reflection(rgb, self.reflected[pixels, :3], _view(self.scene, features, P),
                                     interpolate(world.normals, corners, weights),
                                     material.reflectivity, features.reflect_fresnel,
                                     features.two_sided)
@@ -233,7 +233,7 @@ class Surface:
             environment = scene.environment
             assert environment is not None
             colour = environment_reflection(colour, environment_faces(environment),
-                                            environment.filter, _view(scene, P), m,
+                                            environment.filter, _view(scene, features, P), m,
                                             self.obj.material.reflectivity,
                                             environment.orientation,
                                             features.reflect_fresnel, features.two_sided)
@@ -302,16 +302,16 @@ class Surface:
         """GL 2.1 fixed-function Gouraud: per-vertex colours clamped, interpolated
         (GL_FLAT: the provoking vertex's, gl21.gl21_flat_color), the primary one modulated
         by the texel (GL_MODULATE), summed with the secondary, clamped."""
-        scene, obj, world = self.scene, self.obj, self.world
-        eye = _view(scene, world.positions)
+        scene, obj, world, features = self.scene, self.obj, self.world, self.features
+        eye = _view(scene, features, world.positions)
 
         def side(normals: Array) -> Array:
             primary, secondary = gl21.gl21_light_sum(
                 world.positions, normals, eye, obj.material, scene.total_global_ambient(),
                 scene.directed_lights())
             primary, secondary = gl21.gl21_vertex_color(
-                primary, secondary, separate_specular=scene.separate_specular)
-            if obj.shading == "flat":
+                primary, secondary, separate_specular=features.separate_specular)
+            if features.shading == "flat":
                 modulated = gl21.gl21_flat_color(primary, corners)
                 added = gl21.gl21_flat_color(secondary, corners)
             else:
