@@ -121,6 +121,7 @@ class PlanTarget:
         size = (key.width, key.height)
         gl_dtype = _GL_DTYPES[key.dtype]
         created: list[moderngl.Renderbuffer] = []
+        framebuffers: list[moderngl.Framebuffer] = []  # released first when a later one fails
         try:
             colour = [ctx.renderbuffer(size, 4, samples=key.samples, dtype=gl_dtype)]
             colour += [ctx.renderbuffer(size, _ATTACHMENTS[name][1], samples=key.samples,
@@ -129,12 +130,15 @@ class PlanTarget:
             depth = ctx.depth_renderbuffer(size, samples=key.samples)
             created.append(depth)
             framebuffer = ctx.framebuffer(color_attachments=colour, depth_attachment=depth)
+            framebuffers.append(framebuffer)
             resolve = None
             if key.samples:
                 single = ctx.renderbuffer(size, 4, dtype=gl_dtype)
                 created.append(single)
                 resolve = ctx.framebuffer(color_attachments=[single])
         except moderngl.Error as exc:
+            for framebuffer_made in framebuffers:
+                framebuffer_made.release()
             for renderbuffer in created:
                 renderbuffer.release()
             raise RenderError(f"could not allocate a {key.width}x{key.height} render target "

@@ -196,3 +196,30 @@ def test_forget_images_releases_the_texture_caches_only(renderer: Renderer) -> N
             assert stats.entries == 0, name
         else:
             assert stats.entries == before[name].entries, name
+
+
+def test_a_target_that_fails_to_allocate_releases_what_it_made(
+        renderer: Renderer, monkeypatch: pytest.MonkeyPatch) -> None:
+    from pyshade.errors import RenderError
+    from pyshade.readback import PlanTarget
+
+    ctx = renderer.ctx
+    made: list[Any] = []
+    real_framebuffer, real_renderbuffer = ctx.framebuffer, ctx.renderbuffer
+
+    def framebuffer(*args: Any, **kwargs: Any) -> moderngl.Framebuffer:
+        made.append(real_framebuffer(*args, **kwargs))
+        return made[-1]
+
+    def renderbuffer(*args: Any, **kwargs: Any) -> moderngl.Renderbuffer:
+        if "samples" not in kwargs:  # the MSAA resolve's, after the multisampled target
+            raise moderngl.Error("out of memory")
+        made.append(real_renderbuffer(*args, **kwargs))
+        return made[-1]
+
+    monkeypatch.setattr(ctx, "framebuffer", framebuffer)
+    monkeypatch.setattr(ctx, "renderbuffer", renderbuffer)
+    with renderer.current(), pytest.raises(RenderError, match="could not allocate"):
+        PlanTarget.create(ctx, PlanKey(16, 16, "uint8", 4, ()))
+    assert any(isinstance(m, moderngl.Framebuffer) for m in made)
+    assert all(type(m.mglo).__name__ == "InvalidObject" for m in made)  # all released
