@@ -153,6 +153,24 @@ class Coverage:
     front_facing: npt.NDArray[np.bool_]  # (H, W) counter-clockwise in window space
 
 
+def _empty_buffers(size: tuple[int, int], depth_buffer: Array | None
+                   ) -> tuple[Array, IntArray, Array, npt.NDArray[np.bool_]]:
+    """Flat per-pixel buffers before any fragment: the depth (1.0, or what earlier draws
+    left), the winning triangle (-1), its barycentric weights and whether it faced front."""
+    width, height = size
+    depth: Array = np.full(height * width, 1.0) if depth_buffer is None else \
+        depth_buffer.reshape(-1).astype(np.float64).copy()
+    return (depth, np.full(height * width, -1, np.int64), np.zeros((height * width, 3)),
+            np.zeros(height * width, bool))
+
+
+def _coverage(size: tuple[int, int], depth: Array, triangle: IntArray, bary: Array,
+              front: npt.NDArray[np.bool_]) -> Coverage:
+    width, height = size
+    return Coverage(triangle.reshape(height, width), bary.reshape(height, width, 3),
+                    depth.reshape(height, width), front.reshape(height, width))
+
+
 def rasterize(window: Array, size: tuple[int, int], *, depth_offset: Array | None = None,
               depth_buffer: Array | None = None) -> Coverage:
     """Rasterise (K, 3, 4) window-space triangles in order with the depth test LESS.
@@ -160,19 +178,13 @@ def rasterize(window: Array, size: tuple[int, int], *, depth_offset: Array | Non
     ``depth_buffer`` (H, W), when given, is the depth already in the buffer (earlier
     draws); ``depth_offset`` (K,) is added to each triangle's fragment depths.
     """
-    width, height = size
-    best_depth = np.full(height * width, 1.0) if depth_buffer is None else \
-        depth_buffer.reshape(-1).astype(np.float64).copy()
-    best_triangle = np.full(height * width, -1, np.int64)
-    best_bary = np.zeros((height * width, 3))
-    best_front = np.zeros(height * width, bool)
+    best_depth, best_triangle, best_bary, best_front = _empty_buffers(size, depth_buffer)
 
     area, x0, y0, x1, counts = _bounding_boxes(window, size)
     for start, stop in _chunks(counts):
         _rasterize_chunk(window, area, x0, y0, x1, counts, start, stop, size,
                          depth_offset, best_depth, best_triangle, best_bary, best_front)
-    return Coverage(best_triangle.reshape(height, width), best_bary.reshape(height, width, 3),
-                    best_depth.reshape(height, width), best_front.reshape(height, width))
+    return _coverage(size, best_depth, best_triangle, best_bary, best_front)
 
 
 def _top_left(ax: Array, ay: Array, bx: Array, by: Array) -> npt.NDArray[np.bool_]:
@@ -335,12 +347,7 @@ def nearest(fragments: Fragments, size: tuple[int, int],
             depth_buffer: Array | None = None) -> Coverage:
     """The winning fragment of every pixel among ``fragments`` (those an alpha test kept):
     the smallest depth, ties to the earlier triangle, as :func:`rasterize` decides."""
-    width, height = size
-    best_depth = np.full(height * width, 1.0) if depth_buffer is None else \
-        depth_buffer.reshape(-1).astype(np.float64).copy()
-    best_triangle = np.full(height * width, -1, np.int64)
-    best_bary = np.zeros((height * width, 3))
-    best_front = np.zeros(height * width, bool)
+    best_depth, best_triangle, best_bary, best_front = _empty_buffers(size, depth_buffer)
     sort = np.lexsort((fragments.triangle, fragments.depth, fragments.pixel))
     pixel = fragments.pixel[sort]
     first = np.ones(pixel.size, bool)
@@ -353,5 +360,4 @@ def nearest(fragments: Fragments, size: tuple[int, int],
     best_triangle[pixel] = fragments.triangle[chosen]
     best_bary[pixel] = fragments.barycentric[chosen]
     best_front[pixel] = fragments.front_facing[chosen]
-    return Coverage(best_triangle.reshape(height, width), best_bary.reshape(height, width, 3),
-                    best_depth.reshape(height, width), best_front.reshape(height, width))
+    return _coverage(size, best_depth, best_triangle, best_bary, best_front)
