@@ -15,7 +15,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from pyshade.jobs import load_manifest, run_batch
+from pyshade.batch.jobs import load_manifest, run_batch
 
 ROOT = Path(__file__).resolve().parent.parent
 

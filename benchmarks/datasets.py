@@ -14,7 +14,7 @@ colour; colour + metric depth; colour + depth + object mask + normal. Renderers:
   read back before the next is drawn) and ``atlas=16`` (16 views drawn into the 4 x 4
   tiles of one target, read back at once);
 - floor: the same mesh drawn with a constant-colour fragment stage into the same
-  attachments (pyshade.readback.PlanTarget) and read back the same way, one uniform and
+  attachments (pyshade.render.readback.PlanTarget) and read back the same way, one uniform and
   one draw per view, back faces culled as pyshade culls a closed mesh's hidden ones:
   what a view costs with no lighting and no per-view Python beyond the minimum;
 - pyrender: ``OffscreenRenderer.render`` per view (it always returns colour and depth;
@@ -68,9 +68,8 @@ def cpu_name() -> str:
 
 
 def scene_and_cameras(mesh: str, size: int, views: int) -> tuple[object, list[object]]:
-    from pyshade import meshes
     from pyshade.batch import turntable
-    from pyshade.scene import Camera, Light, Material, Scene, SceneObject
+    from pyshade.scene import Camera, Light, Material, Scene, SceneObject, meshes
 
     sphere = meshes.sphere(1.0, MESHES[mesh])
     material = Material(diffuse=(0.8, 0.5, 0.3), ambient=(0.8, 0.5, 0.3),
@@ -109,8 +108,8 @@ class FloorRenderer:
     def __init__(self, size: int, mesh: str) -> None:
         import moderngl
 
-        from pyshade import meshes
-        from pyshade.context import get_context
+        from pyshade.gpu.context import get_context
+        from pyshade.scene import meshes
 
         self.ctx, _ = get_context("egl")
         self.ctx.__enter__()
@@ -149,7 +148,8 @@ class FloorRenderer:
         return self.programs[data], self.vaos[data]
 
     def views(self, cameras: list[object], outputs: tuple[str, ...]) -> None:
-        from pyshade.readback import OutputPlan, PlanKey, PlanTarget
+        from pyshade.gpu.plan_target import PlanKey, PlanTarget
+        from pyshade.plan.outputs import OutputPlan
 
         plan = OutputPlan.of(set(outputs))
         target = getattr(self, "targets", {}).get(plan.data)

@@ -22,8 +22,8 @@ from collections.abc import Callable
 import moderngl
 import numpy as np
 
-from pyshade.encoding import quantize
-from pyshade.glsl_eval import run_glsl_function
+from pyshade.compare.glsl_eval import run_glsl_function
+from pyshade.outputs.encoding import quantize
 from pyshade.render import Renderer, get_renderer
 from pyshade.scene import Scene, load_scene
 

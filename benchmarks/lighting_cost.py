@@ -17,11 +17,10 @@ import argparse
 import statistics
 import time
 
-from pyshade import meshes
-from pyshade.blocks import BINDINGS
-from pyshade.render import Renderer, features_for
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject
-from pyshade.shaders import variant_sources
+from pyshade.gpu.std140 import BINDINGS
+from pyshade.render.renderer import Renderer, features_for
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, meshes
+from pyshade.variant.source import variant_sources
 
 BARE_FRAGMENT = """
 void main() {

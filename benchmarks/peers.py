@@ -37,11 +37,10 @@ os.environ.setdefault("EGL_PLATFORM", "surfaceless")  # no X display for PyOpenG
 import moderngl
 import numpy as np
 
-from pyshade import meshes
-from pyshade.meshes import Mesh, with_uvs
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture
-from pyshade.texels import texture_texels
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, meshes
+from pyshade.scene.meshes import Mesh, with_uvs
+from pyshade.scene.texels import texture_texels
 
 ROOT = Path(__file__).resolve().parent.parent
 MATERIAL = Material(diffuse=(0.8, 0.5, 0.3), ambient=(0.8, 0.5, 0.3), specular=(0.5, 0.5, 0.5),
@@ -94,7 +93,7 @@ class Pyshade(Peer):
         self.draw()
 
     def draw(self) -> None:
-        # pyshade skips a closed mesh's hidden back faces (pyshade.culling); "every face"
+        # pyshade skips a closed mesh's hidden back faces (pyshade.plan.culling); "every face"
         # turns that off, to show what it saves.
         self.renderer.cull_hidden_back_faces = self.cull
         try:

@@ -20,10 +20,9 @@ from dataclasses import replace
 
 import numpy as np
 
-from pyshade import meshes
+from pyshade.plan.draw_order import back_to_front
 from pyshade.render import get_renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture
-from pyshade.transparency import back_to_front
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, meshes
 
 
 def _medians(scenes: dict[str, Scene], frames: int, backend: str | None) -> dict[str, float]:
@@ -83,7 +82,7 @@ def main() -> None:
         started = time.perf_counter()
         back_to_front(positions, sphere.faces, base)
         sorts.append(time.perf_counter() - started)
-    print(f"\ntriangle sort alone (pyshade.transparency.back_to_front): "
+    print(f"\ntriangle sort alone (pyshade.plan.draw_order.back_to_front): "
           f"{1000 * statistics.median(sorts):.2f} ms per frame")
 
 if __name__ == "__main__":

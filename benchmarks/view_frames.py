@@ -18,8 +18,8 @@ import time
 from pathlib import Path
 
 from pyshade.scene import Scene
-from pyshade.view import controls
-from pyshade.view.window import Viewer
+from pyshade.viewer import controls
+from pyshade.viewer.window import Viewer
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT = [ROOT / "scenes" / f"{name}.toml" for name in ("showcase", "textured", "shadows",

@@ -5,8 +5,8 @@
 This is not pyshade's viewer (that is ``pyshade view``, which draws every feature with
 the same Renderer as a headless render). It shows how a host app that owns its window,
 context, buffers and draw loop (here glfw + moderngl) uses pyshade: it asks
-``pyshade.embedding.shader_source`` for a variant's GLSL, compiles it, fills the three
-std140 uniform blocks (lights, material, frame) with ``pyshade.blocks`` and draws its own
+``pyshade.gpu.embedding.shader_source`` for a variant's GLSL, compiles it, fills the three
+std140 uniform blocks (lights, material, frame) with ``pyshade.gpu.std140`` and draws its own
 vertex buffers.
 
 What it draws: every light type (directional, point, spot, ambient) with attenuation,
@@ -39,11 +39,11 @@ import glfw
 import moderngl
 import numpy as np
 
-from pyshade import blocks
-from pyshade.embedding import shader_source
-from pyshade.materials import MATERIAL_NAMES, named_material
-from pyshade.render import features_for, save_png
+from pyshade.gpu import std140 as blocks
+from pyshade.gpu.embedding import shader_source
+from pyshade.render.renderer import features_for, save_png
 from pyshade.scene import Scene, load_scene
+from pyshade.scene.named_materials import MATERIAL_NAMES, named_material
 
 # The features features_for may switch on that this example does not draw.
 UNDRAWN = {"texture": False, "texture_mirror": False, "textured_specular": False,

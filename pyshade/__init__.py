@@ -15,8 +15,7 @@ too, imported on first use so that ``import pyshade`` does not pay for them:
 from importlib import import_module
 from types import ModuleType
 
-from .context import available_backends, get_context
-from .embedding import shader_source
+from . import moved
 from .errors import (
     BackendError,
     MeshError,
@@ -25,9 +24,10 @@ from .errors import (
     SceneError,
     ShaderCompileError,
 )
-from .meshes import Mesh, load_mesh
-from .notebook import show
-from .render import Frame, Renderer, get_renderer, render, render_frame, save_png
+from .gpu.context import available_backends, get_context
+from .gpu.embedding import shader_source
+from .outputs.notebook import show
+from .render.renderer import Frame, Renderer, get_renderer, render, render_frame, save_png
 from .scene import (
     Camera,
     Light,
@@ -38,8 +38,9 @@ from .scene import (
     load_scene,
     scene_from_dict,
 )
+from .scene.from_trimesh import scene_from_trimesh
+from .scene.meshes import Mesh, load_mesh
 from .trade import choose_setting, render_within_error
-from .trimesh_scene import scene_from_trimesh
 
 __all__ = [
     "BackendError", "Camera", "Frame", "Light", "Material", "Mesh", "MeshError",
@@ -50,6 +51,8 @@ __all__ = [
     "shader_source", "show",
 ]
 __version__ = "0.1.0"
+
+moved.install()  # the old import paths of moved modules keep working (pyshade.moved)
 
 # Submodules reachable as attributes of the package without importing them by name; each is
 # imported on first use (PEP 562), which keeps `import pyshade` as fast as without them.

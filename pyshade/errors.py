@@ -9,7 +9,7 @@ class PyshadeError(Exception):
 
 class SceneError(PyshadeError, ValueError):
     """A scene breaks a scene rule, whether it was read from a file or a dict or built in
-    code (:func:`pyshade.model.validate`): the message names the source, the scene file's
+    code (:func:`pyshade.scene.model.validate`): the message names the source, the scene file's
     key path and the fix."""
 
     def __init__(self, source: str, key: str, problem: str, allowed: str | None = None) -> None:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pyshade import meshes
+from pyshade.scene import meshes
 
 
 def painted_torus(path: Path) -> None:

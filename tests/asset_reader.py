@@ -1,5 +1,5 @@
 """Independent readings of the conformance files: a few lines per format, written from the
-format specifications, sharing no code with pyshade.assets. Each returns triangles as
+format specifications, sharing no code with pyshade.scene.assets. Each returns triangles as
 unshared corners: positions, normals, UVs and colours (3 F, k) per material."""
 
 from __future__ import annotations

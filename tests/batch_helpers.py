@@ -6,7 +6,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from pyshade.jobs import Job, JobResult, render_job
+from pyshade.batch.jobs import Job, JobResult, render_job
 
 
 def crash_once(job: Job) -> JobResult:
@@ -22,7 +22,7 @@ def report_slot(job: Job) -> JobResult:
     """Render the job and name, in the result's backend, this worker's round-robin slot."""
     from dataclasses import replace
 
-    from pyshade.worker_devices import current_slot
+    from pyshade.batch.worker_devices import current_slot
 
     result = render_job(job)
     return replace(result, backend=f"{result.backend}@slot{current_slot()}")

@@ -18,8 +18,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pyshade.context import get_context
 from pyshade.errors import BackendError
+from pyshade.gpu.context import get_context
 from pyshade.render import Renderer, get_renderer
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import ctypes
 
-from pyshade import context
+from pyshade.gpu import context
 from pyshade.render import Renderer
 
 _KINDS = ("Buffer", "Renderbuffer", "Framebuffer", "VertexArray", "Program", "Texture")

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import ctypes
 
-from pyshade import context
+from pyshade.gpu import context
 from pyshade.render import Renderer
 
 _ENABLES = {"depth_test": 0x0B71, "blend": 0x0BE2, "cull_face": 0x0B44,

@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from pyshade.shaders import shader_root
+from pyshade.variant.source import shader_root
 
 _COMMENTS = re.compile(r"/\*.*?\*/|//[^\n]*", re.S)
 _DIRECTIVE = re.compile(r"^\s*#\s*(ifdef|ifndef|if|elif|define)\b(.*)$", re.M)

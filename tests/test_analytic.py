@@ -6,9 +6,8 @@ import math
 
 import numpy as np
 
-from pyshade import meshes
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, meshes
 
 CENTRE = (32, 32)
 

@@ -15,11 +15,8 @@ import pytest
 import trimesh
 from PIL import Image
 
-from pyshade.assets import AssetWarning
-from pyshade.assets.camera import default_lights, orbit_camera
 from pyshade.cli import main
 from pyshade.compare import dilate
-from pyshade.meshes import Mesh
 from pyshade.render import Renderer
 from pyshade.scene import (
     Camera,
@@ -31,7 +28,10 @@ from pyshade.scene import (
     Transform,
     load_scene,
 )
-from pyshade.trimesh_scene import scene_from_trimesh
+from pyshade.scene.assets import AssetWarning
+from pyshade.scene.assets.camera import default_lights, orbit_camera
+from pyshade.scene.from_trimesh import scene_from_trimesh
+from pyshade.scene.meshes import Mesh
 
 from . import asset_reader
 

@@ -16,12 +16,12 @@ import numpy as np
 import pytest
 import trimesh
 
-from pyshade.assets import AssetWarning, load_asset
-from pyshade.assets.info import describe
 from pyshade.cli import main
 from pyshade.errors import MeshError, SceneError
 from pyshade.scene import load_scene
-from pyshade.trimesh_scene import scene_from_trimesh
+from pyshade.scene.assets import AssetWarning, load_asset
+from pyshade.scene.assets.info import describe
+from pyshade.scene.from_trimesh import scene_from_trimesh
 
 ASSETS = Path(__file__).resolve().parent / "assets"
 TRIANGLE = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nvt 1 0\nvt 0 1\n"
@@ -324,7 +324,7 @@ def test_latin1_obj_and_bad_files(tmp_path: Path) -> None:
 
 
 def test_load_mesh_joins_the_parts_where_one_mesh_is_wanted() -> None:
-    from pyshade.meshes import load_mesh
+    from pyshade.scene.meshes import load_mesh
     with pytest.warns(AssetWarning):
         joined = load_mesh(ASSETS / "scene.gltf")
     parts = load_asset(ASSETS / "scene.gltf").parts
@@ -349,7 +349,7 @@ def test_info_reports_what_was_read(capsys: pytest.CaptureFixture[str]) -> None:
 def test_crease_normals_match_the_plain_rule(crease: float) -> None:
     # The vectorised rule (fast path, fans by edge) against the face-by-face reading in
     # tests/asset_reader.py, on shapes with sharp and smooth edges and bumps.
-    from pyshade.assets.normals import crease_normals
+    from pyshade.scene.assets.normals import crease_normals
 
     from . import asset_reader
     rng = np.random.default_rng(7)
@@ -375,7 +375,7 @@ def test_gltf_external_buffer_and_orthographic_camera(tmp_path: Path) -> None:
     asset = load_asset(tmp_path / "ortho.gltf")
     np.testing.assert_array_equal(asset.parts[0].mesh.positions,
                                   load_asset(ASSETS / "far_camera.gltf").parts[0].mesh.positions)
-    from pyshade.assets.compose import asset_scene
+    from pyshade.scene.assets.compose import asset_scene
     camera = asset_scene(asset).camera
     assert camera.projection == "orthographic" and camera.ortho_height == 3.0
     assert camera.size == (1024, 512) and (camera.near, camera.far) == (0.1, 100.0)

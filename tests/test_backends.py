@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pyshade import context, osmesa
 from pyshade.errors import BackendError
+from pyshade.gpu import context, osmesa
 from pyshade.render import Renderer, get_renderer
 from pyshade.scene import load_scene
 

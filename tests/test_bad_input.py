@@ -10,10 +10,9 @@ import numpy as np
 import pytest
 import trimesh
 
-from pyshade import meshes
 from pyshade.errors import MeshError, RenderError, SceneError
 from pyshade.render import Renderer
-from pyshade.scene import load_scene, scene_from_dict
+from pyshade.scene import load_scene, meshes, scene_from_dict
 
 GOOD_OBJECT = {"mesh": "sphere", "segments": [8, 4]}
 

@@ -11,8 +11,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pyshade import meshes
-from pyshade.bench import (
+from pyshade.cli import main
+from pyshade.errors import PyshadeError, RenderError
+from pyshade.reference.exact import exact_image, exact_uv, exact_visibility, render_exact
+from pyshade.reference.shadows import exact_visibility as triangle_visibility
+from pyshade.render import Renderer
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, load_scene, meshes
+from pyshade.trade import (
     Setting,
     choose_setting,
     image_errors,
@@ -26,12 +31,6 @@ from pyshade.bench import (
     run_bench,
     write_csv,
 )
-from pyshade.cli import main
-from pyshade.errors import PyshadeError, RenderError
-from pyshade.reference.exact import exact_image, exact_uv, exact_visibility, render_exact
-from pyshade.reference.shadows import exact_visibility as triangle_visibility
-from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, load_scene
 
 from .conftest import SCENES
 

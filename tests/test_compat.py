@@ -13,15 +13,14 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyshade import meshes
 from pyshade.compare import compare_edge_tolerant, edge_pixels
-from pyshade.compat import GLLight, GLLightModel, GLMaterial, fixed_function_scene
 from pyshade.errors import SceneError
 from pyshade.reference.gl21 import gl21_vertex_color
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Texture, load_scene, scene_from_dict
+from pyshade.scene import Camera, Texture, load_scene, meshes, scene_from_dict
+from pyshade.scene.fixed_function import GLLight, GLLightModel, GLMaterial, fixed_function_scene
 
 from .conftest import SCENES
 from .reference_check import check_against_reference

@@ -1,4 +1,4 @@
-"""Back-face culling only where it cannot change the image (pyshade.culling)."""
+"""Back-face culling only where it cannot change the image (pyshade.plan.culling)."""
 
 from __future__ import annotations
 
@@ -8,12 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pyshade import meshes
-from pyshade.culling import back_faces_hidden
-from pyshade.meshes import load_mesh
+from pyshade.plan.culling import back_faces_hidden
 from pyshade.reference.image import render_reference
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Intrinsics, Scene, SceneObject, Transform, load_scene
+from pyshade.scene import Camera, Intrinsics, Scene, SceneObject, Transform, load_scene, meshes
+from pyshade.scene.meshes import load_mesh
 
 from .conftest import SCENES
 

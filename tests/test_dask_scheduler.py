@@ -18,8 +18,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from pyshade.batch.jobs import SCHEDULER_TIMEOUT_S
 from pyshade.cli import main
-from pyshade.jobs import SCHEDULER_TIMEOUT_S
 from pyshade.render import Renderer
 from pyshade.scene import load_scene
 

@@ -15,12 +15,12 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from pyshade import context, worker_devices
-from pyshade.batch import turntable
+from pyshade.batch import turntable, worker_devices
+from pyshade.batch.jobs import load_manifest, run_batch
 from pyshade.cli import main
-from pyshade.egl_devices import device_count, egl_devices
 from pyshade.errors import BackendError, PyshadeError
-from pyshade.jobs import load_manifest, run_batch
+from pyshade.gpu import context
+from pyshade.gpu.egl_devices import device_count, egl_devices
 from pyshade.render import get_renderer
 from pyshade.scene import load_scene
 

@@ -21,8 +21,8 @@ from pathlib import Path
 import pytest
 
 import pyshade
-from pyshade.context import get_context
 from pyshade.errors import BackendError
+from pyshade.gpu.context import get_context
 
 from .conftest import REQUIRED, ROOT
 

@@ -15,11 +15,12 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from pyshade import blocks, context
-from pyshade.embedding import ATTRIBUTES, UNIFORMS, shader_source
-from pyshade.render import Renderer, features_for, get_renderer
+from pyshade.gpu import context
+from pyshade.gpu import std140 as blocks
+from pyshade.gpu.embedding import ATTRIBUTES, UNIFORMS, shader_source
+from pyshade.render.renderer import Renderer, features_for, get_renderer
 from pyshade.scene import load_scene
-from pyshade.shaders import ShaderFeatures
+from pyshade.variant.source import ShaderFeatures
 
 from .conftest import ROOT, SCENES
 

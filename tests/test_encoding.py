@@ -13,12 +13,11 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from pyshade import meshes
 from pyshade.cli import main
-from pyshade.encoding import encode_srgb, png_chunks, quantize
+from pyshade.compare.glsl_eval import run_glsl_function
 from pyshade.errors import RenderError, SceneError
-from pyshade.glsl_eval import run_glsl_function
 from pyshade.outputs import save_outputs
+from pyshade.outputs.encoding import encode_srgb, png_chunks, quantize
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
 from pyshade.render import Renderer, save_png
@@ -30,6 +29,7 @@ from pyshade.scene import (
     SceneObject,
     Texture,
     load_scene,
+    meshes,
     scene_from_dict,
 )
 
@@ -239,7 +239,7 @@ def test_cli_encoding(tmp_path: Path, backend: str, renderer: Renderer) -> None:
 
 
 def test_manifest_jobs_take_an_encoding(tmp_path: Path) -> None:
-    from pyshade.jobs import load_manifest, run_batch
+    from pyshade.batch.jobs import load_manifest, run_batch
 
     manifest = tmp_path / "jobs.toml"
     spot = SCENES / "spot.toml"

@@ -10,14 +10,14 @@ import pytest
 
 from pyshade.compare import compare_edge_tolerant, dilate, edge_pixels
 from pyshade.errors import RenderError
-from pyshade.frame import SHADOW_FEATURES, features_for, plan_frame
+from pyshade.plan import SHADOW_FEATURES, features_for, plan_frame
+from pyshade.plan.draw_order import draw_order
 from pyshade.reference.image import ReferenceFrame, render_reference
 from pyshade.reference.lighting import to_unorm8
 from pyshade.reference.shadows import exact_visibility
 from pyshade.render import Renderer
-from pyshade.render import features_for as render_features_for
+from pyshade.render.renderer import features_for as render_features_for
 from pyshade.scene import Scene, load_scene, scene_from_dict
-from pyshade.transparency import draw_order
 
 from .conftest import SCENES
 

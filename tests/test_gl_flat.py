@@ -11,13 +11,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyshade.compat import GLLight, GLLightModel, GLMaterial, fixed_function_scene
 from pyshade.errors import SceneError
-from pyshade.meshes import Mesh
 from pyshade.reference import gl21
 from pyshade.render import Renderer
 from pyshade.scene import Camera, load_scene, scene_from_dict
-from pyshade.shaders import ShaderFeatures
+from pyshade.scene.fixed_function import GLLight, GLLightModel, GLMaterial, fixed_function_scene
+from pyshade.scene.meshes import Mesh
+from pyshade.variant.source import ShaderFeatures
 
 from .conftest import SCENES
 from .reference_check import check_against_reference

@@ -1,6 +1,6 @@
 """Each GLSL lighting function against its NumPy twin, over random and degenerate inputs.
 
-The GPU evaluates the function itself (pyshade.glsl_eval); the twin gets the same
+The GPU evaluates the function itself (pyshade.compare.glsl_eval); the twin gets the same
 float32 inputs promoted to float64. Degenerate rows (zero vectors, s = -v, f = 0,
 grazing angles) must give the documented value on both sides and never NaN.
 """
@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pyshade import blocks
-from pyshade.glsl_eval import run_glsl_function
+from pyshade.compare.glsl_eval import run_glsl_function
+from pyshade.gpu import std140 as blocks
 from pyshade.reference import lighting as ref
 from pyshade.scene import Light
 

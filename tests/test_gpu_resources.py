@@ -11,11 +11,12 @@ import moderngl
 import numpy as np
 import pytest
 
-from pyshade import glsl_eval
+from pyshade.compare import glsl_eval
 from pyshade.gpu.gl_state import GL_CLIP_DISTANCE0
-from pyshade.readback import RAW_SURFACE_PLANES, PlanKey, plan_target_bytes
+from pyshade.gpu.plan_target import PlanKey, plan_target_bytes
 from pyshade.render import Renderer
 from pyshade.scene import Scene, load_scene
+from pyshade.variant.output_layout import RAW_SURFACE_PLANES
 
 from .conftest import SCENES
 from .gl_probe import gl_state as driver_state
@@ -201,7 +202,7 @@ def test_forget_images_releases_the_texture_caches_only(renderer: Renderer) -> N
 def test_a_target_that_fails_to_allocate_releases_what_it_made(
         renderer: Renderer, monkeypatch: pytest.MonkeyPatch) -> None:
     from pyshade.errors import RenderError
-    from pyshade.readback import PlanTarget
+    from pyshade.gpu.plan_target import PlanTarget
 
     ctx = renderer.ctx
     made: list[Any] = []

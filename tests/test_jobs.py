@@ -17,9 +17,9 @@ import pytest
 from PIL import Image
 
 from pyshade.batch import turntable
+from pyshade.batch.jobs import load_manifest, run_batch
 from pyshade.cli import main
 from pyshade.errors import SceneError
-from pyshade.jobs import load_manifest, run_batch
 from pyshade.render import Renderer
 from pyshade.scene import load_scene
 

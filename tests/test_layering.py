@@ -2,7 +2,7 @@
 
 The twin is the independent statement of what the shaders compute; production code that
 used it would make the comparison lean on itself. Shared vector math lives in
-pyshade.vectors, which both sides import.
+pyshade.scene.vectors, which both sides import.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ PACKAGE = Path(pyshade.__file__).parent
 # Modules that use the twin on purpose, with the reason.
 TWIN_USERS = {
     "pyshade.reference": "the twin itself",
-    "pyshade.figures": "draws the GPU and the twin side by side",
+    "pyshade.compare.figures": "draws the GPU and the twin side by side",
     "pyshade.trade": "measures the GPU against the twin and the exact surfaces",
     "pyshade.cli": "`render --reference` renders with the twin on request",
 }
@@ -67,7 +67,7 @@ def test_production_modules_do_not_import_the_twin() -> None:
                  if (twin := _twin_imports(path)) and not _allowed(_module_name(path))}
     assert not offenders, (
         f"production modules import the NumPy twin: {offenders}; move the shared math to "
-        "pyshade.vectors (or another neutral module), or list the module in TWIN_USERS "
+        "pyshade.scene.vectors (or another neutral module), or list the module in TWIN_USERS "
         "with the reason")
 
 

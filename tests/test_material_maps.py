@@ -11,9 +11,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from pyshade import meshes
 from pyshade.errors import SceneError
-from pyshade.render import Renderer, features_for
+from pyshade.render.renderer import Renderer, features_for
 from pyshade.scene import (
     Camera,
     Light,
@@ -22,10 +21,11 @@ from pyshade.scene import (
     SceneObject,
     Texture,
     Transform,
-    check_scene,
+    meshes,
     scene_from_dict,
+    validate,
 )
-from pyshade.texels import texture_texels
+from pyshade.scene.texels import texture_texels
 
 from .reference_check import check_against_reference
 from .test_vertex_colors import coloured
@@ -222,7 +222,7 @@ def test_scenes_built_in_code_meet_the_same_rules(renderer: Renderer, change: di
     scene = Scene(source="code", objects=(SceneObject(meshes.plane(), replace(Material(),
                                                                                **change)),))
     with pytest.raises(SceneError) as info:
-        check_scene(scene)
+        validate(scene)
     assert info.value.key == key and fragment in str(info.value)
     from_file = {"opacity": 1.5, "alpha_cutoff": -1, "alpha_mode": "foo"}
     with pytest.raises(SceneError) as parsed:

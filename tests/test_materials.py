@@ -7,13 +7,21 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyshade import meshes
 from pyshade.errors import SceneError
-from pyshade.materials import MATERIAL_NAMES, named_material
 from pyshade.reference import lighting as ref
 from pyshade.reference.lighting import to_unorm8
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, load_scene, scene_from_dict
+from pyshade.scene import (
+    Camera,
+    Light,
+    Material,
+    Scene,
+    SceneObject,
+    load_scene,
+    meshes,
+    scene_from_dict,
+)
+from pyshade.scene.named_materials import MATERIAL_NAMES, named_material
 
 from .conftest import SCENES
 from .reference_check import check_against_reference
@@ -79,7 +87,7 @@ def test_fresnel_reflectance_limits() -> None:
 
 
 def test_fresnel_glsl_matches_twin(backend: str, rng: np.random.Generator) -> None:
-    from pyshade.glsl_eval import run_glsl_function
+    from pyshade.compare.glsl_eval import run_glsl_function
 
     rho = rng.random((500, 3)).astype(np.float32)
     h = rng.normal(size=(500, 3)).astype(np.float32)

@@ -8,9 +8,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyshade import meshes
+from pyshade.compare.glsl_eval import run_glsl_function
 from pyshade.errors import SceneError
-from pyshade.glsl_eval import run_glsl_function
 from pyshade.reference.environment import planar_reflection, reflection_weight
 from pyshade.reference.image import render_reference
 from pyshade.render import Renderer
@@ -21,6 +20,7 @@ from pyshade.scene import (
     SceneObject,
     Transform,
     load_scene,
+    meshes,
     scene_from_dict,
 )
 

@@ -15,8 +15,8 @@ import pytest
 from PIL import Image
 
 import pyshade
-from pyshade.encoding import png_chunks
-from pyshade.notebook import depth_picture, mask_picture, normal_picture
+from pyshade.outputs.encoding import png_chunks
+from pyshade.outputs.notebook import depth_picture, mask_picture, normal_picture
 from pyshade.render import Renderer
 
 from .conftest import SCENES

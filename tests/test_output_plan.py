@@ -9,12 +9,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyshade import meshes
-from pyshade.glsl_eval import run_glsl_function
-from pyshade.readback import DATA_OUTPUTS, OutputPlan
+from pyshade.compare.glsl_eval import run_glsl_function
+from pyshade.plan.outputs import OutputPlan
 from pyshade.reference.outputs import view_depth
 from pyshade.render import OUTPUTS, Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene, meshes
+from pyshade.variant.output_layout import DATA_OUTPUTS
 
 from .conftest import SCENES
 
@@ -127,7 +127,7 @@ def test_plans_name_their_attachments() -> None:
     plan = OutputPlan.of({"color", "normal", "depth"})
     assert plan.data == ("depth", "normal") and plan.color and not plan.window_depth
     assert (plan.location("depth"), plan.location("normal")) == (1, 2)
-    from pyshade.shaders import ShaderFeatures
+    from pyshade.variant.source import ShaderFeatures
 
     defines = ShaderFeatures().with_outputs(plan.data).defines()
     assert "PYSHADE_OUT_DEPTH 1" in defines and "PYSHADE_OUT_NORMAL 2" in defines

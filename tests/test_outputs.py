@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from pyshade import meshes
 from pyshade.cli import main
 from pyshade.compare import edge_pixels
 from pyshade.errors import RenderError, SceneError
@@ -30,6 +29,7 @@ from pyshade.scene import (
     SceneObject,
     Transform,
     load_scene,
+    meshes,
     scene_from_dict,
 )
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import pyshade
-from pyshade.testing import assert_images_close
+from pyshade.compare.plugin import assert_images_close
 
 # A spot light on a floor and a cube, as a scene file's tables would say it.
 MY_SCENE = {

@@ -13,7 +13,7 @@ from pyshade.errors import SceneError
 from pyshade.reference.environment import cube_lookup, face_directions
 from pyshade.render import Renderer
 from pyshade.scene import Scene, scene_from_dict
-from pyshade.texels import environment_faces
+from pyshade.scene.texels import environment_faces
 
 from .twin import twin_image
 

@@ -8,9 +8,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from pyshade import meshes
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, meshes
 
 from .gl_census import live_gl_objects
 

@@ -15,10 +15,12 @@ import trimesh
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pyshade import meshes
-from pyshade.compat import GLLight, GLMaterial, fixed_function_scene
 from pyshade.errors import SceneError
-from pyshade.model import (
+from pyshade.render import Renderer
+from pyshade.scene import load_scene, meshes, scene_from_dict
+from pyshade.scene.fixed_function import GLLight, GLMaterial, fixed_function_scene
+from pyshade.scene.from_trimesh import material_from_visual, scene_from_trimesh
+from pyshade.scene.model import (
     Camera,
     Environment,
     Light,
@@ -29,13 +31,10 @@ from pyshade.model import (
     Transform,
     validate,
 )
-from pyshade.model.catalogue import rule_rows
-from pyshade.model.rules import Ranged, key_of
-from pyshade.render import Renderer
-from pyshade.scene import load_scene, scene_from_dict
-from pyshade.trimesh_scene import material_from_visual, scene_from_trimesh
+from pyshade.scene.model.catalogue import rule_rows
+from pyshade.scene.model.rules import Ranged, key_of
 
-MODEL = Path(__file__).resolve().parents[1] / "pyshade" / "model"
+MODEL = Path(__file__).resolve().parents[1] / "pyshade" / "scene" / "model"
 BALL = meshes.sphere(1.0, (8, 4))
 KEY_LIGHT = Light("directional", direction=(0.0, 1.0, 1.0))
 TOML_LIGHT = '[[lights]]\ntype = "directional"\ndirection = [0, 1, 1]\n'
@@ -231,12 +230,11 @@ def test_the_trimesh_import_keeps_a_cut_off_of_zero() -> None:
 
 
 # All the model may import at run time: the standard library's pure modules, NumPy and
-# pyrr for its matrices, pyshade's errors and encoding names, and itself. No file, image,
-# mesh-loading or twin module (pyshade.reference, pyshade.texels, pyshade.meshes, PIL, os,
-# pathlib, io, tomllib ...) is on the list; type-checking-only imports do not run.
+# pyrr for its matrices, pyshade's errors, and itself. No file, image, mesh-loading or twin
+# module (pyshade.reference, pyshade.scene.texels, pyshade.scene.meshes, PIL, os, pathlib,
+# io, tomllib ...) is on the list; type-checking-only imports do not run.
 ALLOWED_MODULES = ("__future__", "abc", "collections.abc", "dataclasses", "functools", "math",
-                   "numbers", "typing", "numpy", "numpy.typing", "pyrr", "pyshade.errors",
-                   "pyshade.encoding")
+                   "numbers", "typing", "numpy", "numpy.typing", "pyrr", "pyshade.errors")
 FORBIDDEN_CALLS = ("open", "read_bytes", "read_text", "write_bytes", "write_text", "stat",
                    "exists", "is_file", "__import__", "import_module")
 
@@ -262,29 +260,30 @@ def _imports(tree: ast.Module, package: str) -> list[tuple[str, bool]]:
 @pytest.mark.parametrize("module", sorted(p.name for p in MODEL.glob("*.py")))
 def test_the_model_reads_no_file_and_imports_no_twin(module: str) -> None:
     tree = ast.parse((MODEL / module).read_text())
-    for name, typing_only in _imports(tree, "pyshade.model"):
-        allowed = name in ALLOWED_MODULES or (name + ".").startswith("pyshade.model.")
-        assert typing_only or allowed, f"pyshade/model/{module} imports {name}"
+    for name, typing_only in _imports(tree, "pyshade.scene.model"):
+        allowed = name in ALLOWED_MODULES or (name + ".").startswith("pyshade.scene.model.")
+        assert typing_only or allowed, f"pyshade/scene/model/{module} imports {name}"
     for node in ast.walk(tree):
         if isinstance(node, ast.Call):
             called = node.func.attr if isinstance(node.func, ast.Attribute) else \
                 getattr(node.func, "id", "")
             assert called not in FORBIDDEN_CALLS, \
-                f"pyshade/model/{module} line {node.lineno} calls {called}()"
+                f"pyshade/scene/model/{module} line {node.lineno} calls {called}()"
 
 
 def test_the_import_scan_names_what_is_imported() -> None:
-    tree = ast.parse("from ..reference import lighting\nfrom . import rules\n"
+    tree = ast.parse("from ...reference import lighting\nfrom . import rules\n"
                      "from .types import Vec3\nimport PIL.Image\n"
                      "if TYPE_CHECKING:\n    from ..meshes import Mesh\n")
-    assert sorted(_imports(tree, "pyshade.model")) == [
-        ("PIL.Image", False), ("pyshade.meshes", True), ("pyshade.model", False),
-        ("pyshade.model.types", False), ("pyshade.reference", False)]
+    assert sorted(_imports(tree, "pyshade.scene.model")) == [
+        ("PIL.Image", False), ("pyshade.reference", False), ("pyshade.scene.meshes", True),
+        ("pyshade.scene.model", False), ("pyshade.scene.model.types", False)]
 
 
 def test_the_guide_lists_every_field_rule() -> None:
     guide = (Path(__file__).resolve().parents[1] / "docs" / "scene-model.md").read_text()
-    table = guide.split("<!-- rules table: generated from pyshade.model.catalogue.rule_rows -->")[1]
+    marker = "<!-- rules table: generated from pyshade.scene.model.catalogue.rule_rows -->"
+    table = guide.split(marker)[1]
     table = table.split("<!-- end of rules table -->")[0]
     listed = [tuple(cell.strip() for cell in line.strip("|").split(" | "))
               for line in table.strip().splitlines()[2:]]

@@ -8,7 +8,7 @@ import pytest
 
 from pyshade.errors import ShaderCompileError
 from pyshade.render import Renderer
-from pyshade.shaders import ShaderFeatures, assemble, compile_program, shader_root
+from pyshade.variant.source import ShaderFeatures, assemble, compile_program, shader_root
 
 
 def _tree(tmp_path: Path, files: dict[str, str]) -> Path:

@@ -7,10 +7,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyshade import meshes
 from pyshade.reference.image import render_reference
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene, meshes
 
 from .conftest import SCENES
 from .reference_check import check_against_reference

@@ -12,8 +12,8 @@ import moderngl
 import numpy as np
 import pytest
 
-from pyshade.draw import shadow as shadow_pass
 from pyshade.render import Renderer
+from pyshade.render.draw import shadow as shadow_pass
 from pyshade.scene import Light, Scene, load_scene
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"

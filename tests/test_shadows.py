@@ -7,10 +7,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyshade import meshes
 from pyshade.compare import compare_edge_tolerant, edge_pixels
+from pyshade.compare.glsl_eval import run_glsl_function
 from pyshade.errors import RenderError, SceneError
-from pyshade.glsl_eval import run_glsl_function
 from pyshade.reference import lighting as ref
 from pyshade.reference.environment import cube_face_coordinates
 from pyshade.reference.image import render_reference
@@ -20,7 +19,7 @@ from pyshade.reference.shadows import (
     point_shadow_coordinates,
     shadowing_disagreement,
 )
-from pyshade.render import Renderer, point_light_faces
+from pyshade.render.renderer import Renderer, point_light_faces
 from pyshade.scene import (
     Light,
     Scene,
@@ -28,6 +27,7 @@ from pyshade.scene import (
     Texture,
     Transform,
     load_scene,
+    meshes,
     scene_from_dict,
 )
 

@@ -16,14 +16,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pyshade import meshes
 from pyshade.compare import edge_pixels
-from pyshade.glsl_eval import run_glsl_function
+from pyshade.compare.glsl_eval import run_glsl_function
 from pyshade.reference import lighting as ref
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene, meshes
 
 from .conftest import SCENES
 from .reference_check import check_against_reference

@@ -1,5 +1,5 @@
 """Flat shading's geometry stage drops faces GL will cull before lighting them
-(raster/surely_culled.glsl, twin pyshade.culling.surely_culled)."""
+(raster/surely_culled.glsl, twin pyshade.plan.culling.surely_culled)."""
 
 from __future__ import annotations
 
@@ -8,11 +8,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pyshade import meshes
-from pyshade.culling import back_faces_hidden, surely_culled
-from pyshade.glsl_eval import run_glsl_function
+from pyshade.compare.glsl_eval import run_glsl_function
+from pyshade.plan.culling import back_faces_hidden, surely_culled
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Scene, SceneObject, Transform
+from pyshade.scene import Camera, Light, Scene, SceneObject, Transform, meshes
 
 WRAPPER = """
 #include "raster/surely_culled.glsl"

@@ -1,4 +1,4 @@
-"""The switch table (pyshade.switch_table) against the GLSL that reads it.
+"""The switch table (pyshade.variant.switch_table) against the GLSL that reads it.
 
 The expectations come from the shaders, not from the table: features.glsl says which
 define a uniform stands for and what a missing define means, light.glsl, alpha_test.glsl
@@ -18,9 +18,9 @@ import pytest
 
 from pyshade.render import Renderer
 from pyshade.scene import MAX_SHADOW_LIGHTS
-from pyshade.shaders import ShaderFeatures, shader_root, variant_sources
-from pyshade.switch_table import SWITCHES, report_features, uber_uniforms
-from pyshade.variants import set_switches
+from pyshade.variant.report import set_switches
+from pyshade.variant.source import ShaderFeatures, shader_root, variant_sources
+from pyshade.variant.switch_table import SWITCHES, report_features, uber_uniforms
 
 from . import glsl_names as glsl
 
@@ -82,7 +82,7 @@ def _ints(listed: str) -> list[int]:
 def test_every_features_field_has_one_row() -> None:
     owners = [name for row in SWITCHES for name in row.fields]
     assert sorted(owners) == sorted(f.name for f in fields(ShaderFeatures)), \
-        "each ShaderFeatures field belongs to exactly one row of pyshade.switch_table.SWITCHES"
+        "each ShaderFeatures field belongs to exactly one row of the switch table's SWITCHES"
     labels = [row.label for row in SWITCHES]
     assert len(set(labels)) == len(labels), "two rows report under one label"
 

@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from pyshade import meshes
 from pyshade.compare import compare_edge_tolerant, edge_pixels, write_failure_images
-from pyshade.glsl_eval import run_glsl_function
+from pyshade.compare.glsl_eval import run_glsl_function
+from pyshade.plan.draw_order import back_to_front, draw_order
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import (
     ALPHA_BLEND,
@@ -34,8 +34,8 @@ from pyshade.scene import (
     Texture,
     Transform,
     load_scene,
+    meshes,
 )
-from pyshade.transparency import back_to_front, draw_order
 
 from .conftest import ARTIFACTS, SCENES
 from .test_vertex_colors import coloured

@@ -10,7 +10,7 @@ import pyshade
 from pyshade.errors import MeshError, RenderError
 from pyshade.render import Renderer
 from pyshade.scene import Camera, Scene, SceneObject, Transform
-from pyshade.trimesh_scene import material_from_visual, scene_from_trimesh
+from pyshade.scene.from_trimesh import material_from_visual, scene_from_trimesh
 
 
 def _box(colour: list[int]) -> trimesh.Trimesh:

@@ -11,9 +11,10 @@ import pytest
 
 from pyshade.cli import main
 from pyshade.errors import RenderError, SceneError
-from pyshade.readback import RAW_SURFACE_PLANES, PlanKey
-from pyshade.render import Renderer, features_for
+from pyshade.gpu.plan_target import PlanKey
+from pyshade.render.renderer import Renderer, features_for
 from pyshade.scene import Environment, Light, load_scene
+from pyshade.variant.output_layout import RAW_SURFACE_PLANES
 
 from .conftest import SCENES
 

@@ -9,13 +9,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyshade import meshes
+from pyshade.compare.glsl_eval import run_glsl_function
 from pyshade.errors import SceneError
-from pyshade.glsl_eval import run_glsl_function
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import vertex_colored
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, Transform
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, Transform, meshes
 
 from .reference_check import check_against_reference
 

@@ -13,10 +13,10 @@ import pytest
 
 from pyshade.errors import MeshError, SceneError
 from pyshade.scene import load_scene
-from pyshade.view import controls
-from pyshade.view.controls import Orbit, ViewState, apply, press
-from pyshade.view.model import load_view_source
-from pyshade.view.watch import FileWatcher, glsl_files, scene_files
+from pyshade.viewer import controls
+from pyshade.viewer.controls import Orbit, ViewState, apply, press
+from pyshade.viewer.opened import load_view_source
+from pyshade.viewer.watch import FileWatcher, glsl_files, scene_files
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
 

@@ -21,10 +21,10 @@ import numpy.typing as npt
 import pytest
 from PIL import Image
 
-from pyshade.encoding import encode_srgb
+from pyshade.outputs.encoding import encode_srgb
 from pyshade.render import Renderer, get_renderer
 from pyshade.scene import Scene, load_scene
-from pyshade.view.model import load_view_source
+from pyshade.viewer.opened import load_view_source
 
 # Phong fragment stage's last colour write, and a darker edit of it.
 LIT_OUTPUT = "out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);"

@@ -12,8 +12,8 @@ import pytest
 from pyshade.batch import turntable
 from pyshade.errors import RenderError, SceneError
 from pyshade.render import Renderer
+from pyshade.render.views import iter_views, save_views
 from pyshade.scene import Camera, Scene, load_scene
-from pyshade.views import iter_views, save_views
 
 from .conftest import SCENES
 

@@ -5,13 +5,13 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from pyshade.frame import plan_frame
+from pyshade.plan import plan_frame
 from pyshade.reference import lighting as ref
 from pyshade.reference import texture as tex
 from pyshade.reference.environment import environment_reflection
 from pyshade.render import Frame
 from pyshade.scene import Scene
-from pyshade.texels import environment_faces
+from pyshade.scene.texels import environment_faces
 
 
 def twin_image(scene: Scene, frame: Frame) -> npt.NDArray[np.float64]:

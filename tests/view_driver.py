@@ -26,8 +26,8 @@ from typing import Any
 
 import glfw
 
-from pyshade.view import controls
-from pyshade.view.window import Viewer
+from pyshade.viewer import controls
+from pyshade.viewer.window import Viewer
 
 KEYS = {**{str(d): glfw.KEY_0 + d for d in range(10)},
         **{chr(ord("A") + i): glfw.KEY_A + i for i in range(26)},

@@ -36,7 +36,7 @@ def add_parser(commands: Commands) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """0 when every job is rendered or was already complete, 1 when any failed."""
-    from ..jobs import load_manifest, run_batch
+    from ..batch.jobs import load_manifest, run_batch
 
     workers = args.workers if args.workers is not None else len(args.devices or (0,))
     if workers < 1 or args.retries < 0:

@@ -73,7 +73,7 @@ def _measure(args: argparse.Namespace, metrics: tuple[str, ...]) -> tuple[Any, s
     """Every setting of the grid measured on the scenes; (results, the report's header:
     machine, size, grid, rounds and the time it took)."""
     from .. import trade
-    from ..render import get_renderer
+    from ..render.renderer import get_renderer
 
     for metric in metrics:
         if metric in ("ssim", "flip"):

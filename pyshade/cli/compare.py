@@ -44,8 +44,8 @@ def run(args: argparse.Namespace) -> int:
     """0 when the images agree, 1 when they differ, 2 when a difference is not finite."""
     import numpy as np
 
-    from ..compare import compare_images, diff_heatmap, neighbourhood_mismatches
-    from ..render import save_png
+    from ..compare.images import compare_images, diff_heatmap, neighbourhood_mismatches
+    from ..render.renderer import save_png
 
     actual, expected = _read_png(args.actual), _read_png(args.expected)
     if actual.shape != expected.shape:

@@ -19,7 +19,7 @@ def add_parser(commands: Commands) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """0 when some backend can create a context; else the reasons, and an error."""
-    from ..devices import list_devices
+    from ..gpu.devices import list_devices
 
     found, problem = list_devices()
     egl = [d for d in found if d.index is not None]

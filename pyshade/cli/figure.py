@@ -27,8 +27,8 @@ def add_parser(commands: Commands) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from .. import figures
-    from ..render import get_renderer, save_png
+    from ..compare import figures
+    from ..render.renderer import get_renderer, save_png
     from ..scene import load_scene
 
     scene = load_scene(args.scene or _SCENES / "seed_comparison.toml")

@@ -30,9 +30,9 @@ def size(text: str) -> tuple[int, int]:
 
 
 def backend(text: str) -> str:
-    """A backend name as pyshade.context.parse_backend accepts it (egl, egl:N, osmesa,
+    """A backend name as pyshade.gpu.context.parse_backend accepts it (egl, egl:N, osmesa,
     auto), checked here so a typo is a usage error."""
-    from ..context import parse_backend
+    from ..gpu.context import parse_backend
 
     try:
         parse_backend(text, "--backend")

@@ -12,7 +12,7 @@ from ..errors import PyshadeError, RenderError
 from .options import BACKEND_HELP, ENCODING_HELP, backend, size, with_encoding
 
 if TYPE_CHECKING:
-    from ..render import Renderer
+    from ..render.renderer import Renderer
     from ..scene import Scene
     from .options import Commands
 
@@ -51,7 +51,7 @@ def add_parser(commands: Commands) -> None:
 
 
 def _model_arguments(render: argparse.ArgumentParser) -> None:
-    """Options of `pyshade render MODEL` (pyshade.assets.command)."""
+    """Options of `pyshade render MODEL` (pyshade.scene.assets.command)."""
     render.add_argument("--azimuth", type=float, help="mesh files: camera angle about +y "
                         "from +z, degrees (default 30, or the file's camera)")
     render.add_argument("--elevation", type=float, help="mesh files: camera angle above "
@@ -78,11 +78,11 @@ def _quality_arguments(render: argparse.ArgumentParser) -> None:
 def _scene(args: argparse.Namespace) -> Any:
     """The scene of ``args.scene``: a TOML scene file, or a mesh file framed and lit unless
     it has a camera and lights; with --encoding applied."""
-    from ..meshes import MESH_SUFFIXES
     from ..scene import load_scene
+    from ..scene.meshes import MESH_SUFFIXES
 
     if args.scene.suffix.lower() in MESH_SUFFIXES:
-        from ..assets.command import model_scene
+        from ..scene.assets.command import model_scene
         scene = model_scene(args)
     else:
         scene = load_scene(args.scene)
@@ -99,7 +99,7 @@ def _explain(renderer: Renderer, scene: Scene) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..render import get_renderer, image_format, save_png
+    from ..render.renderer import get_renderer, image_format, save_png
 
     started = time.perf_counter()
     if args.output is None and not args.explain:
@@ -151,7 +151,7 @@ def _within_error(args: argparse.Namespace, renderer: Any, scene: Any) -> Any:
 
 def _render_outputs(args: argparse.Namespace, renderer: Any, scene: Any,
                     outputs: tuple[str, ...], started: float) -> int:
-    from ..views import save_views
+    from ..render.views import save_views
 
     cameras = scene.views()
     names = [camera.name for camera in cameras]

@@ -27,8 +27,8 @@ def add_parser(commands: Commands) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..batch import render_batch, turntable
-    from ..render import get_renderer
+    from ..batch.frames import render_batch, turntable
+    from ..render.renderer import get_renderer
     from ..scene import load_scene
 
     if args.frames < 1:

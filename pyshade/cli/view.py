@@ -32,7 +32,7 @@ def add_parser(commands: Commands) -> None:
 
 def run(args: argparse.Namespace) -> int:
     try:
-        from ..view.window import Viewer
+        from ..viewer.window import Viewer
     except ImportError as exc:  # glfw is an optional dependency
         raise PyshadeError(f"pyshade view needs glfw ({exc}); install it with "
                            "`pip install 'pyshade[viewer]'`") from None

@@ -18,7 +18,7 @@ uniform_blocks      keep       one buffer per uniform block (uniforms)
 shadow_maps         keep       depth maps by light index and size (targets)
 mirror_targets      fifo 2     the planar mirror pass's image (targets)
 encode_passes       keep       the sRGB output pass and its per-size targets
-glsl_eval_programs  fifo 64    pyshade.glsl_eval's programs (made on first use)
+glsl_eval_programs  fifo 64    pyshade.compare.glsl_eval's programs (made on first use)
 =================== ========== ===================================================
 
 - :mod:`.registry`: :class:`~.registry.Cache`, :class:`~.registry.Registry`;

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
-from ..meshes import Mesh
+from ..scene.meshes import Mesh
 from .registry import Cache, Registry
 
 

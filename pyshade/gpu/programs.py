@@ -1,4 +1,4 @@
-"""Compiled shader programs, one per :class:`~pyshade.shaders.ShaderFeatures` variant.
+"""Compiled shader programs, one per :class:`~pyshade.variant.source.ShaderFeatures` variant.
 
 A variant is compiled on first use and kept (a scene needs a handful; the key is the
 hashable feature set). Its uniform blocks are bound to pyshade's binding points and, in
@@ -13,8 +13,8 @@ from pathlib import Path
 
 import moderngl
 
-from ..shaders import ShaderFeatures, compile_program, variant_sources
-from ..variants import set_uniform
+from ..variant.report import set_uniform
+from ..variant.source import ShaderFeatures, compile_program, variant_sources
 from .registry import Cache, Registry
 from .units import BINDINGS, sampler_units
 

@@ -1,6 +1,6 @@
-"""Render targets: the output plans' (pyshade.readback.PlanTarget), one per key with the
+"""Render targets: the output plans' (pyshade.render.readback.PlanTarget), one per key with the
 least recently used evicted, those lent to a caller for as long as it needs them (the
-double buffers of pyshade.views), and the passes' own: the planar mirror's float image
+double buffers of pyshade.render.views), and the passes' own: the planar mirror's float image
 and the shadow maps.
 
 Every target lives in a registry cache, so ``live_objects``, ``gpu_memory`` and
@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import moderngl
 
 from ..errors import RenderError
-from ..readback import PlanKey, PlanTarget, plan_target_bytes
+from .plan_target import PlanKey, PlanTarget, plan_target_bytes
 from .registry import Cache, Registry
 
 

@@ -13,7 +13,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..scene import Environment, Texture
-from ..texels import environment_faces, texture_texels
+from ..scene.texels import environment_faces, texture_texels
 from .registry import Cache, Registry
 from .units import MAP_UNITS
 

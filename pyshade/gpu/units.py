@@ -8,8 +8,8 @@ program is live at once, so no two samplers share a unit.
 
 from __future__ import annotations
 
-from ..blocks import BINDINGS, MATERIAL_DTYPE
 from ..scene import MAX_SHADOW_LIGHTS
+from .std140 import BINDINGS, MATERIAL_DTYPE
 
 TEXTURE_UNIT = 0
 FIRST_SHADOW_UNIT = 1

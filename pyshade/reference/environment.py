@@ -8,7 +8,7 @@ GL picks the face by the direction's largest component and maps the other two to
     then s = (s / |major| + 1) / 2, t likewise; texel row = t * N.
 
 Faces are stored in that order (+x, -x, +y, -y, +z, -z), row t * N, so the sky and
-equirectangular faces (built by :mod:`pyshade.texels`, for the GPU and the twin alike;
+equirectangular faces (built by :mod:`pyshade.scene.texels`, for the GPU and the twin alike;
 re-exported here) and the lookup agree with the GPU by construction.
 Filtering stays inside a face (GL's default, non-seamless cube maps).
 """
@@ -19,7 +19,7 @@ import numpy as np
 import numpy.typing as npt
 
 # The faces themselves are texel decoding, shared with the GPU path.
-from ..texels import environment_faces, face_directions, sky_colour
+from ..scene.texels import environment_faces, face_directions, sky_colour
 from .lighting import mirror, schlick_fresnel
 
 Array = npt.NDArray[np.float64]

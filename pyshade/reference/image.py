@@ -13,7 +13,7 @@ objects in order, depth test LESS, and per shading model
 
 Vertex colours multiply rho_a and rho_d (per fragment for Phong, per vertex for Gouraud,
 the face's mean RGBA for flat shading), texels after them; alpha = opacity x texel alpha x
-opacity texel x vertex alpha. Objects are drawn in pyshade.transparency's order: masked
+opacity texel x vertex alpha. Objects are drawn in pyshade.plan.draw_order's order: masked
 ones discard fragments below the cut-off before the depth test resolves, blended ones
 (triangles sorted far to near) combine every fragment in front of the opaque depth with
 C = a C_src + (1 - a) C_dst, A = a + (1 - a) A_dst, without writing depth. With several
@@ -24,7 +24,7 @@ A planar mirror is drawn as the GPU draws it: first the scene reflected in its p
 (``Scene.mirrored``), triangles clipped at the plane as GL clips by gl_ClipDistance, then
 the mirror's fragments mix in that image's pixel under them (``planar_reflection``).
 
-The twin draws the same frame plan as the GPU (pyshade.frame.plan_frame): the mirror's
+The twin draws the same frame plan as the GPU (pyshade.plan.plan_frame): the mirror's
 pass, then the main pass, each object in the plan's order with the features the plan
 gives it (pyshade.reference.surface shades them, pyshade.reference.edges draws lines).
 The plan's shadow passes have no twin here: visibility comes in as images (``visibility``),
@@ -41,9 +41,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 import numpy.typing as npt
 
-from ..frame import Draw, FramePlan, plan_frame
+from ..plan import Draw, FramePlan, plan_frame
+from ..plan.draw_order import back_to_front
 from ..scene import Camera, Scene
-from ..transparency import back_to_front
 from . import lighting as ref
 from .edges import DEPTH_RESOLUTION, POLYGON_OFFSET, fill_depth, rasterize_edges
 from .raster import (
@@ -122,7 +122,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
     (float64).
 
     ``clip_plane`` (4,): keep only where dot(plane, (x, y, z, 1)) >= 0 (a mirror's pass).
-    Back faces are culled where the GPU renderer culls them (pyshade.culling), unless
+    Back faces are culled where the GPU renderer culls them (pyshade.plan.culling), unless
     ``cull_hidden_back_faces`` is False. ``visibility``: per directed-light index, an
     (H, W) image (row 0 at the top) of the share of that light reaching each pixel, such
     as a frame's own shadow-map ``visibility``; ``reflection_visibility`` the same for

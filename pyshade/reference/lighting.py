@@ -15,9 +15,9 @@ import numpy as np
 import numpy.typing as npt
 
 from ..scene import Light, Material
-from ..vectors import FLOAT32_TINY as FLOAT32_TINY
-from ..vectors import HALFWAY_EPSILON as HALFWAY_EPSILON
-from ..vectors import as_array, dot, length, normalized, unit_sum
+from ..scene.vectors import FLOAT32_TINY as FLOAT32_TINY
+from ..scene.vectors import HALFWAY_EPSILON as HALFWAY_EPSILON
+from ..scene.vectors import as_array, dot, length, normalized, unit_sum
 
 Array = npt.NDArray[np.float64]
 ArrayLike = npt.ArrayLike
@@ -28,7 +28,7 @@ LIGHT_SPOT = 2
 _LIGHT_TYPES = {"directional": LIGHT_DIRECTIONAL, "point": LIGHT_POINT, "spot": LIGHT_SPOT}
 
 
-# The vector math the host code shares (pyshade.vectors), under the twin's names.
+# The vector math the host code shares (pyshade.scene.vectors), under the twin's names.
 _vec = as_array
 _dot = dot
 _length = length
@@ -128,8 +128,8 @@ def unit_halfway(light: Light, s_unit: ArrayLike, v_unit: ArrayLike) -> Array:
     """h / |h| for h = s_unit + v_unit (unit vectors); 0 where |h| < HALFWAY_EPSILON.
 
     GLSL reads a directional light's h under an infinite viewer from the block
-    (light.halfway), which :func:`pyshade.blocks.pack_lights` computes with the same
-    :func:`pyshade.vectors.unit_sum`.
+    (light.halfway), which :func:`pyshade.gpu.std140.pack_lights` computes with the same
+    :func:`pyshade.scene.vectors.unit_sum`.
     """
     return unit_sum(s_unit, v_unit, HALFWAY_EPSILON)
 
@@ -265,10 +265,10 @@ def face_normal(p0: ArrayLike, p1: ArrayLike, p2: ArrayLike, winding_sign: float
 
 def to_unorm8(color: ArrayLike, encoding: str = "linear") -> npt.NDArray[np.uint8]:
     """8-bit output: round(clamp(I, 0, 1) * 255); with ``encoding="srgb"``
-    round(encode_srgb(clamp(I, 0, 1)) * 255) on R, G, B (pyshade.encoding; a fourth
+    round(encode_srgb(clamp(I, 0, 1)) * 255) on R, G, B (pyshade.outputs.encoding; a fourth
     channel, alpha, is never encoded)."""
     if encoding != "linear":
-        from ..encoding import check_encoding, quantize
+        from ..outputs.encoding import check_encoding, quantize
 
         return quantize(_vec(color), check_encoding(encoding), 8)  # type: ignore[return-value]
     return np.round(np.clip(_vec(color), 0.0, 1.0) * 255.0).astype(np.uint8)

@@ -1,5 +1,5 @@
 """One object's fragments in the twin, shaded as the GPU shades them: the variant the
-frame plan gives it (pyshade.frame.features_for) decides what is textured, mapped,
+frame plan gives it (pyshade.plan.features_for) decides what is textured, mapped,
 vertex-coloured, unlit, shadowed, reflected or mirrored; nothing is decided here again.
 
 Vertex colours multiply rho_a and rho_d (per fragment for Phong, per vertex for Gouraud,
@@ -15,9 +15,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 import numpy.typing as npt
 
-from ..meshes import with_uvs
 from ..scene import Material, Scene, SceneObject
-from ..shaders import ShaderFeatures
+from ..scene.meshes import with_uvs
+from ..variant.source import ShaderFeatures
 from . import gl21
 from . import lighting as ref
 from . import texture as tex

@@ -20,7 +20,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..scene import Material, Texture
-from ..texels import texture_texels
+from ..scene.texels import texture_texels
 
 Array = npt.NDArray[np.float64]
 

@@ -18,7 +18,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import PyshadeError
-from ..render import Renderer
+from ..render.renderer import Renderer
 from ..scene import Scene
 from .choose import Choice, choose
 from .grid import Levels, grid, levels

@@ -26,7 +26,7 @@ import itertools
 from dataclasses import dataclass
 from typing import Any
 
-from ..render import OutputType
+from ..render.renderer import OutputType
 from ..scene import Scene, Shading, TextureFilter
 from .setting import Setting, SpecularModel
 

@@ -14,7 +14,7 @@ import numpy.typing as npt
 from ..errors import RenderError, SceneError
 from ..reference.exact import exact_available, exact_image
 from ..reference.image import render_reference
-from ..render import Renderer
+from ..render.renderer import Renderer
 from ..scene import Scene
 from .metrics import METRICS, Errors, Metric, image_errors, interior_mask
 from .pareto import front

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Literal
 
-from ..render import OutputType
+from ..render.renderer import OutputType
 from ..scene import Scene, Shading, TextureFilter
 
 # "scene": each object keeps the specular model its scene gives it (scenes that mix them).

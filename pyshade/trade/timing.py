@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..render import Renderer
+from ..render.renderer import Renderer
 from ..scene import Scene
 from .setting import Setting
 

@@ -1,0 +1,214 @@
+"""Headless OpenGL contexts: EGL through moderngl first, OSMesa as the fallback.
+
+The backend is chosen by the ``backend`` argument, else ``PYSHADE_BACKEND``, else
+``auto``: EGL, then OSMesa. ``egl:N`` picks EGL device N (the order EGL's
+``eglQueryDevicesEXT`` lists them in, as ``pyshade devices`` shows); plain ``egl`` is
+glcontext's default device (``GLCONTEXT_DEVICE_INDEX``, else 0). Contexts are created once
+per backend (and device) and process and reused by every render.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import TYPE_CHECKING, Any, Literal
+
+import moderngl
+
+from ..errors import BackendError
+
+if TYPE_CHECKING:
+    from .osmesa import OSMesaLoader
+
+Backend = Literal["egl", "osmesa"]
+BACKENDS: tuple[Backend, ...] = ("egl", "osmesa")
+REQUIRED_GL = 330
+# glcontext reads this variable and lets it override the device index it is passed.
+_GLCONTEXT_DEVICE = "GLCONTEXT_DEVICE_INDEX"
+
+_DEBIAN_HINT = (
+    "install a headless Mesa driver: on Debian/Ubuntu `apt-get install libegl1 libegl-mesa0 "
+    "libgl1-mesa-dri` for EGL, or `apt-get install libosmesa6` for OSMesa"
+)
+
+# Keyed by backend name as parse_backend returns it: "egl", "egl:1", "osmesa".
+_contexts: dict[str, moderngl.Context] = {}
+_osmesa_loader: OSMesaLoader | None = None
+
+
+def _default_egl_device() -> int:
+    value = os.environ.get(_GLCONTEXT_DEVICE, "").strip()
+    if not value:
+        return 0
+    if not value.isdigit():
+        raise BackendError(f"{_GLCONTEXT_DEVICE} is {value!r}; it must be a device index "
+                           "(0, 1, ...), or unset it and use PYSHADE_BACKEND=egl:N")
+    return int(value)
+
+
+def egl_name(device: int) -> str:
+    """The backend name of EGL device ``device``: ``egl`` for device 0, else ``egl:N``."""
+    return "egl" if device == 0 else f"egl:{device}"
+
+
+def egl_device(name: str) -> int:
+    """The EGL device index of an EGL backend name (``egl`` is device 0)."""
+    return int(name.partition(":")[2] or 0)
+
+
+def _create_egl(device: int) -> moderngl.Context:
+    override = os.environ.get(_GLCONTEXT_DEVICE, "").strip()
+    if override and override != str(device):
+        # glcontext would silently take the variable's device instead of the one asked for.
+        raise BackendError(f"{_GLCONTEXT_DEVICE}={override} overrides the EGL device pyshade "
+                           f"asks for (egl:{device}); unset it and choose the device with "
+                           "PYSHADE_BACKEND=egl:N or backend='egl:N'")
+    from .egl_devices import check_device_index, egl_devices
+
+    try:
+        egl_devices()
+    except BackendError:
+        if device != 0:
+            raise
+        # No device enumeration: glcontext's own default display still may work.
+    else:
+        check_device_index(device)
+    # "backend" and "device_index" are glcontext's keywords: moderngl passes **settings
+    # through to glcontext's EGL backend, which picks eglQueryDevicesEXT's entry N.
+    settings: dict[str, Any] = {"backend": "egl", "device_index": device}
+    return moderngl.create_standalone_context(require=REQUIRED_GL, **settings)
+
+
+def _create_osmesa() -> moderngl.Context:
+    global _osmesa_loader
+    from .osmesa import OSMesaLoader
+
+    loader = OSMesaLoader(major=REQUIRED_GL // 100, minor=(REQUIRED_GL // 10) % 10)
+    _osmesa_loader = loader
+    store = moderngl._store  # type: ignore[attr-defined]
+    previous = store.default_context
+    try:
+        moderngl.init_context(loader=loader)
+        ctx = moderngl.get_context()
+    finally:
+        # init_context registers the context as moderngl's process default; pyshade's
+        # contexts are private, so leave whatever default the host app had.
+        store.default_context = previous
+    if ctx.version_code < REQUIRED_GL:
+        ctx.release()
+        raise BackendError(f"OSMesa gave OpenGL {ctx.version_code}, pyshade needs {REQUIRED_GL}")
+    return ctx
+
+
+def _create(name: str) -> moderngl.Context:
+    if name in _CREATORS:
+        return _CREATORS[name]()
+    return _create_egl(egl_device(name))
+
+
+def _create_egl_device_0() -> moderngl.Context:
+    return _create_egl(0)
+
+
+# One creator per plain backend name (tests replace them to simulate missing drivers);
+# egl:N for N > 0 goes to _create_egl directly.
+_CREATORS = {"egl": _create_egl_device_0, "osmesa": _create_osmesa}
+
+
+def parse_backend(text: str, source: str = "backend argument") -> list[str]:
+    """The backend names to try, in order, for one choice: ``auto``, ``egl``, ``egl:N``
+    or ``osmesa``. ``source`` names where the text came from, for the error message."""
+    choice = text.strip().lower()
+    if choice in ("auto", ""):
+        return [egl_name(_default_egl_device()), "osmesa"]
+    if choice == "egl":
+        return [egl_name(_default_egl_device())]
+    if choice == "osmesa":
+        return ["osmesa"]
+    head, colon, index = choice.partition(":")
+    if head == "egl" and colon:
+        if not index.isdigit():
+            raise BackendError(f"{source} is {text!r}; an EGL device is egl:N with N = 0, "
+                               "1, ... (list them with `pyshade devices`)")
+        return [egl_name(int(index))]
+    raise BackendError(f"{source} is {text!r}; use one of 'egl', 'egl:N' (EGL device N), "
+                       "'osmesa' or 'auto' (EGL, then OSMesa)")
+
+
+def resolve_backend(backend: str | None) -> list[str]:
+    """The backends to try, in order, for an argument or ``PYSHADE_BACKEND``."""
+    if backend is not None:
+        return parse_backend(backend)
+    return parse_backend(os.environ.get("PYSHADE_BACKEND", "auto"), "PYSHADE_BACKEND")
+
+
+def get_context(backend: str | None = None) -> tuple[moderngl.Context, str]:
+    """Return the process's shared context for ``backend`` and the backend's name.
+
+    Raises :class:`BackendError` naming every attempt and why it failed, plus the Debian
+    packages that provide the drivers.
+    """
+    attempts = resolve_backend(backend)
+    failures = []
+    for name in attempts:
+        if name in _contexts:
+            return _contexts[name], name
+        try:
+            ctx = _create(name)
+        except BackendError as exc:
+            if len(attempts) == 1 and name.startswith("egl"):
+                # pyshade's own check of a chosen EGL device (it does not exist, or an
+                # environment variable contradicts it): the message says what to do.
+                raise
+            failures.append(f"{name}: BackendError: {exc}")
+            continue
+        except Exception as exc:  # every driver failure is reported, none is fatal alone
+            failures.append(f"{name}: {type(exc).__name__}: {str(exc).strip() or 'no message'}")
+            continue
+        _contexts[name] = ctx
+        return ctx, name
+    raise BackendError(
+        "no headless OpenGL context could be created. Tried "
+        + "; ".join(failures)
+        + f". Fix: {_DEBIAN_HINT}, or pick another backend with PYSHADE_BACKEND=egl|osmesa."
+    )
+
+
+def osmesa_loader() -> OSMesaLoader:
+    """The loader of this process's OSMesa context (for GL calls moderngl does not wrap)."""
+    if _osmesa_loader is None:
+        get_context("osmesa")
+    assert _osmesa_loader is not None
+    return _osmesa_loader
+
+
+def gl_function_address(backend: str, name: str) -> int:
+    """The address of GL function ``name`` for ``backend``'s context (for calls moderngl
+    does not wrap, such as glGetActiveUniformsiv); 0 if the driver has none."""
+    if backend == "osmesa":
+        return osmesa_loader().load_opengl_function(name)
+    import ctypes
+
+    egl = ctypes.CDLL("libEGL.so.1")
+    egl.eglGetProcAddress.restype = ctypes.c_void_p
+    egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+    return int(egl.eglGetProcAddress(name.encode("ascii")) or 0)
+
+
+def release_contexts() -> None:
+    """Release every context this process created (they are re-created on next use)."""
+    for ctx in _contexts.values():
+        ctx.release()
+    _contexts.clear()
+
+
+def available_backends() -> list[str]:
+    """The backends that can create a context here (creating and caching them); EGL's
+    default device only (``pyshade devices`` lists every EGL device)."""
+    found = []
+    for name in BACKENDS:
+        try:
+            _, got = get_context(name)
+        except BackendError:
+            continue
+        found.append(got)
+    return found

@@ -1,0 +1,84 @@
+"""pyshade's shaders for a host app: ready-to-compile sources and the interface to bind.
+
+>>> from pyshade.gpu.embedding import shader_source
+>>> source = shader_source(shading="phong", light_types=("directional", "point"))
+>>> source.vertex.splitlines()[0], sorted(source.blocks)
+('#version 330 core', ['PyshadeFrame', 'PyshadeLights', 'PyshadeMaterial'])
+
+A host app compiles ``vertex`` (and ``geometry`` when not None) and ``fragment``, binds
+the vertex attributes and plain uniforms below, binds the three uniform blocks to their
+binding points and fills them with :mod:`pyshade.gpu.std140`. ``examples/viewer.py`` does
+exactly that in a glfw window.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..variant.source import ShaderFeatures, variant_sources
+from .std140 import BINDINGS
+
+ATTRIBUTES: dict[str, str] = {
+    "in_position": "vec3: object-space vertex position",
+    "in_normal": "vec3: object-space vertex normal (flat shading ignores it)",
+}
+UNIFORMS: dict[str, str] = {
+    "u_model": "mat4: object to world",
+    "u_normal_matrix": "mat3: inverse transpose of u_model's upper 3 x 3",
+    "u_view_projection": "mat4: world to clip (projection x view)",
+    "u_alpha": "float, with alpha_mode mask or blend: the material's opacity (alpha = "
+               "u_alpha x texel alpha x opacity texel x vertex alpha); opaque variants "
+               "write alpha 1 and do not have it",
+    "u_alpha_cutoff": "float, with alpha_mode mask: fragments with alpha below it are "
+                      "discarded",
+    "u_winding_sign": "float: sign(det(u_model)); flat shading flips the face normal by it",
+    "u_edge_color": "vec3: unlit wireframe edges' colour",
+    "u_object_id": "int: written to the surface outputs (object id - 1)",
+    "u_cull_winding": "float, optional (flat shading's geometry stage): 0, the default, "
+                      "lights every face; with GL_CULL_FACE on, 1 (GL_BACK) or -1 "
+                      "(GL_FRONT) skips faces GL will cull before lighting them",
+    "u_viewport_half": "vec2, with u_cull_winding: half the viewport's width and height",
+}
+
+
+@dataclass(frozen=True)
+class ShaderSource:
+    """GLSL 3.30 core sources of one variant and what the host must bind."""
+
+    vertex: str
+    fragment: str
+    geometry: str | None
+    features: ShaderFeatures
+    attributes: dict[str, str] = field(default_factory=lambda: dict(ATTRIBUTES))
+    uniforms: dict[str, str] = field(default_factory=lambda: dict(UNIFORMS))
+    blocks: dict[str, int] = field(default_factory=lambda: dict(BINDINGS))
+
+    def program_kwargs(self) -> dict[str, str]:
+        """Keyword arguments for ``moderngl.Context.program``."""
+        kwargs = {"vertex_shader": self.vertex, "fragment_shader": self.fragment}
+        if self.geometry is not None:
+            kwargs["geometry_shader"] = self.geometry
+        return kwargs
+
+
+def shader_source(features: ShaderFeatures | None = None, **fields: Any) -> ShaderSource:
+    """The sources of a variant: ``ShaderFeatures(...)`` or its fields as keywords.
+
+    Unlit wireframe edges need the host to draw in polygon-line mode after a depth-only
+    fill (see ``pyshade.render.Renderer._draw_wireframe``); the other shading models are
+    plain triangle draws.
+    """
+    if features is None:
+        features = ShaderFeatures(**fields)
+    elif fields:
+        raise TypeError("give a ShaderFeatures or its fields, not both")
+    stages = variant_sources(features)
+    geometry = stages.get("geometry_shader")
+    attributes = dict(ATTRIBUTES)
+    if features.uv:
+        attributes["in_uv"] = "vec2: texture coordinates, (0, 0) at the image's bottom left"
+    if features.vertex_colors:
+        attributes["in_color"] = "vec4: linear RGBA in [0, 1]; RGB multiplies rho_a and rho_d"
+    return ShaderSource(stages["vertex_shader"].text, stages["fragment_shader"].text,
+                        geometry.text if geometry else None, features, attributes)

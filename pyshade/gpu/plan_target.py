@@ -1,0 +1,173 @@
+"""A render target holding exactly an output plan's attachments, and its readback.
+
+A :class:`PlanTarget` holds the attachments of a :class:`~pyshade.plan.outputs.OutputPlan`
+and preallocated staging arrays; :meth:`PlanTarget.read` reads exactly the planned planes,
+one ``glReadPixels`` each, and hands back top-row-first copies (:func:`finish_planes`).
+Every conversion is a whole-plane NumPy operation; nothing loops over pixels in Python.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import moderngl
+import numpy as np
+import numpy.typing as npt
+
+from ..errors import RenderError
+from ..plan.outputs import OutputPlan
+from ..variant.output_layout import ATTACHMENTS, RAW_SURFACE_PLANES
+
+_GL_DTYPES = {"uint8": "f1", "float16": "f2", "float32": "f4"}
+_NUMPY_DTYPES = {"uint8": np.uint8, "float16": np.float16, "float32": np.float32}
+
+
+
+@dataclass(frozen=True)
+class PlanKey:
+    """A render target's size, colour format, MSAA samples and planes after colour
+    (``OutputPlan.attachments``)."""
+
+    width: int
+    height: int
+    dtype: str
+    samples: int
+    data: tuple[str, ...]
+
+
+def plan_target_bytes(key: PlanKey) -> int:
+    """GPU bytes of a plan's target: colour and data attachments and depth per sample,
+    plus the single-sample resolve buffer with MSAA."""
+    colour = 4 * np.dtype(_NUMPY_DTYPES[key.dtype]).itemsize
+    data = sum(4 * ATTACHMENTS[name][1] for name in key.data)
+    resolve = colour if key.samples else 0
+    return key.width * key.height * ((colour + data + 4) * max(key.samples, 1) + resolve)
+
+
+@dataclass
+class PlanTarget:
+    """A render target holding exactly a plan's attachments, with staging arrays."""
+
+    key: PlanKey
+    framebuffer: moderngl.Framebuffer
+    attachments: list[moderngl.Renderbuffer]
+    resolve: moderngl.Framebuffer | None
+    staging: dict[str, npt.NDArray[np.generic]] = field(default_factory=dict)
+    # The colour attachment alone, for copies that take single-attachment framebuffers
+    # (the sRGB pass): made on first use, kept and released with the target.
+    colour_view: moderngl.Framebuffer | None = None
+
+    @classmethod
+    def create(cls, ctx: moderngl.Context, key: PlanKey) -> PlanTarget:
+        size = (key.width, key.height)
+        gl_dtype = _GL_DTYPES[key.dtype]
+        created: list[moderngl.Renderbuffer] = []
+        framebuffers: list[moderngl.Framebuffer] = []  # released first when a later one fails
+        try:
+            colour = [ctx.renderbuffer(size, 4, samples=key.samples, dtype=gl_dtype)]
+            colour += [ctx.renderbuffer(size, ATTACHMENTS[name][1], samples=key.samples,
+                                        dtype="f4") for name in key.data]
+            created += colour
+            depth = ctx.depth_renderbuffer(size, samples=key.samples)
+            created.append(depth)
+            framebuffer = ctx.framebuffer(color_attachments=colour, depth_attachment=depth)
+            framebuffers.append(framebuffer)
+            resolve = None
+            if key.samples:
+                single = ctx.renderbuffer(size, 4, dtype=gl_dtype)
+                created.append(single)
+                resolve = ctx.framebuffer(color_attachments=[single])
+        except moderngl.Error as exc:
+            for framebuffer_made in framebuffers:
+                framebuffer_made.release()
+            for renderbuffer in created:
+                renderbuffer.release()
+            raise RenderError(f"could not allocate a {key.width}x{key.height} render target "
+                              f"({key.dtype}, {key.samples} samples, outputs "
+                              f"{', '.join(key.data) or 'colour'}): {exc}; choose a smaller "
+                              "size") from None
+        staging: dict[str, npt.NDArray[np.generic]] = {
+            "color": np.empty((key.height, key.width, 4), _NUMPY_DTYPES[key.dtype])}
+        for name in key.data:
+            staging[name] = np.empty((key.height, key.width, ATTACHMENTS[name][0]),
+                                     np.float32)
+        staging["window_depth"] = np.empty((key.height, key.width), np.float32)
+        return cls(key, framebuffer, created, resolve, staging)
+
+    @property
+    def read_framebuffer(self) -> moderngl.Framebuffer:
+        """What colour is read from: the resolved copy with MSAA."""
+        return self.resolve if self.resolve is not None else self.framebuffer
+
+    def colour_framebuffer(self, ctx: moderngl.Context) -> moderngl.Framebuffer:
+        """The read colour as a framebuffer of that one attachment."""
+        source = self.read_framebuffer
+        if len(source.color_attachments) == 1:
+            return source
+        if self.colour_view is None:
+            self.colour_view = ctx.framebuffer(color_attachments=[source.color_attachments[0]])
+        return self.colour_view
+
+    @property
+    def objects(self) -> int:
+        """GL objects held: framebuffers and renderbuffers."""
+        return (1 + len(self.attachments) + (self.resolve is not None)
+                + (self.colour_view is not None))
+
+    def resolve_samples(self, ctx: moderngl.Context) -> None:
+        if self.resolve is not None:
+            ctx.copy_framebuffer(self.resolve, self.framebuffer)
+
+    def planes(self, plan: OutputPlan) -> list[tuple[str, moderngl.Framebuffer, int, int, str]]:
+        """(name, framebuffer, attachment, components, GL dtype) of each plane to read."""
+        planes = []
+        if plan.color:
+            planes.append(("color", self.read_framebuffer, 0, 4, _GL_DTYPES[self.key.dtype]))
+        for name in plan.attachments:
+            planes.append((name, self.framebuffer, plan.location(name),
+                           ATTACHMENTS[name][0], "f4"))
+        if plan.window_depth:
+            planes.append(("window_depth", self.framebuffer, -1, 1, "f4"))
+        return planes
+
+    def read(self, plan: OutputPlan) -> dict[str, npt.NDArray[np.generic]]:
+        """Read the plan's planes into the staging arrays; return top-row-first copies."""
+        for name, framebuffer, attachment, components, dtype in self.planes(plan):
+            framebuffer.read_into(self.staging[name], components=components,
+                                  attachment=attachment, dtype=dtype)
+        return finish_planes(self.staging, plan)
+
+    def release(self) -> None:
+        if self.colour_view is not None:
+            self.colour_view.release()
+        self.framebuffer.release()
+        if self.resolve is not None:
+            self.resolve.release()
+        for attachment in self.attachments:
+            attachment.release()
+
+
+def finish_planes(staging: dict[str, npt.NDArray[np.generic]], plan: OutputPlan
+                  ) -> dict[str, npt.NDArray[np.generic]]:
+    """Top-row-first copies of the read planes (GL reads the bottom row first): colour as
+    read (float16 widened to float32), depth, mask (as int32), window depth as (H, W).
+    Raw surface planes come back as flipped views of the staging arrays, not copies:
+    their consumer (render.surface_frame) copies the parts it keeps, once."""
+    planes: dict[str, npt.NDArray[np.generic]] = {}
+    if plan.color:
+        color = staging["color"][::-1]
+        planes["color"] = color.astype(np.float32) if color.dtype == np.float16 \
+            else color.copy()
+    for name in plan.attachments:
+        plane = staging[name][::-1]
+        if name in RAW_SURFACE_PLANES:
+            planes[name] = plane
+        elif name == "mask":
+            planes[name] = plane[..., 0].astype(np.int32)  # exact: ids are whole floats
+        elif ATTACHMENTS[name][0] == 1:
+            planes[name] = plane[..., 0].copy()
+        else:
+            planes[name] = plane.copy()
+    if plan.window_depth:
+        planes["window_depth"] = staging["window_depth"][::-1].copy()
+    return planes

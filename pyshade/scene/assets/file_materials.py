@@ -1,0 +1,156 @@
+"""File materials in pyshade's terms: MTL statements and glTF's metallic-roughness.
+
+MTL (Wavefront), colours 0-1 floats by the format, never rescaled by their value:
+Ka -> rho_a, Kd -> rho_d, Ks -> rho_s, Ke -> emission, Ns -> f (clamped to [0, 1e6]),
+d -> opacity, Tr -> opacity = 1 - Tr, illum 0 -> unlit, 1 -> rho_s = 0, 2 -> as given
+(the MTL specification's illum 2 highlight is Blinn's, (N.H)^Ns, so specular_model blinn);
+map_Kd -> texture (x Kd), map_Ks -> specular texture (x Ks), map_d -> opacity texture.
+
+glTF 2.0 metallic-roughness (base = baseColorFactor.rgb, m = metallic, r = roughness):
+    rho_d = base (1 - m)            rho_s = mix(0.04, base, m)     kind = metal if m >= 0.5
+    f = 2 / alpha^2 - 2, alpha = r^2  (Walter et al. 2007, "Microfacet Models for
+    Refraction through Rough Surfaces", eq. 33: Blinn-Phong exponent for a Beckmann
+    width alpha; alpha = roughness^2 as glTF's BRDF appendix defines it), f <= 1e6.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..model import MAX_INTENSITY, Material, Texture, Vec3
+
+DIELECTRIC_F0 = 0.04
+MTL_IGNORED = ("Ni", "Tf", "sharpness")  # refraction index, transmission filter: no term
+
+
+def pbr_to_classic(base: Vec3, metallic: float, roughness: float
+                   ) -> tuple[Vec3, Vec3, float, str]:
+    """(rho_d, rho_s, f, kind) of a glTF metallic-roughness material (module docstring)."""
+    m = min(max(metallic, 0.0), 1.0)
+    r = min(max(roughness, 0.0), 1.0)
+    diffuse = (base[0] * (1 - m), base[1] * (1 - m), base[2] * (1 - m))
+    specular = tuple(DIELECTRIC_F0 + (c - DIELECTRIC_F0) * m for c in base)
+    alpha = r * r
+    shininess = MAX_INTENSITY if alpha == 0 else min(2.0 / (alpha * alpha) - 2.0,
+                                                      MAX_INTENSITY)
+    return diffuse, specular, max(shininess, 0.0), ("metal" if m >= 0.5 else "plastic")  # type: ignore[return-value]
+
+
+@dataclass
+class MtlMaterial:
+    """One ``newmtl`` block: its statements as read (for ``pyshade info``)."""
+
+    name: str
+    values: dict[str, list[str]] = field(default_factory=dict)
+
+
+def parse_mtl(text: str) -> list[MtlMaterial]:
+    """The materials of an MTL file, statements kept as text (keyword -> arguments)."""
+    materials: list[MtlMaterial] = []
+    for raw in text.splitlines():
+        line = raw.split("#", 1)[0].strip()
+        if not line:
+            continue
+        keyword, *tail = line.split(None, 1)
+        rest = tail[0] if tail else ""
+        if keyword == "newmtl":
+            materials.append(MtlMaterial(rest.strip()))
+        elif materials:
+            materials[-1].values[keyword] = rest.split()
+    return materials
+
+
+def _floats(args: list[str], what: str, notes: list[str]) -> list[float] | None:
+    try:
+        return [float(a) for a in args]
+    except ValueError:
+        notes.append(f"{what} {' '.join(args)!r} is not numbers: skipped")
+        return None
+
+
+def _rgb(args: list[str], what: str, notes: list[str]) -> Vec3 | None:
+    if args and args[0] in ("spectral", "xyz"):
+        notes.append(f"{what} {args[0]} colours are not supported: skipped")
+        return None
+    numbers = _floats(args, what, notes)
+    if not numbers:
+        return None
+    if len(numbers) == 1:  # "Kd 0.5" is a grey
+        numbers = numbers * 3
+    values = [min(max(v, 0.0), MAX_INTENSITY) for v in numbers[:3]]
+    if values != numbers[:3]:
+        notes.append(f"{what} {numbers[:3]} clamped to [0, {MAX_INTENSITY:g}]")
+    return (values[0], values[1], values[2])
+
+
+def _map(args: list[str], base_dir: Path, srgb: bool, what: str,
+         notes: list[str]) -> Texture | None:
+    """A map statement's image; options (-s, -o, -clamp, -bm ...) are reported, not used."""
+    if not args:
+        return None
+    if len(args) > 1 and args[0].startswith("-"):
+        notes.append(f"{what} options {' '.join(args[:-1])!r} are not supported: ignored")
+    name = args[-1] if args[0].startswith("-") else " ".join(args)
+    path = (base_dir / name.replace("\\", "/"))
+    if not path.is_file():
+        notes.append(f"{what} image {name!r} not found next to the file: skipped")
+        return None
+    return Texture(image=str(path), srgb=srgb)
+
+
+def mtl_to_material(mtl: MtlMaterial, base_dir: Path) -> tuple[Material, list[str]]:
+    """The pyshade material of one MTL block (module docstring), and notes on what was
+    skipped or adjusted. Missing Kd is pyshade's default grey, missing Ka is Kd, missing
+    Ks is black (no highlight), missing Ns 0 (as MTL readers default it is not agreed:
+    with Ks black it has no effect)."""
+    notes: list[str] = []
+    v = mtl.values
+    default = Material()
+    diffuse = _rgb(v["Kd"], "Kd", notes) if "Kd" in v else None
+    diffuse = diffuse or default.diffuse
+    ambient = _rgb(v["Ka"], "Ka", notes) if "Ka" in v else None
+    specular = (_rgb(v["Ks"], "Ks", notes) if "Ks" in v else None) or (0.0, 0.0, 0.0)
+    emission = (_rgb(v["Ke"], "Ke", notes) if "Ke" in v else None) or (0.0, 0.0, 0.0)
+    shininess = 0.0
+    if "Ns" in v:
+        number = (_floats(v["Ns"], "Ns", notes) or [0.0])[0]
+        shininess = min(max(number, 0.0), MAX_INTENSITY)
+        if shininess != number:
+            notes.append(f"Ns {number:g} is outside [0, {MAX_INTENSITY:g}]: clamped to "
+                         f"{shininess:g}")
+    opacity = 1.0
+    if "d" in v:
+        opacity = (_floats(v["d"][-1:], "d", notes) or [1.0])[0]
+    elif "Tr" in v:
+        opacity = 1.0 - (_floats(v["Tr"][-1:], "Tr", notes) or [0.0])[0]
+        if opacity == 0.0:
+            notes.append("Tr 1 makes the material invisible (Tr is transparency, 1 - d); "
+                         "some exporters write Tr 1 for opaque: fix the file if it should show")
+    if not 0.0 <= opacity <= 1.0:
+        notes.append(f"opacity {opacity:g} (d / Tr) clamped to [0, 1]")
+        opacity = min(max(opacity, 0.0), 1.0)
+    illum = 2
+    if "illum" in v:
+        illum = int((_floats(v["illum"][:1], "illum", notes) or [2.0])[0])
+        if illum not in (0, 1, 2):
+            notes.append(f"illum {illum} (ray-traced reflection/refraction) drawn as illum 2")
+    texture = _map(v["map_Kd"], base_dir, True, "map_Kd", notes) if "map_Kd" in v else None
+    specular_texture = (_map(v["map_Ks"], base_dir, True, "map_Ks", notes)
+                        if "map_Ks" in v else None)
+    opacity_texture = (_map(v["map_d"], base_dir, False, "map_d", notes)
+                       if "map_d" in v else None)
+    known = {"Ka", "Kd", "Ks", "Ke", "Ns", "d", "Tr", "illum", "map_Kd", "map_Ks", "map_d"}
+    for keyword in v:
+        if keyword in MTL_IGNORED:
+            notes.append(f"{keyword} has no term in the classic model: ignored")
+        elif keyword not in known:
+            notes.append(f"{keyword} is not supported: ignored")
+    translucent = opacity < 1.0 or opacity_texture is not None
+    material = Material(
+        diffuse=diffuse, ambient=ambient, specular=(0.0, 0.0, 0.0) if illum == 1 else specular,
+        emission=emission, shininess=shininess, specular_model="blinn",
+        texture=texture, specular_texture=specular_texture, opacity_texture=opacity_texture,
+        opacity=opacity, alpha_mode="blend" if translucent else "opaque", unlit=illum == 0)
+    return material, notes
+
