@@ -148,8 +148,8 @@ class FloorRenderer:
         return self.programs[data], self.vaos[data]
 
     def views(self, cameras: list[object], outputs: tuple[str, ...]) -> None:
-        from pyshade.gpu.plan_target import PlanKey, PlanTarget
-        from pyshade.plan.outputs import OutputPlan
+        from pyshade.gpu.plan_target import PlanTarget
+        from pyshade.plan.outputs import OutputPlan, PlanKey
 
         plan = OutputPlan.of(set(outputs))
         target = getattr(self, "targets", {}).get(plan.data)

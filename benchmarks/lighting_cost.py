@@ -18,7 +18,8 @@ import statistics
 import time
 
 from pyshade.gpu.std140 import BINDINGS
-from pyshade.render.renderer import Renderer, features_for
+from pyshade.plan import features_for
+from pyshade.render import Renderer
 from pyshade.scene import Camera, Light, Material, Scene, SceneObject, meshes
 from pyshade.variant.source import variant_sources
 

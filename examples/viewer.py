@@ -41,7 +41,8 @@ import numpy as np
 
 from pyshade.gpu import std140 as blocks
 from pyshade.gpu.embedding import shader_source
-from pyshade.render.renderer import features_for, save_png
+from pyshade.plan import features_for
+from pyshade.render import save_png
 from pyshade.scene import Scene, load_scene
 from pyshade.scene.named_materials import MATERIAL_NAMES, named_material
 

@@ -133,7 +133,7 @@ def test_size_beyond_the_driver_limit(renderer: Renderer, monkeypatch: pytest.Mo
 
 def test_more_lights_than_the_driver_holds(renderer: Renderer,
                                            monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(renderer, "_max_block_bytes", 16384)  # GL's minimum
+    monkeypatch.setattr(renderer, "max_block_bytes", 16384)  # GL's minimum
     light = {"type": "directional", "direction": [0.0, 0.0, 1.0], "diffuse": [0.01] * 3}
     scene = scene_from_dict({"lights": [light] * 129, "objects": [GOOD_OBJECT]})
     with pytest.raises(RenderError, match=r"129 lights: .* at most 16384 \(128 lights of 128 "

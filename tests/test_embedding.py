@@ -18,7 +18,8 @@ from PIL import Image
 from pyshade.gpu import context
 from pyshade.gpu import std140 as blocks
 from pyshade.gpu.embedding import ATTRIBUTES, UNIFORMS, shader_source
-from pyshade.render.renderer import Renderer, features_for, get_renderer
+from pyshade.plan import features_for
+from pyshade.render import Renderer, get_renderer
 from pyshade.scene import load_scene
 from pyshade.variant.source import ShaderFeatures
 

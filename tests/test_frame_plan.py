@@ -16,7 +16,6 @@ from pyshade.reference.image import ReferenceFrame, render_reference
 from pyshade.reference.lighting import to_unorm8
 from pyshade.reference.shadows import exact_visibility
 from pyshade.render import Renderer
-from pyshade.render.renderer import features_for as render_features_for
 from pyshade.scene import Scene, load_scene, scene_from_dict
 
 from .conftest import SCENES
@@ -113,7 +112,6 @@ def test_features_for_decides_every_pass() -> None:
     assert features_for(scene, ball, "shadow") == SHADOW_FEATURES
     assert features_for(scene, ball, "main", outputs=("depth",)).outputs == ("depth",)
     assert features_for(scene, ball, True).surface_outputs  # the older bool form
-    assert render_features_for is features_for
     with pytest.raises(RenderError, match="unknown pass 'shadows'; passes are shadow"):
         features_for(scene, ball, "shadows")  # type: ignore[arg-type]
     with pytest.raises(RenderError, match="readback pass draws nothing"):

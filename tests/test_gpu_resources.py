@@ -13,7 +13,8 @@ import pytest
 
 from pyshade.compare import glsl_eval
 from pyshade.gpu.gl_state import GL_CLIP_DISTANCE0
-from pyshade.gpu.plan_target import PlanKey, plan_target_bytes
+from pyshade.gpu.plan_target import plan_target_bytes
+from pyshade.plan.outputs import PlanKey
 from pyshade.render import Renderer
 from pyshade.scene import Scene, load_scene
 from pyshade.variant.output_layout import RAW_SURFACE_PLANES

@@ -12,7 +12,8 @@ import pytest
 from PIL import Image
 
 from pyshade.errors import SceneError
-from pyshade.render.renderer import Renderer, features_for
+from pyshade.plan import features_for
+from pyshade.render import Renderer
 from pyshade.scene import (
     Camera,
     Light,

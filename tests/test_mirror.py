@@ -85,7 +85,7 @@ def test_reflection_pass_is_cut_at_the_mirror(renderer: Renderer) -> None:
     # the mirror and would hide what the mirror shows, unless clipped at the plane.
     scene = _scene()
     renderer.render(scene)
-    texture = renderer._mirror_targets[((96, 72), "mirror")][0]
+    texture = renderer.caches["mirror_targets"][((96, 72), "mirror")][0]
     with renderer.current():
         gpu = np.flipud(np.frombuffer(texture.read(), np.float32).reshape(72, 96, 4))
     mirrored, plane = scene.mirrored()

@@ -14,6 +14,7 @@ import pytest
 
 from pyshade.render import Renderer
 from pyshade.render.draw import shadow as shadow_pass
+from pyshade.render.draw.context import DrawContext
 from pyshade.scene import Light, Scene, load_scene
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
@@ -44,10 +45,9 @@ def test_a_depth_draw_that_raised_is_drawn_again(renderer: Renderer,
     renderer.render(_scene())  # the map now holds the first light
     real_draw = shadow_pass._draw_depth
 
-    def raising(renderer: Renderer, program: moderngl.Program, shadow: object,
+    def raising(draw: DrawContext, program: moderngl.Program, shadow: object,
                 framebuffer: moderngl.Framebuffer) -> None:
-        with renderer.current():
-            framebuffer.clear(depth=1.0)  # half drawn: cleared, nothing in it
+        framebuffer.clear(depth=1.0)  # half drawn: cleared, nothing in it
         raise RuntimeError("the driver failed mid-pass")
 
     monkeypatch.setattr(shadow_pass, "_draw_depth", raising)

@@ -10,6 +10,7 @@ import pytest
 from pyshade.compare import compare_edge_tolerant, edge_pixels
 from pyshade.compare.glsl_eval import run_glsl_function
 from pyshade.errors import RenderError, SceneError
+from pyshade.plan import point_light_faces
 from pyshade.reference import lighting as ref
 from pyshade.reference.environment import cube_face_coordinates
 from pyshade.reference.image import render_reference
@@ -19,7 +20,7 @@ from pyshade.reference.shadows import (
     point_shadow_coordinates,
     shadowing_disagreement,
 )
-from pyshade.render.renderer import Renderer, point_light_faces
+from pyshade.render import Renderer
 from pyshade.scene import (
     Light,
     Scene,
@@ -167,14 +168,14 @@ def test_exact_visibility_of_a_point_under_a_sphere() -> None:
 
 
 def test_no_shadow_resources_without_a_casting_light(renderer: Renderer) -> None:
-    before = len(renderer._shadow_maps)
+    before = len(renderer.caches["shadow_maps"])
     plain = load_scene(SCENES / "spot.toml")
     renderer.render(plain)
-    assert len(renderer._shadow_maps) == before
+    assert len(renderer.caches["shadow_maps"]) == before
     renderer.render(_scene(replace(_scene().lights[0], shadow_map_size=64)))
-    assert (0, (64, 64)) in renderer._shadow_maps
+    assert (0, (64, 64)) in renderer.caches["shadow_maps"]
     renderer.render(_scene(replace(LAMP, shadow_map_size=32)))
-    assert (0, (96, 64)) in renderer._shadow_maps  # six faces, 3 x 2
+    assert (0, (96, 64)) in renderer.caches["shadow_maps"]  # six faces, 3 x 2
 
 
 @pytest.mark.parametrize(("light", "fragment"), [

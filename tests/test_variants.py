@@ -11,8 +11,9 @@ import pytest
 
 from pyshade.cli import main
 from pyshade.errors import RenderError, SceneError
-from pyshade.gpu.plan_target import PlanKey
-from pyshade.render.renderer import Renderer, features_for
+from pyshade.plan import features_for
+from pyshade.plan.outputs import PlanKey
+from pyshade.render import Renderer
 from pyshade.scene import Environment, Light, load_scene
 from pyshade.variant.output_layout import RAW_SURFACE_PLANES
 

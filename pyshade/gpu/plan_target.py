@@ -15,24 +15,12 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import RenderError
-from ..plan.outputs import OutputPlan
+from ..plan.outputs import OutputPlan, PlanKey
 from ..variant.output_layout import ATTACHMENTS, RAW_SURFACE_PLANES
 
 _GL_DTYPES = {"uint8": "f1", "float16": "f2", "float32": "f4"}
 _NUMPY_DTYPES = {"uint8": np.uint8, "float16": np.float16, "float32": np.float32}
 
-
-
-@dataclass(frozen=True)
-class PlanKey:
-    """A render target's size, colour format, MSAA samples and planes after colour
-    (``OutputPlan.attachments``)."""
-
-    width: int
-    height: int
-    dtype: str
-    samples: int
-    data: tuple[str, ...]
 
 
 def plan_target_bytes(key: PlanKey) -> int:
@@ -130,12 +118,17 @@ class PlanTarget:
             planes.append(("window_depth", self.framebuffer, -1, 1, "f4"))
         return planes
 
-    def read(self, plan: OutputPlan) -> dict[str, npt.NDArray[np.generic]]:
-        """Read the plan's planes into the staging arrays; return top-row-first copies."""
+    def read_staged(self, plan: OutputPlan) -> dict[str, npt.NDArray[np.generic]]:
+        """Read the plan's planes into the staging arrays (bottom row first, as GL
+        reads) and return them, not copied."""
         for name, framebuffer, attachment, components, dtype in self.planes(plan):
             framebuffer.read_into(self.staging[name], components=components,
                                   attachment=attachment, dtype=dtype)
-        return finish_planes(self.staging, plan)
+        return self.staging
+
+    def read(self, plan: OutputPlan) -> dict[str, npt.NDArray[np.generic]]:
+        """Read the plan's planes; return top-row-first copies (:func:`finish_planes`)."""
+        return finish_planes(self.read_staged(plan), plan)
 
     def release(self) -> None:
         if self.colour_view is not None:

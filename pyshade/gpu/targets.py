@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import moderngl
 
 from ..errors import RenderError
-from .plan_target import PlanKey, PlanTarget, plan_target_bytes
+from ..plan.outputs import PlanKey
+from .plan_target import PlanTarget, plan_target_bytes
 from .registry import Cache, Registry
 
 
@@ -123,3 +124,41 @@ class Targets:
                 f"({self.backend}: at most {self.max_side} pixels a side); choose a smaller "
                 "size")
         return PlanTarget.create(self.ctx, key)
+
+
+class ShadowMaps:
+    """The registry's ``shadow_maps`` cache: one depth map per shadow-casting light."""
+
+    def __init__(self, ctx: moderngl.Context, caches: Registry, max_texture: int) -> None:
+        self.ctx = ctx
+        self.max_texture = max_texture  # the driver's largest texture side
+        self.cache = caches.add(shadow_map_cache())
+
+    def for_light(self, index: int, size: tuple[int, int]) -> ShadowTarget:
+        """Shadow-casting light ``index``'s map of ``size`` (made on first use). One map
+        per light: a new size replaces the light's old map, so the maps of every size a
+        light ever had do not pile up on the GPU."""
+        if (index, size) not in self.cache:
+            for stale in [key for key in self.cache if key[0] == index]:
+                self.cache.discard(stale)
+        return self.cache.use_or_add(
+            (index, size), lambda: new_shadow_map(self.ctx, size, self.max_texture))
+
+    def forget_contents(self) -> None:
+        """Mark every map as holding nothing known (drawn by programs now replaced)."""
+        for shadow_map in self.cache.values():
+            shadow_map.holds = None
+
+
+class MirrorTargets:
+    """The registry's ``mirror_targets`` cache: the mirror pass's float image by size."""
+
+    def __init__(self, ctx: moderngl.Context, caches: Registry) -> None:
+        self.ctx = ctx
+        self.cache = caches.add(mirror_target_cache())
+
+    def get(self, size: tuple[int, int]) -> tuple[moderngl.Texture, moderngl.Framebuffer]:
+        """The float colour texture the mirror samples and its framebuffer, for ``size``."""
+        texture, _, framebuffer = self.cache.use_or_add(
+            (size, "mirror"), lambda: new_mirror_target(self.ctx, size))
+        return texture, framebuffer

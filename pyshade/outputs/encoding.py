@@ -29,6 +29,7 @@ from typing import cast
 import numpy as np
 import numpy.typing as npt
 
+from ..errors import RenderError
 from ..scene.model.types import ENCODINGS as ENCODINGS
 from ..scene.model.types import Encoding as Encoding
 
@@ -54,9 +55,10 @@ def encode_srgb(linear: npt.ArrayLike) -> npt.NDArray[np.float64]:
 
 
 def check_encoding(encoding: object) -> Encoding:
-    """``encoding`` if it is one of ENCODINGS, else a ValueError naming the choices."""
+    """``encoding`` if it is one of ENCODINGS, else a RenderError (a ValueError) naming
+    the choices."""
     if not isinstance(encoding, str) or encoding not in ENCODINGS:
-        raise ValueError(f"unknown output encoding {encoding!r}; use one of "
+        raise RenderError(f"unknown output encoding {encoding!r}; use one of "
                          + ", ".join(repr(e) for e in ENCODINGS))
     return cast(Encoding, encoding)
 

@@ -56,3 +56,15 @@ class OutputPlan:
         """The colour attachment (and fragment output location) of a data output or raw
         surface plane: the order ShaderFeatures.with_outputs(plan.data) numbers them in."""
         return 1 + self.attachments.index(name)
+
+
+@dataclass(frozen=True)
+class PlanKey:
+    """A render target's size, colour format, MSAA samples and planes after colour
+    (``OutputPlan.attachments``)."""
+
+    width: int
+    height: int
+    dtype: str
+    samples: int
+    data: tuple[str, ...]

@@ -7,7 +7,8 @@ A frame is drawn in four kinds of pass (pyshade.plan.plan builds them, in this o
 - ``mirror``: the scene reflected in the planar mirror's plane, clipped by it, into the
   image the mirror mixes in;
 - ``main``: the scene from the camera into the frame's render target;
-- ``readback``: the planes read back from that target (pyshade.render.readback's output plan).
+- ``readback``: MSAA resolved, colour encoded, the planes and tiles read back from that
+  target (pyshade.plan.outputs's output plan).
 
 Each drawing pass holds its draw list: the objects in draw order (opaque and masked in
 scene order, then blended ones farthest first, pyshade.plan.draw_order) with the
@@ -25,7 +26,7 @@ import numpy.typing as npt
 
 from ..scene import Light, Scene, SceneObject, Transform
 from ..variant.source import ShaderFeatures
-from .outputs import OutputPlan
+from .outputs import OutputPlan, PlanKey
 
 PassKind = Literal["shadow", "mirror", "main", "readback"]
 PASS_KINDS: tuple[PassKind, ...] = ("shadow", "mirror", "main", "readback")
@@ -35,12 +36,20 @@ Matrix = npt.NDArray[np.float64]
 @dataclass(frozen=True)
 class Draw:
     """One object of a pass: ``index`` is its place in the pass's scene (object id - 1),
-    ``cull_back_faces`` whether its back faces may be culled (pyshade.plan.culling)."""
+    ``cull_back_faces`` whether its back faces may be culled (pyshade.plan.culling),
+    ``uber_program`` the uber program it is drawn with, switched to ``features`` by
+    uniforms (None: the specialised program of ``features``)."""
 
     index: int
     obj: SceneObject
     features: ShaderFeatures
     cull_back_faces: bool = False
+    uber_program: ShaderFeatures | None = None
+
+    @property
+    def program(self) -> ShaderFeatures:
+        """The variant compiled for this draw."""
+        return self.uber_program or self.features
 
     @property
     def blended(self) -> bool:
@@ -97,21 +106,49 @@ class MirrorPass:
 @dataclass(frozen=True, eq=False)
 class MainPass:
     """The scene from the camera: with ``surface`` the raw surface planes after colour,
-    or with ``outputs`` an output plan's data attachments instead."""
+    or with ``outputs`` an output plan's data attachments instead; into the tile of
+    ``size`` at ``corner`` (its lower-left pixel; (0, 0) and the whole target but in an
+    atlas)."""
 
     scene: Scene
     draws: tuple[Draw, ...]
     surface: bool = False
     outputs: tuple[str, ...] = ()
+    corner: tuple[int, int] = (0, 0)
+    size: tuple[int, int] = (0, 0)
     kind: PassKind = "main"
 
 
 @dataclass(frozen=True)
 class ReadbackPass:
-    """The planes read back after the main pass: ``output``'s (pyshade.render.readback)."""
+    """After the main passes: MSAA resolved (when ``target`` has samples), then
+    ``output``'s planes read back from ``target``, colour encoded to 8-bit sRGB on the GPU
+    first with ``encode_srgb``; one set of planes per tile, each ``tile_size`` at its
+    lower-left corner in ``tiles``. ``encoding``: what the frames' colour holds (8-bit
+    colour encoded so; float colour stays linear, labelled with it for its files)."""
 
     output: OutputPlan
+    target: PlanKey
+    encode_srgb: bool = False
+    tiles: tuple[tuple[int, int], ...] = ((0, 0),)
+    tile_size: tuple[int, int] = (0, 0)
+    encoding: Literal["linear", "srgb"] = "linear"
     kind: PassKind = "readback"
+
+    @property
+    def resolve(self) -> bool:
+        """Whether the multisampled target is resolved before reading."""
+        return self.target.samples > 0
+
+    def details(self) -> str:
+        """What the readback does besides reading, in words ("" for a plain read)."""
+        done = [f"{self.target.samples} samples resolved"] if self.resolve else []
+        if self.encode_srgb:
+            done.append("colour encoded to sRGB on the GPU")
+        if len(self.tiles) > 1:
+            done.append(f"{len(self.tiles)} tiles of {self.tile_size[0]} x "
+                        f"{self.tile_size[1]} cut out")
+        return f" ({'; '.join(done)})" if done else ""
 
     def planes(self) -> tuple[str, ...]:
         """Colour (when read), the planes after it in attachment order, window depth."""

@@ -1,35 +1,102 @@
-"""Run a frame plan: shadow maps, then the mirror's reflection, then the main pass."""
+"""The frame executor: one way to run a frame plan, for every caller.
+
+``render``, ``render_views`` / ``iter_views`` (one view after another, pipelined, or an
+atlas) and the viewer all hand a :class:`~pyshade.plan.FramePlan` and a target to
+:meth:`FrameExecutor.execute`: the shadow maps, the mirror's reflection, the main passes
+(one per atlas tile), the MSAA resolve. What comes back is a :class:`DrawnFrame`, read
+when the caller chooses (pipelined views read view k - 1 after drawing view k): the plan's
+planes, colour encoded to sRGB on the GPU where the plan says, cut into its tiles, and
+turned into :class:`~pyshade.render.frame.Frame` values.
+"""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from dataclasses import dataclass, replace
 
-import moderngl
+import numpy as np
+import numpy.typing as npt
 
+from ..gpu.plan_target import PlanTarget, finish_planes
+from ..gpu.registry import Cache
 from ..plan import FramePlan
+from .draw.context import DrawContext
 from .draw.mirror import draw_mirror
 from .draw.shadow import draw_shadow_maps
 from .draw.surfaces import SurfacePass, draw_surfaces
+from .frame import Frame, planned_frame, surface_frame
+from .srgb_pass import SrgbPass
 
-if TYPE_CHECKING:
-    from .renderer import Renderer
+Planes = dict[str, npt.NDArray[np.generic]]
 
 
-def execute_plan(renderer: Renderer, plan: FramePlan, size: tuple[int, int],
-                 fbo: moderngl.Framebuffer, uber: bool = False,
-                 corner: tuple[int, int] = (0, 0)) -> None:
-    """Draw ``plan``'s passes into ``fbo`` (the main pass at ``corner``, the lower-left
-    pixel of its tile); the readback is the caller's. Each light's shadow map is drawn
-    at most once, and only when its light or casters changed since it was last drawn."""
-    # The shadow pass too draws from the baseline, not from what a host sharing the
-    # context left (face culling, wireframe, an offset).
-    renderer.gl_state.frame()
-    shadow_maps = draw_shadow_maps(renderer, plan.shadows)
-    mirror_image = None
-    if plan.mirror is not None:
-        mirror_image = draw_mirror(renderer, plan.mirror, plan.shadows, shadow_maps, size,
-                                   uber)
-    main = plan.main
-    draw_surfaces(renderer, SurfacePass(main.scene, main.draws, fbo, size, main.surface,
-                                        main.outputs, uber, None, shadow_maps, mirror_image,
-                                        corner))
+class FrameExecutor:
+    """Runs frame plans with a draw context; the sRGB pass is kept in ``encode_passes``."""
+
+    def __init__(self, draw: DrawContext, encode_passes: Cache[str, SrgbPass],
+                 backend: str) -> None:
+        self.draw = draw
+        self.encode_passes = encode_passes
+        self.backend = backend  # named in each Frame
+
+    def execute(self, plan: FramePlan, target: PlanTarget) -> DrawnFrame:
+        """Draw ``plan``'s passes into ``target`` (made for ``plan.target``) and resolve
+        its samples; read it back with the returned handle. Each light's shadow map is
+        drawn at most once, and only when its light or casters changed since it was last
+        drawn."""
+        draw = self.draw
+        # Every pass, the shadow pass too, draws from the baseline, not from what a host
+        # sharing the context left (face culling, wireframe, an offset).
+        draw.gl_state.frame()
+        shadow_maps = draw_shadow_maps(draw, plan.shadows)
+        mirror_image = None
+        if plan.mirror is not None:
+            mirror_image = draw_mirror(draw, plan.mirror, plan.shadows, shadow_maps,
+                                       plan.main.size)
+        for view in plan.views:
+            draw_surfaces(draw, SurfacePass(
+                scene=view.scene, draws=view.draws, fbo=target.framebuffer, size=view.size,
+                surface=view.surface, outputs=view.outputs, shadow_maps=shadow_maps,
+                mirror_image=mirror_image, corner=view.corner))
+        if plan.readback.resolve:
+            target.resolve_samples(draw.ctx)
+        return DrawnFrame(self, plan, target)
+
+    def encode_pass(self) -> SrgbPass:
+        """The GPU's sRGB pass (pyshade.render.srgb_pass), made on first use."""
+        draw = self.draw
+        return self.encode_passes.use_or_add(
+            "srgb", lambda: SrgbPass(draw.ctx, draw.programs.shader_root, draw.gl_state))
+
+
+@dataclass(frozen=True, eq=False)
+class DrawnFrame:
+    """A plan drawn into its target, not read yet."""
+
+    executor: FrameExecutor
+    plan: FramePlan
+    target: PlanTarget
+
+    def planes(self) -> list[Planes]:
+        """The plan's planes, top row first, one dict per tile (per view)."""
+        readback, target = self.plan.readback, self.target
+        output = readback.output
+        srgb = readback.encode_srgb and output.color
+        staging = target.read_staged(replace(output, color=False) if srgb else output)
+        if srgb:
+            # The float colour encoded by the GPU pass, as an 8-bit plane (bottom row first).
+            framebuffer = target.colour_framebuffer(self.executor.draw.ctx)
+            staging = {**staging, "color": self.executor.encode_pass().encode(framebuffer)}
+        width, height = readback.tile_size
+        whole = len(readback.tiles) == 1
+        return [finish_planes(staging if whole else
+                              {name: plane[y:y + height, x:x + width]
+                               for name, plane in staging.items()}, output)
+                for x, y in readback.tiles]
+
+    def frames(self) -> list[Frame]:
+        """One Frame per view: the read planes with the outputs asked for."""
+        readback, backend = self.plan.readback, self.executor.backend
+        make = surface_frame if readback.output.surface else planned_frame
+        return [replace(make(planes, readback.output, view.scene, backend),
+                        encoding=readback.encoding)
+                for planes, view in zip(self.planes(), self.plan.views, strict=True)]

@@ -12,7 +12,6 @@ does for turntables.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import replace
@@ -20,19 +19,15 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import RenderError
-from ..gpu.plan_target import PlanKey, PlanTarget, finish_planes
-from ..plan.outputs import OutputPlan
+from ..gpu.plan_target import PlanTarget
+from ..outputs.encoding import check_encoding
+from ..plan import FramePlan, plan_atlas, plan_frame
+from ..plan.outputs import OutputPlan, PlanKey
 from ..scene import Camera, Scene
 from ..scene.model import validate
-from .renderer import (
-    Frame,
-    OutputType,
-    Renderer,
-    _check_encoding,
-    _check_outputs,
-    _check_size,
-    planned_frame,
-)
+from .executor import DrawnFrame
+from .frame import Frame
+from .renderer import OutputType, Renderer, check_outputs, check_size
 
 
 def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | None = None, *,
@@ -58,7 +53,7 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
     # one reported as cameras[i]) would not run. The encoding as render checks it: a bogus
     # one is refused, not drawn as linear.
     validate(scene)
-    checked = _check_encoding(scene.output_encoding if encoding is None else encoding)
+    checked = check_encoding(scene.output_encoding if encoding is None else encoding)
     if surface_outputs or checked == "srgb":
         # The raw surface planes of the twin tests, and sRGB images (their encoding
         # pass): one view after another.
@@ -69,106 +64,88 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
         return
     if not cameras:
         return
-    # Everything but the camera is checked and prepared once.
-    _, prepared = renderer._check(scene.seen_by(cameras[0]), size, dtype, samples, uber)
-    plan = OutputPlan.of(_check_outputs(outputs, samples, prepared))
+    views = _Views(renderer, scene, cameras[0], size, dtype, samples, uber, outputs)
     if atlas > 1:
-        if prepared.mirror_index() is not None:
-            raise RenderError("a scene with a planar mirror cannot be drawn into an atlas "
-                              "(its reflection is looked up by window position); use atlas=0")
         for start in range(0, len(cameras), atlas):
-            yield from _atlas_views(renderer, scene, prepared, cameras[start:start + atlas],
-                                    size, dtype, samples, uber, plan)
+            plan = views.atlas(cameras[start:start + atlas])
+            with renderer.current():
+                frames = renderer.executor.execute(plan, renderer.targets.get(plan.target))
+                yield from frames.frames()
         return
     if not pipelined:
         for camera in cameras:
-            seen = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
+            plan = views.plan(camera)
             with renderer.current():
-                target = renderer._draw_planned(seen, _check_size(size or camera.size), dtype,
-                                                samples, uber, plan)
-                frame = planned_frame(target.read(plan), plan, seen, renderer.backend)
+                frame = renderer.executor.execute(
+                    plan, renderer.targets.get(plan.target)).frames()[0]
             yield frame
         return
-    yield from _double_buffered(renderer, scene, prepared, cameras, size, dtype, samples, uber,
-                                plan)
+    yield from _double_buffered(renderer, views, cameras)
 
 
-def _double_buffered(renderer: Renderer, scene: Scene, prepared: Scene,
-                     cameras: tuple[Camera, ...], size: tuple[int, int] | None, dtype: str,
-                     samples: int, uber: bool, plan: OutputPlan) -> Iterator[Frame]:
+class _Views:
+    """The views' frame plans: everything but the camera checked and prepared once."""
+
+    def __init__(self, renderer: Renderer, scene: Scene, first: Camera,
+                 size: tuple[int, int] | None, dtype: str, samples: int, uber: bool,
+                 outputs: tuple[str, ...]) -> None:
+        _, self.prepared = renderer.check(scene.seen_by(first), size, dtype, samples, uber)
+        self.output = OutputPlan.of(check_outputs(outputs, samples, self.prepared))
+        self.scene, self.size, self.dtype = scene, size, dtype
+        self.samples, self.uber = samples, uber
+        self.cull = renderer.cull_hidden_back_faces
+
+    def seen(self, camera: Camera) -> Scene:
+        """The prepared scene seen by ``camera``, checked as ``render`` would check it
+        (through ``scene.seen_by`` and the scene's rules: a bad camera gets the same
+        error as a single render)."""
+        validate(self.scene.seen_by(camera))
+        return replace(self.prepared, camera=camera, cameras=())
+
+    def plan(self, camera: Camera) -> FramePlan:
+        output = self.output
+        return plan_frame(self.seen(camera), surface=bool(output.attachments),
+                          outputs=output.data, readback=output,
+                          size=check_size(self.size or camera.size), dtype=self.dtype,
+                          samples=self.samples, uber=self.uber,
+                          cull_hidden_back_faces=self.cull)
+
+    def atlas(self, cameras: tuple[Camera, ...]) -> FramePlan:
+        return plan_atlas([self.seen(camera) for camera in cameras],
+                          [check_size(self.size or camera.size) for camera in cameras],
+                          outputs=self.output, dtype=self.dtype, samples=self.samples,
+                          uber=self.uber, cull_hidden_back_faces=self.cull)
+
+
+def _double_buffered(renderer: Renderer, views: _Views, cameras: tuple[Camera, ...]
+                     ) -> Iterator[Frame]:
     """View k drawn into target k % 2, then view k - 1 read from the other: the GPU (or
     llvmpipe's rasteriser threads) works on view k while view k - 1 is read back. The
     two targets are lent to this generator (given back when it ends), so renders between
     its frames cannot overwrite the view it still has to read."""
-    pairs: dict[tuple[int, int], tuple[PlanTarget, PlanTarget]] = {}
-    pending: tuple[PlanTarget, Scene] | None = None
+    pairs: dict[PlanKey, tuple[PlanTarget, PlanTarget]] = {}
+    pending: DrawnFrame | None = None
     try:
         for index, camera in enumerate(cameras):
-            seen = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
-            view_size = _check_size(size or camera.size)
+            plan = views.plan(camera)
             with renderer.current():
-                pair = pairs.get(view_size)
+                pair = pairs.get(plan.target)
                 if pair is None:
-                    key = PlanKey(*view_size, dtype, samples, plan.data)
-                    pair = pairs[view_size] = (renderer.targets.lend(key),
-                                               renderer.targets.lend(key))
-                target = renderer._draw_planned(seen, view_size, dtype, samples, uber, plan,
-                                                target=pair[index % 2])
-                done, pending = pending, (target, seen)
-                frame = None if done is None else planned_frame(
-                    done[0].read(plan), plan, done[1], renderer.backend)
+                    pair = pairs[plan.target] = (renderer.targets.lend(plan.target),
+                                                 renderer.targets.lend(plan.target))
+                done, pending = pending, renderer.executor.execute(plan, pair[index % 2])
+                frame = None if done is None else done.frames()[0]
             if frame is not None:
                 yield frame
         if pending is not None:
             with renderer.current():
-                frame = planned_frame(pending[0].read(plan), plan, pending[1], renderer.backend)
+                frame = pending.frames()[0]
             yield frame
     finally:
         with renderer.current():
             for pair in pairs.values():
                 for owned in pair:
                     renderer.targets.give_back(owned)
-
-
-def _atlas_views(renderer: Renderer, scene: Scene, prepared: Scene, cameras: tuple[Camera, ...],
-                 size: tuple[int, int] | None, dtype: str, samples: int, uber: bool,
-                 plan: OutputPlan) -> Iterator[Frame]:
-    """Views of one size drawn into the tiles of one target (columns x rows, row 0 at
-    the bottom as GL counts), one readback for all, each tile's planes cut out."""
-    sizes = {_check_size(size or camera.size) for camera in cameras}
-    if len(sizes) > 1:
-        raise RenderError("an atlas holds views of one size; give size= or cameras of one "
-                          "size")
-    width, height = sizes.pop()
-    columns = math.ceil(math.sqrt(len(cameras)))
-    rows = math.ceil(len(cameras) / columns)
-    if plan.data and samples:
-        raise RenderError("depth, normal, position, mask and uv are per-sample values "
-                          "that cannot be resolved; render them with samples=0")
-    seen = []
-    with renderer.current():
-        target = renderer.targets.get(PlanKey(width * columns, height * rows, dtype, samples,
-                                              plan.data))
-        for index, camera in enumerate(cameras):
-            view = replace(prepared, camera=_prepared_camera(camera, scene), cameras=())
-            corner = (width * (index % columns), height * (index // columns))
-            renderer._draw(view, (width, height), target.framebuffer, bool(plan.data), uber,
-                           outputs=plan.data, corner=corner)
-            seen.append((view, corner))
-        target.resolve_samples(renderer.ctx)
-        for name, framebuffer, attachment, components, gl_dtype in target.planes(plan):
-            framebuffer.read_into(target.staging[name], components=components,
-                                  attachment=attachment, dtype=gl_dtype)
-    for view, (x, y) in seen:
-        tile = {name: array[y:y + height, x:x + width] for name, array in target.staging.items()}
-        yield planned_frame(finish_planes(tile, plan), plan, view, renderer.backend)
-
-
-def _prepared_camera(camera: Camera, scene: Scene) -> Camera:
-    """The camera as ``render`` would check it: through ``scene.seen_by`` and the scene's
-    rules (a bad camera gets the same error as a single render)."""
-    validate(scene.seen_by(camera))
-    return camera
 
 
 def save_views(renderer: Renderer, scene: Scene, stem: Callable[[Frame, int], str | Path],

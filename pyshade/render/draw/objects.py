@@ -3,8 +3,6 @@ needs (culled, plain, wireframe, or blended through pyshade.render.draw.blend)."
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import moderngl
 import numpy as np
 
@@ -23,50 +21,44 @@ from ...variant.report import set_switches as _set_switches
 from ...variant.report import set_uniform as _set
 from ...variant.source import ShaderFeatures
 from .blend import draw_blended
+from .context import DrawContext
 from .matrices import matrix_bytes, model_matrices
 from .shadow import ShadowMap
-from .surfaces import SurfacePass, bind_material, material_stride
-
-if TYPE_CHECKING:
-    from ..renderer import Renderer
+from .surfaces import SurfacePass, bind_material
 
 
-def draw_objects(renderer: Renderer, surface_pass: SurfacePass, view_projection: bytes,
+def draw_objects(draw: DrawContext, surface_pass: SurfacePass, view_projection: bytes,
                  materials: moderngl.Buffer) -> None:
     """Every draw of the pass in its order; ``Draw.index`` stays the object's place in
     the scene (its id in the mask) and picks its range of ``materials``."""
-    stride = material_stride(renderer)
+    stride = draw.material_stride
     viewport = surface_pass.fbo.viewport
     viewport_half = (viewport[2] / 2.0, viewport[3] / 2.0)
-    for draw in surface_pass.draws:
-        program = _program(renderer, surface_pass, draw.features)
-        _set_object_uniforms(program, surface_pass, draw, view_projection)
-        bind_material(materials, stride, draw.index)
-        _bind_textures(renderer, program, surface_pass, draw)
-        mesh = with_uvs(draw.obj.mesh) if draw.features.uv else draw.obj.mesh
-        if draw.blended:
+    for item in surface_pass.draws:
+        program = _program(draw, surface_pass, item)
+        _set_object_uniforms(program, surface_pass, item, view_projection)
+        bind_material(materials, stride, item.index)
+        _bind_textures(draw, program, surface_pass, item)
+        mesh = with_uvs(item.obj.mesh) if item.features.uv else item.obj.mesh
+        if item.blended:
             # Seen through: every face drawn (none culled), farthest first.
-            draw_blended(renderer, surface_pass.scene, draw.obj, mesh, program,
+            draw_blended(draw, surface_pass.scene, item.obj, mesh, program,
                          surface_pass.fbo, surface_pass.attachments)
             continue
-        vao = renderer.meshes.vertex_array(renderer.meshes.upload(mesh), program)
-        if draw.obj.shading == "wireframe":
-            draw_wireframe(renderer, vao, surface_pass.fbo, surface_pass.attachments)
-        elif draw.cull_back_faces and renderer.cull_hidden_back_faces:
-            _draw_culled(renderer, program, vao, draw, viewport_half)
+        vao = draw.meshes.vertex_array(draw.meshes.upload(mesh), program)
+        if item.obj.shading == "wireframe":
+            draw_wireframe(draw, vao, surface_pass.fbo, surface_pass.attachments)
+        elif item.cull_back_faces:
+            _draw_culled(draw, program, vao, item, viewport_half)
         else:
             vao.render(moderngl.TRIANGLES)
 
 
-def _program(renderer: Renderer, surface_pass: SurfacePass,
-             features: ShaderFeatures) -> moderngl.Program:
-    """The variant's program, or the uber program switched to the variant."""
-    if not surface_pass.uber:
-        return renderer.program(features)
-    uber = ShaderFeatures.uber_program(surface_pass.surface)
-    program = renderer.program(uber.with_outputs(surface_pass.outputs)
-                               if surface_pass.outputs else uber)
-    _set_switches(program, features, len(surface_pass.scene.directed_lights()))
+def _program(draw: DrawContext, surface_pass: SurfacePass, item: Draw) -> moderngl.Program:
+    """The draw's program: its variant's, or the uber program switched to the variant."""
+    program = draw.programs.get(item.program)
+    if item.uber_program is not None:
+        _set_switches(program, item.features, len(surface_pass.scene.directed_lights()))
     return program
 
 
@@ -90,10 +82,10 @@ def _set_object_uniforms(program: moderngl.Program, surface_pass: SurfacePass, d
         _set(program, "u_clip_plane", (0.0, 0.0, 0.0, 0.0))
 
 
-def _bind_textures(renderer: Renderer, program: moderngl.Program, surface_pass: SurfacePass,
-                   draw: Draw) -> None:
+def _bind_textures(draw: DrawContext, program: moderngl.Program, surface_pass: SurfacePass,
+                   item: Draw) -> None:
     """The mirror's image, shadow maps, environment, texture and maps the variant reads."""
-    features, material = draw.features, draw.obj.material
+    features, material = item.features, item.obj.material
     if features.mirror and surface_pass.mirror_image is not None:
         surface_pass.mirror_image.use(location=MIRROR_UNIT)
         _set(program, "u_mirror_image", MIRROR_UNIT)
@@ -103,7 +95,7 @@ def _bind_textures(renderer: Renderer, program: moderngl.Program, surface_pass: 
     if features.reflection:
         environment = surface_pass.scene.environment
         assert environment is not None
-        renderer.textures.environment(environment).use(location=ENVIRONMENT_UNIT)
+        draw.textures.environment(environment).use(location=ENVIRONMENT_UNIT)
         _set(program, "u_environment", ENVIRONMENT_UNIT)
         _set(program, "u_environment_orientation", matrix_bytes(
             np.asarray(environment.orientation, np.float64)))
@@ -111,10 +103,10 @@ def _bind_textures(renderer: Renderer, program: moderngl.Program, surface_pass: 
     if features.texture:
         texture = material.texture
         assert texture is not None
-        renderer.textures.image(texture).use(location=TEXTURE_UNIT)
+        draw.textures.image(texture).use(location=TEXTURE_UNIT)
         _set(program, "u_texture", TEXTURE_UNIT)
         _set(program, "u_texture_scale", tuple(texture.scale))
-    bind_maps(renderer, program, material, features)
+    bind_maps(draw, program, material, features)
 
 
 def bind_shadow_maps(program: moderngl.Program, shadow_maps: list[ShadowMap]) -> None:
@@ -143,7 +135,7 @@ def bind_shadow_maps(program: moderngl.Program, shadow_maps: list[ShadowMap]) ->
             array.value = tuple(padded) if count > 1 else padded[0]
 
 
-def bind_maps(renderer: Renderer, program: moderngl.Program, material: Material,
+def bind_maps(draw: DrawContext, program: moderngl.Program, material: Material,
               features: ShaderFeatures) -> None:
     """Bind the material's emission, specular and opacity maps the variant samples."""
     for name, used in (("emission", features.emission_texture),
@@ -152,15 +144,15 @@ def bind_maps(renderer: Renderer, program: moderngl.Program, material: Material,
         texture = getattr(material, f"{name}_texture")
         if not used or texture is None:
             continue
-        renderer.textures.image(texture).use(location=MAP_UNITS[name])
+        draw.textures.image(texture).use(location=MAP_UNITS[name])
         _set(program, f"u_{name}_texture", MAP_UNITS[name])
         _set(program, f"u_{name}_texture_scale", tuple(texture.scale))
         _set(program, f"u_{name}_texture_mirror", texture.wrap == "mirror")
 
 
-def _draw_culled(renderer: Renderer, program: moderngl.Program, vao: moderngl.VertexArray,
-                 draw: Draw, viewport_half: tuple[float, float]) -> None:
-    _, _, winding = model_matrices(draw.obj.transform)
+def _draw_culled(draw: DrawContext, program: moderngl.Program, vao: moderngl.VertexArray,
+                 item: Draw, viewport_half: tuple[float, float]) -> None:
+    _, _, winding = model_matrices(item.obj.transform)
     # The flat and uber geometry stages drop what GL will cull before lighting it
     # (u_cull_winding is 0 otherwise: GL's default, and reset below).
     _set(program, "u_cull_winding", float(winding))
@@ -168,21 +160,21 @@ def _draw_culled(renderer: Renderer, program: moderngl.Program, vao: moderngl.Ve
     try:
         # A mirroring transform turns the outside's winding clockwise on screen: cull
         # the counter-clockwise faces then, leaving gl_FrontFacing as GL defines it.
-        with gl_state.face_culling(renderer.gl_state, "back" if winding > 0 else "front"):
+        with gl_state.face_culling(draw.gl_state, "back" if winding > 0 else "front"):
             vao.render(moderngl.TRIANGLES)
     finally:
-        # Programs are shared (Renderer.program): whoever draws with this one next
+        # Programs are shared (one per variant): whoever draws with this one next
         # without GL culling must not lose faces in its geometry stage.
         _set(program, "u_cull_winding", 0.0)
 
 
-def draw_wireframe(renderer: Renderer, vao: moderngl.VertexArray, fbo: moderngl.Framebuffer,
+def draw_wireframe(draw: DrawContext, vao: moderngl.VertexArray, fbo: moderngl.Framebuffer,
                    attachments: int) -> None:
-    ctx = renderer.ctx
+    ctx = draw.ctx
     # Hidden lines: fill the depth buffer first, pushed back by polygon offset so the
     # mesh's own visible edges pass, then draw the edges with depth test <=.
     with gl_state.color_writes(fbo, [False] * attachments), \
             gl_state.polygon_offset(ctx, 1.0, 1.0):
         vao.render(moderngl.TRIANGLES)
-    with gl_state.wireframe(ctx), gl_state.depth_test(renderer.gl_state, "<="):
+    with gl_state.wireframe(ctx), gl_state.depth_test(draw.gl_state, "<="):
         vao.render(moderngl.TRIANGLES)

@@ -2,17 +2,15 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, NamedTuple
+from typing import NamedTuple
 
 import moderngl
 
 from ...gpu import gl_state
 from ...plan import MirrorPass, ShadowPass
 from ...variant.report import set_uniform as _set
+from .context import DrawContext
 from .matrices import matrix_bytes, model_matrices
-
-if TYPE_CHECKING:
-    from ..renderer import Renderer
 
 
 class ShadowMap(NamedTuple):
@@ -25,16 +23,16 @@ class ShadowMap(NamedTuple):
     depth_range: tuple[float, float]  # a point light's near and far planes (else unused)
 
 
-def draw_shadow_maps(renderer: Renderer, shadows: tuple[ShadowPass, ...]) -> list[ShadowMap]:
+def draw_shadow_maps(draw: DrawContext, shadows: tuple[ShadowPass, ...]) -> list[ShadowMap]:
     """Each pass's map (a point light's six cube faces as a 3 x 2 grid of tiles in one
     texture), as the main pass looks it up. A map whose light and casters did not change
     since it was drawn is not drawn again, whatever the camera."""
     maps: list[ShadowMap] = []
     if not shadows:
         return maps  # no shadow resources for a scene without a shadow-casting light
-    program = renderer.program(shadows[0].draws[0].features)
+    program = draw.programs.get(shadows[0].draws[0].features)
     for shadow in shadows:
-        target = renderer._shadow_map(shadow.index, shadow.map_size)
+        target = draw.shadow_maps.for_light(shadow.index, shadow.map_size)
         maps.append(ShadowMap(matrix_bytes(shadow.lookup), target.texture,
                               shadow.light.shadow_bias, 1.0 / shadow.face_size,
                               shadow.depth_range))
@@ -42,28 +40,28 @@ def draw_shadow_maps(renderer: Renderer, shadows: tuple[ShadowPass, ...]) -> lis
         if target.holds == content:
             continue  # this light and its casters are already in the map
         target.holds = None  # until the draw finishes: one that raises leaves it unknown
-        _draw_depth(renderer, program, shadow, target.framebuffer)
+        _draw_depth(draw, program, shadow, target.framebuffer)
         target.holds = content
     return maps
 
 
-def _draw_depth(renderer: Renderer, program: moderngl.Program, shadow: ShadowPass,
+def _draw_depth(draw: DrawContext, program: moderngl.Program, shadow: ShadowPass,
                 framebuffer: moderngl.Framebuffer) -> None:
-    renderer.shadow_passes += 1
+    draw.counters.shadow_passes += 1
     size = shadow.face_size
     # Slope-scaled bias against acne: the map's depths pushed back by the slope.
-    with gl_state.drawing_into(renderer.ctx, framebuffer), \
-            gl_state.depth_test(renderer.gl_state, "<"), \
-            gl_state.polygon_offset(renderer.ctx, shadow.light.shadow_slope_bias, 1.0):
+    with gl_state.drawing_into(draw.ctx, framebuffer), \
+            gl_state.depth_test(draw.gl_state, "<"), \
+            gl_state.polygon_offset(draw.ctx, shadow.light.shadow_slope_bias, 1.0):
         framebuffer.clear(depth=1.0)
         for matrix, corner in shadow.views:
             framebuffer.viewport = (*corner, size, size)
             _set(program, "u_light_view_projection", matrix_bytes(matrix))
-            for draw in shadow.draws:
-                model, _, _ = model_matrices(draw.obj.transform)
+            for caster in shadow.draws:
+                model, _, _ = model_matrices(caster.obj.transform)
                 _set(program, "u_model", model)
-                renderer.meshes.vertex_array(renderer.meshes.upload(draw.obj.mesh),
-                                             program).render(moderngl.TRIANGLES)
+                draw.meshes.vertex_array(draw.meshes.upload(caster.obj.mesh),
+                                         program).render(moderngl.TRIANGLES)
 
 
 def seen_in_mirror(maps: list[ShadowMap], shadows: tuple[ShadowPass, ...],

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 from contextlib import nullcontext
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import moderngl
 import numpy as np
@@ -17,63 +16,61 @@ from ...plan import Draw
 from ...scene import Scene
 from ...variant.output_layout import RAW_SURFACE_PLANES
 from ...variant.source import UBER_MAX_LIGHTS
+from .context import DrawContext
 from .matrices import camera_matrices, packed_frame, packed_lights, packed_material
 from .shadow import ShadowMap
-
-if TYPE_CHECKING:
-    from ..renderer import Renderer
-
-SURFACE_PLANES = len(RAW_SURFACE_PLANES)  # position + id, normal + primitive id, uv
 
 
 @dataclass(frozen=True, eq=False)
 class SurfacePass:
     """What a surface pass draws and with what: ``surface`` the three raw surface planes
     after colour, or ``outputs`` an output plan's data attachments; ``clip_plane`` the
-    mirror pass's plane; ``corner`` the lower-left pixel of the tile drawn into."""
+    mirror pass's plane; ``mirror_image`` what the mirror shows; ``corner`` the lower-left
+    pixel of the tile drawn into."""
 
     scene: Scene
     draws: tuple[Draw, ...]
     fbo: moderngl.Framebuffer
     size: tuple[int, int]
-    surface: bool
-    outputs: tuple[str, ...]
-    uber: bool
-    clip_plane: npt.NDArray[np.float64] | None
     shadow_maps: list[ShadowMap]
-    mirror_image: moderngl.Texture | None
+    surface: bool = False
+    outputs: tuple[str, ...] = ()
+    clip_plane: npt.NDArray[np.float64] | None = None
+    mirror_image: moderngl.Texture | None = None
     corner: tuple[int, int] = (0, 0)
+
+    @property
+    def uber(self) -> bool:
+        """Whether the pass's draws use the uber program (the plan decides, per draw)."""
+        return any(draw.uber_program is not None for draw in self.draws)
 
     @property
     def planes(self) -> int:
         """The data planes after colour (when drawn: see ``attachments``)."""
-        return len(self.outputs) if self.outputs else SURFACE_PLANES
+        return len(self.outputs) if self.outputs else len(RAW_SURFACE_PLANES)
 
     @property
     def attachments(self) -> int:
         return 1 + self.planes if self.surface else 1
 
 
-def draw_surfaces(renderer: Renderer, surface_pass: SurfacePass) -> None:
-    """Clear the pass's target (only its tile), set depth test LESS and the provoking
-    vertex, write the lights and frame blocks, draw every object; GL_CLIP_DISTANCE0 is on
-    for the mirror pass only, and off again even when a draw raised."""
+def draw_surfaces(draw: DrawContext, surface_pass: SurfacePass) -> None:
+    """Clear the pass's target (only its tile), write the lights and frame blocks, draw
+    every object from the frame's GL baseline (set by the executor: depth test "<", no
+    blending or culling, GL_FLAT from the last vertex); GL_CLIP_DISTANCE0 is on for the
+    mirror pass only, and off again even when a draw raised."""
     from .objects import draw_objects
 
     viewport = (*surface_pass.corner, *surface_pass.size)
     # Bound for the pass, then the framebuffer bound before (a host's, say) again.
-    with gl_state.drawing_into(renderer.ctx, surface_pass.fbo, viewport):
+    with gl_state.drawing_into(draw.ctx, surface_pass.fbo, viewport):
         _clear(surface_pass)
-        # Depth test "<", no blending or culling, GL_FLAT from the last vertex (GL's
-        # default, which compatibility mode's flat shading takes), whatever a host
-        # sharing the context chose.
-        renderer.gl_state.frame()
-        view_projection, materials = _write_frame_blocks(renderer, surface_pass)
+        view_projection, materials = _write_frame_blocks(draw, surface_pass)
         # Even when a draw raises, later passes do not clip.
-        clipping = gl_state.clip_distance(renderer.gl_state) \
+        clipping = gl_state.clip_distance(draw.gl_state) \
             if surface_pass.clip_plane is not None else nullcontext()
         with clipping:
-            draw_objects(renderer, surface_pass, view_projection, materials)
+            draw_objects(draw, surface_pass, view_projection, materials)
 
 
 def _clear(surface_pass: SurfacePass) -> None:
@@ -90,7 +87,7 @@ def _clear(surface_pass: SurfacePass) -> None:
         fbo.clear(*scene.background, depth=1.0, viewport=tile)
 
 
-def _write_frame_blocks(renderer: Renderer, surface_pass: SurfacePass
+def _write_frame_blocks(draw: DrawContext, surface_pass: SurfacePass
                         ) -> tuple[bytes, moderngl.Buffer]:
     """The lights and the frame once per pass, every object's material in one buffer;
     returns the camera's view-projection uniform and the materials' buffer."""
@@ -101,23 +98,16 @@ def _write_frame_blocks(renderer: Renderer, surface_pass: SurfacePass
     slots = max(len(lights), 1, UBER_MAX_LIGHTS if surface_pass.uber else 1)
     # The lights' halfway vectors are constant, and packed, only for an infinite viewer
     # (the uber program too reads them only then).
-    renderer.blocks.write("PyshadeLights", packed_lights(
+    draw.blocks.write("PyshadeLights", packed_lights(
         lights, slots, view_direction if scene.viewer == "infinite" else None))
-    renderer.blocks.write("PyshadeFrame", packed_frame(camera.eye, view_direction,
+    draw.blocks.write("PyshadeFrame", packed_frame(camera.eye, view_direction,
                                                        tuple(scene.total_global_ambient())))
     # Every object's material in one buffer written once, each draw binding its range:
     # writing a buffer that queued draws still read makes llvmpipe flush them first.
-    stride = material_stride(renderer)
-    materials = renderer.blocks.write("PyshadeMaterial", b"".join(
+    stride = draw.material_stride
+    materials = draw.blocks.write("PyshadeMaterial", b"".join(
         packed_material(obj.material).ljust(stride, b"\0") for obj in scene.objects))
     return view_projection, materials
-
-
-def material_stride(renderer: Renderer) -> int:
-    """One material's range in the materials buffer, rounded up to the driver's offset
-    alignment for uniform blocks."""
-    alignment = renderer._block_alignment
-    return -(-MATERIAL_BYTES // alignment) * alignment
 
 
 def bind_material(materials: moderngl.Buffer, stride: int, index: int) -> None:
