@@ -74,9 +74,9 @@ def srgb_framebuffer_levels(renderer: Renderer) -> np.ndarray:
 
 
 def glsl_levels(renderer: Renderer) -> np.ndarray:
-    """The ramp through shaders/output/encode_srgb.glsl, rounded as the 8-bit target does."""
+    """The ramp through shaders/outputs/encode_srgb.glsl, rounded as the 8-bit target does."""
     values = np.stack([ramp()] * 3, axis=-1).astype(np.float32)
-    encoded = run_glsl_function("output/encode_srgb.glsl", "encode_srgb", "vec3",
+    encoded = run_glsl_function("outputs/encode_srgb.glsl", "encode_srgb", "vec3",
                                 {"linear": ("vec3", values)}, backend=renderer.backend)
     return np.round(encoded[:, 0].astype(np.float64) * 255).astype(int)
 

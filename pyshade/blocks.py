@@ -1,4 +1,4 @@
-"""std140 packing of pyshade's uniform blocks (``shaders/lighting/uniform_blocks.glsl``).
+"""std140 packing of pyshade's uniform blocks (``shaders/interface/uniform_blocks.glsl``).
 
 A host app that embeds pyshade's shaders fills three uniform buffers and binds them:
 

@@ -11,7 +11,7 @@ The illumination model computes linear intensities I. An image file stores them 
 Alpha is coverage, not light: it is never encoded. Float images stay linear whatever the
 encoding; the encoding applies when they are quantised to 8 or 16 bits.
 
-``encode_srgb`` is the twin of ``shaders/output/encode_srgb.glsl``, which the renderer
+``encode_srgb`` is the twin of ``shaders/outputs/encode_srgb.glsl``, which the renderer
 runs on the GPU for 8-bit sRGB images (pyshade.encode_pass).
 
 >>> from pyshade.encoding import encode_srgb, quantize

@@ -11,7 +11,7 @@ A row is one choice of :class:`~pyshade.shaders.ShaderFeatures` seen from every 
 - ``report(f)``: ``label=value`` for ``explain()`` and ``--explain`` (None at the default).
 
 ``glsl`` names the preprocessor names the shaders read for the row and
-``uniform_names`` its uber uniforms (all declared in ``shaders/lighting/features.glsl``);
+``uniform_names`` its uber uniforms (all declared in ``shaders/interface/features.glsl``);
 ``read_in`` lists the files under ``shaders/`` that read a define features.glsl does not
 (compile-only switches). ``tests/test_switch_table.py`` holds the GLSL to these lists.
 """

@@ -6,7 +6,7 @@ variant, the uber program's uniforms for one object and the ``--explain`` report
 ``label=value`` (the row kinds are in :mod:`pyshade.switch_kinds`). The rows are in the
 order the defines are written: that order is part of each variant's source text.
 
-``shaders/lighting/features.glsl`` turns each define or uniform into the one name the
+``shaders/interface/features.glsl`` turns each define or uniform into the one name the
 shading code reads; ``tests/test_switch_table.py`` checks the two agree. Adding a switch:
 a ShaderFeatures field, a row here, its name in features.glsl (docs/variants.md).
 """
@@ -23,9 +23,9 @@ from .switch_kinds import Choice, Flag, FlagGroup, Switch, Toggle, Uniforms, gls
 if TYPE_CHECKING:
     from .shaders import ShaderFeatures
 
-LIGHT_TYPE_IDS = {"directional": 0, "point": 1, "spot": 2}  # lighting/light.glsl
+LIGHT_TYPE_IDS = {"directional": 0, "point": 1, "spot": 2}  # interface/light.glsl
 SHADING_IDS = {"wireframe": 0, "flat": 1, "gouraud": 2, "phong": 3}  # shading_models.glsl
-ALPHA_MODE_IDS = {"opaque": 0, "mask": 1, "blend": 2}  # lighting/alpha_test.glsl
+ALPHA_MODE_IDS = {"opaque": 0, "mask": 1, "blend": 2}  # texture/alpha_test.glsl
 UBER_MAX_LIGHTS = 8
 
 
@@ -148,7 +148,7 @@ SWITCHES: tuple[Switch, ...] = (
         label="shadows", fields=("shadows",),
         glsl=("PYSHADE_NUM_SHADOWS", "PYSHADE_SHADOW_LIGHTS", *_SHADOWS),
         uniform_names=("u_shadow_count", "u_shadow_light", "u_shadow_pcf", "u_shadow_cube"),
-        read_in=("lighting/map_visibilities.glsl", "lighting/shadowed_split.glsl",
+        read_in=("shadow/map_visibilities.glsl", "shadow/shadowed_split.glsl",
                  "programs/phong_shading.frag")),
     Flag(label="reflection", fields=("reflection",), define="PYSHADE_WITH_ENVIRONMENT",
          uniform="u_with_environment", read_in=("programs/phong_shading.frag",)),
@@ -172,7 +172,7 @@ SWITCHES: tuple[Switch, ...] = (
     # Derived from the maps (ShaderFeatures.uv): not reported on its own.
     Flag(label="uv", define="PYSHADE_WITH_UV", uniform="u_with_uv", on=lambda f: f.uv,
          read_in=_VERTEX_STAGES),
-    FlagGroup(label="maps", read_in=("lighting/material_maps.glsl",), members=(
+    FlagGroup(label="maps", read_in=("texture/material_maps.glsl",), members=(
         Flag(label="emission", fields=("emission_texture",),
              define="PYSHADE_WITH_EMISSION_TEXTURE", uniform="u_with_emission_texture"),
         Flag(label="specular", fields=("specular_texture",),

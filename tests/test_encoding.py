@@ -68,7 +68,7 @@ def test_encode_srgb_is_the_iec_function_not_a_power() -> None:
 def test_glsl_encode_srgb_matches_its_twin(backend: str, rng: np.random.Generator) -> None:
     linear = rng.uniform(0.0, 1.0, size=(3000, 3)).astype(np.float32)
     linear[:6] = np.array([0.0, 1.0, 0.0031308, 0.0031307, 0.5, 1e-7], np.float32)[:, None]
-    gpu = run_glsl_function("output/encode_srgb.glsl", "encode_srgb", "vec3",
+    gpu = run_glsl_function("outputs/encode_srgb.glsl", "encode_srgb", "vec3",
                             {"linear": ("vec3", linear)}, backend=backend)
     np.testing.assert_allclose(gpu, encode_srgb(linear.astype(np.float64)), rtol=0, atol=2e-6)
     np.testing.assert_allclose(gpu[:2], [[0.0] * 3, [1.0] * 3], atol=1e-6)

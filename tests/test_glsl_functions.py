@@ -26,8 +26,13 @@ def _degenerate(n: int) -> dict[str, np.ndarray]:
     return {"zero": zero, "up": up, "down": -up}
 
 
+# The generic vector helpers live in shaders/math/, the rest in shaders/lighting/.
+MATH = {"safe_normalize", "safe_pow", "safe_cosine", "unit_cosine", "mirror"}
+
+
 def _gpu(backend: str, name: str, returns: str, **args: tuple[str, np.ndarray]) -> np.ndarray:
-    return run_glsl_function(f"lighting/{name}.glsl", name, returns, args, backend=backend)
+    folder = "math" if name in MATH else "lighting"
+    return run_glsl_function(f"{folder}/{name}.glsl", name, returns, args, backend=backend)
 
 
 N = 2000
@@ -222,7 +227,7 @@ def test_packed_lights_carry_the_frames_vectors() -> None:
 
 
 SHADOWED_SUM_WRAPPER = """
-#include "lighting/shadowed_sum.glsl"
+#include "shadow/shadowed_sum.glsl"
 vec3 sum_of_three(vec3 base, vec3 d0, vec3 d1, vec3 d2, vec4 s) {
     vec3 direct[PYSHADE_NUM_SHADOWS] = vec3[](d0, d1, d2);
     return shadowed_sum(base, direct, s);

@@ -129,7 +129,7 @@ def test_planar_reflection_matches_the_twin(backend: str, fresnel: bool,
             "m": ("vec3", m), "reflectivity": ("float", np.full(n, 0.3))}
     defines = (f"PYSHADE_WITH_REFLECT_FRESNEL {'true' if fresnel else 'false'}",
                f"PYSHADE_WITH_TWO_SIDED {'true' if two_sided else 'false'}")
-    gpu = run_glsl_function("lighting/planar_reflection.glsl", "planar_reflection", "vec3",
+    gpu = run_glsl_function("reflection/planar_reflection.glsl", "planar_reflection", "vec3",
                             {k: (t, a.astype(np.float32)) for k, (t, a) in args.items()},
                             defines=defines, backend=backend)
     f32 = {k: a.astype(np.float32).astype(np.float64) for k, (_, a) in args.items()}

@@ -105,8 +105,10 @@ def test_defines_follow_features() -> None:
 
 def test_every_library_file_has_an_include_guard_and_header() -> None:
     guards = set()
-    paths = [p for folder in ("lighting", "raster", "output")
+    paths = [p for folder in ("interface", "math", "lighting", "shadow", "texture", "reflection",
+                              "raster")
              for p in sorted((shader_root() / folder).glob("*.glsl"))]
+    paths.append(shader_root() / "outputs" / "encode_srgb.glsl")
     for path in paths:
         text = path.read_text()
         assert text.startswith("/*"), f"{path.name}: start with a header comment"

@@ -113,7 +113,7 @@ def test_point_light_shadows_on_every_side(renderer: Renderer) -> None:
 
 def test_point_light_faces_project_where_the_lookup_reads() -> None:
     # Each face's view-projection (the shadow pass) and the lookup's own face choice and
-    # depth formula (lighting/point_shadow_visibility.glsl) must name the same texel.
+    # depth formula (shadow/point_shadow_visibility.glsl) must name the same texel.
     rng = np.random.default_rng(7)
     bounds = np.array([[-2.0, -1.0, -2.0], [2.0, 1.5, 2.0]])
     faces, near, far = point_light_faces(LAMP, bounds)
@@ -139,7 +139,7 @@ def test_cube_face_coordinates_match_the_twin(backend: str) -> None:
     rng = np.random.default_rng(3)
     d = rng.normal(size=(3000, 3)).astype(np.float32)
     d[:6] = [[1, 1, 0], [-1, 1, 1], [0, 1, 1], [0, -2, -2], [3, -3, 3], [0, 0, -1]]  # ties
-    gpu = run_glsl_function("lighting/cube_face_coordinates.glsl", "cube_face_coordinates",
+    gpu = run_glsl_function("texture/cube_face_coordinates.glsl", "cube_face_coordinates",
                             "vec3", {"d": ("vec3", d)}, backend=backend)
     expected = cube_face_coordinates(d.astype(np.float64))
     np.testing.assert_array_equal(gpu[:, 2], expected[:, 2])

@@ -33,8 +33,13 @@ COSINE_TOLERANCE = 2e-6  # float32 cosines vs float64, with the inputs' own roun
 BATCH = 512
 
 
+# The generic vector helpers live in shaders/math/, the rest in shaders/lighting/.
+MATH = {"safe_normalize", "safe_pow", "safe_cosine", "unit_cosine", "mirror"}
+
+
 def _gpu(backend: str, name: str, returns: str, **args: tuple[str, np.ndarray]) -> np.ndarray:
-    return run_glsl_function(f"lighting/{name}.glsl", name, returns, args, backend=backend)
+    folder = "math" if name in MATH else "lighting"
+    return run_glsl_function(f"{folder}/{name}.glsl", name, returns, args, backend=backend)
 
 
 def _vectors(rng: np.random.Generator, n: int, low: float, high: float) -> np.ndarray:

@@ -24,7 +24,7 @@ from pyshade.variants import set_switches
 
 from . import glsl_names as glsl
 
-FEATURES_GLSL = glsl.code("lighting/features.glsl")
+FEATURES_GLSL = glsl.code("interface/features.glsl")
 # The choices a sample of features draws from (bool fields: both values).
 CHOICES: dict[str, list[Any]] = {
     "shading": ["wireframe", "flat", "gouraud", "phong"],
@@ -108,7 +108,7 @@ def test_a_variant_and_the_uber_program_make_the_same_choices(features: ShaderFe
             define = "PYSHADE_WITH_" + uniform.removeprefix("u_with_").upper()
             assert (define in defines) == uniforms[uniform], (define, uniform)
             checked.add(define)
-    light_ids = glsl.int_constants(glsl.code("lighting/light.glsl"), "LIGHT")
+    light_ids = glsl.int_constants(glsl.code("interface/light.glsl"), "LIGHT")
     types = [light_ids[t] for t in features.light_types] or [light_ids["directional"]]
     assert int(defines["PYSHADE_NUM_LIGHTS"]) == len(types)
     assert _ints(defines["PYSHADE_LIGHT_TYPE"]) == types
@@ -154,8 +154,8 @@ def test_a_switch_named_after_a_field_follows_it() -> None:
 
 
 def test_the_uber_programs_ids_are_the_glsl_constants() -> None:
-    shading = glsl.int_constants(glsl.code("lighting/shading_models.glsl"), "SHADING")
-    alpha = glsl.int_constants(glsl.code("lighting/alpha_test.glsl"), "ALPHA")
+    shading = glsl.int_constants(glsl.code("interface/shading_models.glsl"), "SHADING")
+    alpha = glsl.int_constants(glsl.code("texture/alpha_test.glsl"), "ALPHA")
     for features in SAMPLE:
         uniforms = dict(uber_uniforms(features, 1))
         # Lit wireframe edges are the Phong program drawn in line mode.
@@ -213,7 +213,7 @@ def test_features_glsl_names_only_switches_of_the_table() -> None:
 
 def test_features_glsl_documents_names_that_exist() -> None:
     """Its header comment lists switches and uniforms: each is the table's."""
-    text = (shader_root() / "lighting" / "features.glsl").read_text()
+    text = (shader_root() / "interface" / "features.glsl").read_text()
     header = text[:text.index("*/")]
     table = {name for row in SWITCHES for name in (*row.glsl, *row.uniform_names)}
     named = glsl.pyshade_names(header) | set(re.findall(r"\bu_\w+", header))

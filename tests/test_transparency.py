@@ -288,7 +288,7 @@ def test_the_transparency_scene_matches_the_twin(renderer: Renderer) -> None:
 def test_surface_alpha_glsl_against_its_twin(backend: str, rng: np.random.Generator) -> None:
     columns = {name: ("float", rng.uniform(0.0, 1.0, 500).astype(np.float32))
                for name in ("opacity", "texel_alpha", "opacity_texel", "vertex_alpha")}
-    gpu = run_glsl_function("lighting/surface_alpha.glsl", "surface_alpha", "float", columns,
+    gpu = run_glsl_function("texture/surface_alpha.glsl", "surface_alpha", "float", columns,
                             backend=backend)
     twin = surface_alpha(*(values.astype(np.float64) for _, values in columns.values()))
     np.testing.assert_allclose(gpu, twin, rtol=1e-6, atol=1e-7)

@@ -52,7 +52,7 @@ def bounding_sphere(bounds: npt.NDArray[np.float64]) -> tuple[npt.NDArray[np.flo
 
 # The six faces of a point light's shadow map, in GL's cube-map order (+x, -x, +y, -y, +z,
 # -z): the axis each looks along and the axes its s and t run along (table 3.23, see
-# lighting/cube_face_coordinates.glsl), so a face's image is that cube face.
+# texture/cube_face_coordinates.glsl), so a face's image is that cube face.
 CUBE_FACE_AXES = (
     ((1, 0, 0), (0, 0, -1), (0, -1, 0)),
     ((-1, 0, 0), (0, 0, 1), (0, -1, 0)),

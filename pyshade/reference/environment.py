@@ -33,7 +33,7 @@ def cube_face_coordinates(d: npt.ArrayLike) -> Array:
     """(s, t, face) (N, 3) where directions d (N, 3) meet a cube map, by GL's rule: the face
     of the largest component, 0..5 for +x, -x, +y, -y, +z, -z (ties go to x, then y), and
     the other two components over it mapped to [0, 1] (table in the module docstring).
-    Twin of lighting/cube_face_coordinates.glsl."""
+    Twin of texture/cube_face_coordinates.glsl."""
     d = np.asarray(d, np.float64)
     a = np.abs(d)
     x, y, z = d[:, 0], d[:, 1], d[:, 2]
@@ -79,7 +79,7 @@ def reflection_weight(v: npt.ArrayLike, m: npt.ArrayLike, reflectivity: float,
     ``fresnel`` Schlick's reflectivity + (1 - reflectivity)(1 - cos(m, v))^5 (the normal m
     standing for the halfway vector). Seen from behind (dot(v, m) < 0) a surface reflects
     nothing, as it is lit by nothing but ambient there, unless ``two_sided`` turns its
-    normal toward the eye. Twin of lighting/reflection_weight.glsl."""
+    normal toward the eye. Twin of reflection/reflection_weight.glsl."""
     v, m = np.asarray(v, np.float64), np.asarray(m, np.float64)
     behind = np.einsum("ij,ij->i", v, m) < 0
     m = np.where(behind[:, None], -m, m)
@@ -110,7 +110,7 @@ def planar_reflection(color: npt.ArrayLike, reflected: npt.ArrayLike, v: npt.Arr
                       two_sided: bool = False) -> Array:
     """mix(color, reflected, w), w = reflection_weight(v, m, reflectivity): a planar
     mirror's fragment over the mirror pass's pixel. Twin of
-    lighting/planar_reflection.glsl."""
+    reflection/planar_reflection.glsl."""
     weight = reflection_weight(v, m, reflectivity, fresnel, two_sided)
     mixed: Array = (np.asarray(color, np.float64) * (1 - weight[:, None])
                     + np.asarray(reflected, np.float64) * weight[:, None])

@@ -1,4 +1,5 @@
-"""The lighting equation in NumPy, one function per GLSL file in ``shaders/lighting/``.
+"""The lighting equation in NumPy, one function per GLSL file in ``shaders/lighting/``
+and ``shaders/math/`` (and a few of ``shadow/`` and ``texture/``: the shadowed split, alpha).
 
 Each function has its GLSL twin's name, argument order and comments, so the two read side
 by side. Vectors are arrays of shape (..., 3) in float64; scalars per point have shape
@@ -288,7 +289,7 @@ def shadowed_split(
     base, all of :func:`illumination` but the diffuse and specular terms of the lights
     ``shadowed`` (indices into ``lights``), and direct[k], those terms of light shadowed[k],
     so that with visibilities s_k, illumination = base + sum_k s_k direct[k]. Each part is
-    illumination() with the visibilities 0 or 1. Twin of lighting/shadowed_split.glsl."""
+    illumination() with the visibilities 0 or 1. Twin of shadow/shadowed_split.glsl."""
     visibility = [0.0 if j in shadowed else 1.0 for j in range(len(lights))]
     base = illumination(P, m, v, material, global_ambient, lights, visibility=visibility,
                         **options)
@@ -304,7 +305,7 @@ def shadowed_split(
 def shadowed_sum(base: ArrayLike, direct: Sequence[ArrayLike],
                  s: Sequence[ArrayLike]) -> Array:
     """base + sum_k s[k] direct[k]: :func:`shadowed_split`'s parts with each shadow map's
-    visibility s[k] (per point). Twin of lighting/shadowed_sum.glsl."""
+    visibility s[k] (per point). Twin of shadow/shadowed_sum.glsl."""
     color = np.array(base, dtype=np.float64)
     for part, seen in zip(direct, s, strict=True):
         color = color + np.asarray(seen, np.float64)[..., None] * np.asarray(part, np.float64)

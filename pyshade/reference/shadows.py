@@ -79,7 +79,7 @@ def point_shadow_coordinates(from_light: npt.ArrayLike, near: float, far: float)
     its six-face shadow map: the cube-map face and (s, t) of the direction, and the window
     depth of the face's 90-degree perspective with planes ``near`` and ``far``:
     ((f + n) / (f - n) - 2 f n / ((f - n) |major|)) / 2 + 1/2.
-    The geometry of lighting/point_shadow_visibility.glsl (whose depth comparison is
+    The geometry of shadow/point_shadow_visibility.glsl (whose depth comparison is
     measured against exact_visibility)."""
     d = np.asarray(from_light, np.float64)
     face = cube_face_coordinates(d)

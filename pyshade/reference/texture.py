@@ -1,4 +1,4 @@
-"""The NumPy twin of texturing: ``shaders/lighting/sample_texture.glsl`` and
+"""The NumPy twin of texturing: ``shaders/texture/sample_texture.glsl`` and
 ``textured.glsl``, with OpenGL's texel addressing.
 
 - nearest: texel (floor(s W), floor(t H)) of level 0;

@@ -7,7 +7,7 @@ Twin: pyshade.reference.lighting.attenuation.
 #ifndef PYSHADE_ATTENUATION
 #define PYSHADE_ATTENUATION
 
-#include "lighting/light.glsl"
+#include "interface/light.glsl"
 
 float attenuation(Light light, float d) {
     if (light.type == LIGHT_DIRECTIONAL) return 1.0;

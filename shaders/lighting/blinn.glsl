@@ -9,8 +9,8 @@ Twin: pyshade.reference.lighting.blinn.
 #define PYSHADE_BLINN
 
 #include "lighting/halfway.glsl"
-#include "lighting/safe_cosine.glsl"
-#include "lighting/safe_pow.glsl"
+#include "math/safe_cosine.glsl"
+#include "math/safe_pow.glsl"
 
 float blinn(vec3 s, vec3 m, vec3 v, float f) {
     return safe_pow(max(safe_cosine(halfway(s, v), m), 0.0), f);

@@ -17,14 +17,14 @@ colour by the polygon's winding. Twin: pyshade.reference.gl21.gl21_light_sum.
 #ifndef PYSHADE_GL21_LIGHT_SUM
 #define PYSHADE_GL21_LIGHT_SUM
 
-#include "lighting/features.glsl"
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/light_vector.glsl"
 #include "lighting/attenuation.glsl"
 #include "lighting/spot_factor.glsl"
-#include "lighting/safe_normalize.glsl"
-#include "lighting/safe_pow.glsl"
+#include "math/safe_normalize.glsl"
+#include "math/safe_pow.glsl"
 
 void gl21_light_sum(vec3 P, vec3 n, vec3 eye_vector, Material material, vec3 global_ambient,
                     Light lights[PYSHADE_NUM_LIGHTS], out vec3 primary, out vec3 secondary) {

@@ -8,7 +8,7 @@ Twin: pyshade.reference.lighting.halfway.
 #ifndef PYSHADE_HALFWAY
 #define PYSHADE_HALFWAY
 
-#include "lighting/safe_normalize.glsl"
+#include "math/safe_normalize.glsl"
 
 #define HALFWAY_EPSILON 1e-4
 

@@ -17,11 +17,11 @@ variant is specialised. Twin: pyshade.reference.lighting.illumination.
 #define PYSHADE_LIGHT_VISIBILITY(j) 1.0
 #endif
 
-#include "lighting/features.glsl"
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/light_contribution.glsl"
-#include "lighting/safe_normalize.glsl"
+#include "math/safe_normalize.glsl"
 
 vec3 illumination(vec3 P, vec3 m, vec3 v, Material material, vec3 global_ambient,
                   Light lights[PYSHADE_NUM_LIGHTS]) {

@@ -8,7 +8,7 @@ Twin: pyshade.reference.lighting.lambert.
 #ifndef PYSHADE_LAMBERT
 #define PYSHADE_LAMBERT
 
-#include "lighting/safe_cosine.glsl"
+#include "math/safe_cosine.glsl"
 
 float lambert(vec3 s, vec3 m) {
     return max(safe_cosine(s, m), 0.0);

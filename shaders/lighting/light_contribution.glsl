@@ -14,16 +14,16 @@ Twin: pyshade.reference.lighting.light_contribution.
 #ifndef PYSHADE_LIGHT_CONTRIBUTION
 #define PYSHADE_LIGHT_CONTRIBUTION
 
-#include "lighting/features.glsl"
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/light_vector.glsl"
 #include "lighting/light_direction.glsl"
 #include "lighting/attenuation.glsl"
 #include "lighting/spot_factor.glsl"
-#include "lighting/unit_cosine.glsl"
+#include "math/unit_cosine.glsl"
 #include "lighting/unit_halfway.glsl"
-#include "lighting/safe_pow.glsl"
+#include "math/safe_pow.glsl"
 #include "lighting/phong.glsl"
 #include "lighting/schlick_fresnel.glsl"
 

@@ -7,8 +7,8 @@ Twin: pyshade.reference.lighting.light_direction.
 #ifndef PYSHADE_LIGHT_DIRECTION
 #define PYSHADE_LIGHT_DIRECTION
 
-#include "lighting/light.glsl"
-#include "lighting/safe_normalize.glsl"
+#include "interface/light.glsl"
+#include "math/safe_normalize.glsl"
 
 vec3 light_direction(Light light, vec3 s) {
     if (light.type == LIGHT_DIRECTIONAL) return light.unit_direction;

@@ -6,7 +6,7 @@ Twin: pyshade.reference.lighting.light_vector.
 #ifndef PYSHADE_LIGHT_VECTOR
 #define PYSHADE_LIGHT_VECTOR
 
-#include "lighting/light.glsl"
+#include "interface/light.glsl"
 
 vec3 light_vector(Light light, vec3 P) {
     if (light.type == LIGHT_DIRECTIONAL) return light.direction;

@@ -6,9 +6,9 @@ Twin: pyshade.reference.lighting.phong.
 #ifndef PYSHADE_PHONG
 #define PYSHADE_PHONG
 
-#include "lighting/mirror.glsl"
-#include "lighting/safe_cosine.glsl"
-#include "lighting/safe_pow.glsl"
+#include "math/mirror.glsl"
+#include "math/safe_cosine.glsl"
+#include "math/safe_pow.glsl"
 
 float phong(vec3 s, vec3 m, vec3 v, float f) {
     return safe_pow(max(safe_cosine(mirror(s, m), v), 0.0), f);

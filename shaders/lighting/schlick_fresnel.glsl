@@ -8,7 +8,7 @@ where h or v is zero. Twin: pyshade.reference.lighting.schlick_fresnel.
 #ifndef PYSHADE_SCHLICK_FRESNEL
 #define PYSHADE_SCHLICK_FRESNEL
 
-#include "lighting/safe_cosine.glsl"
+#include "math/safe_cosine.glsl"
 
 vec3 schlick_fresnel(vec3 rho_s, vec3 h, vec3 v) {
     float c = max(safe_cosine(h, v), 0.0);

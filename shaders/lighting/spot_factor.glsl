@@ -6,9 +6,9 @@ Twin: pyshade.reference.lighting.spot_factor.
 #ifndef PYSHADE_SPOT_FACTOR
 #define PYSHADE_SPOT_FACTOR
 
-#include "lighting/light.glsl"
-#include "lighting/safe_cosine.glsl"
-#include "lighting/safe_pow.glsl"
+#include "interface/light.glsl"
+#include "math/safe_cosine.glsl"
+#include "math/safe_pow.glsl"
 
 float spot_factor(Light light, vec3 s) {
     if (light.type != LIGHT_SPOT) return 1.0;

@@ -9,8 +9,8 @@ Twin: pyshade.reference.lighting.unit_halfway.
 #ifndef PYSHADE_UNIT_HALFWAY
 #define PYSHADE_UNIT_HALFWAY
 
-#include "lighting/features.glsl"
-#include "lighting/light.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
 #include "lighting/halfway.glsl"
 
 vec3 unit_halfway(Light light, vec3 s_unit, vec3 v_unit) {

@@ -8,7 +8,7 @@ pyshade.reference.lighting.unlit_color.
 #ifndef PYSHADE_UNLIT_COLOR
 #define PYSHADE_UNLIT_COLOR
 
-#include "lighting/material.glsl"
+#include "interface/material.glsl"
 
 vec3 unlit_color(Material material) {
     return material.diffuse + material.emission;

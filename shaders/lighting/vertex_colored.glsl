@@ -6,7 +6,7 @@ result the same way afterwards (GL_MODULATE). Twin: pyshade.reference.lighting.v
 #ifndef PYSHADE_VERTEX_COLORED
 #define PYSHADE_VERTEX_COLORED
 
-#include "lighting/material.glsl"
+#include "interface/material.glsl"
 
 Material vertex_colored(Material material, vec3 color) {
     material.ambient *= color;

@@ -6,7 +6,7 @@ Twin: pyshade.reference.lighting.view_vector.
 #ifndef PYSHADE_VIEW_VECTOR
 #define PYSHADE_VIEW_VECTOR
 
-#include "lighting/features.glsl"
+#include "interface/features.glsl"
 
 vec3 view_vector(vec3 P, vec3 eye, vec3 view_direction) {
     if (PYSHADE_WITH_INFINITE_VIEWER) return view_direction;

@@ -12,8 +12,8 @@ Background values are the attachments' clear value, 0.
 #ifndef PYSHADE_SURFACE_OUTPUTS_GLSL
 #define PYSHADE_SURFACE_OUTPUTS_GLSL
 
-#include "lighting/uniform_blocks.glsl"
-#include "lighting/safe_normalize.glsl"
+#include "interface/uniform_blocks.glsl"
+#include "math/safe_normalize.glsl"
 #include "outputs/view_depth.glsl"
 
 #ifdef PYSHADE_OUTPUT_PLAN

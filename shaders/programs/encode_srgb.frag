@@ -4,7 +4,7 @@ resolved from MSAA, so samples were averaged in linear light) clamped to [0, 1],
 colour sRGB-encoded, alpha kept; written to an 8-bit target, whose conversion rounds
 encode(clamp(I)) * 255 to the nearest integer.
 */
-#include "output/encode_srgb.glsl"
+#include "outputs/encode_srgb.glsl"
 
 uniform sampler2D u_linear;
 

@@ -3,18 +3,18 @@ Flat shading, fragment stage: writes the face's colour; with shadow maps adds ea
 shadow-casting light's diffuse and specular terms of the face scaled by its visibility at
 this fragment.
 */
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
-#include "lighting/map_visibilities.glsl"
-#include "lighting/shadowed_sum.glsl"
+#include "shadow/map_visibilities.glsl"
+#include "shadow/shadowed_sum.glsl"
 #endif
-#include "lighting/uniform_blocks.glsl"
-#include "lighting/textured.glsl"
+#include "interface/uniform_blocks.glsl"
+#include "texture/textured.glsl"
 #include "lighting/vertex_colored.glsl"
-#include "lighting/material_maps.glsl"
-#include "lighting/surface_alpha.glsl"
-#include "lighting/alpha_test.glsl"
+#include "texture/material_maps.glsl"
+#include "texture/surface_alpha.glsl"
+#include "texture/alpha_test.glsl"
 #include "lighting/unlit_color.glsl"
 
 flat in vec3 g_color;

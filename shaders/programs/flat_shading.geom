@@ -4,16 +4,16 @@ centroid, with the true face normal m = cross(p1 - p0, p2 - p0) (counter-clockwi
 front), flipped when the model matrix mirrors (u_winding_sign = sign(det)). Vertex colours: the
 face takes the mean of its three corners' RGBA (colour and alpha constant over the face).
 */
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
-#include "lighting/shadowed_split.glsl"
+#include "shadow/shadowed_split.glsl"
 #endif
 #include "lighting/illumination.glsl"
-#include "lighting/face_normal.glsl"
-#include "lighting/uniform_blocks.glsl"
-#include "lighting/textured.glsl"
+#include "math/face_normal.glsl"
+#include "interface/uniform_blocks.glsl"
+#include "texture/textured.glsl"
 #include "lighting/vertex_colored.glsl"
 #include "raster/surely_culled.glsl"
 

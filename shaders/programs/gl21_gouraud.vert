@@ -8,11 +8,11 @@ With PYSHADE_WITH_TEXTURE the texture coordinates pass through (GL_MODULATE, fra
 With PYSHADE_GL21_FLAT (glShadeModel(GL_FLAT)) the colours are flat varyings: the
 triangle's provoking (last) vertex's lit colours, lit with that vertex's own normal.
 */
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #include "lighting/gl21_light_sum.glsl"
-#include "lighting/uniform_blocks.glsl"
+#include "interface/uniform_blocks.glsl"
 #include "lighting/gl21_color_interpolation.glsl"
 
 in vec3 in_position;

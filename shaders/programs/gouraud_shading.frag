@@ -3,18 +3,18 @@ Gouraud shading, fragment stage: writes the interpolated vertex colour; with sha
 adds each shadow-casting light's interpolated diffuse and specular terms scaled by its
 visibility at this fragment.
 */
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
-#include "lighting/map_visibilities.glsl"
-#include "lighting/shadowed_sum.glsl"
+#include "shadow/map_visibilities.glsl"
+#include "shadow/shadowed_sum.glsl"
 #endif
-#include "lighting/uniform_blocks.glsl"
-#include "lighting/textured.glsl"
+#include "interface/uniform_blocks.glsl"
+#include "texture/textured.glsl"
 #include "lighting/vertex_colored.glsl"
-#include "lighting/material_maps.glsl"
-#include "lighting/surface_alpha.glsl"
-#include "lighting/alpha_test.glsl"
+#include "texture/material_maps.glsl"
+#include "texture/surface_alpha.glsl"
+#include "texture/alpha_test.glsl"
 #include "lighting/unlit_color.glsl"
 
 in vec3 v_color;

@@ -4,15 +4,15 @@ normal; the fragment stage interpolates the colour (perspective-correct). With s
 maps the shadow-casting lights' diffuse and specular terms travel apart (shadowed_split),
 for the fragment stage to scale by their visibility there.
 */
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
-#include "lighting/shadowed_split.glsl"
+#include "shadow/shadowed_split.glsl"
 #endif
 #include "lighting/illumination.glsl"
-#include "lighting/uniform_blocks.glsl"
-#include "lighting/textured.glsl"
+#include "interface/uniform_blocks.glsl"
+#include "texture/textured.glsl"
 #include "lighting/vertex_colored.glsl"
 
 in vec3 in_position;

@@ -6,32 +6,32 @@ With PYSHADE_SURFACE_OUTPUTS it also writes the exact inputs it lit with, so tes
 evaluate the NumPy twin on them: world position (w = object id + 1) and the interpolated
 normal before re-normalisation.
 */
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
 // PYSHADE_SHADOW_LIGHTS[k] is shadow map k's light, PYSHADE_SHADOW_CUBE_k whether it holds
 // a point light's six faces, PYSHADE_SHADOW_PCF_k its kernel (constants per variant).
-#include "lighting/map_visibilities.glsl"
+#include "shadow/map_visibilities.glsl"
 #endif
 #include "lighting/illumination.glsl"
 #ifdef PYSHADE_WITH_ENVIRONMENT
-#include "lighting/environment_reflection.glsl"
+#include "reflection/environment_reflection.glsl"
 uniform samplerCube u_environment;
 uniform mat3 u_environment_orientation;  // world to map directions
 uniform float u_reflectivity;
 #endif
 #ifdef PYSHADE_WITH_MIRROR
-#include "lighting/planar_reflection.glsl"
+#include "reflection/planar_reflection.glsl"
 uniform sampler2D u_mirror_image;  // the reflection pass, one texel per pixel
 uniform float u_reflectivity;
 #endif
-#include "lighting/uniform_blocks.glsl"
-#include "lighting/textured.glsl"
+#include "interface/uniform_blocks.glsl"
+#include "texture/textured.glsl"
 #include "lighting/vertex_colored.glsl"
-#include "lighting/material_maps.glsl"
-#include "lighting/surface_alpha.glsl"
-#include "lighting/alpha_test.glsl"
+#include "texture/material_maps.glsl"
+#include "texture/surface_alpha.glsl"
+#include "texture/alpha_test.glsl"
 #include "lighting/unlit_color.glsl"
 
 in vec3 v_position;

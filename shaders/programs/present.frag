@@ -3,7 +3,7 @@ Presenting an sRGB scene's image in a window, fragment stage: the float image's 
 under the pixel (no filtering: the image has the window's size), clamped to [0, 1] as an
 8-bit target clamps, then sRGB-encoded; the window's 8-bit framebuffer rounds it.
 */
-#include "output/encode_srgb.glsl"
+#include "outputs/encode_srgb.glsl"
 
 uniform sampler2D u_image;
 

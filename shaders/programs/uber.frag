@@ -3,22 +3,22 @@ The uber program, fragment stage: Phong lights here, with its shadow maps, envir
 reflection or planar mirror as the uniforms say; flat and Gouraud write their colours;
 unlit wireframe edges their edge colour.
 */
-#include "lighting/features.glsl"
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
-#include "lighting/shadow_lookup.glsl"
+#include "shadow/shadow_lookup.glsl"
 #include "lighting/illumination.glsl"
-#include "lighting/environment_reflection.glsl"
-#include "lighting/planar_reflection.glsl"
-#include "lighting/shading_models.glsl"
-#include "lighting/textured.glsl"
+#include "reflection/environment_reflection.glsl"
+#include "reflection/planar_reflection.glsl"
+#include "interface/shading_models.glsl"
+#include "texture/textured.glsl"
 #include "lighting/vertex_colored.glsl"
-#include "lighting/material_maps.glsl"
-#include "lighting/surface_alpha.glsl"
-#include "lighting/alpha_test.glsl"
+#include "texture/material_maps.glsl"
+#include "texture/surface_alpha.glsl"
+#include "texture/alpha_test.glsl"
 #include "lighting/unlit_color.glsl"
-#include "lighting/uniform_blocks.glsl"
+#include "interface/uniform_blocks.glsl"
 
 in vec3 g_position;
 in vec3 g_normal;

@@ -2,16 +2,16 @@
 The uber program, geometry stage: runs for every shading model; lights the face for
 flat shading, passes the vertices through otherwise.
 */
-#include "lighting/features.glsl"
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
-#include "lighting/face_normal.glsl"
-#include "lighting/shading_models.glsl"
-#include "lighting/textured.glsl"
+#include "math/face_normal.glsl"
+#include "interface/shading_models.glsl"
+#include "texture/textured.glsl"
 #include "lighting/vertex_colored.glsl"
-#include "lighting/uniform_blocks.glsl"
+#include "interface/uniform_blocks.glsl"
 #include "raster/surely_culled.glsl"
 
 layout(triangles) in;

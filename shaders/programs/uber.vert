@@ -3,15 +3,15 @@ The uber program, vertex stage: every pyshade shading model and lighting option 
 program, chosen per draw with uniforms (u_shading, and features.glsl's switches), for
 comparison with the specialised variants. Gouraud lights here; the others pass through.
 */
-#include "lighting/features.glsl"
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
-#include "lighting/shading_models.glsl"
-#include "lighting/textured.glsl"
+#include "interface/shading_models.glsl"
+#include "texture/textured.glsl"
 #include "lighting/vertex_colored.glsl"
-#include "lighting/uniform_blocks.glsl"
+#include "interface/uniform_blocks.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;

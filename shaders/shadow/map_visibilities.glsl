@@ -7,7 +7,7 @@ reads them from uniforms instead. Measured against exact shadows, not a line twi
 #ifndef PYSHADE_MAP_VISIBILITIES
 #define PYSHADE_MAP_VISIBILITIES
 
-#include "lighting/shadow_lookup.glsl"
+#include "shadow/shadow_lookup.glsl"
 
 vec4 map_visibilities(vec3 p) {
     vec4 s = vec4(1.0);

@@ -9,8 +9,8 @@ Twin: pyshade.reference.environment.environment_reflection.
 #ifndef PYSHADE_ENVIRONMENT_REFLECTION
 #define PYSHADE_ENVIRONMENT_REFLECTION
 
-#include "lighting/mirror.glsl"
-#include "lighting/reflection_weight.glsl"
+#include "math/mirror.glsl"
+#include "reflection/reflection_weight.glsl"
 
 vec3 environment_reflection(vec3 color, samplerCube environment, vec3 v, vec3 m,
                             float reflectivity, mat3 orientation) {

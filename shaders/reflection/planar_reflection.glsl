@@ -7,7 +7,7 @@ Twin: pyshade.reference.environment.planar_reflection.
 #ifndef PYSHADE_PLANAR_REFLECTION
 #define PYSHADE_PLANAR_REFLECTION
 
-#include "lighting/reflection_weight.glsl"
+#include "reflection/reflection_weight.glsl"
 
 vec3 planar_reflection(vec3 color, vec3 reflected, vec3 v, vec3 m, float reflectivity) {
     return mix(color, reflected, reflection_weight(v, m, reflectivity));

@@ -13,7 +13,7 @@ its geometry (face, projection) is pyshade.reference.shadows.point_shadow_coordi
 #ifndef PYSHADE_POINT_SHADOW_VISIBILITY
 #define PYSHADE_POINT_SHADOW_VISIBILITY
 
-#include "lighting/cube_face_coordinates.glsl"
+#include "texture/cube_face_coordinates.glsl"
 
 float point_shadow_visibility(sampler2DShadow atlas, vec3 from_light, vec2 depth_range,
                               float bias, int kernel, float texel) {

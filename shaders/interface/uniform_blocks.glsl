@@ -11,9 +11,9 @@ pyshade.blocks packs the bytes.
 #ifndef PYSHADE_UNIFORM_BLOCKS
 #define PYSHADE_UNIFORM_BLOCKS
 
-#include "lighting/features.glsl"
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 
 layout(std140) uniform PyshadeLights {
     Light u_lights[PYSHADE_NUM_LIGHTS];

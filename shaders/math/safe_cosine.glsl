@@ -7,7 +7,7 @@ rounding (|cos| = 1.0000001) out of pow(). Twin: pyshade.reference.lighting.safe
 #ifndef PYSHADE_SAFE_COSINE
 #define PYSHADE_SAFE_COSINE
 
-#include "lighting/safe_normalize.glsl"
+#include "math/safe_normalize.glsl"
 
 float safe_cosine(vec3 a, vec3 b) {
     return clamp(dot(safe_normalize(a), safe_normalize(b)), -1.0, 1.0);

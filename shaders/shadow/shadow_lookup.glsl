@@ -10,9 +10,9 @@ directly), not a formula: it has no twin of its own.
 #ifndef PYSHADE_SHADOW_LOOKUP
 #define PYSHADE_SHADOW_LOOKUP
 
-#include "lighting/shadow_visibility.glsl"
-#include "lighting/point_shadow_visibility.glsl"
-#include "lighting/light_visibilities.glsl"
+#include "shadow/shadow_visibility.glsl"
+#include "shadow/point_shadow_visibility.glsl"
+#include "shadow/light_visibilities.glsl"
 
 uniform mat4 u_shadow_matrix[4];    // world to light clip space (a point light: to p - light)
 uniform float u_shadow_bias[4];

@@ -11,7 +11,7 @@ calls (pyshade.reference.lighting.shadowed_split).
 #ifndef PYSHADE_SHADOWED_SPLIT
 #define PYSHADE_SHADOWED_SPLIT
 
-#include "lighting/light_visibilities.glsl"
+#include "shadow/light_visibilities.glsl"
 #include "lighting/illumination.glsl"
 
 void shadowed_split(vec3 P, vec3 m, vec3 v, Material material, vec3 global_ambient,

@@ -7,7 +7,7 @@ zero vector. Twin: pyshade.reference.lighting.mirror.
 #ifndef PYSHADE_MIRROR
 #define PYSHADE_MIRROR
 
-#include "lighting/safe_normalize.glsl"
+#include "math/safe_normalize.glsl"
 
 vec3 mirror(vec3 s, vec3 m) {
     vec3 unit_m = safe_normalize(m);

@@ -10,8 +10,8 @@ Twin: pyshade.reference.texture.emission_map, specular_map, opacity_map.
 #ifndef PYSHADE_MATERIAL_MAPS
 #define PYSHADE_MATERIAL_MAPS
 
-#include "lighting/features.glsl"
-#include "lighting/sample_texture.glsl"
+#include "interface/features.glsl"
+#include "texture/sample_texture.glsl"
 
 #ifdef PYSHADE_UBER
 #define PYSHADE_EMISSION_MAP u_with_emission_texture

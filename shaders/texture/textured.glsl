@@ -8,8 +8,8 @@ texel is applied per fragment as in Phong shading. Twin: pyshade.reference.textu
 #ifndef PYSHADE_TEXTURED
 #define PYSHADE_TEXTURED
 
-#include "lighting/material.glsl"
-#include "lighting/sample_texture.glsl"
+#include "interface/material.glsl"
+#include "texture/sample_texture.glsl"
 
 #ifndef PYSHADE_WITH_TEXTURE_MIRROR
 #define PYSHADE_WITH_TEXTURE_MIRROR false
