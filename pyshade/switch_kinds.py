@@ -89,7 +89,8 @@ class OnOff(Switch):
 @dataclass(frozen=True, kw_only=True)
 class Toggle(OnOff):
     """``DEFINE true|false`` in every specialised variant, a bool uniform in the uber
-    program: a branch the shading code takes or skips."""
+    program: a branch the shading code takes or skips. Where ``only_if`` leaves the define
+    out, the variant reads features.glsl's default, false, and the uniform is false too."""
 
     uniform: str
 
@@ -101,7 +102,7 @@ class Toggle(OnOff):
         return (f"{self.define} {glsl_bool(self.is_on(f))}",) if self.written(f) else ()
 
     def uniforms(self, f: ShaderFeatures, lights: int) -> Uniforms:
-        return ((self.uniform, self.is_on(f)),)
+        return ((self.uniform, self.is_on(f) and self.written(f)),)
 
 
 @dataclass(frozen=True, kw_only=True)

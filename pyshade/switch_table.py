@@ -172,7 +172,7 @@ SWITCHES: tuple[Switch, ...] = (
     # Derived from the maps (ShaderFeatures.uv): not reported on its own.
     Flag(label="uv", define="PYSHADE_WITH_UV", uniform="u_with_uv", on=lambda f: f.uv,
          read_in=_VERTEX_STAGES),
-    FlagGroup(label="maps", read_in=("texture/material_maps.glsl",), members=(
+    FlagGroup(label="maps", members=(  # read in features.glsl (PYSHADE_*_MAP)
         Flag(label="emission", fields=("emission_texture",),
              define="PYSHADE_WITH_EMISSION_TEXTURE", uniform="u_with_emission_texture"),
         Flag(label="specular", fields=("specular_texture",),

@@ -15,6 +15,9 @@ this file to that table):
   PYSHADE_WITH_FRESNEL             Schlick's Fresnel in place of rho_s
   PYSHADE_WITH_TWO_SIDED           back faces lit with the normal flipped toward the eye
   PYSHADE_WITH_INFINITE_VIEWER     v is the constant view direction
+  PYSHADE_WITH_REFLECT_FRESNEL     a reflection weighed by Schlick's Fresnel (reflection_weight.glsl)
+  PYSHADE_WITH_TEXTURE_MIRROR      the texture's mirrored repeat (sample_texture.glsl)
+  PYSHADE_WITH_TEXTURED_SPECULAR   the texel modulates rho_s too (textured.glsl)
   PYSHADE_WITH_UNLIT               colour only: rho_d (x texel x vertex colour) + emission
   PYSHADE_ALPHA_MODE               ALPHA_OPAQUE, ALPHA_MASK or ALPHA_BLEND (alpha_test.glsl)
 The uber program also declares here what its stages ask directly: u_shading, the shadow
@@ -24,6 +27,10 @@ inputs always and asks u_with_vertex_color, u_with_emission_texture, ...):
   PYSHADE_WITH_VERTEX_COLOR        the mesh has an RGBA colour per vertex (in_color)
   PYSHADE_WITH_UV                  some map needs texture coordinates (in_uv)
   PYSHADE_WITH_EMISSION_TEXTURE, PYSHADE_WITH_SPECULAR_TEXTURE, PYSHADE_WITH_OPACITY_TEXTURE
+    (each map's presence, the one name material_maps.glsl reads: a uniform in the uber
+    program, true where the specialised variant has the map, undefined where it has none)
+Every default of a switch (what a variant that does not write it reads) is here, and each
+file that reads a switch includes this one.
 */
 #ifndef PYSHADE_FEATURES
 #define PYSHADE_FEATURES
@@ -97,11 +104,38 @@ uniform bool u_with_mirror;
 #define PYSHADE_WITH_INFINITE_VIEWER false
 #endif
 
+#ifndef PYSHADE_WITH_REFLECT_FRESNEL
+#define PYSHADE_WITH_REFLECT_FRESNEL false
+#endif
+#ifndef PYSHADE_WITH_TEXTURE_MIRROR
+#define PYSHADE_WITH_TEXTURE_MIRROR false
+#endif
+#ifndef PYSHADE_WITH_TEXTURED_SPECULAR
+#define PYSHADE_WITH_TEXTURED_SPECULAR false
+#endif
 #ifndef PYSHADE_WITH_UNLIT
 #define PYSHADE_WITH_UNLIT false
 #endif
 #ifndef PYSHADE_ALPHA_MODE
 #define PYSHADE_ALPHA_MODE 0
+#endif
+
+// The material maps sampled (material_maps.glsl declares a map's sampler where its name
+// is defined).
+#ifdef PYSHADE_UBER
+#define PYSHADE_EMISSION_MAP u_with_emission_texture
+#define PYSHADE_SPECULAR_MAP u_with_specular_texture
+#define PYSHADE_OPACITY_MAP u_with_opacity_texture
+#else
+#ifdef PYSHADE_WITH_EMISSION_TEXTURE
+#define PYSHADE_EMISSION_MAP true
+#endif
+#ifdef PYSHADE_WITH_SPECULAR_TEXTURE
+#define PYSHADE_SPECULAR_MAP true
+#endif
+#ifdef PYSHADE_WITH_OPACITY_TEXTURE
+#define PYSHADE_OPACITY_MAP true
+#endif
 #endif
 
 #endif

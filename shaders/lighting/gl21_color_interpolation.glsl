@@ -10,6 +10,8 @@ Twin: pyshade.reference.gl21.gl21_flat_color.
 #ifndef PYSHADE_GL21_COLOR_INTERPOLATION
 #define PYSHADE_GL21_COLOR_INTERPOLATION
 
+#include "interface/features.glsl"
+
 #ifdef PYSHADE_GL21_FLAT
 #define PYSHADE_GL21_COLOR flat
 #else

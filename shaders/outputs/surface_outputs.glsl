@@ -12,6 +12,7 @@ Background values are the attachments' clear value, 0.
 #ifndef PYSHADE_SURFACE_OUTPUTS_GLSL
 #define PYSHADE_SURFACE_OUTPUTS_GLSL
 
+#include "interface/features.glsl"
 #include "interface/uniform_blocks.glsl"
 #include "math/safe_normalize.glsl"
 #include "outputs/view_depth.glsl"

@@ -3,6 +3,7 @@ Flat shading, fragment stage: writes the face's colour; with shadow maps adds ea
 shadow-casting light's diffuse and specular terms of the face scaled by its visibility at
 this fragment.
 */
+#include "interface/features.glsl"
 #include "interface/light.glsl"
 #include "interface/material.glsl"
 #ifdef PYSHADE_NUM_SHADOWS

@@ -4,6 +4,7 @@ centroid, with the true face normal m = cross(p1 - p0, p2 - p0) (counter-clockwi
 front), flipped when the model matrix mirrors (u_winding_sign = sign(det)). Vertex colours: the
 face takes the mean of its three corners' RGBA (colour and alpha constant over the face).
 */
+#include "interface/features.glsl"
 #include "interface/light.glsl"
 #include "interface/material.glsl"
 #include "lighting/view_vector.glsl"

@@ -1,6 +1,8 @@
 /*
 Flat shading, vertex stage: world position only; the geometry stage lights each face.
 */
+#include "interface/features.glsl"
+
 in vec3 in_position;
 in vec3 in_normal;  // unused: flat shading takes the true face normal, not a vertex's
 

@@ -5,6 +5,7 @@ PYSHADE_WITH_TEXTURE the texture environment GL_MODULATE, primary times the texe
 (OpenGL 2.1, table 3.22; GL_SEPARATE_SPECULAR_COLOR keeps the specular sum out of it);
 then GL's colour sum (primary + secondary), clamped as a fixed-point framebuffer would.
 */
+#include "interface/features.glsl"
 #include "texture/sample_texture.glsl"
 #include "lighting/gl21_color_interpolation.glsl"
 PYSHADE_GL21_COLOR in vec3 v_front_primary;

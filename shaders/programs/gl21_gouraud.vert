@@ -8,6 +8,7 @@ With PYSHADE_WITH_TEXTURE the texture coordinates pass through (GL_MODULATE, fra
 With PYSHADE_GL21_FLAT (glShadeModel(GL_FLAT)) the colours are flat varyings: the
 triangle's provoking (last) vertex's lit colours, lit with that vertex's own normal.
 */
+#include "interface/features.glsl"
 #include "interface/light.glsl"
 #include "interface/material.glsl"
 #include "lighting/view_vector.glsl"

@@ -3,6 +3,7 @@ Gouraud shading, fragment stage: writes the interpolated vertex colour; with sha
 adds each shadow-casting light's interpolated diffuse and specular terms scaled by its
 visibility at this fragment.
 */
+#include "interface/features.glsl"
 #include "interface/light.glsl"
 #include "interface/material.glsl"
 #ifdef PYSHADE_NUM_SHADOWS

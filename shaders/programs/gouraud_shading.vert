@@ -4,6 +4,7 @@ normal; the fragment stage interpolates the colour (perspective-correct). With s
 maps the shadow-casting lights' diffuse and specular terms travel apart (shadowed_split),
 for the fragment stage to scale by their visibility there.
 */
+#include "interface/features.glsl"
 #include "interface/light.glsl"
 #include "interface/material.glsl"
 #include "lighting/view_vector.glsl"

@@ -6,6 +6,7 @@ With PYSHADE_SURFACE_OUTPUTS it also writes the exact inputs it lit with, so tes
 evaluate the NumPy twin on them: world position (w = object id + 1) and the interpolated
 normal before re-normalisation.
 */
+#include "interface/features.glsl"
 #include "interface/light.glsl"
 #include "interface/material.glsl"
 #include "lighting/view_vector.glsl"

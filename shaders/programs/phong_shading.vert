@@ -3,6 +3,8 @@ Phong shading, vertex stage: transforms to world space and hands the fragment st
 world position and the (unnormalised) world normal to interpolate, and the texture
 coordinates and vertex colour where the variant has them.
 */
+#include "interface/features.glsl"
+
 in vec3 in_position;
 in vec3 in_normal;
 

@@ -1,6 +1,8 @@
 /*
 Wireframe, fragment stage: the edge colour.
 */
+#include "interface/features.glsl"
+
 in vec3 v_position;
 in vec3 v_normal;
 

@@ -2,6 +2,8 @@
 Wireframe, vertex stage: edges in one colour, no lighting. Drawn in polygon-line mode
 after a depth-only fill of the same mesh, so hidden edges fail the depth test.
 */
+#include "interface/features.glsl"
+
 in vec3 in_position;
 in vec3 in_normal;
 

@@ -9,14 +9,8 @@ Twin: pyshade.reference.environment.reflection_weight.
 #ifndef PYSHADE_REFLECTION_WEIGHT
 #define PYSHADE_REFLECTION_WEIGHT
 
+#include "interface/features.glsl"
 #include "lighting/schlick_fresnel.glsl"
-
-#ifndef PYSHADE_WITH_REFLECT_FRESNEL
-#define PYSHADE_WITH_REFLECT_FRESNEL false
-#endif
-#ifndef PYSHADE_WITH_TWO_SIDED
-#define PYSHADE_WITH_TWO_SIDED false
-#endif
 
 float reflection_weight(vec3 v, vec3 m, float reflectivity) {
     if (dot(v, m) < 0.0) {

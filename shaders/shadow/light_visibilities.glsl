@@ -6,6 +6,8 @@ Include before illumination.glsl (which otherwise takes every light as fully vis
 #ifndef PYSHADE_LIGHT_VISIBILITIES
 #define PYSHADE_LIGHT_VISIBILITIES
 
+#include "interface/features.glsl"
+
 float pyshade_visibility[PYSHADE_NUM_LIGHTS];
 #define PYSHADE_LIGHT_VISIBILITY(j) pyshade_visibility[j]
 

@@ -7,6 +7,7 @@ reads them from uniforms instead. Measured against exact shadows, not a line twi
 #ifndef PYSHADE_MAP_VISIBILITIES
 #define PYSHADE_MAP_VISIBILITIES
 
+#include "interface/features.glsl"
 #include "shadow/shadow_lookup.glsl"
 
 vec4 map_visibilities(vec3 p) {

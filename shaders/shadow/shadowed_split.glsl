@@ -11,6 +11,7 @@ calls (pyshade.reference.lighting.shadowed_split).
 #ifndef PYSHADE_SHADOWED_SPLIT
 #define PYSHADE_SHADOWED_SPLIT
 
+#include "interface/features.glsl"
 #include "shadow/light_visibilities.glsl"
 #include "lighting/illumination.glsl"
 

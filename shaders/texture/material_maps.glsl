@@ -4,7 +4,8 @@ fragment's texture coordinates: emission x texel (emission_map), rho_s x texel
 (specular_map) and opacity x the texel's first channel (opacity_map). Each returns 1 where
 the material has no such map. A specialised variant declares a map's sampler only with
 PYSHADE_WITH_EMISSION_TEXTURE, PYSHADE_WITH_SPECULAR_TEXTURE, PYSHADE_WITH_OPACITY_TEXTURE;
-the uber program declares all and asks u_with_*_texture. Fragment stage only.
+the uber program declares all and asks u_with_*_texture (features.glsl maps both to
+PYSHADE_EMISSION_MAP, PYSHADE_SPECULAR_MAP, PYSHADE_OPACITY_MAP). Fragment stage only.
 Twin: pyshade.reference.texture.emission_map, specular_map, opacity_map.
 */
 #ifndef PYSHADE_MATERIAL_MAPS
@@ -12,22 +13,6 @@ Twin: pyshade.reference.texture.emission_map, specular_map, opacity_map.
 
 #include "interface/features.glsl"
 #include "texture/sample_texture.glsl"
-
-#ifdef PYSHADE_UBER
-#define PYSHADE_EMISSION_MAP u_with_emission_texture
-#define PYSHADE_SPECULAR_MAP u_with_specular_texture
-#define PYSHADE_OPACITY_MAP u_with_opacity_texture
-#else
-#ifdef PYSHADE_WITH_EMISSION_TEXTURE
-#define PYSHADE_EMISSION_MAP true
-#endif
-#ifdef PYSHADE_WITH_SPECULAR_TEXTURE
-#define PYSHADE_SPECULAR_MAP true
-#endif
-#ifdef PYSHADE_WITH_OPACITY_TEXTURE
-#define PYSHADE_OPACITY_MAP true
-#endif
-#endif
 
 // Each map has its own sampler, tiling and wrap (mirrored repeat folded in GLSL).
 #ifdef PYSHADE_EMISSION_MAP

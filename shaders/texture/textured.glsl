@@ -8,15 +8,9 @@ texel is applied per fragment as in Phong shading. Twin: pyshade.reference.textu
 #ifndef PYSHADE_TEXTURED
 #define PYSHADE_TEXTURED
 
+#include "interface/features.glsl"
 #include "interface/material.glsl"
 #include "texture/sample_texture.glsl"
-
-#ifndef PYSHADE_WITH_TEXTURE_MIRROR
-#define PYSHADE_WITH_TEXTURE_MIRROR false
-#endif
-#ifndef PYSHADE_WITH_TEXTURED_SPECULAR
-#define PYSHADE_WITH_TEXTURED_SPECULAR false
-#endif
 
 // The material's terms that the texture modulates, and those it leaves alone.
 Material modulated_part(Material material) {
