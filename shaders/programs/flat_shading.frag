@@ -12,7 +12,8 @@ this fragment.
 #endif
 #include "interface/uniform_blocks.glsl"
 #include "texture/textured.glsl"
-#include "lighting/vertex_colored.glsl"
+#include "lighting/surface_material.glsl"
+#include "texture/textured_sums.glsl"
 #include "texture/material_maps.glsl"
 #include "texture/surface_alpha.glsl"
 #include "texture/alpha_test.glsl"
@@ -73,17 +74,15 @@ void main() {
 #ifdef PYSHADE_NUM_SHADOWS
     specular = shadowed_sum(g_specular, g_shadowed_specular, visibility);
 #endif
-    color = u_material.emission * emission_map(uv) + texel.rgb * color
-            + specular_map(uv) * specular;
+    color = textured_sums(u_material.emission, emission_map(uv), texel.rgb, color,
+                          specular_map(uv), specular);
 #endif
     float alpha = surface_alpha(u_alpha, texel.a, opacity_map(uv), vertex_color.a);
     if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;
     if (PYSHADE_WITH_UNLIT) {
         // Colour only: the face's vertex colour and the fragment's texel.
-        Material material = vertex_colored(u_material, vertex_color.rgb);
-        material.diffuse *= texel.rgb;
-        material.emission *= emission_map(uv);
-        color = unlit_color(material);
+        color = unlit_color(surface_material(u_material, vertex_color.rgb, texel.rgb,
+                                             emission_map(uv), specular_map(uv)));
     }
     out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
 #ifdef PYSHADE_SURFACE_OUTPUTS

@@ -15,6 +15,7 @@ face takes the mean of its three corners' RGBA (colour and alpha constant over t
 #include "math/face_normal.glsl"
 #include "interface/uniform_blocks.glsl"
 #include "texture/textured.glsl"
+#include "texture/textured_illumination.glsl"
 #include "lighting/vertex_colored.glsl"
 #include "raster/surely_culled.glsl"
 
@@ -74,10 +75,10 @@ void main() {
     shadowed_split(face_centre, m, v, unmodulated_part(material), u_global_ambient,
                    u_lights, specular, shadowed_specular);
 #elif defined(PYSHADE_WITH_UV)
-    vec3 color = illumination(face_centre, m, v, modulated_part(material), u_global_ambient,
-                              u_lights);
-    vec3 specular = illumination(face_centre, m, v, unmodulated_part(material),
-                                 u_global_ambient, u_lights);
+    vec3 color;
+    vec3 specular;
+    textured_illumination(face_centre, m, v, material, u_global_ambient, u_lights, color,
+                          specular);
 #elif defined(PYSHADE_NUM_SHADOWS)
     vec3 color;
     vec3 shadowed[PYSHADE_NUM_SHADOWS];

@@ -14,6 +14,7 @@ for the fragment stage to scale by their visibility there.
 #include "lighting/illumination.glsl"
 #include "interface/uniform_blocks.glsl"
 #include "texture/textured.glsl"
+#include "texture/textured_illumination.glsl"
 #include "lighting/vertex_colored.glsl"
 
 in vec3 in_position;
@@ -72,10 +73,8 @@ void main() {
 #elif defined(PYSHADE_WITH_UV)
     // Two sums, so the texel can modulate ambient and diffuse per fragment (and a
     // specular map the specular sum).
-    v_color = illumination(world.xyz, normal, v, modulated_part(material), u_global_ambient,
-                           u_lights);
-    v_specular = illumination(world.xyz, normal, v, unmodulated_part(material),
-                              u_global_ambient, u_lights);
+    textured_illumination(world.xyz, normal, v, material, u_global_ambient, u_lights, v_color,
+                          v_specular);
     v_uv = in_uv;
 #elif defined(PYSHADE_NUM_SHADOWS)
     shadowed_split(world.xyz, normal, v, material, u_global_ambient, u_lights, v_color,

@@ -29,7 +29,7 @@ uniform float u_reflectivity;
 #endif
 #include "interface/uniform_blocks.glsl"
 #include "texture/textured.glsl"
-#include "lighting/vertex_colored.glsl"
+#include "lighting/surface_material.glsl"
 #include "texture/material_maps.glsl"
 #include "texture/surface_alpha.glsl"
 #include "texture/alpha_test.glsl"
@@ -72,8 +72,6 @@ void main() {
 #ifdef PYSHADE_WITH_VERTEX_COLOR
     vertex_color = v_vertex_color;
 #endif
-    // The vertex colour first, then the texel (GL_MODULATE), then the further maps.
-    Material material = vertex_colored(u_material, vertex_color.rgb);
     vec2 uv = vec2(0.0);
 #ifdef PYSHADE_WITH_UV
     uv = v_uv;
@@ -81,12 +79,10 @@ void main() {
     vec4 texel = vec4(1.0);
 #ifdef PYSHADE_WITH_TEXTURE
     texel = sample_texture(u_texture, v_uv, u_texture_scale, PYSHADE_WITH_TEXTURE_MIRROR);
-    material.ambient *= texel.rgb;
-    material.diffuse *= texel.rgb;
-    if (PYSHADE_WITH_TEXTURED_SPECULAR) material.specular *= texel.rgb;
 #endif
-    material.emission *= emission_map(uv);
-    material.specular *= specular_map(uv);
+    // The vertex colour first, then the texel (GL_MODULATE), then the further maps.
+    Material material = surface_material(u_material, vertex_color.rgb, texel.rgb,
+                                         emission_map(uv), specular_map(uv));
     float alpha = surface_alpha(u_alpha, texel.a, opacity_map(uv), vertex_color.a);
     if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;
     vec3 color = unlit_color(material);

@@ -13,7 +13,8 @@ unlit wireframe edges their edge colour.
 #include "reflection/planar_reflection.glsl"
 #include "interface/shading_models.glsl"
 #include "texture/textured.glsl"
-#include "lighting/vertex_colored.glsl"
+#include "lighting/surface_material.glsl"
+#include "texture/textured_sums.glsl"
 #include "texture/material_maps.glsl"
 #include "texture/surface_alpha.glsl"
 #include "texture/alpha_test.glsl"
@@ -66,19 +67,13 @@ void main() {
     float alpha = surface_alpha(u_alpha, texel.a, opacity_map(uv), vertex_color.a);
     if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;
     if (u_unlit && u_shading != SHADING_WIREFRAME) {
-        Material material = vertex_colored(u_material, vertex_color.rgb);
-        material.diffuse *= texel.rgb;
-        material.emission *= emission_map(uv);
-        color = unlit_color(material);
+        color = unlit_color(surface_material(u_material, vertex_color.rgb, texel.rgb,
+                                             emission_map(uv), specular_map(uv)));
     } else if (u_shading == SHADING_PHONG) {
         vec3 v = view_vector(g_position, u_eye, u_view_direction);
         // The vertex colour first, then the texel (GL_MODULATE), then the further maps.
-        Material material = vertex_colored(u_material, vertex_color.rgb);
-        material.ambient *= texel.rgb;
-        material.diffuse *= texel.rgb;
-        if (PYSHADE_WITH_TEXTURED_SPECULAR) material.specular *= texel.rgb;
-        material.emission *= emission_map(uv);
-        material.specular *= specular_map(uv);
+        Material material = surface_material(u_material, vertex_color.rgb, texel.rgb,
+                                             emission_map(uv), specular_map(uv));
         // Sampler arrays take only constant indices in GLSL 3.30: one block per map.
         if (u_shadow_count > 0) {
             pyshade_visibility[u_shadow_light[0]] = light_visibility(
@@ -107,12 +102,12 @@ void main() {
             color = planar_reflection(color, reflected, v, g_normal, u_reflectivity);
         }
     } else if (u_shading == SHADING_GOURAUD) {
-        color = u_with_uv ? u_material.emission * emission_map(uv) + texel.rgb * g_color
-                            + specular_map(uv) * g_specular
+        color = u_with_uv ? textured_sums(u_material.emission, emission_map(uv), texel.rgb,
+                                          g_color, specular_map(uv), g_specular)
                           : g_color;
     } else if (u_shading == SHADING_FLAT) {
-        color = u_with_uv ? u_material.emission * emission_map(uv) + texel.rgb * g_face_color
-                            + specular_map(uv) * g_face_specular
+        color = u_with_uv ? textured_sums(u_material.emission, emission_map(uv), texel.rgb,
+                                          g_face_color, specular_map(uv), g_face_specular)
                           : g_face_color;
     }
     out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);

@@ -10,6 +10,7 @@ flat shading, passes the vertices through otherwise.
 #include "math/face_normal.glsl"
 #include "interface/shading_models.glsl"
 #include "texture/textured.glsl"
+#include "texture/textured_illumination.glsl"
 #include "lighting/vertex_colored.glsl"
 #include "interface/uniform_blocks.glsl"
 #include "raster/surely_culled.glsl"
@@ -52,10 +53,8 @@ void main() {
         vec3 v = view_vector(face_centre, u_eye, u_view_direction);
         Material material = vertex_colored(u_material, face_vertex_color.rgb);
         if (u_with_uv) {
-            face_color = illumination(face_centre, m, v, modulated_part(material),
-                                      u_global_ambient, u_lights);
-            face_specular = illumination(face_centre, m, v, unmodulated_part(material),
-                                         u_global_ambient, u_lights);
+            textured_illumination(face_centre, m, v, material, u_global_ambient, u_lights,
+                                  face_color, face_specular);
         } else {
             face_color = illumination(face_centre, m, v, material, u_global_ambient,
                                       u_lights);

@@ -10,6 +10,7 @@ comparison with the specialised variants. Gouraud lights here; the others pass t
 #include "lighting/illumination.glsl"
 #include "interface/shading_models.glsl"
 #include "texture/textured.glsl"
+#include "texture/textured_illumination.glsl"
 #include "lighting/vertex_colored.glsl"
 #include "interface/uniform_blocks.glsl"
 
@@ -42,10 +43,8 @@ void main() {
         vec3 v = view_vector(v_position, u_eye, u_view_direction);
         Material material = vertex_colored(u_material, v_vertex_color.rgb);
         if (u_with_uv) {
-            v_color = illumination(v_position, v_normal, v, modulated_part(material),
-                                   u_global_ambient, u_lights);
-            v_specular = illumination(v_position, v_normal, v, unmodulated_part(material),
-                                      u_global_ambient, u_lights);
+            textured_illumination(v_position, v_normal, v, material, u_global_ambient, u_lights,
+                                  v_color, v_specular);
         } else {
             v_color = illumination(v_position, v_normal, v, material, u_global_ambient,
                                    u_lights);
