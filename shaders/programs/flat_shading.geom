@@ -4,16 +4,18 @@ centroid, with the true face normal m = cross(p1 - p0, p2 - p0) (counter-clockwi
 front), flipped when the model matrix mirrors (u_winding_sign = sign(det)). Vertex colours: the
 face takes the mean of its three corners' RGBA (colour and alpha constant over the face).
 */
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
-#include "lighting/shadowed_split.glsl"
+#include "shadow/shadowed_split.glsl"
 #endif
 #include "lighting/illumination.glsl"
-#include "lighting/face_normal.glsl"
-#include "lighting/uniform_blocks.glsl"
-#include "lighting/textured.glsl"
+#include "math/face_normal.glsl"
+#include "interface/uniform_blocks.glsl"
+#include "texture/textured.glsl"
+#include "texture/textured_illumination.glsl"
 #include "lighting/vertex_colored.glsl"
 #include "raster/surely_culled.glsl"
 
@@ -73,10 +75,10 @@ void main() {
     shadowed_split(face_centre, m, v, unmodulated_part(material), u_global_ambient,
                    u_lights, specular, shadowed_specular);
 #elif defined(PYSHADE_WITH_UV)
-    vec3 color = illumination(face_centre, m, v, modulated_part(material), u_global_ambient,
-                              u_lights);
-    vec3 specular = illumination(face_centre, m, v, unmodulated_part(material),
-                                 u_global_ambient, u_lights);
+    vec3 color;
+    vec3 specular;
+    textured_illumination(face_centre, m, v, material, u_global_ambient, u_lights, color,
+                          specular);
 #elif defined(PYSHADE_NUM_SHADOWS)
     vec3 color;
     vec3 shadowed[PYSHADE_NUM_SHADOWS];

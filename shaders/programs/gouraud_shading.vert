@@ -4,15 +4,17 @@ normal; the fragment stage interpolates the colour (perspective-correct). With s
 maps the shadow-casting lights' diffuse and specular terms travel apart (shadowed_split),
 for the fragment stage to scale by their visibility there.
 */
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
-#include "lighting/shadowed_split.glsl"
+#include "shadow/shadowed_split.glsl"
 #endif
 #include "lighting/illumination.glsl"
-#include "lighting/uniform_blocks.glsl"
-#include "lighting/textured.glsl"
+#include "interface/uniform_blocks.glsl"
+#include "texture/textured.glsl"
+#include "texture/textured_illumination.glsl"
 #include "lighting/vertex_colored.glsl"
 
 in vec3 in_position;
@@ -71,10 +73,8 @@ void main() {
 #elif defined(PYSHADE_WITH_UV)
     // Two sums, so the texel can modulate ambient and diffuse per fragment (and a
     // specular map the specular sum).
-    v_color = illumination(world.xyz, normal, v, modulated_part(material), u_global_ambient,
-                           u_lights);
-    v_specular = illumination(world.xyz, normal, v, unmodulated_part(material),
-                              u_global_ambient, u_lights);
+    textured_illumination(world.xyz, normal, v, material, u_global_ambient, u_lights, v_color,
+                          v_specular);
     v_uv = in_uv;
 #elif defined(PYSHADE_NUM_SHADOWS)
     shadowed_split(world.xyz, normal, v, material, u_global_ambient, u_lights, v_color,

@@ -3,15 +3,16 @@ The uber program, vertex stage: every pyshade shading model and lighting option 
 program, chosen per draw with uniforms (u_shading, and features.glsl's switches), for
 comparison with the specialised variants. Gouraud lights here; the others pass through.
 */
-#include "lighting/features.glsl"
-#include "lighting/light.glsl"
-#include "lighting/material.glsl"
+#include "interface/features.glsl"
+#include "interface/light.glsl"
+#include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #include "lighting/illumination.glsl"
-#include "lighting/shading_models.glsl"
-#include "lighting/textured.glsl"
+#include "interface/shading_models.glsl"
+#include "texture/textured.glsl"
+#include "texture/textured_illumination.glsl"
 #include "lighting/vertex_colored.glsl"
-#include "lighting/uniform_blocks.glsl"
+#include "interface/uniform_blocks.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -42,10 +43,8 @@ void main() {
         vec3 v = view_vector(v_position, u_eye, u_view_direction);
         Material material = vertex_colored(u_material, v_vertex_color.rgb);
         if (u_with_uv) {
-            v_color = illumination(v_position, v_normal, v, modulated_part(material),
-                                   u_global_ambient, u_lights);
-            v_specular = illumination(v_position, v_normal, v, unmodulated_part(material),
-                                      u_global_ambient, u_lights);
+            textured_illumination(v_position, v_normal, v, material, u_global_ambient, u_lights,
+                                  v_color, v_specular);
         } else {
             v_color = illumination(v_position, v_normal, v, material, u_global_ambient,
                                    u_lights);
