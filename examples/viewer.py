@@ -47,7 +47,7 @@ from pyshade.scene import Scene, load_scene
 from pyshade.scene.named_materials import MATERIAL_NAMES, named_material
 
 # The features features_for may switch on that this example does not draw.
-UNDRAWN = {"texture": False, "texture_mirror": False, "textured_specular": False,
+UNDRAWN = {"texture": False, "texture_mirrored_repeat": False, "textured_specular": False,
            "shadows": (), "reflection": False, "mirror": False, "vertex_colors": False,
            "alpha_mode": "opaque", "emission_texture": False, "specular_texture": False,
            "opacity_texture": False}

@@ -24,6 +24,7 @@ MOVED: dict[str, str] = {
     "pyshade.assets": "pyshade.scene.assets",
     "pyshade.assets.model": "pyshade.scene.assets.asset",
     "pyshade.assets.materials": "pyshade.scene.assets.file_materials",
+    "pyshade.assets.command": "pyshade.cli.model_file",
     "pyshade.meshes": "pyshade.scene.meshes",
     "pyshade.texels": "pyshade.scene.texels",
     "pyshade.materials": "pyshade.scene.named_materials",

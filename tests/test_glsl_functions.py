@@ -27,7 +27,7 @@ def _degenerate(n: int) -> dict[str, np.ndarray]:
 
 
 # The generic vector helpers live in shaders/math/, the rest in shaders/lighting/.
-MATH = {"safe_normalize", "safe_pow", "safe_cosine", "unit_cosine", "mirror"}
+MATH = {"safe_normalize", "safe_pow", "safe_cosine", "unit_cosine", "reflection_vector"}
 
 
 def _gpu(backend: str, name: str, returns: str, **args: tuple[str, np.ndarray]) -> np.ndarray:
@@ -66,11 +66,11 @@ def test_safe_normalize_and_halfway(backend: str, rng: np.random.Generator) -> N
     np.testing.assert_allclose(gpu[10:20], 0.0, atol=2e-7)
 
 
-def test_mirror(backend: str, rng: np.random.Generator) -> None:
+def test_reflection_vector(backend: str, rng: np.random.Generator) -> None:
     s, m = _vectors(rng, N), _vectors(rng, N)
     m[:10] = 0.0
-    gpu = _gpu(backend, "mirror", "vec3", s=("vec3", s), m=("vec3", m))
-    expected = ref.mirror(s.astype(np.float64), m.astype(np.float64))
+    gpu = _gpu(backend, "reflection_vector", "vec3", s=("vec3", s), m=("vec3", m))
+    expected = ref.reflection_vector(s.astype(np.float64), m.astype(np.float64))
     np.testing.assert_allclose(gpu, expected, atol=1e-5, rtol=1e-5)
     np.testing.assert_array_equal(gpu[:10], 0.0)
     # |r| = |s| and the angle to m is kept: a real mirror.

@@ -33,7 +33,7 @@ BATCH = 512
 
 
 # The generic vector helpers live in shaders/math/, the rest in shaders/lighting/.
-MATH = {"safe_normalize", "safe_pow", "safe_cosine", "unit_cosine", "mirror"}
+MATH = {"safe_normalize", "safe_pow", "safe_cosine", "unit_cosine", "reflection_vector"}
 
 
 def _gpu(backend: str, name: str, returns: str, **args: tuple[str, np.ndarray]) -> np.ndarray:

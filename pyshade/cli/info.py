@@ -1,4 +1,4 @@
-"""``pyshade info``: what pyshade reads from a mesh file (pyshade.scene.assets.command.info)."""
+"""``pyshade info``: what pyshade reads from a mesh file (pyshade.cli.model_file.info)."""
 
 from __future__ import annotations
 
@@ -18,6 +18,6 @@ def add_parser(commands: Commands) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..scene.assets.command import info
+    from .model_file import info
 
     return info(args)

@@ -51,7 +51,7 @@ def add_parser(commands: Commands) -> None:
 
 
 def _model_arguments(render: argparse.ArgumentParser) -> None:
-    """Options of `pyshade render MODEL` (pyshade.scene.assets.command)."""
+    """Options of `pyshade render MODEL` (pyshade.cli.model_file)."""
     render.add_argument("--azimuth", type=float, help="mesh files: camera angle about +y "
                         "from +z, degrees (default 30, or the file's camera)")
     render.add_argument("--elevation", type=float, help="mesh files: camera angle above "
@@ -82,19 +82,25 @@ def _scene(args: argparse.Namespace) -> Any:
     from ..scene.meshes import MESH_SUFFIXES
 
     if args.scene.suffix.lower() in MESH_SUFFIXES:
-        from ..scene.assets.command import model_scene
+        from .model_file import model_scene
         scene = model_scene(args)
     else:
         scene = load_scene(args.scene)
     return with_encoding(scene, args.encoding)
 
 
-def _explain(renderer: Renderer, scene: Scene) -> None:
-    """Print each draw's variant, then the frame plan's passes in the order they run."""
+def _explain(renderer: Renderer, scene: Scene, args: argparse.Namespace,
+             outputs: tuple[str, ...]) -> None:
+    """Print each draw's variant, then the frame plan this command draws: its target and
+    programs, and its passes in the order they run, readback included."""
     for report in renderer.explain(scene):
         print("\n".join(report.lines()))
+    size, prepared = renderer.check(scene, args.size, args.dtype, args.samples, False)
+    plan = renderer.frame_plan(prepared, size=size, dtype=args.dtype, samples=args.samples,
+                               outputs=outputs)
+    print(plan.target_line())
     print("frame plan:")
-    for line in renderer.frame_plan(scene.prepared()).describe():
+    for line in plan.describe():
         print(f"  {line}")
 
 
@@ -116,13 +122,13 @@ def run(args: argparse.Namespace) -> int:
         how = "NumPy reference"
     else:
         renderer = get_renderer(args.backend)
+        outputs = tuple(name.strip() for name in args.outputs.split(",") if name.strip())
         if args.explain:
-            _explain(renderer, scene)
+            _explain(renderer, scene, args, outputs)
             if args.output is None:
                 return 0
         if args.size:
             scene = scene.with_size(args.size)
-        outputs = tuple(name.strip() for name in args.outputs.split(",") if name.strip())
         if args.max_error is not None:
             image = _within_error(args, renderer, scene)
         elif outputs != ("color",) or args.color_bits != 8 or len(scene.views()) > 1:

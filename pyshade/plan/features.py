@@ -78,7 +78,7 @@ def surface_features(scene: Scene, obj: SceneObject, surface_outputs: bool) -> S
         # define is omitted, and a second variant of the same source would be compiled.
         reflect_fresnel=material.reflect_fresnel and (reflection or mirror),
         texture=texture is not None,
-        texture_mirror=texture is not None and texture.wrap == "mirror",
+        texture_mirrored_repeat=texture is not None and texture.wrap == "mirror",
         textured_specular=texture is not None and texture.modulate_specular,
         vertex_colors=obj.mesh.colors is not None and not edges,
         alpha_mode=alpha_mode(obj),

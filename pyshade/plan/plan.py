@@ -90,11 +90,12 @@ class FramePlan:
     def target_line(self) -> str:
         """The target and programs in words: size, format, samples, uber or specialised."""
         key = self.target
+        planes = f" + {', '.join(key.data)}" if key.data else ""
         samples = f", {key.samples} samples resolved" if key.samples else ""
         programs = "the uber program" if any(d.uber_program for v in self.views
                                              for d in v.draws) else "specialised programs"
-        return (f"target: {key.width} x {key.height} {_DTYPE_NAMES[key.dtype]}{samples}, "
-                f"drawn with {programs}")
+        return (f"target: {key.width} x {key.height} {_DTYPE_NAMES[key.dtype]}{planes}"
+                f"{samples}, drawn with {programs}")
 
 
 def _names(draws: tuple[Draw, ...], scene: Scene) -> str:

@@ -20,7 +20,7 @@ import numpy.typing as npt
 
 # The faces themselves are texel decoding, shared with the GPU path.
 from ..scene.texels import environment_faces, face_directions, sky_colour
-from .lighting import mirror, schlick_fresnel
+from .lighting import reflection_vector, schlick_fresnel
 
 Array = npt.NDArray[np.float64]
 
@@ -94,10 +94,10 @@ def environment_reflection(color: npt.ArrayLike, faces: npt.ArrayLike, filter_: 
                            v: npt.ArrayLike, m: npt.ArrayLike, reflectivity: float,
                            orientation: npt.ArrayLike, fresnel: bool,
                            two_sided: bool = False) -> Array:
-    """mix(color, environment(orientation r), w) with r = mirror(v, m) and
+    """mix(color, environment(orientation r), w) with r = reflection_vector(v, m) and
     w = reflection_weight(v, m, reflectivity); ``orientation`` (3, 3) turns world
     directions into the map's."""
-    r = mirror(v, m)  # = reflect(-v, m): the view ray bounced off the surface
+    r = reflection_vector(v, m)  # = reflect(-v, m): the view ray bounced off the surface
     weight = reflection_weight(v, m, reflectivity, fresnel, two_sided)
     env = cube_lookup(faces, r @ np.asarray(orientation, np.float64).T, filter_)[:, :3]
     colour = np.asarray(color, np.float64)

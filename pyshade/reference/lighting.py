@@ -70,8 +70,8 @@ def lambert(s: ArrayLike, m: ArrayLike) -> Array:
     return np.maximum(safe_cosine(s, m), 0.0)
 
 
-def mirror(s: ArrayLike, m: ArrayLike) -> Array:
-    """Mirror reflection of s about m, r = -s + 2 m' dot(s, m') with m' = m / |m|; 0 for m = 0."""
+def reflection_vector(s: ArrayLike, m: ArrayLike) -> Array:
+    """The reflection of s about m, r = -s + 2 m' dot(s, m') with m' = m / |m|; 0 for m = 0."""
     s = _vec(s)
     unit_m = safe_normalize(m)
     r = -s + 2.0 * unit_m * _dot(s, unit_m)[..., None]
@@ -79,8 +79,8 @@ def mirror(s: ArrayLike, m: ArrayLike) -> Array:
 
 
 def phong(s: ArrayLike, m: ArrayLike, v: ArrayLike, f: ArrayLike) -> Array:
-    """Phong's specular factor, max(dot(r, v) / (|r| |v|), 0)^f with r = mirror(s, m)."""
-    return safe_pow(np.maximum(safe_cosine(mirror(s, m), v), 0.0), f)
+    """Phong's specular factor, max(dot(r, v) / (|r| |v|), 0)^f with r = reflection_vector(s, m)."""
+    return safe_pow(np.maximum(safe_cosine(reflection_vector(s, m), v), 0.0), f)
 
 
 def halfway(s: ArrayLike, v: ArrayLike) -> Array:

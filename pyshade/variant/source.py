@@ -165,7 +165,7 @@ class ShaderFeatures:
     mirror: bool = False  # a planar mirror: mixes in the reflection pass's pixel
     clip_plane: bool = False  # drawn in a mirror's reflection pass: clipped by its plane
     texture: bool = False
-    texture_mirror: bool = False
+    texture_mirrored_repeat: bool = False
     textured_specular: bool = False
     vertex_colors: bool = False  # the mesh has RGBA per vertex (in_color)
     alpha_mode: AlphaMode = "opaque"

@@ -16,7 +16,7 @@ this file to that table):
   PYSHADE_WITH_TWO_SIDED           back faces lit with the normal flipped toward the eye
   PYSHADE_WITH_INFINITE_VIEWER     v is the constant view direction
   PYSHADE_WITH_REFLECT_FRESNEL     a reflection weighed by Schlick's Fresnel (reflection_weight.glsl)
-  PYSHADE_WITH_TEXTURE_MIRROR      the texture's mirrored repeat (sample_texture.glsl)
+  PYSHADE_WITH_MIRRORED_REPEAT      the texture's mirrored repeat (sample_texture.glsl)
   PYSHADE_WITH_TEXTURED_SPECULAR   the texel modulates rho_s too (textured.glsl)
   PYSHADE_WITH_UNLIT               colour only: rho_d (x texel x vertex colour) + emission
   PYSHADE_ALPHA_MODE               ALPHA_OPAQUE, ALPHA_MASK or ALPHA_BLEND (alpha_test.glsl)
@@ -45,7 +45,7 @@ uniform bool u_fresnel;
 uniform bool u_two_sided;
 uniform bool u_infinite_viewer;
 uniform bool u_with_texture;
-uniform bool u_texture_mirror;
+uniform bool u_texture_mirrored_repeat;
 uniform bool u_textured_specular;
 uniform bool u_reflect_fresnel;
 uniform bool u_with_vertex_color;
@@ -64,7 +64,7 @@ uniform bool u_with_mirror;
 #define PYSHADE_WITH_UNLIT u_unlit
 #define PYSHADE_ALPHA_MODE u_alpha_mode
 #define PYSHADE_WITH_REFLECT_FRESNEL u_reflect_fresnel
-#define PYSHADE_WITH_TEXTURE_MIRROR u_texture_mirror
+#define PYSHADE_WITH_MIRRORED_REPEAT u_texture_mirrored_repeat
 #define PYSHADE_WITH_TEXTURED_SPECULAR u_textured_specular
 #define PYSHADE_LIGHT_COUNT u_light_count
 #define PYSHADE_LIGHT_TYPE(j, light) (light).type
@@ -107,8 +107,8 @@ uniform bool u_with_mirror;
 #ifndef PYSHADE_WITH_REFLECT_FRESNEL
 #define PYSHADE_WITH_REFLECT_FRESNEL false
 #endif
-#ifndef PYSHADE_WITH_TEXTURE_MIRROR
-#define PYSHADE_WITH_TEXTURE_MIRROR false
+#ifndef PYSHADE_WITH_MIRRORED_REPEAT
+#define PYSHADE_WITH_MIRRORED_REPEAT false
 #endif
 #ifndef PYSHADE_WITH_TEXTURED_SPECULAR
 #define PYSHADE_WITH_TEXTURED_SPECULAR false

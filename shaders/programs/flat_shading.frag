@@ -66,7 +66,7 @@ void main() {
 #endif
     vec4 texel = vec4(1.0);
 #ifdef PYSHADE_WITH_TEXTURE
-    texel = sample_texture(u_texture, g_uv, u_texture_scale, PYSHADE_WITH_TEXTURE_MIRROR);
+    texel = sample_texture(u_texture, g_uv, u_texture_scale, PYSHADE_WITH_MIRRORED_REPEAT);
 #endif
 #ifdef PYSHADE_WITH_UV
     uv = g_uv;

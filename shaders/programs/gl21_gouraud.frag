@@ -35,7 +35,7 @@ void main() {
 #ifdef PYSHADE_WITH_TEXTURE
     uv = v_uv;
     primary *= sample_texture(u_texture, v_uv, u_texture_scale,
-                              PYSHADE_WITH_TEXTURE_MIRROR).rgb;
+                              PYSHADE_WITH_MIRRORED_REPEAT).rgb;
 #endif
     out_color = vec4(clamp(primary + secondary, 0.0, 1.0), u_alpha);
 #ifdef PYSHADE_SURFACE_OUTPUTS

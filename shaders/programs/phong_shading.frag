@@ -78,7 +78,7 @@ void main() {
 #endif
     vec4 texel = vec4(1.0);
 #ifdef PYSHADE_WITH_TEXTURE
-    texel = sample_texture(u_texture, v_uv, u_texture_scale, PYSHADE_WITH_TEXTURE_MIRROR);
+    texel = sample_texture(u_texture, v_uv, u_texture_scale, PYSHADE_WITH_MIRRORED_REPEAT);
 #endif
     // The vertex colour first, then the texel (GL_MODULATE), then the further maps.
     Material material = surface_material(u_material, vertex_color.rgb, texel.rgb,

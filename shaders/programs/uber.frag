@@ -62,7 +62,7 @@ void main() {
     vec2 uv = u_with_uv ? g_uv : vec2(0.0);
     vec4 texel = vec4(1.0);
     if (u_with_texture) {
-        texel = sample_texture(u_texture, g_uv, u_texture_scale, PYSHADE_WITH_TEXTURE_MIRROR);
+        texel = sample_texture(u_texture, g_uv, u_texture_scale, PYSHADE_WITH_MIRRORED_REPEAT);
     }
     float alpha = surface_alpha(u_alpha, texel.a, opacity_map(uv), vertex_color.a);
     if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;

@@ -1,7 +1,7 @@
 /*
 reflection_weight: how much of a mirror-like reflection a surface shows: reflectivity, or
 with PYSHADE_WITH_REFLECT_FRESNEL Schlick's reflectivity + (1 - reflectivity)(1 - cos(m, v))^5
-(the normal m standing for the halfway vector: the mirror direction is the one seen).
+(the normal m standing for the halfway vector: the reflection direction is the one seen).
 Seen from behind (dot(v, m) < 0) a surface reflects nothing, as it is lit by nothing but
 ambient there, unless PYSHADE_WITH_TWO_SIDED turns its normal toward the eye.
 Twin: pyshade.reference.environment.reflection_weight.

@@ -18,24 +18,24 @@ Twin: pyshade.reference.texture.emission_map, specular_map, opacity_map.
 #ifdef PYSHADE_EMISSION_MAP
 uniform sampler2D u_emission_texture;
 uniform vec2 u_emission_texture_scale;
-uniform bool u_emission_texture_mirror;
+uniform bool u_emission_texture_mirrored_repeat;
 #endif
 #ifdef PYSHADE_SPECULAR_MAP
 uniform sampler2D u_specular_texture;
 uniform vec2 u_specular_texture_scale;
-uniform bool u_specular_texture_mirror;
+uniform bool u_specular_texture_mirrored_repeat;
 #endif
 #ifdef PYSHADE_OPACITY_MAP
 uniform sampler2D u_opacity_texture;
 uniform vec2 u_opacity_texture_scale;
-uniform bool u_opacity_texture_mirror;
+uniform bool u_opacity_texture_mirrored_repeat;
 #endif
 
 vec3 emission_map(vec2 uv) {
 #ifdef PYSHADE_EMISSION_MAP
     if (PYSHADE_EMISSION_MAP) {
         return sample_texture(u_emission_texture, uv, u_emission_texture_scale,
-                              u_emission_texture_mirror).rgb;
+                              u_emission_texture_mirrored_repeat).rgb;
     }
 #endif
     return vec3(1.0);
@@ -45,7 +45,7 @@ vec3 specular_map(vec2 uv) {
 #ifdef PYSHADE_SPECULAR_MAP
     if (PYSHADE_SPECULAR_MAP) {
         return sample_texture(u_specular_texture, uv, u_specular_texture_scale,
-                              u_specular_texture_mirror).rgb;
+                              u_specular_texture_mirrored_repeat).rgb;
     }
 #endif
     return vec3(1.0);
@@ -55,7 +55,7 @@ float opacity_map(vec2 uv) {
 #ifdef PYSHADE_OPACITY_MAP
     if (PYSHADE_OPACITY_MAP) {
         return sample_texture(u_opacity_texture, uv, u_opacity_texture_scale,
-                              u_opacity_texture_mirror).r;
+                              u_opacity_texture_mirrored_repeat).r;
     }
 #endif
     return 1.0;

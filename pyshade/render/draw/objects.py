@@ -147,7 +147,7 @@ def bind_maps(draw: DrawContext, program: moderngl.Program, material: Material,
         draw.textures.image(texture).use(location=MAP_UNITS[name])
         _set(program, f"u_{name}_texture", MAP_UNITS[name])
         _set(program, f"u_{name}_texture_scale", tuple(texture.scale))
-        _set(program, f"u_{name}_texture_mirror", texture.wrap == "mirror")
+        _set(program, f"u_{name}_texture_mirrored_repeat", texture.wrap == "mirror")
 
 
 def _draw_culled(draw: DrawContext, program: moderngl.Program, vao: moderngl.VertexArray,

@@ -1,4 +1,5 @@
-"""The ``pyshade render MODEL`` and ``pyshade info MODEL`` commands."""
+"""A mesh file as ``pyshade render MODEL`` and ``pyshade info MODEL`` read it: the scene
+made of it, the notes on what was skipped, and the report of what it holds."""
 
 from __future__ import annotations
 
@@ -6,13 +7,13 @@ import argparse
 import warnings
 from typing import TYPE_CHECKING
 
-from . import load_asset
-from .asset import AssetWarning
-from .compose import asset_scene
-from .info import describe
+from ..scene.assets import load_asset
+from ..scene.assets.asset import AssetWarning
+from ..scene.assets.compose import asset_scene
+from ..scene.assets.info import describe
 
 if TYPE_CHECKING:
-    from ..model import Scene
+    from ..scene.model import Scene
 
 
 def model_scene(args: argparse.Namespace) -> Scene:
