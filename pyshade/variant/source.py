@@ -18,6 +18,7 @@ from typing import Literal
 import moderngl
 
 from ..errors import ShaderCompileError
+from ..scene.model.types import AlphaMode, Shading, SpecularModel
 from .switch_table import ALPHA_MODE_IDS as ALPHA_MODE_IDS  # re-exported: GLSL's ids
 from .switch_table import LIGHT_TYPE_IDS as LIGHT_TYPE_IDS
 from .switch_table import SHADING_IDS as SHADING_IDS
@@ -129,13 +130,11 @@ def map_compile_log(log: str, source: AssembledSource) -> str:
     return "\n".join(out)
 
 
-SpecularModel = Literal["phong", "blinn"]
-ShadingModel = Literal["wireframe", "flat", "gouraud", "phong"]
+# The lights the shaders loop over: ambient-type lights are merged into one term first.
 LightType = Literal["directional", "point", "spot"]
 _PROGRAMS = {"phong": "phong_shading", "gouraud": "gouraud_shading", "flat": "flat_shading",
              "wireframe": "wireframe"}
 STAGES = (("vert", "vertex_shader"), ("geom", "geometry_shader"), ("frag", "fragment_shader"))
-AlphaMode = Literal["opaque", "mask", "blend"]
 
 
 @dataclass(frozen=True)
@@ -147,7 +146,7 @@ class ShaderFeatures:
     ``uber`` selects the one program that has every feature behind uniforms instead.
     """
 
-    shading: ShadingModel = "phong"
+    shading: Shading = "phong"
     lit_edges: bool = False
     light_types: tuple[LightType, ...] = ("directional",)
     attenuation: bool = True

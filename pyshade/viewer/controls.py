@@ -16,9 +16,9 @@ from typing import Literal
 import numpy as np
 
 from ..scene import Camera, Scene, Vec3
+from ..scene.model.types import Shading, SpecularModel
 
-ShadingChoice = Literal["wireframe", "flat", "gouraud", "phong"]
-SHADING_KEYS: dict[str, ShadingChoice] = {"1": "wireframe", "2": "flat", "3": "gouraud",
+SHADING_KEYS: dict[str, Shading] = {"1": "wireframe", "2": "flat", "3": "gouraud",
                                           "4": "phong"}
 LIGHT_KEYS = tuple(f"F{k}" for k in range(1, 13))  # F1..F12: lights[0]..lights[11]
 MSAA_CYCLE = (0, 2, 4, 8)
@@ -76,8 +76,8 @@ class Orbit:
 class ViewState:
     """What the user changed; ``None`` or empty keeps the scene's own value."""
 
-    shading: ShadingChoice | None = None
-    specular_model: Literal["phong", "blinn"] | None = None
+    shading: Shading | None = None
+    specular_model: SpecularModel | None = None
     achromatic: bool | None = None
     gated_specular: bool | None = None
     lights_off: frozenset[int] = field(default_factory=frozenset)
