@@ -30,7 +30,7 @@ import numpy.typing as npt
 
 from ..scene import Light, Material
 from ..scene.vectors import HALFWAY_EPSILON, normalized, unit_sum
-from ..variant.source import LIGHT_TYPE_IDS
+from ..variant.switch_table import LIGHT_TYPE_IDS
 
 BINDINGS = {"PyshadeLights": 0, "PyshadeMaterial": 1, "PyshadeFrame": 2}
 

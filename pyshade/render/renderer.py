@@ -40,7 +40,8 @@ from ..plan.outputs import OutputPlan, PlanKey
 from ..scene import MAX_IMAGE_SIDE, Camera, Scene, load_scene
 from ..scene.model import validate
 from ..variant.report import VariantReport
-from ..variant.source import UBER_MAX_LIGHTS, ShaderFeatures
+from ..variant.source import ShaderFeatures
+from ..variant.switch_table import UBER_MAX_LIGHTS
 from .draw.context import DrawContext
 from .executor import FrameExecutor
 from .frame import OUTPUTS, Frame

@@ -19,11 +19,7 @@ import moderngl
 
 from ..errors import ShaderCompileError
 from ..scene.model.types import AlphaMode, Shading, SpecularModel
-from .switch_table import ALPHA_MODE_IDS as ALPHA_MODE_IDS  # re-exported: GLSL's ids
-from .switch_table import LIGHT_TYPE_IDS as LIGHT_TYPE_IDS
-from .switch_table import SHADING_IDS as SHADING_IDS
-from .switch_table import UBER_MAX_LIGHTS as UBER_MAX_LIGHTS
-from .switch_table import variant_defines
+from .switch_table import UBER_MAX_LIGHTS, variant_defines
 
 GLSL_VERSION = "#version 330 core"
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')

@@ -15,7 +15,7 @@ from ...gpu.units import BINDINGS, MATERIAL_BYTES
 from ...plan import Draw
 from ...scene import Scene
 from ...variant.output_layout import RAW_SURFACE_PLANES
-from ...variant.source import UBER_MAX_LIGHTS
+from ...variant.switch_table import UBER_MAX_LIGHTS
 from .context import DrawContext
 from .matrices import camera_matrices, packed_frame, packed_lights, packed_material
 from .shadow import ShadowMap
