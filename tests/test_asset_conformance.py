@@ -33,7 +33,7 @@ from pyshade.scene.assets.camera import default_lights, orbit_camera
 from pyshade.scene.from_trimesh import scene_from_trimesh
 from pyshade.scene.meshes import Mesh
 
-from . import asset_reader
+from .support import asset_reader
 
 ASSETS = Path(__file__).resolve().parent / "assets"
 SIZE = (64, 64)

@@ -351,7 +351,7 @@ def test_crease_normals_match_the_plain_rule(crease: float) -> None:
     # tests/asset_reader.py, on shapes with sharp and smooth edges and bumps.
     from pyshade.scene.assets.normals import crease_normals
 
-    from . import asset_reader
+    from .support import asset_reader
     rng = np.random.default_rng(7)
     cylinder = trimesh.creation.cylinder(radius=1.0, height=1.5, sections=14)  # 25.7 deg
     bumpy = trimesh.creation.icosphere(subdivisions=2)

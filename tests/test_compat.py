@@ -23,7 +23,7 @@ from pyshade.scene import Camera, Texture, load_scene, meshes, scene_from_dict
 from pyshade.scene.fixed_function import GLLight, GLLightModel, GLMaterial, fixed_function_scene
 
 from .conftest import SCENES
-from .reference_check import check_against_reference
+from .support.reference_check import check_against_reference
 
 ABOVE = Camera(eye=(0.0, 3.0, 0.0), target=(0.0, 0.0, 0.0), up=(0.0, 0.0, -1.0), fov_y=40,
                size=(65, 65))

@@ -187,7 +187,7 @@ turntable = 6
 def test_batch_spreads_workers_over_devices(count: int, tmp_path: Path, dask: bool) -> None:
     if dask:
         pytest.importorskip("dask.distributed")
-    from .batch_helpers import report_slot
+    from .support.batch_helpers import report_slot
 
     folder = tmp_path
     (folder / "m.toml").write_text(MANIFEST)

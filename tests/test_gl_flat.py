@@ -20,7 +20,7 @@ from pyshade.scene.meshes import Mesh
 from pyshade.variant.source import ShaderFeatures
 
 from .conftest import SCENES
-from .reference_check import check_against_reference
+from .support.reference_check import check_against_reference
 
 ABOVE = Camera(eye=(0.0, 3.0, 0.0), target=(0.0, 0.0, 0.0), up=(0.0, 0.0, -1.0), fov_y=40,
                size=(48, 48))

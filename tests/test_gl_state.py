@@ -11,7 +11,7 @@ import pytest
 from pyshade.gpu import gl_state
 from pyshade.render import Renderer
 
-from .gl_probe import gl_state as driver_state
+from .support.gl_probe import gl_state as driver_state
 
 
 class _DrawFailed(Exception):

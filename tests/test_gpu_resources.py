@@ -19,7 +19,7 @@ from pyshade.scene import Scene, load_scene
 from pyshade.variant.output_layout import RAW_SURFACE_PLANES
 
 from .conftest import SCENES
-from .gl_probe import gl_state as driver_state
+from .support.gl_probe import gl_state as driver_state
 
 CACHES = {"programs", "meshes", "targets", "lent_targets", "textures", "environment_cubes",
           "blank_texture", "uniform_blocks", "shadow_maps", "mirror_targets", "encode_passes"}

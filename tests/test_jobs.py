@@ -133,7 +133,7 @@ def test_a_broken_job_is_reported_while_the_others_finish(tmp_path: Path,
 def test_a_worker_that_dies_has_its_job_rescheduled(tmp_path: Path,
                                                     monkeypatch: pytest.MonkeyPatch,
                                                     renderer: Renderer) -> None:
-    from .batch_helpers import crash_once
+    from .support.batch_helpers import crash_once
 
     monkeypatch.setenv("PYSHADE_TEST_CRASH_JOB", "spin#2")
     monkeypatch.setenv("PYSHADE_TEST_CRASH_MARKER", str(tmp_path / "crashed"))
@@ -177,7 +177,7 @@ def test_a_missing_scene_fails_once_and_moves_the_progress_bar(
         dask: bool) -> None:
     if dask:
         pytest.importorskip("dask.distributed")
-    from .batch_helpers import count_attempts
+    from .support.batch_helpers import count_attempts
 
     attempts = tmp_path / "attempts.txt"
     monkeypatch.setenv("PYSHADE_TEST_ATTEMPTS", str(attempts))

@@ -18,7 +18,7 @@ from pyshade.render import Renderer
 from pyshade.scene import Scene, load_scene
 
 from .conftest import ARTIFACTS, SCENES
-from .twin import twin_image
+from .support.twin import twin_image
 
 SCENE_FILES = ["single_directional", "point_attenuated", "spot", "mixed_lights", "showcase"]
 

@@ -27,8 +27,8 @@ from pyshade.scene import (
 )
 from pyshade.scene.texels import texture_texels
 
-from .reference_check import check_against_reference
-from .test_vertex_colors import coloured
+from .support.reference_check import check_against_reference
+from .support.vertex_colors import coloured
 
 CHECKER = Texture(checker=(4, 2), checker_colors=((1.0, 0.8, 0.6), (0.2, 0.4, 0.9)),
                   filter="nearest")

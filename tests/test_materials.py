@@ -24,8 +24,8 @@ from pyshade.scene import (
 from pyshade.scene.named_materials import MATERIAL_NAMES, named_material
 
 from .conftest import SCENES
-from .reference_check import check_against_reference
-from .twin import twin_image
+from .support.reference_check import check_against_reference
+from .support.twin import twin_image
 
 REQUIRED = ["brass", "bronze", "chrome", "copper", "gold", "pewter", "silver", "emerald",
             "jade", "obsidian", "pearl", "ruby", "turquoise"] + [

@@ -25,7 +25,7 @@ from pyshade.scene import (
 )
 
 from .conftest import SCENES
-from .reference_check import check_against_reference
+from .support.reference_check import check_against_reference
 
 
 def _scene(size: tuple[int, int] = (96, 72)) -> Scene:

@@ -15,7 +15,7 @@ from pyshade.render import Renderer
 from pyshade.scene import Scene, scene_from_dict
 from pyshade.scene.texels import environment_faces
 
-from .twin import twin_image
+from .support.twin import twin_image
 
 
 def _scene(environment: object, fresnel: bool = False) -> Scene:

@@ -11,7 +11,7 @@ import numpy as np
 from pyshade.render import Renderer
 from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, meshes
 
-from .gl_census import live_gl_objects
+from .support.gl_census import live_gl_objects
 
 
 def _rss_bytes() -> int:

@@ -12,7 +12,7 @@ from pyshade.render import Renderer
 from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene, meshes
 
 from .conftest import SCENES
-from .reference_check import check_against_reference
+from .support.reference_check import check_against_reference
 
 SHADING = ["wireframe", "flat", "gouraud", "phong"]
 SCENE_FILES = ["single_directional", "point_attenuated", "spot", "mixed_lights",

@@ -32,7 +32,7 @@ from pyshade.scene import (
 )
 
 from .conftest import SCENES
-from .twin import twin_image
+from .support.twin import twin_image
 
 # The stated bound for the default maps (1024 x 1024, PCF 3 x 3): pixels whose shadowing
 # disagrees with exact shadows, as a share of the pixels the light reaches. Measured on

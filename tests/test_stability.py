@@ -25,7 +25,7 @@ from pyshade.render import Renderer
 from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene, meshes
 
 from .conftest import SCENES
-from .reference_check import check_against_reference
+from .support.reference_check import check_against_reference
 
 EXPONENTS = [0.0, 1.0, 200.0, 1e3, 1e4, 1e6]
 COSINE_TOLERANCE = 2e-6  # float32 cosines vs float64, with the inputs' own rounding

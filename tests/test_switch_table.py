@@ -22,7 +22,7 @@ from pyshade.variant.report import set_switches
 from pyshade.variant.source import ShaderFeatures, shader_root, variant_sources
 from pyshade.variant.switch_table import SWITCHES, report_features, uber_uniforms
 
-from . import glsl_names as glsl
+from .support import glsl_names as glsl
 
 FEATURES_GLSL = glsl.code("lighting/features.glsl")
 # The choices a sample of features draws from (bool fields: both values).

@@ -17,7 +17,7 @@ from pyshade.reference.lighting import to_unorm8
 from pyshade.render import Renderer
 from pyshade.scene import Scene, scene_from_dict
 
-from .twin import twin_image
+from .support.twin import twin_image
 
 # Trilinear: GPUs take texture-coordinate derivatives per 2 x 2 quad and approximate
 # their lengths, so the chosen level of detail differs a little from the twin's. Stated

@@ -38,7 +38,7 @@ from pyshade.scene import (
 )
 
 from .conftest import ARTIFACTS, SCENES
-from .test_vertex_colors import coloured
+from .support.vertex_colors import coloured
 
 BACKGROUND = (0.1, 0.2, 0.3, 0.25)
 

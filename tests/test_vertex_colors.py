@@ -16,17 +16,8 @@ from pyshade.reference.lighting import vertex_colored
 from pyshade.render import Renderer
 from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Texture, Transform, meshes
 
-from .reference_check import check_against_reference
-
-
-def coloured(mesh: meshes.Mesh, seed: int = 3, alpha: float | None = 1.0) -> meshes.Mesh:
-    """``mesh`` with random vertex colours (and random alpha where ``alpha`` is None)."""
-    rng = np.random.default_rng(seed)
-    n = len(mesh.positions)
-    rgba = np.hstack([rng.uniform(0.05, 1.0, (n, 3)),
-                      rng.uniform(0.2, 1.0, (n, 1)) if alpha is None else np.full((n, 1), alpha)])
-    return meshes.Mesh(mesh.positions, mesh.normals, mesh.faces, "coloured", mesh.shape,
-                       mesh.uvs, mesh.closed, colors=rgba)
+from .support.reference_check import check_against_reference
+from .support.vertex_colors import coloured
 
 
 def _scene(shading: str, texture: Texture | None = None) -> Scene:

@@ -54,7 +54,7 @@ def _run(display: str, args: list[str], cwd: Path = ROOT) -> subprocess.Complete
 def _drive(display: str, source: Path, steps: list[dict[str, Any]], out: Path,
            *extra: str) -> tuple[dict[str, Any], str]:
     size = f"{SIZE[0]}x{SIZE[1]}"
-    result = _run(display, ["-m", "tests.view_driver", str(source), size, str(out),
+    result = _run(display, ["-m", "tests.support.view_driver", str(source), size, str(out),
                             json.dumps(steps), *extra], cwd=out)
     *printed, last = result.stdout.strip().splitlines()
     log = json.loads(last)

@@ -1,6 +1,6 @@
 """Drives ``pyshade view``'s window with synthetic events, for tests/test_view_window.py.
 
-    python -m tests.view_driver SOURCE WxH OUT_DIR STEPS_JSON [--watch --shaders DIR]
+    python -m tests.support.view_driver SOURCE WxH OUT_DIR STEPS_JSON [--watch --shaders DIR]
 
 Runs in its own process under a virtual X display (the window's GLX context stays the
 only context there). Each step is one of

@@ -16,7 +16,7 @@ from pyshade.reference.lighting import to_unorm8
 from pyshade.render import Renderer
 from pyshade.scene import Scene
 
-from .conftest import ARTIFACTS
+from ..conftest import ARTIFACTS
 
 # Stated bound: mismatches on silhouette and depth-edge pixels, as a share of the
 # covered pixels (measured: at most 0.02 % on the scenes in scenes/).

@@ -1,0 +1,1 @@
+"""Helpers the tests share: independent readers, GPU probes, twin and reference checks."""
