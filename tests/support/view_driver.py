@@ -1,4 +1,4 @@
-"""Drives ``pyshade view``'s window with synthetic events, for tests/test_view_window.py.
+"""Drives ``pyshade view``'s window with synthetic events, for tests/viewer/test_window.py.
 
     python -m tests.support.view_driver SOURCE WxH OUT_DIR STEPS_JSON [--watch --shaders DIR]
 
