@@ -1,10 +1,22 @@
-"""The cache registry: limits, eviction order per policy, release and statistics."""
+"""The cache registry: limits, eviction order per policy, release and statistics; and the
+renderer's registry: every GL object in a named cache, counted, measured and released
+through it."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
+import moderngl
+import numpy as np
 import pytest
 
+from pyshade.compare import glsl_eval
+from pyshade.gpu.plan_target import PlanKey, plan_target_bytes
 from pyshade.gpu.registry import Cache, Registry
+from pyshade.render import Renderer
+from pyshade.scene import load_scene
+
+from ..conftest import SCENES
 
 
 class _Object:
@@ -120,3 +132,109 @@ def test_registry_iterates_every_cache() -> None:
     assert released == ["ab"] and len(second) == 1
     registry.release()
     assert sorted(released) == ["ab", "c"] and registry.live_objects() == 0
+
+
+CACHES = {"programs", "meshes", "targets", "lent_targets", "textures", "environment_cubes",
+          "blank_texture", "uniform_blocks", "shadow_maps", "mirror_targets", "encode_passes"}
+
+
+def test_every_gl_object_is_in_a_registry_cache(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "mirror.toml").with_size((40, 30))
+    renderer.render(scene)
+    stats = renderer.cache_stats()
+    assert CACHES <= set(stats)
+    assert sum(s.objects for s in stats.values()) == renderer.live_objects()
+    assert stats["programs"].entries == len(renderer.programs.cache) > 0
+    assert stats["mirror_targets"].entries >= 1 and stats["mirror_targets"].policy == "fifo"
+    memory = renderer.gpu_memory()
+    assert memory["render_targets"] == sum(s.bytes or 0 for name, s in stats.items()
+                                           if renderer.caches[name].memory == "render_targets")
+    assert memory["buffers"] >= stats["meshes"].bytes > 0  # type: ignore[operator]
+
+
+def test_a_rerender_hits_every_cache_it_uses(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "textured.toml").with_size((40, 30))
+    renderer.render(scene)
+    before = renderer.cache_stats()
+    renderer.render(scene)
+    after = renderer.cache_stats()
+    for name in ("programs", "meshes", "targets", "textures"):
+        assert after[name].misses == before[name].misses, name
+        assert after[name].hits > before[name].hits, name
+        assert after[name].evictions == before[name].evictions, name
+    assert after["programs"].hit_rate > 0
+
+
+def test_limits_evict_and_count(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "spot.toml")
+    limit = renderer.max_targets
+    evictions = renderer.cache_stats()["targets"].evictions
+    try:
+        renderer.max_targets = 2
+        for width in (20, 21, 22, 23):
+            renderer.render(scene.with_size((width, 16)))
+        stats = renderer.cache_stats()["targets"]
+        assert stats.entries <= 2 and stats.evictions >= evictions + 2
+        assert PlanKey(23, 16, "uint8", 0, ()) in renderer.targets.cache
+        assert PlanKey(20, 16, "uint8", 0, ()) not in renderer.targets.cache
+    finally:
+        renderer.max_targets = limit
+    with pytest.raises(ValueError, match="at least 1"):
+        renderer.max_meshes = 0
+
+
+def test_glsl_eval_programs_are_counted_and_released_with_their_renderer(
+        backend: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    own = Renderer(backend)  # on the shared context, with a registry of its own
+    monkeypatch.setattr(glsl_eval, "get_renderer", lambda _=None: own)
+    values = glsl_eval.run_glsl_function("lighting/lambert.glsl", "lambert", "float",
+                                         {"s": ("vec3", [[0.0, 1, 0]]),
+                                          "m": ("vec3", [[0.0, 2, 0]])}, backend=backend)
+    np.testing.assert_array_equal(values, [1.0])
+    programs = own.caches["glsl_eval_programs"]
+    assert len(programs) == 1 and own.live_objects() == 1  # the temporaries are gone
+    glsl_eval.run_glsl_function("lighting/lambert.glsl", "lambert", "float",
+                                {"s": ("vec3", [[0.0, 1, 0]]), "m": ("vec3", [[1.0, 0, 0]])},
+                                backend=backend)
+    assert (programs.hits, programs.misses) == (1, 1)
+    program = programs[next(iter(programs))]
+    own.release()
+    assert own.live_objects() == 0 and len(programs) == 0
+    assert isinstance(program.mglo, moderngl.InvalidObject)  # released, not just dropped
+
+
+def test_lent_targets_count_until_given_back(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "spot.toml").with_size((30, 20))
+    held, memory = renderer.live_objects(), renderer.gpu_memory()["render_targets"]
+    key = PlanKey(30, 20, "uint8", 0, ("depth",))
+    with renderer.current():  # the registry's caches expect the context current
+        target = renderer.targets.lend(key)
+    assert renderer.live_objects() == held + target.objects
+    assert renderer.gpu_memory()["render_targets"] == memory + plan_target_bytes(key)
+    with renderer.current():
+        renderer.targets.give_back(target)
+    assert renderer.live_objects() == held
+    assert isinstance(target.framebuffer.mglo, moderngl.InvalidObject)
+    # A pipelined iter_views holds two targets while it runs, and gpu_memory says so.
+    single = renderer.gpu_memory(scene)["render_targets"]
+    assert renderer.gpu_memory(scene, pipelined=True)["render_targets"] == 2 * single
+    cameras = [replace(scene.camera, name=f"c{i}") for i in range(3)]
+    views = renderer.iter_views(scene, cameras)
+    next(views)
+    assert len(renderer.targets.lent) == 2
+    views.close()  # type: ignore[attr-defined]
+    assert len(renderer.targets.lent) == 0
+
+
+def test_forget_images_releases_the_texture_caches_only(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "reflections.toml").with_size((32, 24))
+    renderer.render(scene)
+    before = renderer.cache_stats()
+    assert before["environment_cubes"].entries >= 1
+    renderer.forget_images()
+    after = renderer.cache_stats()
+    for name, stats in after.items():
+        if renderer.caches[name].memory == "textures":
+            assert stats.entries == 0, name
+        else:
+            assert stats.entries == before[name].entries, name

@@ -1,16 +1,24 @@
-"""500 renders in one process leave GL objects and memory flat; programs are reused."""
+"""GL objects kept flat: 600 renders in one process after a warm-up leave GL objects and
+memory as they were; programs, buffers, targets and colour views are reused; the mesh
+cache is bounded; a target that fails to allocate releases what it made."""
 
 from __future__ import annotations
 
 import gc
 import os
 from dataclasses import replace
+from typing import Any
 
+import moderngl
 import numpy as np
+import pytest
 
+from pyshade.gpu.plan_target import PlanKey
 from pyshade.render import Renderer
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, meshes
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, load_scene, meshes
+from pyshade.variant.output_layout import RAW_SURFACE_PLANES
 
+from ..conftest import SCENES
 from ..support.gl_census import live_gl_objects
 
 
@@ -78,3 +86,44 @@ def test_mesh_cache_is_bounded_and_evicts_oldest(renderer: Renderer) -> None:
         renderer.render(replace(base, objects=(obj,)))
     assert len(renderer.meshes.cache) == renderer.max_meshes
     assert meshes.sphere(1.0, (50, 9)).key not in renderer.meshes.cache
+
+
+def test_srgb_surface_planes_reuse_one_colour_view(renderer: Renderer) -> None:
+    scene = load_scene(SCENES / "shadows.toml").with_size((36, 28))
+    first = renderer.render(scene, surface_outputs=True, encoding="srgb")
+    target = renderer.targets.cache[PlanKey(36, 28, "float32", 0, RAW_SURFACE_PLANES)]
+    view = target.colour_view
+    assert view is not None and len(view.color_attachments) == 1
+    held = renderer.live_objects()
+    again = renderer.render(scene, surface_outputs=True, encoding="srgb")
+    assert target.colour_view is view and renderer.live_objects() == held
+    np.testing.assert_array_equal(first.color, again.color)
+    planned = renderer.render(scene, outputs=("color", "depth"), encoding="srgb")
+    np.testing.assert_array_equal(planned.color, first.color)  # one sRGB route
+
+
+def test_a_target_that_fails_to_allocate_releases_what_it_made(
+        renderer: Renderer, monkeypatch: pytest.MonkeyPatch) -> None:
+    from pyshade.errors import RenderError
+    from pyshade.gpu.plan_target import PlanTarget
+
+    ctx = renderer.ctx
+    made: list[Any] = []
+    real_framebuffer, real_renderbuffer = ctx.framebuffer, ctx.renderbuffer
+
+    def framebuffer(*args: Any, **kwargs: Any) -> moderngl.Framebuffer:
+        made.append(real_framebuffer(*args, **kwargs))
+        return made[-1]
+
+    def renderbuffer(*args: Any, **kwargs: Any) -> moderngl.Renderbuffer:
+        if "samples" not in kwargs:  # the MSAA resolve's, after the multisampled target
+            raise moderngl.Error("out of memory")
+        made.append(real_renderbuffer(*args, **kwargs))
+        return made[-1]
+
+    monkeypatch.setattr(ctx, "framebuffer", framebuffer)
+    monkeypatch.setattr(ctx, "renderbuffer", renderbuffer)
+    with renderer.current(), pytest.raises(RenderError, match="could not allocate"):
+        PlanTarget.create(ctx, PlanKey(16, 16, "uint8", 4, ()))
+    assert any(isinstance(m, moderngl.Framebuffer) for m in made)
+    assert all(type(m.mglo).__name__ == "InvalidObject" for m in made)  # all released
