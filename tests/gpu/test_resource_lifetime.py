@@ -45,7 +45,7 @@ def _scene(i: int) -> Scene:
 CYCLE = 120
 
 
-def test_500_renders_leave_gl_objects_and_memory_flat(renderer: Renderer) -> None:
+def test_600_renders_after_a_warm_up_leave_gl_objects_and_memory_flat(renderer: Renderer) -> None:
     for i in range(3 * CYCLE):  # warm up: fill the caches to their bounds
         renderer.render(_scene(i))
     gc.collect()

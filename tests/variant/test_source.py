@@ -84,7 +84,8 @@ def test_compile_error_names_the_included_file_and_line(renderer: Renderer,
     ShaderFeatures.uber_program(),
     ShaderFeatures.uber_program(surface_outputs=True),
 ])
-def test_every_variant_compiles(renderer: Renderer, features: ShaderFeatures) -> None:
+def test_chosen_variants_and_the_uber_programs_compile_and_are_cached(
+        renderer: Renderer, features: ShaderFeatures) -> None:
     program = renderer.program(features)
     assert program is renderer.program(features)  # cached
 
