@@ -1,7 +1,7 @@
 """Write the small mesh files of the import conformance suite into tests/assets/.
 
-Each file exercises a few fields of its format; tests/test_assets.py reads them back with
-pyshade and with its own independent readers. Run from the repository root:
+Each file exercises a few fields of its format; tests/scene/test_asset_conformance.py reads
+them back with pyshade and with its own independent readers. Run from the repository root:
 
     python scripts/make_asset_fixtures.py
 

@@ -142,12 +142,12 @@ def _bench_scenes(args: argparse.Namespace) -> list[tuple[str, Any]]:
         scene = load_scene(path)
         if scene.lighting == "gl21":
             print(f"skipped {path}: lighting = gl21 reproduces fixed-function GL, held to "
-                  "Mesa's own by tests/test_batch_and_peers.py")
+                  "Mesa's own by tests/features/test_compat_against_mesa.py")
             continue
         if any(o.material.reflectivity > 0 for o in scene.objects):
             # The exact ray-cast reference has no environment map, and reflections need Phong.
-            print(f"skipped {path}: reflections are checked by tests/test_reflections.py "
-                  "and tests/test_mirror.py")
+            print(f"skipped {path}: reflections are checked by tests/features/test_reflections.py "
+                  "and tests/features/test_mirror.py")
             continue
         scenes.append((Path(path).stem, scene.with_size(args.size)))
     return scenes

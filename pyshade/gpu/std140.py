@@ -17,7 +17,7 @@ block               binding  contents (byte offsets)
 ==================  =======  =====================================================
 
 The numbers are the std140 rules applied to the structs (vec3 aligned to 16 bytes, a
-scalar packed into the vec3's last 4); ``tests/test_embedding.py`` checks them against
+scalar packed into the vec3's last 4); ``tests/gpu/test_embedding.py`` checks them against
 the offsets the GL driver reports.
 """
 

@@ -13,7 +13,7 @@ A row is one choice of :class:`~pyshade.variant.source.ShaderFeatures` seen from
 ``glsl`` names the preprocessor names the shaders read for the row and
 ``uniform_names`` its uber uniforms (all declared in ``shaders/lighting/features.glsl``);
 ``read_in`` lists the files under ``shaders/`` that read a define features.glsl does not
-(compile-only switches). ``tests/test_switch_table.py`` holds the GLSL to these lists.
+(compile-only switches). ``tests/variant/test_switch_table.py`` holds the GLSL to these lists.
 """
 
 from __future__ import annotations

@@ -7,7 +7,7 @@ variant, the uber program's uniforms for one object and the ``--explain`` report
 order the defines are written: that order is part of each variant's source text.
 
 ``shaders/lighting/features.glsl`` turns each define or uniform into the one name the
-shading code reads; ``tests/test_switch_table.py`` checks the two agree. Adding a switch:
+shading code reads; ``tests/variant/test_switch_table.py`` checks the two agree. Adding a switch:
 a ShaderFeatures field, a row here, its name in features.glsl (docs/variants.md).
 """
 
