@@ -14,7 +14,7 @@ colour; colour + metric depth; colour + depth + object mask + normal. Renderers:
   read back before the next is drawn) and ``atlas=16`` (16 views drawn into the 4 x 4
   tiles of one target, read back at once);
 - floor: the same mesh drawn with a constant-colour fragment stage into the same
-  attachments (pyshade.render.readback.PlanTarget) and read back the same way, one uniform and
+  attachments (pyshade.gpu.plan_target.PlanTarget) and read back the same way, one uniform and
   one draw per view, back faces culled as pyshade culls a closed mesh's hidden ones:
   what a view costs with no lighting and no per-view Python beyond the minimum;
 - pyrender: ``OffscreenRenderer.render`` per view (it always returns colour and depth;

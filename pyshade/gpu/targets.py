@@ -1,4 +1,4 @@
-"""Render targets: the output plans' (pyshade.render.readback.PlanTarget), one per key with the
+"""Render targets: the output plans' (pyshade.gpu.plan_target.PlanTarget), one per key with the
 least recently used evicted, those lent to a caller for as long as it needs them (the
 double buffers of pyshade.render.views), and the passes' own: the planar mirror's float image
 and the shadow maps.

@@ -69,7 +69,7 @@ OUTPUTS: dict[str, str] = {
 
 def planned_frame(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan, scene: Scene,
                   backend: str) -> Frame:
-    """The Frame of an output plan's read-back planes (pyshade.render.readback.finish_planes):
+    """The Frame of an output plan's read-back planes (pyshade.gpu.plan_target.finish_planes):
     every output already in its final form, alpha from the colour's alpha. Without
     colour or alpha asked for, ``color`` is an empty (0, 0, 4) array."""
     color = planes.get("color")

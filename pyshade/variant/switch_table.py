@@ -7,8 +7,8 @@ variant, the uber program's uniforms for one object and the ``--explain`` report
 order the defines are written: that order is part of each variant's source text.
 
 ``shaders/interface/features.glsl`` turns each define or uniform into the one name the
-shading code reads; ``tests/test_switch_table.py`` checks the two agree. Adding a switch:
-a ShaderFeatures field, a row here, its name in features.glsl (docs/variants.md).
+shading code reads; ``tests/variant/test_switch_table.py`` checks the two agree. Adding a
+switch: a ShaderFeatures field, a row here, its name in features.glsl (docs/variants.md).
 """
 
 from __future__ import annotations
@@ -99,7 +99,7 @@ class OutputPlanSwitch(Switch):
     def defines(self, f: ShaderFeatures) -> tuple[str, ...]:
         if not f.outputs:
             return ()
-        # The attachments of pyshade.render.readback.OutputPlan: colour at 0, then these.
+        # The attachments of pyshade.plan.outputs.OutputPlan: colour at 0, then these.
         return ("PYSHADE_OUTPUT_PLAN", *(f"PYSHADE_OUT_{name.upper()} {location}"
                                          for location, name in enumerate(f.outputs, start=1)))
 

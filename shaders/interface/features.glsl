@@ -4,7 +4,7 @@ expression: a constant in a specialised variant, so the compiler folds it and dr
 dead code, or a uniform in the uber program (PYSHADE_UBER), chosen at run time. The
 library tests them with plain `if`, so one source serves both.
 
-Switches (the rows of pyshade.switch_table write them; tests/test_switch_table.py holds
+Switches (the rows of pyshade.variant.switch_table write them; tests/variant/test_switch_table.py holds
 this file to that table):
   PYSHADE_NUM_LIGHTS          size of the light array (the uber program: its maximum)
   PYSHADE_LIGHT_COUNT         lights actually summed (the uber program: u_light_count)

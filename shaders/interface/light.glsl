@@ -1,10 +1,10 @@
 /*
 Light: one light source, each with its own RGB ambient, diffuse and specular intensity.
 Ambient-only lights are folded into the global ambient term on the Python side.
-The members are ordered for std140 (pyshade.blocks packs them; stride 128 bytes):
+The members are ordered for std140 (pyshade.gpu.std140 packs them; stride 128 bytes):
 position 0, type 12, direction 16, spot_cos_cutoff 28, ambient 32, spot_exponent 44,
 diffuse 48, specular 64, attenuation 80, unit_direction 96, halfway 112.
-The last two are derived on the host once per frame (pyshade.blocks.pack_lights), so that
+The last two are derived on the host once per frame (pyshade.gpu.std140.pack_lights), so that
 a directional light's constant vectors are not normalised again for every fragment.
 */
 #ifndef PYSHADE_LIGHT

@@ -1,6 +1,6 @@
 /*
 Material: the reflection coefficients rho_a, rho_d, rho_s (RGB), emission and the
-specular exponent f. Ordered for std140 (pyshade.blocks; 64 bytes): ambient 0,
+specular exponent f. Ordered for std140 (pyshade.gpu.std140; 64 bytes): ambient 0,
 shininess 12, diffuse 16, specular 32, emission 48. Mirrored by pyshade.scene.Material.
 */
 #ifndef PYSHADE_MATERIAL

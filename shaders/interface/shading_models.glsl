@@ -1,5 +1,5 @@
 /*
-shading_models: the uber program's u_shading values (pyshade.shaders.SHADING_IDS).
+shading_models: the uber program's u_shading values (pyshade.variant.switch_table.SHADING_IDS).
 Lit wireframe edges use SHADING_PHONG in line mode.
 */
 #ifndef PYSHADE_SHADING_MODELS

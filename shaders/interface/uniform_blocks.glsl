@@ -6,7 +6,7 @@ uniform_blocks: the std140 uniform blocks a program (or a host app) binds.
                                vec3 u_global_ambient (32); 48 bytes
 GLSL 3.30 cannot set a block's binding in the source: bind them by name
 (glUniformBlockBinding; moderngl: program["PyshadeLights"].binding = 0).
-pyshade.blocks packs the bytes.
+pyshade.gpu.std140 packs the bytes.
 */
 #ifndef PYSHADE_UNIFORM_BLOCKS
 #define PYSHADE_UNIFORM_BLOCKS

@@ -3,7 +3,7 @@ unit_halfway: Blinn's halfway vector made unit length, h / |h| for h = s_unit + 
 (s_unit toward the light, v_unit toward the eye, both unit length), and the zero vector
 where |h| < HALFWAY_EPSILON, as halfway() rules. For a directional light seen by an
 infinite viewer h is the same at every point: the host computes it once per frame into
-light.halfway (pyshade.blocks.pack_lights, with the twin of this function).
+light.halfway (pyshade.gpu.std140.pack_lights, with the twin of this function).
 Twin: pyshade.reference.lighting.unit_halfway.
 */
 #ifndef PYSHADE_UNIT_HALFWAY

@@ -4,7 +4,7 @@ values already clamped to [0, 1] (not a 2.2 power: a linear segment near black):
     12.92 x                     for x <  0.0031308
     1.055 x^(1 / 2.4) - 0.055   otherwise
 pow(x, y) is defined for x = 0 and y > 0, so the upper branch is safe everywhere in [0, 1].
-Twin: pyshade.encoding.encode_srgb.
+Twin: pyshade.outputs.encoding.encode_srgb.
 */
 #ifndef PYSHADE_ENCODE_SRGB
 #define PYSHADE_ENCODE_SRGB

@@ -1,7 +1,7 @@
 /*
 surface_outputs: the data attachments a fragment stage writes besides its colour.
 With PYSHADE_OUTPUT_PLAN only the outputs asked for, each at the attachment its define
-names (pyshade.readback.OutputPlan assigns them): PYSHADE_OUT_DEPTH (metric depth,
+names (pyshade.plan.outputs.OutputPlan assigns them): PYSHADE_OUT_DEPTH (metric depth,
 view_depth), PYSHADE_OUT_NORMAL (the unit normal, safe_normalize of the interpolated
 one), PYSHADE_OUT_POSITION (world position), PYSHADE_OUT_MASK (object id + 1, a float
 that holds integers exactly to 2^24), PYSHADE_OUT_UV (texture coordinates). Without it,

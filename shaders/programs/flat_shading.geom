@@ -25,7 +25,7 @@ layout(triangle_strip, max_vertices = 3) out;
 in vec3 v_position[];
 
 uniform float u_winding_sign;
-// Faces GL will cull after this stage are dropped before they are lit (pyshade.culling:
+// Faces GL will cull after this stage are dropped before they are lit (pyshade.plan.culling:
 // 0 when the renderer does not cull the object, else the winding it culls).
 uniform float u_cull_winding;
 uniform vec2 u_viewport_half;

@@ -7,7 +7,7 @@ no culling) by more than the rasteriser's sub-pixel snapping of the corners (at 
 1/512 pixel each, moving the area by under 0.006 per pixel of edge; the margin is 0.1 per
 pixel) and float32 rounding could change. A face left in doubt is left to GL.
 Skipping a face here saves lighting it (flat shading lights once per face).
-Twin: pyshade.culling.surely_culled.
+Twin: pyshade.plan.culling.surely_culled.
 */
 #ifndef PYSHADE_SURELY_CULLED
 #define PYSHADE_SURELY_CULLED

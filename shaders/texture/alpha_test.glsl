@@ -1,6 +1,6 @@
 /*
 alpha_test: whether a fragment is kept under the material's alpha mode (ALPHA_OPAQUE,
-ALPHA_MASK, ALPHA_BLEND: pyshade.shaders.ALPHA_MODE_IDS). Only "mask" drops fragments,
+ALPHA_MASK, ALPHA_BLEND: pyshade.variant.switch_table.ALPHA_MODE_IDS). Only "mask" drops fragments,
 where alpha < cutoff; "opaque" ignores alpha, "blend" weighs by it when blending.
 Twin: pyshade.reference.lighting.alpha_test.
 */
