@@ -121,11 +121,14 @@ uniform bool u_with_mirror;
 #endif
 
 // The material maps sampled (material_maps.glsl declares a map's sampler where its name
-// is defined).
+// is defined) and the reflections mixed in (reflected_illumination.glsl declares a
+// reflection's inputs where its name is defined).
 #ifdef PYSHADE_UBER
 #define PYSHADE_EMISSION_MAP u_with_emission_texture
 #define PYSHADE_SPECULAR_MAP u_with_specular_texture
 #define PYSHADE_OPACITY_MAP u_with_opacity_texture
+#define PYSHADE_ENVIRONMENT_MAP u_with_environment
+#define PYSHADE_MIRROR_IMAGE u_with_mirror
 #else
 #ifdef PYSHADE_WITH_EMISSION_TEXTURE
 #define PYSHADE_EMISSION_MAP true
@@ -135,6 +138,12 @@ uniform bool u_with_mirror;
 #endif
 #ifdef PYSHADE_WITH_OPACITY_TEXTURE
 #define PYSHADE_OPACITY_MAP true
+#endif
+#ifdef PYSHADE_WITH_ENVIRONMENT
+#define PYSHADE_ENVIRONMENT_MAP true
+#endif
+#ifdef PYSHADE_WITH_MIRROR
+#define PYSHADE_MIRROR_IMAGE true
 #endif
 #endif
 

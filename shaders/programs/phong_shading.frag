@@ -15,18 +15,7 @@ normal before re-normalisation.
 // a point light's six faces, PYSHADE_SHADOW_PCF_k its kernel (constants per variant).
 #include "shadow/map_visibilities.glsl"
 #endif
-#include "lighting/illumination.glsl"
-#ifdef PYSHADE_WITH_ENVIRONMENT
-#include "reflection/environment_reflection.glsl"
-uniform samplerCube u_environment;
-uniform mat3 u_environment_orientation;  // world to map directions
-uniform float u_reflectivity;
-#endif
-#ifdef PYSHADE_WITH_MIRROR
-#include "reflection/planar_reflection.glsl"
-uniform sampler2D u_mirror_image;  // the reflection pass, one texel per pixel
-uniform float u_reflectivity;
-#endif
+#include "reflection/reflected_illumination.glsl"
 #include "interface/uniform_blocks.glsl"
 #include "texture/textured.glsl"
 #include "lighting/surface_material.glsl"
@@ -87,15 +76,8 @@ void main() {
     if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;
     vec3 color = unlit_color(material);
     if (!PYSHADE_WITH_UNLIT) {
-        color = illumination(v_position, v_normal, v, material, u_global_ambient, u_lights);
-#ifdef PYSHADE_WITH_ENVIRONMENT
-        color = environment_reflection(color, u_environment, v, v_normal, u_reflectivity,
-                                       u_environment_orientation);
-#endif
-#ifdef PYSHADE_WITH_MIRROR
-        vec3 reflected = texelFetch(u_mirror_image, ivec2(gl_FragCoord.xy), 0).rgb;
-        color = planar_reflection(color, reflected, v, v_normal, u_reflectivity);
-#endif
+        color = reflected_illumination(v_position, v_normal, v, material, u_global_ambient,
+                                       u_lights);
     }
     out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
 #ifdef PYSHADE_SURFACE_OUTPUTS

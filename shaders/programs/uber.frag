@@ -8,9 +8,7 @@ unlit wireframe edges their edge colour.
 #include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #include "shadow/shadow_lookup.glsl"
-#include "lighting/illumination.glsl"
-#include "reflection/environment_reflection.glsl"
-#include "reflection/planar_reflection.glsl"
+#include "reflection/reflected_illumination.glsl"
 #include "interface/shading_models.glsl"
 #include "texture/textured.glsl"
 #include "lighting/surface_material.glsl"
@@ -33,11 +31,6 @@ flat in vec3 g_face_specular;
 
 uniform sampler2D u_texture;
 uniform vec2 u_texture_scale;
-
-uniform samplerCube u_environment;
-uniform mat3 u_environment_orientation;  // world to map directions
-uniform sampler2D u_mirror_image;  // a mirror's reflection pass, one texel per pixel
-uniform float u_reflectivity;
 
 uniform vec3 u_edge_color;
 uniform float u_alpha;         // the material's opacity
@@ -92,15 +85,8 @@ void main() {
             pyshade_visibility[u_shadow_light[3]] = light_visibility(
                 u_shadow_map_3, 3, u_shadow_cube[3], u_shadow_pcf[3], g_position);
         }
-        color = illumination(g_position, g_normal, v, material, u_global_ambient, u_lights);
-        if (u_with_environment) {
-            color = environment_reflection(color, u_environment, v, g_normal, u_reflectivity,
-                                           u_environment_orientation);
-        }
-        if (u_with_mirror) {
-            vec3 reflected = texelFetch(u_mirror_image, ivec2(gl_FragCoord.xy), 0).rgb;
-            color = planar_reflection(color, reflected, v, g_normal, u_reflectivity);
-        }
+        color = reflected_illumination(g_position, g_normal, v, material, u_global_ambient,
+                                       u_lights);
     } else if (u_shading == SHADING_GOURAUD) {
         color = u_with_uv ? textured_sums(u_material.emission, emission_map(uv), texel.rgb,
                                           g_color, specular_map(uv), g_specular)
