@@ -20,9 +20,9 @@ this file to that table):
   PYSHADE_WITH_TEXTURED_SPECULAR   the texel modulates rho_s too (textured.glsl)
   PYSHADE_WITH_UNLIT               colour only: rho_d (x texel x vertex colour) + emission
   PYSHADE_ALPHA_MODE               ALPHA_OPAQUE, ALPHA_MASK or ALPHA_BLEND (alpha_test.glsl)
-The uber program also declares here what its stages ask directly: u_shading, the shadow
-maps (u_shadow_count, u_shadow_light, u_shadow_pcf, u_shadow_cube), u_with_environment and
-u_with_mirror. Presence switches of the specialised variants (the uber program has the
+The uber program also declares here u_shading, which its stages ask directly, and the
+uniforms the library reads the shadow maps (u_shadow_count, u_shadow_light, u_shadow_pcf,
+u_shadow_cube) and the reflections (u_with_environment, u_with_mirror) through. Presence switches of the specialised variants (the uber program has the
 inputs always and asks u_with_vertex_color, u_with_emission_texture, ...):
   PYSHADE_WITH_VERTEX_COLOR        the mesh has an RGBA colour per vertex (in_color)
   PYSHADE_WITH_UV                  some map needs texture coordinates (in_uv)
@@ -145,6 +145,29 @@ uniform bool u_with_mirror;
 #ifdef PYSHADE_WITH_MIRROR
 #define PYSHADE_MIRROR_IMAGE true
 #endif
+#endif
+
+// The shadow maps read (map_visibilities.glsl, light_visibilities_at.glsl): room for
+// PYSHADE_SHADOW_SLOTS maps, the first PYSHADE_SHADOW_COUNT in use, map k's light
+// PYSHADE_SHADOW_LIGHT(k), its kernel PYSHADE_SHADOW_PCF_k and whether it holds six faces
+// PYSHADE_SHADOW_CUBE_k: the uniforms in the uber program, the variant's constants where a
+// specialised one has shadow maps, undefined where it has none.
+#ifdef PYSHADE_UBER
+#define PYSHADE_SHADOW_SLOTS 4
+#define PYSHADE_SHADOW_COUNT u_shadow_count
+#define PYSHADE_SHADOW_LIGHT(k) u_shadow_light[k]
+#define PYSHADE_SHADOW_PCF_0 u_shadow_pcf[0]
+#define PYSHADE_SHADOW_PCF_1 u_shadow_pcf[1]
+#define PYSHADE_SHADOW_PCF_2 u_shadow_pcf[2]
+#define PYSHADE_SHADOW_PCF_3 u_shadow_pcf[3]
+#define PYSHADE_SHADOW_CUBE_0 u_shadow_cube[0]
+#define PYSHADE_SHADOW_CUBE_1 u_shadow_cube[1]
+#define PYSHADE_SHADOW_CUBE_2 u_shadow_cube[2]
+#define PYSHADE_SHADOW_CUBE_3 u_shadow_cube[3]
+#elif defined(PYSHADE_NUM_SHADOWS)
+#define PYSHADE_SHADOW_SLOTS PYSHADE_NUM_SHADOWS
+#define PYSHADE_SHADOW_COUNT PYSHADE_NUM_SHADOWS
+#define PYSHADE_SHADOW_LIGHT(k) PYSHADE_SHADOW_LIGHTS[k]
 #endif
 
 #endif

@@ -11,9 +11,7 @@ normal before re-normalisation.
 #include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
-// PYSHADE_SHADOW_LIGHTS[k] is shadow map k's light, PYSHADE_SHADOW_CUBE_k whether it holds
-// a point light's six faces, PYSHADE_SHADOW_PCF_k its kernel (constants per variant).
-#include "shadow/map_visibilities.glsl"
+#include "shadow/light_visibilities_at.glsl"
 #endif
 #include "reflection/reflected_illumination.glsl"
 #include "interface/uniform_blocks.glsl"
@@ -50,12 +48,7 @@ void main() {
     vec3 v = view_vector(v_position, u_eye, u_view_direction);
     float shown_visibility = 1.0;
 #ifdef PYSHADE_NUM_SHADOWS
-    for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) pyshade_visibility[j] = 1.0;
-    vec4 visibility = map_visibilities(v_position);
-    for (int k = 0; k < PYSHADE_NUM_SHADOWS; ++k) {
-        pyshade_visibility[PYSHADE_SHADOW_LIGHTS[k]] = visibility[k];
-    }
-    shown_visibility = visibility[0];
+    shown_visibility = light_visibilities_at(v_position);
 #endif
     vec4 vertex_color = vec4(1.0);
 #ifdef PYSHADE_WITH_VERTEX_COLOR

@@ -7,7 +7,7 @@ unlit wireframe edges their edge colour.
 #include "interface/light.glsl"
 #include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
-#include "shadow/shadow_lookup.glsl"
+#include "shadow/light_visibilities_at.glsl"
 #include "reflection/reflected_illumination.glsl"
 #include "interface/shading_models.glsl"
 #include "texture/textured.glsl"
@@ -43,7 +43,6 @@ layout(location = 0) out vec4 out_color;
 #endif
 
 void main() {
-    for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) pyshade_visibility[j] = 1.0;
     float shown_visibility = 1.0;
     vec3 color = u_edge_color;
     // Exactly 1 without vertex colours (an interpolated constant 1 may come out 1 - ulp,
@@ -67,24 +66,7 @@ void main() {
         // The vertex colour first, then the texel (GL_MODULATE), then the further maps.
         Material material = surface_material(u_material, vertex_color.rgb, texel.rgb,
                                              emission_map(uv), specular_map(uv));
-        // Sampler arrays take only constant indices in GLSL 3.30: one block per map.
-        if (u_shadow_count > 0) {
-            pyshade_visibility[u_shadow_light[0]] = light_visibility(
-                u_shadow_map_0, 0, u_shadow_cube[0], u_shadow_pcf[0], g_position);
-            shown_visibility = pyshade_visibility[u_shadow_light[0]];
-        }
-        if (u_shadow_count > 1) {
-            pyshade_visibility[u_shadow_light[1]] = light_visibility(
-                u_shadow_map_1, 1, u_shadow_cube[1], u_shadow_pcf[1], g_position);
-        }
-        if (u_shadow_count > 2) {
-            pyshade_visibility[u_shadow_light[2]] = light_visibility(
-                u_shadow_map_2, 2, u_shadow_cube[2], u_shadow_pcf[2], g_position);
-        }
-        if (u_shadow_count > 3) {
-            pyshade_visibility[u_shadow_light[3]] = light_visibility(
-                u_shadow_map_3, 3, u_shadow_cube[3], u_shadow_pcf[3], g_position);
-        }
+        shown_visibility = light_visibilities_at(g_position);
         color = reflected_illumination(g_position, g_normal, v, material, u_global_ambient,
                                        u_lights);
     } else if (u_shading == SHADING_GOURAUD) {

@@ -4,8 +4,8 @@ the share of shadow map k's light that reaches world point p: shadow_visibility 
 directional or spot light's map, point_shadow_visibility for a point light's six faces.
 Up to four shadow-casting lights; pyshade_visibility[j] holds light j's share for
 illumination() (PYSHADE_LIGHT_VISIBILITY), 1 for lights without a map. Program glue for
-the fragment stages (through map_visibilities.glsl in the specialised ones; uber.frag
-directly), not a formula: it has no twin of its own.
+the fragment stages (through map_visibilities.glsl), not a formula: it has no twin of its
+own.
 */
 #ifndef PYSHADE_SHADOW_LOOKUP
 #define PYSHADE_SHADOW_LOOKUP
