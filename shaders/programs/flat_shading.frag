@@ -1,7 +1,9 @@
 /*
-Flat shading, fragment stage: writes the face's colour; with shadow maps adds each
-shadow-casting light's diffuse and specular terms of the face scaled by its visibility at
-this fragment.
+Flat shading, fragment stage: the face's colour (and, with texture coordinates, its
+second sum); with shadow maps each shadow-casting light's diffuse and specular terms of
+the face added, scaled by its visibility at this fragment (shadowed_sum). The rest,
+texels, alpha and unlit colour, is vertex_lit_fragment, shared with gouraud_shading.frag,
+which passes the interpolated values instead.
 */
 #include "interface/features.glsl"
 #include "interface/light.glsl"
@@ -11,18 +13,17 @@ this fragment.
 #include "shadow/shadowed_sum.glsl"
 #endif
 #include "interface/uniform_blocks.glsl"
-#include "texture/textured.glsl"
-#include "lighting/surface_material.glsl"
-#include "texture/textured_sums.glsl"
-#include "texture/material_maps.glsl"
-#include "texture/surface_alpha.glsl"
-#include "texture/alpha_test.glsl"
-#include "lighting/unlit_color.glsl"
+#include "texture/sample_texture.glsl"
+#include "lighting/vertex_lit_fragment.glsl"
 
 flat in vec3 g_color;
+// Stand-ins where the stage has no such input: no map (0), no vertex colours (1).
 #ifdef PYSHADE_WITH_UV
 in vec2 g_uv;
 flat in vec3 g_specular;
+#else
+const vec2 g_uv = vec2(0.0);
+const vec3 g_specular = vec3(0.0);
 #endif
 #ifdef PYSHADE_WITH_TEXTURE
 uniform sampler2D u_texture;
@@ -30,6 +31,8 @@ uniform vec2 u_texture_scale;
 #endif
 #ifdef PYSHADE_WITH_VERTEX_COLOR
 flat in vec4 g_vertex_color;
+#else
+const vec4 g_vertex_color = vec4(1.0);
 #endif
 #if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
 flat in vec3 g_normal;
@@ -52,40 +55,24 @@ layout(location = 0) out vec4 out_color;
 #endif
 
 void main() {
-    vec2 uv = vec2(0.0);
     vec3 color = g_color;
+    vec3 specular = g_specular;
     float shown_visibility = 1.0;
 #ifdef PYSHADE_NUM_SHADOWS
     vec4 visibility = map_visibilities(g_position);
     shown_visibility = visibility[0];
     color = shadowed_sum(g_color, g_shadowed, visibility);
+#ifdef PYSHADE_WITH_UV
+    specular = shadowed_sum(g_specular, g_shadowed_specular, visibility);
 #endif
-    vec4 vertex_color = vec4(1.0);
-#ifdef PYSHADE_WITH_VERTEX_COLOR
-    vertex_color = g_vertex_color;
 #endif
     vec4 texel = vec4(1.0);
 #ifdef PYSHADE_WITH_TEXTURE
     texel = sample_texture(u_texture, g_uv, u_texture_scale, PYSHADE_WITH_TEXTURE_MIRROR);
 #endif
-#ifdef PYSHADE_WITH_UV
-    uv = g_uv;
-    vec3 specular = g_specular;
-#ifdef PYSHADE_NUM_SHADOWS
-    specular = shadowed_sum(g_specular, g_shadowed_specular, visibility);
-#endif
-    color = textured_sums(u_material.emission, emission_map(uv), texel.rgb, color,
-                          specular_map(uv), specular);
-#endif
-    float alpha = surface_alpha(u_alpha, texel.a, opacity_map(uv), vertex_color.a);
-    if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;
-    if (PYSHADE_WITH_UNLIT) {
-        // Colour only: the face's vertex colour and the fragment's texel.
-        color = unlit_color(surface_material(u_material, vertex_color.rgb, texel.rgb,
-                                             emission_map(uv), specular_map(uv)));
-    }
-    out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
+    out_color = vertex_lit_fragment(u_material, color, specular, texel, g_vertex_color,
+                                    g_uv, u_alpha, u_alpha_cutoff);
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    surface_outputs(g_position, g_normal, u_object_id, uv, shown_visibility);
+    surface_outputs(g_position, g_normal, u_object_id, g_uv, shown_visibility);
 #endif
 }

@@ -1,7 +1,9 @@
 /*
-Gouraud shading, fragment stage: writes the interpolated vertex colour; with shadow maps
-adds each shadow-casting light's interpolated diffuse and specular terms scaled by its
-visibility at this fragment.
+Gouraud shading, fragment stage: the interpolated vertex colour (and, with texture
+coordinates, the interpolated second sum); with shadow maps each shadow-casting light's
+interpolated diffuse and specular terms added, scaled by its visibility at this fragment
+(shadowed_sum). The rest, texels, alpha and unlit colour, is vertex_lit_fragment, shared
+with flat_shading.frag, which passes the face's values instead.
 */
 #include "interface/features.glsl"
 #include "interface/light.glsl"
@@ -11,18 +13,17 @@ visibility at this fragment.
 #include "shadow/shadowed_sum.glsl"
 #endif
 #include "interface/uniform_blocks.glsl"
-#include "texture/textured.glsl"
-#include "lighting/surface_material.glsl"
-#include "texture/textured_sums.glsl"
-#include "texture/material_maps.glsl"
-#include "texture/surface_alpha.glsl"
-#include "texture/alpha_test.glsl"
-#include "lighting/unlit_color.glsl"
+#include "texture/sample_texture.glsl"
+#include "lighting/vertex_lit_fragment.glsl"
 
 in vec3 v_color;
+// Stand-ins where the stage has no such input: no map (0), no vertex colours (1).
 #ifdef PYSHADE_WITH_UV
 in vec2 v_uv;
 in vec3 v_specular;
+#else
+const vec2 v_uv = vec2(0.0);
+const vec3 v_specular = vec3(0.0);
 #endif
 #ifdef PYSHADE_WITH_TEXTURE
 uniform sampler2D u_texture;
@@ -30,6 +31,8 @@ uniform vec2 u_texture_scale;
 #endif
 #ifdef PYSHADE_WITH_VERTEX_COLOR
 in vec4 v_vertex_color;
+#else
+const vec4 v_vertex_color = vec4(1.0);
 #endif
 #if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
 in vec3 v_position;
@@ -54,40 +57,24 @@ layout(location = 0) out vec4 out_color;
 #endif
 
 void main() {
-    vec2 uv = vec2(0.0);
     vec3 color = v_color;
+    vec3 specular = v_specular;
     float shown_visibility = 1.0;
 #ifdef PYSHADE_NUM_SHADOWS
     vec4 visibility = map_visibilities(v_position);
     shown_visibility = visibility[0];
     color = shadowed_sum(v_color, v_shadowed, visibility);
+#ifdef PYSHADE_WITH_UV
+    specular = shadowed_sum(v_specular, v_shadowed_specular, visibility);
 #endif
-    vec4 vertex_color = vec4(1.0);
-#ifdef PYSHADE_WITH_VERTEX_COLOR
-    vertex_color = v_vertex_color;
 #endif
     vec4 texel = vec4(1.0);
 #ifdef PYSHADE_WITH_TEXTURE
     texel = sample_texture(u_texture, v_uv, u_texture_scale, PYSHADE_WITH_TEXTURE_MIRROR);
 #endif
-#ifdef PYSHADE_WITH_UV
-    uv = v_uv;
-    vec3 specular = v_specular;
-#ifdef PYSHADE_NUM_SHADOWS
-    specular = shadowed_sum(v_specular, v_shadowed_specular, visibility);
-#endif
-    color = textured_sums(u_material.emission, emission_map(uv), texel.rgb, color,
-                          specular_map(uv), specular);
-#endif
-    float alpha = surface_alpha(u_alpha, texel.a, opacity_map(uv), vertex_color.a);
-    if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;
-    if (PYSHADE_WITH_UNLIT) {
-        // Colour only, per fragment: the interpolated vertex colour and the texel.
-        color = unlit_color(surface_material(u_material, vertex_color.rgb, texel.rgb,
-                                             emission_map(uv), specular_map(uv)));
-    }
-    out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
+    out_color = vertex_lit_fragment(u_material, color, specular, texel, v_vertex_color,
+                                    v_uv, u_alpha, u_alpha_cutoff);
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    surface_outputs(v_position, v_normal, u_object_id, uv, shown_visibility);
+    surface_outputs(v_position, v_normal, u_object_id, v_uv, shown_visibility);
 #endif
 }
