@@ -22,8 +22,9 @@ this file to that table):
   PYSHADE_ALPHA_MODE               ALPHA_OPAQUE, ALPHA_MASK or ALPHA_BLEND (alpha_test.glsl)
 The uber program also declares here u_shading, which its stages ask directly, and the
 uniforms the library reads the shadow maps (u_shadow_count, u_shadow_light, u_shadow_pcf,
-u_shadow_cube) and the reflections (u_with_environment, u_with_mirror) through. Presence switches of the specialised variants (the uber program has the
-inputs always and asks u_with_vertex_color, u_with_emission_texture, ...):
+u_shadow_cube) and the reflections (u_with_environment, u_with_mirror) through. Presence
+switches of the specialised variants (the uber program has the inputs always and asks
+u_with_vertex_color, u_with_emission_texture, ...):
   PYSHADE_WITH_VERTEX_COLOR        the mesh has an RGBA colour per vertex (in_color)
   PYSHADE_WITH_UV                  some map needs texture coordinates (in_uv)
   PYSHADE_WITH_EMISSION_TEXTURE, PYSHADE_WITH_SPECULAR_TEXTURE, PYSHADE_WITH_OPACITY_TEXTURE
