@@ -11,22 +11,9 @@ normal before re-normalisation.
 #include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
 #ifdef PYSHADE_NUM_SHADOWS
-// PYSHADE_SHADOW_LIGHTS[k] is shadow map k's light, PYSHADE_SHADOW_CUBE_k whether it holds
-// a point light's six faces, PYSHADE_SHADOW_PCF_k its kernel (constants per variant).
-#include "shadow/map_visibilities.glsl"
+#include "shadow/light_visibilities_at.glsl"
 #endif
-#include "lighting/illumination.glsl"
-#ifdef PYSHADE_WITH_ENVIRONMENT
-#include "reflection/environment_reflection.glsl"
-uniform samplerCube u_environment;
-uniform mat3 u_environment_orientation;  // world to map directions
-uniform float u_reflectivity;
-#endif
-#ifdef PYSHADE_WITH_MIRROR
-#include "reflection/planar_reflection.glsl"
-uniform sampler2D u_mirror_image;  // the reflection pass, one texel per pixel
-uniform float u_reflectivity;
-#endif
+#include "reflection/reflected_illumination.glsl"
 #include "interface/uniform_blocks.glsl"
 #include "texture/textured.glsl"
 #include "lighting/surface_material.glsl"
@@ -61,12 +48,7 @@ void main() {
     vec3 v = view_vector(v_position, u_eye, u_view_direction);
     float shown_visibility = 1.0;
 #ifdef PYSHADE_NUM_SHADOWS
-    for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) pyshade_visibility[j] = 1.0;
-    vec4 visibility = map_visibilities(v_position);
-    for (int k = 0; k < PYSHADE_NUM_SHADOWS; ++k) {
-        pyshade_visibility[PYSHADE_SHADOW_LIGHTS[k]] = visibility[k];
-    }
-    shown_visibility = visibility[0];
+    shown_visibility = light_visibilities_at(v_position);
 #endif
     vec4 vertex_color = vec4(1.0);
 #ifdef PYSHADE_WITH_VERTEX_COLOR
@@ -87,15 +69,8 @@ void main() {
     if (!alpha_test(alpha, PYSHADE_ALPHA_MODE, u_alpha_cutoff)) discard;
     vec3 color = unlit_color(material);
     if (!PYSHADE_WITH_UNLIT) {
-        color = illumination(v_position, v_normal, v, material, u_global_ambient, u_lights);
-#ifdef PYSHADE_WITH_ENVIRONMENT
-        color = environment_reflection(color, u_environment, v, v_normal, u_reflectivity,
-                                       u_environment_orientation);
-#endif
-#ifdef PYSHADE_WITH_MIRROR
-        vec3 reflected = texelFetch(u_mirror_image, ivec2(gl_FragCoord.xy), 0).rgb;
-        color = planar_reflection(color, reflected, v, v_normal, u_reflectivity);
-#endif
+        color = reflected_illumination(v_position, v_normal, v, material, u_global_ambient,
+                                       u_lights);
     }
     out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
 #ifdef PYSHADE_SURFACE_OUTPUTS

@@ -7,10 +7,8 @@ unlit wireframe edges their edge colour.
 #include "interface/light.glsl"
 #include "interface/material.glsl"
 #include "lighting/view_vector.glsl"
-#include "shadow/shadow_lookup.glsl"
-#include "lighting/illumination.glsl"
-#include "reflection/environment_reflection.glsl"
-#include "reflection/planar_reflection.glsl"
+#include "shadow/light_visibilities_at.glsl"
+#include "reflection/reflected_illumination.glsl"
 #include "interface/shading_models.glsl"
 #include "texture/textured.glsl"
 #include "lighting/surface_material.glsl"
@@ -34,11 +32,6 @@ flat in vec3 g_face_specular;
 uniform sampler2D u_texture;
 uniform vec2 u_texture_scale;
 
-uniform samplerCube u_environment;
-uniform mat3 u_environment_orientation;  // world to map directions
-uniform sampler2D u_mirror_image;  // a mirror's reflection pass, one texel per pixel
-uniform float u_reflectivity;
-
 uniform vec3 u_edge_color;
 uniform float u_alpha;         // the material's opacity
 uniform float u_alpha_cutoff;  // alpha mode "mask": fragments below it are discarded
@@ -50,7 +43,6 @@ layout(location = 0) out vec4 out_color;
 #endif
 
 void main() {
-    for (int j = 0; j < PYSHADE_NUM_LIGHTS; ++j) pyshade_visibility[j] = 1.0;
     float shown_visibility = 1.0;
     vec3 color = u_edge_color;
     // Exactly 1 without vertex colours (an interpolated constant 1 may come out 1 - ulp,
@@ -74,33 +66,9 @@ void main() {
         // The vertex colour first, then the texel (GL_MODULATE), then the further maps.
         Material material = surface_material(u_material, vertex_color.rgb, texel.rgb,
                                              emission_map(uv), specular_map(uv));
-        // Sampler arrays take only constant indices in GLSL 3.30: one block per map.
-        if (u_shadow_count > 0) {
-            pyshade_visibility[u_shadow_light[0]] = light_visibility(
-                u_shadow_map_0, 0, u_shadow_cube[0], u_shadow_pcf[0], g_position);
-            shown_visibility = pyshade_visibility[u_shadow_light[0]];
-        }
-        if (u_shadow_count > 1) {
-            pyshade_visibility[u_shadow_light[1]] = light_visibility(
-                u_shadow_map_1, 1, u_shadow_cube[1], u_shadow_pcf[1], g_position);
-        }
-        if (u_shadow_count > 2) {
-            pyshade_visibility[u_shadow_light[2]] = light_visibility(
-                u_shadow_map_2, 2, u_shadow_cube[2], u_shadow_pcf[2], g_position);
-        }
-        if (u_shadow_count > 3) {
-            pyshade_visibility[u_shadow_light[3]] = light_visibility(
-                u_shadow_map_3, 3, u_shadow_cube[3], u_shadow_pcf[3], g_position);
-        }
-        color = illumination(g_position, g_normal, v, material, u_global_ambient, u_lights);
-        if (u_with_environment) {
-            color = environment_reflection(color, u_environment, v, g_normal, u_reflectivity,
-                                           u_environment_orientation);
-        }
-        if (u_with_mirror) {
-            vec3 reflected = texelFetch(u_mirror_image, ivec2(gl_FragCoord.xy), 0).rgb;
-            color = planar_reflection(color, reflected, v, g_normal, u_reflectivity);
-        }
+        shown_visibility = light_visibilities_at(g_position);
+        color = reflected_illumination(g_position, g_normal, v, material, u_global_ambient,
+                                       u_lights);
     } else if (u_shading == SHADING_GOURAUD) {
         color = u_with_uv ? textured_sums(u_material.emission, emission_map(uv), texel.rgb,
                                           g_color, specular_map(uv), g_specular)
