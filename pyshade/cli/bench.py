@@ -133,6 +133,7 @@ def _bench_scenes(args: argparse.Namespace) -> list[tuple[str, Any]]:
     hold (gl21 lighting, reflections) are skipped with a line saying where they are
     tested."""
     from ..scene import load_scene
+    from ..trade.measurable import unmeasurable_reason
 
     paths = args.scenes or sorted(Path("scenes").glob("*.toml"))
     if not paths:
@@ -140,16 +141,15 @@ def _bench_scenes(args: argparse.Namespace) -> list[tuple[str, Any]]:
     scenes = []
     for path in paths:
         scene = load_scene(path)
-        if scene.lighting == "gl21":
-            print(f"skipped {path}: lighting = gl21 reproduces fixed-function GL, held to "
-                  "Mesa's own by tests/features/test_compat_against_mesa.py")
-            continue
-        if any(o.material.reflectivity > 0 for o in scene.objects):
-            # The exact ray-cast reference has no environment map, and reflections need Phong.
-            print(f"skipped {path}: reflections are checked by tests/features/test_reflections.py "
-                  "and tests/features/test_mirror.py")
+        reason = unmeasurable_reason(scene)
+        if reason is not None:
+            print(f"skipped {path}: {reason}")
             continue
         scenes.append((Path(path).stem, scene.with_size(args.size)))
+    if not scenes:
+        raise PyshadeError(f"every scene given was skipped ({len(paths)}), so there is "
+                           "nothing to measure; pass a scene without gl21 lighting or "
+                           "reflections")
     return scenes
 
 

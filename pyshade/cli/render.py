@@ -146,8 +146,9 @@ def run(args: argparse.Namespace) -> int:
 def _within_error(args: argparse.Namespace, renderer: Any, scene: Any) -> Any:
     """The image of the fastest setting within --max-error (its choice printed), measured
     with a progress bar."""
-    from ..trade import Progress, grid, render_within_error
+    from ..trade import Progress, grid, render_within_error, require_measurable
 
+    require_measurable(scene, "--max-error")  # before the progress bar starts
     bar = Progress(len(grid(scene, renderer.max_samples)) * 4, title="measuring: ")
     image, choice = render_within_error(renderer, scene, args.max_error,
                                         metric=args.metric, on_step=bar.step)

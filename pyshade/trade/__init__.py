@@ -4,6 +4,7 @@
 - :mod:`.grid`: the combined, pruned grid of settings for a scene;
 - :mod:`.timing`: interleaved round-robin timing, medians with 95 % intervals;
 - :mod:`.metrics`: mean / max / PSNR / share off / interior max / SSIM / FLIP errors;
+- :mod:`.measurable`: the scenes its reference cannot draw (gl21, reflections), refused;
 - :mod:`.measure`: the exact reference, scoring and timing a grid (:func:`measure_scene`);
 - :mod:`.pareto`: the front of time against error, timing noise counted as ties;
 - :mod:`.choose`: the deterministic choice by error budget;
@@ -22,6 +23,7 @@ from ..render.renderer import Renderer
 from ..scene import Scene
 from .choose import Choice, choose
 from .grid import Levels, grid, levels
+from .measurable import require_measurable, unmeasurable_reason
 from .measure import (
     Measurement,
     Progress,
@@ -42,7 +44,7 @@ __all__ = [
     "Setting", "Timing", "choose", "choose_setting", "front", "grid", "image_errors",
     "levels", "mark_front", "markdown_table", "measure_scene", "median_interval", "plot",
     "read_csv", "reference", "reference_image", "render_within_error", "require", "run_bench",
-    "score", "time_settings", "write_csv",
+    "require_measurable", "score", "time_settings", "unmeasurable_reason", "write_csv",
 ]
 
 
@@ -71,6 +73,7 @@ def choose_setting(renderer: Renderer, scene: Scene, max_error: float, *,
     """
     if not max_error > 0:
         raise PyshadeError(f"max_error must be positive, got {max_error!r}")
+    require_measurable(scene)
     if metric not in METRICS:
         raise PyshadeError(f"unknown metric {metric!r}; use one of {', '.join(METRICS)}")
     if metric in ("ssim", "flip"):
