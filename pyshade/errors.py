@@ -2,6 +2,17 @@
 
 from __future__ import annotations
 
+import difflib
+from collections.abc import Iterable
+
+
+def did_you_mean(name: str, allowed: Iterable[str]) -> str:
+    """``"; did you mean 'x'?"`` for the allowed name closest to ``name`` (difflib's ratio of
+    at least 0.6, case ignored), else ``""``: the hint every unknown-name error ends with."""
+    choices = {choice.lower(): choice for choice in allowed}
+    close = difflib.get_close_matches(name.lower(), sorted(choices), n=1)
+    return f"; did you mean {choices[close[0]]!r}?" if close else ""
+
 
 class PyshadeError(Exception):
     """Base class of every error pyshade raises on purpose."""
@@ -41,3 +52,25 @@ class RenderError(PyshadeError, ValueError):
 
 class ShaderCompileError(PyshadeError, RuntimeError):
     """GLSL failed to compile; lines are reported in the original shader files."""
+
+
+class UnknownNameError(PyshadeError, KeyError, ValueError):
+    """A public function was given a name it does not know (a material, a shading model):
+    the message names the argument, lists the allowed values and suggests the closest.
+    A KeyError too, as a lookup by name raised before."""
+
+    def __init__(self, what: str, name: object, allowed: Iterable[str]) -> None:
+        self.what = what
+        self.name = name
+        self.allowed = tuple(allowed)
+        hint = did_you_mean(name, self.allowed) if isinstance(name, str) else ""
+        self.text = (f"unknown {what} {name!r}{hint} (allowed: "
+                     f"{', '.join(map(repr, self.allowed))})")
+        super().__init__(self.text)
+
+    def __str__(self) -> str:
+        # KeyError's own str() would print the message quoted, as a repr.
+        return self.text
+
+    def __reduce__(self) -> tuple[type, tuple[str, object, tuple[str, ...]]]:
+        return (type(self), (self.what, self.name, self.allowed))

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import moderngl
 
-from ..errors import BackendError
+from ..errors import BackendError, did_you_mean
 
 if TYPE_CHECKING:
     from .osmesa import OSMesaLoader
@@ -131,7 +131,8 @@ def parse_backend(text: str, source: str = "backend argument") -> list[str]:
                                "1, ... (list them with `pyshade devices`)")
         return [egl_name(int(index))]
     raise BackendError(f"{source} is {text!r}; use one of 'egl', 'egl:N' (EGL device N), "
-                       "'osmesa' or 'auto' (EGL, then OSMesa)")
+                       "'osmesa' or 'auto' (EGL, then OSMesa)"
+                       + did_you_mean(choice, ("egl", "osmesa", "auto")))
 
 
 def resolve_backend(backend: str | None) -> list[str]:

@@ -14,9 +14,12 @@ exactly that in a glfw window.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, get_args
 
+from ..errors import UnknownNameError
+from ..scene.model.types import AlphaMode, Shading, SpecularModel
 from ..variant.source import ShaderFeatures, variant_sources
+from ..variant.switch_table import LIGHT_TYPE_IDS
 from .std140 import BINDINGS
 
 ATTRIBUTES: dict[str, str] = {
@@ -62,6 +65,21 @@ class ShaderSource:
         return kwargs
 
 
+def _check_names(features: ShaderFeatures) -> None:
+    """Each named field of ``features`` is one of its allowed names (else one
+    UnknownNameError with a did-you-mean, before any source is assembled)."""
+    named = (("shading", features.shading, Shading),
+             ("specular_model", features.specular_model, SpecularModel),
+             ("alpha_mode", features.alpha_mode, AlphaMode))
+    for what, name, allowed in named:
+        if name not in get_args(allowed):
+            raise UnknownNameError(what, name, get_args(allowed))
+    # Ambient lights are summed on the host, so a variant loops only on these.
+    for kind in features.light_types:
+        if kind not in LIGHT_TYPE_IDS:
+            raise UnknownNameError("light type in light_types", kind, LIGHT_TYPE_IDS)
+
+
 def shader_source(features: ShaderFeatures | None = None, **fields: Any) -> ShaderSource:
     """The sources of a variant: ``ShaderFeatures(...)`` or its fields as keywords.
 
@@ -73,6 +91,7 @@ def shader_source(features: ShaderFeatures | None = None, **fields: Any) -> Shad
         features = ShaderFeatures(**fields)
     elif fields:
         raise TypeError("give a ShaderFeatures or its fields, not both")
+    _check_names(features)
     stages = variant_sources(features)
     geometry = stages.get("geometry_shader")
     attributes = dict(ATTRIBUTES)

@@ -29,7 +29,7 @@ from typing import cast
 import numpy as np
 import numpy.typing as npt
 
-from ..errors import RenderError
+from ..errors import RenderError, did_you_mean
 from ..scene.model.types import ENCODINGS as ENCODINGS
 from ..scene.model.types import Encoding as Encoding
 
@@ -59,7 +59,8 @@ def check_encoding(encoding: object) -> Encoding:
     the choices."""
     if not isinstance(encoding, str) or encoding not in ENCODINGS:
         raise RenderError(f"unknown output encoding {encoding!r}; use one of "
-                         + ", ".join(repr(e) for e in ENCODINGS))
+                         + ", ".join(repr(e) for e in ENCODINGS)
+                         + did_you_mean(str(encoding), ENCODINGS))
     return cast(Encoding, encoding)
 
 

@@ -21,7 +21,7 @@ import moderngl
 import numpy as np
 import numpy.typing as npt
 
-from ..errors import RenderError
+from ..errors import RenderError, did_you_mean
 from ..gpu.context import get_context, resolve_backend
 from ..gpu.current import CurrentContext
 from ..gpu.gl_state import GlState
@@ -295,7 +295,8 @@ class Renderer:
         and this driver's limits (MSAA samples, uniform block bytes) allow them."""
         if dtype not in OUTPUT_TYPES:
             raise RenderError(f"dtype {dtype!r} is not supported; use one of "
-                              + ", ".join(repr(t) for t in OUTPUT_TYPES))
+                              + ", ".join(repr(t) for t in OUTPUT_TYPES)
+                              + did_you_mean(str(dtype), OUTPUT_TYPES))
         if samples not in MSAA_SAMPLES or samples > self.max_samples:
             raise RenderError(f"samples={samples!r}: MSAA takes 0, 2, 4 or 8 samples (this "
                               f"driver: at most {self.max_samples})")
@@ -335,7 +336,7 @@ def check_outputs(outputs: tuple[str, ...], samples: int, scene: Scene) -> set[s
     unknown = [name for name in outputs if name not in OUTPUTS]
     if unknown:
         raise RenderError(f"unknown output {unknown[0]!r}; outputs are "
-                          + ", ".join(OUTPUTS))
+                          + ", ".join(OUTPUTS) + did_you_mean(str(unknown[0]), OUTPUTS))
     wanted = set(outputs)
     if "window_depth" in wanted and samples:
         raise RenderError("window_depth reads the depth buffer, which MSAA keeps per sample; "

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
+from ..errors import UnknownNameError
 from . import Material, Vec3
 
 # name: (kind, ambient, diffuse, specular, shininess)
@@ -76,7 +77,7 @@ def named_material(name: str, **overrides: Any) -> Material:
     """
     key = " ".join(name.lower().replace("_", " ").replace("-", " ").split())
     if key not in _TABLE:
-        raise KeyError(name)
+        raise UnknownNameError("material", name, MATERIAL_NAMES)
     kind, ambient, diffuse, specular, shininess = _TABLE[key]
     material = Material(diffuse=diffuse, ambient=ambient, specular=specular,
                         shininess=shininess, kind=kind)  # type: ignore[arg-type]

@@ -18,7 +18,7 @@ from collections.abc import Callable, Collection, Sequence
 import numpy as np
 import numpy.typing as npt
 
-from ..errors import PyshadeError
+from ..errors import PyshadeError, did_you_mean
 from ..render.renderer import Renderer
 from ..scene import Scene
 from .choose import Choice, choose
@@ -75,7 +75,8 @@ def choose_setting(renderer: Renderer, scene: Scene, max_error: float, *,
         raise PyshadeError(f"max_error must be positive, got {max_error!r}")
     require_measurable(scene)
     if metric not in METRICS:
-        raise PyshadeError(f"unknown metric {metric!r}; use one of {', '.join(METRICS)}")
+        raise PyshadeError(f"unknown metric {metric!r}; use one of {', '.join(METRICS)}"
+                           f"{did_you_mean(str(metric), METRICS)}")
     if metric in ("ssim", "flip"):
         require(metric)
     measured = measure_scene(renderer, scene.source or "scene", scene,

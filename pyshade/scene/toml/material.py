@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import difflib
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from ...errors import SceneError
+from ...errors import SceneError, UnknownNameError, did_you_mean
 from ..model import GL_DEFAULT_MATERIAL, Material, Texture, check_material, check_texture
 from ..model.rules import Text
 from ..texels import texture_texels
@@ -49,10 +48,9 @@ def _base(table: Table, name: str | None, gl21: bool) -> Material:
         return GL_DEFAULT_MATERIAL if gl21 else Material()
     try:
         return named_material(name)
-    except KeyError:
-        close = difflib.get_close_matches(name.lower(), MATERIAL_NAMES, n=1)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
-        raise SceneError(table.source, table.key("name"), f"unknown material {name!r}{hint}",
+    except UnknownNameError:
+        raise SceneError(table.source, table.key("name"),
+                         f"unknown material {name!r}{did_you_mean(name, MATERIAL_NAMES)}",
                          ", ".join(MATERIAL_NAMES)) from None
 
 

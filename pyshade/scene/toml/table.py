@@ -3,11 +3,10 @@ reported with a did-you-mean."""
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Callable, Mapping
 from typing import Any, TypeVar
 
-from ...errors import SceneError
+from ...errors import SceneError, did_you_mean
 from ..model.rules import default_of, join, key_of, kind_of, rule_of
 
 T = TypeVar("T")
@@ -49,9 +48,7 @@ class Table:
         known = self.used | set(allowed_extra)
         for name in self.data:
             if name not in known:
-                close = difflib.get_close_matches(name, sorted(known), n=1)
-                hint = f"; did you mean {close[0]!r}?" if close else ""
-                raise SceneError(self.source, self.key(name), f"unknown key{hint}",
+                raise SceneError(self.source, self.key(name), f"unknown key{did_you_mean(name, known)}",
                                  ", ".join(sorted(known)))
 
 
