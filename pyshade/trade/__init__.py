@@ -43,8 +43,8 @@ __all__ = [
     "METRICS", "Choice", "Errors", "Interval", "Levels", "Measurement", "Metric", "Progress",
     "Setting", "Timing", "choose", "choose_setting", "front", "grid", "image_errors",
     "levels", "mark_front", "markdown_table", "measure_scene", "median_interval", "plot",
-    "read_csv", "reference", "reference_image", "render_within_error", "require", "run_bench",
-    "require_measurable", "score", "time_settings", "unmeasurable_reason", "write_csv",
+    "read_csv", "reference", "reference_image", "render_within_error", "require",
+    "require_measurable", "run_bench", "score", "time_settings", "unmeasurable_reason", "write_csv",
 ]
 
 

@@ -48,7 +48,8 @@ class Table:
         known = self.used | set(allowed_extra)
         for name in self.data:
             if name not in known:
-                raise SceneError(self.source, self.key(name), f"unknown key{did_you_mean(name, known)}",
+                raise SceneError(self.source, self.key(name),
+                                 f"unknown key{did_you_mean(name, known)}",
                                  ", ".join(sorted(known)))
 
 
