@@ -6,9 +6,14 @@ from __future__ import annotations
 import argparse
 import sys
 from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 
 from ..errors import PyshadeError
 from . import batch, bench, compare, devices, figure, info, render, turntable, view
+from .parser import Parser, parse
+
+if TYPE_CHECKING:
+    from .options import Commands
 
 __all__ = ["main"]
 
@@ -16,21 +21,22 @@ __all__ = ["main"]
 _COMMANDS = (render, compare, bench, batch, devices, turntable, view, info, figure)
 
 
-def _parser() -> argparse.ArgumentParser:
+def _parser() -> tuple[Parser, Commands]:
     from .. import __version__
 
-    parser = argparse.ArgumentParser(prog="pyshade", description=__doc__)
+    parser = Parser(prog="pyshade", description=__doc__)
     parser.add_argument("--version", action="version", version=f"pyshade {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
     for command in _COMMANDS:
         command.add_parser(commands)
-    return parser
+    return parser, commands
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run one ``pyshade`` command: its exit status; bad input is one ``pyshade: error:``
-    line on stderr and status 2."""
-    args = _parser().parse_args(argv)
+    line on stderr and status 2 (a usage mistake: one ``pyshade COMMAND: error:`` line,
+    with a did-you-mean, and SystemExit(2) as argparse raises)."""
+    args = parse(*_parser(), argv)
     run: Callable[[argparse.Namespace], int] = args.run
     try:
         return run(args)

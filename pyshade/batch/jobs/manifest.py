@@ -9,7 +9,7 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
-from ...errors import SceneError
+from ...errors import SceneError, did_you_mean
 from ...outputs.encoding import ENCODINGS
 from ...render.renderer import OUTPUT_TYPES, OUTPUTS
 from .job import Job
@@ -65,7 +65,9 @@ def _toml_tables(path: Path, text: str
         raise _bad(path, "<toml>", f"is not valid TOML: {exc}") from None
     unknown = set(data) - {"defaults", "jobs"}
     if unknown:
-        raise _bad(path, sorted(unknown)[0], "unknown key", "defaults, jobs")
+        name = sorted(unknown)[0]
+        raise _bad(path, name, f"unknown key{did_you_mean(name, ('defaults', 'jobs'))}",
+                   "defaults, jobs")
     defaults: dict[str, Any] = data.get("defaults", {})
     return [(f"jobs[{i}]", t) for i, t in enumerate(data.get("jobs", []))], defaults
 
@@ -80,7 +82,8 @@ def _job_fields(source: Path, key: str, table: dict[str, Any], defaults: dict[st
     paths relative to ``base`` (the manifest's folder)."""
     for name in table:
         if name not in _KEYS:
-            raise _bad(source, f"{key}.{name}", "unknown key", ", ".join(sorted(_KEYS)))
+            raise _bad(source, f"{key}.{name}", f"unknown key{did_you_mean(name, _KEYS)}",
+                       ", ".join(sorted(_KEYS)))
     merged = {**defaults, **table}
     for required in ("scene", "output"):
         if not isinstance(merged.get(required), str):
