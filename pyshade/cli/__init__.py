@@ -26,7 +26,9 @@ def _parser() -> tuple[Parser, Commands]:
 
     parser = Parser(prog="pyshade", description=__doc__)
     parser.add_argument("--version", action="version", version=f"pyshade {__version__}")
-    commands = parser.add_subparsers(dest="command", required=True)
+    # Made of the Parser class too (add_subparsers' default: the parent's class).
+    commands: Commands = parser.add_subparsers(  # type: ignore[assignment]
+        dest="command", required=True)
     for command in _COMMANDS:
         command.add_parser(commands)
     return parser, commands
