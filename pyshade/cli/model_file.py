@@ -11,6 +11,7 @@ from ..scene.assets import load_asset
 from ..scene.assets.asset import AssetWarning
 from ..scene.assets.compose import asset_scene
 from ..scene.assets.info import describe
+from ..scene.meshes import DEFAULT_CREASE_ANGLE
 
 if TYPE_CHECKING:
     from ..scene.model import Scene
@@ -21,12 +22,13 @@ def model_scene(args: argparse.Namespace) -> Scene:
     notes on skipped content printed once each."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", AssetWarning)  # printed below, once each
-        asset = load_asset(args.scene, args.crease_angle)
+        asset = load_asset(args.scene, DEFAULT_CREASE_ANGLE if args.crease_angle is None
+                           else args.crease_angle)
     for note in asset.notes:
         print(f"pyshade: {args.scene}: {note}")
     print(f"pyshade: {args.scene}: {len(asset.parts)} part(s), {asset.triangle_count} "
           "triangles")
-    return asset_scene(asset, args.size, args.azimuth, args.elevation, args.shading)
+    return asset_scene(asset, args.size, args.azimuth, args.elevation, args.shading or "phong")
 
 
 def info(args: argparse.Namespace) -> int:

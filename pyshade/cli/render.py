@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -57,9 +58,11 @@ def _model_arguments(render: argparse.ArgumentParser) -> None:
     render.add_argument("--elevation", type=float, help="mesh files: camera angle above "
                         "the horizon, degrees (default 20)")
     render.add_argument("--shading", choices=("flat", "gouraud", "phong", "wireframe"),
-                        default="phong", help="mesh files: shading model (default phong)")
-    render.add_argument("--crease-angle", type=float, default=30.0, help="mesh files "
-                        "without normals: edges sharper than this stay sharp (degrees)")
+                        help="shading model: of the mesh file's objects (default phong), or "
+                        "of every object of a TOML scene (default: each object's own)")
+    render.add_argument("--crease-angle", type=float, help="mesh files without normals: "
+                        "edges sharper than this stay sharp (degrees, default 30; a TOML "
+                        "scene sets crease_angle in its [[objects]] tables)")
 
 
 def _quality_arguments(render: argparse.ArgumentParser) -> None:
@@ -85,8 +88,26 @@ def _scene(args: argparse.Namespace) -> Any:
         from .model_file import model_scene
         scene = model_scene(args)
     else:
+        _refuse_model_options(args)
         scene = load_scene(args.scene)
+        if args.shading is not None:
+            scene = replace(scene, objects=tuple(replace(obj, shading=args.shading)
+                                                 for obj in scene.objects))
     return with_encoding(scene, args.encoding)
+
+
+# The mesh-file options a TOML scene has no use for, and where the scene says the same.
+_MODEL_ONLY = {"azimuth": ("--azimuth", "its [camera] eye"),
+               "elevation": ("--elevation", "its [camera] eye"),
+               "crease_angle": ("--crease-angle", "crease_angle in its [[objects]] tables")}
+
+
+def _refuse_model_options(args: argparse.Namespace) -> None:
+    """A TOML scene given a mesh file's option is an error naming it, not ignored."""
+    for name, (flag, instead) in _MODEL_ONLY.items():
+        if getattr(args, name) is not None:
+            raise PyshadeError(f"{flag} applies to mesh files only; {args.scene} is a TOML "
+                               f"scene, which sets {instead}")
 
 
 def _explain(renderer: Renderer, scene: Scene, args: argparse.Namespace,
