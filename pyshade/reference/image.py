@@ -44,6 +44,7 @@ import numpy.typing as npt
 from ..plan import Draw, FramePlan, plan_frame
 from ..plan.draw_order import back_to_front
 from ..scene import Camera, Scene
+from ..scene.meshes import check_texture_coordinates
 from . import lighting as ref
 from .edges import DEPTH_RESOLUTION, POLYGON_OFFSET, fill_depth, rasterize_edges
 from .raster import (
@@ -132,6 +133,7 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
     the prepared scene)."""
     size = size or scene.camera.size
     scene = scene.prepared() if plan is None else plan.scene
+    check_texture_coordinates(scene)
     if plan is None:
         plan = plan_frame(scene, cull_hidden_back_faces=cull_hidden_back_faces
                           and clip_plane is None)

@@ -20,7 +20,7 @@ import numpy.typing as npt
 from ..errors import MeshError
 
 if TYPE_CHECKING:
-    pass
+    from .model import Scene
 
 BUILTIN_SHAPES = ("sphere", "cube", "plane", "torus")
 MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off")
@@ -145,6 +145,23 @@ def validate_arrays(
     if int(faces.max()) >= positions.shape[0]:
         raise MeshError(f"mesh {name!r}: a face refers to vertex {int(faces.max())} but the "
                         f"mesh has {positions.shape[0]} vertices")
+
+
+def check_texture_coordinates(scene: Scene) -> None:
+    """Every object that samples a texture has texture coordinates to sample it by (its
+    mesh's own, or a built-in shape's :func:`with_uvs`); else a MeshError naming the scene,
+    the object's key, its mesh and the map that needs them. Unlit wireframe edges sample
+    none."""
+    from .model.material import TEXTURE_FIELDS
+
+    for index, obj in enumerate(scene.objects):
+        maps = [name for name in TEXTURE_FIELDS if getattr(obj.material, name) is not None]
+        edges = obj.shading == "wireframe" and not obj.lit_edges
+        if maps and not edges and obj.mesh.uvs is None and obj.mesh.shape is None:
+            key = f"objects[{index}]"
+            raise MeshError(f"{scene.source}: {key}.mesh: mesh {obj.mesh.name!r} has no "
+                            f"texture coordinates, which {key}.material.{maps[0]} needs; "
+                            f"export the mesh with UVs, or remove the {maps[0]}")
 
 
 @lru_cache(maxsize=64)

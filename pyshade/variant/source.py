@@ -75,6 +75,8 @@ def assemble(name: str, defines: tuple[str, ...] = (), root: Path | None = None)
         path = root / relative
         if not path.is_file():
             where = f" (included from {stack[-1]})" if stack else ""
+            if Path(relative).is_absolute():  # root / an absolute path is that path
+                raise ShaderCompileError(f"GLSL file {relative!r} does not exist{where}")
             raise ShaderCompileError(f"GLSL file {relative!r} not found under {root}{where}")
         if depth == 0:
             unconditional.add(relative)

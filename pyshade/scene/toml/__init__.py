@@ -18,6 +18,7 @@ from typing import Any
 from ...errors import SceneError
 from ..model import Scene, SceneObject, validate
 from ..model.rules import SIZE, rule_of
+from ..model.types import GL21_SHADING
 from .camera import cameras
 from .environment import environment
 from .light import gl21, light
@@ -46,6 +47,11 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<dict>",
     # [render] shading: every object's default, a choice of SceneObject.shading's.
     default_shading: Any = settings.get("shading", rule_of(SceneObject, "shading").parse,
                                         "gouraud" if is_gl21 else "phong")
+    if is_gl21 and default_shading not in GL21_SHADING:
+        # Blamed here, where it was written, not on the objects that inherit it.
+        raise SceneError(source, "render.shading", f"is {default_shading!r}; lighting = "
+                         "\"gl21\" reproduces fixed-function Gouraud shading (glShadeModel "
+                         "GL_SMOOTH) and GL_FLAT", ", ".join(GL21_SHADING))
     parse_light = gl21 if is_gl21 else light
     lights = tuple(parse_light(source, i, item) for i, item in
                    enumerate(top.get("lights", array_of_tables, no_tables)))

@@ -6,13 +6,16 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from ...errors import SceneError
+from ...errors import SceneError, did_you_mean
 from ..model import Environment, Transform, check_environment, matrix3
 from ..model.rules import VEC3, Text, rule_of
 from ..texels import environment_faces
 from .table import Table
 
 FIELDS = ("sky", "size", "filter", "srgb")
+# The one environment named by a string; anything else is a table.
+NAMED = ("sky",)
+TABLE_KEYS = ("faces", "equirect", "rotate", *FIELDS)
 
 
 def _image(base_dir: Path) -> Callable[[str, str, Any], str]:
@@ -35,6 +38,10 @@ def _faces(base_dir: Path) -> Callable[[str, str, Any], tuple[str, ...]]:
 def environment(base_dir: Path) -> Callable[[str, str, Any], Environment]:
     """The parser of a [render] environment, image paths relative to ``base_dir``."""
     def parse(source: str, key: str, value: Any) -> Environment:
+        if isinstance(value, str) and value not in NAMED:
+            raise SceneError(source, key, f"unknown environment {value!r}"
+                             f"{did_you_mean(value, NAMED)}", '"sky", or a table of '
+                             + ", ".join(TABLE_KEYS))
         table = Table(source, key, {} if value == "sky" else value)
         unturned: tuple[float, ...] = (0.0, 0.0, 0.0)
         rotate = table.get("rotate", VEC3.parse, unturned)
