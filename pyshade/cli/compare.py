@@ -29,13 +29,16 @@ def add_parser(commands: Commands) -> None:
                          "(default: ACTUAL-diff.png when they differ)")
 
 
-def _read_png(path: Path) -> Any:
+def _read_png(path: Path) -> tuple[Any, bool]:
+    """The image as RGBA, and whether the file has an alpha channel of its own (a
+    screenshot often has none: its alpha is then filled with 255 and not compared)."""
     import numpy as np
     from PIL import Image, UnidentifiedImageError
 
     try:
         with Image.open(path) as image:
-            return np.asarray(image.convert("RGBA"))
+            alpha = image.mode in ("RGBA", "LA", "PA") or "transparency" in image.info
+            return np.asarray(image.convert("RGBA")), alpha
     except (OSError, UnidentifiedImageError) as exc:
         raise PyshadeError(f"{path}: cannot be read as an image ({exc})") from None
 
@@ -47,16 +50,22 @@ def run(args: argparse.Namespace) -> int:
     from ..compare.images import compare_images, diff_heatmap, neighbourhood_mismatches
     from ..render.renderer import save_png
 
-    actual, expected = _read_png(args.actual), _read_png(args.expected)
+    (actual, actual_alpha), (expected, expected_alpha) = (_read_png(args.actual),
+                                                          _read_png(args.expected))
     if actual.shape != expected.shape:
         raise PyshadeError(f"{args.actual} is {actual.shape[1]}x{actual.shape[0]} but "
                            f"{args.expected} is {expected.shape[1]}x{expected.shape[0]}; "
                            "compare images of one size")
-    result = compare_images(actual, expected, args.threshold, channels=4)
+    channels = 4 if actual_alpha and expected_alpha else 3
+    if channels == 3 and actual_alpha != expected_alpha:
+        # One side cannot differ in alpha, so comparing it would count only the fill.
+        rgb_only = args.expected if actual_alpha else args.actual
+        print(f"comparing RGB only: {rgb_only} has no alpha channel")
+    result = compare_images(actual, expected, args.threshold, channels=channels)
     if args.position_tolerance > 0:
         forgiven = ~neighbourhood_mismatches(actual, expected, args.threshold,
-                                             args.position_tolerance)
-        result = compare_images(actual, expected, args.threshold, channels=4,
+                                             args.position_tolerance, channels=channels)
+        result = compare_images(actual, expected, args.threshold, channels=channels,
                                 mask=~(forgiven & result.mismatched))
     print(result.summary())
     if result.ok:
