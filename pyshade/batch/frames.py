@@ -32,11 +32,18 @@ class BatchResult:
 
     @property
     def frames_per_second(self) -> float:
-        return self.frames / self.seconds if self.seconds > 0 else math.inf
+        return frames_per_second(self.frames, self.seconds)
 
     def summary(self) -> str:
         return (f"{self.frames} frames in {self.seconds:.2f} s "
                 f"({self.frames_per_second:.0f} frames/s)")
+
+
+def frames_per_second(frames: int, seconds: float) -> float:
+    """The batch's one rate: frames over the wall-clock seconds since it started. The
+    progress bar and the summary both say this figure; the bar's last line is drawn once
+    every file is written, at the summary's own seconds."""
+    return frames / seconds if seconds > 0 else math.inf
 
 
 def turntable(scene: Scene, frames: int, turns: float = 1.0) -> Iterator[Scene]:
@@ -80,17 +87,18 @@ def render_batch(renderer: Renderer, scenes: Iterable[Scene], directory: str | P
             while len(pending) >= 4 * max(writers, 1):
                 paths.append(pending.pop(0).result())
             done += 1
-            if progress and (done % 25 == 0 or done == total):
-                _progress(done, total, started)
+            if progress and done % 25 == 0 and done != total:
+                _progress(done, total, time.perf_counter() - started)
         paths += [future.result() for future in pending]
+    result = BatchResult(done, tuple(paths), time.perf_counter() - started)
     if progress:
+        _progress(done, total, result.seconds)  # the last frames written: the summary's rate
         print(file=sys.stderr)
-    return BatchResult(done, tuple(paths), time.perf_counter() - started)
+    return result
 
 
-def _progress(done: int, total: int | None, started: float) -> None:
-    elapsed = time.perf_counter() - started
-    rate = done / elapsed if elapsed else 0.0
+def _progress(done: int, total: int | None, seconds: float) -> None:
+    rate = frames_per_second(done, seconds)
     if total:
         filled = int(30 * done / total)
         bar = f"[{'#' * filled}{'.' * (30 - filled)}] {done}/{total}"

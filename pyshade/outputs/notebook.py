@@ -32,7 +32,11 @@ import numpy.typing as npt
 from PIL import Image
 from PIL.PngImagePlugin import PngInfo
 
+from ..scene.model.camera import Camera
+from ..scene.model.rules import default_of
 from .encoding import Encoding, png_colour_chunks, quantize
+
+DEFAULT_CAMERA: str = default_of(Camera, "name")
 
 if TYPE_CHECKING:
     from ..render.renderer import Frame
@@ -133,7 +137,10 @@ def frame_html(frame: Frame) -> str:
             f'height="{height * scale}" style="image-rendering:pixelated" '
             f'alt="{html.escape(name)}"><figcaption>{html.escape(caption)}</figcaption>'
             "</figure>")
-    title = html.escape(f"{width}x{height}, {frame.backend}, camera {frame.camera}")
+    # The default camera is named "camera": "camera camera" says nothing, so only a
+    # camera the scene named is in the title, quoted as a name.
+    named = "" if frame.camera in ("", DEFAULT_CAMERA) else f", camera {frame.camera!r}"
+    title = html.escape(f"{width}x{height}, {frame.backend}{named}")
     return (f'<div title="{title}" style="display:flex;flex-wrap:wrap;align-items:flex-start">'
             + "".join(panels) + "</div>")
 

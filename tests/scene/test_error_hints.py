@@ -48,3 +48,9 @@ def test_gl21_blames_render_shading_when_that_is_what_was_written() -> None:
     with pytest.raises(SceneError, match=r"objects\[0\]\.shading: is 'phong'"):
         scene_from_dict({"render": {"lighting": "gl21"},
                          "objects": [{"mesh": "sphere", "shading": "phong"}]}, "g.toml")
+
+
+def test_a_light_without_a_type_says_why_it_is_needed() -> None:
+    with pytest.raises(SceneError, match=r"lights\[0\]\.type: is missing; a scene file names "
+                       r"each light's type \(Light\(\) in Python defaults to \"directional\"\)"):
+        scene_from_dict({"lights": [{"direction": [0, 0, 1]}], "objects": SPHERE})

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model import Material, Texture
+from ..model import Light, Material, Texture
 from .asset import Asset
 
 
@@ -16,10 +16,29 @@ def _texture(texture: Texture | None) -> str:
             f"{texture.filter}, {texture.wrap})")
 
 
-def _material(material: Material) -> list[str]:
-    def rgb(v: tuple[float, float, float]) -> str:
-        return "[" + ", ".join(f"{c:.4g}" for c in v) + "]"
+def rgb(values: object) -> str:
+    """Numbers for people: 4 significant digits (3.5999999999999996 reads 3.6)."""
+    if isinstance(values, int | float) and not isinstance(values, bool):
+        return f"{values:.4g}"
+    if isinstance(values, list | tuple | np.ndarray):
+        return "[" + ", ".join(rgb(v) for v in values) + "]"
+    return str(values)
 
+
+def _light(light: Light) -> str:
+    """A light's type, colour and only the placement its type has: a directional light
+    has a direction, a point light a position, a spot light both and its cutoff."""
+    line = f"light: {light.type}, diffuse {rgb(light.diffuse)}"
+    if light.type in ("point", "spot"):
+        line += f", position {rgb(light.position)}"
+    if light.type in ("directional", "spot"):
+        line += f", direction {rgb(light.direction)}"
+    if light.type == "spot":
+        line += f", cutoff {rgb(light.spot_cutoff)} deg"
+    return line
+
+
+def _material(material: Material) -> list[str]:
     lines = [f"rho_a {rgb(material.rho_a)}  rho_d {rgb(material.diffuse)}  "
              f"rho_s {rgb(material.specular)}  f {material.shininess:.4g}  "
              f"{material.kind}, {material.specular_model}",
@@ -55,7 +74,7 @@ def describe(asset: Asset) -> list[str]:
         lines.append(f"  material {part.material_name or '(none: default)'!r}")
         lines += ["    " + line for line in _material(part.material)]
     for name, values in asset.materials.items():
-        lines.append(f"file material {name!r}: " + ", ".join(f"{k} {v}" for k, v in
+        lines.append(f"file material {name!r}: " + ", ".join(f"{k} {rgb(v)}" for k, v in
                                                              values.items()))
     for camera in asset.cameras:
         eye = np.round(camera.matrix[:3, 3], 6).tolist()
@@ -66,8 +85,7 @@ def describe(asset: Asset) -> list[str]:
     if not asset.cameras:
         lines.append("cameras: none (pyshade render frames the model)")
     for light in asset.lights:
-        lines.append(f"light: {light.type}, diffuse {list(light.diffuse)}, position "
-                     f"{list(light.position)}, direction {list(light.direction)}")
+        lines.append(_light(light))
     if not asset.lights:
         lines.append("lights: none (pyshade render adds a key light and an ambient fill)")
     for note in asset.notes:

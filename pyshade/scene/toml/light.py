@@ -22,7 +22,11 @@ def light(source: str, index: int, data: Any) -> Light:
     table = Table(source, f"lights[{index}]", data)
     kind: Any = table.take(Light, "type", None)
     if kind is None:
-        raise SceneError(source, table.key("type"), "is missing", ", ".join(LIGHT_TYPES))
+        # Required here though Light() defaults to directional: a light's keys depend on
+        # its type, so a table without one is more likely a slip than a directional light.
+        raise SceneError(source, table.key("type"), "is missing; a scene file names each "
+                         "light's type (Light() in Python defaults to \"directional\")",
+                         ", ".join(LIGHT_TYPES))
     fields = ["ambient"]
     if kind != "ambient":
         fields += ["diffuse", "specular"]
