@@ -144,6 +144,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         renderer = get_renderer(args.backend)
         outputs = tuple(name.strip() for name in args.outputs.split(",") if name.strip())
+        _check_samples(outputs, args.samples)
         if args.explain:
             _explain(renderer, scene, args, outputs)
             if args.output is None:
@@ -162,6 +163,21 @@ def run(args: argparse.Namespace) -> int:
     elapsed = time.perf_counter() - started
     print(f"wrote {path} ({width}x{height}, {how}, {elapsed:.2f} s)")
     return 0
+
+
+# What --samples N combines with: colour, and alpha (coverage, fractional at edges).
+_RESOLVED = ("color", "alpha")
+
+
+def _check_samples(outputs: tuple[str, ...], samples: int) -> None:
+    """With --samples N, only colour and alpha: the data planes and the depth buffer hold
+    one value per sample, which no resolve averages into a true depth, normal or id."""
+    per_sample = [name for name in outputs if name not in _RESOLVED]
+    if samples and per_sample:
+        raise PyshadeError(
+            f"--outputs {','.join(per_sample)} cannot be drawn with --samples {samples}: MSAA "
+            "keeps them per sample and a resolve would average ids, depths and normals; "
+            f"give them --samples 0, and --samples {samples} only to --outputs color,alpha")
 
 
 def _within_error(args: argparse.Namespace, renderer: Any, scene: Any) -> Any:
