@@ -21,7 +21,7 @@ import moderngl
 import numpy as np
 import numpy.typing as npt
 
-from ..errors import RenderError
+from ..errors import RenderError, did_you_mean
 from ..gpu.context import get_context, resolve_backend
 from ..gpu.current import CurrentContext
 from ..gpu.gl_state import GlState
@@ -38,6 +38,7 @@ from ..outputs.images import IMAGE_FORMATS, image_format, save_png
 from ..plan import FramePlan, plan_frame
 from ..plan.outputs import OutputPlan, PlanKey
 from ..scene import MAX_IMAGE_SIDE, Camera, Scene, load_scene
+from ..scene.meshes import check_texture_coordinates
 from ..scene.model import validate
 from ..variant.report import VariantReport
 from ..variant.source import ShaderFeatures
@@ -295,7 +296,8 @@ class Renderer:
         and this driver's limits (MSAA samples, uniform block bytes) allow them."""
         if dtype not in OUTPUT_TYPES:
             raise RenderError(f"dtype {dtype!r} is not supported; use one of "
-                              + ", ".join(repr(t) for t in OUTPUT_TYPES))
+                              + ", ".join(repr(t) for t in OUTPUT_TYPES)
+                              + did_you_mean(str(dtype), OUTPUT_TYPES))
         if samples not in MSAA_SAMPLES or samples > self.max_samples:
             raise RenderError(f"samples={samples!r}: MSAA takes 0, 2, 4 or 8 samples (this "
                               f"driver: at most {self.max_samples})")
@@ -304,6 +306,7 @@ class Renderer:
         if uber:
             _check_uber(scene)
         validate(scene)
+        check_texture_coordinates(scene)
         lights = len(scene.directed_lights())
         if lights * LIGHT_DTYPE.itemsize > self.max_block_bytes:
             most = self.max_block_bytes // LIGHT_DTYPE.itemsize
@@ -335,7 +338,7 @@ def check_outputs(outputs: tuple[str, ...], samples: int, scene: Scene) -> set[s
     unknown = [name for name in outputs if name not in OUTPUTS]
     if unknown:
         raise RenderError(f"unknown output {unknown[0]!r}; outputs are "
-                          + ", ".join(OUTPUTS))
+                          + ", ".join(OUTPUTS) + did_you_mean(str(unknown[0]), OUTPUTS))
     wanted = set(outputs)
     if "window_depth" in wanted and samples:
         raise RenderError("window_depth reads the depth buffer, which MSAA keeps per sample; "
