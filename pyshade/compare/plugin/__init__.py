@@ -6,13 +6,16 @@ Fixtures:
 - ``pyshade_backend``: the backend name (``--pyshade-backend``, else PYSHADE_BACKEND,
   else auto); the test is skipped if no headless GL driver starts.
 - ``pyshade_renderer``: a :class:`pyshade.Renderer` on that backend, shared per session.
-- ``glsl_function``: ``glsl_function(include, name, returns, **arguments)`` runs one GLSL
-  function over NumPy arrays on the GPU and returns a NumPy array (each argument given as
-  ``(glsl_type, array)``); ``include`` is a file in pyshade's ``shaders/`` or a path to
-  your own GLSL file.
+- ``glsl_function``: ``glsl_function(include, name, returns, defines=(), stage=, call=,
+  **arguments)`` runs one GLSL function over NumPy arrays on the GPU and returns a NumPy
+  array (each argument given as ``(glsl_type, array)``; any basic GLSL type, samplers as
+  :class:`GlslTexture`, out/inout parameters in the result's ``outputs``); a relative
+  ``include`` is looked for beside the test file, in the current folder, then in
+  pyshade's ``shaders/``. See :func:`pyshade.compare.glsl_eval.run_glsl_function`.
 
-Helper: :func:`assert_images_close`, which writes the two images and a diff heat-map
-when it fails.
+Helpers: :func:`assert_images_close`, which writes the two images and a diff heat-map
+when it fails; :func:`assert_glsl_close` and :func:`ulp_error` for float32 results in
+ULPs; hypothesis strategies for GLSL values in :mod:`pyshade.testing.strategies`.
 """
 
 from __future__ import annotations
@@ -26,11 +29,12 @@ import numpy as np
 import numpy.typing as npt
 import pytest
 
-from ..errors import BackendError
-from ..gpu.context import parse_backend
-from ..render.renderer import Renderer, get_renderer
-from .glsl_eval import run_glsl_function
-from .images import compare_images, neighbourhood_mismatches, write_failure_images
+from ...errors import BackendError
+from ...gpu.context import parse_backend
+from ...render.renderer import Renderer, get_renderer
+from ..glsl_eval import GlslResult, GlslTexture, run_glsl_function
+from ..images import compare_images, neighbourhood_mismatches, write_failure_images
+from ..precision import assert_glsl_close, ulp_error
 
 ARTIFACTS_ENV = "PYSHADE_TEST_ARTIFACTS"
 
@@ -58,16 +62,18 @@ def pyshade_renderer(pyshade_backend: str) -> Renderer:
     return get_renderer(pyshade_backend)
 
 
-GlslFunction = Callable[..., npt.NDArray[np.float32]]
+GlslFunction = Callable[..., GlslResult]
 
 
 @pytest.fixture
-def glsl_function(pyshade_backend: str) -> GlslFunction:
+def glsl_function(pyshade_backend: str, request: pytest.FixtureRequest) -> GlslFunction:
+    near = Path(request.path).parent  # a relative file is looked for beside the test first
+
     def run(include: str | os.PathLike[str], name: str, returns: str,
-            defines: tuple[str, ...] = (), **arguments: tuple[str, npt.ArrayLike]
-            ) -> npt.NDArray[np.float32]:
+            defines: tuple[str, ...] = (), stage: str = "fragment", call: str | None = None,
+            **arguments: tuple[str, object]) -> GlslResult:
         return run_glsl_function(str(include), name, returns, arguments, defines=defines,
-                                 backend=pyshade_backend)
+                                 backend=pyshade_backend, stage=stage, call=call, near=near)
     return run
 
 
@@ -105,5 +111,6 @@ def assert_images_close(actual: npt.ArrayLike, expected: npt.ArrayLike, *,
         f"max difference {result.max_difference:.4g}. Wrote " + ", ".join(map(str, paths)))
 
 
-__all__ = ["assert_images_close", "glsl_function", "pyshade_backend", "pyshade_renderer"]
+__all__ = ["GlslResult", "GlslTexture", "assert_glsl_close", "assert_images_close",
+           "glsl_function", "pyshade_backend", "pyshade_renderer", "ulp_error"]
 
