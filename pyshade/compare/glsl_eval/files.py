@@ -28,12 +28,11 @@ def resolve(include: str, near: Path | None) -> Path:
             return given
         raise ShaderCompileError(f"GLSL file {str(given)!r} does not exist")
     library = shader_root()
-    candidates = [*([near / given] if near is not None else []), Path.cwd() / given,
-                  library / given]
-    for candidate in candidates:
-        if candidate.is_file():
-            return candidate.resolve()
-    looked = ", ".join(str(c.parent) for c in candidates)
+    folders = [*([near] if near is not None else []), Path.cwd(), library]
+    for folder in folders:
+        if (folder / given).is_file():
+            return (folder / given).resolve()
+    looked = ", ".join(map(str, folders))
     raise ShaderCompileError(f"GLSL file {include!r} not found in {looked}; give a path "
                              "relative to the test file or the current folder, or a file "
                              "of pyshade's shaders/ such as 'lighting/blinn.glsl'")
