@@ -92,6 +92,7 @@ def assert_glsl_close(actual: npt.ArrayLike, expected: npt.ArrayLike, *,
 
 def _row(values: Any, row: int) -> str:
     array = np.asarray(values)
-    if array.ndim == 0:
-        return repr(array.item())
-    return np.array2string(array[row], precision=9, separator=", ")
+    value = array if array.ndim == 0 else array[row]
+    if value.ndim == 0:
+        return repr(value.item())
+    return np.array2string(value, precision=9, separator=", ")
