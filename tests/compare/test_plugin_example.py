@@ -1,9 +1,10 @@
 """docs/testing-plugin.md's example of a user's shader test, run as part of pyshade's own
 suite (tests/project/test_doc_snippets.py checks that the page shows this file as it is).
 
-It uses only the pytest plugin's fixtures (``glsl_function``, ``pyshade_renderer``) and
-``assert_images_close``, as a user's test file would, and needs no file of pyshade's: its
-scene is built in code.
+It uses only the pytest plugin's fixtures (``glsl_function``, ``pyshade_renderer``),
+``assert_images_close`` and ``assert_glsl_close``, as a user's test file would, and needs
+no file of pyshade's: its scene is built in code, and the render is held to pyshade's NumPy
+twin (the reference rasteriser and the lighting equation in float64).
 """
 
 from pathlib import Path
@@ -12,7 +13,9 @@ import numpy as np
 import pytest
 
 import pyshade
-from pyshade.compare.plugin import assert_images_close
+from pyshade.reference.image import render_reference
+from pyshade.reference.lighting import to_unorm8
+from pyshade.testing import assert_glsl_close, assert_images_close
 
 # A spot light on a floor and a cube, as a scene file's tables would say it.
 MY_SCENE = {
@@ -52,7 +55,9 @@ def test_my_glsl_function_matches_numpy(glsl_function, tmp_path: Path) -> None:
     wrap = rng.uniform(0, 1, size=1000)
     gpu = glsl_function(path, "wrapped_lambert", "float",
                         s=("vec3", s), m=("vec3", m), wrap=("float", wrap))
-    np.testing.assert_allclose(gpu, wrapped_lambert(s, m, wrap), atol=1e-6)
+    # On failure: how many rows, the worst row's inputs, both values, ULPs and abs error.
+    assert_glsl_close(gpu, wrapped_lambert(s, m, wrap), atol=1e-6,
+                      inputs={"s": s, "m": m, "wrap": wrap})
 
 
 def test_pyshade_blinn_matches_numpy(glsl_function) -> None:
@@ -66,11 +71,14 @@ def test_pyshade_blinn_matches_numpy(glsl_function) -> None:
     np.testing.assert_allclose(gpu, expected, atol=1e-6)
 
 
-def test_my_render_matches_a_reference(pyshade_renderer) -> None:
+def test_my_render_matches_the_numpy_twin(pyshade_renderer) -> None:
     scene = pyshade.scene_from_dict(MY_SCENE)
     image = pyshade_renderer.render(scene).color
-    reference = pyshade.render(scene, backend=pyshade_renderer.backend)
-    assert_images_close(image, reference, threshold=1)
+    twin = render_reference(scene)  # the same frame drawn on the CPU in float64
+    expected = to_unorm8(twin.color, scene.output_encoding)
+    # Within one 8-bit level inside the surfaces; silhouette pixels, where the GPU's
+    # fixed-point rasteriser and the twin's may pick different sides, a pixel apart.
+    assert_images_close(image, expected, threshold=1, position_tolerance=1)
 
 
 def test_a_failing_comparison_writes_images(tmp_path: Path) -> None:
