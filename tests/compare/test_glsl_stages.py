@@ -40,7 +40,7 @@ def test_the_stages_agree_on_integer_and_matrix_work(backend: str,
     sums = [run_glsl_function("types.glsl", "ivec_abs_sum", "ivec2",
                               {"v": ("ivec4", np.concatenate([a, a], axis=1))},
                               backend=backend, stage=stage, near=HERE) for stage in STAGES]
-    for result, total in zip(results[1:], sums[1:]):
+    for result, total in zip(results[1:], sums[1:], strict=True):
         assert np.array_equal(result, results[0]) and np.array_equal(total, sums[0])
     assert np.array_equal(sums[0][:, 0], np.abs(a).sum(axis=1))
 
@@ -58,7 +58,7 @@ def test_derivatives_compile_only_in_the_fragment_stage(backend: str) -> None:
 def test_a_large_output_needs_another_stage(backend: str) -> None:
     rows = np.zeros((2, 3, 4, 4), np.float32)
     rows[:, :] = np.eye(4)
-    with pytest.raises(GlslStageError, match="more than the fragment stage's 32.*stage='vertex'"):
+    with pytest.raises(GlslStageError, match=r"more than the fragment stage's 32.*stage='vertex'"):
         run_glsl_function("stages.glsl", "three_identities", "mat4[3]", {"m": ("mat4[3]", rows)},
                           backend=backend, near=HERE)
     for stage in ("vertex", "compute"):

@@ -29,7 +29,8 @@ def test_int_arithmetic_is_exact_and_wraps(backend: str) -> None:
     b = np.array([0, 2, -3, 1, -1, 1000, 7], np.int64)
     gpu = _run(backend, "int_mad", "int", a=("int", a), b=("int", b))
     # a * b + 3 in 32-bit two's complement, worked out with Python's unbounded integers.
-    expected = [((int(x) * int(y) + 3 + 2 ** 31) % 2 ** 32) - 2 ** 31 for x, y in zip(a, b)]
+    expected = [((int(x) * int(y) + 3 + 2 ** 31) % 2 ** 32) - 2 ** 31
+                for x, y in zip(a, b, strict=True)]
     assert gpu.dtype == np.int32
     assert gpu.tolist() == expected
 
@@ -113,7 +114,8 @@ def test_a_void_function_returns_its_out_parameters(backend: str) -> None:
 
 def test_a_struct_is_built_with_call(backend: str) -> None:
     result = run_glsl_function(
-        "types.glsl", "", "float", {"weight": ("float", [2.0, 3.0]), "x": ("vec2", [[1, 2], [3, 4]])},
+        "types.glsl", "", "float",
+        {"weight": ("float", [2.0, 3.0]), "x": ("vec2", [[1, 2], [3, 4]])},
         call="weighted_sum(Weighted(weight, x))", backend=backend, near=HERE)
     assert result.tolist() == [6.0, 21.0]
 
@@ -142,5 +144,5 @@ def test_values_that_would_change_on_the_way_are_refused(glsl_type: str, values:
 
 
 def test_unknown_types_name_the_ones_that_work() -> None:
-    with pytest.raises(GlslTypeError, match="not a GLSL type .* mat2-4 .*call="):
+    with pytest.raises(GlslTypeError, match=r"not a GLSL type .* mat2-4 .*call="):
         parse_type("dvec3", "argument 'x'")

@@ -28,16 +28,16 @@ def test_ulp_error_of_special_values() -> None:
 def test_the_report_names_the_worst_row_its_inputs_and_the_stage(backend: str) -> None:
     x = np.array([1.0, 2.0, 3.0, 4.0], np.float32)
     gpu = run_glsl_function("math/safe_pow.glsl", "safe_pow", "float",
-                            {"x": ("float", x), "f": ("float", np.full(4, 2.0))},
+                            {"c": ("float", x), "f": ("float", np.full(4, 2.0))},
                             backend=backend, stage="vertex")
     expected = x.astype(np.float64) ** 2
     expected[2] += 1e-5  # row 2 is 1e-5 off, about 10.5 ULPs at 9 (float32's step there is 2**-20)
     expected[1] += 1e-6  # row 1 is 1e-6 off, about 2.1 ULPs at 4 (a step of 2**-21)
     with pytest.raises(AssertionError) as info:
-        assert_glsl_close(gpu, expected, ulp=1, inputs={"x": x, "f": ("float", np.full(4, 2.0))})
+        assert_glsl_close(gpu, expected, ulp=1, inputs={"c": x, "f": ("float", np.full(4, 2.0))})
     report = str(info.value)
     assert "2 of 4 rows differ (ran in the vertex stage)" in report
-    assert "worst row 2:" in report and "input x = 3.0" in report
+    assert "worst row 2:" in report and "input c = 3.0" in report
     assert "actual   = 9.0" in report and "expected = 9.00001" in report
     assert f"{ulp_error(np.float32(9), 9 + 1e-5).item():.4g} ULP, 1e-05 absolute" in report
     assert_glsl_close(gpu, expected, ulp=100)  # within 100 ULPs everywhere

@@ -38,7 +38,7 @@ TEXT_SUFFIXES = {".md", ".py", ".glsl", ".vert", ".frag", ".geom", ".toml", ".sh
 # examples would otherwise pass by running nothing).
 MIN_PYTHON_BLOCKS = {"README.md": 1, "docs/notebooks.md": 4, "docs/output-encoding.md": 1,
                      "docs/compatibility.md": 1, "docs/viewer.md": 1, "docs/lighting.md": 1,
-                     "docs/testing-plugin.md": 1}
+                     "docs/testing-plugin.md": 4}
 LINK = re.compile(r"!?\[[^\]]*\]\((?P<target>[^)\s]+)\)")
 
 
@@ -154,11 +154,18 @@ def test_every_block_names_its_language() -> None:
                          f"{sorted(NOT_RUN)} (not run): {unnamed}")
 
 
+# The plugin page's complete test files, in the order it shows them (a general one, then
+# matrices, textures and property-based inputs).
+PLUGIN_EXAMPLES = ("test_plugin_example.py", "test_plugin_matrix_example.py",
+                   "test_plugin_texture_example.py", "test_plugin_property_example.py")
+
+
 def test_the_plugin_page_shows_the_plugin_example_as_it_is() -> None:
-    # tests/compare/test_plugin_example.py runs through pytest's plugin fixtures; the page must
-    # show exactly that file, so what users copy is what the suite runs.
+    # tests/compare/test_plugin_*example.py run through pytest's plugin fixtures; the page
+    # must show exactly those files, so what users copy is what the suite runs.
     shown = python_blocks(ROOT / "docs" / "testing-plugin.md")
-    assert [b.text for b in shown] == [(ROOT / "tests/compare/test_plugin_example.py").read_text()]
+    assert [b.text for b in shown] == [(ROOT / "tests/compare" / name).read_text()
+                                       for name in PLUGIN_EXAMPLES]
 
 
 def test_readme_is_short_and_links_every_page() -> None:

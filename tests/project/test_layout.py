@@ -46,7 +46,6 @@ def test_an_old_path_is_the_same_module_as_its_new_home(old: str) -> None:
 
 def test_a_moved_package_brings_its_submodules_along() -> None:
     from pyshade.model.rules import Ranged
-
     from pyshade.scene.model.rules import Ranged as at_home
 
     assert Ranged is at_home

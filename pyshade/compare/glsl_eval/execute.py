@@ -44,7 +44,7 @@ def program(renderer: Renderer, stage: str, source: AssembledSource, chunks: int
                 return ctx.compute_shader(source.text)
             if stage == "vertex":
                 return ctx.program(vertex_shader=source.text,
-                                   varyings=[f"out_{k}" for k in range(chunks)])
+                                   varyings=tuple(f"out_{k}" for k in range(chunks)))
             return ctx.program(vertex_shader=FULL_SCREEN_VERTEX, fragment_shader=source.text)
         except moderngl.Error as exc:
             raise ShaderCompileError(f"GLSL compile/link failed ({stage} stage):\n"
@@ -69,6 +69,7 @@ def run(renderer: Renderer, stage: str, compiled: Program, arguments: list[Argum
     resources: list[object] = []
     try:
         unit = 0
+        texture: moderngl.Texture | moderngl.TextureCube
         for arg in arguments:
             if arg.fetched:
                 padded = np.zeros((height * width, arg.texels() * 4), np.uint32)

@@ -78,9 +78,9 @@ def evaluation_main(stage: str, function: str, result: GlslType | None,
         for t in range(texels):
             body.append(f"    uvec4 w_{arg.name}_{t} = texelFetch(u_arg_{arg.name}, "
                         f"ivec2(base.x * {texels} + {t}, base.y), 0);")
-        words = [f"w_{arg.name}_{i // 4}.{'xyzw'[i % 4]}" for i in range(arg.glsl.words)]
+        fetched = [f"w_{arg.name}_{i // 4}.{'xyzw'[i % 4]}" for i in range(arg.glsl.words)]
         body.append(f"    {_declared(arg.glsl, local(arg.name))} = "
-                    f"{construct(arg.glsl, words)};")
+                    f"{construct(arg.glsl, fetched)};")
     expression = call if call is not None else \
         f"{function}({', '.join(local(a.name) for a in arguments)})"
     words: list[str] = []

@@ -77,6 +77,7 @@ def parse_type(name: str, what: str) -> GlslType:
     array = int(match["array"]) if match["array"] else None
     if array == 0:
         raise GlslTypeError(f"{what}: {name!r} has no elements; give an array size of 1 or more")
+    shape: tuple[int, ...]
     if match["size"]:
         scalar, shape = _PREFIX_SCALAR[match["prefix"]], (int(match["size"]),)
     elif match["cols"]:
@@ -151,7 +152,8 @@ def _typed(glsl: GlslType, array: npt.NDArray[np.generic], what: str
     if glsl.scalar == "bool":
         return array.astype(np.bool_).astype(np.uint32)
     if array.dtype.kind == "f":
-        if not np.all(np.isfinite(array)) or not np.all(array == np.round(array)):
+        floats = array.astype(np.float64)
+        if not np.all(np.isfinite(floats)) or not np.all(floats == np.round(floats)):
             raise GlslTypeError(f"{what}: {glsl.name} takes whole numbers; round the array "
                                 "first (np.round(a).astype(int))")
     low, high = _INTEGER_RANGE[glsl.scalar]
