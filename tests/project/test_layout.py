@@ -26,7 +26,10 @@ PUBLIC = {
                        "get_renderer", "save_png"),
     "pyshade.scene": ("Scene", "Camera", "Light", "Material", "SceneObject", "load_scene",
                       "scene_from_dict", "validate", "SceneError", "Mesh"),
-    "pyshade.testing": ("assert_images_close", "glsl_function", "pyshade_renderer"),
+    "pyshade.testing": ("assert_images_close", "glsl_function", "pyshade_renderer",
+                        "assert_glsl_close", "ulp_error", "GlslTexture"),
+    "pyshade.testing.strategies": ("vec3", "unit_vec3", "matrix", "colour", "batch",
+                                   "check_against_twin"),
     "pyshade.outputs": ("save_outputs", "depth_millimetres"),
     "pyshade.batch": ("turntable", "render_batch"),
     "pyshade.compare": ("compare_images", "diff_heatmap"),
@@ -46,7 +49,6 @@ def test_an_old_path_is_the_same_module_as_its_new_home(old: str) -> None:
 
 def test_a_moved_package_brings_its_submodules_along() -> None:
     from pyshade.model.rules import Ranged
-
     from pyshade.scene.model.rules import Ranged as at_home
 
     assert Ranged is at_home
