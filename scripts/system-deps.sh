@@ -2,8 +2,9 @@
 # Installs the Debian packages pyshade's headless backends need (EGL and OSMesa from
 # Mesa), when they are missing. Needs root (CI runs as root); otherwise prints the command.
 set -euo pipefail
-# xvfb: a virtual screen for the example viewer's window test.
-packages=(libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libglx-mesa0 libosmesa6 xvfb)
+# xvfb: a virtual screen for the example viewer's window test. chromium: the headless
+# browser (WebGL2 on SwiftShader) the tests of the gles300 target and the web page use.
+packages=(libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libglx-mesa0 libosmesa6 xvfb chromium)
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" \

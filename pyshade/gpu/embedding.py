@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..variant.gles import TARGETS, Target, gles_sources
 from ..variant.source import ShaderFeatures, variant_sources
 from .std140 import BINDINGS
 
@@ -40,11 +41,24 @@ UNIFORMS: dict[str, str] = {
                       "(GL_FRONT) skips faces GL will cull before lighting them",
     "u_viewport_half": "vec2, with u_cull_winding: half the viewport's width and height",
 }
+# The GLSL ES 3.00 forms draw flat shading and wireframe edges from per-face vertices
+# (no vertex shared between faces), each carrying what a geometry stage would have seen.
+GLES_FLAT_ATTRIBUTES: dict[str, str] = {
+    "in_corner0": "vec3, flat shading (gles300): the face's first corner, object space, "
+                  "the same on the face's three vertices",
+    "in_corner1": "vec3, flat shading (gles300): the face's second corner",
+    "in_corner2": "vec3, flat shading (gles300): the face's third corner",
+}
+GLES_WIREFRAME_ATTRIBUTES: dict[str, str] = {
+    "in_barycentric": "vec3, wireframe (gles300): (1,0,0), (0,1,0), (0,0,1) on a face's "
+                      "corners in order",
+}
 
 
 @dataclass(frozen=True)
 class ShaderSource:
-    """GLSL 3.30 core sources of one variant and what the host must bind."""
+    """The sources of one variant (GLSL 3.30 core, or GLSL ES 3.00 with ``target``
+    "gles300") and what the host must bind."""
 
     vertex: str
     fragment: str
@@ -53,6 +67,7 @@ class ShaderSource:
     attributes: dict[str, str] = field(default_factory=lambda: dict(ATTRIBUTES))
     uniforms: dict[str, str] = field(default_factory=lambda: dict(UNIFORMS))
     blocks: dict[str, int] = field(default_factory=lambda: dict(BINDINGS))
+    target: Target = "glsl330"
 
     def program_kwargs(self) -> dict[str, str]:
         """Keyword arguments for ``moderngl.Context.program``."""
@@ -62,23 +77,34 @@ class ShaderSource:
         return kwargs
 
 
-def shader_source(features: ShaderFeatures | None = None, **fields: Any) -> ShaderSource:
+def shader_source(features: ShaderFeatures | None = None, *, target: Target = "glsl330",
+                  **fields: Any) -> ShaderSource:
     """The sources of a variant: ``ShaderFeatures(...)`` or its fields as keywords.
 
-    Unlit wireframe edges need the host to draw in polygon-line mode after a depth-only
-    fill (see ``pyshade.render.Renderer._draw_wireframe``); the other shading models are
-    plain triangle draws.
+    ``target`` "glsl330" (the default) is GLSL 3.30 core; "gles300" is GLSL ES 3.00 for
+    WebGL2 (pyshade.variant.gles: no geometry stage, so flat shading and wireframe take
+    per-face vertices with the attributes listed; what ES cannot draw raises
+    ShaderCompileError naming it). Unlit wireframe edges in GLSL 3.30 need the host to
+    draw in polygon-line mode after a depth-only fill (see
+    ``pyshade.render.draw``); the other shading models are plain triangle draws.
     """
+    if target not in TARGETS:
+        raise ValueError(f"unknown shader target {target!r}: use one of {', '.join(TARGETS)}")
     if features is None:
         features = ShaderFeatures(**fields)
     elif fields:
         raise TypeError("give a ShaderFeatures or its fields, not both")
-    stages = variant_sources(features)
+    stages = variant_sources(features) if target == "glsl330" else gles_sources(features)
     geometry = stages.get("geometry_shader")
     attributes = dict(ATTRIBUTES)
+    if target == "gles300" and features.program == "flat_shading":
+        attributes.update(GLES_FLAT_ATTRIBUTES)
+    if target == "gles300" and features.program == "wireframe":
+        attributes.update(GLES_WIREFRAME_ATTRIBUTES)
     if features.uv:
         attributes["in_uv"] = "vec2: texture coordinates, (0, 0) at the image's bottom left"
     if features.vertex_colors:
         attributes["in_color"] = "vec4: linear RGBA in [0, 1]; RGB multiplies rho_a and rho_d"
     return ShaderSource(stages["vertex_shader"].text, stages["fragment_shader"].text,
-                        geometry.text if geometry else None, features, attributes)
+                        geometry.text if geometry else None, features, attributes,
+                        target=target)

@@ -47,6 +47,7 @@ from ..scene import Camera, Scene
 from . import lighting as ref
 from .edges import DEPTH_RESOLUTION, POLYGON_OFFSET, fill_depth, rasterize_edges
 from .raster import (
+    SUBPIXEL_STEPS,
     ClippedTriangles,
     Coverage,
     Fragments,
@@ -116,8 +117,8 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
                      cull_hidden_back_faces: bool = True,
                      visibility: dict[int, npt.ArrayLike] | None = None,
                      reflection_visibility: dict[int, npt.ArrayLike] | None = None,
-                     fixed_point: bool = False, plan: FramePlan | None = None
-                     ) -> ReferenceFrame:
+                     fixed_point: bool = False, plan: FramePlan | None = None,
+                     subpixel_bits: int = 8) -> ReferenceFrame:
     """Render ``scene``'s frame plan with the reference rasteriser and the lighting twin
     (float64).
 
@@ -129,8 +130,11 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
     the mirror's pass (its pixels: ``ReferenceFrame.reflection``). The twin has no shadow
     maps of its own (exact shadows are pyshade.reference.shadows'). ``plan``: the frame
     plan to draw, such as the GPU's own (``Renderer.frame_plan``; default: plan_frame of
-    the prepared scene)."""
+    the prepared scene). ``subpixel_bits``: the precision window coordinates are snapped
+    to before rasterising, 8 as Mesa's llvmpipe, 4 as SwiftShader (WebGL2 in headless
+    Chromium, pyshade.web)."""
     size = size or scene.camera.size
+    steps = 2 ** subpixel_bits
     scene = scene.prepared() if plan is None else plan.scene
     if plan is None:
         plan = plan_frame(scene, cull_hidden_back_faces=cull_hidden_back_faces
@@ -139,17 +143,18 @@ def render_reference(scene: Scene, size: tuple[int, int] | None = None,
     if plan.mirror is not None:
         mirror = plan.mirror
         reflection = _draw_pass(mirror.scene, mirror.draws, size, mirror.plane,
-                                reflection_visibility, None, False)
+                                reflection_visibility, None, False, steps=steps)
     reflected = None if reflection is None else \
         np.flipud(reflection.color).reshape(-1, 4)  # GL rows, as drawn
     return _draw_pass(scene, plan.main.draws, size, clip_plane, visibility, reflected,
-                      fixed_point, reflection)
+                      fixed_point, reflection, steps=steps)
 
 
 def _draw_pass(scene: Scene, draws: tuple[Draw, ...], size: tuple[int, int],
                clip_plane: npt.ArrayLike | None, visibility: dict[int, npt.ArrayLike] | None,
                reflected: Array | None, fixed_point: bool,
-               reflection: ReferenceFrame | None = None) -> ReferenceFrame:
+               reflection: ReferenceFrame | None = None, *,
+               steps: int = SUBPIXEL_STEPS) -> ReferenceFrame:
     """One surface pass: its draws in order (opaque and masked objects in scene order,
     then blended ones far to near), depth test LESS."""
     buffers = _Buffers.cleared(size, scene.background)
@@ -164,7 +169,7 @@ def _draw_pass(scene: Scene, draws: tuple[Draw, ...], size: tuple[int, int],
         if draw.blended:
             world = replace(world, faces=world.faces[back_to_front(world.positions,
                                                                    world.faces, scene)])
-        clipped, window = _projected(world, view_projection, size, plane)
+        clipped, window = _projected(world, view_projection, size, plane, steps)
         if draw.cull_back_faces:
             clipped, window = _front_faces(clipped, window, world.winding_sign)
         surface = Surface(scene, draw.obj, draw.features, world, clipped, size, seen,
@@ -179,7 +184,8 @@ def _draw_pass(scene: Scene, draws: tuple[Draw, ...], size: tuple[int, int],
 
 
 def _projected(world: World, view_projection: Array, size: tuple[int, int],
-               plane: Array | None) -> tuple[ClippedTriangles, Array]:
+               plane: Array | None, steps: int = SUBPIXEL_STEPS
+               ) -> tuple[ClippedTriangles, Array]:
     """The triangles in clip space, clipped at the near and far planes (and ``plane``),
     and their window coordinates."""
     homogeneous = np.hstack([world.positions, np.ones((len(world.positions), 1))])
@@ -189,7 +195,7 @@ def _projected(world: World, view_projection: Array, size: tuple[int, int],
     else:
         cut = clip_by_distances(clip, (homogeneous @ plane)[world.faces])
         clipped = then(cut, clip_near_far(cut.clip))
-    return clipped, to_window(clipped.clip, size)
+    return clipped, to_window(clipped.clip, size, steps)
 
 
 def _front_faces(clipped: ClippedTriangles, window: Array, winding_sign: float

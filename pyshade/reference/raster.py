@@ -32,7 +32,7 @@ import numpy.typing as npt
 Array = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 
-SUBPIXEL_STEPS = 256
+SUBPIXEL_STEPS = 256  # 8 subpixel bits, as Mesa's llvmpipe (SwiftShader has 4: 16 steps)
 _CHUNK_FRAGMENTS = 4_000_000
 
 
@@ -131,15 +131,17 @@ def _clip_polygon(polygon: list[Array], distance: Callable[[Array], float]) -> l
     return out
 
 
-def to_window(clip: Array, size: tuple[int, int]) -> Array:
-    """Clip (..., 4) -> window (..., 4) = (x_w, y_w, z_w, 1/w), x and y snapped."""
+def to_window(clip: Array, size: tuple[int, int],
+              subpixel_steps: int = SUBPIXEL_STEPS) -> Array:
+    """Clip (..., 4) -> window (..., 4) = (x_w, y_w, z_w, 1/w), x and y snapped to
+    1 / ``subpixel_steps`` of a pixel, as the rasteriser being matched snaps them."""
     width, height = size
     w = clip[..., 3]
     ndc = clip[..., :3] / w[..., None]
     x = (ndc[..., 0] + 1.0) * 0.5 * width
     y = (ndc[..., 1] + 1.0) * 0.5 * height
-    x = np.round(x * SUBPIXEL_STEPS) / SUBPIXEL_STEPS
-    y = np.round(y * SUBPIXEL_STEPS) / SUBPIXEL_STEPS
+    x = np.round(x * subpixel_steps) / subpixel_steps
+    y = np.round(y * subpixel_steps) / subpixel_steps
     return np.stack([x, y, (ndc[..., 2] + 1.0) * 0.5, 1.0 / w], axis=-1)
 
 

@@ -53,11 +53,13 @@ class AssembledSource:
         return ("<assembled>", line)
 
 
-def assemble(name: str, defines: tuple[str, ...] = (), root: Path | None = None) -> AssembledSource:
-    """Return ``#version``, the defines and the program ``name`` with includes resolved."""
+def assemble(name: str, defines: tuple[str, ...] = (), root: Path | None = None,
+             header: tuple[str, ...] = (GLSL_VERSION,)) -> AssembledSource:
+    """Return the ``header`` (``#version``, and the precision statements of GLSL ES), the
+    defines and the program ``name`` with includes resolved."""
     root = root or shader_root()
-    lines: list[str] = [GLSL_VERSION]
-    origins: list[tuple[str, int]] = [("<version>", 1)]
+    lines: list[str] = list(header)
+    origins: list[tuple[str, int]] = [("<version>", i) for i in range(1, len(header) + 1)]
     for index, define in enumerate(defines, start=1):
         lines.append(f"#define {define}")
         origins.append(("<defines>", index))

@@ -28,14 +28,23 @@ MAX_UNMATCHED_LINE_FRACTION = 0.01
 def check_against_reference(renderer: Renderer, scene: Scene, name: str) -> None:
     frame = renderer.render(scene, surface_outputs=True)
     assert frame.object_id is not None
-    gpu = frame.color
-    reference = render_reference(scene)
+    wire_ids = [i + 1 for i, o in enumerate(scene.objects) if o.shading == "wireframe"]
+    check_image_against_reference(frame.color, np.isin(frame.object_id, wire_ids), scene,
+                                  f"{name}-{renderer.backend}")
+
+
+def check_image_against_reference(gpu: np.ndarray, gpu_lines: np.ndarray, scene: Scene,
+                                  name: str, subpixel_bits: int = 8) -> None:
+    """``gpu`` (H, W, 4 uint8, row 0 at the top) against the twin, ``gpu_lines`` the
+    pixels it drew as wireframe lines: interior pixels within 1/255, edges and lines
+    within the bounds above; the twin snaps vertices to ``subpixel_bits`` as the
+    rasteriser that drew ``gpu`` does."""
+    reference = render_reference(scene, subpixel_bits=subpixel_bits)
     expected = to_unorm8(reference.color, scene.output_encoding)
     wire_ids = [i + 1 for i, o in enumerate(scene.objects) if o.shading == "wireframe"]
     # Lines may sit a pixel apart (DDA vs the diamond-exit rule): they are matched with a
     # one-pixel position tolerance and kept out of the per-pixel comparison.
     ref_lines = np.isin(reference.object_id, wire_ids)
-    gpu_lines = np.isin(frame.object_id, wire_ids)
     line_zone = dilate(ref_lines | gpu_lines)
     # Flat shading's face boundaries are colour edges too: a pixel centre on a shared
     # edge may go to either face under fixed-point rounding.
@@ -55,7 +64,7 @@ def check_against_reference(renderer: Renderer, scene: Scene, name: str) -> None
     lines = max(int(ref_lines.sum()), 1)
     ok = result.ok(MAX_EDGE_FRACTION) and unmatched.sum() <= MAX_UNMATCHED_LINE_FRACTION * lines
     if not ok:
-        write_failure_images(ARTIFACTS, f"{name}-{renderer.backend}", gpu, expected,
+        write_failure_images(ARTIFACTS, name, gpu, expected,
                              result.comparison)
     assert result.interior_mismatches == 0, result.summary()
     assert result.edge_mismatch_fraction <= MAX_EDGE_FRACTION, result.summary()

@@ -1,0 +1,162 @@
+"""A scene as the web page draws it: meshes as per-face vertex buffers, the std140
+blocks as bytes, the matrices and the ES variants of every shading model.
+
+The page is a WebGL2 host of pyshade's ``gles300`` target (pyshade.variant.gles). Every
+mesh is split into per-face vertices (no vertex shared between faces), so one buffer
+serves every shading model: Gouraud and Phong interpolate the same corner values a
+shared vertex would have, flat shading reads each face's corners (``in_corner0..2``) and
+wireframe edges the barycentric corner (``in_barycentric``). Arrays travel as base64
+little-endian float32, the blocks packed by pyshade.gpu.std140 exactly as the renderer
+uploads them.
+"""
+
+from __future__ import annotations
+
+import base64
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from ..gpu.embedding import shader_source
+from ..gpu.std140 import pack_frame, pack_lights, pack_material
+from ..plan import features_for
+from ..render.draw.matrices import model_matrices
+from ..scene import Scene, SceneObject
+from ..scene.model.types import Shading
+from ..scene.model.validate import validate
+from ..variant.gles import gles_refusals
+
+SHADINGS: tuple[Shading, ...] = ("wireframe", "flat", "gouraud", "phong")
+# The attributes of the per-face vertex buffer, in order, with their float counts.
+LAYOUT: tuple[tuple[str, int], ...] = (
+    ("in_position", 3), ("in_normal", 3), ("in_corner0", 3), ("in_corner1", 3),
+    ("in_corner2", 3), ("in_barycentric", 3),
+)
+
+
+def web_refusals(scene: Scene) -> list[str]:
+    """What of ``scene`` the web page does not draw, each named with where it is (empty:
+    the page draws the scene as ``pyshade render`` does)."""
+    scene = scene.prepared()
+    found: dict[str, list[str]] = {}
+
+    def note(what: str, where: str) -> None:
+        found.setdefault(what, []).append(where)
+
+    for obj in scene.objects:
+        material = obj.material
+        for refused in gles_refusals(features_for(scene, obj, "main")):
+            note(refused, obj.name)
+        if material.texture is not None or material.emission_texture is not None \
+                or material.specular_texture is not None \
+                or material.opacity_texture is not None:
+            note("textures and material maps (the page carries no images yet)", obj.name)
+        if obj.mesh.colors is not None:
+            note("vertex colours (the page's buffer has none)", obj.name)
+        if material.alpha_mode != "opaque" or material.opacity < 1.0:
+            note("transparency (the page draws opaque objects only)", obj.name)
+        if material.reflectivity > 0.0:
+            note("reflections (the page has no environment or mirror pass)", obj.name)
+    if any(light.casts_shadows for light in scene.lights):
+        note("shadow maps (the page has no shadow passes)", "the scene's lights")
+    if scene.output_encoding != "linear":
+        note(f"{scene.output_encoding} output encoding (the page writes linear colour)",
+             "the scene")
+    return [f"{what} (on {', '.join(where)})" for what, where in found.items()]
+
+
+def scene_payload(scene: Scene, size: tuple[int, int] | None = None) -> dict[str, Any]:
+    """Everything the page draws ``scene`` with at ``size`` (default: the camera's), as
+    JSON-ready values; raises PyshadeError (via validate) for a broken scene."""
+    validate(scene)
+    scene = scene.prepared()
+    if size is not None:
+        scene = scene.with_size(size)
+    camera = scene.camera
+    width, height = camera.size
+    view_direction = camera.view_direction()
+    lights = scene.directed_lights()
+    infinite = any(features_for(scene, obj, "main").infinite_viewer for obj in scene.objects)
+    return {
+        "size": [width, height],
+        "background": [float(c) for c in scene.background],
+        "camera": {"eye": list(camera.eye), "target": list(camera.target),
+                   "up": list(camera.up),
+                   "view": _column_major(camera.view_matrix()),
+                   "projection": _column_major(camera.projection_matrix((width, height)))},
+        "infinite_viewer": infinite,
+        # scene.lights in order (the F keys' numbering): a directed light's slot in
+        # PyshadeLights, or an ambient one's La (in u_global_ambient's sum).
+        "lights": _light_switches(scene),
+        "blocks": {
+            "PyshadeLights": _b64(pack_lights(
+                lights, max(len(lights), 1),
+                view_direction=view_direction if infinite else None)),
+            "PyshadeFrame": _b64(pack_frame(camera.eye, view_direction,
+                                            scene.total_global_ambient())),
+        },
+        "shading": [obj.shading for obj in scene.objects],
+        "objects": [_object_payload(scene, obj) for obj in scene.objects],
+    }
+
+
+def _light_switches(scene: Scene) -> list[dict[str, Any]]:
+    switches: list[dict[str, Any]] = []
+    slot = 0
+    for light in scene.lights:
+        if light.type == "ambient":
+            switches.append({"type": "ambient", "ambient": [float(c) for c in light.ambient]})
+        else:
+            switches.append({"type": light.type, "slot": slot})
+            slot += 1
+    return switches
+
+
+def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
+    model, normal_matrix, winding = model_matrices(obj.transform)
+    variants = {}
+    for shading in SHADINGS:
+        features = features_for(scene, replace(obj, shading=shading), "main")
+        if gles_refusals(features):
+            continue
+        source = shader_source(features, target="gles300")
+        variants[shading] = {"vertex": source.vertex, "fragment": source.fragment}
+    return {
+        "name": obj.name,
+        "vertices": _b64(face_vertices(obj.mesh.positions, obj.mesh.normals,
+                                       obj.mesh.faces).tobytes()),
+        "count": int(3 * len(obj.mesh.faces)),
+        "material": _b64(pack_material(obj.material)),
+        "u_model": _b64(model),
+        "u_normal_matrix": _b64(normal_matrix),
+        "u_winding_sign": winding,
+        "u_edge_color": [float(c) for c in obj.wire_color],
+        "variants": variants,
+    }
+
+
+def face_vertices(positions: npt.ArrayLike, normals: npt.ArrayLike,
+                  faces: npt.ArrayLike) -> npt.NDArray[np.float32]:
+    """The interleaved per-face vertex buffer (LAYOUT): row 3f + k is corner k of face f
+    with its position, normal, the face's three corners and e_k."""
+    p = np.asarray(positions, np.float64)
+    n = np.asarray(normals, np.float64)
+    f = np.asarray(faces, np.int64)
+    corners = p[f]  # (F, 3, 3)
+    rows = np.concatenate([
+        corners, n[f],
+        np.repeat(corners[:, None, 0], 3, axis=1), np.repeat(corners[:, None, 1], 3, axis=1),
+        np.repeat(corners[:, None, 2], 3, axis=1),
+        np.broadcast_to(np.eye(3), corners.shape),
+    ], axis=2)
+    return np.ascontiguousarray(rows.reshape(-1, 18), np.float32)
+
+
+def _column_major(matrix: npt.NDArray[np.float64]) -> list[float]:
+    return [float(v) for v in np.asarray(matrix, np.float64).T.reshape(-1)]
+
+
+def _b64(data: bytes) -> str:
+    return base64.b64encode(data).decode("ascii")

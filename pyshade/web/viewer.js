@@ -1,0 +1,314 @@
+// pyshade's web viewer: a WebGL2 host of the gles300 target (pyshade.variant.gles).
+// It reads the scene payload (pyshade.web.payload) from the page's JSON script, draws it
+// as `pyshade render` does (depth test LESS; wireframe: a depth-only fill pushed back by
+// polygon offset, then the edges with depth test LEQUAL) and answers keys and the mouse
+// as `pyshade view` does. window.pyshade is the interface tests and notebooks use.
+(function () {
+  "use strict";
+  const data = JSON.parse(document.getElementById("pyshade-scene").textContent);
+  const canvas = document.getElementById("pyshade-canvas");
+  const overlay = document.getElementById("pyshade-help");
+  const api = { ready: false, error: null, frames: 0 };
+  window.pyshade = api;
+  const SHADING_KEYS = { "1": "wireframe", "2": "flat", "3": "gouraud", "4": "phong" };
+  const BINDINGS = { PyshadeLights: 0, PyshadeMaterial: 1, PyshadeFrame: 2 };
+  const LAYOUT = [["in_position", 3], ["in_normal", 3], ["in_corner0", 3],
+                  ["in_corner1", 3], ["in_corner2", 3], ["in_barycentric", 3]];
+  const STRIDE = 18 * 4;
+  const PITCH_LIMIT = 1.5, ORBIT_PER_PIXEL = 0.01, ZOOM_PER_STEP = 0.9;
+
+  function bytes(b64) {
+    const raw = atob(b64);
+    const out = new Uint8Array(raw.length);
+    for (let i = 0; i < raw.length; i++) out[i] = raw.charCodeAt(i);
+    return out;
+  }
+  function floats(b64) { return new Float32Array(bytes(b64).buffer); }
+
+  // Vector helpers for the orbit camera (the view matrix is look-at, as pyrr builds it).
+  const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+  const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+  const scale = (a, s) => [a[0] * s, a[1] * s, a[2] * s];
+  const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                           a[0] * b[1] - a[1] * b[0]];
+  const unit = (a) => { const n = Math.hypot(a[0], a[1], a[2]); return n > 0 ? scale(a, 1 / n) : a; };
+  function lookAt(eye, target, up) {  // column-major 4 x 4, world to eye
+    const f = unit(sub(target, eye)), s = unit(cross(f, up)), u = cross(s, f);
+    return new Float32Array([s[0], u[0], -f[0], 0, s[1], u[1], -f[1], 0,
+                             s[2], u[2], -f[2], 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1]);
+  }
+  function multiply(a, b) {  // column-major a x b, in float64 as numpy multiplies them
+    const out = new Float64Array(16);
+    for (let c = 0; c < 4; c++) for (let r = 0; r < 4; r++) {
+      let sum = 0;
+      for (let k = 0; k < 4; k++) sum += a[k * 4 + r] * b[c * 4 + k];
+      out[c * 4 + r] = sum;
+    }
+    return new Float32Array(out);
+  }
+
+  let gl = null;
+  const programs = new Map();  // vertex + fragment source -> WebGLProgram
+  const state = { shading: null, lightsOff: new Set(), orbit: null };
+
+  function compile(vertex, fragment) {
+    const key = vertex + "\u0000" + fragment;
+    if (programs.has(key)) return programs.get(key);
+    const program = gl.createProgram();
+    for (const [type, text, stage] of [[gl.VERTEX_SHADER, vertex, "vertex"],
+                                       [gl.FRAGMENT_SHADER, fragment, "fragment"]]) {
+      const shader = gl.createShader(type);
+      gl.shaderSource(shader, text);
+      gl.compileShader(shader);
+      if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
+        throw new Error("pyshade: the " + stage + " stage did not compile: " +
+                        gl.getShaderInfoLog(shader));
+      }
+      gl.attachShader(program, shader);
+    }
+    gl.linkProgram(program);
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
+      throw new Error("pyshade: the program did not link: " + gl.getProgramInfoLog(program));
+    }
+    // ES 3.00 can set no binding in the source: bind each block by name, as GL 3.30 does.
+    for (const [name, binding] of Object.entries(BINDINGS)) {
+      const index = gl.getUniformBlockIndex(program, name);
+      if (index !== gl.INVALID_INDEX) gl.uniformBlockBinding(program, index, binding);
+    }
+    programs.set(key, program);
+    return program;
+  }
+
+  function uniformBuffer(data) {
+    const buffer = gl.createBuffer();
+    gl.bindBuffer(gl.UNIFORM_BUFFER, buffer);
+    gl.bufferData(gl.UNIFORM_BUFFER, data, gl.DYNAMIC_DRAW);
+    return buffer;
+  }
+
+  function setup() {
+    const [width, height] = data.size;
+    canvas.width = width;
+    canvas.height = height;
+    gl = canvas.getContext("webgl2", { antialias: false, preserveDrawingBuffer: true,
+                                       alpha: true, premultipliedAlpha: false, depth: true });
+    if (!gl) throw new Error("pyshade: this browser gives no WebGL2 context");
+    api.gl = gl;
+    api.lightBlock = bytes(data.blocks.PyshadeLights);
+    api.frameBlock = bytes(data.blocks.PyshadeFrame);
+    api.lights = uniformBuffer(api.lightBlock);
+    api.frame = uniformBuffer(api.frameBlock);
+    api.objects = data.objects.map((obj) => {
+      const vbo = gl.createBuffer();
+      gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
+      gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.vertices), gl.STATIC_DRAW);
+      const variants = {};
+      for (const [shading, source] of Object.entries(obj.variants)) {
+        variants[shading] = compile(source.vertex, source.fragment);
+      }
+      return { obj, vbo, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
+               model: floats(obj.u_model), normal: floats(obj.u_normal_matrix) };
+    });
+  }
+
+  function vertexArray(item, program) {
+    if (item.vaos.has(program)) return item.vaos.get(program);
+    const vao = gl.createVertexArray();
+    gl.bindVertexArray(vao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, item.vbo);
+    let offset = 0;
+    for (const [name, size] of LAYOUT) {
+      const location = gl.getAttribLocation(program, name);
+      if (location >= 0) {
+        gl.enableVertexAttribArray(location);
+        gl.vertexAttribPointer(location, size, gl.FLOAT, false, STRIDE, offset);
+      }
+      offset += size * 4;
+    }
+    item.vaos.set(program, vao);
+    return vao;
+  }
+
+  function cameraMatrices() {
+    const cam = data.camera;
+    if (state.orbit === null) {
+      return { eye: cam.eye, target: cam.target,
+               viewProjection: multiply(cam.projection, cam.view) };
+    }
+    const o = state.orbit, c = Math.cos(o.pitch);
+    const eye = add(o.target, scale([c * Math.sin(o.yaw), Math.sin(o.pitch),
+                                     c * Math.cos(o.yaw)], o.distance));
+    return { eye, target: o.target,
+             viewProjection: multiply(cam.projection, lookAt(eye, o.target, cam.up)) };
+  }
+
+  function uploadBlocks(camera) {
+    // PyshadeFrame: u_eye (0), u_view_direction (16); u_global_ambient (32) as packed.
+    const frame = new Float32Array(api.frameBlock.slice().buffer);
+    const view = unit(sub(camera.eye, camera.target));
+    frame.set(camera.eye, 0);
+    frame.set(view, 4);
+    // PyshadeLights, 128 bytes (32 floats) per light: a light switched off has no
+    // ambient (8), diffuse (12) or specular (16); an infinite viewer's directional
+    // light carries its halfway vector (28) for the current view direction.
+    const lights = new Float32Array(api.lightBlock.slice().buffer);
+    data.lights.forEach((light, i) => {
+      if (light.type === "ambient") {  // its La leaves u_global_ambient's sum
+        if (state.lightsOff.has(i)) for (let c = 0; c < 3; c++) frame[8 + c] -= light.ambient[c];
+        return;
+      }
+      const at = 32 * light.slot;
+      if (state.lightsOff.has(i)) {
+        for (const field of [8, 12, 16]) lights.fill(0, at + field, at + field + 3);
+      }
+      if (data.infinite_viewer && light.type === "directional") {
+        const direction = Array.from(lights.subarray(at + 24, at + 27));
+        lights.set(unit(add(direction, view)), at + 28);
+      }
+    });
+    gl.bindBuffer(gl.UNIFORM_BUFFER, api.frame);
+    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, frame);
+    gl.bindBuffer(gl.UNIFORM_BUFFER, api.lights);
+    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, lights);
+  }
+
+  function setUniforms(program, item, viewProjection) {
+    gl.useProgram(program);
+    const set = (name, apply) => { const at = gl.getUniformLocation(program, name); if (at) apply(at); };
+    set("u_model", (at) => gl.uniformMatrix4fv(at, false, item.model));
+    set("u_normal_matrix", (at) => gl.uniformMatrix3fv(at, false, item.normal));
+    set("u_view_projection", (at) => gl.uniformMatrix4fv(at, false, viewProjection));
+    set("u_winding_sign", (at) => gl.uniform1f(at, item.obj.u_winding_sign));
+    set("u_edge_color", (at) => gl.uniform3fv(at, item.obj.u_edge_color));
+    set("u_alpha", (at) => gl.uniform1f(at, 1.0));
+  }
+
+  function draw() {
+    const [width, height] = data.size;
+    const camera = cameraMatrices();
+    gl.viewport(0, 0, width, height);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.CULL_FACE);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthMask(true);
+    gl.colorMask(true, true, true, true);
+    gl.clearColor(...data.background);
+    gl.clearDepth(1.0);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    uploadBlocks(camera);
+    gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeLights, api.lights);
+    gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeFrame, api.frame);
+    api.objects.forEach((item, i) => {
+      const shading = state.shading || data.shading[i];
+      gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeMaterial, item.material);
+      if (shading === "wireframe") {
+        // Depth only, pushed back, so the edges drawn next pass LEQUAL over their faces.
+        const fill = item.variants.phong;
+        setUniforms(fill, item, camera.viewProjection);
+        gl.bindVertexArray(vertexArray(item, fill));
+        gl.colorMask(false, false, false, false);
+        gl.enable(gl.POLYGON_OFFSET_FILL);
+        gl.polygonOffset(1.0, 1.0);
+        gl.depthFunc(gl.LESS);
+        gl.drawArrays(gl.TRIANGLES, 0, item.obj.count);
+        gl.disable(gl.POLYGON_OFFSET_FILL);
+        gl.colorMask(true, true, true, true);
+        gl.depthFunc(gl.LEQUAL);
+      } else {
+        gl.depthFunc(gl.LESS);
+      }
+      const program = item.variants[shading];
+      setUniforms(program, item, camera.viewProjection);
+      gl.bindVertexArray(vertexArray(item, program));
+      gl.drawArrays(gl.TRIANGLES, 0, item.obj.count);
+    });
+    gl.bindVertexArray(null);
+    api.frames += 1;
+  }
+
+  function orbitOf() {
+    const cam = data.camera, offset = sub(cam.eye, cam.target);
+    const distance = Math.hypot(...offset) || 1.0;
+    const pitch = Math.asin(Math.max(-1, Math.min(1, offset[1] / distance)));
+    return { target: cam.target.slice(), distance, yaw: Math.atan2(offset[0], offset[2]),
+             pitch: Math.max(-PITCH_LIMIT, Math.min(PITCH_LIMIT, pitch)) };
+  }
+
+  // Keys as in `pyshade view`: 1-4 the shading model, 0 the scene's, F1..F12 a light
+  // on/off, R reset; ? shows or hides the key help (the first frame has no overlay).
+  function press(key) {
+    const name = key.length === 1 ? key.toUpperCase() : key.toUpperCase();
+    if (name in SHADING_KEYS) state.shading = SHADING_KEYS[name];
+    else if (name === "0") state.shading = null;
+    else if (/^F([1-9]|1[0-2])$/.test(name)) {
+      const index = Number(name.slice(1)) - 1;
+      if (index < data.lights.length) {
+        if (state.lightsOff.has(index)) state.lightsOff.delete(index);
+        else state.lightsOff.add(index);
+      }
+    } else if (name === "R") { state.shading = null; state.lightsOff.clear(); state.orbit = null; }
+    else if (name === "?") { overlay.hidden = !overlay.hidden; return true; }
+    else return false;
+    draw();
+    return true;
+  }
+
+  function installControls() {
+    window.addEventListener("keydown", (event) => { if (press(event.key)) event.preventDefault(); });
+    let drag = null;
+    canvas.addEventListener("contextmenu", (event) => event.preventDefault());
+    canvas.addEventListener("mousedown", (event) => { drag = { x: event.clientX, y: event.clientY, button: event.button }; });
+    window.addEventListener("mouseup", () => { drag = null; });
+    window.addEventListener("mousemove", (event) => {
+      if (drag === null) return;
+      const dx = event.clientX - drag.x, dy = event.clientY - drag.y;
+      drag.x = event.clientX; drag.y = event.clientY;
+      const o = state.orbit || (state.orbit = orbitOf());
+      if (drag.button === 0) {
+        o.yaw -= dx * ORBIT_PER_PIXEL;
+        o.pitch = Math.max(-PITCH_LIMIT, Math.min(PITCH_LIMIT, o.pitch + dy * ORBIT_PER_PIXEL));
+      } else {
+        const eye = cameraMatrices().eye, forward = unit(sub(o.target, eye));
+        const right = unit(cross(forward, [0, 1, 0])), up = cross(right, forward);
+        const step = o.distance / data.size[1];
+        o.target = add(o.target, add(scale(right, -dx * step), scale(up, dy * step)));
+      }
+      draw();
+    });
+    canvas.addEventListener("wheel", (event) => {
+      event.preventDefault();
+      const o = state.orbit || (state.orbit = orbitOf());
+      o.distance *= event.deltaY > 0 ? 1 / ZOOM_PER_STEP : ZOOM_PER_STEP;
+      draw();
+    }, { passive: false });
+  }
+
+  api.press = press;
+  api.draw = draw;
+  // The current camera, for a notebook to render the same view headless.
+  api.camera = () => { const c = cameraMatrices(); return { eye: c.eye, target: c.target, up: data.camera.up }; };
+  // The drawn pixels, RGBA rows from the top, as base64 (readPixels gives the bottom first).
+  api.readPixels = () => {
+    const [width, height] = data.size;
+    const pixels = new Uint8Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    let text = "";
+    for (let row = height - 1; row >= 0; row--) {
+      const line = pixels.subarray(row * width * 4, (row + 1) * width * 4);
+      for (let i = 0; i < line.length; i += 0x8000) {
+        text += String.fromCharCode.apply(null, line.subarray(i, i + 0x8000));
+      }
+    }
+    return btoa(text);
+  };
+  try {
+    setup();
+    draw();
+    installControls();
+    api.ready = true;
+  } catch (error) {
+    api.error = String(error && error.message ? error.message : error);
+    console.error(api.error);
+  }
+})();

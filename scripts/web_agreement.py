@@ -1,0 +1,89 @@
+"""The web page against the NumPy twin: per scene and shading model, the largest
+interior difference and the share of covered pixels mismatched on edges (the table in
+docs/web.md). Needs Chromium (Debian's chromium) and Playwright.
+
+    python scripts/web_agreement.py [--size 64x48] [--egl]
+
+With --egl the EGL render at the same size is measured beside it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from pyshade.compare import compare_edge_tolerant, edge_pixels  # noqa: E402
+from pyshade.reference.image import render_reference  # noqa: E402
+from pyshade.reference.lighting import to_unorm8  # noqa: E402
+from pyshade.scene import Scene, load_scene  # noqa: E402
+from pyshade.viewer.controls import SHADING_KEYS  # noqa: E402
+from pyshade.web import write_page  # noqa: E402
+from tests.support.browser import (  # noqa: E402
+    SWIFTSHADER_SUBPIXEL_BITS,
+    Browser,
+    find_chromium,
+)
+
+SCENES = ["single_directional", "point_attenuated", "spot", "mixed_lights", "materials"]
+
+
+def measure(image: np.ndarray, scene: Scene, subpixel_bits: int) -> tuple[float, float]:
+    """(max interior difference in 1/255, edge mismatches / covered pixels) against the
+    twin snapping vertices to ``subpixel_bits``."""
+    reference = render_reference(scene, subpixel_bits=subpixel_bits)
+    expected = to_unorm8(reference.color, scene.output_encoding)
+    flat = [i + 1 for i, o in enumerate(scene.objects) if o.shading == "flat"]
+    faces = np.where(np.isin(reference.object_id, flat), reference.primitive_id, -1)
+    edges = edge_pixels(reference.object_id, reference.depth, near=scene.camera.near,
+                        far=scene.camera.far, primitive_id=faces)
+    result = compare_edge_tolerant(image, expected, edges, reference.object_id > 0)
+    diff = np.abs(image.astype(np.float64) - expected.astype(np.float64))[..., :3].max(-1)
+    return float(diff[~edges].max()), result.edge_mismatch_fraction
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--size", default="64x48")
+    parser.add_argument("--egl", action="store_true")
+    args = parser.parse_args()
+    size = tuple(int(v) for v in args.size.split("x"))
+    executable = find_chromium()
+    if executable is None:
+        sys.exit("no chromium: install Debian's chromium or set PYSHADE_CHROMIUM")
+    browser = Browser(executable)
+    renderer = None
+    if args.egl:
+        from pyshade.render import Renderer
+        renderer = Renderer(backend="egl")
+    print("| scene | shading | max interior error (1/255) | edge mismatch share |"
+          + (" EGL edge share |" if args.egl else ""))
+    print("|---|---|---|---|" + ("---|" if args.egl else ""))
+    with tempfile.TemporaryDirectory() as folder:
+        for name in SCENES:
+            scene = load_scene(ROOT / "scenes" / f"{name}.toml").with_size(size)
+            page = browser.open(write_page(scene, folder), size)  # type: ignore[arg-type]
+            for key, shading in SHADING_KEYS.items():
+                if shading == "wireframe":
+                    continue
+                page.press(key)
+                shaded = replace(scene, objects=tuple(replace(o, shading=shading)
+                                                      for o in scene.objects))
+                interior, edges = measure(page.pixels(), shaded, SWIFTSHADER_SUBPIXEL_BITS)
+                row = f"| {name} | {shading} | {interior:.0f} | {100 * edges:.2f} % |"
+                if renderer is not None:
+                    _, egl = measure(renderer.render(shaded).color, shaded, 8)
+                    row += f" {100 * egl:.2f} % |"
+                print(row, flush=True)
+    browser.close()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,71 @@
+"""The gles300 variants in a real browser (headless Chromium, WebGL2 on SwiftShader)
+against the NumPy twin: every shading model and light type, interior pixels within 1/255,
+edges and lines within the suite's usual bounds (tests/support/reference_check.py)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pyshade.compare import dilate, neighbourhood_mismatches
+from pyshade.reference.image import render_reference
+from pyshade.reference.lighting import to_unorm8
+
+from pyshade.scene import Scene, load_scene
+from pyshade.viewer.controls import SHADING_KEYS
+from pyshade.web import web_refusals, write_page
+
+from ..conftest import SCENES
+from ..support.browser import SWIFTSHADER_SUBPIXEL_BITS, Browser
+from ..support.reference_check import check_image_against_reference
+
+SIZE = (64, 48)
+# One scene per light type (directional, point with attenuation, spot), one with all three
+# and several materials.
+SCENE_NAMES = ["single_directional", "point_attenuated", "spot", "mixed_lights", "materials"]
+SURFACE_KEYS = {key: shading for key, shading in SHADING_KEYS.items() if shading != "wireframe"}
+# Barycentric edges are not GL's line rasterisation: a face seen edge-on (at a
+# silhouette) covers no pixel centre, so its edges, which GL draws as lines, are missing.
+# Stated bound: line pixels with no match within one pixel, as a share of the twin's line
+# pixels (measured: at most 4.3 %, on single_directional's dense sphere).
+MAX_UNMATCHED_BARYCENTRIC_FRACTION = 0.06
+
+
+def _shaded(scene: Scene, shading: str) -> Scene:
+    return replace(scene, objects=tuple(replace(o, shading=shading) for o in scene.objects))
+
+
+@pytest.mark.parametrize("name", SCENE_NAMES)
+def test_every_shading_model_matches_the_twin_in_the_browser(browser: Browser, tmp_path: Path,
+                                                              name: str) -> None:
+    scene = load_scene(SCENES / f"{name}.toml").with_size(SIZE)
+    assert web_refusals(scene) == []  # the page draws all of it
+    page = browser.open(write_page(scene, tmp_path), SIZE)
+    for key, shading in SURFACE_KEYS.items():
+        page.press(key)  # the viewer's keys switch every object's shading model
+        check_image_against_reference(page.pixels(), np.zeros(SIZE[::-1], bool),
+                                      _shaded(scene, shading), f"web-{name}-{shading}",
+                                      SWIFTSHADER_SUBPIXEL_BITS)
+
+
+@pytest.mark.parametrize("name", ["single_directional", "materials"])
+def test_barycentric_wireframe_edges_lie_on_the_twins_lines(browser: Browser, tmp_path: Path,
+                                                            name: str) -> None:
+    scene = load_scene(SCENES / f"{name}.toml").with_size(SIZE)
+    page = browser.open(write_page(scene, tmp_path), SIZE)
+    page.press("1")
+    image = page.pixels()
+    reference = render_reference(_shaded(scene, "wireframe"),
+                                 subpixel_bits=SWIFTSHADER_SUBPIXEL_BITS)
+    expected = to_unorm8(reference.color, scene.output_encoding)
+    background = np.round(np.asarray(scene.background) * 255)
+    ref_lines = reference.object_id > 0
+    drawn = np.abs(image.astype(np.float64) - background).max(-1) > 0
+    assert not (drawn & ~dilate(ref_lines)).any()  # nothing drawn away from an edge
+    unmatched = neighbourhood_mismatches(image, expected) & dilate(ref_lines | drawn)
+    assert unmatched.sum() <= MAX_UNMATCHED_BARYCENTRIC_FRACTION * ref_lines.sum(), (
+        f"{int(unmatched.sum())} of {int(ref_lines.sum())} line pixels have no match within "
+        "one pixel")
