@@ -1,5 +1,5 @@
 """The ``pyshade`` command line: render, compare, bench, batch, turntable, figure,
-devices, view."""
+devices, view, export-web."""
 
 from __future__ import annotations
 
@@ -8,12 +8,13 @@ import sys
 from collections.abc import Callable, Sequence
 
 from ..errors import PyshadeError
-from . import batch, bench, compare, devices, figure, info, render, turntable, view
+from . import batch, bench, compare, devices, export_web, figure, info, render, turntable, view
 
 __all__ = ["main"]
 
 # In the order `pyshade --help` lists them; each module adds its parser and its command.
-_COMMANDS = (render, compare, bench, batch, devices, turntable, view, info, figure)
+_COMMANDS = (render, compare, bench, batch, devices, turntable, view, export_web, info,
+             figure)
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -27,6 +27,7 @@ from ..scene import Scene, SceneObject
 from ..scene.model.types import Shading
 from ..scene.model.validate import validate
 from ..variant.gles import gles_refusals
+from ..variant.source import ShaderFeatures
 
 SHADINGS: tuple[Shading, ...] = ("wireframe", "flat", "gouraud", "phong")
 # The attributes of the per-face vertex buffer, in order, with their float counts.
@@ -34,6 +35,19 @@ LAYOUT: tuple[tuple[str, int], ...] = (
     ("in_position", 3), ("in_normal", 3), ("in_corner0", 3), ("in_corner1", 3),
     ("in_corner2", 3), ("in_barycentric", 3),
 )
+
+
+def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeatures:
+    """The variant the page draws ``obj`` with in ``shading``: its main-pass features
+    without what the page does not draw (:func:`web_refusals` names each), so the rest of
+    the object is drawn as ``pyshade render`` draws it."""
+    features = features_for(scene, replace(obj, shading=shading), "main")
+    return replace(features, lit_edges=False, shadows=(), reflection=False,
+                   reflect_fresnel=False, mirror=False, clip_plane=False, texture=False,
+                   texture_mirrored_repeat=False, textured_specular=False,
+                   vertex_colors=False, alpha_mode="opaque", emission_texture=False,
+                   specular_texture=False, opacity_texture=False, surface_outputs=False,
+                   outputs=())
 
 
 def web_refusals(scene: Scene) -> list[str]:
@@ -83,7 +97,7 @@ def scene_payload(scene: Scene, size: tuple[int, int] | None = None) -> dict[str
         "size": [width, height],
         "background": [float(c) for c in scene.background],
         "camera": {"eye": list(camera.eye), "target": list(camera.target),
-                   "up": list(camera.up),
+                   "up": list(camera.up), "fov_y": camera.fov_y, "near": camera.near,
                    "view": _column_major(camera.view_matrix()),
                    "projection": _column_major(camera.projection_matrix((width, height)))},
         "infinite_viewer": infinite,
@@ -118,10 +132,7 @@ def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
     model, normal_matrix, winding = model_matrices(obj.transform)
     variants = {}
     for shading in SHADINGS:
-        features = features_for(scene, replace(obj, shading=shading), "main")
-        if gles_refusals(features):
-            continue
-        source = shader_source(features, target="gles300")
+        source = shader_source(web_features(scene, obj, shading), target="gles300")
         variants[shading] = {"vertex": source.vertex, "fragment": source.fragment}
     return {
         "name": obj.name,

@@ -139,8 +139,9 @@
     const o = state.orbit, c = Math.cos(o.pitch);
     const eye = add(o.target, scale([c * Math.sin(o.yaw), Math.sin(o.pitch),
                                      c * Math.cos(o.yaw)], o.distance));
+    // As pyshade.viewer.controls.apply: an orbiting camera's up is +y.
     return { eye, target: o.target,
-             viewProjection: multiply(cam.projection, lookAt(eye, o.target, cam.up)) };
+             viewProjection: multiply(cam.projection, lookAt(eye, o.target, [0, 1, 0])) };
   }
 
   function uploadBlocks(camera) {
@@ -268,10 +269,10 @@
       if (drag.button === 0) {
         o.yaw -= dx * ORBIT_PER_PIXEL;
         o.pitch = Math.max(-PITCH_LIMIT, Math.min(PITCH_LIMIT, o.pitch + dy * ORBIT_PER_PIXEL));
-      } else {
+      } else {  // pan_by: the point under the cursor at the target's depth follows it
         const eye = cameraMatrices().eye, forward = unit(sub(o.target, eye));
         const right = unit(cross(forward, [0, 1, 0])), up = cross(right, forward);
-        const step = o.distance / data.size[1];
+        const step = 2 * o.distance * Math.tan(data.camera.fov_y * Math.PI / 360) / data.size[1];
         o.target = add(o.target, add(scale(right, -dx * step), scale(up, dy * step)));
       }
       draw();
@@ -279,7 +280,9 @@
     canvas.addEventListener("wheel", (event) => {
       event.preventDefault();
       const o = state.orbit || (state.orbit = orbitOf());
-      o.distance *= event.deltaY > 0 ? 1 / ZOOM_PER_STEP : ZOOM_PER_STEP;
+      // zoom_by: a step up (deltaY < 0) brings the eye 10 % closer, kept beyond 2 near.
+      const steps = -Math.sign(event.deltaY);
+      o.distance = Math.max(o.distance * Math.pow(ZOOM_PER_STEP, steps), 2 * data.camera.near);
       draw();
     }, { passive: false });
   }
@@ -287,7 +290,10 @@
   api.press = press;
   api.draw = draw;
   // The current camera, for a notebook to render the same view headless.
-  api.camera = () => { const c = cameraMatrices(); return { eye: c.eye, target: c.target, up: data.camera.up }; };
+  api.camera = () => {
+    const c = cameraMatrices();
+    return { eye: c.eye, target: c.target, up: state.orbit === null ? data.camera.up : [0, 1, 0] };
+  };
   // The drawn pixels, RGBA rows from the top, as base64 (readPixels gives the bottom first).
   api.readPixels = () => {
     const [width, height] = data.size;

@@ -11,6 +11,7 @@ from __future__ import annotations
 import base64
 import os
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -72,11 +73,16 @@ class Browser:
         self._browser = self._playwright.chromium.launch(executable_path=executable,
                                                          args=list(CHROMIUM_FLAGS))
 
-    def open(self, path: Path, size: tuple[int, int]) -> ShownPage:
+    def open(self, path: Path, size: tuple[int, int],
+             on_request: Callable[[str], None] | None = None) -> ShownPage:
+        """Load ``path`` in a viewport of ``size`` CSS pixels at one device pixel each;
+        ``on_request`` sees the URL of every request the page makes."""
         page = self._browser.new_page(viewport={"width": size[0], "height": size[1]},
                                       device_scale_factor=1)
         errors: list[str] = []
         page.on("pageerror", lambda error: errors.append(str(error)))
+        if on_request is not None:
+            page.on("request", lambda request: on_request(request.url))
         page.goto(path.resolve().as_uri())
         page.wait_for_function("window.pyshade && (window.pyshade.ready || window.pyshade.error)",
                                timeout=60_000)

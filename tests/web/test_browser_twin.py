@@ -30,7 +30,7 @@ SURFACE_KEYS = {key: shading for key, shading in SHADING_KEYS.items() if shading
 # Barycentric edges are not GL's line rasterisation: a face seen edge-on (at a
 # silhouette) covers no pixel centre, so its edges, which GL draws as lines, are missing.
 # Stated bound: line pixels with no match within one pixel, as a share of the twin's line
-# pixels (measured: at most 4.3 %, on single_directional's dense sphere).
+# pixels (measured: at most 4.4 %, on single_directional's dense sphere).
 MAX_UNMATCHED_BARYCENTRIC_FRACTION = 0.06
 
 
