@@ -8,8 +8,8 @@ from dataclasses import dataclass
 from ..plan import features_for
 from ..scene import Scene
 from ..variant.gles import gles_program_files, gles_refusals, gles_sources
-from ..variant.report import report_features
 from ..variant.source import ShaderFeatures
+from ..variant.switch_table import report_features
 
 
 @dataclass(frozen=True)

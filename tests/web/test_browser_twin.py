@@ -10,10 +10,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pyshade.compare import dilate, neighbourhood_mismatches
+from pyshade.compare import dilate, edge_pixels, neighbourhood_mismatches
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
-
+from pyshade.render import Renderer
 from pyshade.scene import Scene, load_scene
 from pyshade.viewer.controls import SHADING_KEYS
 from pyshade.web import web_refusals, write_page
@@ -69,3 +69,28 @@ def test_barycentric_wireframe_edges_lie_on_the_twins_lines(browser: Browser, tm
     assert unmatched.sum() <= MAX_UNMATCHED_BARYCENTRIC_FRACTION * ref_lines.sum(), (
         f"{int(unmatched.sum())} of {int(ref_lines.sum())} line pixels have no match within "
         "one pixel")
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_the_browser_draws_the_headless_renderers_pixels(browser: Browser, renderer: Renderer,
+                                                         tmp_path: Path, shading: str) -> None:
+    # Both held to the twin above; here to each other, away from the edges either
+    # rasteriser's twin sees: they differ by no more than the twin snapped as each
+    # snaps (4 subpixel bits in the browser, 8 in Mesa) differs from itself, plus 1/255.
+    # (At 64 x 48 a highlight moves by a few 1/255 when its vertices move 1/32 pixel.)
+    scene = _shaded(load_scene(SCENES / "mixed_lights.toml").with_size(SIZE), shading)
+    page = browser.open(write_page(scene, tmp_path), SIZE)
+    drawn = page.pixels().astype(int)
+    headless = renderer.render(scene).color.astype(int)
+    edges = np.zeros(SIZE[::-1], bool)
+    twins = []
+    for bits in (SWIFTSHADER_SUBPIXEL_BITS, 8):
+        reference = render_reference(scene, subpixel_bits=bits)
+        twins.append(to_unorm8(reference.color, scene.output_encoding).astype(int))
+        flat = np.where(reference.object_id > 0, reference.primitive_id, -1) \
+            if shading == "flat" else None
+        edges |= edge_pixels(reference.object_id, reference.depth, near=scene.camera.near,
+                             far=scene.camera.far, primitive_id=flat)
+    assert (~edges).sum() > SIZE[0] * SIZE[1] // 2
+    allowed = np.abs(twins[0] - twins[1]) + 1
+    assert (np.abs(drawn - headless) <= allowed)[~edges].all()

@@ -65,7 +65,7 @@ def test_the_es_header_and_no_geometry_stage() -> None:
 ])
 def test_what_es_cannot_draw_is_refused_by_name(features: ShaderFeatures, named: str) -> None:
     assert any(refused.startswith(named) for refused in gles_refusals(features))
-    with pytest.raises(ShaderCompileError, match="GLSL ES 3.00 \\(WebGL2\\) cannot draw"):
+    with pytest.raises(ShaderCompileError, match=r"GLSL ES 3.00 \(WebGL2\) cannot draw"):
         shader_source(features, target="gles300")
     shader_source(features)  # the desktop target draws it
 
