@@ -173,7 +173,7 @@ def test_readme_is_short_and_links_every_page() -> None:
 def test_readme_command_table_names_every_subcommand() -> None:
     usage = subprocess.run([sys.executable, "-m", "pyshade", "--help"], capture_output=True,
                            text=True, check=True).stdout
-    subcommands = re.search(r"\{([a-z,]+)\}", usage)
+    subcommands = re.search(r"\{([a-z,-]+)\}", usage)  # names may have hyphens: export-web
     assert subcommands, usage
     readme = (ROOT / "README.md").read_text()
     missing = [name for name in subcommands[1].split(",") if f"`pyshade {name}" not in readme]
