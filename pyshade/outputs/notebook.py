@@ -25,7 +25,7 @@ import html
 import importlib
 import io
 import sys
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Literal, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -148,12 +148,31 @@ def _in_kernel() -> bool:
     return shell is not None and getattr(shell, "kernel", None) is not None
 
 
+@overload
 def show(what: Any, *, size: tuple[int, int] | None = None,
          outputs: tuple[str, ...] = SHOWN_OUTPUTS, backend: str | None = None,
-         encoding: Encoding | None = None, samples: int = 0) -> Frame:
+         encoding: Encoding | None = None, samples: int = 0,
+         interactive: Literal[False] = False) -> Frame: ...
+
+
+@overload
+def show(what: Any, *, size: tuple[int, int] | None = None,
+         outputs: tuple[str, ...] = SHOWN_OUTPUTS, backend: str | None = None,
+         encoding: Encoding | None = None, samples: int = 0,
+         interactive: Literal[True]) -> Any: ...
+
+
+def show(what: Any, *, size: tuple[int, int] | None = None,
+         outputs: tuple[str, ...] = SHOWN_OUTPUTS, backend: str | None = None,
+         encoding: Encoding | None = None, samples: int = 0,
+         interactive: bool = False) -> Any:
     """Render ``what`` (a Scene, a TOML file, a trimesh Scene/Trimesh; a Frame is shown
     as it is) with ``outputs`` and display it in the notebook: colour, depth, normal and
     mask side by side. Returns the Frame.
+
+    ``interactive=True`` shows a Scene or TOML file live instead, in the web viewer
+    (pyshade.web.widget, anywidget; WebGL2 in the browser): it returns the widget, whose
+    ``camera`` follows the user's orbit and ``viewed_scene()`` is the scene from there.
 
     Inside a Jupyter (IPython kernel) cell it displays the frame at once, wherever the
     call stands in the cell. Outside a kernel (a script, the plain or terminal REPL) it
@@ -162,6 +181,8 @@ def show(what: Any, *, size: tuple[int, int] | None = None,
     """
     from ..render.renderer import Frame, render_frame
 
+    if interactive:
+        return _show_interactive(what, size)
     if isinstance(what, Frame):
         frame = what
     else:
@@ -175,6 +196,20 @@ def show(what: Any, *, size: tuple[int, int] | None = None,
         print(f"pyshade.show: {width}x{height} frame ({frame.backend}; {shown}); not in a "
               "notebook, so nothing is displayed")
     return frame
+
+
+def _show_interactive(what: Any, size: tuple[int, int] | None) -> Any:
+    from ..scene import Scene, load_scene
+    from ..web.widget import scene_widget
+
+    scene = what if isinstance(what, Scene) else load_scene(what)
+    widget = scene_widget(scene, size)
+    if _in_kernel():
+        importlib.import_module("IPython.display").display(widget)
+    else:
+        print("pyshade.show: interactive viewer made; not in a notebook, so nothing is "
+              "displayed")
+    return widget
 
 
 __all__ = ["depth_picture", "frame_html", "frame_pictures", "frame_png", "mask_picture",

@@ -9,8 +9,8 @@ from pathlib import Path
 
 from ..scene import Scene
 from .payload import scene_payload
+from .viewer_source import viewer_script
 
-VIEWER_JS = Path(__file__).with_name("viewer.js")
 HELP = ("1 wireframe, 2 flat, 3 Gouraud, 4 Phong, 0 the scene's shading; F1..F12 light "
         "1..12 on/off; R reset; ? this help. Mouse: left drag orbits, right (or middle) "
         "drag pans, the wheel zooms.")
@@ -24,7 +24,7 @@ def page_html(scene: Scene, size: tuple[int, int] | None = None,
     width, height = payload["size"]
     # "</" cannot appear inside a script element; JSON allows "<\/" for it.
     scene_json = json.dumps(payload, separators=(",", ":")).replace("</", "<\\/")
-    script = VIEWER_JS.read_text().replace("</", "<\\/")
+    script = viewer_script().replace("</", "<\\/")
     return f"""<!DOCTYPE html>
 <html lang="en">
 <head>
@@ -43,6 +43,9 @@ canvas {{ display: block; width: {width}px; height: {height}px; }}
 <script type="application/json" id="pyshade-scene">{scene_json}</script>
 <script>
 {script}
+window.pyshade = pyshadeViewer(
+  JSON.parse(document.getElementById("pyshade-scene").textContent),
+  document.getElementById("pyshade-canvas"), document.getElementById("pyshade-help"), window);
 </script>
 </body>
 </html>

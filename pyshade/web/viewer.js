@@ -1,15 +1,13 @@
 // pyshade's web viewer: a WebGL2 host of the gles300 target (pyshade.variant.gles).
-// It reads the scene payload (pyshade.web.payload) from the page's JSON script, draws it
-// as `pyshade render` does (depth test LESS; wireframe: a depth-only fill pushed back by
-// polygon offset, then the edges with depth test LEQUAL) and answers keys and the mouse
-// as `pyshade view` does. window.pyshade is the interface tests and notebooks use.
-(function () {
+// pyshadeViewer(data, canvas, overlay, keys) draws the scene payload (pyshade.web.payload)
+// into the canvas as `pyshade render` does (depth test LESS; wireframe: a depth-only
+// fill pushed back by polygon offset, then the edges with depth test LEQUAL) and answers
+// keys (from `keys`, the window or the widget's element) and the mouse as `pyshade view`
+// does. It returns the interface the page puts on window.pyshade and the notebook widget
+// keeps; onCamera(camera), when set, hears every camera change.
+function pyshadeViewer(data, canvas, overlay, keys) {
   "use strict";
-  const data = JSON.parse(document.getElementById("pyshade-scene").textContent);
-  const canvas = document.getElementById("pyshade-canvas");
-  const overlay = document.getElementById("pyshade-help");
-  const api = { ready: false, error: null, frames: 0 };
-  window.pyshade = api;
+  const api = { ready: false, error: null, frames: 0, onCamera: null };
   const SHADING_KEYS = { "1": "wireframe", "2": "flat", "3": "gouraud", "4": "phong" };
   const BINDINGS = { PyshadeLights: 0, PyshadeMaterial: 1, PyshadeFrame: 2 };
   const LAYOUT = [["in_position", 3], ["in_normal", 3], ["in_corner0", 3],
@@ -226,6 +224,7 @@
     });
     gl.bindVertexArray(null);
     api.frames += 1;
+    if (api.onCamera !== null) api.onCamera(api.camera());
   }
 
   function orbitOf() {
@@ -256,7 +255,7 @@
   }
 
   function installControls() {
-    window.addEventListener("keydown", (event) => { if (press(event.key)) event.preventDefault(); });
+    keys.addEventListener("keydown", (event) => { if (press(event.key)) event.preventDefault(); });
     let drag = null;
     canvas.addEventListener("contextmenu", (event) => event.preventDefault());
     canvas.addEventListener("mousedown", (event) => { drag = { x: event.clientX, y: event.clientY, button: event.button }; });
@@ -317,4 +316,5 @@
     api.error = String(error && error.message ? error.message : error);
     console.error(api.error);
   }
-})();
+  return api;
+}

@@ -90,6 +90,11 @@ class Browser:
         assert error is None and not errors, error or errors
         return ShownPage(page)
 
+    def new_page(self, size: tuple[int, int]) -> Any:
+        """A blank Playwright page with a viewport of ``size`` at one device pixel each."""
+        return self._browser.new_page(viewport={"width": size[0], "height": size[1]},
+                                      device_scale_factor=1)
+
     def evaluate_page(self, html: str, script: str) -> Any:
         """Run ``script`` (an expression) on a page made of ``html``."""
         page = self._browser.new_page()
