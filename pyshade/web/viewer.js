@@ -238,7 +238,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
   // Keys as in `pyshade view`: 1-4 the shading model, 0 the scene's, F1..F12 a light
   // on/off, R reset; ? shows or hides the key help (the first frame has no overlay).
   function press(key) {
-    const name = key.length === 1 ? key.toUpperCase() : key.toUpperCase();
+    const name = key.toUpperCase();
     if (name in SHADING_KEYS) state.shading = SHADING_KEYS[name];
     else if (name === "0") state.shading = null;
     else if (/^F([1-9]|1[0-2])$/.test(name)) {

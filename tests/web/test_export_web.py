@@ -13,9 +13,11 @@ import pytest
 from pyshade.cli import main
 from pyshade.reference.image import render_reference
 from pyshade.scene import Scene, load_scene
+from pyshade.scene.assets import load_asset
+from pyshade.scene.assets.compose import asset_scene
 from pyshade.viewer import controls
 
-from ..conftest import SCENES
+from ..conftest import ROOT, SCENES
 from ..support.browser import SWIFTSHADER_SUBPIXEL_BITS, Browser
 from ..support.reference_check import check_image_against_reference
 
@@ -110,3 +112,13 @@ def test_export_web_names_what_the_page_does_not_draw(tmp_path: Path,
            "pass is clipped by gl_ClipDistance" in captured.out
     assert "pyshade: warning: the web page does not draw the planar mirror" in captured.err
 
+
+
+def test_a_mesh_file_exports_as_pyshade_render_frames_it(tmp_path: Path,
+                                                          browser: Browser) -> None:
+    model = ROOT / "tests" / "assets" / "ball.stl"
+    assert main(["export-web", str(model), "-o", str(tmp_path), "--size",
+                 f"{SIZE[0]}x{SIZE[1]}", "--shading", "flat", "--azimuth", "30"]) == 0
+    scene = asset_scene(load_asset(model), SIZE, 30.0, None, "flat")
+    page = browser.open(tmp_path / "index.html", SIZE)
+    _check(page.pixels(), scene, "web-export-stl")
