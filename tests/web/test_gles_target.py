@@ -71,8 +71,8 @@ def test_what_es_cannot_draw_is_refused_by_name(features: ShaderFeatures, named:
 
 
 def test_an_unknown_target_is_named() -> None:
-    with pytest.raises(UnknownNameError, match="unknown shader target 'gles310'.*allowed: "
-                                               "'glsl330', 'gles300'"):
+    with pytest.raises(UnknownNameError, match=r"unknown shader target 'gles310'.*allowed: "
+                                               r"'glsl330', 'gles300'"):
         shader_source(target="gles310")  # type: ignore[arg-type]
 
 
