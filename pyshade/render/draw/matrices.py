@@ -9,6 +9,7 @@ import numpy.typing as npt
 
 from ...gpu.std140 import pack_frame, pack_lights, pack_material
 from ...scene import Camera, Light, Material, Transform
+from .look_at import camera_view, projection, view_direction
 
 
 # The uniform blocks' bytes, packed once per value (lights, materials and frames are frozen
@@ -33,9 +34,10 @@ def packed_frame(eye: tuple[float, ...], view_direction: tuple[float, ...],
 @lru_cache(maxsize=256)
 def camera_matrices(camera: Camera, size: tuple[int, int]) -> tuple[bytes, tuple[float, ...]]:
     """The view-projection uniform (bytes) and the view direction, computed once per camera
-    (cameras are frozen; a turntable's are each used once, a re-render's again)."""
-    view_projection = camera.projection_matrix(size) @ camera.view_matrix()
-    return matrix_bytes(view_projection), tuple(float(v) for v in camera.view_direction())
+    (cameras are frozen; a turntable's are each used once, a re-render's again) in plain
+    floats, the projection once per lens (pyshade.render.draw.look_at)."""
+    view_projection = projection(camera, size) @ camera_view(camera)
+    return matrix_bytes(view_projection), view_direction(camera)
 
 
 @lru_cache(maxsize=1024)

@@ -179,12 +179,17 @@ def check_camera(camera: Camera, source: str, prefix: str = "camera") -> None:
     if camera.far <= camera.near:
         raise SceneError(source, join(prefix, "far"), f"must be greater than {prefix}.near "
                          f"({float(camera.near)}), got {float(camera.far)}")
-    view = np.subtract(camera.target, camera.eye)
-    if not np.any(view):
+    # In plain floats, not NumPy: a dataset checks one camera per view, and three small
+    # arrays cost more than the rest of this check.
+    vx, vy, vz = (float(t) - float(e) for t, e in zip(camera.target, camera.eye, strict=True))
+    if not (vx or vy or vz):
         raise SceneError(source, join(prefix, "target"), f"equals {prefix}.eye; the camera "
                          "has no view direction")
     nonzero(source, join(prefix, "up"), camera.up)
-    if np.linalg.norm(np.cross(view, camera.up)) <= 1e-9 * np.linalg.norm(view) \
-            * np.linalg.norm(camera.up):
+    ux, uy, uz = (float(u) for u in camera.up)
+    cx, cy, cz = vy * uz - vz * uy, vz * ux - vx * uz, vx * uy - vy * ux
+    across = math.sqrt(cx * cx + cy * cy + cz * cz)
+    if across <= 1e-9 * math.sqrt(vx * vx + vy * vy + vz * vz) \
+            * math.sqrt(ux * ux + uy * uy + uz * uz):
         raise SceneError(source, join(prefix, "up"), "is parallel to the view direction; "
                          "pick an up vector that is not")

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from ...errors import SceneError
 from .camera import Camera, check_camera
+from .checked import check_once
 from .gl21 import GL_SHININESS, GL_SPOT_EXPONENT
 from .light import Light, check_light
 from .objects import SceneObject, check_object, mirror_plane
@@ -40,7 +41,9 @@ def validate(scene: Scene, source: str | None = None) -> None:
 
 
 def _check_parts(scene: Scene, source: str) -> None:
-    """Every part on its own: cameras, lights, objects, the [render] settings."""
+    """Every part on its own: cameras, lights, objects, the [render] settings (a light,
+    object or environment that already passed under this source and key is not checked
+    again: pyshade.scene.model.checked)."""
     views = scene.views()
     for i, camera in enumerate(views):
         prefix = f"cameras[{i}]" if scene.cameras else "camera"
@@ -51,18 +54,18 @@ def _check_parts(scene: Scene, source: str) -> None:
         if not isinstance(light, Light):
             raise SceneError(source, f"lights[{j}]", f"must be a Light, got "
                              f"{type(light).__name__}")
-        check_light(light, source, f"lights[{j}]")
+        check_once(check_light, light, source, f"lights[{j}]")
     for i, obj in enumerate(scene.objects):
         if not isinstance(obj, SceneObject):
             raise SceneError(source, f"objects[{i}]", f"must be a SceneObject, got "
                              f"{type(obj).__name__}")
-        check_object(obj, source, f"objects[{i}]")
+        check_once(check_object, obj, source, f"objects[{i}]")
     check_fields(scene, source, "render")
     if scene.environment is not None:
         if not isinstance(scene.environment, Environment):
             raise SceneError(source, "render.environment", "must be an Environment, got "
                              f"{type(scene.environment).__name__}")
-        check_environment(scene.environment, source, "render.environment")
+        check_once(check_environment, scene.environment, source, "render.environment")
 
 
 def _check_cameras(scene: Scene, source: str) -> None:

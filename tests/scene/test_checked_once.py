@@ -1,0 +1,79 @@
+"""A scene's lights and objects are held to their rules once per part, never skipped."""
+
+from __future__ import annotations
+
+import gc
+import importlib
+from dataclasses import replace
+
+import pytest
+
+from pyshade.errors import SceneError
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, meshes
+from pyshade.scene.model import checked, validate
+from pyshade.scene.model.light import check_light
+
+# The module, not the function pyshade.scene.model re-exports under the same name.
+validate_module = importlib.import_module("pyshade.scene.model.validate")
+
+
+class Counting:
+    def __init__(self) -> None:
+        self.calls: list[tuple[object, str, str]] = []
+
+    def __call__(self, part: object, source: str, prefix: str) -> None:
+        self.calls.append((part, source, prefix))
+
+
+def test_a_part_is_checked_once_per_source_and_key() -> None:
+    check, light = Counting(), Light("directional", direction=(1.0, 1.0, 1.0))
+    for _ in range(3):
+        checked.check_once(check, light, "a.toml", "lights[0]")
+    assert len(check.calls) == 1
+    checked.check_once(check, light, "a.toml", "lights[1]")  # another key: its own message
+    checked.check_once(check, light, "b.toml", "lights[0]")  # another scene's name
+    assert len(check.calls) == 3
+
+
+def test_a_part_built_anew_is_checked_even_when_equal() -> None:
+    check, light = Counting(), Light("directional", direction=(1.0, 1.0, 1.0))
+    checked.check_once(check, light, "s", "lights[0]")
+    again = replace(light)
+    assert again == light and again is not light
+    checked.check_once(check, again, "s", "lights[0]")
+    assert [c[0] for c in check.calls] == [light, again]
+
+
+def test_a_failing_part_fails_every_time() -> None:
+    bad = Light("directional", direction=(0.0, 0.0, 0.0))
+    scene = Scene(lights=(bad,))
+    for _ in range(2):
+        with pytest.raises(SceneError, match=r"lights\[0\]\.direction"):
+            validate(scene)
+
+
+def test_a_dead_part_leaves_no_entry() -> None:
+    light = Light("point", position=(0.0, 2.0, 0.0))
+    checked.check_once(check_light, light, "s", "lights[0]")
+    key = id(light)
+    assert key in checked._passed
+    del light
+    gc.collect()
+    assert key not in checked._passed
+
+
+def test_views_of_one_scene_check_its_lights_and_objects_once(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    counting_lights, counting_objects = Counting(), Counting()
+    monkeypatch.setattr(validate_module, "check_light", counting_lights)
+    monkeypatch.setattr(validate_module, "check_object", counting_objects)
+    scene = Scene(lights=(Light("directional", direction=(0.0, 1.0, 1.0)),),
+                  objects=(SceneObject(meshes.sphere(1.0, (8, 6)), Material()),),
+                  source="orbit")
+    cameras = [Camera(eye=(3.0 * i, 1.0, 3.0), name=f"c{i}") for i in range(4)]
+    for camera in cameras:
+        validate(scene.seen_by(camera))
+    assert len(counting_lights.calls) == 1 and len(counting_objects.calls) == 1
+    # Every camera is still checked: a bad one is reported as it would be alone.
+    with pytest.raises(SceneError, match=r"camera\.target: equals camera\.eye"):
+        validate(scene.seen_by(Camera(eye=(1.0, 1.0, 1.0), target=(1.0, 1.0, 1.0))))
