@@ -50,9 +50,10 @@ OUTPUT_SETS: dict[str, tuple[str, ...]] = {
     "colour + depth": ("color", "depth"),
     "colour + depth + mask + normal": ("color", "depth", "mask", "normal"),
 }
-MESHES = {"8k": (64, 64), "100k": (256, 200)}  # sphere segments: 8,064 and 101,888 triangles
+MESHES = {"4k": (64, 32), "80k": (256, 160)}  # sphere segments: 3,968 and 81,408 triangles
 SIZES = (128, 512)
-RENDERERS = ("pyshade gouraud", "pyshade phong", "floor", "pyrender")
+RENDERERS = ("floor gouraud", "pyshade gouraud", "pyshade gouraud render()", "floor phong",
+             "pyshade phong", "pyshade phong render()", "pyrender")
 WARMUP = 3
 ATLAS = 16  # views per atlas (4 x 4 tiles) in the atlas variant
 
@@ -84,7 +85,10 @@ def scene_and_cameras(mesh: str, size: int, views: int) -> tuple[object, list[ob
 
 # ---------------------------------------------------------------------- one renderer
 def time_pyshade(shading: str, mesh: str, size: int, views: int, pipelined: bool = True,
-                 atlas: int = 0) -> dict[str, float]:
+                 atlas: int = 0, loop: str = "iter_views") -> dict[str, float]:
+    """Views/s of each output set: ``loop="iter_views"`` (``Renderer.iter_views``, which
+    ``render_views`` wraps) or ``"render"`` (``render(scene.seen_by(camera))`` per view,
+    as users coming from pyrender write it)."""
     from pyshade.render import Renderer
 
     scene, cameras = scene_and_cameras(mesh, size, views)
@@ -95,91 +99,51 @@ def time_pyshade(shading: str, mesh: str, size: int, views: int, pipelined: bool
     for label, outputs in OUTPUT_SETS.items():
         list(renderer.iter_views(scene, cameras[:WARMUP], outputs=outputs))  # compile, allocate
         started = time.perf_counter()
-        for frame in renderer.iter_views(scene, cameras, outputs=outputs, pipelined=pipelined,
-                                         atlas=atlas):
-            frame.outputs["color"].shape  # noqa: B018 - each frame is complete here
+        if loop == "render":
+            for camera in cameras:
+                renderer.render(scene.seen_by(camera), outputs=outputs)  # type: ignore[attr-defined]
+        else:
+            for frame in renderer.iter_views(scene, cameras, outputs=outputs,
+                                             pipelined=pipelined, atlas=atlas):
+                frame.outputs["color"].shape  # noqa: B018 - each frame is complete here
         rates[label] = views / (time.perf_counter() - started)
     return rates
 
 
-class FloorRenderer:
-    """Constant colour into pyshade's plan attachments, read back by PlanTarget.read."""
+def time_floor(shading: str, mesh: str, size: int, views: int) -> dict[str, float]:
+    """The bare moderngl loop of benchmarks/floor.py: the view-projection matrices are
+    computed before the clock starts (the floor is the draw and the readback alone)."""
+    from floor import Floor
 
-    def __init__(self, size: int, mesh: str) -> None:
-        import moderngl
+    from pyshade.gpu.context import get_context
 
-        from pyshade.gpu.context import get_context
-        from pyshade.scene import meshes
-
-        self.ctx, _ = get_context("egl")
-        self.ctx.__enter__()
-        self.size, self.moderngl = size, moderngl
-        sphere = meshes.sphere(1.0, MESHES[mesh])
-        self.programs: dict[tuple[str, ...], object] = {}
-        vbo = self.ctx.buffer(np.hstack([sphere.positions, sphere.normals]).astype(
-            np.float32).tobytes())
-        self.vbo, self.ibo = vbo, self.ctx.buffer(sphere.faces.tobytes())
-        self.vaos: dict[tuple[str, ...], object] = {}
-
-    def program(self, data: tuple[str, ...]) -> tuple[object, object]:
-        if data not in self.programs:
-            outs = {"depth": "out float o_depth;", "normal": "out vec4 o_normal;",
-                    "mask": "out float o_mask;"}
-            writes = {"depth": "o_depth = dot(v_position - u_eye, u_forward);",
-                      "normal": "o_normal = vec4(normalize(v_normal), 0.0);",
-                      "mask": "o_mask = 1.0;"}
-            declarations = "\n".join(f"layout(location = {i}) {outs[n]}"
-                                     for i, n in enumerate(data, start=1))
-            program = self.ctx.program(
-                vertex_shader="#version 330 core\nin vec3 in_position;\nin vec3 in_normal;\n"
-                "uniform mat4 u_mvp;\nout vec3 v_position;\nout vec3 v_normal;\n"
-                "void main() { v_position = in_position; v_normal = in_normal;\n"
-                "  gl_Position = u_mvp * vec4(in_position, 1.0); }\n",
-                fragment_shader="#version 330 core\nin vec3 v_position;\nin vec3 v_normal;\n"
-                "uniform vec3 u_eye;\nuniform vec3 u_forward;\n"
-                "layout(location = 0) out vec4 o_color;\n" + declarations + "\n"
-                "void main() { o_color = vec4(0.8, 0.5, 0.3, 1.0);\n"
-                + "\n".join(writes[n] for n in data) + "\n}\n")
-            names = ["in_position"] + (["in_normal"] if "in_normal" in program else [])
-            layout = "3f 3f" if len(names) == 2 else "3f 12x"
-            self.programs[data] = program
-            self.vaos[data] = self.ctx.vertex_array(program, [(self.vbo, layout, *names)],
-                                                    index_buffer=self.ibo, index_element_size=4)
-        return self.programs[data], self.vaos[data]
-
-    def views(self, cameras: list[object], outputs: tuple[str, ...]) -> None:
-        from pyshade.gpu.plan_target import PlanTarget
-        from pyshade.plan.outputs import OutputPlan, PlanKey
-
-        plan = OutputPlan.of(set(outputs))
-        target = getattr(self, "targets", {}).get(plan.data)
-        if target is None:
-            target = PlanTarget.create(self.ctx, PlanKey(self.size, self.size, "uint8", 0,
-                                                         plan.data))
-            self.targets = {**getattr(self, "targets", {}), plan.data: target}
-        program, vao = self.program(plan.data)
-        ctx, mgl = self.ctx, self.moderngl
-        for camera in cameras:
-            matrix = camera.projection_matrix() @ camera.view_matrix()  # type: ignore[attr-defined]
-            program["u_mvp"].write(np.ascontiguousarray(matrix.T, np.float32).tobytes())  # type: ignore[index]
-            if "u_eye" in program:  # type: ignore[operator]
-                program["u_eye"].value = tuple(camera.eye)  # type: ignore[index,attr-defined]
-                program["u_forward"].value = tuple(camera.forward())  # type: ignore[index,attr-defined]
-            target.framebuffer.use()
-            target.framebuffer.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-            ctx.enable(mgl.DEPTH_TEST | mgl.CULL_FACE)
-            vao.render(mgl.TRIANGLES)  # type: ignore[attr-defined]
-            target.read(plan)
-
-
-def time_floor(mesh: str, size: int, views: int) -> dict[str, float]:
-    _, cameras = scene_and_cameras(mesh, size, views)
-    floor = FloorRenderer(size, mesh)
+    scene, cameras = scene_and_cameras(mesh, size, views)
+    sphere = scene.objects[0].mesh  # type: ignore[attr-defined]
+    material = scene.objects[0].material  # type: ignore[attr-defined]
+    light = scene.lights[0]  # type: ignore[attr-defined]
+    to_light = np.asarray(light.direction, np.float64)  # toward the light
+    terms = {"u_light_to": tuple(to_light / np.linalg.norm(to_light)),
+             "u_ambient": tuple(np.multiply(material.rho_a, np.add(
+                 scene.global_ambient, light.ambient))),  # type: ignore[attr-defined]
+             "u_diffuse": tuple(np.multiply(light.diffuse, material.diffuse)),
+             "u_specular": tuple(np.multiply(light.specular, material.specular)),
+             "u_shininess": float(material.shininess)}
+    ctx, _ = get_context("egl")
+    ctx.__enter__()
+    per_view = [(np.ascontiguousarray((c.projection_matrix() @ c.view_matrix()).T,  # type: ignore[attr-defined]
+                                      np.float32).tobytes(),
+                 tuple(float(v) for v in c.eye),  # type: ignore[attr-defined]
+                 tuple(float(v) for v in c.forward()))  # type: ignore[attr-defined]
+                for c in cameras]
     rates = {}
     for label, outputs in OUTPUT_SETS.items():
-        floor.views(cameras[:WARMUP], outputs)
+        floor = Floor(ctx, sphere.positions, sphere.normals, sphere.faces, size, shading,
+                      outputs[1:], terms)
+        for view in per_view[:WARMUP]:
+            floor.view(*view)
         started = time.perf_counter()
-        floor.views(cameras, outputs)
+        for view in per_view:
+            floor.view(*view)
         rates[label] = views / (time.perf_counter() - started)
     return rates
 
@@ -224,16 +188,29 @@ def time_pyrender(mesh: str, size: int, views: int) -> dict[str, float]:
     return rates
 
 
-def profile(views: int, shading: str = "gouraud") -> str:
-    """cProfile of ``views`` colour + depth views (8k sphere, 128 x 128): the share of
-    time in GL calls (readback, which waits for the frame, and the draw call) and the
-    Python functions that take the rest."""
+# The per-view split: (label, what cProfile's cumulative time of these functions counts).
+SPLIT = (
+    ("rules (validate, Renderer.check)", ("validate.py:", "(validate)")),
+    ("planning (plan_frame)", ("plan.py:", "(plan_frame)")),
+    ("matrices (camera_matrices)", ("matrices.py:", "(camera_matrices)")),
+    ("block writes (_write_frame_blocks less matrices)", ("surfaces.py:", "(_write_frame_blocks)")),
+    ("draw call (vertex stage, binning)", ("~", "'render' of 'mgl.VertexArray'")),
+    ("readback wait (glReadPixels)", ("~", "'read_into' of 'mgl.Framebuffer'")),
+)
+
+
+def profile(views: int, shading: str = "gouraud", loop: str = "iter_views") -> str:
+    """cProfile of ``views`` colour + depth views (4k sphere, 128 x 128) through
+    ``iter_views`` or ``render`` in a loop: the per-view split (rules, planning,
+    matrices, block writes, draw call, readback wait, the rest) and the Python functions
+    that take the most own time. The profiler slows Python (not the GL calls) down, so
+    the Python shares read high."""
     import cProfile
     import pstats
 
     from pyshade.render import Renderer
 
-    scene, cameras = scene_and_cameras("8k", 128, views)
+    scene, cameras = scene_and_cameras("4k", 128, views)
     scene = replace(scene, objects=tuple(replace(o, shading=shading)  # type: ignore[attr-defined]
                                          for o in scene.objects))  # type: ignore[attr-defined]
     renderer = Renderer("egl")
@@ -241,30 +218,35 @@ def profile(views: int, shading: str = "gouraud") -> str:
     profiler = cProfile.Profile()
     started = time.perf_counter()
     profiler.enable()
-    for _ in renderer.iter_views(scene, cameras, outputs=("color", "depth")):
-        pass
+    if loop == "render":
+        for camera in cameras:
+            renderer.render(scene.seen_by(camera), outputs=("color", "depth"))  # type: ignore[attr-defined]
+    else:
+        for _ in renderer.iter_views(scene, cameras, outputs=("color", "depth")):
+            pass
     profiler.disable()
     wall = time.perf_counter() - started
     stats = pstats.Stats(profiler).stats  # type: ignore[attr-defined]
+
+    def cumulative(where: str, name: str) -> float:
+        return sum(cum for (file, _, function), (_, _, _, cum, _) in stats.items()
+                   if (Path(file).name + ":" if file != "~" else "~").startswith(where)
+                   and (f"({function})" == name or function == name))
+
+    split = {label: cumulative(*key) for label, key in SPLIT}
+    split["block writes (_write_frame_blocks less matrices)"] -= split[
+        "matrices (camera_matrices)"]
+    lines = [f"{views} views ({loop}, {shading}) in {wall:.2f} s with the profiler on "
+             f"({views / wall:.0f} views/s; {1000 * wall / views:.2f} ms a view):", "",
+             "| where | ms a view | share |", "|---|---|---|"]
+    for label, seconds in (*split.items(), ("everything else", wall - sum(split.values()))):
+        lines.append(f"| {label} | {1000 * seconds / views:.3f} | "
+                     f"{100 * seconds / wall:.0f} % |")
     own = {f"{Path(file).name}:{line}({name})" if file != "~" else name: tottime
            for (file, line, name), (_, _, tottime, _, _) in stats.items()}
-    total = sum(own.values())
-    gl = {"glReadPixels (waits for the frame)": sum(v for k, v in own.items()
-                                                    if "'read_into' of 'mgl.Framebuffer'" in k),
-          "draw call (vertex stage, binning)": sum(v for k, v in own.items()
-                                                   if "'render' of 'mgl.VertexArray'" in k)}
-    python = total - sum(gl.values())
-    lines = [f"{views} views in {wall:.2f} s with the profiler on ({views / wall:.0f} views/s; "
-             f"{1000 * wall / views:.1f} ms a view):", "",
-             "| where | share | ms a view |", "|---|---|---|"]
-    for label, seconds in (*gl.items(), ("Python (everything else)", python)):
-        lines.append(f"| {label} | {100 * seconds / total:.0f} % | "
-                     f"{1000 * seconds / views:.2f} |")
-    lines += ["", "The Python share's largest parts (own time):", ""]
-    mgl_calls = ("'read_into' of 'mgl.Framebuffer'", "'render' of 'mgl.VertexArray'")
-    ranked = sorted(((v, k) for k, v in own.items() if not any(c in k for c in mgl_calls)),
-                    reverse=True)
-    lines += [f"- {k}: {1000 * v / views:.3f} ms a view" for v, k in ranked[:10]]
+    lines += ["", "The largest own times:", ""]
+    ranked = sorted(((v, k) for k, v in own.items()), reverse=True)
+    lines += [f"- {k}: {1000 * v / views:.3f} ms a view" for v, k in ranked[:12]]
     return "\n".join(lines)
 
 
@@ -276,7 +258,7 @@ def output_ratios(views: int, rounds: int) -> str:
     renderer = Renderer("egl")
     lines = ["| mesh | size | shading | colour ms | colour + depth | "
              "colour + depth + mask + normal |", "|---|---|---|---|---|---|"]
-    for mesh, size in (("8k", 128), ("8k", 512)):
+    for mesh, size in (("4k", 128), ("4k", 512)):
         for shading in ("gouraud", "phong"):
             scene, cameras = scene_and_cameras(mesh, size, views)
             scene = replace(scene, objects=tuple(  # type: ignore[attr-defined]
@@ -300,7 +282,7 @@ def output_ratios(views: int, rounds: int) -> str:
 
 def child(spec: dict[str, object]) -> None:
     """Run one measurement in this fresh process and print its JSON."""
-    name, mesh, size, views = (spec["renderer"], str(spec["mesh"]), int(spec["size"]),  # type: ignore[call-overload]
+    name, mesh, size, views = (str(spec["renderer"]), str(spec["mesh"]), int(spec["size"]),  # type: ignore[call-overload]
                                int(spec["views"]))  # type: ignore[call-overload]
     start_at = float(spec.get("start_at", 0.0))  # type: ignore[arg-type]
     if name == "worker":
@@ -315,14 +297,15 @@ def child(spec: dict[str, object]) -> None:
             pass
         print(json.dumps({"began": began, "ended": time.time()}))
         return
-    if name == "floor":
-        rates = time_floor(mesh, size, views)
-    elif name == "pyrender":
+    if name == "pyrender":
         rates = time_pyrender(mesh, size, views)
+    elif name.startswith("floor "):
+        rates = time_floor(name.split()[1], mesh, size, views)
     else:
-        shading = str(name).split()[1]
-        rates = time_pyshade(shading, mesh, size, views)
-        if mesh == "8k":  # the variants on the small mesh only (time)
+        shading = name.split()[1]
+        loop = "render" if name.endswith("render()") else "iter_views"
+        rates = time_pyshade(shading, mesh, size, views, loop=loop)
+        if spec.get("variants") and loop == "iter_views":
             plain = time_pyshade(shading, mesh, size, views, pipelined=False)
             rates.update({f"{k} (not pipelined)": v for k, v in plain.items()})
             tiles = time_pyshade(shading, mesh, size, views, atlas=ATLAS)
@@ -346,23 +329,43 @@ def collect(process: subprocess.Popen[str]) -> dict[str, float]:
 def workers(count: int, views: int) -> float:
     """Views/s of ``count`` processes rendering ``views`` views between them."""
     start_at = time.time() + 6.0  # after every worker's set-up
-    processes = [spawn({"renderer": "worker", "mesh": "8k", "size": 128,
+    processes = [spawn({"renderer": "worker", "mesh": "4k", "size": 128,
                         "views": views // count, "start_at": start_at}) for _ in range(count)]
     spans = [collect(p) for p in processes]
     wall = max(s["ended"] for s in spans) - min(s["began"] for s in spans)
     return (views // count) * count / wall
 
 
+def load_average() -> str:
+    try:
+        return ", ".join(f"{v:.2f}" for v in os.getloadavg())
+    except OSError:
+        return "unknown"
+
+
+def cell(runs: list[float]) -> str:
+    """The median and the spread (lowest-highest) over rounds."""
+    if not runs:
+        return "-"
+    return f"{statistics.median(runs):.0f} ({min(runs):.0f}-{max(runs):.0f})"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--views", type=int, default=60, help="views per measurement")
-    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--views", type=int, default=100, help="views per measurement")
+    parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--renderers", default=",".join(RENDERERS))
     parser.add_argument("--meshes", default=",".join(MESHES))
     parser.add_argument("--sizes", default=",".join(str(s) for s in SIZES))
     parser.add_argument("--markdown", type=Path)
+    parser.add_argument("--variants", action="store_true",
+                        help="also iter_views not pipelined and as a 16-view atlas")
+    parser.add_argument("--workers", action="store_true",
+                        help="also 1 and 2 processes rendering at the same time")
     parser.add_argument("--profile", type=int, metavar="VIEWS",
-                        help="profile VIEWS colour + depth views instead (8k, 128 x 128)")
+                        help="profile VIEWS colour + depth views instead (4k, 128 x 128)")
+    parser.add_argument("--loop", choices=("iter_views", "render"), default="iter_views",
+                        help="with --profile: the loop profiled")
     parser.add_argument("--ratios", action="store_true",
                         help="instead: each output set's time over colour's, in one process")
     parser.add_argument("--child", help=argparse.SUPPRESS)
@@ -371,64 +374,86 @@ def main() -> None:
         child(json.loads(args.child))
         return
     if args.ratios:
-        print(f"CPU: {cpu_name()}; GL: Mesa llvmpipe (EGL); {args.views} views, median of "
-              f"{args.rounds} alternating rounds, one process\n")
+        print(f"CPU: {cpu_name()}; GL: Mesa llvmpipe (EGL); load average {load_average()}; "
+              f"{args.views} views, median of {args.rounds} alternating rounds, one process\n")
         print(output_ratios(args.views, args.rounds))
         return
     if args.profile:
-        print(f"CPU: {cpu_name()}; GL: Mesa llvmpipe (EGL)\n")
-        print(profile(args.profile))
+        print(f"CPU: {cpu_name()}; GL: Mesa llvmpipe (EGL); load average {load_average()}\n")
+        print(profile(args.profile, loop=args.loop))
         return
     renderers = args.renderers.split(",")
     cases = [(m, int(s)) for m in args.meshes.split(",") for s in args.sizes.split(",")]
     results: dict[tuple[str, int, str], list[dict[str, float]]] = {}
+    loads = [load_average()]
     for round_index in range(args.rounds):
         order = renderers if round_index % 2 == 0 else renderers[::-1]
         for mesh, size in cases:
             for name in order:
-                # 100k triangles and 512 x 512 are slow for pyrender: fewer views there.
-                views = args.views if (mesh, size) == ("8k", 128) else max(args.views // 3, 10)
+                # The large mesh and 512 x 512 are slow for pyrender: fewer views there.
+                views = args.views if (mesh, size) == ("4k", 128) else max(args.views // 3, 10)
                 rates = collect(spawn({"renderer": name, "mesh": mesh, "size": size,
-                                       "views": views}))
+                                       "views": views, "variants": args.variants}))
                 results.setdefault((mesh, size, name), []).append(rates)
                 print(f"round {round_index + 1}: {name}, {mesh}, {size}: "
                       + ", ".join(f"{k} {v:.0f}" for k, v in rates.items()), file=sys.stderr)
-    one = [workers(1, 4 * args.views) for _ in range(args.rounds)]
-    two = [workers(2, 4 * args.views) for _ in range(args.rounds)]
+        loads.append(load_average())
+
+    def runs(mesh: str, size: int, name: str, label: str) -> list[float]:
+        return [r[label] for r in results.get((mesh, size, name), []) if label in r]
 
     def median(mesh: str, size: int, name: str, label: str) -> float | None:
-        runs = results.get((mesh, size, name))
-        if not runs or label not in runs[0]:
-            return None
-        return statistics.median(r[label] for r in runs)
+        values = runs(mesh, size, name, label)
+        return statistics.median(values) if values else None
 
-    lines = [f"CPU: {cpu_name()}; GL: Mesa llvmpipe (EGL); {args.views} views per "
-             f"measurement at 128 x 128 on the 8k sphere, a third of that elsewhere; "
-             f"medians of {args.rounds} rounds, each renderer in a fresh process.", "",
-             "| mesh | size | outputs | " + " | ".join(f"{r} views/s" for r in renderers)
-             + " | gouraud / pyrender | phong / pyrender | phong time / floor time | "
-             "gouraud not pipelined | phong not pipelined | gouraud atlas | phong atlas |",
-             "|---" * (len(renderers) + 10) + "|"]
+    def ratio(a: float | None, b: float | None) -> str:
+        return f"{a / b:.2f}x" if a and b else "-"
+
+    pyshade = [r for r in renderers if r.startswith("pyshade")]
+    lines = [f"CPU: {cpu_name()}; GL: Mesa llvmpipe (EGL); load average before and after "
+             f"each round: {' / '.join(loads)}. {args.views} views per measurement at "
+             f"128 x 128 on the 4k sphere, a third of that elsewhere; views/s as median "
+             f"(lowest-highest) of {args.rounds} rounds, each renderer in a fresh process, "
+             "the renderers alternating; ratios of medians, each pyshade loop to the floor "
+             "of its shading and to pyrender.", "",
+             "| mesh | size | outputs | " + " | ".join(renderers)
+             + "".join(f" | {r.removeprefix('pyshade ')} / floor" for r in pyshade)
+             + " | best pyshade / pyrender |",
+             "|---" * (3 + len(renderers) + len(pyshade) + 1) + "|"]
     for mesh, size in cases:
         for label in OUTPUT_SETS:
-            cells = [median(mesh, size, r, label) for r in renderers]
-            by = dict(zip(renderers, cells, strict=True))
-
-            def ratio(a: float | None, b: float | None) -> str:
-                return f"{a / b:.1f}x" if a and b else "-"
-
-            unpiped = [median(mesh, size, f"pyshade {s}", f"{label} ({variant})")
-                       for variant in ("not pipelined", "atlas") for s in ("gouraud", "phong")]
+            ratios = [ratio(median(mesh, size, r, label),
+                            median(mesh, size, f"floor {r.split()[1]}", label))
+                      for r in pyshade]
+            best = max((median(mesh, size, r, label) or 0.0 for r in pyshade), default=0.0)
             lines.append(f"| {mesh} | {size} | {label} | "
-                         + " | ".join(f"{c:.0f}" if c else "-" for c in cells)
-                         + f" | {ratio(by.get('pyshade gouraud'), by.get('pyrender'))}"
-                         f" | {ratio(by.get('pyshade phong'), by.get('pyrender'))}"
-                         f" | {ratio(by.get('floor'), by.get('pyshade phong'))}"
-                         + "".join(f" | {u:.0f}" if u else " | -" for u in unpiped) + " |")
-    lines += ["", f"Workers (pyshade gouraud, 8k sphere, colour + depth, 128 x 128, "
-              f"{4 * args.views} views): 1 process {statistics.median(one):.0f} views/s, "
-              f"2 processes {statistics.median(two):.0f} views/s "
-              f"({statistics.median(two) / statistics.median(one):.2f}x)."]
+                         + " | ".join(cell(runs(mesh, size, r, label)) for r in renderers)
+                         + "".join(f" | {c}" for c in ratios)
+                         + f" | {ratio(best, median(mesh, size, 'pyrender', label))} |")
+    lines += ["", "Time of colour + depth + mask + normal over colour alone (medians):", ""]
+    for mesh, size in cases:
+        spans = []
+        for r in pyshade:
+            colour = median(mesh, size, r, "colour")
+            every = median(mesh, size, r, "colour + depth + mask + normal")
+            spans.append(f"{r.removeprefix('pyshade ')} {ratio(colour, every)}")
+        lines.append(f"- {mesh}, {size}: " + ", ".join(spans))
+    if args.variants:
+        lines += ["", "iter_views variants, colour + depth (medians):", ""]
+        for mesh, size in cases:
+            for r in pyshade:
+                cells = [f"{variant} "
+                         f"{median(mesh, size, r, f'colour + depth ({variant})') or 0:.0f}"
+                         for variant in ("not pipelined", "atlas")]
+                if not r.endswith("render()"):
+                    lines.append(f"- {mesh}, {size}, {r}: " + ", ".join(cells))
+    if args.workers:
+        one = [workers(1, 4 * args.views) for _ in range(args.rounds)]
+        two = [workers(2, 4 * args.views) for _ in range(args.rounds)]
+        lines += ["", f"Workers (pyshade gouraud, 4k sphere, colour + depth, 128 x 128, "
+                  f"{4 * args.views} views): 1 process {statistics.median(one):.0f} views/s, "
+                  f"2 processes {statistics.median(two):.0f} views/s "
+                  f"({statistics.median(two) / statistics.median(one):.2f}x)."]
     text = "\n".join(lines)
     print(text)
     if args.markdown:

@@ -38,6 +38,7 @@ from ..outputs.images import IMAGE_FORMATS, image_format, save_png
 from ..plan import FramePlan, plan_frame
 from ..plan.outputs import OutputPlan, PlanKey
 from ..scene import MAX_IMAGE_SIDE, Camera, Scene, load_scene
+from ..scene.checked_parts import RENDERED_PARTS
 from ..scene.model import validate
 from ..variant.report import VariantReport
 from ..variant.source import ShaderFeatures
@@ -303,7 +304,7 @@ class Renderer:
         scene = scene.prepared()
         if uber:
             _check_uber(scene)
-        validate(scene)
+        validate(scene, parts=RENDERED_PARTS)
         lights = len(scene.directed_lights())
         if lights * LIGHT_DTYPE.itemsize > self.max_block_bytes:
             most = self.max_block_bytes // LIGHT_DTYPE.itemsize

@@ -24,6 +24,7 @@ from ..outputs.encoding import check_encoding
 from ..plan import FramePlan, plan_atlas, plan_frame
 from ..plan.outputs import OutputPlan, PlanKey
 from ..scene import Camera, Scene
+from ..scene.checked_parts import RENDERED_PARTS
 from ..scene.model import validate
 from .executor import DrawnFrame
 from .frame import Frame
@@ -52,7 +53,7 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
     # scene.seen_by(camera), which drops ``cameras``, so their rules (unique names, a bad
     # one reported as cameras[i]) would not run. The encoding as render checks it: a bogus
     # one is refused, not drawn as linear.
-    validate(scene)
+    validate(scene, parts=RENDERED_PARTS)
     checked = check_encoding(scene.output_encoding if encoding is None else encoding)
     if surface_outputs or checked == "srgb":
         # The raw surface planes of the twin tests, and sRGB images (their encoding
@@ -99,7 +100,7 @@ class _Views:
         """The prepared scene seen by ``camera``, checked as ``render`` would check it
         (through ``scene.seen_by`` and the scene's rules: a bad camera gets the same
         error as a single render)."""
-        validate(self.scene.seen_by(camera))
+        validate(self.scene.seen_by(camera), parts=RENDERED_PARTS)
         return replace(self.prepared, camera=camera, cameras=())
 
     def plan(self, camera: Camera) -> FramePlan:

@@ -10,9 +10,11 @@ Key paths are a scene file's (``objects[2].material.shininess``, ``lights[0].cut
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any, Protocol
+
 from ...errors import SceneError
 from .camera import Camera, check_camera
-from .checked import check_once
 from .gl21 import GL_SHININESS, GL_SPOT_EXPONENT
 from .light import Light, check_light
 from .objects import SceneObject, check_object, mirror_plane
@@ -22,11 +24,29 @@ from .texture import Environment, check_environment
 from .types import GL21_SHADING, MAX_SHADOW_LIGHTS
 
 
-def validate(scene: Scene, source: str | None = None) -> None:
+class PartChecks(Protocol):
+    """A memo of parts that passed their checks (pyshade.scene.checked_parts)."""
+
+    def check_once(self, check: Callable[[Any, str, str], None], part: Any, source: str,
+                   prefix: str) -> None:
+        """``check(part, source, prefix)`` unless this very part passed it already."""
+
+
+class _Always:
+    def check_once(self, check: Callable[[Any, str, str], None], part: Any, source: str,
+                   prefix: str) -> None:
+        check(part, source, prefix)
+
+
+def validate(scene: Scene, source: str | None = None, *, parts: PartChecks | None = None
+             ) -> None:
     """Raise :class:`SceneError` naming the first rule ``scene`` breaks (``source``
-    names the scene in the message; default ``scene.source``)."""
+    names the scene in the message; default ``scene.source``). ``parts``: a memo that
+    lets a light, object or environment that already passed under this source and key
+    skip its own checks (the renderer's, for the many views of one scene); the rules
+    that span the scene always run."""
     source = scene.source if source is None else source
-    _check_parts(scene, source)
+    _check_parts(scene, source, _Always() if parts is None else parts)
     _check_cameras(scene, source)
     _check_reflections(scene, source)
     casting = [i for i, light in enumerate(scene.lights) if light.casts_shadows]
@@ -40,10 +60,8 @@ def validate(scene: Scene, source: str | None = None) -> None:
                          "(GL_SEPARATE_SPECULAR_COLOR) only")
 
 
-def _check_parts(scene: Scene, source: str) -> None:
-    """Every part on its own: cameras, lights, objects, the [render] settings (a light,
-    object or environment that already passed under this source and key is not checked
-    again: pyshade.scene.model.checked)."""
+def _check_parts(scene: Scene, source: str, parts: PartChecks) -> None:
+    """Every part on its own: cameras, lights, objects, the [render] settings."""
     views = scene.views()
     for i, camera in enumerate(views):
         prefix = f"cameras[{i}]" if scene.cameras else "camera"
@@ -54,18 +72,18 @@ def _check_parts(scene: Scene, source: str) -> None:
         if not isinstance(light, Light):
             raise SceneError(source, f"lights[{j}]", f"must be a Light, got "
                              f"{type(light).__name__}")
-        check_once(check_light, light, source, f"lights[{j}]")
+        parts.check_once(check_light, light, source, f"lights[{j}]")
     for i, obj in enumerate(scene.objects):
         if not isinstance(obj, SceneObject):
             raise SceneError(source, f"objects[{i}]", f"must be a SceneObject, got "
                              f"{type(obj).__name__}")
-        check_once(check_object, obj, source, f"objects[{i}]")
+        parts.check_once(check_object, obj, source, f"objects[{i}]")
     check_fields(scene, source, "render")
     if scene.environment is not None:
         if not isinstance(scene.environment, Environment):
             raise SceneError(source, "render.environment", "must be an Environment, got "
                              f"{type(scene.environment).__name__}")
-        check_once(check_environment, scene.environment, source, "render.environment")
+        parts.check_once(check_environment, scene.environment, source, "render.environment")
 
 
 def _check_cameras(scene: Scene, source: str) -> None:

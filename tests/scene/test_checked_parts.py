@@ -9,8 +9,10 @@ from dataclasses import replace
 import pytest
 
 from pyshade.errors import SceneError
+from pyshade.render import Renderer
 from pyshade.scene import Camera, Light, Material, Scene, SceneObject, meshes
-from pyshade.scene.model import checked, validate
+from pyshade.scene.checked_parts import RENDERED_PARTS, CheckedParts
+from pyshade.scene.model import validate
 from pyshade.scene.model.light import check_light
 
 # The module, not the function pyshade.scene.model re-exports under the same name.
@@ -26,21 +28,23 @@ class Counting:
 
 
 def test_a_part_is_checked_once_per_source_and_key() -> None:
-    check, light = Counting(), Light("directional", direction=(1.0, 1.0, 1.0))
+    parts, check = CheckedParts(), Counting()
+    light = Light("directional", direction=(1.0, 1.0, 1.0))
     for _ in range(3):
-        checked.check_once(check, light, "a.toml", "lights[0]")
+        parts.check_once(check, light, "a.toml", "lights[0]")
     assert len(check.calls) == 1
-    checked.check_once(check, light, "a.toml", "lights[1]")  # another key: its own message
-    checked.check_once(check, light, "b.toml", "lights[0]")  # another scene's name
+    parts.check_once(check, light, "a.toml", "lights[1]")  # another key: its own message
+    parts.check_once(check, light, "b.toml", "lights[0]")  # another scene's name
     assert len(check.calls) == 3
 
 
 def test_a_part_built_anew_is_checked_even_when_equal() -> None:
-    check, light = Counting(), Light("directional", direction=(1.0, 1.0, 1.0))
-    checked.check_once(check, light, "s", "lights[0]")
+    parts, check = CheckedParts(), Counting()
+    light = Light("directional", direction=(1.0, 1.0, 1.0))
+    parts.check_once(check, light, "s", "lights[0]")
     again = replace(light)
     assert again == light and again is not light
-    checked.check_once(check, again, "s", "lights[0]")
+    parts.check_once(check, again, "s", "lights[0]")
     assert [c[0] for c in check.calls] == [light, again]
 
 
@@ -49,17 +53,17 @@ def test_a_failing_part_fails_every_time() -> None:
     scene = Scene(lights=(bad,))
     for _ in range(2):
         with pytest.raises(SceneError, match=r"lights\[0\]\.direction"):
-            validate(scene)
+            validate(scene, parts=RENDERED_PARTS)
 
 
 def test_a_dead_part_leaves_no_entry() -> None:
-    light = Light("point", position=(0.0, 2.0, 0.0))
-    checked.check_once(check_light, light, "s", "lights[0]")
+    parts, light = CheckedParts(), Light("point", position=(0.0, 2.0, 0.0))
+    parts.check_once(check_light, light, "s", "lights[0]")
     key = id(light)
-    assert key in checked._passed
+    assert key in parts.passed
     del light
     gc.collect()
-    assert key not in checked._passed
+    assert key not in parts.passed
 
 
 def test_views_of_one_scene_check_its_lights_and_objects_once(
@@ -71,9 +75,27 @@ def test_views_of_one_scene_check_its_lights_and_objects_once(
                   objects=(SceneObject(meshes.sphere(1.0, (8, 6)), Material()),),
                   source="orbit")
     cameras = [Camera(eye=(3.0 * i, 1.0, 3.0), name=f"c{i}") for i in range(4)]
+    parts = CheckedParts()
     for camera in cameras:
-        validate(scene.seen_by(camera))
+        validate(scene.seen_by(camera), parts=parts)
     assert len(counting_lights.calls) == 1 and len(counting_objects.calls) == 1
+    validate(scene.seen_by(cameras[0]))  # without the memo: every part checked
+    assert len(counting_lights.calls) == 2 and len(counting_objects.calls) == 2
     # Every camera is still checked: a bad one is reported as it would be alone.
     with pytest.raises(SceneError, match=r"camera\.target: equals camera\.eye"):
-        validate(scene.seen_by(Camera(eye=(1.0, 1.0, 1.0), target=(1.0, 1.0, 1.0))))
+        validate(scene.seen_by(Camera(eye=(1.0, 1.0, 1.0), target=(1.0, 1.0, 1.0))),
+                 parts=parts)
+
+
+def test_the_renderer_refuses_a_bad_part_after_rendering_good_views(renderer: Renderer
+                                                                   ) -> None:
+    light = Light("directional", direction=(0.0, 1.0, 1.0))
+    scene = Scene(lights=(light,), objects=(SceneObject(meshes.sphere(1.0, (8, 6))),),
+                  camera=Camera(size=(8, 8)))
+    for camera in (Camera(eye=(0.0, 1.0, 3.0), size=(8, 8)), Camera(size=(8, 8))):
+        renderer.render(scene.seen_by(camera))
+    bad = replace(scene, lights=(light, replace(light, direction=(0.0, 0.0, 0.0))))
+    with pytest.raises(SceneError, match=r"lights\[1\]\.direction"):
+        renderer.render(bad)
+    with pytest.raises(SceneError, match=r"lights\[1\]\.direction"):
+        list(renderer.iter_views(bad, [Camera(size=(8, 8))]))
