@@ -229,9 +229,11 @@ def profile(views: int, shading: str = "gouraud", loop: str = "iter_views") -> s
     stats = pstats.Stats(profiler).stats  # type: ignore[attr-defined]
 
     def cumulative(where: str, name: str) -> float:
+        if where == "~":  # a C function: cProfile names it "<method 'x' of 'y' objects>"
+            return sum(cum for (file, _, function), (_, _, _, cum, _) in stats.items()
+                       if file == "~" and name in function)
         return sum(cum for (file, _, function), (_, _, _, cum, _) in stats.items()
-                   if (Path(file).name + ":" if file != "~" else "~").startswith(where)
-                   and (f"({function})" == name or function == name))
+                   if Path(file).name + ":" == where and f"({function})" == name)
 
     split = {label: cumulative(*key) for label, key in SPLIT}
     split["block writes (_write_frame_blocks less matrices)"] -= split[

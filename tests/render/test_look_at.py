@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pyrr
 
+from pyshade.gpu.std140 import pack_frame
 from pyshade.render.draw.look_at import camera_view, projection, view_direction
-from pyshade.render.draw.matrices import camera_matrices, matrix_bytes
+from pyshade.render.draw.matrices import camera_matrices, matrix_bytes, packed_frame
 from pyshade.scene import Camera
 
 
@@ -53,3 +54,21 @@ def test_projection_is_shared_by_an_orbit_and_not_by_another_lens() -> None:
     assert not np.array_equal(projection(wider, (32, 32)), projection(first, (32, 32)))
     assert np.array_equal(projection(first, (16, 32)), first.projection_matrix((16, 32)))
     assert not projection(first, (32, 32)).flags.writeable
+
+
+def test_frame_block_bytes_are_pack_frames() -> None:
+    rng = np.random.default_rng(7)
+    packed_frame.cache_clear()
+    for i in range(3000):
+        scale = 10.0 ** int(rng.integers(-30, 30))
+        eye = tuple(float(v) for v in rng.normal(size=3) * scale)
+        direction = tuple(float(v) for v in rng.normal(size=3) * scale)
+        if i % 7 == 0:
+            direction = (0.0, direction[1], 0.0)
+        ambient = tuple(float(v) for v in rng.uniform(0, 1, size=3))
+        assert packed_frame(eye, direction, ambient) == pack_frame(eye, direction, ambient)
+    for odd in ((0.0, 0.0, 0.0), (1e-40, 0.0, 0.0), (float("nan"), 1.0, 0.0)):
+        assert packed_frame((0.0, 0.0, 1.0), odd, (0.1, 0.1, 0.1)) == pack_frame(
+            (0.0, 0.0, 1.0), odd, (0.1, 0.1, 0.1))
+    assert packed_frame((1e39, 0.0, 0.0), (0.0, 0.0, 1.0), (0.1, 0.1, 0.1)) == pack_frame(
+        (1e39, 0.0, 0.0), (0.0, 0.0, 1.0), (0.1, 0.1, 0.1))

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+import struct
 from functools import lru_cache
 
 import numpy as np
@@ -9,6 +11,7 @@ import numpy.typing as npt
 
 from ...gpu.std140 import pack_frame, pack_lights, pack_material
 from ...scene import Camera, Light, Material, Transform
+from ...scene.vectors import FLOAT32_TINY
 from .look_at import camera_view, projection, view_direction
 
 
@@ -28,7 +31,24 @@ def packed_material(material: Material) -> bytes:
 @lru_cache(maxsize=256)
 def packed_frame(eye: tuple[float, ...], view_direction: tuple[float, ...],
                   global_ambient: tuple[float, ...]) -> bytes:
-    return pack_frame(eye, view_direction, global_ambient)
+    """``pack_frame``'s bytes; every view of an orbit has its own eye, so in plain floats
+    (pyshade.scene.vectors.normalized's steps, packed by struct) rather than through
+    NumPy's small arrays; tests/render/test_look_at.py holds the two to the same bytes."""
+    x, y, z = (float(c) for c in view_direction)
+    largest = max(abs(x), abs(y), abs(z))
+    if not largest >= FLOAT32_TINY:  # zero (or NaN): pack_frame's own rule decides
+        return pack_frame(eye, view_direction, global_ambient)
+    x, y, z = x / largest, y / largest, z / largest
+    length = math.sqrt(x * x + y * y + z * z)
+    try:
+        return _FRAME.pack(*(float(c) for c in eye), x / length, y / length, z / length,
+                           *(float(c) for c in global_ambient))
+    except OverflowError:  # beyond float32, which struct refuses and NumPy makes inf
+        return pack_frame(eye, view_direction, global_ambient)
+
+
+# std140 PyshadeFrame (pyshade.gpu.std140.FRAME_DTYPE): three vec3s, each padded to 16 bytes.
+_FRAME = struct.Struct("<3f4x3f4x3f4x")
 
 
 @lru_cache(maxsize=256)
