@@ -1,29 +1,34 @@
-"""Dataset rendering speed: views per second of an orbit, pyshade against pyrender.
+"""Dataset rendering speed: views per second of an orbit, pyshade against its floor and pyrender.
 
     .venv/bin/pip install -e '.[dev,peers]'      # pyrender (optional extra)
-    .venv/bin/python benchmarks/datasets.py [--views 60] [--rounds 3] [--markdown F]
-    .venv/bin/python benchmarks/datasets.py --profile 200     # where a view's time goes
+    .venv/bin/python benchmarks/datasets.py [--views 100] [--rounds 5] [--markdown F]
+    /work/shared/tools/quiet .venv/bin/python benchmarks/datasets.py ...  # on a quiet machine
+    .venv/bin/python benchmarks/datasets.py --profile 300 [--loop render]  # a view's split
     .venv/bin/python benchmarks/datasets.py --ratios --views 40 --rounds 5   # planes' cost
 
-A UV sphere of 8,064 or 101,888 triangles, one directional light, seen by an orbit of
-cameras at 128 x 128 and 512 x 512; each view's outputs read back into NumPy arrays:
-colour; colour + metric depth; colour + depth + object mask + normal. Renderers:
+A UV sphere of 3,968 or 81,408 triangles ("4k", "80k"), one directional light, seen by an
+orbit of cameras at 128 x 128 and 512 x 512; each view's outputs read back into NumPy
+arrays: colour; colour + metric depth; colour + depth + object mask + normal. Renderers:
 
-- pyshade gouraud / phong: ``Renderer.iter_views`` (double-buffered targets: view k - 1
-  read while view k is drawn); on the 8k mesh also with ``pipelined=False`` (each view
-  read back before the next is drawn) and ``atlas=16`` (16 views drawn into the 4 x 4
-  tiles of one target, read back at once);
-- floor: the same mesh drawn with a constant-colour fragment stage into the same
-  attachments (pyshade.gpu.plan_target.PlanTarget) and read back the same way, one uniform and
-  one draw per view, back faces culled as pyshade culls a closed mesh's hidden ones:
-  what a view costs with no lighting and no per-view Python beyond the minimum;
+- floor gouraud / phong (benchmarks/floor.py): a bare moderngl loop written for this, the
+  same mesh, cameras, attachments and readback, the lighting written bare (ambient +
+  Lambert + Blinn-Phong, per vertex or per fragment, no guards), back faces culled as
+  pyshade culls a closed mesh's hidden ones, matrices computed before the clock starts:
+  what the draw and the readback cost with nothing else;
+- pyshade gouraud / phong: ``Renderer.iter_views`` (which ``render_views`` wraps;
+  double-buffered targets: view k - 1 read while view k is drawn); with ``--variants``
+  also ``pipelined=False`` and ``atlas=16``;
+- pyshade gouraud / phong render(): ``renderer.render(scene.seen_by(camera))`` per view,
+  the loop users coming from pyrender write;
 - pyrender: ``OffscreenRenderer.render`` per view (it always returns colour and depth;
   its mask is a second, segmentation pass; it has no normal output).
 
 Every (renderer, mesh, size) runs in its own fresh process, the renderers alternating
-within each round; the table gives medians over rounds. Workers: 1 and 2 processes
-rendering the 8k sphere's colour + depth at 128 x 128 at the same time (each its share of
-the views), views/s over the wall time from a common start.
+(the order reversed every other round); cells are medians with the lowest and highest
+round, ratios are of medians, the load average is printed before and after each round.
+``--workers``: 1 and 2 processes rendering the 4k sphere's colour + depth at 128 x 128 at
+the same time (each its share of the views), views/s over the wall time from a common
+start.
 """
 
 from __future__ import annotations
