@@ -26,6 +26,10 @@ arrays: colour; colour + metric depth; colour + depth + object mask + normal. Re
 Every (renderer, mesh, size) runs in its own fresh process, the renderers alternating
 (the order reversed every other round); cells are medians with the lowest and highest
 round, ratios are of medians, the load average is printed before and after each round.
+A second table gives each loop's main-thread CPU time a view (``time.thread_time``:
+pyshade's own Python plus the part of the draw call llvmpipe runs in the calling thread,
+not the waits for its rasteriser threads), which other jobs on the machine move far less
+than views/s: pyshade's own cost is its excess over the floor's.
 ``--workers``: 1 and 2 processes rendering the 4k sphere's colour + depth at 128 x 128 at
 the same time (each its share of the views), views/s over the wall time from a common
 start.
@@ -61,6 +65,10 @@ RENDERERS = ("floor gouraud", "pyshade gouraud", "pyshade gouraud render()", "fl
              "pyshade phong", "pyshade phong render()", "pyrender")
 WARMUP = 3
 ATLAS = 16  # views per atlas (4 x 4 tiles) in the atlas variant
+# The main thread's CPU time a view (time.thread_time): the renderer's own Python and the
+# part of the draw call llvmpipe runs in the calling thread, not the waits for its
+# rasteriser threads. Other jobs on the machine move it far less than wall time.
+CPU = "main-thread CPU ms"
 
 
 def cpu_name() -> str:
@@ -103,7 +111,7 @@ def time_pyshade(shading: str, mesh: str, size: int, views: int, pipelined: bool
     rates = {}
     for label, outputs in OUTPUT_SETS.items():
         list(renderer.iter_views(scene, cameras[:WARMUP], outputs=outputs))  # compile, allocate
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.thread_time()
         if loop == "render":
             for camera in cameras:
                 renderer.render(scene.seen_by(camera), outputs=outputs)  # type: ignore[attr-defined]
@@ -112,6 +120,7 @@ def time_pyshade(shading: str, mesh: str, size: int, views: int, pipelined: bool
                                              pipelined=pipelined, atlas=atlas):
                 frame.outputs["color"].shape  # noqa: B018 - each frame is complete here
         rates[label] = views / (time.perf_counter() - started)
+        rates[f"{label} {CPU}"] = 1000 * (time.thread_time() - cpu) / views
     return rates
 
 
@@ -146,10 +155,11 @@ def time_floor(shading: str, mesh: str, size: int, views: int) -> dict[str, floa
                       outputs[1:], terms)
         for view in per_view[:WARMUP]:
             floor.view(*view)
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.thread_time()
         for view in per_view:
             floor.view(*view)
         rates[label] = views / (time.perf_counter() - started)
+        rates[f"{label} {CPU}"] = 1000 * (time.thread_time() - cpu) / views
     return rates
 
 
@@ -186,9 +196,10 @@ def time_pyrender(mesh: str, size: int, views: int) -> dict[str, float]:
     rates = {}
     for label in OUTPUT_SETS:
         run(label, WARMUP)
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.thread_time()
         run(label, views)
         rates[label] = views / (time.perf_counter() - started)
+        rates[f"{label} {CPU}"] = 1000 * (time.thread_time() - cpu) / views
     offscreen.delete()
     return rates
 
@@ -437,6 +448,20 @@ def main() -> None:
                          + " | ".join(cell(runs(mesh, size, r, label)) for r in renderers)
                          + "".join(f" | {c}" for c in ratios)
                          + f" | {ratio(best, median(mesh, size, 'pyrender', label))} |")
+    lines += ["", "Main-thread CPU ms a view (medians of time.thread_time, in which waits "
+              "do not count; in brackets pyshade less the floor of its shading):", "",
+              "| mesh | size | outputs | " + " | ".join(renderers) + " |",
+              "|---" * (3 + len(renderers)) + "|"]
+    for mesh, size in cases:
+        for label in OUTPUT_SETS:
+            cpu_cells = []
+            for r in renderers:
+                mine = median(mesh, size, r, f"{label} {CPU}")
+                floor = median(mesh, size, f"floor {r.split()[1]}", f"{label} {CPU}") \
+                    if r.startswith("pyshade") else None
+                cpu_cells.append("-" if mine is None else f"{mine:.2f}" + (
+                    f" (+{mine - floor:.2f})" if floor is not None else ""))
+            lines.append(f"| {mesh} | {size} | {label} | " + " | ".join(cpu_cells) + " |")
     lines += ["", "Time of colour + depth + mask + normal over colour alone (medians):", ""]
     for mesh, size in cases:
         spans = []
