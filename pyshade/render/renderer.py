@@ -38,6 +38,7 @@ from ..outputs.images import IMAGE_FORMATS, image_format, save_png
 from ..plan import FramePlan, plan_frame
 from ..plan.outputs import OutputPlan, PlanKey
 from ..scene import MAX_IMAGE_SIDE, Camera, Scene, load_scene
+from ..scene.checked_parts import RENDERED_PARTS
 from ..scene.meshes import check_texture_coordinates
 from ..scene.model import validate
 from ..variant.report import VariantReport
@@ -305,7 +306,7 @@ class Renderer:
         scene = scene.prepared()
         if uber:
             _check_uber(scene)
-        validate(scene)
+        validate(scene, parts=RENDERED_PARTS)
         check_texture_coordinates(scene)
         lights = len(scene.directed_lights())
         if lights * LIGHT_DTYPE.itemsize > self.max_block_bytes:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+import struct
 from functools import lru_cache
 
 import numpy as np
@@ -9,6 +11,8 @@ import numpy.typing as npt
 
 from ...gpu.std140 import pack_frame, pack_lights, pack_material
 from ...scene import Camera, Light, Material, Transform
+from ...scene.vectors import FLOAT32_TINY
+from .look_at import camera_view, projection, view_direction
 
 
 # The uniform blocks' bytes, packed once per value (lights, materials and frames are frozen
@@ -27,15 +31,33 @@ def packed_material(material: Material) -> bytes:
 @lru_cache(maxsize=256)
 def packed_frame(eye: tuple[float, ...], view_direction: tuple[float, ...],
                   global_ambient: tuple[float, ...]) -> bytes:
-    return pack_frame(eye, view_direction, global_ambient)
+    """``pack_frame``'s bytes; every view of an orbit has its own eye, so in plain floats
+    (pyshade.scene.vectors.normalized's steps, packed by struct) rather than through
+    NumPy's small arrays; tests/render/test_look_at.py holds the two to the same bytes."""
+    x, y, z = (float(c) for c in view_direction)
+    largest = max(abs(x), abs(y), abs(z))
+    if not largest >= FLOAT32_TINY:  # zero (or NaN): pack_frame's own rule decides
+        return pack_frame(eye, view_direction, global_ambient)
+    x, y, z = x / largest, y / largest, z / largest
+    length = math.sqrt(x * x + y * y + z * z)
+    try:
+        return _FRAME.pack(*(float(c) for c in eye), x / length, y / length, z / length,
+                           *(float(c) for c in global_ambient))
+    except OverflowError:  # beyond float32, which struct refuses and NumPy makes inf
+        return pack_frame(eye, view_direction, global_ambient)
+
+
+# std140 PyshadeFrame (pyshade.gpu.std140.FRAME_DTYPE): three vec3s, each padded to 16 bytes.
+_FRAME = struct.Struct("<3f4x3f4x3f4x")
 
 
 @lru_cache(maxsize=256)
 def camera_matrices(camera: Camera, size: tuple[int, int]) -> tuple[bytes, tuple[float, ...]]:
     """The view-projection uniform (bytes) and the view direction, computed once per camera
-    (cameras are frozen; a turntable's are each used once, a re-render's again)."""
-    view_projection = camera.projection_matrix(size) @ camera.view_matrix()
-    return matrix_bytes(view_projection), tuple(float(v) for v in camera.view_direction())
+    (cameras are frozen; a turntable's are each used once, a re-render's again) in plain
+    floats, the projection once per lens (pyshade.render.draw.look_at)."""
+    view_projection = projection(camera, size) @ camera_view(camera)
+    return matrix_bytes(view_projection), view_direction(camera)
 
 
 @lru_cache(maxsize=1024)
