@@ -1,4 +1,5 @@
-"""``pyshade info``: what pyshade reads from a mesh file (pyshade.cli.model_file.info)."""
+"""``pyshade info``: what pyshade reads from a mesh file, or a scene file's objects
+(pyshade.cli.model_file.info)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,9 @@ if TYPE_CHECKING:
 
 
 def add_parser(commands: Commands) -> None:
-    info = commands.add_parser("info", help="print what pyshade reads from a mesh file")
+    info = commands.add_parser("info", help="print what pyshade reads from a mesh file (what "
+                                  "was read, skipped and repaired), or a scene file's "
+                                  "objects")
     info.set_defaults(run=run)
     info.add_argument("model", type=Path)
     info.add_argument("--crease-angle", type=float, default=30.0)

@@ -30,8 +30,31 @@ def model_scene(args: argparse.Namespace) -> Scene:
 
 
 def info(args: argparse.Namespace) -> int:
+    """Print what a model file holds as read (:func:`.assets.info.describe`), or for a
+    scene file each object's mesh, triangles and material (:func:`scene_lines`)."""
+    from ..scene.files import is_model_file, load_scene
+
+    if not is_model_file(args.model):
+        print("\n".join(scene_lines(load_scene(args.model))))
+        return 0
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", AssetWarning)  # listed by describe()
         asset = load_asset(args.model, args.crease_angle)
     print("\n".join(describe(asset)))
     return 0
+
+
+def scene_lines(scene: Scene) -> list[str]:
+    """``pyshade info SCENE.toml``: the scene's camera, lights and objects."""
+    camera = scene.camera
+    lines = [f"{scene.source}: scene, {len(scene.objects)} object(s), "
+             f"{sum(o.mesh.triangle_count for o in scene.objects)} triangles, "
+             f"{len(scene.lights)} light(s), output encoding {scene.output_encoding}",
+             f"camera {camera.name!r}: eye {list(camera.eye)}, target {list(camera.target)}, "
+             f"{camera.size[0]}x{camera.size[1]}"]
+    for obj in scene.objects:
+        m = obj.material
+        lines.append(f"object {obj.name!r}: mesh {obj.mesh.name!r}, "
+                     f"{obj.mesh.triangle_count} triangles, {obj.shading}, rho_d "
+                     f"{list(m.diffuse)}, rho_s {list(m.specular)}, f {m.shininess:g}")
+    return lines

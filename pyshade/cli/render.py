@@ -22,7 +22,8 @@ def add_parser(commands: Commands) -> None:
     render.set_defaults(run=run)
     render.add_argument("scene", type=Path, help="the scene file (TOML), or a mesh file "
                         "(.obj .gltf .glb .ply .stl .off), framed and lit unless it brings "
-                        "its own camera and lights")
+                        "its own camera and lights, written sRGB-encoded unless --encoding "
+                        "says otherwise")
     _model_arguments(render)
     render.add_argument("-o", "--output", type=Path, default=None,
                         help="the image to write: .png, or .jpg/.jpeg (JPEG through Pillow, "
@@ -52,10 +53,11 @@ def add_parser(commands: Commands) -> None:
 
 def _model_arguments(render: argparse.ArgumentParser) -> None:
     """Options of `pyshade render MODEL` (pyshade.cli.model_file)."""
-    render.add_argument("--azimuth", type=float, help="mesh files: camera angle about +y "
-                        "from +z, degrees (default 30, or the file's camera)")
+    render.add_argument("--azimuth", type=float, help="mesh files: camera angle about +y, "
+                        "degrees from +z toward +x (0: in front, 90: from +x; default 30, "
+                        "or the file's camera)")
     render.add_argument("--elevation", type=float, help="mesh files: camera angle above "
-                        "the horizon, degrees (default 20)")
+                        "the xz plane, degrees (90: from straight above; default 20)")
     render.add_argument("--shading", choices=("flat", "gouraud", "phong", "wireframe"),
                         default="phong", help="mesh files: shading model (default phong)")
     render.add_argument("--crease-angle", type=float, default=30.0, help="mesh files "
@@ -79,9 +81,9 @@ def _scene(args: argparse.Namespace) -> Any:
     """The scene of ``args.scene``: a TOML scene file, or a mesh file framed and lit unless
     it has a camera and lights; with --encoding applied."""
     from ..scene import load_scene
-    from ..scene.meshes import MESH_SUFFIXES
+    from ..scene.files import is_model_file
 
-    if args.scene.suffix.lower() in MESH_SUFFIXES:
+    if is_model_file(args.scene):
         from .model_file import model_scene
         scene = model_scene(args)
     else:

@@ -12,6 +12,7 @@ allowed values, whether the scene came from a file or was built in code.
 from __future__ import annotations
 
 from ..errors import MeshError, SceneError
+from .files import load_scene
 from .meshes import Mesh
 from .model import (
     ALPHA_MODES,
@@ -56,7 +57,7 @@ from .model import (
     validate,
 )
 from .texels import srgb_to_linear
-from .toml import load_scene, parse_size, scene_from_dict
+from .toml import parse_size, scene_from_dict
 
 __all__ = [
     "ALPHA_MODES",

@@ -8,8 +8,8 @@ are sampled with the visual's UVs. A ``SimpleMaterial`` maps as an MTL material,
 ``PBRMaterial`` as glTF's metallic-roughness (docs/mesh-files.md); trimesh stores their
 colours as 8-bit integers, so they are divided by 255 by type, never guessed by value.
 Paths and point clouds are skipped with a warning. The scene's camera (its fov, z_near,
-z_far) and lights are used when it has them; otherwise a camera frames the model and a
-key light and an ambient fill light it.
+z_far) and lights are used when it has them; otherwise a camera frames the model and the
+key, fill and back rig of :func:`pyshade.scene.assets.camera.default_lights` lights it.
 """
 
 from __future__ import annotations

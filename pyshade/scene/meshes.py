@@ -23,6 +23,7 @@ if TYPE_CHECKING:
     pass
 
 BUILTIN_SHAPES = ("sphere", "cube", "plane", "torus")
+# The built-in model formats; pyshade.scene.assets.model_suffixes() is every registered one.
 MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off")
 # Where a file has no normals: edges sharper than this (degrees) stay sharp.
 DEFAULT_CREASE_ANGLE = 30.0

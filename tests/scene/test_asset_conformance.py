@@ -219,7 +219,9 @@ def test_render_model_command_frames_and_lights_the_file(
     lights = default_lights(camera)
     if name == "scene.gltf":  # the file brings its own lights
         lights = load_scene(_scene_file(tmp_path, path)).lights and _gltf_lights(path)
-    expected = renderer.render(Scene(camera=camera, lights=lights, objects=tuple(objects))).color
+    # A model file's image is sRGB-encoded (its colours are authored for an sRGB display).
+    expected = renderer.render(Scene(camera=camera, lights=lights, objects=tuple(objects)),
+                               encoding="srgb").color
     with Image.open(out) as image:
         assert_interior_close(np.asarray(image.convert("RGBA")), expected)
     assert "wrote" in capsys.readouterr().out
@@ -258,7 +260,8 @@ def test_gltf_camera_is_used_as_the_file_sets_it(renderer: Renderer, tmp_path: P
     assert main(["render", str(path), "-o", str(out), "--size", "96x64",
                  "--backend", renderer.backend]) == 0
     expected = renderer.render(Scene(camera=camera, lights=_gltf_lights(path),
-                                     objects=tuple(_gltf_objects(path)))).color
+                                     objects=tuple(_gltf_objects(path))),
+                               encoding="srgb").color  # a model file's image is sRGB
     with Image.open(out) as image:
         assert_interior_close(np.asarray(image.convert("RGBA")), expected)
 

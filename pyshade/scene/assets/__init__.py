@@ -4,21 +4,55 @@
 materials, cameras, lights, notes on what was skipped); :func:`asset_scene` makes the
 scene ``pyshade render MODEL`` draws; scene files (``mesh = "FILE"``) and the trimesh
 route use the same readers and mappings.
+
+Which reader reads a file is decided by its suffix alone, in one table (:data:`READERS`,
+filled by :func:`register_reader`, one line per format below); every entry point that
+takes a model file by path (:func:`pyshade.scene.load_scene`, ``pyshade render``, ``view``,
+``info``, turntables, batch jobs) asks :func:`model_suffixes` what it reads.
 """
 
 from __future__ import annotations
 
 import struct
+from collections.abc import Callable
+from importlib import import_module
 from pathlib import Path
 
 from ...errors import MeshError
 from .asset import Asset, AssetCamera, AssetPart, AssetWarning
 from .normals import DEFAULT_CREASE_ANGLE
 
-SUFFIXES = (".obj", ".gltf", ".glb", ".ply", ".stl", ".off")
+AssetReader = Callable[[Path, float], Asset]
 
-__all__ = ["DEFAULT_CREASE_ANGLE", "SUFFIXES", "Asset", "AssetCamera", "AssetPart",
-           "AssetWarning", "load_asset"]
+# suffix (lower case, with the dot) -> (module of this package, reader function in it); the
+# module is imported on first use, so a reader's dependencies cost nothing until a file
+# of its format is read.
+READERS: dict[str, tuple[str, str]] = {}
+
+
+def register_reader(suffix: str, module: str, function: str) -> None:
+    """Read files ending in ``suffix`` with ``function(path, crease_angle) -> Asset`` of
+    ``module`` (relative to this package, e.g. ``".obj"``)."""
+    READERS[suffix.lower()] = (module, function)
+
+
+register_reader(".obj", ".obj", "read_obj")
+register_reader(".gltf", ".gltf", "read_gltf")
+register_reader(".glb", ".gltf", "read_gltf")
+register_reader(".ply", ".ply", "read_ply")
+register_reader(".stl", ".stl", "read_stl")
+register_reader(".off", ".off", "read_off")
+
+
+def model_suffixes() -> tuple[str, ...]:
+    """The suffixes of the model files pyshade reads, in the order registered."""
+    return tuple(READERS)
+
+
+SUFFIXES = model_suffixes()  # the built-in formats (a later register_reader adds to READERS)
+
+__all__ = ["DEFAULT_CREASE_ANGLE", "READERS", "SUFFIXES", "Asset", "AssetCamera", "AssetPart",
+           "AssetReader", "AssetWarning", "load_asset", "model_suffixes", "register_reader"]
 
 
 def load_asset(path: str | Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
@@ -41,21 +75,10 @@ def load_asset(path: str | Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> 
 
 
 def _read(path: Path, crease_angle: float) -> Asset:
-    suffix = path.suffix.lower()
-    if suffix == ".obj":
-        from .obj import read_obj
-        return read_obj(path, crease_angle)
-    if suffix in (".gltf", ".glb"):
-        from .gltf import read_gltf
-        return read_gltf(path, crease_angle)
-    if suffix == ".ply":
-        from .ply import read_ply
-        return read_ply(path, crease_angle)
-    if suffix == ".stl":
-        from .stl import read_stl
-        return read_stl(path, crease_angle)
-    if suffix == ".off":
-        from .off import read_off
-        return read_off(path, crease_angle)
-    raise MeshError(f"mesh file {str(path)!r}: unknown format {suffix!r} (pyshade reads "
-                    + ", ".join(SUFFIXES) + ")")
+    entry = READERS.get(path.suffix.lower())
+    if entry is None:
+        raise MeshError(f"mesh file {str(path)!r}: unknown format {path.suffix!r} (pyshade "
+                        "reads " + ", ".join(model_suffixes()) + ")")
+    module, function = entry
+    reader: AssetReader = getattr(import_module(module, __name__), function)
+    return reader(path, crease_angle)

@@ -36,8 +36,15 @@ def override_material(file_material: Material, given: Material,
 def asset_scene(asset: Asset, size: tuple[int, int] | None = None, azimuth: float | None = None,
                 elevation: float | None = None, shading: Shading = "phong") -> Scene:
     """The scene ``pyshade render MODEL`` draws: the file's first camera unless an azimuth
-    or elevation is asked for (then an orbit camera framing the model), the file's lights
-    or a key light and ambient fill."""
+    or elevation is asked for (then an orbit camera framing the model,
+    :func:`~.camera.orbit_camera`), the file's lights or the key, fill and back rig
+    (:func:`~.camera.default_lights`).
+
+    Its 8-bit images are sRGB-encoded (``output_encoding = "srgb"``): a model file's colours
+    and textures are authored as they look on an sRGB display, the textures are decoded
+    from sRGB for lighting, so the lit result is encoded back for the display as every
+    model viewer does (a linear PNG would store a mid-grey texel lit at full strength as
+    55, not 128). Scene files keep their own ``output_encoding``."""
     objects = asset_objects(asset, shading)
     bounds = asset.world_bounds()
     if asset.cameras and azimuth is None and elevation is None:
@@ -46,6 +53,7 @@ def asset_scene(asset: Asset, size: tuple[int, int] | None = None, azimuth: floa
         camera = orbit_camera(bounds, size or DEFAULT_SIZE, 30.0 if azimuth is None else azimuth,
                               20.0 if elevation is None else elevation)
     lights = tuple(asset.lights) or default_lights(camera)
-    scene = Scene(camera=camera, lights=lights, objects=tuple(objects), source=asset.path)
+    scene = Scene(camera=camera, lights=lights, objects=tuple(objects), source=asset.path,
+                  output_encoding="srgb")
     validate(scene)  # the scene rules, as a scene file is held to them
     return scene

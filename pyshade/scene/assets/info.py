@@ -69,7 +69,8 @@ def describe(asset: Asset) -> list[str]:
         lines.append(f"light: {light.type}, diffuse {list(light.diffuse)}, position "
                      f"{list(light.position)}, direction {list(light.direction)}")
     if not asset.lights:
-        lines.append("lights: none (pyshade render adds a key light and an ambient fill)")
+        lines.append("lights: none (pyshade render adds a key, fill and back light and an "
+                     "ambient)")
     for note in asset.notes:
         lines.append(f"skipped/adjusted: {note}")
     return lines

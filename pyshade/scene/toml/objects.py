@@ -9,6 +9,7 @@ from typing import Any
 
 from ...errors import MeshError, SceneError
 from .. import meshes
+from ..assets import model_suffixes
 from ..meshes import Mesh
 from ..model import SceneObject, Shading, Transform, check_object
 from ..model.rules import IntPair, Ranged, Text, Vector
@@ -63,7 +64,7 @@ def mesh(source: str, table: Table) -> Mesh:
     # Mesh files never get here: objects() reads them (one object per part).
     raise SceneError(source, table.key("mesh"), f"{spec!r} is neither a built-in shape nor "
                      "a mesh file", ", ".join(meshes.BUILTIN_SHAPES) + ", or a path ending "
-                     + "/".join(meshes.MESH_SUFFIXES))
+                     + "/".join(model_suffixes()))
 
 
 def _file_objects(source: str, table: Table, base_dir: Path, default_shading: Shading,
@@ -121,7 +122,7 @@ def objects(source: str, index: int, data: Any, base_dir: Path,
     """An [[objects]] table's objects: one, or a mesh file's parts."""
     table = Table(source, f"objects[{index}]", data)
     spec = table.data.get("mesh")
-    if isinstance(spec, str) and Path(spec).suffix.lower() in meshes.MESH_SUFFIXES \
+    if isinstance(spec, str) and Path(spec).suffix.lower() in model_suffixes() \
             and spec not in meshes.BUILTIN_SHAPES:
         return _file_objects(source, table, base_dir, default_shading, gl21)
     return [_object(source, index, data, base_dir, default_shading, gl21)]
