@@ -21,6 +21,7 @@ from pathlib import Path
 from ...errors import MeshError
 from .asset import Asset, AssetCamera, AssetPart, AssetWarning
 from .normals import DEFAULT_CREASE_ANGLE
+from .repairs import collecting
 
 AssetReader = Callable[[Path, float], Asset]
 
@@ -57,7 +58,8 @@ __all__ = ["DEFAULT_CREASE_ANGLE", "READERS", "SUFFIXES", "Asset", "AssetCamera"
 
 def load_asset(path: str | Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     """Read a mesh file by its suffix; raises :class:`~pyshade.errors.MeshError` naming the
-    file and the problem, and warns (:class:`AssetWarning`) about content not drawn."""
+    file and the problem, and warns (:class:`AssetWarning`) about content not drawn and
+    about what was repaired (:mod:`.repairs`: bad normals, faces of no area)."""
     path = Path(path)
     if not path.is_file():
         raise MeshError(f"mesh file {str(path)!r} does not exist; check the path (relative "
@@ -65,13 +67,17 @@ def load_asset(path: str | Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> 
     if not 0 <= crease_angle <= 180:
         raise MeshError(f"crease angle {crease_angle} is outside [0, 180] degrees")
     try:
-        return _read(path, crease_angle)
+        with collecting() as repairs:
+            asset = _read(path, crease_angle)
     except MeshError:
         raise
     except (struct.error, KeyError, IndexError, ValueError, TypeError, OverflowError) as exc:
         # A file cut short or with fields of the wrong kind: one error naming it.
         raise MeshError(f"mesh file {str(path)!r} could not be read as {path.suffix} "
                         f"({type(exc).__name__}: {exc}); is it complete and valid?") from None
+    for repair in repairs:  # listed by `pyshade info`, warned about once each
+        asset.skip(f"repaired: {repair}")
+    return asset
 
 
 def _read(path: Path, crease_angle: float) -> Asset:

@@ -1,5 +1,6 @@
 """From a file's arrays to a :class:`~pyshade.scene.meshes.Mesh`: normals as the file gives them,
-else crease-angle normals (see :mod:`.normals`); polygons fanned into triangles."""
+else crease-angle normals (see :mod:`.normals`); polygons fanned into triangles; bad
+normals recomputed and faces of no area dropped (:mod:`.repairs`)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import numpy.typing as npt
 from ...errors import MeshError
 from ..meshes import Mesh
 from .normals import DEFAULT_CREASE_ANGLE, closed_surface, crease_normals, face_normals, weld
+from .repairs import bad_normals, drop_degenerate, note, repaired_normals
 
 
 def fan(polygon_sizes: npt.NDArray[np.int64]) -> tuple[npt.NDArray[np.int64],
@@ -41,10 +43,16 @@ def indexed_mesh(name: str, positions: npt.ArrayLike, faces: npt.ArrayLike,
     if bad.size:
         raise MeshError(f"{name}: {bad.size} vertex position(s) are NaN or infinite (first at "
                         f"vertex {int(bad[0])}); repair the file before rendering")
+    f = f[drop_degenerate(name, p, f)]
+    if len(f) == 0:
+        raise MeshError(f"{name}: holds no triangles of any area (every face is degenerate)")
     welded = weld(p)
     if normals is not None:
         closed = closed_surface(p, f, welded)
-        return Mesh(p, normals, f, name, uvs=uvs, colors=colors, closed=closed), "file"
+        broken = int(bad_normals(normals).sum())
+        n = repaired_normals(name, p, f, normals) if broken else normals
+        how = f"file ({broken} bad one(s) recomputed from the faces)" if broken else "file"
+        return Mesh(p, n, f, name, uvs=uvs, colors=colors, closed=closed), how
     unit, weights, volume6 = face_normals(p, f)
     closed = closed_surface(p, f, welded, volume6)
     p, n, f, source = crease_normals(p, f, crease_angle, welded, (unit, weights))
@@ -65,10 +73,23 @@ def corner_mesh(name: str, corner_keys: npt.NDArray[np.int64], positions: npt.Ar
     (-1: none). Corners with equal triples share a vertex; a corner without a normal takes
     the crease-angle normal at its position.
     """
+    corner_keys = np.array(corner_keys, np.int64)
+    if normals is not None and np.size(normals):
+        # A NaN, infinite or zero file normal counts as none: the corner gets the
+        # crease-angle normal at its position, as a corner without one does.
+        given = corner_keys[:, 1] >= 0
+        broken = given & bad_normals(normals)[np.maximum(corner_keys[:, 1], 0)]
+        if broken.any():
+            note(f"{name}: {int(np.unique(corner_keys[broken, 1]).size)} normal(s) NaN, "
+                 "infinite or zero: recomputed from the faces")
+            corner_keys[broken, 1] = -1
     keys, corner_vertex = np.unique(corner_keys, axis=0, return_inverse=True)
     corner_vertex = corner_vertex.reshape(-1)
     faces = corner_vertex.reshape(-1, 3)
     p = np.asarray(positions, np.float64)[keys[:, 0]]
+    faces = faces[drop_degenerate(name, p, faces)]
+    if len(faces) == 0:
+        raise MeshError(f"{name}: holds no triangles of any area (every face is degenerate)")
     uv = None
     if uvs is not None and (keys[:, 2] >= 0).any():
         uv_rows = np.asarray(uvs, np.float64)

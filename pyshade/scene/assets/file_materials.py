@@ -2,8 +2,9 @@
 
 MTL (Wavefront), colours 0-1 floats by the format, never rescaled by their value:
 Ka -> rho_a, Kd -> rho_d, Ks -> rho_s, Ke -> emission, Ns -> f (clamped to [0, 1e6]),
-d -> opacity, Tr -> opacity = 1 - Tr, illum 0 -> unlit, 1 -> rho_s = 0, 2 -> as given
-(the MTL specification's illum 2 highlight is Blinn's, (N.H)^Ns, so specular_model blinn);
+d -> opacity, Tr (without d) -> opacity = 1 - Tr but Tr 1 -> opaque (:func:`tr_opacity`),
+illum 0 -> unlit, 1 -> rho_s = 0, 2 -> as given (the MTL specification's illum 2
+highlight is Blinn's, (N.H)^Ns, so specular_model blinn);
 map_Kd -> texture (x Kd), map_Ks -> specular texture (x Ks), map_d -> opacity texture.
 
 glTF 2.0 metallic-roughness (base = baseColorFactor.rgb, m = metallic, r = roughness):
@@ -99,6 +100,20 @@ def _map(args: list[str], base_dir: Path, srgb: bool, what: str,
     return Texture(image=str(path), srgb=srgb)
 
 
+def tr_opacity(tr: float, notes: list[str]) -> float:
+    """The opacity of an MTL ``Tr`` where the block has no ``d`` (``d`` wins where both are
+    given, as in tinyobjloader, three.js and Blender): 1 - Tr, as the format defines Tr
+    (transparency) and three.js and tinyobjloader read it; but ``Tr 1``, a wholly invisible
+    material no writer means, is opaque: Meshlab, vcglib and 3ds Max write ``Tr 1`` for
+    opaque (three.js has its invertTrProperty option for them), and Blender and trimesh
+    ignore Tr and show the model. The table is in docs/mesh-files.md."""
+    if tr >= 1.0:
+        notes.append(f"Tr {tr:g} without d read as opaque: Meshlab (and vcglib, 3ds Max) "
+                     "write Tr 1 for an opaque material; write d 0 for an invisible one")
+        return 1.0
+    return 1.0 - tr
+
+
 def mtl_to_material(mtl: MtlMaterial, base_dir: Path) -> tuple[Material, list[str]]:
     """The pyshade material of one MTL block (module docstring), and notes on what was
     skipped or adjusted. Missing Kd is pyshade's default grey, missing Ka is Kd, missing
@@ -123,10 +138,7 @@ def mtl_to_material(mtl: MtlMaterial, base_dir: Path) -> tuple[Material, list[st
     if "d" in v:
         opacity = (_floats(v["d"][-1:], "d", notes) or [1.0])[0]
     elif "Tr" in v:
-        opacity = 1.0 - (_floats(v["Tr"][-1:], "Tr", notes) or [0.0])[0]
-        if opacity == 0.0:
-            notes.append("Tr 1 makes the material invisible (Tr is transparency, 1 - d); "
-                         "some exporters write Tr 1 for opaque: fix the file if it should show")
+        opacity = tr_opacity((_floats(v["Tr"][-1:], "Tr", notes) or [0.0])[0], notes)
     if not 0.0 <= opacity <= 1.0:
         notes.append(f"opacity {opacity:g} (d / Tr) clamped to [0, 1]")
         opacity = min(max(opacity, 0.0), 1.0)
