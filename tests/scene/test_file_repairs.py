@@ -33,7 +33,8 @@ def _sphere_obj(path: Path, broken: dict[int, str]) -> trimesh.Trimesh:
     sphere = trimesh.creation.icosphere(subdivisions=3)
     normals = sphere.vertices / np.linalg.norm(sphere.vertices, axis=1, keepdims=True)
     lines = [f"v {x:.17g} {y:.17g} {z:.17g}" for x, y, z in sphere.vertices]
-    lines += [broken.get(i, f"vn {x:.17g} {y:.17g} {z:.17g}") for i, (x, y, z) in enumerate(normals)]
+    lines += [broken.get(i, f"vn {x:.17g} {y:.17g} {z:.17g}")
+              for i, (x, y, z) in enumerate(normals)]
     lines += [f"f {a + 1}//{a + 1} {b + 1}//{b + 1} {c + 1}//{c + 1}"
               for a, b, c in sphere.faces]
     path.write_text("\n".join(lines) + "\n")
