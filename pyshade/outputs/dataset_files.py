@@ -8,7 +8,7 @@
   there is no surface or the depth passes 65.535 m, the usual "no depth" value), and
   ``STEM.depth.npy``, float32 scene units;
 - normal: ``STEM.normal.npy`` (float32) and ``STEM.normal.png`` (8-bit, n / 2 + 0.5);
-- position, window_depth, uv: ``STEM.OUTPUT.npy``;
+- position, window_depth, uv, albedo: ``STEM.OUTPUT.npy`` (albedo linear, float32);
 - mask: ``STEM.mask.png``, 8-bit, or 16-bit past 255 objects;
 - alpha: ``STEM.alpha.png``, 8-bit;
 - every output but colour also in one ``STEM.npz``.

@@ -76,6 +76,9 @@ class ReferenceFrame:
     normal: Array                      # (H, W, 3) unit normal as modelled, 0 background
     view_depth: Array                  # distance along the viewing axis, 0 background
     reflection: ReferenceFrame | None = None  # what a planar mirror shows (its pass)
+    # (H, W, 3) the albedo output's twin (Surface.albedo), 0 for the background; None
+    # only where a frame is made without one
+    albedo: Array | None = None
 
 
 @dataclass
@@ -88,6 +91,7 @@ class _Buffers:
     primitive_id: npt.NDArray[np.int32]
     position: Array
     normal: Array
+    albedo: Array
 
     @classmethod
     def cleared(cls, size: tuple[int, int], background: tuple[float, ...]) -> _Buffers:
@@ -96,7 +100,7 @@ class _Buffers:
         color[...] = background
         return cls(color, np.ones((height, width)), np.zeros((height, width), np.int32),
                    np.full((height, width), -1, np.int32), np.zeros((height, width, 3)),
-                   np.zeros((height, width, 3)))
+                   np.zeros((height, width, 3)), np.zeros((height, width, 3)))
 
     def frame(self, camera: Camera, reflection: ReferenceFrame | None) -> ReferenceFrame:
         covered = self.object_id > 0
@@ -108,7 +112,8 @@ class _Buffers:
         return ReferenceFrame(top_down(self.color), top_down(self.depth),  # type: ignore[arg-type]
                               top_down(self.object_id), top_down(self.primitive_id),  # type: ignore[arg-type]
                               top_down(self.position), top_down(self.normal),  # type: ignore[arg-type]
-                              top_down(view_depth), reflection)  # type: ignore[arg-type]
+                              top_down(view_depth), reflection,  # type: ignore[arg-type]
+                              albedo=top_down(self.albedo))  # type: ignore[arg-type]
 
 
 def render_reference(scene: Scene, size: tuple[int, int] | None = None,
@@ -221,7 +226,7 @@ def _coverage(buffers: _Buffers, draw: Draw, surface: Surface, window: Array,
 
 
 def _write(buffers: _Buffers, draw: Draw, surface: Surface, coverage: Coverage) -> None:
-    """The covered pixels' colour, depth, ids, position and normal."""
+    """The covered pixels' colour, depth, ids, position, normal and albedo."""
     drawn = coverage.triangle >= 0
     if not drawn.any():
         return
@@ -244,6 +249,7 @@ def _write(buffers: _Buffers, draw: Draw, surface: Surface, coverage: Coverage) 
     else:
         m = interpolate(world.normals, corners, weights)
     buffers.normal[drawn] = ref.safe_normalize(m)
+    buffers.albedo[drawn] = surface.albedo(triangle, coverage.barycentric[drawn], pixels)
 
 
 def _blend(color: Array, surface: Surface, fragments: Fragments,

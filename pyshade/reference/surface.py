@@ -18,7 +18,7 @@ import numpy.typing as npt
 from ..scene import Material, Scene, SceneObject
 from ..scene.meshes import with_uvs
 from ..variant.source import ShaderFeatures
-from . import gl21
+from . import gl21, outputs
 from . import lighting as ref
 from . import texture as tex
 from .environment import environment_faces, environment_reflection, planar_reflection
@@ -159,6 +159,29 @@ class Surface:
         texels = _Texels(None if texel is None else texel[:, :3], self._maps(uv, pixels, n))
         return self._colour(corners, source, weights, front_facing, pixels, texels,
                             vertex_color), alpha
+
+    def albedo(self, triangle: IntArray, barycentric: Array, pixels: IntArray) -> Array:
+        """The ``albedo`` output (n, 3) of the fragments :meth:`shade` would colour:
+        surface_albedo(rho_d, vertex colour, texel), the vertex colour and texel as
+        :meth:`shade` takes them (compatibility mode has no vertex colours); an unlit
+        wireframe's edges their edge colour."""
+        features, material, world = self.features, self.obj.material, self.world
+        source = self.clipped.source[triangle]
+        n = len(source)
+        if features.shading == "wireframe" and not features.lit_edges:
+            return np.broadcast_to(np.asarray(self.obj.wire_color, float), (n, 3)).copy()
+        weights = np.einsum("ni,nij->nj", barycentric, self.clipped.weights[triangle])
+        corners = world.faces[source]
+        texel = np.ones((n, 3))
+        if features.texture and world.uvs is not None:
+            uv = interpolate(world.uvs, corners, weights)
+            texel = self._sampled(material.texture, uv, pixels)[:, :3]
+        vertex_color = np.ones((n, 3))
+        if world.colors is not None and not features.gl21:
+            vertex_color = (world.colors[world.faces[source]].mean(axis=1)[:, :3]
+                            if features.shading == "flat"
+                            else interpolate(world.colors, corners, weights)[:, :3])
+        return outputs.surface_albedo(material.diffuse, vertex_color, texel)
 
     def _maps(self, uv: Array, pixels: IntArray, n: int) -> tuple[Array, Array] | None:
         """The emission and specular maps' texels (ones where the variant has none), or

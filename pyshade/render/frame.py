@@ -64,6 +64,8 @@ OUTPUTS: dict[str, str] = {
     "mask": "object id, i + 1 for scene.objects[i], (H, W) int32 [0]",
     "alpha": "coverage in [0, 1] (fractional at edges with MSAA), (H, W) float32 [0]",
     "uv": "texture coordinates as the shader sampled them, (H, W, 2) float32 [0, 0]",
+    "albedo": "the unlit base colour, rho_d x vertex colour x texel (linear; an unlit "
+              "wireframe's edge colour), in every shading model, (H, W, 3) float32 [0, 0, 0]",
 }
 
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 import os
 from collections.abc import Iterable, Iterator
 from contextlib import AbstractContextManager
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, Literal
 
@@ -209,6 +210,15 @@ class Renderer:
         sRGB image is drawn in float32 and encoded on the GPU (pyshade.render.srgb_pass).
         """
         size, scene = self.check(scene, size, dtype, samples, uber)
+        if surface_outputs and "albedo" in outputs:
+            # The raw surface planes hold no material, so the surface route cannot derive
+            # the albedo on the CPU: a second pass draws it as a planned data output.
+            frame = self.render(scene, size=size, dtype=dtype, surface_outputs=True,
+                                uber=uber, samples=samples, encoding=encoding,
+                                outputs=tuple(o for o in outputs if o != "albedo"))
+            albedo = self.render(scene, size=size, dtype=dtype, uber=uber, samples=samples,
+                                 outputs=("albedo",)).outputs["albedo"]
+            return replace(frame, outputs={**frame.outputs, "albedo": albedo})
         plan = self.frame_plan(scene, size=size, dtype=dtype, samples=samples, uber=uber,
                                outputs=outputs, surface_outputs=surface_outputs,
                                encoding=encoding)

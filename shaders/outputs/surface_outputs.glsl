@@ -4,7 +4,8 @@ With PYSHADE_OUTPUT_PLAN only the outputs asked for, each at the attachment its 
 names (pyshade.plan.outputs.OutputPlan assigns them): PYSHADE_OUT_DEPTH (metric depth,
 view_depth), PYSHADE_OUT_NORMAL (the unit normal, safe_normalize of the interpolated
 one), PYSHADE_OUT_POSITION (world position), PYSHADE_OUT_MASK (object id + 1, a float
-that holds integers exactly to 2^24), PYSHADE_OUT_UV (texture coordinates). Without it,
+that holds integers exactly to 2^24), PYSHADE_OUT_UV (texture coordinates),
+PYSHADE_OUT_ALBEDO (the unlit base colour the caller passes, surface_albedo). Without it,
 the three raw planes tests evaluate the NumPy twin on: position and object id + 1, the
 interpolated normal and primitive id, uv and the first shadowed light's visibility.
 Background values are the attachments' clear value, 0.
@@ -33,13 +34,17 @@ layout(location = PYSHADE_OUT_MASK) out float out_mask;
 #ifdef PYSHADE_OUT_UV
 layout(location = PYSHADE_OUT_UV) out vec2 out_uv;
 #endif
+#ifdef PYSHADE_OUT_ALBEDO
+layout(location = PYSHADE_OUT_ALBEDO) out vec4 out_albedo;
+#endif
 #else
 layout(location = 1) out vec4 out_position;
 layout(location = 2) out vec4 out_normal;
 layout(location = 3) out vec4 out_uv;
 #endif
 
-void surface_outputs(vec3 position, vec3 normal, int object_id, vec2 uv, float visibility) {
+void surface_outputs(vec3 position, vec3 normal, int object_id, vec2 uv, float visibility,
+                     vec3 albedo) {
 #ifdef PYSHADE_OUTPUT_PLAN
 #ifdef PYSHADE_OUT_DEPTH
     out_depth = view_depth(position, u_eye, -u_view_direction);
@@ -55,6 +60,9 @@ void surface_outputs(vec3 position, vec3 normal, int object_id, vec2 uv, float v
 #endif
 #ifdef PYSHADE_OUT_UV
     out_uv = uv;
+#endif
+#ifdef PYSHADE_OUT_ALBEDO
+    out_albedo = vec4(albedo, 1.0);
 #endif
 #else
     out_position = vec4(position, float(object_id + 1));

@@ -48,6 +48,7 @@ uniform int u_object_id;
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
+#include "outputs/surface_albedo.glsl"
 #include "outputs/surface_outputs.glsl"
 #endif
 
@@ -86,6 +87,7 @@ void main() {
     }
     out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    surface_outputs(g_position, g_normal, u_object_id, uv, shown_visibility);
+    surface_outputs(g_position, g_normal, u_object_id, uv, shown_visibility,
+                    surface_albedo(u_material.diffuse, vertex_color.rgb, texel.rgb));
 #endif
 }

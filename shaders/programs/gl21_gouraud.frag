@@ -25,6 +25,7 @@ uniform vec2 u_texture_scale;
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
+#include "outputs/surface_albedo.glsl"
 #include "outputs/surface_outputs.glsl"
 #endif
 
@@ -39,6 +40,12 @@ void main() {
 #endif
     out_color = vec4(clamp(primary + secondary, 0.0, 1.0), u_alpha);
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    surface_outputs(v_position, v_normal, u_object_id, uv, 1.0);
+    vec3 texel = vec3(1.0);
+#ifdef PYSHADE_WITH_TEXTURE
+    texel = sample_texture(u_texture, v_uv, u_texture_scale, PYSHADE_WITH_MIRRORED_REPEAT).rgb;
+#endif
+    // Compatibility mode's material has no vertex colours: rho_d times the texel.
+    surface_outputs(v_position, v_normal, u_object_id, uv, 1.0,
+                    surface_albedo(u_material.diffuse, vec3(1.0), texel));
 #endif
 }

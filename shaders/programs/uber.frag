@@ -46,6 +46,7 @@ uniform int u_object_id;
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
+#include "outputs/surface_albedo.glsl"
 #include "outputs/surface_outputs.glsl"
 #endif
 
@@ -112,6 +113,9 @@ void main() {
     }
     out_color = vec4(color, PYSHADE_ALPHA_MODE == ALPHA_BLEND ? alpha : 1.0);
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    surface_outputs(g_position, g_normal, u_object_id, uv, shown_visibility);
+    // Unlit wireframe edges' base colour is their colour; surfaces', surface_albedo.
+    vec3 albedo = u_shading == SHADING_WIREFRAME
+        ? u_edge_color : surface_albedo(u_material.diffuse, vertex_color.rgb, texel.rgb);
+    surface_outputs(g_position, g_normal, u_object_id, uv, shown_visibility, albedo);
 #endif
 }

@@ -11,12 +11,14 @@ uniform int u_object_id;
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
+#include "outputs/surface_albedo.glsl"
 #include "outputs/surface_outputs.glsl"
 #endif
 
 void main() {
     out_color = vec4(u_edge_color, 1.0);  // edges ignore alpha modes: drawn opaque
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    surface_outputs(v_position, v_normal, u_object_id, vec2(0.0), 1.0);
+    // An edge's base colour is its colour: edges are drawn unlit.
+    surface_outputs(v_position, v_normal, u_object_id, vec2(0.0), 1.0, u_edge_color);
 #endif
 }

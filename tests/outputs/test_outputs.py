@@ -243,7 +243,7 @@ def test_files_follow_the_dataset_conventions(renderer: Renderer, tmp_path: Path
     names = {p.name for p in written}
     assert {"f.png", "f.depth.png", "f.depth.npy", "f.normal.npy", "f.normal.png",
             "f.mask.png", "f.alpha.png", "f.position.npy", "f.window_depth.npy", "f.uv.npy",
-            "f.npz"} == names
+            "f.albedo.npy", "f.npz"} == names
     colour = _read_png16((tmp_path / "f.png").read_bytes())
     np.testing.assert_array_equal(
         colour, np.round(np.clip(frame.color, 0, 1) * 65535).astype(np.uint16))

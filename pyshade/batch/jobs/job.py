@@ -17,7 +17,7 @@ from ...errors import PyshadeError
 _STEM_SUFFIXES = {"color": [".png"], "depth": [".depth.png", ".depth.npy"],
                   "normal": [".normal.npy", ".normal.png"], "mask": [".mask.png"],
                   "alpha": [".alpha.png"], "position": [".position.npy"],
-                  "window_depth": [".window_depth.npy"]}
+                  "window_depth": [".window_depth.npy"], "albedo": [".albedo.npy"]}
 
 
 @dataclass(frozen=True)
