@@ -33,8 +33,8 @@ def add_parser(commands: Commands) -> None:
     render.add_argument("--backend", type=backend, default=None, help=BACKEND_HELP)
     render.add_argument("--outputs", default="color",
                         help="comma-separated: color, depth, window_depth, normal, position, "
-                        "mask, alpha, uv, albedo; files are named after -o (out.png, out.depth.png, "
-                        "out.depth.npy, out.mask.png, out.npz, ...)")
+                        "mask, alpha, uv, albedo; files are named after -o (out.png, "
+                        "out.depth.png, out.depth.npy, out.mask.png, out.npz, ...)")
     render.add_argument("--dtype", choices=("uint8", "float16", "float32"), default="uint8",
                         help="render target (default uint8)")
     render.add_argument("--color-bits", type=int, choices=(8, 16), default=8,
