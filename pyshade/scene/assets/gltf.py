@@ -212,6 +212,20 @@ def _material(f: _File, index: int | None, asset: Asset
     return material, bool(material_json.get("doubleSided", False)), tex_coord, name
 
 
+def vertex_colour_default(asset: Asset, what: str) -> Material:
+    """The material of a primitive with COLOR_0 and no material: glTF's default is a white
+    rough metal (m = 1, r = 1), whose colour in the classic model is all in rho_s, where
+    vertex colours do not reach (they multiply rho_a and rho_d), so its colours would
+    vanish into grey; every viewer shows them. It is mapped as the white dielectric
+    (m = 0, r = 1): rho_d = 1 x COLOR_0 (pbr_to_classic, the mapping table)."""
+    diffuse, specular, shininess, kind = pbr_to_classic((1.0, 1.0, 1.0), 0.0, 1.0)
+    asset.skip(f"{what}: no material: its COLOR_0 drawn as the diffuse colour of glTF's "
+               "default white, as a dielectric (metallic 0), so the colours show as in "
+               "glTF viewers")
+    return Material(diffuse=diffuse, specular=specular, shininess=shininess,
+                    kind=kind)  # type: ignore[arg-type]
+
+
 def _material_textures(f: _File, material_json: dict[str, Any], what: str, asset: Asset
                        ) -> tuple[Texture | None, Texture | None, int]:
     """(baseColorTexture, emissiveTexture, the texCoord set they are drawn with). A mesh
@@ -379,6 +393,8 @@ class _SceneReader:
             asset.skip(f"mesh {mesh_name!r} primitive {p}: material {material_name!r} has "
                        f"a texture but the primitive no TEXCOORD_{tex_coord}: untextured")
             material = replace(material, texture=None, emission_texture=None)
+        if material_index is None and mesh.colors is not None:
+            material = vertex_colour_default(asset, f"mesh {mesh_name!r} primitive {p}")
         asset.parts.append(AssetPart(mesh, material, world, f"{mesh_name}[{p}]", how,
                                      two_sided=double_sided, material_name=material_name))
 
