@@ -383,7 +383,8 @@ def get_renderer(backend: str | None = None) -> Renderer:
 
 
 def _as_scene(scene: Any) -> Scene:
-    """A Scene, a TOML scene file, or a trimesh.Scene / trimesh.Trimesh."""
+    """A Scene, a TOML scene file or a model file by path (the suffix decides,
+    pyshade.scene.files.load_scene), or a trimesh.Scene / trimesh.Trimesh."""
     if isinstance(scene, Scene):
         return scene
     if isinstance(scene, str | os.PathLike):
@@ -395,7 +396,8 @@ def _as_scene(scene: Any) -> Scene:
 
         return scene_from_trimesh(scene)
     raise RenderError(f"cannot render a {type(scene).__name__}; give a pyshade Scene, a TOML "
-                      "scene file, or a trimesh Scene or Trimesh")
+                      "scene file or model file by path (pyshade.scene.files), or a trimesh "
+                      "Scene or Trimesh")
 def render_frame(scene: Any, *, size: tuple[int, int] | None = None,
                  backend: str | None = None, dtype: OutputType = "uint8", samples: int = 0,
                  outputs: tuple[str, ...] = ("color",), surface_outputs: bool = False,

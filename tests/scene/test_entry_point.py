@@ -97,6 +97,14 @@ def test_render_info_and_turntable_commands_take_model_files(
     assert "scene, " in text and "object " in text and "output encoding linear" in text
 
 
+def test_show_takes_a_model_file(renderer: Renderer, capsys: pytest.CaptureFixture[str]
+                                 ) -> None:
+    frame = pyshade.show(ASSETS / "ball.stl", size=(24, 24), backend=renderer.backend)
+    assert "not in a notebook" in capsys.readouterr().out
+    expected = renderer.render(load_scene(ASSETS / "ball.stl"), size=(24, 24)).color
+    np.testing.assert_array_equal(frame.color, expected)
+
+
 def test_a_batch_job_takes_a_model_file(renderer: Renderer, tmp_path: Path) -> None:
     manifest = tmp_path / "m.toml"
     manifest.write_text(f'[[jobs]]\nscene = "{ASSETS / "ball.off"}"\noutput = "out/ball"\n'
