@@ -23,7 +23,8 @@ def add_parser(commands: Commands) -> None:
     render.set_defaults(run=run)
     render.add_argument("scene", type=Path, help="the scene file (TOML), or a mesh file "
                         "(.obj .gltf .glb .ply .stl .off), framed and lit unless it brings "
-                        "its own camera and lights")
+                        "its own camera and lights, written sRGB-encoded unless --encoding "
+                        "says otherwise")
     _model_arguments(render)
     render.add_argument("-o", "--output", type=Path, default=None,
                         help="the image to write: .png, or .jpg/.jpeg (JPEG through Pillow, "
@@ -33,8 +34,8 @@ def add_parser(commands: Commands) -> None:
     render.add_argument("--backend", type=backend, default=None, help=BACKEND_HELP)
     render.add_argument("--outputs", default="color",
                         help="comma-separated: color, depth, window_depth, normal, position, "
-                        "mask, alpha; files are named after -o (out.png, out.depth.png, "
-                        "out.depth.npy, out.mask.png, out.npz, ...)")
+                        "mask, alpha, uv, albedo; files are named after -o (out.png, "
+                        "out.depth.png, out.depth.npy, out.mask.png, out.npz, ...)")
     render.add_argument("--dtype", choices=("uint8", "float16", "float32"), default="uint8",
                         help="render target (default uint8)")
     render.add_argument("--color-bits", type=int, choices=(8, 16), default=8,
@@ -53,10 +54,11 @@ def add_parser(commands: Commands) -> None:
 
 def _model_arguments(render: argparse.ArgumentParser) -> None:
     """Options of `pyshade render MODEL` (pyshade.cli.model_file)."""
-    render.add_argument("--azimuth", type=float, help="mesh files: camera angle about +y "
-                        "from +z, degrees (default 30, or the file's camera)")
+    render.add_argument("--azimuth", type=float, help="mesh files: camera angle about +y, "
+                        "degrees from +z toward +x (0: in front, 90: from +x; default 30, "
+                        "or the file's camera)")
     render.add_argument("--elevation", type=float, help="mesh files: camera angle above "
-                        "the horizon, degrees (default 20)")
+                        "the xz plane, degrees (90: from straight above; default 20)")
     render.add_argument("--shading", choices=("flat", "gouraud", "phong", "wireframe"),
                         help="shading model: of the mesh file's objects (default phong), or "
                         "of every object of a TOML scene (default: each object's own)")
@@ -82,9 +84,9 @@ def _scene(args: argparse.Namespace) -> Any:
     """The scene of ``args.scene``: a TOML scene file, or a mesh file framed and lit unless
     it has a camera and lights; with --encoding applied."""
     from ..scene import load_scene
-    from ..scene.meshes import MESH_SUFFIXES
+    from ..scene.files import is_model_file
 
-    if args.scene.suffix.lower() in MESH_SUFFIXES:
+    if is_model_file(args.scene):
         from .model_file import model_scene
         scene = model_scene(args)
     else:

@@ -14,6 +14,7 @@ from __future__ import annotations
 import os
 from collections.abc import Iterable, Iterator
 from contextlib import AbstractContextManager
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, Literal
 
@@ -211,6 +212,15 @@ class Renderer:
         sRGB image is drawn in float32 and encoded on the GPU (pyshade.render.srgb_pass).
         """
         size, scene = self.check(scene, size, dtype, samples, uber)
+        if surface_outputs and "albedo" in outputs:
+            # The raw surface planes hold no material, so the surface route cannot derive
+            # the albedo on the CPU: a second pass draws it as a planned data output.
+            frame = self.render(scene, size=size, dtype=dtype, surface_outputs=True,
+                                uber=uber, samples=samples, encoding=encoding,
+                                outputs=tuple(o for o in outputs if o != "albedo"))
+            albedo = self.render(scene, size=size, dtype=dtype, uber=uber, samples=samples,
+                                 outputs=("albedo",)).outputs["albedo"]
+            return replace(frame, outputs={**frame.outputs, "albedo": albedo})
         plan = self.frame_plan(scene, size=size, dtype=dtype, samples=samples, uber=uber,
                                outputs=outputs, surface_outputs=surface_outputs,
                                encoding=encoding)
@@ -377,7 +387,8 @@ def get_renderer(backend: str | None = None) -> Renderer:
 
 
 def _as_scene(scene: Any) -> Scene:
-    """A Scene, a TOML scene file, or a trimesh.Scene / trimesh.Trimesh."""
+    """A Scene, a TOML scene file or a model file by path (the suffix decides,
+    pyshade.scene.files.load_scene), or a trimesh.Scene / trimesh.Trimesh."""
     if isinstance(scene, Scene):
         return scene
     if isinstance(scene, str | os.PathLike):
@@ -389,7 +400,8 @@ def _as_scene(scene: Any) -> Scene:
 
         return scene_from_trimesh(scene)
     raise RenderError(f"cannot render a {type(scene).__name__}; give a pyshade Scene, a TOML "
-                      "scene file, or a trimesh Scene or Trimesh")
+                      "scene file or model file by path (pyshade.scene.files), or a trimesh "
+                      "Scene or Trimesh")
 def render_frame(scene: Any, *, size: tuple[int, int] | None = None,
                  backend: str | None = None, dtype: OutputType = "uint8", samples: int = 0,
                  outputs: tuple[str, ...] = ("color",), surface_outputs: bool = False,

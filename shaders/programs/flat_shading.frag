@@ -51,6 +51,7 @@ uniform int u_object_id;
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
+#include "outputs/surface_albedo.glsl"
 #include "outputs/surface_outputs.glsl"
 #endif
 
@@ -73,6 +74,7 @@ void main() {
     out_color = vertex_lit_fragment(u_material, color, specular, texel, g_vertex_color,
                                     g_uv, u_alpha, u_alpha_cutoff);
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    surface_outputs(g_position, g_normal, u_object_id, g_uv, shown_visibility);
+    surface_outputs(g_position, g_normal, u_object_id, g_uv, shown_visibility,
+                    surface_albedo(u_material.diffuse, g_vertex_color.rgb, texel.rgb));
 #endif
 }

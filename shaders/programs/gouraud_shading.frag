@@ -53,6 +53,7 @@ uniform int u_object_id;
 
 layout(location = 0) out vec4 out_color;
 #ifdef PYSHADE_SURFACE_OUTPUTS
+#include "outputs/surface_albedo.glsl"
 #include "outputs/surface_outputs.glsl"
 #endif
 
@@ -75,6 +76,7 @@ void main() {
     out_color = vertex_lit_fragment(u_material, color, specular, texel, v_vertex_color,
                                     v_uv, u_alpha, u_alpha_cutoff);
 #ifdef PYSHADE_SURFACE_OUTPUTS
-    surface_outputs(v_position, v_normal, u_object_id, v_uv, shown_visibility);
+    surface_outputs(v_position, v_normal, u_object_id, v_uv, shown_visibility,
+                    surface_albedo(u_material.diffuse, v_vertex_color.rgb, texel.rgb));
 #endif
 }

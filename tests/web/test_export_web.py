@@ -5,6 +5,7 @@ view`'s do (pyshade.viewer.controls), checked against the twin of the scene they
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -120,5 +121,7 @@ def test_a_mesh_file_exports_as_pyshade_render_frames_it(tmp_path: Path,
     assert main(["export-web", str(model), "-o", str(tmp_path), "--size",
                  f"{SIZE[0]}x{SIZE[1]}", "--shading", "flat", "--azimuth", "30"]) == 0
     scene = asset_scene(load_asset(model), SIZE, 30.0, None, "flat")
+    # The page draws linear colour (sRGB output is among what it names as not drawn), so
+    # it is held to the twin of the same scene written linear.
     page = browser.open(tmp_path / "index.html", SIZE)
-    _check(page.pixels(), scene, "web-export-stl")
+    _check(page.pixels(), replace(scene, output_encoding="linear"), "web-export-stl")

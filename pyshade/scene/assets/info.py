@@ -87,7 +87,8 @@ def describe(asset: Asset) -> list[str]:
     for light in asset.lights:
         lines.append(_light(light))
     if not asset.lights:
-        lines.append("lights: none (pyshade render adds a key light and an ambient fill)")
+        lines.append("lights: none (pyshade render adds a key, fill and back light and an "
+                     "ambient)")
     for note in asset.notes:
         lines.append(f"skipped/adjusted: {note}")
     return lines
