@@ -1,0 +1,103 @@
+"""Write a three.js page that draws a pyshade scene with pyshade's own shaders.
+
+    python examples/web/threejs/make_page.py scenes/single_directional.toml -o site/
+    python -m http.server -d site/    # then open http://localhost:8000/
+
+DIR gets index.html (the scene payload of pyshade.web.payload inline, an import map
+naming the local three.js), pyshade_three.js (the RawShaderMaterial glue) and
+three.bundle.min.js (three.js from npm, bundled; see ../vendor/README.md). Nothing is
+fetched from the network; the folder is served over HTTP because browsers load module
+scripts from http(s) only, never from file: URLs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import html
+import json
+import shutil
+import sys
+from pathlib import Path
+
+from pyshade.cli.options import size
+from pyshade.errors import PyshadeError
+from pyshade.scene import load_scene
+from pyshade.web import web_refusals
+from pyshade.web.payload import scene_payload
+
+HERE = Path(__file__).resolve().parent
+THREE_BUNDLE = HERE.parent / "vendor" / "three.bundle.min.js"
+GLUE = HERE / "pyshade_three.js"
+
+
+def page_html(payload: dict[str, object], title: str) -> str:
+    """index.html: a canvas at the payload's size at the page's top left, the payload as
+    JSON and a module that hands both to pyshade_three.drawPayload."""
+    width, height = payload["size"]  # type: ignore[misc]
+    # "</" cannot appear inside a script element; JSON allows "<\/" for it.
+    scene_json = json.dumps(payload, separators=(",", ":")).replace("</", "<\\/")
+    return f"""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{html.escape(title)} (three.js)</title>
+<style>
+html, body {{ margin: 0; padding: 0; overflow: hidden; background: #000; }}
+canvas {{ display: block; width: {width}px; height: {height}px; }}
+</style>
+<script type="importmap">{{"imports": {{"three": "./three.bundle.min.js"}}}}</script>
+</head>
+<body>
+<canvas id="pyshade-canvas" width="{width}" height="{height}"></canvas>
+<script type="application/json" id="pyshade-scene">{scene_json}</script>
+<script type="module">
+import {{ drawPayload }} from "./pyshade_three.js";
+window.pyshade = {{ ready: false, error: null }};
+try {{
+  const data = JSON.parse(document.getElementById("pyshade-scene").textContent);
+  window.pyshade = {{ ...drawPayload(data, document.getElementById("pyshade-canvas")),
+                     ready: true, error: null }};
+}} catch (error) {{
+  window.pyshade = {{ ready: false, error: String(error && error.message || error) }};
+  console.error(window.pyshade.error);
+}}
+</script>
+</body>
+</html>
+"""
+
+
+def write_page(scene_path: Path, directory: Path,
+               canvas_size: tuple[int, int] | None = None) -> Path:
+    """Write the page for the scene file into ``directory``; return index.html's path."""
+    scene = load_scene(scene_path)
+    payload = scene_payload(scene, canvas_size)
+    directory.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(THREE_BUNDLE, directory / THREE_BUNDLE.name)
+    shutil.copyfile(GLUE, directory / GLUE.name)
+    path = directory / "index.html"
+    path.write_text(page_html(payload, scene_path.name))
+    for refused in web_refusals(scene):
+        print(f"make_page: warning: the page does not draw {refused}", file=sys.stderr)
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("scene", type=Path, help="the scene file (TOML)")
+    parser.add_argument("-o", "--output", type=Path, required=True, metavar="DIR",
+                        help="the folder the page is written into (made if missing)")
+    parser.add_argument("--size", type=size, help="canvas size WIDTHxHEIGHT (default: "
+                        "the scene camera's size)")
+    args = parser.parse_args(argv)
+    try:
+        path = write_page(args.scene, args.output, args.size)
+    except PyshadeError as error:
+        print(f"make_page: {error}", file=sys.stderr)
+        return 2
+    print(f"make_page: wrote {path}; serve its folder over HTTP to open it")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

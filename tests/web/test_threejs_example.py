@@ -1,0 +1,84 @@
+"""examples/web/threejs: pyshade's gles300 programs as three.js RawShaderMaterials (the
+std140 blocks as three UniformsGroups of pyshade's packed bytes) draw what the twin
+draws, served over HTTP from the page's folder only, with no request leaving it."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import threading
+from collections.abc import Iterator
+from functools import partial
+from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pyshade.scene import load_scene
+
+from ..conftest import ROOT, SCENES
+from ..support.browser import SWIFTSHADER_SUBPIXEL_BITS, Browser, ShownPage
+from ..support.reference_check import check_image_against_reference
+
+SIZE = (64, 48)
+EXAMPLE = ROOT / "examples" / "web" / "threejs" / "make_page.py"
+
+
+class _QuietHandler(SimpleHTTPRequestHandler):
+    def log_message(self, format: str, *args: object) -> None:  # noqa: A002 (http.server's name)
+        pass
+
+
+@pytest.fixture
+def served(tmp_path: Path) -> Iterator[tuple[str, Path]]:
+    """A localhost HTTP server of tmp_path (module scripts load from http only)."""
+    server = ThreadingHTTPServer(("127.0.0.1", 0),
+                                 partial(_QuietHandler, directory=str(tmp_path)))
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_address[1]}/", tmp_path
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+def _make_page(scene: str, folder: Path) -> None:
+    # As a user runs it: the script, in its own process, with pyshade importable.
+    subprocess.run([sys.executable, str(EXAMPLE), str(SCENES / f"{scene}.toml"), "-o",
+                    str(folder), "--size", f"{SIZE[0]}x{SIZE[1]}"], check=True,
+                   capture_output=True, env={"PYTHONPATH": str(ROOT), "PATH": ""})
+
+
+def _open(browser: Browser, url: str, requests: list[str]) -> ShownPage:
+    page = browser.new_page(SIZE)
+    errors: list[str] = []
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    page.on("request", lambda request: requests.append(request.url))
+    page.goto(url)
+    page.wait_for_function("window.pyshade && (window.pyshade.ready || window.pyshade.error)",
+                           timeout=60_000)
+    error = page.evaluate("window.pyshade.error")
+    assert error is None and not errors, error or errors
+    return ShownPage(page)
+
+
+@pytest.mark.parametrize("scene", ["single_directional", "mixed_lights"])
+def test_the_threejs_page_draws_the_twins_image(browser: Browser, served: tuple[str, Path],
+                                                scene: str) -> None:
+    url, folder = served
+    _make_page(scene, folder / "site")
+    requests: list[str] = []
+    shown = _open(browser, url + "site/index.html", requests)
+    # Only the page's own three files: three.js comes from the folder, not a CDN.
+    assert sorted({r.removeprefix(url + "site/") for r in requests}) == \
+        ["index.html", "pyshade_three.js", "three.bundle.min.js"]
+    expected_scene = load_scene(SCENES / f"{scene}.toml").with_size(SIZE)
+    # three's renderer made the draw calls, one per object.
+    assert shown.page.evaluate("window.pyshade.renderer.info.render.calls") == \
+        len(expected_scene.objects)
+    drawn = shown.pixels()
+    assert (drawn[..., :3] != drawn[0, 0, :3]).any(), "the page drew nothing"
+    check_image_against_reference(drawn, np.zeros(SIZE[::-1], bool), expected_scene,
+                                  f"threejs-{scene}", SWIFTSHADER_SUBPIXEL_BITS)
