@@ -8,6 +8,7 @@ import subprocess
 import sys
 import threading
 from collections.abc import Iterator
+from dataclasses import replace
 from functools import partial
 from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
@@ -26,7 +27,9 @@ EXAMPLE = ROOT / "examples" / "web" / "threejs" / "make_page.py"
 
 
 class _QuietHandler(SimpleHTTPRequestHandler):
-    def log_message(self, format: str, *args: object) -> None:  # noqa: A002 (http.server's name)
+    """Serves the test folder without a log line per request in the test output."""
+
+    def log_message(self, format: str, *args: object) -> None:
         pass
 
 
@@ -44,10 +47,11 @@ def served(tmp_path: Path) -> Iterator[tuple[str, Path]]:
         server.server_close()
 
 
-def _make_page(scene: str, folder: Path) -> None:
+def _make_page(scene: str, folder: Path, shading: str | None) -> None:
     # As a user runs it: the script, in its own process, with pyshade importable.
+    chosen = [] if shading is None else ["--shading", shading]
     subprocess.run([sys.executable, str(EXAMPLE), str(SCENES / f"{scene}.toml"), "-o",
-                    str(folder), "--size", f"{SIZE[0]}x{SIZE[1]}"], check=True,
+                    str(folder), "--size", f"{SIZE[0]}x{SIZE[1]}", *chosen], check=True,
                    capture_output=True, env={"PYTHONPATH": str(ROOT), "PATH": ""})
 
 
@@ -64,21 +68,28 @@ def _open(browser: Browser, url: str, requests: list[str]) -> ShownPage:
     return ShownPage(page)
 
 
-@pytest.mark.parametrize("scene", ["single_directional", "mixed_lights"])
+# One scene in every shading model the example draws, and one of several lights and
+# objects as its file shades them.
+@pytest.mark.parametrize(("scene", "shading"), [
+    ("single_directional", "flat"), ("single_directional", "gouraud"),
+    ("single_directional", "phong"), ("mixed_lights", None)])
 def test_the_threejs_page_draws_the_twins_image(browser: Browser, served: tuple[str, Path],
-                                                scene: str) -> None:
+                                                scene: str, shading: str | None) -> None:
     url, folder = served
-    _make_page(scene, folder / "site")
+    _make_page(scene, folder / "site", shading)
     requests: list[str] = []
     shown = _open(browser, url + "site/index.html", requests)
     # Only the page's own three files: three.js comes from the folder, not a CDN.
     assert sorted({r.removeprefix(url + "site/") for r in requests}) == \
         ["index.html", "pyshade_three.js", "three.bundle.min.js"]
     expected_scene = load_scene(SCENES / f"{scene}.toml").with_size(SIZE)
+    if shading is not None:
+        expected_scene = replace(expected_scene, objects=tuple(
+            replace(obj, shading=shading) for obj in expected_scene.objects))
     # three's renderer made the draw calls, one per object.
     assert shown.page.evaluate("window.pyshade.renderer.info.render.calls") == \
         len(expected_scene.objects)
     drawn = shown.pixels()
     assert (drawn[..., :3] != drawn[0, 0, :3]).any(), "the page drew nothing"
     check_image_against_reference(drawn, np.zeros(SIZE[::-1], bool), expected_scene,
-                                  f"threejs-{scene}", SWIFTSHADER_SUBPIXEL_BITS)
+                                  f"threejs-{scene}-{shading}", SWIFTSHADER_SUBPIXEL_BITS)

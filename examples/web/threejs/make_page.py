@@ -67,11 +67,14 @@ try {{
 """
 
 
-def write_page(scene_path: Path, directory: Path,
-               canvas_size: tuple[int, int] | None = None) -> Path:
-    """Write the page for the scene file into ``directory``; return index.html's path."""
+def write_page(scene_path: Path, directory: Path, canvas_size: tuple[int, int] | None = None,
+               shading: str | None = None) -> Path:
+    """Write the page for the scene file into ``directory``, every object drawn in
+    ``shading`` (default: each object's own); return index.html's path."""
     scene = load_scene(scene_path)
     payload = scene_payload(scene, canvas_size)
+    if shading is not None:
+        payload["shading"] = [shading] * len(scene.objects)
     directory.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(THREE_BUNDLE, directory / THREE_BUNDLE.name)
     shutil.copyfile(GLUE, directory / GLUE.name)
@@ -89,9 +92,12 @@ def main(argv: list[str] | None = None) -> int:
                         help="the folder the page is written into (made if missing)")
     parser.add_argument("--size", type=size, help="canvas size WIDTHxHEIGHT (default: "
                         "the scene camera's size)")
+    parser.add_argument("--shading", choices=("flat", "gouraud", "phong"),
+                        help="draw every object so (default: each object's own; "
+                        "wireframe takes two passes, which one three.js material cannot)")
     args = parser.parse_args(argv)
     try:
-        path = write_page(args.scene, args.output, args.size)
+        path = write_page(args.scene, args.output, args.size, args.shading)
     except PyshadeError as error:
         print(f"make_page: {error}", file=sys.stderr)
         return 2
