@@ -5,7 +5,7 @@
 
 DIR gets index.html (the scene payload of pyshade.web.payload inline, an import map
 naming the local three.js), pyshade_three.js (the RawShaderMaterial glue) and
-three.bundle.min.js (three.js from npm, bundled; see ../vendor/README.md). Nothing is
+three.bundle.min.js (three.js from npm, bundled; see examples/web/vendor/README.md). Nothing is
 fetched from the network; the folder is served over HTTP because browsers load module
 scripts from http(s) only, never from file: URLs.
 """
