@@ -4,6 +4,7 @@ draws, served over HTTP from the page's folder only, with no request leaving it.
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import threading
@@ -52,7 +53,7 @@ def _make_page(scene: str, folder: Path, shading: str | None) -> None:
     chosen = [] if shading is None else ["--shading", shading]
     subprocess.run([sys.executable, str(EXAMPLE), str(SCENES / f"{scene}.toml"), "-o",
                     str(folder), "--size", f"{SIZE[0]}x{SIZE[1]}", *chosen], check=True,
-                   capture_output=True, env={"PYTHONPATH": str(ROOT), "PATH": ""})
+                   capture_output=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
 
 
 def _open(browser: Browser, url: str, requests: list[str]) -> ShownPage:
