@@ -48,12 +48,17 @@ def served(tmp_path: Path) -> Iterator[tuple[str, Path]]:
         server.server_close()
 
 
-def _make_page(scene: str, folder: Path, shading: str | None) -> None:
+def _run_example(scene: Path, folder: Path, *extra: str) -> subprocess.CompletedProcess[str]:
     # As a user runs it: the script, in its own process, with pyshade importable.
+    return subprocess.run([sys.executable, str(EXAMPLE), str(scene), "-o", str(folder),
+                           "--size", f"{SIZE[0]}x{SIZE[1]}", *extra], capture_output=True,
+                          text=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
+
+
+def _make_page(scene: str, folder: Path, shading: str | None) -> None:
     chosen = [] if shading is None else ["--shading", shading]
-    subprocess.run([sys.executable, str(EXAMPLE), str(SCENES / f"{scene}.toml"), "-o",
-                    str(folder), "--size", f"{SIZE[0]}x{SIZE[1]}", *chosen], check=True,
-                   capture_output=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
+    done = _run_example(SCENES / f"{scene}.toml", folder, *chosen)
+    assert done.returncode == 0, done.stderr
 
 
 def _open(browser: Browser, url: str, requests: list[str]) -> ShownPage:
@@ -94,3 +99,15 @@ def test_the_threejs_page_draws_the_twins_image(browser: Browser, served: tuple[
     assert (drawn[..., :3] != drawn[0, 0, :3]).any(), "the page drew nothing"
     check_image_against_reference(drawn, np.zeros(SIZE[::-1], bool), expected_scene,
                                   f"threejs-{scene}-{shading}", SWIFTSHADER_SUBPIXEL_BITS)
+
+
+def test_a_wireframe_object_is_refused_by_name(tmp_path: Path) -> None:
+    text = (SCENES / "single_directional.toml").read_text()
+    wired = tmp_path / "wired.toml"
+    wired.write_text(text.replace('mesh = "sphere"', 'mesh = "sphere"\nshading = "wireframe"'))
+    done = _run_example(wired, tmp_path / "site")
+    assert done.returncode == 2
+    assert "wired.toml: objects[0].shading: wireframe is not drawn by this example" \
+        in done.stderr
+    assert not (tmp_path / "site").exists()  # nothing half-written
+    assert _run_example(wired, tmp_path / "site", "--shading", "phong").returncode == 0

@@ -18,9 +18,10 @@ import json
 import shutil
 import sys
 from pathlib import Path
+from typing import Any
 
 from pyshade.cli.options import size
-from pyshade.errors import PyshadeError
+from pyshade.errors import PyshadeError, SceneError
 from pyshade.scene import load_scene
 from pyshade.web import web_refusals
 from pyshade.web.payload import scene_payload
@@ -30,10 +31,10 @@ THREE_BUNDLE = HERE.parent / "vendor" / "three.bundle.min.js"
 GLUE = HERE / "pyshade_three.js"
 
 
-def page_html(payload: dict[str, object], title: str) -> str:
+def page_html(payload: dict[str, Any], title: str) -> str:
     """index.html: a canvas at the payload's size at the page's top left, the payload as
     JSON and a module that hands both to pyshade_three.drawPayload."""
-    width, height = payload["size"]  # type: ignore[misc]
+    width, height = payload["size"]
     # "</" cannot appear inside a script element; JSON allows "<\/" for it.
     scene_json = json.dumps(payload, separators=(",", ":")).replace("</", "<\\/")
     return f"""<!DOCTYPE html>
@@ -75,6 +76,12 @@ def write_page(scene_path: Path, directory: Path, canvas_size: tuple[int, int] |
     payload = scene_payload(scene, canvas_size)
     if shading is not None:
         payload["shading"] = [shading] * len(scene.objects)
+    for index, drawn in enumerate(payload["shading"]):
+        if drawn == "wireframe":
+            raise SceneError(str(scene_path), f"objects[{index}].shading",
+                             "wireframe is not drawn by this example (pyshade draws it in "
+                             "two passes; one three.js material gives one)",
+                             allowed="flat, gouraud, phong, or pass --shading")
     directory.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(THREE_BUNDLE, directory / THREE_BUNDLE.name)
     shutil.copyfile(GLUE, directory / GLUE.name)
