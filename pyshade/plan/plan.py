@@ -14,7 +14,7 @@ it.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Literal
 
 import numpy as np
@@ -105,8 +105,8 @@ def _names(draws: tuple[Draw, ...], scene: Scene) -> str:
 def plan_frame(scene: Scene, *, surface: bool = False, outputs: tuple[str, ...] = (),
                readback: OutputPlan | None = None, cull_hidden_back_faces: bool = True,
                size: tuple[int, int] | None = None, dtype: str = "uint8", samples: int = 0,
-               uber: bool = False, encoding: Literal["linear", "srgb"] = "linear"
-               ) -> FramePlan:
+               uber: bool = False, encoding: Literal["linear", "srgb"] = "linear",
+               again: FramePlan | None = None) -> FramePlan:
     """The passes that draw ``scene`` (checked and prepared) at ``size`` (default: the
     camera's): ``surface`` / ``outputs`` as the main pass writes them, ``readback`` the
     output plan read back (None: colour and ``outputs``, with ``surface`` the raw surface
@@ -114,17 +114,32 @@ def plan_frame(scene: Scene, *, surface: bool = False, outputs: tuple[str, ...] 
     ``cull_hidden_back_faces`` is False. The target is ``dtype`` colour with ``samples``
     MSAA samples (resolved before readback); ``uber`` draws every object with the uber
     program; ``encoding`` "srgb" with ``dtype`` "uint8" draws into a float32 target and
-    reads 8-bit sRGB colour encoded on the GPU (a float ``dtype`` stays linear)."""
+    reads 8-bit sRGB colour encoded on the GPU (a float ``dtype`` stays linear).
+    ``again``: the plan of the same scene seen by another camera (every field but the
+    cameras the same objects): its camera-independent parts, the shadow passes and each
+    object's features, are taken over instead of decided again."""
     size = size or scene.camera.size
+    same = again is not None and same_but_cameras(again.scene, scene)
     if readback is None:
         readback = OutputPlan.of({"color", *outputs}, surface=surface)
     _check_samples(readback, samples)
-    main = _main_pass(scene, surface, outputs, uber, cull_hidden_back_faces, (0, 0), size)
+    known = {id(d.obj): d.features for d in again.main.draws} if same and again else {}
+    main = _main_pass(scene, surface, outputs, uber, cull_hidden_back_faces, (0, 0), size,
+                      known)
     encode_srgb = encoding == "srgb" and dtype == "uint8"
     target = PlanKey(size[0], size[1], "float32" if encode_srgb else dtype, samples,
                      readback.attachments)
-    return FramePlan(scene, shadow_passes(scene), mirror_pass(scene, uber), main,
+    shadows = again.shadows if same and again else shadow_passes(scene)
+    return FramePlan(scene, shadows, mirror_pass(scene, uber), main,
                      ReadbackPass(readback, target, encode_srgb, ((0, 0),), size, encoding))
+
+
+def same_but_cameras(a: Scene, b: Scene) -> bool:
+    """Whether ``a`` and ``b`` hold the very same objects in every field but their
+    cameras (``b`` is ``a`` seen by another camera: what a plan decided without the camera
+    holds for both)."""
+    return all(getattr(a, f.name) is getattr(b, f.name) for f in fields(Scene)
+               if f.name not in ("camera", "cameras"))
 
 
 def plan_atlas(views: Sequence[Scene], sizes: Sequence[tuple[int, int]], *,
@@ -163,10 +178,18 @@ def _check_samples(readback: OutputPlan, samples: int) -> None:
 
 
 def _main_pass(scene: Scene, surface: bool, outputs: tuple[str, ...], uber: bool,
-               cull: bool, corner: tuple[int, int], size: tuple[int, int]) -> MainPass:
+               cull: bool, corner: tuple[int, int], size: tuple[int, int],
+               known: dict[int, ShaderFeatures] | None = None) -> MainPass:
+    """The main pass; ``known``: features already decided for these objects, by id."""
     program = _uber_program(surface, outputs) if uber else None
-    draws = _draws(scene, lambda obj: features_for(scene, obj, "main", surface_outputs=surface,
-                                                   outputs=outputs), cull, program)
+    known = known or {}
+
+    def features(obj: SceneObject) -> ShaderFeatures:
+        decided = known.get(id(obj))
+        return decided if decided is not None else features_for(
+            scene, obj, "main", surface_outputs=surface, outputs=outputs)
+
+    draws = _draws(scene, features, cull, program)
     return MainPass(scene, draws, surface, outputs, corner, size)
 
 

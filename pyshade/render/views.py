@@ -95,6 +95,7 @@ class _Views:
         self.scene, self.size, self.dtype = scene, size, dtype
         self.samples, self.uber = samples, uber
         self.cull = renderer.cull_hidden_back_faces
+        self.last: FramePlan | None = None
 
     def seen(self, camera: Camera) -> Scene:
         """The prepared scene seen by ``camera``, checked as ``render`` would check it
@@ -104,12 +105,14 @@ class _Views:
         return replace(self.prepared, camera=camera, cameras=())
 
     def plan(self, camera: Camera) -> FramePlan:
+        """The view's plan; what does not depend on the camera is the last view's."""
         output = self.output
-        return plan_frame(self.seen(camera), surface=bool(output.attachments),
-                          outputs=output.data, readback=output,
-                          size=check_size(self.size or camera.size), dtype=self.dtype,
-                          samples=self.samples, uber=self.uber,
-                          cull_hidden_back_faces=self.cull)
+        self.last = plan_frame(self.seen(camera), surface=bool(output.attachments),
+                               outputs=output.data, readback=output,
+                               size=check_size(self.size or camera.size), dtype=self.dtype,
+                               samples=self.samples, uber=self.uber,
+                               cull_hidden_back_faces=self.cull, again=self.last)
+        return self.last
 
     def atlas(self, cameras: tuple[Camera, ...]) -> FramePlan:
         return plan_atlas([self.seen(camera) for camera in cameras],
