@@ -1,4 +1,5 @@
-"""Mesh files read as they say: OBJ + MTL, glTF 2.0 (.gltf / .glb), PLY, STL and OFF.
+"""Mesh files read as they say: OBJ + MTL, glTF 2.0 (.gltf / .glb), PLY, STL, OFF
+and COLLADA (.dae).
 
 :func:`load_asset` reads a file into an :class:`~.model.Asset` (parts with their meshes and
 materials, cameras, lights, notes on what was skipped); :func:`asset_scene` makes the
@@ -15,7 +16,7 @@ from ...errors import MeshError
 from .asset import Asset, AssetCamera, AssetPart, AssetWarning
 from .normals import DEFAULT_CREASE_ANGLE
 
-SUFFIXES = (".obj", ".gltf", ".glb", ".ply", ".stl", ".off")
+SUFFIXES = (".obj", ".gltf", ".glb", ".ply", ".stl", ".off", ".dae")
 
 __all__ = ["DEFAULT_CREASE_ANGLE", "SUFFIXES", "Asset", "AssetCamera", "AssetPart",
            "AssetWarning", "load_asset"]
@@ -54,6 +55,9 @@ def _read(path: Path, crease_angle: float) -> Asset:
     if suffix == ".stl":
         from .stl import read_stl
         return read_stl(path, crease_angle)
+    if suffix == ".dae":
+        from .dae import read_dae
+        return read_dae(path, crease_angle)
     if suffix == ".off":
         from .off import read_off
         return read_off(path, crease_angle)
