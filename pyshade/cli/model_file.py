@@ -21,7 +21,13 @@ def model_scene(args: argparse.Namespace) -> Scene:
     notes on skipped content printed once each."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", AssetWarning)  # printed below, once each
-        asset = load_asset(args.scene, args.crease_angle)
+        if args.scene.suffix.lower() == ".urdf":
+            from ..scene.assets.urdf import load_urdf
+            from .joints import joint_values
+            asset = load_urdf(args.scene, joint_values(args.joint), args.package_path,
+                              args.crease_angle)
+        else:
+            asset = load_asset(args.scene, args.crease_angle)
     for note in asset.notes:
         print(f"pyshade: {args.scene}: {note}")
     print(f"pyshade: {args.scene}: {len(asset.parts)} part(s), {asset.triangle_count} "

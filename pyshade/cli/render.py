@@ -21,7 +21,7 @@ def add_parser(commands: Commands) -> None:
     render = commands.add_parser("render", help="render a TOML scene or a mesh file to a PNG")
     render.set_defaults(run=run)
     render.add_argument("scene", type=Path, help="the scene file (TOML), or a mesh file "
-                        "(.obj .gltf .glb .ply .stl .off), framed and lit unless it brings "
+                        "(.obj .gltf .glb .ply .stl .off .dae) or a URDF robot, framed and lit unless it brings "
                         "its own camera and lights")
     _model_arguments(render)
     render.add_argument("-o", "--output", type=Path, default=None,
@@ -60,6 +60,12 @@ def _model_arguments(render: argparse.ArgumentParser) -> None:
                         default="phong", help="mesh files: shading model (default phong)")
     render.add_argument("--crease-angle", type=float, default=30.0, help="mesh files "
                         "without normals: edges sharper than this stay sharp (degrees)")
+    render.add_argument("--joint", action="append", default=[], metavar="NAME=VALUE",
+                        help="URDF robots: a joint's position (radians, or metres for "
+                        "prismatic joints); repeat for more; the others stay at zero")
+    render.add_argument("--package-path", action="append", default=[], type=Path,
+                        metavar="DIR", help="URDF robots: a folder holding the packages "
+                        "package:// names refer to; repeat for more")
 
 
 def _quality_arguments(render: argparse.ArgumentParser) -> None:

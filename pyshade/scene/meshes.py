@@ -23,7 +23,7 @@ if TYPE_CHECKING:
     pass
 
 BUILTIN_SHAPES = ("sphere", "cube", "plane", "torus")
-MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off", ".dae")
+MESH_SUFFIXES = (".obj", ".ply", ".stl", ".glb", ".gltf", ".off", ".dae", ".urdf")
 # Where a file has no normals: edges sharper than this (degrees) stay sharp.
 DEFAULT_CREASE_ANGLE = 30.0
 

@@ -1,5 +1,6 @@
 """Mesh files read as they say: OBJ + MTL, glTF 2.0 (.gltf / .glb), PLY, STL, OFF
-and COLLADA (.dae).
+COLLADA (.dae),
+and URDF robots (.urdf, through :func:`.urdf.load_urdf`).
 
 :func:`load_asset` reads a file into an :class:`~.model.Asset` (parts with their meshes and
 materials, cameras, lights, notes on what was skipped); :func:`asset_scene` makes the
@@ -16,7 +17,7 @@ from ...errors import MeshError
 from .asset import Asset, AssetCamera, AssetPart, AssetWarning
 from .normals import DEFAULT_CREASE_ANGLE
 
-SUFFIXES = (".obj", ".gltf", ".glb", ".ply", ".stl", ".off", ".dae")
+SUFFIXES = (".obj", ".gltf", ".glb", ".ply", ".stl", ".off", ".dae", ".urdf")
 
 __all__ = ["DEFAULT_CREASE_ANGLE", "SUFFIXES", "Asset", "AssetCamera", "AssetPart",
            "AssetWarning", "load_asset"]
@@ -58,6 +59,9 @@ def _read(path: Path, crease_angle: float) -> Asset:
     if suffix == ".dae":
         from .dae import read_dae
         return read_dae(path, crease_angle)
+    if suffix == ".urdf":  # at joint zero; load_urdf takes joints and package paths
+        from .urdf import load_urdf
+        return load_urdf(path, crease_angle=crease_angle)
     if suffix == ".off":
         from .off import read_off
         return read_off(path, crease_angle)
