@@ -8,7 +8,7 @@ import warnings
 from typing import TYPE_CHECKING
 
 from ..scene.assets import load_asset
-from ..scene.assets.asset import AssetWarning
+from ..scene.assets.asset import Asset, AssetWarning
 from ..scene.assets.compose import asset_scene
 from ..scene.assets.info import describe
 
@@ -21,6 +21,7 @@ def model_scene(args: argparse.Namespace) -> Scene:
     notes on skipped content printed once each."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", AssetWarning)  # printed below, once each
+        asset: Asset
         if args.scene.suffix.lower() == ".urdf":
             from ..scene.assets.urdf import load_urdf
             from .joints import joint_values

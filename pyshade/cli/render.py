@@ -20,9 +20,9 @@ if TYPE_CHECKING:
 def add_parser(commands: Commands) -> None:
     render = commands.add_parser("render", help="render a TOML scene or a mesh file to a PNG")
     render.set_defaults(run=run)
-    render.add_argument("scene", type=Path, help="the scene file (TOML), or a mesh file "
-                        "(.obj .gltf .glb .ply .stl .off .dae) or a URDF robot, framed and lit unless it brings "
-                        "its own camera and lights")
+    render.add_argument("scene", type=Path, help="the scene file (TOML), a mesh file "
+                        "(.obj .gltf .glb .ply .stl .off .dae) or a URDF robot, framed and "
+                        "lit unless it brings its own camera and lights")
     _model_arguments(render)
     render.add_argument("-o", "--output", type=Path, default=None,
                         help="the image to write: .png, or .jpg/.jpeg (JPEG through Pillow, "

@@ -156,7 +156,8 @@ def test_hierarchy_unit_and_up_axis(hand_made: Path) -> None:
         # file (x, y, z) cm -> (x + 200 i, y, z + 50) -> metres -> Z_UP to Y_UP (x, z, -y)
         expected_low = np.array([2.0 * i, 0.5, -1.0])
         np.testing.assert_allclose(world.min(axis=0), expected_low, atol=1e-6)
-        np.testing.assert_allclose(world.max(axis=0), expected_low + [1.0, 0.0, 1.0], atol=1e-6)
+        expected_high = expected_low + np.array([1.0, 0.0, 1.0])
+        np.testing.assert_allclose(world.max(axis=0), expected_high, atol=1e-6)
         assert part.mesh.uvs is not None and part.mesh.colors is not None
         # every vertex keeps its colour: the corner at file (100, 100) is blue
         corner = np.flatnonzero((part.mesh.positions[:, :2] == [100, 100]).all(axis=1))[0]
@@ -215,7 +216,7 @@ def test_renders_through_the_cli(hand_made: Path, tmp_path: Path) -> None:
 def test_broken_files_are_one_clear_error(tmp_path: Path, text: str) -> None:
     path = tmp_path / "broken.dae"
     path.write_text(text)
-    with pytest.raises(MeshError, match="broken.dae"):
+    with pytest.raises(MeshError, match=r"broken\.dae"):
         load_asset(path)
 
 

@@ -89,7 +89,8 @@ def test_links_placed_by_the_forward_kinematics(q: dict[str, float]) -> None:
         world = frames[name] @ _origin(visual.find("origin"))
         expected = (points @ world[:3, :3].T + world[:3, 3]) @ Z_UP_TO_Y_UP.T
         index = asset.links.index(name)
-        parts = [p for p, link_index in zip(asset.parts, asset.part_links) if link_index == index]
+        parts = [p for p, link_index in zip(asset.parts, asset.part_links, strict=True)
+                 if link_index == index]
         assert len(parts) == 1
         part = parts[0]
         got = part.mesh.positions @ part.matrix[:3, :3].T + part.matrix[:3, 3]
@@ -132,7 +133,7 @@ def test_box_cylinder_sphere(tmp_path: Path) -> None:
     </robot>""")
     asset = load_urdf(path)
     boxes = {}
-    for part, index in zip(asset.parts, asset.part_links):
+    for part, index in zip(asset.parts, asset.part_links, strict=True):
         world = part.mesh.positions @ part.matrix[:3, :3].T + part.matrix[:3, 3]
         boxes[asset.links[index]] = (world.min(axis=0), world.max(axis=0))
     # z-up (x, y, z) -> y-up (x, z, -y)
@@ -155,7 +156,7 @@ def test_missing_mesh_names_link_and_path(tmp_path: Path) -> None:
 
 
 def test_unknown_joint_is_an_error() -> None:
-    with pytest.raises(SceneError, match="joints.elbow: no such movable joint.*joint1, joint2"):
+    with pytest.raises(SceneError, match=r"joints\.elbow: no such movable joint.*joint1, joint2"):
         load_urdf(PENDULUM, joints={"elbow": 1.0})
 
 

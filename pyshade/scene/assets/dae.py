@@ -215,7 +215,8 @@ def _opacity(effect: Any, asset: Asset, name: str) -> tuple[float, bool]:
     if isinstance(transparent, collada.material.Map):
         return min(max(factor, 0.0), 1.0), True
     if effect.opaque_mode == collada.material.OPAQUE_MODE.RGB_ZERO:
-        luminance = sum(w * float(c) for w, c in zip(RGB_ZERO_WEIGHTS, transparent[:3]))
+        luminance = sum(w * float(c) for w, c in zip(RGB_ZERO_WEIGHTS, transparent[:3],
+                                                       strict=True))
         opacity = 1.0 - luminance * factor
     else:
         opacity = float(transparent[3]) * factor

@@ -48,7 +48,8 @@ class RobotAsset(Asset):
         ``links[j]``."""
         table = np.concatenate([[0], np.asarray(self.part_links, np.int32) + 1])
         ids = np.asarray(object_id)
-        return table[np.clip(ids, 0, len(table) - 1)].astype(np.int32)
+        linked: npt.NDArray[np.int32] = table[np.clip(ids, 0, len(table) - 1)].astype(np.int32)
+        return linked
 
 
 def load_urdf(path: str | Path, joints: Mapping[str, float] | None = None,
