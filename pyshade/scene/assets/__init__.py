@@ -16,6 +16,7 @@ from pathlib import Path
 from ...errors import MeshError
 from .asset import Asset, AssetCamera, AssetPart, AssetWarning
 from .normals import DEFAULT_CREASE_ANGLE
+from .placement import check_placements
 
 SUFFIXES = (".obj", ".gltf", ".glb", ".ply", ".stl", ".off", ".dae", ".urdf")
 
@@ -33,7 +34,7 @@ def load_asset(path: str | Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> 
     if not 0 <= crease_angle <= 180:
         raise MeshError(f"crease angle {crease_angle} is outside [0, 180] degrees")
     try:
-        return _read(path, crease_angle)
+        return check_placements(_read(path, crease_angle))
     except MeshError:
         raise
     except (struct.error, KeyError, IndexError, ValueError, TypeError, OverflowError) as exc:

@@ -29,6 +29,7 @@ from ..model import MAX_INTENSITY, Light, Material, Texture
 from .asset import Asset, AssetCamera, AssetPart
 from .build import indexed_mesh
 from .file_materials import pbr_to_classic
+from .gltf_shapes import check_shapes
 from .normals import DEFAULT_CREASE_ANGLE
 
 COMPONENTS = {5120: "i1", 5121: "u1", 5122: "i2", 5123: "u2", 5125: "u4", 5126: "f4"}
@@ -64,6 +65,7 @@ class _File:
             self.json: dict[str, Any] = json.loads(text)
         except (UnicodeDecodeError, json.JSONDecodeError) as exc:
             raise MeshError(f"{path}: not glTF JSON ({exc})") from None
+        check_shapes(self.json, path)
         version = str(self.json.get("asset", {}).get("version", ""))
         if not version.startswith("2"):
             raise MeshError(f"{path}: glTF version {version!r}; pyshade reads glTF 2.0")

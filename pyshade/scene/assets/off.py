@@ -47,6 +47,8 @@ def read_off(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
             asset.skip("colours given for some vertices only: all ignored")
         faces = body[1 + vertex_count:1 + vertex_count + face_count]
         sizes = np.array([int(f[0]) for f in faces], np.int64)
+        if any(int(f[0]) > len(f) - 1 or int(f[0]) < 0 for f in faces):
+            raise ValueError  # a face counting more corners than its line holds
         flat = np.array([int(t) for f in faces for t in f[1:1 + int(f[0])]], np.int64)
         tails = [f[1 + int(f[0]):] for f in faces]
         face_colours = (np.clip(np.array([_colour(t[:4]) for t in tails]), 0.0, 1.0)

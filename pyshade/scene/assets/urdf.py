@@ -31,6 +31,7 @@ from ..model import Material, Texture
 from .asset import Asset, AssetPart
 from .dae import UP_AXIS_TO_Y
 from .normals import DEFAULT_CREASE_ANGLE
+from .placement import check_placements
 from .urdf_shapes import cylinder_mesh
 
 
@@ -90,6 +91,7 @@ def load_urdf(path: str | Path, joints: Mapping[str, float] | None = None,
                 asset.part_links.append(index)
     if not asset.parts:
         raise MeshError(f"{path}: the robot has no <visual> to draw")
+    check_placements(asset)
     return asset
 
 
@@ -157,6 +159,8 @@ def _mesh_parts(mesh: Any, label: str, path: Path, search: list[Path],
                 crease_angle: float, asset: Asset) -> list[AssetPart]:
     from . import load_asset
 
+    if not mesh.filename:
+        raise MeshError(f"{path}: link {label.split('/')[0]!r}: its <mesh> has no filename")
     found = resolve(mesh.filename, path, search)
     if found is None:
         raise MeshError(f"{path}: link {label.split('/')[0]!r}: mesh {mesh.filename!r} not "
