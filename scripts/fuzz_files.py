@@ -263,6 +263,8 @@ def _json_junk(document: Any, rng: random.Random) -> str:
 def _gltf_json(files: dict[str, bytes], name: str, rng: random.Random) -> str:
     if name.endswith(".glb"):
         data = files[name]
+        if len(data) < 20:
+            return "glb too short for JSON"
         length = struct.unpack_from("<I", data, 12)[0]
         try:
             document = json.loads(data[20:20 + length])
