@@ -43,8 +43,8 @@ from typing import Any
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")  # pyrender's GL platform, before import
 os.environ.setdefault("EGL_PLATFORM", "surfaceless")
 
-import numpy as np  # noqa: E402
-import numpy.typing as npt  # noqa: E402
+import numpy as np
+import numpy.typing as npt
 
 SIZE = 128
 SUFFIXES = (".obj", ".gltf", ".glb", ".ply", ".stl", ".off", ".dae", ".urdf")
@@ -177,6 +177,13 @@ def reasons(asset: Any, tm_scene: Any) -> list[str]:
     theirs = {getattr(g.visual, "kind", None) for g in tm_scene.geometry.values()}
     if any(p.mesh.colors is not None for p in asset.parts) and not theirs & {"vertex", "face"}:
         found.append("trimesh read no vertex colours (pyrender draws none); pyshade does")
+    if any(p.material.opacity == 0 for p in asset.parts):
+        found.append("an MTL Tr 1 read literally (invisible) by pyshade; Meshlab writes it "
+                     "for opaque")
+    if asset.format == "URDF" and any(".dae" in note for note in asset.notes):
+        found.append("COLLADA link meshes: trimesh ignores their <unit>/<up_axis> and "
+                     "node placement rules pyshade honours, and keeps the mesh colours a "
+                     "URDF <material> overrides")
     if any(p.material.kind == "metal" for p in asset.parts):
         found.append("metal: pyshade's unlit colour is rho_d = base (1 - m), pyrender's "
                      "flat one the base colour")
@@ -221,7 +228,7 @@ def montage(images: list[Any], path: Path) -> None:
     tiles = []
     for image in images:
         rgba = np.asarray(image, np.uint8)
-        background = np.full(rgba.shape[:2] + (3,), 40, np.uint8)
+        background = np.full((*rgba.shape[:2], 3), 40, np.uint8)
         alpha = rgba[..., 3:4].astype(float) / 255
         tiles.append((rgba[..., :3] * alpha + background * (1 - alpha)).astype(np.uint8))
     Image.fromarray(np.concatenate(tiles, axis=1)).save(path)

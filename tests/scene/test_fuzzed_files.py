@@ -75,6 +75,7 @@ def _gltf(tmp_path: Path, change: dict[str, object]) -> Path:
     ({"nodes.0.translation": [float("nan"), 0, 0]}, r"translation is an array; it must be "
                                                     r"3 finite numbers"),
     ({"nodes.0.translation": [1e300, 0, 0]}, r"cannot draw: the model matrix is too large"),
+    ({"nodes.0.children": [0]}, r"node 0 is reached twice"),  # it hung the reader
 ])
 def test_gltf_shapes_are_one_clear_error(tmp_path: Path, change: dict[str, object],
                                          message: str) -> None:

@@ -277,7 +277,8 @@ def read_gltf(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     f = _File(path)
     _check_extensions(f, asset)
     reader = _SceneReader(f, asset, crease_angle)
-    for index, node, world in _walk(f.json.get("nodes", []), _scene_roots(f.json, asset)):
+    for index, node, world in _walk(f.json.get("nodes", []), _scene_roots(f.json, asset),
+                                    f.path):
         reader.node(index, node, world)
     if not asset.parts:
         raise MeshError(f"mesh file {str(path)!r} holds no triangles in its scene")
@@ -312,13 +313,20 @@ def _scene_roots(document: dict[str, Any], asset: Asset) -> list[int]:
     return roots
 
 
-def _walk(nodes: list[dict[str, Any]], roots: list[int]
+def _walk(nodes: list[dict[str, Any]], roots: list[int], path: Path
           ) -> Iterator[tuple[int, dict[str, Any], npt.NDArray[np.float64]]]:
     """Every node under ``roots``, depth first in file order, with its model-to-world
-    matrix (its parents' matrices times its own)."""
+    matrix (its parents' matrices times its own). glTF's hierarchy is disjoint trees, so a
+    node reached twice (a cycle, or two parents) is refused: it would never end."""
     stack = [(root, np.eye(4)) for root in reversed(roots)]
+    seen: set[int] = set()
     while stack:
         index, parent = stack.pop()
+        if index in seen:
+            raise MeshError(f"{path}: glTF node {index} is reached twice in the scene's "
+                            "hierarchy (a cycle in 'children', or a node with two parents); "
+                            "glTF nodes form disjoint trees")
+        seen.add(index)
         node = nodes[index]
         world = parent @ _node_matrix(node)
         stack.extend((child, world) for child in reversed(node.get("children", [])))
