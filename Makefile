@@ -12,6 +12,11 @@ $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	# pyrender, the peer tests/compare/test_conformance_corpus.py renders against, pins
+	# PyOpenGL==3.1.0 (2017) in its metadata but runs on the PyOpenGL the dev extra has:
+	# installed without its pins, then the dependencies it imports.
+	$(BIN)/python -m pip install --quiet --no-deps 'pyrender>=0.1.45'
+	$(BIN)/python -m pip install --quiet freetype-py imageio networkx scipy six
 	touch $(STAMP)
 
 # What rendering needs and nothing more (no test, lint or benchmark tools): for `make demo`.
