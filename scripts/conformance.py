@@ -17,9 +17,9 @@ framing the model's bounds (azimuth 30, elevation 20 degrees):
   both 8-bit; textured files compared with pyshade's output sRGB-encoded (so a texel
   shows as stored, as pyrender's flat shader shows it), untextured ones linear (pyrender
   writes the factor as given). Mean absolute difference over the RGB of interior pixels
-  (covered in both, 1 pixel from any edge of either) at most 2 / 255. Files that give
-  no colour at all (no material, texture or vertex colour) are drawn in each viewer's own
-  default grey: their colour is not compared ("-").
+  (covered in both, 1 pixel from any edge of either) at most 2 / 255. Files that give no
+  colour at all (no material found, no texture or vertex colour) are drawn in each
+  viewer's own default grey: their colour is not compared ("-").
 
 trimesh ignores COLLADA's <unit> and <up_axis>; the harness applies them to trimesh's
 scene from its own reading of the file (pyshade honours them, as the specification asks),
@@ -199,9 +199,10 @@ def compare(path: Path, gl: Any, peer: Any) -> tuple[Result, list[Any]]:
     scene = asset_scene(asset, (SIZE, SIZE), azimuth=30.0, elevation=20.0)
     textured = any(o.material.texture is not None for o in scene.objects)
     result.textured = textured
-    # Where the file gives no colour at all, each viewer draws its own default grey:
-    # nothing to compare (the silhouette still is).
-    authored = any(part.material_name or part.mesh.colors is not None
+    # Where the file gives no colour at all (no material found, no texture or vertex
+    # colour), each viewer draws its own default grey: nothing to compare (the silhouette
+    # still is).
+    authored = any(part.material_name in asset.materials or part.mesh.colors is not None
                    or part.material.texture is not None for part in asset.parts)
     lit = gl.render(scene, encoding="srgb").color
     flat = gl.render(unlit(scene), encoding="srgb" if textured else "linear").color
@@ -234,11 +235,17 @@ def montage(images: list[Any], path: Path) -> None:
     Image.fromarray(np.concatenate(tiles, axis=1)).save(path)
 
 
-def row(result: Result, base: Path, montage_name: str) -> str:
-    try:
-        name = result.path.resolve().relative_to(base.resolve())
-    except ValueError:
-        name = result.path
+def shown_name(path: Path, roots: list[Path]) -> str:
+    """The file's path inside the corpus folder holding it (that folder's name first)."""
+    for root in roots:
+        try:
+            return str(path.resolve().relative_to(root.resolve().parent))
+        except ValueError:
+            continue
+    return str(path)
+
+
+def row(result: Result, name: str, montage_name: str) -> str:
     if result.error:
         return f"| `{name}` | | | | | error: {result.error} |"
     colour = "-" if math.isnan(result.colour) else f"{result.colour:.2f}"
@@ -249,7 +256,7 @@ def row(result: Result, base: Path, montage_name: str) -> str:
 
 
 def run(roots: list[Path], out: Path | None, limit: int | None = None,
-        backend: str | None = None, every: int = 1) -> list[Result]:
+        backend: str | None = None, every: int = 1, images_url: str = "") -> list[Result]:
     import pyrender
 
     from pyshade.render.renderer import get_renderer
@@ -271,7 +278,7 @@ def run(roots: list[Path], out: Path | None, limit: int | None = None,
             except Exception as exc:  # a file either side cannot read: one row, go on
                 result = Result(path, error=f"{type(exc).__name__}: {str(exc)[:160]}")
             results.append(result)
-            lines.append(row(result, Path.cwd(), name))
+            lines.append(row(result, shown_name(path, roots), f"{images_url}{name}"))
             print(lines[-1], flush=True)
     finally:
         peer.delete()
@@ -279,9 +286,7 @@ def run(roots: list[Path], out: Path | None, limit: int | None = None,
     summary = (f"{passed} of {len(results)} files pass (silhouette >= "
                f"{100 * SILHOUETTE_MIN:g} %, unlit colour <= {COLOUR_MAX:g}/255 mean)")
     if out is not None:
-        (out / "conformance.md").write_text("\n".join([
-            "# pyshade against pyrender", "", "Written by `python scripts/conformance.py`; "
-            "see its docstring for the measures.", "", summary, "", *lines, ""]))
+        (out / "conformance.md").write_text("\n".join([summary, "", *lines, ""]))
     print(summary)
     return results
 
@@ -294,9 +299,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--limit", type=int, default=None, help="the first N files only")
     parser.add_argument("--every", type=int, default=1,
                         help="every Nth file only (a sample spread over the corpus)")
+    parser.add_argument("--images-url", default="",
+                        help="prefix of the montage links in the table (where they will lie "
+                        "relative to the table)")
     parser.add_argument("--backend", default=None, help="pyshade's backend (egl, osmesa)")
     args = parser.parse_args(argv)
-    results = run(args.corpus, args.out, args.limit, args.backend, args.every)
+    results = run(args.corpus, args.out, args.limit, args.backend, args.every,
+                  args.images_url)
     return 0 if results and all(r.passed for r in results) else 1
 
 
