@@ -174,16 +174,18 @@ def erode(mask: npt.NDArray[np.bool_]) -> npt.NDArray[np.bool_]:
 def reasons(asset: Any, tm_scene: Any) -> list[str]:
     """Known causes of a colour difference, found from the two readings."""
     found = []
+    if not tm_scene.geometry:
+        found.append("yourdfpy/trimesh found no mesh (package:// not resolved or an unread "
+                     "format): pyrender draws nothing; pyshade found them")
     theirs = {getattr(g.visual, "kind", None) for g in tm_scene.geometry.values()}
     if any(p.mesh.colors is not None for p in asset.parts) and not theirs & {"vertex", "face"}:
         found.append("trimesh read no vertex colours (pyrender draws none); pyshade does")
     if any(p.material.opacity == 0 for p in asset.parts):
         found.append("an MTL Tr 1 read literally (invisible) by pyshade; Meshlab writes it "
                      "for opaque")
-    if asset.format == "URDF" and any(".dae" in note for note in asset.notes):
-        found.append("COLLADA link meshes: trimesh ignores their <unit>/<up_axis> and "
-                     "node placement rules pyshade honours, and keeps the mesh colours a "
-                     "URDF <material> overrides")
+    if asset.format == "URDF" and any("unit" in note for note in asset.notes):
+        found.append("COLLADA link meshes with a <unit>: trimesh ignores it, pyshade "
+                     "scales by it")
     if any(p.material.kind == "metal" for p in asset.parts):
         found.append("metal: pyshade's unlit colour is rho_d = base (1 - m), pyrender's "
                      "flat one the base colour")

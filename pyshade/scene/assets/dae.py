@@ -46,8 +46,10 @@ SHADERS = ("phong", "blinn", "lambert", "constant")
 RGB_ZERO_WEIGHTS = (0.212671, 0.715160, 0.072169)  # COLLADA 1.4.1 spec, luminance of RGB_ZERO
 
 
-def read_dae(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
-    """A COLLADA file (see the module docstring)."""
+def read_dae(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE,
+             up_axis: bool = True) -> Asset:
+    """A COLLADA file (see the module docstring); ``up_axis=False`` keeps the file's own
+    axes (its unit still applies), as a URDF link mesh is drawn."""
     import collada
     from lxml.etree import LxmlError
 
@@ -63,7 +65,7 @@ def read_dae(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     if document.scene is None:
         raise MeshError(f"{path}: the COLLADA file has no <scene> to draw (no "
                         "instance_visual_scene)")
-    root = _root_matrix(document, asset)
+    root = _root_matrix(document, asset, up_axis)
     _note_unused(document, asset)
     for geometry in bound:
         for index, primitive in enumerate(geometry.original.primitives):
@@ -74,14 +76,14 @@ def read_dae(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     return asset
 
 
-def _root_matrix(document: Any, asset: Asset) -> npt.NDArray[np.float64]:
-    """Scale to metres and turn the file's up axis to +y."""
+def _root_matrix(document: Any, asset: Asset, up_axis: bool) -> npt.NDArray[np.float64]:
+    """Scale to metres and turn the file's up axis to +y (where ``up_axis``)."""
     meter = document.assetInfo.unitmeter
     scale = 1.0 if meter is None else float(meter)
     if not np.isfinite(scale) or scale <= 0:
         asset.skip(f"<unit meter={meter}> is not a positive length: read as 1")
         scale = 1.0
-    up = str(document.assetInfo.upaxis or "Y_UP")
+    up = str(document.assetInfo.upaxis or "Y_UP") if up_axis else "Y_UP"
     matrix = np.eye(4)
     matrix[:3, :3] = UP_AXIS_TO_Y.get(up, np.eye(3)) * scale
     notes = []

@@ -9,7 +9,8 @@ opacity a, ``<texture filename>`` -> the texture. ``package://PKG/PATH`` is look
 each package path (as PKG/PATH and PATH), then in the URDF's folder and the folders above
 it (a ROS package is the folder named PKG); relative paths are relative to the URDF.
 
-URDF is z-up; pyshade's world is y-up, so the robot is turned as COLLADA's Z_UP is. Parts
+URDF is z-up; pyshade's world is y-up, so the robot is turned as COLLADA's Z_UP is (a
+COLLADA link mesh keeps its raw axes, whatever its <up_axis>, with its <unit>). Parts
 keep link order, and :attr:`RobotAsset.part_links` says which link each part draws, so a
 mask output (object ids) maps to links with :meth:`RobotAsset.link_mask`.
 """
@@ -167,20 +168,21 @@ def _mesh_parts(mesh: Any, label: str, path: Path, search: list[Path],
                         "found (looked in the package paths, the URDF's folder and the ones "
                         "above it); give the folder holding the package with --package-path "
                         "(package_paths=)")
-    inner = load_asset(found, crease_angle)
+    if found.suffix.lower() == ".dae":
+        # A link mesh's coordinates are the link's own, whatever <up_axis> says: exporters
+        # write Y_UP over z-up link geometry, and ROS viewers draw the raw axes (with
+        # the <unit> scale), as trimesh does.
+        from .dae import read_dae
+        inner = check_placements(read_dae(found, crease_angle, up_axis=False))
+    else:
+        inner = load_asset(found, crease_angle)
     asset.notes += [f"{found.name}: {note}" for note in inner.notes]
     asset.materials.update({f"{found.name}:{k}": v for k, v in inner.materials.items()})
     scale = np.eye(4)
     if mesh.scale is not None:
         factors = np.broadcast_to(np.asarray(mesh.scale, float), (3,))
         scale = np.diag([*factors, 1.0])
-    # A mesh's coordinates are the link's (z-up). pyshade's COLLADA reader turned the
-    # file's up axis to +y, so turn +y back to the link's +z (ROS viewers also honour a
-    # .dae's up axis); other formats are read as they stand.
-    back = np.eye(4)
-    if inner.format == "COLLADA":
-        back[:3, :3] = UP_AXIS_TO_Y["Z_UP"].T
-    return [replace(part, matrix=scale @ back @ part.matrix) for part in inner.parts]
+    return [replace(part, matrix=scale @ part.matrix) for part in inner.parts]
 
 
 def _urdf_material(material: Any, named: dict[str, Any], path: Path, search: list[Path],
