@@ -177,7 +177,8 @@ def reasons(asset: Any, tm_scene: Any) -> list[str]:
     if not tm_scene.geometry:
         found.append("yourdfpy/trimesh found no mesh (package:// not resolved or an unread "
                      "format): pyrender draws nothing; pyshade found them")
-    theirs = {getattr(g.visual, "kind", None) for g in tm_scene.geometry.values()}
+    theirs = {getattr(getattr(g, "visual", None), "kind", None)  # paths have no visual
+              for g in tm_scene.geometry.values()}
     if any(p.mesh.colors is not None for p in asset.parts) and not theirs & {"vertex", "face"}:
         found.append("trimesh read no vertex colours (pyrender draws none); pyshade does")
     if any(p.material.opacity == 0 for p in asset.parts):

@@ -1,18 +1,17 @@
 """scripts/conformance.py on the public files committed under tests/assets: pyshade's
 silhouette and unlit colour against pyrender's (through trimesh and yourdfpy), from one
-camera, as the harness measures them on the whole corpus."""
+camera, as the harness measures them on the whole corpus. The harness runs in a child
+process: pyrender's EGL context must not stay current under the suite's own."""
 
 from __future__ import annotations
 
 import importlib.util
+import os
+import subprocess
 import sys
 from pathlib import Path
-from types import ModuleType
-from typing import Any
 
 import pytest
-
-from pyshade.render.renderer import get_renderer
 
 from ..conftest import ROOT
 
@@ -26,36 +25,18 @@ FILES = [ASSETS / "Duck.glb",
          *sorted((ROBOTS / "ur_description").rglob("*.dae"))]
 
 
-def _harness() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("conformance", ROOT / "scripts/conformance.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["conformance"] = module  # dataclasses look their module up by name
-    spec.loader.exec_module(module)
-    return module
-
-
-conformance = _harness()  # sets PYOPENGL_PLATFORM=egl before pyrender is imported
-
-
-@pytest.fixture(scope="module")
-def peer() -> Any:
-    pytest.importorskip("pyrender", reason="pyrender (installed by `make test`) is the peer")
-    import pyrender
-    offscreen = pyrender.OffscreenRenderer(128, 128)
-    yield offscreen
-    try:
-        offscreen.delete()
-    except Exception:  # another test's GL context may be current by now
-        pass
-
-
-@pytest.mark.parametrize("path", FILES, ids=[p.name for p in FILES])
-def test_committed_file_agrees_with_pyrender(path: Path, peer: Any) -> None:
-    # pyrender draws on EGL; one backend is enough to check the file reading
-    renderer = get_renderer("egl")
-    result, images = conformance.compare(path, renderer, peer)
-    assert result.coverage > 0.01, "the model is in view"
-    assert result.silhouette >= conformance.SILHOUETTE_MIN, result
-    assert result.passed, result
-    assert len(images) == 4
+def test_committed_files_agree_with_pyrender(tmp_path: Path) -> None:
+    if importlib.util.find_spec("pyrender") is None:
+        pytest.skip("pyrender (installed by `make test`) is the peer")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])}
+    done = subprocess.run([sys.executable, str(ROOT / "scripts" / "conformance.py"),
+                           *map(str, FILES), "--out", str(tmp_path), "--backend", "egl"],
+                          capture_output=True, text=True, env=env, timeout=600)
+    table = (tmp_path / "conformance.md").read_text()
+    rows = [line for line in table.splitlines() if line.startswith("| `")]
+    assert len(rows) == len(FILES), done.stdout + done.stderr
+    failing = [row for row in rows if "| pass |" not in row]
+    assert failing == [], "\n".join(failing)
+    assert done.returncode == 0, done.stderr
+    assert len(list(tmp_path.glob("*.png"))) == len(FILES)  # a montage per file
