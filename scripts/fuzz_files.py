@@ -57,7 +57,8 @@ def _tetra() -> tuple[list[tuple[float, float, float]], list[tuple[int, int, int
 
 
 def seed_files(kind: str) -> dict[str, bytes]:
-    """The seed of ``kind``: file name -> contents (the first entry is the main file)."""
+    """The unmutated files of ``kind``: file name -> contents (the first entry is the main
+    file)."""
     v, f = _tetra()
     if kind == "obj":
         obj = "mtllib t.mtl\n" + "".join(f"v {x} {y} {z} 1 0.5 0.2\n" for x, y, z in v)
