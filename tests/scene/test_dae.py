@@ -225,3 +225,18 @@ def test_scene_from_a_dae_is_valid(hand_made: Path) -> None:
         warnings.simplefilter("ignore")
         scene = asset_scene(load_asset(hand_made), (32, 32))
     assert len(scene.objects) == 4
+
+
+def test_a_material_with_broken_references_keeps_its_geometry(tmp_path: Path) -> None:
+    # pycollada drops the whole instance_geometry binding a material it cannot load (here
+    # its effect is missing, as Blender 2.79 exports with a missing texture surface do)
+    text = (HAND_MADE.replace('<instance_effect url="#phong-fx"/>',
+                              '<instance_effect url="#missing-fx"/>')
+            .replace("NODES", "\n".join(INSTANCE.format(i=i, x=200 * i, material=m)
+                                        for i, m in enumerate(("phong", "blinn")))))
+    path = tmp_path / "broken_ref.dae"
+    path.write_text(text)
+    with pytest.warns(UserWarning, match="phong-m could not be read"):
+        asset = load_asset(path)
+    assert len(asset.parts) == 2
+    assert asset.parts[0].material_name == "" and asset.parts[1].material_name == "blinn"

@@ -54,9 +54,16 @@ def read_dae(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE,
     from lxml.etree import LxmlError
 
     asset = Asset(str(path), "COLLADA")
+    ignored = [collada.common.DaeUnsupportedError, collada.common.DaeBrokenRefError]
     try:
-        document = collada.Collada(str(path), ignore=[collada.common.DaeUnsupportedError,
-                                                      collada.common.DaeBrokenRefError])
+        document = collada.Collada(str(path), ignore=ignored)
+        broken = _unloaded_materials(document)
+        if broken:
+            # pycollada drops a whole <instance_geometry> that binds a material it could not
+            # load (an effect naming a missing surface, say): unbind those instead.
+            asset.skip(f"material(s) {', '.join(sorted(broken))} could not be read (broken "
+                       "references in the file): their geometry is drawn in the default")
+            document = collada.Collada(_unbound(path, broken), ignore=ignored)
         bound = list(document.scene.objects("geometry")) if document.scene is not None else []
     except (collada.common.DaeError, LxmlError, AttributeError) as exc:
         # pycollada raises AttributeError on elements missing where it expects them
@@ -74,6 +81,28 @@ def read_dae(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE,
         raise MeshError(f"mesh file {str(path)!r} holds no triangles in its scene (no "
                         "instance_geometry with triangles, polylist or polygons)")
     return asset
+
+
+def _unloaded_materials(document: Any) -> set[str]:
+    """Ids of the materials ``<instance_material>`` elements bind that pycollada did not
+    load."""
+    loaded = {material.id for material in document.materials}
+    targets = {node.get("target", "")[1:] for node in
+               document.xmlnode.iter("{*}instance_material")}
+    return targets - loaded - {""}
+
+
+def _unbound(path: Path, broken: set[str]) -> Any:
+    """The document with the ``<instance_material>`` elements naming ``broken`` removed."""
+    import io
+
+    from lxml import etree
+
+    tree = etree.parse(str(path))
+    for node in list(tree.iter("{*}instance_material")):
+        if node.get("target", "")[1:] in broken:
+            node.getparent().remove(node)
+    return io.BytesIO(etree.tostring(tree))
 
 
 def _root_matrix(document: Any, asset: Asset, up_axis: bool) -> npt.NDArray[np.float64]:
