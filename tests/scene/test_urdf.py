@@ -176,3 +176,17 @@ def test_mask_by_link(renderer: Renderer) -> None:
     links = asset.link_mask(frame.outputs["mask"])
     seen = set(np.unique(links).tolist())
     assert seen == {0, *(i + 1 for i in set(asset.part_links))}
+
+
+def test_zero_size_shapes_are_skipped_and_bad_scales_named(tmp_path: Path) -> None:
+    stl = ROBOTS / "double_pendulum_description" / "meshes" / "link2.stl"
+    path = tmp_path / "toes.urdf"
+    path.write_text(f"""<robot name="r"><link name="foot"><visual><geometry>
+      <sphere radius="0"/></geometry></visual><visual><geometry>
+      <mesh filename="{stl}"/></geometry></visual></link></robot>""")
+    with pytest.warns(UserWarning, match="draws nothing: skipped"):
+        assert len(load_urdf(path).parts) == 1
+    path.write_text(f"""<robot name="r"><link name="foot"><visual><geometry>
+      <mesh filename="{stl}" scale="1 1 1 1"/></geometry></visual></link></robot>""")
+    with pytest.raises(MeshError, match="link 'foot': mesh scale"):
+        load_urdf(path)

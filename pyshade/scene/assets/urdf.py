@@ -143,6 +143,14 @@ def _visual_parts(visual: Any, label: str, path: Path, search: list[Path],
     if geometry.mesh is not None:
         return _mesh_parts(geometry.mesh, label, path, search, crease_angle, asset)
     grey = Material()
+    sizes = ([*np.asarray(geometry.box.size, float).ravel()] if geometry.box is not None else
+             [geometry.cylinder.radius, geometry.cylinder.length]
+             if geometry.cylinder is not None else
+             [geometry.sphere.radius] if geometry.sphere is not None else [1.0])
+    if not all(np.isfinite(float(s)) and float(s) > 0 for s in sizes):
+        # Robots use zero-size spheres as contact points (laikago_toes.urdf): nothing to see
+        asset.skip(f"visual {label!r}: a shape of size {sizes} draws nothing: skipped")
+        return []
     if geometry.box is not None:
         scale = np.diag([*np.asarray(geometry.box.size, float), 1.0])
         return [AssetPart(cube(1.0), grey, scale, "box", "exact")]
@@ -180,7 +188,12 @@ def _mesh_parts(mesh: Any, label: str, path: Path, search: list[Path],
     asset.materials.update({f"{found.name}:{k}": v for k, v in inner.materials.items()})
     scale = np.eye(4)
     if mesh.scale is not None:
-        factors = np.broadcast_to(np.asarray(mesh.scale, float), (3,))
+        factors = np.asarray(mesh.scale, float).ravel()
+        if factors.size == 1:
+            factors = np.repeat(factors, 3)
+        if factors.size != 3:
+            raise MeshError(f"{path}: link {label.split('/')[0]!r}: mesh scale "
+                            f"{mesh.scale!r} is not one or three numbers")
         scale = np.diag([*factors, 1.0])
     return [replace(part, matrix=scale @ part.matrix) for part in inner.parts]
 
