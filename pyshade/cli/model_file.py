@@ -8,7 +8,7 @@ import warnings
 from typing import TYPE_CHECKING
 
 from ..scene.assets import load_asset
-from ..scene.assets.asset import AssetWarning
+from ..scene.assets.asset import Asset, AssetWarning
 from ..scene.assets.compose import asset_scene
 from ..scene.assets.info import describe
 from ..scene.meshes import DEFAULT_CREASE_ANGLE
@@ -22,8 +22,16 @@ def model_scene(args: argparse.Namespace) -> Scene:
     notes on skipped content printed once each."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", AssetWarning)  # printed below, once each
-        asset = load_asset(args.scene, DEFAULT_CREASE_ANGLE if args.crease_angle is None
-                           else args.crease_angle)
+        asset: Asset
+        crease = DEFAULT_CREASE_ANGLE if args.crease_angle is None else args.crease_angle
+        if args.scene.suffix.lower() == ".urdf":
+            from ..scene.assets.urdf import load_urdf
+            from .joints import joint_values
+
+            asset = load_urdf(args.scene, joint_values(getattr(args, "joint", [])),
+                              getattr(args, "package_path", []), crease)
+        else:
+            asset = load_asset(args.scene, crease)
     for note in asset.notes:
         print(f"pyshade: {args.scene}: {note}")
     print(f"pyshade: {args.scene}: {len(asset.parts)} part(s), {asset.triangle_count} "

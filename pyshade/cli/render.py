@@ -21,10 +21,10 @@ if TYPE_CHECKING:
 def add_parser(commands: Commands) -> None:
     render = commands.add_parser("render", help="render a TOML scene or a mesh file to a PNG")
     render.set_defaults(run=run)
-    render.add_argument("scene", type=Path, help="the scene file (TOML), or a mesh file "
-                        "(.obj .gltf .glb .ply .stl .off), framed and lit unless it brings "
-                        "its own camera and lights, written sRGB-encoded unless --encoding "
-                        "says otherwise")
+    render.add_argument("scene", type=Path, help="the scene file (TOML), a mesh file "
+                        "(.obj .gltf .glb .ply .stl .off .dae) or a URDF robot, framed and "
+                        "lit unless it brings its own camera and lights, written sRGB-encoded "
+                        "unless --encoding says otherwise")
     _model_arguments(render)
     render.add_argument("-o", "--output", type=Path, default=None,
                         help="the image to write: .png, or .jpg/.jpeg (JPEG through Pillow, "
@@ -65,6 +65,12 @@ def _model_arguments(render: argparse.ArgumentParser) -> None:
     render.add_argument("--crease-angle", type=float, help="mesh files without normals: "
                         "edges sharper than this stay sharp (degrees, default 30; a TOML "
                         "scene sets crease_angle in its [[objects]] tables)")
+    render.add_argument("--joint", action="append", default=[], metavar="NAME=VALUE",
+                        help="URDF robots: a joint's position (radians, or metres for "
+                        "prismatic joints); repeat for more; the others stay at zero")
+    render.add_argument("--package-path", action="append", default=[], type=Path,
+                        metavar="DIR", help="URDF robots: a folder holding the packages "
+                        "package:// names refer to; repeat for more")
 
 
 def _quality_arguments(render: argparse.ArgumentParser) -> None:

@@ -1,4 +1,6 @@
-"""Mesh files read as they say: OBJ + MTL, glTF 2.0 (.gltf / .glb), PLY, STL and OFF.
+"""Mesh files read as they say: OBJ + MTL, glTF 2.0 (.gltf / .glb), PLY, STL, OFF
+COLLADA (.dae),
+and URDF robots (.urdf, through :func:`.urdf.load_urdf`).
 
 :func:`load_asset` reads a file into an :class:`~.model.Asset` (parts with their meshes and
 materials, cameras, lights, notes on what was skipped); :func:`asset_scene` makes the
@@ -21,6 +23,7 @@ from pathlib import Path
 from ...errors import MeshError
 from .asset import Asset, AssetCamera, AssetPart, AssetWarning
 from .normals import DEFAULT_CREASE_ANGLE
+from .placement import check_placements
 from .repairs import collecting
 
 AssetReader = Callable[[Path, float], Asset]
@@ -43,6 +46,9 @@ register_reader(".glb", ".gltf", "read_gltf")
 register_reader(".ply", ".ply", "read_ply")
 register_reader(".stl", ".stl", "read_stl")
 register_reader(".off", ".off", "read_off")
+register_reader(".dae", ".dae", "read_dae")
+# At joint zero, packages beside the file; load_urdf takes joints and package paths.
+register_reader(".urdf", ".urdf", "read_urdf")
 
 
 def model_suffixes() -> tuple[str, ...]:
@@ -68,7 +74,7 @@ def load_asset(path: str | Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> 
         raise MeshError(f"crease angle {crease_angle} is outside [0, 180] degrees")
     try:
         with collecting() as repairs:
-            asset = _read(path, crease_angle)
+            asset = check_placements(_read(path, crease_angle))
     except MeshError:
         raise
     except (struct.error, KeyError, IndexError, ValueError, TypeError, OverflowError) as exc:

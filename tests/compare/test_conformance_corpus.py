@@ -1,0 +1,42 @@
+"""scripts/conformance.py on the public files committed under tests/assets: pyshade's
+silhouette and unlit colour against pyrender's (through trimesh and yourdfpy), from one
+camera, as the harness measures them on the whole corpus. The harness runs in a child
+process: pyrender's EGL context must not stay current under the suite's own."""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from ..conftest import ROOT
+
+ASSETS = ROOT / "tests" / "assets"
+ROBOTS = ASSETS / "example-robot-data" / "robots"
+FILES = [ASSETS / "Duck.glb",
+         *sorted((ROBOTS / "double_pendulum_description").rglob("*.stl")),
+         *sorted((ROBOTS / "double_pendulum_description").rglob("*.urdf")),
+         *sorted((ROBOTS / "quadruped_description").rglob("*.obj")),
+         *sorted((ROBOTS / "quadruped_description").rglob("*.urdf")),
+         *sorted((ROBOTS / "ur_description").rglob("*.dae"))]
+
+
+def test_committed_files_agree_with_pyrender(tmp_path: Path) -> None:
+    if importlib.util.find_spec("pyrender") is None:
+        pytest.skip("pyrender (installed by `make test`) is the peer")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])}
+    done = subprocess.run([sys.executable, str(ROOT / "scripts" / "conformance.py"),
+                           *map(str, FILES), "--out", str(tmp_path), "--backend", "egl"],
+                          capture_output=True, text=True, env=env, timeout=600)
+    table = (tmp_path / "conformance.md").read_text()
+    rows = [line for line in table.splitlines() if line.startswith("| `")]
+    assert len(rows) == len(FILES), done.stdout + done.stderr
+    failing = [row for row in rows if "| pass |" not in row]
+    assert failing == [], "\n".join(failing)
+    assert done.returncode == 0, done.stderr
+    assert len(list(tmp_path.glob("*.png"))) == len(FILES)  # a montage per file
