@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml
 	# PyOpenGL==3.1.0 (2017) in its metadata but runs on the PyOpenGL the dev extra has:
 	# installed without its pins, then the dependencies it imports.
 	$(BIN)/python -m pip install --quiet --no-deps 'pyrender>=0.1.45'
-	$(BIN)/python -m pip install --quiet freetype-py imageio networkx scipy six
+	$(BIN)/python -m pip install --quiet freetype-py imageio networkx pyglet scipy six
 	touch $(STAMP)
 
 # What rendering needs and nothing more (no test, lint or benchmark tools): for `make demo`.

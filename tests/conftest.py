@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import settings
 
 from pyshade.errors import BackendError
 from pyshade.gpu.context import get_context
@@ -26,6 +27,12 @@ ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "scenes"
 ARTIFACTS = ROOT / "test-artifacts"
 REQUIRED = {b.strip() for b in os.environ.get("PYSHADE_REQUIRE_BACKENDS", "").split(",") if b}
+
+# In CI (CI=true) hypothesis draws the same examples every run, so a submission's result
+# does not depend on its luck; on a developer's machine it keeps exploring.
+settings.register_profile("ci", derandomize=True, deadline=None)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 
 @pytest.fixture(scope="session", params=["egl", "osmesa"])

@@ -33,7 +33,9 @@ def test_committed_files_agree_with_pyrender(tmp_path: Path) -> None:
     done = subprocess.run([sys.executable, str(ROOT / "scripts" / "conformance.py"),
                            *map(str, FILES), "--out", str(tmp_path), "--backend", "egl"],
                           capture_output=True, text=True, env=env, timeout=600)
-    table = (tmp_path / "conformance.md").read_text()
+    written = tmp_path / "conformance.md"
+    assert written.is_file(), done.stdout + done.stderr  # the harness did not finish
+    table = written.read_text()
     rows = [line for line in table.splitlines() if line.startswith("| `")]
     assert len(rows) == len(FILES), done.stdout + done.stderr
     failing = [row for row in rows if "| pass |" not in row]

@@ -24,13 +24,16 @@ from ..precision import assert_glsl_close
 Row = Mapping[str, Any]
 
 
-def float32(min_value: float = -1e3, max_value: float = 1e3, *, finite: bool = True
-            ) -> st.SearchStrategy[float]:
+def float32(min_value: float = -1e3, max_value: float = 1e3, *, finite: bool = True,
+            subnormal: bool = False) -> st.SearchStrategy[float]:
     """A float32 value in [min_value, max_value]; ``finite=False`` adds inf and NaN (the
-    bounds then go: hypothesis cannot bound a range that holds NaN)."""
+    bounds then go: hypothesis cannot bound a range that holds NaN). Subnormal values are
+    left out unless ``subnormal``: GLSL lets a GPU flush them to zero (llvmpipe does), so
+    the same input would mean 1.4e-45 to the twin and 0 to the shader."""
     if not finite:
-        return st.floats(width=32)
-    return st.floats(min_value, max_value, width=32, allow_nan=False, allow_infinity=False)
+        return st.floats(width=32, allow_subnormal=subnormal)
+    return st.floats(min_value, max_value, width=32, allow_nan=False, allow_infinity=False,
+                     allow_subnormal=subnormal)
 
 
 def vec(size: int, min_value: float = -1e3, max_value: float = 1e3, *,
