@@ -10,6 +10,7 @@ original file, not in the assembled text.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from functools import lru_cache
 from pathlib import Path
@@ -56,8 +57,30 @@ class AssembledSource:
 def assemble(name: str, defines: tuple[str, ...] = (), root: Path | None = None,
              header: tuple[str, ...] = (GLSL_VERSION,)) -> AssembledSource:
     """Return the ``header`` (``#version``, and the precision statements of GLSL ES), the
-    defines and the program ``name`` with includes resolved."""
+    defines and the program ``name`` with includes resolved under ``root`` (default:
+    pyshade's shaders/)."""
     root = root or shader_root()
+
+    def label(path: Path) -> str:
+        return str(path.relative_to(root)) if path.is_relative_to(root) else str(path)
+
+    def find(relative: str, including: Path | None) -> Path:
+        path = root / relative
+        if not path.is_file():
+            where = f" (included from {label(including)})" if including else ""
+            if Path(relative).is_absolute():  # root / an absolute path is that path
+                raise ShaderCompileError(f"GLSL file {relative!r} does not exist{where}")
+            raise ShaderCompileError(f"GLSL file {relative!r} not found under {root}{where}")
+        return path
+
+    return paste_includes(find(name, None), find, label, header, defines)
+
+
+def paste_includes(first: Path, find: Callable[[str, Path], Path], label: Callable[[Path], str],
+                   header: Sequence[str], defines: Sequence[str]) -> AssembledSource:
+    """``header``, ``#define`` lines, then ``first`` with every ``#include "name"`` replaced
+    by the file ``find(name, including_file)`` gives; each line remembers its file
+    (``label``) and line, so compile errors name the original file."""
     lines: list[str] = list(header)
     origins: list[tuple[str, int]] = [("<version>", i) for i in range(1, len(header) + 1)]
     for index, define in enumerate(defines, start=1):
@@ -66,39 +89,33 @@ def assemble(name: str, defines: tuple[str, ...] = (), root: Path | None = None,
     # A file is pasted once when its first paste was unconditional. A first paste inside
     # an #if/#ifdef block (a feature's include) may be dropped by the preprocessor, so a
     # later include pastes it again; its include guard keeps a second copy inert.
-    unconditional: set[str] = set()
+    unconditional: set[Path] = set()
 
-    def visit(relative: str, stack: tuple[str, ...], depth: int) -> None:
-        if relative in stack:
-            chain = " -> ".join((*stack, relative))
+    def visit(path: Path, stack: tuple[Path, ...], depth: int) -> None:
+        if path in stack:
+            chain = " -> ".join(label(p) for p in (*stack, path))
             raise ShaderCompileError(f"GLSL include cycle: {chain}")
-        if relative in unconditional:
+        if path in unconditional:
             return
-        path = root / relative
-        if not path.is_file():
-            where = f" (included from {stack[-1]})" if stack else ""
-            if Path(relative).is_absolute():  # root / an absolute path is that path
-                raise ShaderCompileError(f"GLSL file {relative!r} does not exist{where}")
-            raise ShaderCompileError(f"GLSL file {relative!r} not found under {root}{where}")
         if depth == 0:
-            unconditional.add(relative)
+            unconditional.add(path)
         text = path.read_text().splitlines()
         guard = _include_guard(text)
         open_blocks = 0
         for number, line in enumerate(text, start=1):
             match = _INCLUDE.match(line)
             if match:
-                visit(match.group(1), (*stack, relative), depth + open_blocks)
+                visit(find(match.group(1), path), (*stack, path), depth + open_blocks)
                 continue
             lines.append(line)
-            origins.append((relative, number))
+            origins.append((label(path), number))
             directive = line.strip()
             if directive.startswith("#if") and number != guard:
                 open_blocks += 1
             elif directive.startswith("#endif") and open_blocks:
                 open_blocks -= 1
 
-    visit(name, (), 0)
+    visit(first, (), 0)
     return AssembledSource("\n".join(lines) + "\n", tuple(origins))
 
 

@@ -10,13 +10,10 @@ compile error names the user's file.
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 from ...errors import ShaderCompileError
-from ...variant.source import GLSL_VERSION, AssembledSource, shader_root
-
-_INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
+from ...variant.source import GLSL_VERSION, AssembledSource, paste_includes, shader_root
 
 
 def resolve(include: str, near: Path | None) -> Path:
@@ -40,19 +37,10 @@ def resolve(include: str, near: Path | None) -> Path:
 
 def assemble_file(path: Path, defines: tuple[str, ...], version: str | None = None
                   ) -> AssembledSource:
-    """``version``, the defines, then ``path`` with its includes pasted in.
-
-    A file is pasted once when its first paste was unconditional; a paste inside an
-    #if block may be dropped by the preprocessor, so a later include pastes it again (the
-    include guards keep a second copy inert), as pyshade's own assembler does.
-    """
+    """``version``, the defines, then ``path`` with its includes pasted in (pyshade's own
+    assembler, pyshade.variant.source.paste_includes, with a user's file's includes looked
+    for beside it first)."""
     library = shader_root().resolve()
-    lines = [version or GLSL_VERSION]
-    origins: list[tuple[str, int]] = [("<version>", 1)]
-    for index, define in enumerate(defines, start=1):
-        lines.append(f"#define {define}")
-        origins.append(("<defines>", index))
-    unconditional: set[Path] = set()
 
     def label(file: Path) -> str:
         return str(file.relative_to(library)) if file.is_relative_to(library) else str(file)
@@ -65,40 +53,4 @@ def assemble_file(path: Path, defines: tuple[str, ...], version: str | None = No
         raise ShaderCompileError(f"GLSL file {name!r} (included from {label(including)}) not "
                                  f"found beside it or in pyshade's library {library}")
 
-    def visit(file: Path, stack: tuple[Path, ...], depth: int) -> None:
-        if file in stack:
-            chain = " -> ".join(label(f) for f in (*stack, file))
-            raise ShaderCompileError(f"GLSL include cycle: {chain}")
-        if file in unconditional:
-            return
-        if depth == 0:
-            unconditional.add(file)
-        text = file.read_text().splitlines()
-        guard = _include_guard(text)
-        open_blocks = 0
-        for number, line in enumerate(text, start=1):
-            match = _INCLUDE.match(line)
-            if match:
-                visit(find(match.group(1), file), (*stack, file), depth + open_blocks)
-                continue
-            lines.append(line)
-            origins.append((label(file), number))
-            directive = line.strip()
-            if directive.startswith("#if") and number != guard:
-                open_blocks += 1
-            elif directive.startswith("#endif") and open_blocks:
-                open_blocks -= 1
-
-    visit(path.resolve(), (), 0)
-    return AssembledSource("\n".join(lines) + "\n", tuple(origins))
-
-
-def _include_guard(lines: list[str]) -> int | None:
-    """The line of a file's include guard (#ifndef X then #define X), if it has one."""
-    directives = [(i, line.split()) for i, line in enumerate(lines, start=1)
-                  if line.strip().startswith("#")]
-    if len(directives) >= 2:
-        (i, first), (_, second) = directives[0], directives[1]
-        if first[:1] == ["#ifndef"] and second[:1] == ["#define"] and first[1:2] == second[1:2]:
-            return i
-    return None
+    return paste_includes(path.resolve(), find, label, (version or GLSL_VERSION,), defines)
