@@ -204,9 +204,11 @@ def time_pyrender(mesh: str, size: int, views: int) -> dict[str, float]:
     return rates
 
 
-# The per-view split: (label, what cProfile's cumulative time of these functions counts).
+# The per-view split: (label, what cProfile's cumulative time of these functions counts;
+# "|" joins functions of one file that do not call each other, so none is counted twice).
 SPLIT = (
-    ("rules (validate, Renderer.check)", ("validate.py:", "(validate)")),
+    ("rules (validate, validate_view, Renderer.check)",
+     ("validate.py:", "(validate)|(validate_view)")),
     ("planning (plan_frame)", ("plan.py:", "(plan_frame)")),
     ("matrices (camera_matrices)", ("matrices.py:", "(camera_matrices)")),
     ("block writes (_write_frame_blocks less matrices)", ("surfaces.py:", "(_write_frame_blocks)")),
@@ -249,7 +251,7 @@ def profile(views: int, shading: str = "gouraud", loop: str = "iter_views") -> s
             return sum(cum for (file, _, function), (_, _, _, cum, _) in stats.items()
                        if file == "~" and name in function)
         return sum(cum for (file, _, function), (_, _, _, cum, _) in stats.items()
-                   if Path(file).name + ":" == where and f"({function})" == name)
+                   if Path(file).name + ":" == where and f"({function})" in name.split("|"))
 
     split = {label: cumulative(*key) for label, key in SPLIT}
     split["block writes (_write_frame_blocks less matrices)"] -= split[

@@ -25,7 +25,7 @@ from ..plan import FramePlan, plan_atlas, plan_frame
 from ..plan.outputs import OutputPlan, PlanKey
 from ..scene import Camera, Scene
 from ..scene.checked_parts import RENDERED_PARTS
-from ..scene.model import validate
+from ..scene.model import validate, validate_view
 from .executor import DrawnFrame
 from .frame import Frame
 from .renderer import OutputType, Renderer, check_outputs, check_size
@@ -99,9 +99,9 @@ class _Views:
 
     def seen(self, camera: Camera) -> Scene:
         """The prepared scene seen by ``camera``, checked as ``render`` would check it
-        (through ``scene.seen_by`` and the scene's rules: a bad camera gets the same
-        error as a single render)."""
-        validate(self.scene.seen_by(camera), parts=RENDERED_PARTS)
+        (the rules of ``scene.seen_by(camera)`` that a camera can break: a bad camera
+        gets the same error as a single render; the rest passed when iter_views began)."""
+        validate_view(self.scene, camera)
         return replace(self.prepared, camera=camera, cameras=())
 
     def plan(self, camera: Camera) -> FramePlan:

@@ -52,7 +52,7 @@ from .types import (
     TextureWrap,
     Vec3,
 )
-from .validate import validate
+from .validate import validate, validate_view
 
 __all__ = [
     "ALPHA_MODES", "ENVIRONMENT_FILTERS", "GL21_SHADING", "GL_DEFAULT_MATERIAL",
@@ -64,5 +64,5 @@ __all__ = [
     "SceneObject", "Shading", "SpecularModel", "Texture", "TextureFilter", "TextureWrap",
     "Transform", "Vec3", "check_camera", "check_environment", "check_light", "check_material",
     "check_object", "check_texture", "gl21_light", "grey", "matrix3",
-    "mirror_plane", "validate",
+    "mirror_plane", "validate", "validate_view",
 ]

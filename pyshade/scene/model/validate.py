@@ -60,6 +60,20 @@ def validate(scene: Scene, source: str | None = None, *, parts: PartChecks | Non
                          "(GL_SEPARATE_SPECULAR_COLOR) only")
 
 
+def validate_view(scene: Scene, camera: Camera, source: str | None = None) -> None:
+    """Raise what ``validate(scene.seen_by(camera))`` raises, for a ``scene`` that passed
+    :func:`validate` already: only the rules a camera can break run, the camera's own (as
+    ``camera``, the key a single render reports). The camera-name rule holds for the one
+    camera of ``seen_by``; the planar mirror's rule reads the eye only to orient the plane
+    (its one failure, a mirror that is not flat, is the mirror's); every other rule reads
+    parts that ``seen_by`` keeps as they were (lights, objects, environment, the [render]
+    settings), so the earlier pass of ``scene`` answers for them."""
+    source = scene.source if source is None else source
+    if not isinstance(camera, Camera):
+        raise SceneError(source, "camera", f"must be a Camera, got {type(camera).__name__}")
+    check_camera(camera, source, "camera")
+
+
 def _check_parts(scene: Scene, source: str, parts: PartChecks) -> None:
     """Every part on its own: cameras, lights, objects, the [render] settings."""
     views = scene.views()
