@@ -97,6 +97,9 @@ class DrawnFrame:
         """One Frame per view: the read planes with the outputs asked for."""
         readback, backend = self.plan.readback, self.executor.backend
         make = surface_frame if readback.output.surface else planned_frame
-        return [replace(make(planes, readback.output, view.scene, backend),
-                        encoding=readback.encoding)
-                for planes, view in zip(self.planes(), self.plan.views, strict=True)]
+        frames = [make(planes, readback.output, view.scene, backend)
+                  for planes, view in zip(self.planes(), self.plan.views, strict=True)]
+        # The same Frame values either way; a dataset's views are mostly linear, the
+        # default, and need no copy.
+        return [frame if frame.encoding == readback.encoding
+                else replace(frame, encoding=readback.encoding) for frame in frames]
