@@ -266,7 +266,7 @@ def profile(views: int, shading: str = "gouraud", loop: str = "iter_views") -> s
            for (file, line, name), (_, _, tottime, _, _) in stats.items()}
     lines += ["", "The largest own times:", ""]
     ranked = sorted(((v, k) for k, v in own.items()), reverse=True)
-    lines += [f"- {k}: {1000 * v / views:.3f} ms a view" for v, k in ranked[:int(os.environ.get("P25B_TOP", "12"))]]
+    lines += [f"- {k}: {1000 * v / views:.3f} ms a view" for v, k in ranked[:12]]
     return "\n".join(lines)
 
 
