@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import sys
 import tempfile
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 
@@ -33,6 +34,12 @@ from tests.support.browser import (  # noqa: E402
 )
 
 SCENES = ["single_directional", "point_attenuated", "spot", "mixed_lights", "materials"]
+# What the page draws beyond plain shading, each on one scene: (row label, scene file, how
+# the scene is changed to show it).
+FEATURES: list[tuple[str, str, Callable[[Scene], Scene]]] = [
+    ("mixed_lights, sRGB output", "mixed_lights",
+     lambda scene: replace(scene, output_encoding="srgb")),
+]
 
 
 def measure(image: np.ndarray, scene: Scene, subpixel_bits: int) -> tuple[float, float]:
@@ -67,8 +74,9 @@ def main() -> None:
           + (" EGL edge share |" if args.egl else ""))
     print("|---|---|---|---|" + ("---|" if args.egl else ""))
     with tempfile.TemporaryDirectory() as folder:
-        for name in SCENES:
-            scene = load_scene(ROOT / "scenes" / f"{name}.toml").with_size(size)
+        cases = [(name, name, lambda scene: scene) for name in SCENES] + FEATURES
+        for label, name, change in cases:
+            scene = change(load_scene(ROOT / "scenes" / f"{name}.toml")).with_size(size)
             page = browser.open(write_page(scene, folder), size)  # type: ignore[arg-type]
             for key, shading in SHADING_KEYS.items():
                 if shading == "wireframe":
@@ -77,7 +85,7 @@ def main() -> None:
                 shaded = replace(scene, objects=tuple(replace(o, shading=shading)
                                                       for o in scene.objects))
                 interior, edges = measure(page.pixels(), shaded, SWIFTSHADER_SUBPIXEL_BITS)
-                row = f"| {name} | {shading} | {interior:.0f} | {100 * edges:.2f} % |"
+                row = f"| {label} | {shading} | {interior:.0f} | {100 * edges:.2f} % |"
                 if renderer is not None:
                     _, egl = measure(renderer.render(shaded).color, shaded, 8)
                     row += f" {100 * egl:.2f} % |"

@@ -28,6 +28,7 @@ from ..scene.model.types import Shading
 from ..scene.model.validate import validate
 from ..variant.gles import gles_refusals
 from ..variant.source import ShaderFeatures
+from .srgb import srgb_pass_sources
 
 SHADINGS: tuple[Shading, ...] = ("wireframe", "flat", "gouraud", "phong")
 # The attributes of the per-face vertex buffer, in order, with their float counts.
@@ -75,9 +76,6 @@ def web_refusals(scene: Scene) -> list[str]:
             note("reflections (the page has no environment or mirror pass)", obj.name)
     if any(light.casts_shadows for light in scene.lights):
         note("shadow maps (the page has no shadow passes)", "the scene's lights")
-    if scene.output_encoding != "linear":
-        note(f"{scene.output_encoding} output encoding (the page writes linear colour)",
-             "the scene")
     return [f"{what} (on {', '.join(where)})" for what, where in found.items()]
 
 
@@ -96,6 +94,9 @@ def scene_payload(scene: Scene, size: tuple[int, int] | None = None) -> dict[str
     return {
         "size": [width, height],
         "background": [float(c) for c in scene.background],
+        # "srgb": drawn into a float target, then encoded by one pass (pyshade.web.srgb).
+        "encoding": scene.output_encoding,
+        "encode_pass": srgb_pass_sources(scene.output_encoding),
         "camera": {"eye": list(camera.eye), "target": list(camera.target),
                    "up": list(camera.up), "fov_y": camera.fov_y, "near": camera.near,
                    "view": _column_major(camera.view_matrix()),

@@ -7,7 +7,7 @@
 // keeps; onCamera(camera), when set, hears every camera change.
 function pyshadeViewer(data, canvas, overlay, keys) {
   "use strict";
-  const api = { ready: false, error: null, frames: 0, onCamera: null };
+  const api = { ready: false, error: null, frames: 0, onCamera: null, encode: null };
   const SHADING_KEYS = { "1": "wireframe", "2": "flat", "3": "gouraud", "4": "phong" };
   const BINDINGS = { PyshadeLights: 0, PyshadeMaterial: 1, PyshadeFrame: 2 };
   const LAYOUT = [["in_position", 3], ["in_normal", 3], ["in_corner0", 3],
@@ -108,6 +108,48 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       return { obj, vbo, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
                model: floats(obj.u_model), normal: floats(obj.u_normal_matrix) };
     });
+    if (data.encode_pass) setupEncodePass(width, height);
+  }
+
+  // sRGB output (pyshade.web.srgb): the scene is drawn into a linear RGBA32F target with
+  // its own depth buffer, then encode_srgb runs over it into the 8-bit canvas.
+  function setupEncodePass(width, height) {
+    if (!gl.getExtension("EXT_color_buffer_float")) {
+      throw new Error("pyshade: this scene is written sRGB and the page encodes it from a " +
+                      "float image, which needs WebGL2's EXT_color_buffer_float; this " +
+                      "browser has none (export the scene with output_encoding = \"linear\")");
+    }
+    const linear = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, linear);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    const depth = gl.createRenderbuffer();
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+    const framebuffer = gl.createFramebuffer();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, linear, 0);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) {
+      throw new Error("pyshade: the float target of the sRGB pass is incomplete");
+    }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    const program = compile(data.encode_pass.vertex, data.encode_pass.fragment);
+    api.encode = { linear, framebuffer, program, vao: gl.createVertexArray() };
+  }
+
+  function encodeToCanvas() {
+    const pass = api.encode;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.disable(gl.DEPTH_TEST);
+    gl.disable(gl.BLEND);
+    gl.useProgram(pass.program);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, pass.linear);
+    gl.uniform1i(gl.getUniformLocation(pass.program, "u_linear"), 0);
+    gl.bindVertexArray(pass.vao);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
   }
 
   function vertexArray(item, program) {
@@ -186,6 +228,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
   function draw() {
     const [width, height] = data.size;
     const camera = cameraMatrices();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, api.encode ? api.encode.framebuffer : null);
     gl.viewport(0, 0, width, height);
     gl.disable(gl.BLEND);
     gl.disable(gl.CULL_FACE);
@@ -222,6 +265,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       gl.bindVertexArray(vertexArray(item, program));
       gl.drawArrays(gl.TRIANGLES, 0, item.obj.count);
     });
+    if (api.encode) encodeToCanvas();
     gl.bindVertexArray(null);
     api.frames += 1;
     if (api.onCamera !== null) api.onCamera(api.camera());

@@ -13,10 +13,12 @@ import pytest
 
 from pyshade.cli import main
 from pyshade.reference.image import render_reference
+from pyshade.reference.lighting import to_unorm8
 from pyshade.scene import Scene, load_scene
 from pyshade.scene.assets import load_asset
 from pyshade.scene.assets.compose import asset_scene
 from pyshade.viewer import controls
+from pyshade.web import write_page
 
 from ..conftest import ROOT, SCENES
 from ..support.browser import SWIFTSHADER_SUBPIXEL_BITS, Browser
@@ -121,7 +123,22 @@ def test_a_mesh_file_exports_as_pyshade_render_frames_it(tmp_path: Path,
     assert main(["export-web", str(model), "-o", str(tmp_path), "--size",
                  f"{SIZE[0]}x{SIZE[1]}", "--shading", "flat", "--azimuth", "30"]) == 0
     scene = asset_scene(load_asset(model), SIZE, 30.0, None, "flat")
-    # The page draws linear colour (sRGB output is among what it names as not drawn), so
-    # it is held to the twin of the same scene written linear.
+    assert scene.output_encoding == "srgb"  # model files are written sRGB
     page = browser.open(tmp_path / "index.html", SIZE)
-    _check(page.pixels(), replace(scene, output_encoding="linear"), "web-export-stl")
+    _check(page.pixels(), scene, "web-export-stl")
+
+
+@pytest.mark.parametrize("shading", ["wireframe", "phong"])
+def test_an_srgb_scene_comes_out_encoded_as_pyshade_render_writes_it(
+        tmp_path: Path, browser: Browser, shading: str) -> None:
+    # The encoding pass runs over the whole image: the background, the faces and, in
+    # wireframe, the edges over their depth-only fill.
+    source = load_scene(SCENES / "mixed_lights.toml")
+    scene = replace(source, output_encoding="srgb").with_size(SIZE)
+    scene = replace(scene, objects=tuple(replace(o, shading=shading) for o in scene.objects))
+    drawn = browser.open(write_page(scene, tmp_path, SIZE), SIZE).pixels()
+    _check(drawn, scene, f"web-srgb-{shading}")
+    # Not the linear image: the encoding happened (every mid-tone rises, by up to 55 / 255).
+    reference = render_reference(scene, subpixel_bits=SWIFTSHADER_SUBPIXEL_BITS)
+    linear = to_unorm8(reference.color, "linear")
+    assert (drawn[..., :3].astype(int) - linear[..., :3]).max() > 30
