@@ -32,6 +32,7 @@ from tests.support.browser import (  # noqa: E402
     Browser,
     find_chromium,
 )
+from tests.support.vertex_colors import coloured  # noqa: E402
 
 SCENES = ["single_directional", "point_attenuated", "spot", "mixed_lights", "materials"]
 # What the page draws beyond plain shading, each on one scene: (row label, scene file, how
@@ -39,6 +40,9 @@ SCENES = ["single_directional", "point_attenuated", "spot", "mixed_lights", "mat
 FEATURES: list[tuple[str, str, Callable[[Scene], Scene]]] = [
     ("mixed_lights, sRGB output", "mixed_lights",
      lambda scene: replace(scene, output_encoding="srgb")),
+    ("materials, vertex colours", "materials",
+     lambda scene: replace(scene, objects=tuple(replace(o, mesh=coloured(o.mesh, seed=i))
+                                                for i, o in enumerate(scene.objects)))),
 ]
 
 

@@ -36,6 +36,9 @@ LAYOUT: tuple[tuple[str, int], ...] = (
     ("in_position", 3), ("in_normal", 3), ("in_corner0", 3), ("in_corner1", 3),
     ("in_corner2", 3), ("in_barycentric", 3),
 )
+# The second buffer, only for a mesh with vertex colours: in_color for Gouraud and Phong
+# (the corner's), then for flat shading (the face's mean), 4 floats each.
+COLOR_LAYOUT: tuple[tuple[str, int], ...] = (("corner_color", 4), ("face_color", 4))
 
 
 def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeatures:
@@ -46,7 +49,7 @@ def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeat
     return replace(features, lit_edges=False, shadows=(), reflection=False,
                    reflect_fresnel=False, mirror=False, clip_plane=False, texture=False,
                    texture_mirrored_repeat=False, textured_specular=False,
-                   vertex_colors=False, alpha_mode="opaque", emission_texture=False,
+                   alpha_mode="opaque", emission_texture=False,
                    specular_texture=False, opacity_texture=False, surface_outputs=False,
                    outputs=())
 
@@ -68,8 +71,6 @@ def web_refusals(scene: Scene) -> list[str]:
                 or material.specular_texture is not None \
                 or material.opacity_texture is not None:
             note("textures and material maps (the page carries no images yet)", obj.name)
-        if obj.mesh.colors is not None:
-            note("vertex colours (the page's buffer has none)", obj.name)
         if material.alpha_mode != "opaque" or material.opacity < 1.0:
             note("transparency (the page draws opaque objects only)", obj.name)
         if material.reflectivity > 0.0:
@@ -139,6 +140,8 @@ def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
         "name": obj.name,
         "vertices": _b64(face_vertices(obj.mesh.positions, obj.mesh.normals,
                                        obj.mesh.faces).tobytes()),
+        "colors": None if obj.mesh.colors is None else _b64(
+            face_vertex_colors(obj.mesh.colors, obj.mesh.faces).tobytes()),
         "count": int(3 * len(obj.mesh.faces)),
         "material": _b64(pack_material(obj.material)),
         "u_model": _b64(model),
@@ -164,6 +167,18 @@ def face_vertices(positions: npt.ArrayLike, normals: npt.ArrayLike,
         np.broadcast_to(np.eye(3), corners.shape),
     ], axis=2)
     return np.ascontiguousarray(rows.reshape(-1, 18), np.float32)
+
+
+def face_vertex_colors(colors: npt.ArrayLike,
+                       faces: npt.ArrayLike) -> npt.NDArray[np.float32]:
+    """The per-face vertex colours (COLOR_LAYOUT), row 3f + k: corner k's RGBA, then the
+    face's mean RGBA (c0 + c1 + c2) / 3, which flat shading lights the face with (as
+    flat_shading.geom averages them; ES has no geometry stage to do it)."""
+    c = np.asarray(colors, np.float32)[np.asarray(faces, np.int64)]  # (F, 3, 4)
+    # float32 in the order the geometry stage adds them.
+    mean = ((c[:, 0] + c[:, 1]) + c[:, 2]) / np.float32(3.0)
+    rows = np.concatenate([c, np.repeat(mean[:, None], 3, axis=1)], axis=2)
+    return np.ascontiguousarray(rows.reshape(-1, 8), np.float32)
 
 
 def _column_major(matrix: npt.NDArray[np.float64]) -> list[float]:

@@ -101,11 +101,17 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       const vbo = gl.createBuffer();
       gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
       gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.vertices), gl.STATIC_DRAW);
+      let colors = null;  // vertex colours: corner RGBA, face mean RGBA (payload.COLOR_LAYOUT)
+      if (obj.colors) {
+        colors = gl.createBuffer();
+        gl.bindBuffer(gl.ARRAY_BUFFER, colors);
+        gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.colors), gl.STATIC_DRAW);
+      }
       const variants = {};
       for (const [shading, source] of Object.entries(obj.variants)) {
         variants[shading] = compile(source.vertex, source.fragment);
       }
-      return { obj, vbo, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
+      return { obj, vbo, colors, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
                model: floats(obj.u_model), normal: floats(obj.u_normal_matrix) };
     });
     if (data.encode_pass) setupEncodePass(width, height);
@@ -152,7 +158,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     gl.drawArrays(gl.TRIANGLES, 0, 3);
   }
 
-  function vertexArray(item, program) {
+  function vertexArray(item, program, shading) {
     if (item.vaos.has(program)) return item.vaos.get(program);
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
@@ -165,6 +171,13 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         gl.vertexAttribPointer(location, size, gl.FLOAT, false, STRIDE, offset);
       }
       offset += size * 4;
+    }
+    const color = gl.getAttribLocation(program, "in_color");
+    if (item.colors !== null && color >= 0) {
+      // Flat shading lights each face with its corners' mean, as flat_shading.geom does.
+      gl.bindBuffer(gl.ARRAY_BUFFER, item.colors);
+      gl.enableVertexAttribArray(color);
+      gl.vertexAttribPointer(color, 4, gl.FLOAT, false, 32, shading === "flat" ? 16 : 0);
     }
     item.vaos.set(program, vao);
     return vao;
@@ -248,7 +261,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         // Depth only, pushed back, so the edges drawn next pass LEQUAL over their faces.
         const fill = item.variants.phong;
         setUniforms(fill, item, camera.viewProjection);
-        gl.bindVertexArray(vertexArray(item, fill));
+        gl.bindVertexArray(vertexArray(item, fill, "phong"));
         gl.colorMask(false, false, false, false);
         gl.enable(gl.POLYGON_OFFSET_FILL);
         gl.polygonOffset(1.0, 1.0);
@@ -262,7 +275,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       }
       const program = item.variants[shading];
       setUniforms(program, item, camera.viewProjection);
-      gl.bindVertexArray(vertexArray(item, program));
+      gl.bindVertexArray(vertexArray(item, program, shading));
       gl.drawArrays(gl.TRIANGLES, 0, item.obj.count);
     });
     if (api.encode) encodeToCanvas();
