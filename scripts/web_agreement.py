@@ -43,6 +43,10 @@ FEATURES: list[tuple[str, str, Callable[[Scene], Scene]]] = [
     ("materials, vertex colours", "materials",
      lambda scene: replace(scene, objects=tuple(replace(o, mesh=coloured(o.mesh, seed=i))
                                                 for i, o in enumerate(scene.objects)))),
+    ("textured, bilinear (repeat, mirror, clamp)", "textured",
+     lambda scene: replace(scene, objects=scene.objects[1:])),
+    ("textured, the trilinear floor", "textured",
+     lambda scene: replace(scene, objects=scene.objects[:1])),
 ]
 
 

@@ -24,11 +24,13 @@ from ..gpu.std140 import pack_frame, pack_lights, pack_material
 from ..plan import features_for
 from ..render.draw.matrices import model_matrices
 from ..scene import Scene, SceneObject
+from ..scene.meshes import with_uvs
 from ..scene.model.types import Shading
 from ..scene.model.validate import validate
 from ..variant.gles import gles_refusals
 from ..variant.source import ShaderFeatures
 from .srgb import srgb_pass_sources
+from .textures import bound_textures
 
 SHADINGS: tuple[Shading, ...] = ("wireframe", "flat", "gouraud", "phong")
 # The attributes of the per-face vertex buffer, in order, with their float counts.
@@ -47,10 +49,8 @@ def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeat
     the object is drawn as ``pyshade render`` draws it."""
     features = features_for(scene, replace(obj, shading=shading), "main")
     return replace(features, lit_edges=False, shadows=(), reflection=False,
-                   reflect_fresnel=False, mirror=False, clip_plane=False, texture=False,
-                   texture_mirrored_repeat=False, textured_specular=False,
-                   alpha_mode="opaque", emission_texture=False,
-                   specular_texture=False, opacity_texture=False, surface_outputs=False,
+                   reflect_fresnel=False, mirror=False, clip_plane=False,
+                   alpha_mode="opaque", opacity_texture=False, surface_outputs=False,
                    outputs=())
 
 
@@ -67,10 +67,8 @@ def web_refusals(scene: Scene) -> list[str]:
         material = obj.material
         for refused in gles_refusals(features_for(scene, obj, "main")):
             note(refused, obj.name)
-        if material.texture is not None or material.emission_texture is not None \
-                or material.specular_texture is not None \
-                or material.opacity_texture is not None:
-            note("textures and material maps (the page carries no images yet)", obj.name)
+        if material.opacity_texture is not None:
+            note("opacity maps (the page draws opaque objects only)", obj.name)
         if material.alpha_mode != "opaque" or material.opacity < 1.0:
             note("transparency (the page draws opaque objects only)", obj.name)
         if material.reflectivity > 0.0:
@@ -142,6 +140,8 @@ def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
                                        obj.mesh.faces).tobytes()),
         "colors": None if obj.mesh.colors is None else _b64(
             face_vertex_colors(obj.mesh.colors, obj.mesh.faces).tobytes()),
+        "uvs": _face_uvs(obj, web_features(scene, obj, obj.shading)),
+        "textures": bound_textures(obj.material, web_features(scene, obj, obj.shading)),
         "count": int(3 * len(obj.mesh.faces)),
         "material": _b64(pack_material(obj.material)),
         "u_model": _b64(model),
@@ -179,6 +179,18 @@ def face_vertex_colors(colors: npt.ArrayLike,
     mean = ((c[:, 0] + c[:, 1]) + c[:, 2]) / np.float32(3.0)
     rows = np.concatenate([c, np.repeat(mean[:, None], 3, axis=1)], axis=2)
     return np.ascontiguousarray(rows.reshape(-1, 8), np.float32)
+
+
+def _face_uvs(obj: SceneObject, features: ShaderFeatures) -> str | None:
+    """The per-face vertices' (u, v), as the renderer gives them (meshes.with_uvs: the
+    shapes' own parameterisation), where the variant reads them."""
+    if not features.uv:
+        return None
+    mesh = with_uvs(obj.mesh)
+    if mesh.uvs is None:
+        return None
+    uvs = np.asarray(mesh.uvs, np.float32)[np.asarray(mesh.faces, np.int64)]
+    return _b64(np.ascontiguousarray(uvs.reshape(-1, 2)).tobytes())
 
 
 def _column_major(matrix: npt.NDArray[np.float64]) -> list[float]:

@@ -111,7 +111,14 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       for (const [shading, source] of Object.entries(obj.variants)) {
         variants[shading] = compile(source.vertex, source.fragment);
       }
-      return { obj, vbo, colors, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
+      let uvs = null;  // texture coordinates, one (u, v) per per-face vertex
+      if (obj.uvs) {
+        uvs = gl.createBuffer();
+        gl.bindBuffer(gl.ARRAY_BUFFER, uvs);
+        gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.uvs), gl.STATIC_DRAW);
+      }
+      const textures = obj.textures.map(createTexture);
+      return { obj, vbo, colors, uvs, textures, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
                model: floats(obj.u_model), normal: floats(obj.u_normal_matrix) };
     });
     if (data.encode_pass) setupEncodePass(width, height);
@@ -158,6 +165,52 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     gl.drawArrays(gl.TRIANGLES, 0, 3);
   }
 
+  // A texture as pyshade.gpu.textures uploads it (pyshade.web.textures): 8-bit texels
+  // (SRGB8_ALPHA8 when sRGB, decoded before filtering) or float32 ones; mipmaps for
+  // trilinear; "mirror" is clamped here and folded in GLSL.
+  function createTexture(spec) {
+    const texture = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    const raw = bytes(spec.texels);
+    if (spec.format === "rgba32f") {
+      if (spec.filter !== "nearest" && !gl.getExtension("OES_texture_float_linear")) {
+        throw new Error("pyshade: a float texture is filtered " + spec.filter + " and this " +
+                        "browser cannot filter float textures (OES_texture_float_linear)");
+      }
+      if (spec.filter === "trilinear") gl.getExtension("EXT_color_buffer_float");
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, spec.width, spec.height, 0, gl.RGBA,
+                    gl.FLOAT, new Float32Array(raw.buffer));
+    } else {
+      gl.texImage2D(gl.TEXTURE_2D, 0, spec.format === "srgb8_alpha8" ? gl.SRGB8_ALPHA8 : gl.RGBA8,
+                    spec.width, spec.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+    }
+    const min = { nearest: gl.NEAREST, bilinear: gl.LINEAR, trilinear: gl.LINEAR_MIPMAP_LINEAR };
+    if (spec.filter === "trilinear") gl.generateMipmap(gl.TEXTURE_2D);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, min[spec.filter]);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER,
+                     spec.filter === "nearest" ? gl.NEAREST : gl.LINEAR);
+    const wrap = spec.repeat ? gl.REPEAT : gl.CLAMP_TO_EDGE;
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrap);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wrap);
+    return { spec, texture };
+  }
+
+  function bindTextures(program, item) {
+    for (const { spec, texture } of item.textures) {
+      gl.activeTexture(gl.TEXTURE0 + spec.unit);
+      gl.bindTexture(gl.TEXTURE_2D, texture);
+      const sampler = gl.getUniformLocation(program, spec.sampler);
+      if (sampler) gl.uniform1i(sampler, spec.unit);
+      for (const [name, value] of Object.entries(spec.uniforms)) {
+        const at = gl.getUniformLocation(program, name);
+        if (!at) continue;
+        if (Array.isArray(value)) gl.uniform2fv(at, value);
+        else gl.uniform1i(at, value);  // a bool: mirrored repeat
+      }
+    }
+  }
+
   function vertexArray(item, program, shading) {
     if (item.vaos.has(program)) return item.vaos.get(program);
     const vao = gl.createVertexArray();
@@ -171,6 +224,12 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         gl.vertexAttribPointer(location, size, gl.FLOAT, false, STRIDE, offset);
       }
       offset += size * 4;
+    }
+    const uv = gl.getAttribLocation(program, "in_uv");
+    if (item.uvs !== null && uv >= 0) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, item.uvs);
+      gl.enableVertexAttribArray(uv);
+      gl.vertexAttribPointer(uv, 2, gl.FLOAT, false, 8, 0);
     }
     const color = gl.getAttribLocation(program, "in_color");
     if (item.colors !== null && color >= 0) {
@@ -236,6 +295,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     set("u_winding_sign", (at) => gl.uniform1f(at, item.obj.u_winding_sign));
     set("u_edge_color", (at) => gl.uniform3fv(at, item.obj.u_edge_color));
     set("u_alpha", (at) => gl.uniform1f(at, 1.0));
+    bindTextures(program, item);
   }
 
   function draw() {
