@@ -142,3 +142,20 @@ def test_an_srgb_scene_comes_out_encoded_as_pyshade_render_writes_it(
     reference = render_reference(scene, subpixel_bits=SWIFTSHADER_SUBPIXEL_BITS)
     linear = to_unorm8(reference.color, "linear")
     assert (drawn[..., :3].astype(int) - linear[..., :3]).max() > 30
+
+
+
+def test_an_image_texture_is_decoded_as_pyshade_render_decodes_it(tmp_path: Path,
+                                                                  browser: Browser) -> None:
+    # BoxTextured.glb embeds its image: sRGB texels, decoded by the GPU before filtering,
+    # in a model written sRGB. Bilinear here: its trilinear sampler is held to the suite's
+    # trilinear bound in test_web_features.py.
+    scene = asset_scene(load_asset(ROOT / "tests" / "assets" / "BoxTextured.glb"), SIZE,
+                        30.0, None, "phong")
+    obj = scene.objects[0]
+    assert obj.material.texture is not None and obj.material.texture.srgb
+    texture = replace(obj.material.texture, filter="bilinear")
+    scene = replace(scene, objects=(replace(obj, material=replace(obj.material,
+                                                                  texture=texture)),))
+    _check(browser.open(write_page(scene, tmp_path, SIZE), SIZE).pixels(), scene,
+           "web-image-texture")
