@@ -24,10 +24,13 @@ from ..gpu.std140 import pack_frame, pack_lights, pack_material
 from ..plan import features_for
 from ..render.draw.matrices import model_matrices
 from ..scene import Scene, SceneObject
+from ..scene.meshes import with_uvs
 from ..scene.model.types import Shading
 from ..scene.model.validate import validate
 from ..variant.gles import gles_refusals
 from ..variant.source import ShaderFeatures
+from .srgb import srgb_pass_sources
+from .textures import bound_textures
 
 SHADINGS: tuple[Shading, ...] = ("wireframe", "flat", "gouraud", "phong")
 # The attributes of the per-face vertex buffer, in order, with their float counts.
@@ -35,6 +38,9 @@ LAYOUT: tuple[tuple[str, int], ...] = (
     ("in_position", 3), ("in_normal", 3), ("in_corner0", 3), ("in_corner1", 3),
     ("in_corner2", 3), ("in_barycentric", 3),
 )
+# The second buffer, only for a mesh with vertex colours: in_color for Gouraud and Phong
+# (the corner's), then for flat shading (the face's mean), 4 floats each.
+COLOR_LAYOUT: tuple[tuple[str, int], ...] = (("corner_color", 4), ("face_color", 4))
 
 
 def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeatures:
@@ -43,10 +49,8 @@ def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeat
     the object is drawn as ``pyshade render`` draws it."""
     features = features_for(scene, replace(obj, shading=shading), "main")
     return replace(features, lit_edges=False, shadows=(), reflection=False,
-                   reflect_fresnel=False, mirror=False, clip_plane=False, texture=False,
-                   texture_mirrored_repeat=False, textured_specular=False,
-                   vertex_colors=False, alpha_mode="opaque", emission_texture=False,
-                   specular_texture=False, opacity_texture=False, surface_outputs=False,
+                   reflect_fresnel=False, mirror=False, clip_plane=False,
+                   alpha_mode="opaque", opacity_texture=False, surface_outputs=False,
                    outputs=())
 
 
@@ -63,21 +67,14 @@ def web_refusals(scene: Scene) -> list[str]:
         material = obj.material
         for refused in gles_refusals(features_for(scene, obj, "main")):
             note(refused, obj.name)
-        if material.texture is not None or material.emission_texture is not None \
-                or material.specular_texture is not None \
-                or material.opacity_texture is not None:
-            note("textures and material maps (the page carries no images yet)", obj.name)
-        if obj.mesh.colors is not None:
-            note("vertex colours (the page's buffer has none)", obj.name)
+        if material.opacity_texture is not None:
+            note("opacity maps (the page draws opaque objects only)", obj.name)
         if material.alpha_mode != "opaque" or material.opacity < 1.0:
             note("transparency (the page draws opaque objects only)", obj.name)
         if material.reflectivity > 0.0:
             note("reflections (the page has no environment or mirror pass)", obj.name)
     if any(light.casts_shadows for light in scene.lights):
         note("shadow maps (the page has no shadow passes)", "the scene's lights")
-    if scene.output_encoding != "linear":
-        note(f"{scene.output_encoding} output encoding (the page writes linear colour)",
-             "the scene")
     return [f"{what} (on {', '.join(where)})" for what, where in found.items()]
 
 
@@ -96,6 +93,9 @@ def scene_payload(scene: Scene, size: tuple[int, int] | None = None) -> dict[str
     return {
         "size": [width, height],
         "background": [float(c) for c in scene.background],
+        # "srgb": drawn into a float target, then encoded by one pass (pyshade.web.srgb).
+        "encoding": scene.output_encoding,
+        "encode_pass": srgb_pass_sources(scene.output_encoding),
         "camera": {"eye": list(camera.eye), "target": list(camera.target),
                    "up": list(camera.up), "fov_y": camera.fov_y, "near": camera.near,
                    "view": _column_major(camera.view_matrix()),
@@ -138,6 +138,10 @@ def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
         "name": obj.name,
         "vertices": _b64(face_vertices(obj.mesh.positions, obj.mesh.normals,
                                        obj.mesh.faces).tobytes()),
+        "colors": None if obj.mesh.colors is None else _b64(
+            face_vertex_colors(obj.mesh.colors, obj.mesh.faces).tobytes()),
+        "uvs": _face_uvs(obj, web_features(scene, obj, obj.shading)),
+        "textures": bound_textures(obj.material, web_features(scene, obj, obj.shading)),
         "count": int(3 * len(obj.mesh.faces)),
         "material": _b64(pack_material(obj.material)),
         "u_model": _b64(model),
@@ -163,6 +167,30 @@ def face_vertices(positions: npt.ArrayLike, normals: npt.ArrayLike,
         np.broadcast_to(np.eye(3), corners.shape),
     ], axis=2)
     return np.ascontiguousarray(rows.reshape(-1, 18), np.float32)
+
+
+def face_vertex_colors(colors: npt.ArrayLike,
+                       faces: npt.ArrayLike) -> npt.NDArray[np.float32]:
+    """The per-face vertex colours (COLOR_LAYOUT), row 3f + k: corner k's RGBA, then the
+    face's mean RGBA (c0 + c1 + c2) / 3, which flat shading lights the face with (as
+    flat_shading.geom averages them; ES has no geometry stage to do it)."""
+    c = np.asarray(colors, np.float32)[np.asarray(faces, np.int64)]  # (F, 3, 4)
+    # float32 in the order the geometry stage adds them.
+    mean = ((c[:, 0] + c[:, 1]) + c[:, 2]) / np.float32(3.0)
+    rows = np.concatenate([c, np.repeat(mean[:, None], 3, axis=1)], axis=2)
+    return np.ascontiguousarray(rows.reshape(-1, 8), np.float32)
+
+
+def _face_uvs(obj: SceneObject, features: ShaderFeatures) -> str | None:
+    """The per-face vertices' (u, v), as the renderer gives them (meshes.with_uvs: the
+    shapes' own parameterisation), where the variant reads them."""
+    if not features.uv:
+        return None
+    mesh = with_uvs(obj.mesh)
+    if mesh.uvs is None:
+        return None
+    uvs = np.asarray(mesh.uvs, np.float32)[np.asarray(mesh.faces, np.int64)]
+    return _b64(np.ascontiguousarray(uvs.reshape(-1, 2)).tobytes())
 
 
 def _column_major(matrix: npt.NDArray[np.float64]) -> list[float]:

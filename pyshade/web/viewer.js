@@ -7,7 +7,7 @@
 // keeps; onCamera(camera), when set, hears every camera change.
 function pyshadeViewer(data, canvas, overlay, keys) {
   "use strict";
-  const api = { ready: false, error: null, frames: 0, onCamera: null };
+  const api = { ready: false, error: null, frames: 0, onCamera: null, encode: null };
   const SHADING_KEYS = { "1": "wireframe", "2": "flat", "3": "gouraud", "4": "phong" };
   const BINDINGS = { PyshadeLights: 0, PyshadeMaterial: 1, PyshadeFrame: 2 };
   const LAYOUT = [["in_position", 3], ["in_normal", 3], ["in_corner0", 3],
@@ -101,16 +101,117 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       const vbo = gl.createBuffer();
       gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
       gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.vertices), gl.STATIC_DRAW);
+      let colors = null;  // vertex colours: corner RGBA, face mean RGBA (payload.COLOR_LAYOUT)
+      if (obj.colors) {
+        colors = gl.createBuffer();
+        gl.bindBuffer(gl.ARRAY_BUFFER, colors);
+        gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.colors), gl.STATIC_DRAW);
+      }
       const variants = {};
       for (const [shading, source] of Object.entries(obj.variants)) {
         variants[shading] = compile(source.vertex, source.fragment);
       }
-      return { obj, vbo, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
+      let uvs = null;  // texture coordinates, one (u, v) per per-face vertex
+      if (obj.uvs) {
+        uvs = gl.createBuffer();
+        gl.bindBuffer(gl.ARRAY_BUFFER, uvs);
+        gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.uvs), gl.STATIC_DRAW);
+      }
+      const textures = obj.textures.map(createTexture);
+      return { obj, vbo, colors, uvs, textures, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
                model: floats(obj.u_model), normal: floats(obj.u_normal_matrix) };
     });
+    if (data.encode_pass) setupEncodePass(width, height);
   }
 
-  function vertexArray(item, program) {
+  // sRGB output (pyshade.web.srgb): the scene is drawn into a linear RGBA32F target with
+  // its own depth buffer, then encode_srgb runs over it into the 8-bit canvas.
+  function setupEncodePass(width, height) {
+    if (!gl.getExtension("EXT_color_buffer_float")) {
+      throw new Error("pyshade: this scene is written sRGB and the page encodes it from a " +
+                      "float image, which needs WebGL2's EXT_color_buffer_float; this " +
+                      "browser has none (export the scene with output_encoding = \"linear\")");
+    }
+    const linear = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, linear);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    const depth = gl.createRenderbuffer();
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+    const framebuffer = gl.createFramebuffer();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, linear, 0);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) {
+      throw new Error("pyshade: the float target of the sRGB pass is incomplete");
+    }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    const program = compile(data.encode_pass.vertex, data.encode_pass.fragment);
+    api.encode = { linear, framebuffer, program, vao: gl.createVertexArray() };
+  }
+
+  function encodeToCanvas() {
+    const pass = api.encode;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.disable(gl.DEPTH_TEST);
+    gl.disable(gl.BLEND);
+    gl.useProgram(pass.program);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, pass.linear);
+    gl.uniform1i(gl.getUniformLocation(pass.program, "u_linear"), 0);
+    gl.bindVertexArray(pass.vao);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+  }
+
+  // A texture as pyshade.gpu.textures uploads it (pyshade.web.textures): 8-bit texels
+  // (SRGB8_ALPHA8 when sRGB, decoded before filtering) or float32 ones; mipmaps for
+  // trilinear; "mirror" is clamped here and folded in GLSL.
+  function createTexture(spec) {
+    const texture = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    const raw = bytes(spec.texels);
+    if (spec.format === "rgba32f") {
+      if (spec.filter !== "nearest" && !gl.getExtension("OES_texture_float_linear")) {
+        throw new Error("pyshade: a float texture is filtered " + spec.filter + " and this " +
+                        "browser cannot filter float textures (OES_texture_float_linear)");
+      }
+      if (spec.filter === "trilinear") gl.getExtension("EXT_color_buffer_float");
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, spec.width, spec.height, 0, gl.RGBA,
+                    gl.FLOAT, new Float32Array(raw.buffer));
+    } else {
+      gl.texImage2D(gl.TEXTURE_2D, 0, spec.format === "srgb8_alpha8" ? gl.SRGB8_ALPHA8 : gl.RGBA8,
+                    spec.width, spec.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+    }
+    const min = { nearest: gl.NEAREST, bilinear: gl.LINEAR, trilinear: gl.LINEAR_MIPMAP_LINEAR };
+    if (spec.filter === "trilinear") gl.generateMipmap(gl.TEXTURE_2D);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, min[spec.filter]);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER,
+                     spec.filter === "nearest" ? gl.NEAREST : gl.LINEAR);
+    const wrap = spec.repeat ? gl.REPEAT : gl.CLAMP_TO_EDGE;
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, wrap);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wrap);
+    return { spec, texture };
+  }
+
+  function bindTextures(program, item) {
+    for (const { spec, texture } of item.textures) {
+      gl.activeTexture(gl.TEXTURE0 + spec.unit);
+      gl.bindTexture(gl.TEXTURE_2D, texture);
+      const sampler = gl.getUniformLocation(program, spec.sampler);
+      if (sampler) gl.uniform1i(sampler, spec.unit);
+      for (const [name, value] of Object.entries(spec.uniforms)) {
+        const at = gl.getUniformLocation(program, name);
+        if (!at) continue;
+        if (Array.isArray(value)) gl.uniform2fv(at, value);
+        else gl.uniform1i(at, value);  // a bool: mirrored repeat
+      }
+    }
+  }
+
+  function vertexArray(item, program, shading) {
     if (item.vaos.has(program)) return item.vaos.get(program);
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
@@ -123,6 +224,19 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         gl.vertexAttribPointer(location, size, gl.FLOAT, false, STRIDE, offset);
       }
       offset += size * 4;
+    }
+    const uv = gl.getAttribLocation(program, "in_uv");
+    if (item.uvs !== null && uv >= 0) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, item.uvs);
+      gl.enableVertexAttribArray(uv);
+      gl.vertexAttribPointer(uv, 2, gl.FLOAT, false, 8, 0);
+    }
+    const color = gl.getAttribLocation(program, "in_color");
+    if (item.colors !== null && color >= 0) {
+      // Flat shading lights each face with its corners' mean, as flat_shading.geom does.
+      gl.bindBuffer(gl.ARRAY_BUFFER, item.colors);
+      gl.enableVertexAttribArray(color);
+      gl.vertexAttribPointer(color, 4, gl.FLOAT, false, 32, shading === "flat" ? 16 : 0);
     }
     item.vaos.set(program, vao);
     return vao;
@@ -181,11 +295,13 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     set("u_winding_sign", (at) => gl.uniform1f(at, item.obj.u_winding_sign));
     set("u_edge_color", (at) => gl.uniform3fv(at, item.obj.u_edge_color));
     set("u_alpha", (at) => gl.uniform1f(at, 1.0));
+    bindTextures(program, item);
   }
 
   function draw() {
     const [width, height] = data.size;
     const camera = cameraMatrices();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, api.encode ? api.encode.framebuffer : null);
     gl.viewport(0, 0, width, height);
     gl.disable(gl.BLEND);
     gl.disable(gl.CULL_FACE);
@@ -205,7 +321,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         // Depth only, pushed back, so the edges drawn next pass LEQUAL over their faces.
         const fill = item.variants.phong;
         setUniforms(fill, item, camera.viewProjection);
-        gl.bindVertexArray(vertexArray(item, fill));
+        gl.bindVertexArray(vertexArray(item, fill, "phong"));
         gl.colorMask(false, false, false, false);
         gl.enable(gl.POLYGON_OFFSET_FILL);
         gl.polygonOffset(1.0, 1.0);
@@ -219,9 +335,10 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       }
       const program = item.variants[shading];
       setUniforms(program, item, camera.viewProjection);
-      gl.bindVertexArray(vertexArray(item, program));
+      gl.bindVertexArray(vertexArray(item, program, shading));
       gl.drawArrays(gl.TRIANGLES, 0, item.obj.count);
     });
+    if (api.encode) encodeToCanvas();
     gl.bindVertexArray(null);
     api.frames += 1;
     if (api.onCamera !== null) api.onCamera(api.camera());
