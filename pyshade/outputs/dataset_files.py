@@ -90,6 +90,20 @@ def _npz(arrays: dict[str, npt.NDArray[np.generic]]) -> Writer:
     return write
 
 
+# The files of each output besides the .npz, by suffix after the stem (what save_outputs
+# writes); any other output is one STEM.OUTPUT.npy.
+OUTPUT_SUFFIXES: dict[str, tuple[str, ...]] = {
+    "color": (".png",), "depth": (".depth.png", ".depth.npy"),
+    "normal": (".normal.npy", ".normal.png"), "mask": (".mask.png",), "alpha": (".alpha.png",),
+}
+
+
+def output_suffixes(name: str) -> tuple[str, ...]:
+    """The suffixes after the stem of the files ``save_outputs`` writes for output ``name``
+    (the .npz that holds every data output aside)."""
+    return OUTPUT_SUFFIXES.get(name, (f".{name}.npy",))
+
+
 def save_outputs(frame: Frame, stem: str | Path, *, color_bits: int = 8,
                  depth_scale: float = 1000.0) -> list[Path]:
     """Write every output of ``frame`` next to ``stem`` (a path without suffix)."""

@@ -18,9 +18,11 @@ from PIL import Image
 
 from pyshade.batch import turntable
 from pyshade.batch.jobs import load_manifest, run_batch
+from pyshade.batch.jobs.job import Job
 from pyshade.cli import main
 from pyshade.errors import SceneError
-from pyshade.render import Renderer
+from pyshade.outputs import save_outputs
+from pyshade.render import OUTPUTS, Renderer
 from pyshade.scene import load_scene
 
 from ..conftest import ROOT, SCENES
@@ -204,3 +206,16 @@ def test_manifest_paths_become_absolute(tmp_path: Path, monkeypatch: pytest.Monk
     relative = replace(job, scene=Path("x/../s.toml"), stem=Path("o"))
     assert relative.absolute().scene == tmp_path / "s.toml"
     assert relative.absolute().stem == tmp_path / "o"
+
+
+def test_a_jobs_files_are_the_files_save_outputs_writes(renderer: Renderer,
+                                                        tmp_path: Path) -> None:
+    # Every output, uv and albedo included: complete() looks for exactly these files.
+    scene = load_scene(SCENES / "textured.toml").with_size((24, 16))
+    scene = replace(scene, background=(*scene.background[:3], 0.5))
+    outputs = tuple(OUTPUTS)
+    frame = renderer.render(scene, outputs=outputs)
+    written = save_outputs(frame, tmp_path / "f")
+    job = Job(id="f", scene=SCENES / "textured.toml", stem=tmp_path / "f", outputs=outputs)
+    assert sorted(job.files()) == sorted(written)
+    assert job.complete()

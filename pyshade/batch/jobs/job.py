@@ -13,11 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from ...errors import PyshadeError
-
-_STEM_SUFFIXES = {"color": [".png"], "depth": [".depth.png", ".depth.npy"],
-                  "normal": [".normal.npy", ".normal.png"], "mask": [".mask.png"],
-                  "alpha": [".alpha.png"], "position": [".position.npy"],
-                  "window_depth": [".window_depth.npy"], "albedo": [".albedo.npy"]}
+from ...outputs.dataset_files import output_suffixes
 
 
 @dataclass(frozen=True)
@@ -39,7 +35,7 @@ class Job:
     def files(self) -> list[Path]:
         """The files this job writes (as pyshade.outputs.save_outputs names them)."""
         paths = [self.stem.with_name(self.stem.name + suffix)
-                 for name in self.outputs for suffix in _STEM_SUFFIXES[name]]
+                 for name in self.outputs for suffix in output_suffixes(name)]
         if any(name != "color" for name in self.outputs):
             paths.append(self.stem.with_name(self.stem.name + ".npz"))
         return paths
