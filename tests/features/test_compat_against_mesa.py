@@ -3,9 +3,7 @@ compatibility-profile context, benchmarks/peers.py): lit, textured and GL_FLAT."
 
 from __future__ import annotations
 
-import importlib.util
 import os
-import sys
 from collections.abc import Iterator
 from dataclasses import replace
 from types import ModuleType
@@ -16,20 +14,14 @@ import pytest
 from pyshade.render import Renderer
 from pyshade.scene import Texture
 
-from ..conftest import ROOT
+from ..support.scripts import load_script
 
 
 @pytest.fixture(scope="module")
 def peers() -> Iterator[ModuleType]:
     pytest.importorskip("OpenGL")
     saved = dict(os.environ)
-    spec = importlib.util.spec_from_file_location("pyshade_peers", ROOT / "benchmarks" /
-                                                  "peers.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["pyshade_peers"] = module
-    spec.loader.exec_module(module)
-    yield module
+    yield load_script("benchmarks/peers.py", "pyshade_peers")
     os.environ.clear()
     os.environ.update(saved)
 

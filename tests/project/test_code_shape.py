@@ -3,26 +3,14 @@ definition starts and ends, the limits' edges, nesting, and its exit status."""
 
 from __future__ import annotations
 
-import importlib.util
-import sys
 from pathlib import Path
-from types import ModuleType
 
 import pytest
 
 from ..conftest import ROOT
+from ..support.scripts import load_script
 
-
-def _checker() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("code_shape", ROOT / "scripts/code_shape.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["code_shape"] = module  # dataclasses look their module up by name
-    spec.loader.exec_module(module)
-    return module
-
-
-code_shape = _checker()
+code_shape = load_script("scripts/code_shape.py", "code_shape")
 
 
 def _function(name: str, lines: int, decorators: int = 0, indent: str = "") -> str:

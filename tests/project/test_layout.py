@@ -12,7 +12,6 @@ from pathlib import Path
 
 import pytest
 
-import pyshade
 from pyshade.moved import MOVED, new_path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -125,7 +124,6 @@ def test_the_scan_sees_private_uses(tmp_path: Path) -> None:
 
 def test_the_package_imports_none_of_its_old_paths() -> None:
     # New code imports new paths; the old ones are for code written before the move.
-    assert pyshade.moved.install is not None
     for path in PACKAGE.rglob("*.py"):
         if path.name == "moved.py":
             continue

@@ -34,6 +34,7 @@ from pyshade.scene.from_trimesh import scene_from_trimesh
 from pyshade.scene.meshes import Mesh
 
 from ..support import asset_reader
+from ..support.scripts import load_script
 
 ASSETS = Path(__file__).resolve().parents[1] / "assets"
 SIZE = (64, 64)
@@ -283,15 +284,7 @@ def _fixed_function(objects: list[SceneObject], camera: Camera, light_dir: tuple
     import os
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     gl = pytest.importorskip("OpenGL.GL")
-    import importlib.util
-    import sys
-    spec = importlib.util.spec_from_file_location(
-        "pyshade_peers", Path(__file__).resolve().parents[2] / "benchmarks" / "peers.py")
-    assert spec is not None and spec.loader is not None
-    peers = sys.modules.get("pyshade_peers") or importlib.util.module_from_spec(spec)
-    if "pyshade_peers" not in sys.modules:
-        sys.modules["pyshade_peers"] = peers
-        spec.loader.exec_module(peers)
+    peers = load_script("benchmarks/peers.py", "pyshade_peers")
     context = peers.FixedFunction()  # an EGL compatibility-profile context, an FBO
     width, height = camera.size
     context.current()

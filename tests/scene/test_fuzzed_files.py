@@ -4,30 +4,17 @@ exception, a hang or a crash; and the crashes it found, each as a file written h
 
 from __future__ import annotations
 
-import importlib.util
 import json
-import sys
 from pathlib import Path
-from types import ModuleType
 
 import pytest
 
 from pyshade.errors import MeshError
 from pyshade.scene.assets import load_asset
 
-from ..conftest import ROOT
+from ..support.scripts import load_script
 
-
-def _fuzzer() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("fuzz_files", ROOT / "scripts/fuzz_files.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["fuzz_files"] = module  # dataclasses look their module up by name
-    spec.loader.exec_module(module)
-    return module
-
-
-fuzz_files = _fuzzer()
+fuzz_files = load_script("scripts/fuzz_files.py", "fuzz_files")
 
 
 def test_fixed_seed_run_has_no_failures() -> None:
