@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 RUN_STAMP := $(VENV)/.installed-run
 
-.PHONY: demo test lint system-deps figures clean
+.PHONY: demo test lint system-deps system-deps-render figures clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -27,9 +27,13 @@ $(RUN_STAMP): pyproject.toml
 	touch $(RUN_STAMP)
 
 system-deps:
-	bash scripts/system-deps.sh
+	bash scripts/system-deps.sh test
 
-demo: $(RUN_STAMP) system-deps
+# The demo renders and needs no browser or virtual screen.
+system-deps-render:
+	bash scripts/system-deps.sh render
+
+demo: $(RUN_STAMP) system-deps-render
 	$(BIN)/pyshade render scenes/showcase.toml -o out/showcase.png
 
 # Every image in README.md and docs/, from the commands quoted under it (the speed/accuracy plots

@@ -1,10 +1,20 @@
 #!/usr/bin/env bash
-# Installs the Debian packages pyshade's headless backends need (EGL and OSMesa from
-# Mesa), when they are missing. Needs root (CI runs as root); otherwise prints the command.
+# Installs the Debian packages pyshade needs, when they are missing. Needs root (CI runs
+# as root); otherwise prints the command.
+#   scripts/system-deps.sh render   what rendering needs: EGL and OSMesa from Mesa
+#   scripts/system-deps.sh test     (the default) those, and what only the tests use
+#   scripts/system-deps.sh TARGET --print   the target's package names, one per line
 set -euo pipefail
-# xvfb: a virtual screen for the example viewer's window test. chromium: the headless
-# browser (WebGL2 on SwiftShader) the tests of the gles300 target and the web page use.
-packages=(libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libglx-mesa0 libosmesa6 xvfb chromium)
+target="${1:-test}"
+packages=(libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libglx-mesa0 libosmesa6)
+case "$target" in
+  render) ;;
+  # xvfb: a virtual screen for the example viewer's window test. chromium: the headless
+  # browser (WebGL2 on SwiftShader) the tests of the gles300 target and the web page use.
+  test) packages+=(xvfb chromium) ;;
+  *) echo "pyshade: scripts/system-deps.sh takes 'render' or 'test', not '$target'" >&2; exit 2 ;;
+esac
+if [ "${2:-}" = "--print" ]; then printf '%s\n' "${packages[@]}"; exit 0; fi
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" \
