@@ -1,7 +1,8 @@
 """The three.js example (examples/web/threejs) against the NumPy twin: per scene and
 shading model, the largest interior difference and the share of covered pixels
-mismatched on edges (the three.js table in docs/web.md). Needs Chromium (Debian's
-chromium) and Playwright.
+mismatched on edges (the three.js table in docs/web.md), on the rows of the web page's
+table (scripts/web_agreement.py: five scenes, then sRGB output, vertex colours, bilinear
+textures and the trilinear floor). Needs Chromium (Debian's chromium) and Playwright.
 
     python scripts/threejs_agreement.py [--size 64x48]
 """
@@ -20,8 +21,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "scripts"), str(ROOT / "examples" / "web" / "threejs")]
 
-from make_page import write_page  # noqa: E402
-from web_agreement import SCENES, measure  # noqa: E402
+from make_page import write_scene_page  # noqa: E402
+from web_agreement import FEATURES, SCENES, measure  # noqa: E402
 
 from pyshade.scene import load_scene  # noqa: E402
 from tests.support.browser import (  # noqa: E402
@@ -55,12 +56,13 @@ def main() -> None:
                                      partial(_QuietHandler, directory=folder))
         threading.Thread(target=server.serve_forever, daemon=True).start()
         url = f"http://127.0.0.1:{server.server_address[1]}/"
-        for name in SCENES:
-            scene = load_scene(ROOT / "scenes" / f"{name}.toml").with_size((width, height))
+        cases = [(name, name, lambda scene: scene) for name in SCENES] + FEATURES
+        for index, (label, name, change) in enumerate(cases):
+            scene = change(load_scene(ROOT / "scenes" / f"{name}.toml")).with_size(
+                (width, height))
             for shading in ("flat", "gouraud", "phong"):
-                site = f"{name}-{shading}"
-                write_page(ROOT / "scenes" / f"{name}.toml", Path(folder) / site,
-                           (width, height), shading)
+                site = f"{index}-{name}-{shading}"
+                write_scene_page(scene, Path(folder) / site, (width, height), shading)
                 page = browser.new_page((width, height))
                 page.goto(f"{url}{site}/index.html")
                 page.wait_for_function("window.pyshade && (window.pyshade.ready || "
@@ -72,7 +74,7 @@ def main() -> None:
                                                       for o in scene.objects))
                 interior, edges = measure(ShownPage(page).pixels(), shaded,
                                           SWIFTSHADER_SUBPIXEL_BITS)
-                print(f"| {name} | {shading} | {interior:.0f} | {100 * edges:.2f} % |",
+                print(f"| {label} | {shading} | {interior:.0f} | {100 * edges:.2f} % |",
                       flush=True)
                 page.close()
         server.shutdown()

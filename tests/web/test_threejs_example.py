@@ -166,8 +166,15 @@ diffuse = 1.0
 specular = 0.7
 shininess = 30
 texture = {{ image = "checker.png", wrap = "{wrap}", scale = [2.0, 2.0] }}
-emission_texture = {{ checker = [6, 3], checker_colors = [[0.3, 0.1, 0.0], [0.0, 0.05, 0.2]], filter = "nearest", wrap = "mirror", scale = [1.5, 1.5] }}
-specular_texture = {{ checker = [4, 4], checker_colors = [[1.0, 1.0, 1.0], [0.1, 0.1, 0.1]] }}
+[objects.material.emission_texture]
+checker = [6, 3]
+checker_colors = [[0.3, 0.1, 0.0], [0.0, 0.05, 0.2]]
+filter = "nearest"
+wrap = "mirror"
+scale = [1.5, 1.5]
+[objects.material.specular_texture]
+checker = [4, 4]
+checker_colors = [[1.0, 1.0, 1.0], [0.1, 0.1, 0.1]]
 """
 
 
@@ -181,8 +188,11 @@ def test_image_textures_and_material_maps_match_the_twin(
                                               ("cube", "flat", 1.2, "clamp"))]
     scene = _check(browser, served, _scene_file(served[1], "mapped", head, objects), None,
                    "maps")
-    textures = [o.material.texture for o in scene.objects]
-    assert all(t is not None and t.image is not None and t.srgb for t in textures)
+    for obj in scene.objects:
+        material = obj.material
+        assert material.texture is not None and material.texture.image is not None
+        assert material.texture.srgb
+        assert material.emission_texture is not None and material.specular_texture is not None
 
 
 # Trilinear: the browser picks mipmap levels from its own derivatives, as every GPU does;

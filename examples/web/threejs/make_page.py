@@ -3,11 +3,13 @@
     python examples/web/threejs/make_page.py scenes/single_directional.toml -o site/
     python -m http.server -d site/    # then open http://localhost:8000/
 
-DIR gets index.html (the scene payload of pyshade.web.payload inline, an import map
-naming the local three.js), pyshade_three.js (the RawShaderMaterial glue) and
-three.bundle.min.js (three.js from npm, bundled; see examples/web/vendor/README.md). Nothing is
-fetched from the network; the folder is served over HTTP because browsers load module
-scripts from http(s) only, never from file: URLs.
+SCENE is a scene file (TOML) or a mesh file, which becomes the scene `pyshade render MODEL`
+draws (written sRGB). DIR gets index.html (the scene payload of pyshade.web.payload
+inline: meshes, vertex colours, texture coordinates, textures' texels, the std140 blocks
+and the sRGB encode pass; an import map naming the local three.js), pyshade_three.js (the
+RawShaderMaterial glue) and three.bundle.min.js (three.js from npm, bundled; see
+examples/web/vendor/README.md). Nothing is fetched from the network; the folder is served
+over HTTP because browsers load module scripts from http(s) only, never from file: URLs.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from typing import Any
 
 from pyshade.cli.options import size
 from pyshade.errors import PyshadeError, SceneError
-from pyshade.scene import load_scene
+from pyshade.scene import Scene, load_scene
 from pyshade.web import web_refusals
 from pyshade.web.payload import scene_payload
 
@@ -68,17 +70,17 @@ try {{
 """
 
 
-def write_page(scene_path: Path, directory: Path, canvas_size: tuple[int, int] | None = None,
-               shading: str | None = None) -> Path:
-    """Write the page for the scene file into ``directory``, every object drawn in
-    ``shading`` (default: each object's own); return index.html's path."""
-    scene = load_scene(scene_path)
+def write_scene_page(scene: Scene, directory: Path, canvas_size: tuple[int, int] | None = None,
+                     shading: str | None = None, title: str | None = None) -> Path:
+    """Write the page for ``scene`` into ``directory``, every object drawn in ``shading``
+    (default: each object's own); return index.html's path. Nothing is written for a
+    scene the example cannot draw (a wireframe object: SceneError naming it)."""
     payload = scene_payload(scene, canvas_size)
     if shading is not None:
         payload["shading"] = [shading] * len(scene.objects)
     for index, drawn in enumerate(payload["shading"]):
         if drawn == "wireframe":
-            raise SceneError(str(scene_path), f"objects[{index}].shading",
+            raise SceneError(scene.source, f"objects[{index}].shading",
                              "wireframe is not drawn by this example (pyshade draws it in "
                              "two passes; one three.js material gives one)",
                              allowed="flat, gouraud, phong, or pass --shading")
@@ -86,15 +88,24 @@ def write_page(scene_path: Path, directory: Path, canvas_size: tuple[int, int] |
     shutil.copyfile(THREE_BUNDLE, directory / THREE_BUNDLE.name)
     shutil.copyfile(GLUE, directory / GLUE.name)
     path = directory / "index.html"
-    path.write_text(page_html(payload, scene_path.name))
+    path.write_text(page_html(payload, title or scene.source))
     for refused in web_refusals(scene):
         print(f"make_page: warning: the page does not draw {refused}", file=sys.stderr)
     return path
 
 
+def write_page(scene_path: Path, directory: Path, canvas_size: tuple[int, int] | None = None,
+               shading: str | None = None) -> Path:
+    """The page for a scene file (TOML) or a mesh file (framed, lit and written sRGB as
+    ``pyshade render MODEL`` does), as :func:`write_scene_page` writes it."""
+    return write_scene_page(load_scene(scene_path), directory, canvas_size, shading,
+                            scene_path.name)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("scene", type=Path, help="the scene file (TOML)")
+    parser.add_argument("scene", type=Path, help="the scene file (TOML), or a mesh file "
+                        "(.obj .glb .gltf .ply .stl .off), framed as pyshade render frames it")
     parser.add_argument("-o", "--output", type=Path, required=True, metavar="DIR",
                         help="the folder the page is written into (made if missing)")
     parser.add_argument("--size", type=size, help="canvas size WIDTHxHEIGHT (default: "
