@@ -70,6 +70,20 @@ export function pyshadeTexture(spec) {
   return texture;
 }
 
+// A float texture filtered bilinear or trilinear needs OES_texture_float_linear (three
+// enables it where the browser has it); without it WebGL samples such a texture as
+// black, so the page refuses by name instead.
+function checkFloatFiltering(renderer, objects) {
+  const filtered = objects.flatMap((obj) => obj.textures.map((spec) => [obj, spec]))
+    .find(([, spec]) => spec.format === "rgba32f" && spec.filter !== "nearest");
+  if (filtered && !renderer.extensions.has("OES_texture_float_linear")) {
+    const [obj, spec] = filtered;
+    throw new Error(`pyshade_three: ${obj.name}: ${spec.sampler} is a float texture ` +
+                    `filtered ${spec.filter}, and this browser cannot filter float ` +
+                    "textures (OES_texture_float_linear); use filter = \"nearest\"");
+  }
+}
+
 // The material uniforms of the object's textures (pyshade.web.textures.bound_textures):
 // each sampler with its texture (three chooses the unit), the scale as a Vector2 and
 // the mirrored-repeat switch as an int.
@@ -201,6 +215,7 @@ export function drawPayload(data, canvas) {
     new THREE.Matrix4().fromArray(data.camera.view));
   const shared = { lights: packedBlock("PyshadeLights", data.blocks.PyshadeLights),
                    frame: packedBlock("PyshadeFrame", data.blocks.PyshadeFrame) };
+  checkFloatFiltering(renderer, data.objects);
   const scene = new THREE.Scene();
   data.objects.forEach((obj, i) => {
     scene.add(pyshadeMesh(obj, data.shading[i], viewProjection, shared));
