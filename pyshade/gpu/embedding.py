@@ -122,8 +122,13 @@ def shader_source(features: ShaderFeatures | None = None, *, target: Target = "g
         attributes.update(GLES_WIREFRAME_ATTRIBUTES)
     if features.uv:
         attributes["in_uv"] = "vec2: texture coordinates, (0, 0) at the image's bottom left"
+    uniforms = dict(UNIFORMS)
     if features.vertex_colors:
         attributes["in_color"] = "vec4: linear RGBA in [0, 1]; RGB multiplies rho_a and rho_d"
+    if features.vertex_colored_specular or features.uber:
+        uniforms["u_vertex_color_specular"] = (
+            "vec3, with vertex_colored_specular: the part k of rho_s that in_color's RGB c "
+            "multiplies, rho_s' = rho_s + k (c - 1) (Material.vertex_color_specular)")
     return ShaderSource(stages["vertex_shader"].text, stages["fragment_shader"].text,
                         geometry.text if geometry else None, features, attributes,
-                        target=target)
+                        uniforms, target=target)

@@ -81,6 +81,9 @@ def surface_features(scene: Scene, obj: SceneObject, surface_outputs: bool) -> S
         texture_mirrored_repeat=texture is not None and texture.wrap == "mirror",
         textured_specular=texture is not None and texture.modulate_specular,
         vertex_colors=obj.mesh.colors is not None and not edges,
+        # Only a glTF-style material sets the part of rho_s a vertex colour multiplies.
+        vertex_colored_specular=obj.mesh.colors is not None and not edges
+        and not material.unlit and any(k > 0 for k in material.vertex_color_specular),
         alpha_mode=alpha_mode(obj),
         unlit=material.unlit and not edges,
         emission_texture=material.emission_texture is not None and not edges,

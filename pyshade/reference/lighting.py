@@ -314,13 +314,19 @@ def shadowed_sum(base: ArrayLike, direct: Sequence[ArrayLike],
 
 def vertex_colored(material: Material, color: ArrayLike) -> Material:
     """The material at a vertex colour c (RGB): rho_a' = c rho_a, rho_d' = c rho_d, before
-    the lighting equation; rho_s and emission are left alone. A texel modulates the result
+    the lighting equation; emission is left alone, and so is rho_s except for the part
+    k = ``material.vertex_color_specular`` that the vertex colour multiplies (a glTF
+    metal's base x metallic): rho_s' = rho_s + k (c - 1). A texel modulates the result
     the same way afterwards (GL_MODULATE). ``color`` (..., 3) makes the coefficients arrays."""
     from dataclasses import replace
 
     c = _vec(color)[..., :3]
-    return replace(material, ambient=np.asarray(material.rho_a) * c,  # type: ignore[arg-type]
-                   diffuse=np.asarray(material.diffuse) * c)  # type: ignore[arg-type]
+    colored = replace(material, ambient=np.asarray(material.rho_a) * c,  # type: ignore[arg-type]
+                      diffuse=np.asarray(material.diffuse) * c)  # type: ignore[arg-type]
+    k = np.asarray(material.vertex_color_specular, np.float64)
+    if not k.any():  # the classic rule: rho_s untouched (and not turned into an array)
+        return colored
+    return replace(colored, specular=np.asarray(material.specular) + k * (c - 1.0))  # type: ignore[arg-type]
 
 
 def surface_alpha(opacity: ArrayLike, texel_alpha: ArrayLike, opacity_texel: ArrayLike,

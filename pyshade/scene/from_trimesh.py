@@ -26,7 +26,7 @@ from ..errors import MeshError
 from .assets.asset import AssetWarning
 from .assets.build import indexed_mesh
 from .assets.camera import default_lights, near_far, orbit_camera
-from .assets.file_materials import pbr_to_classic
+from .assets.file_materials import pbr_to_classic, pbr_vertex_color_specular
 from .meshes import DEFAULT_CREASE_ANGLE, Mesh
 from .model import (
     MAX_INTENSITY,
@@ -104,7 +104,8 @@ def _material(visual: Any) -> Material:
                         # glTF's default only when none is given: a cut-off of 0 keeps
                         # every fragment and must stay 0.
                         alpha_cutoff=0.5 if material.alphaCutoff is None
-                        else float(material.alphaCutoff))
+                        else float(material.alphaCutoff),
+                        vertex_color_specular=pbr_vertex_color_specular(base, metallic))
     if isinstance(material, trimesh.visual.material.SimpleMaterial):
         shininess = float(np.clip(material.glossiness or 0.0, 0.0, MAX_INTENSITY))
         return Material(diffuse=_rgb(material.diffuse), ambient=_rgb(material.ambient),

@@ -184,6 +184,8 @@ class ShaderFeatures:
     texture_mirrored_repeat: bool = False
     textured_specular: bool = False
     vertex_colors: bool = False  # the mesh has RGBA per vertex (in_color)
+    # ... and they multiply part of rho_s (Material.vertex_color_specular: glTF metals)
+    vertex_colored_specular: bool = False
     alpha_mode: AlphaMode = "opaque"
     unlit: bool = False
     emission_texture: bool = False

@@ -181,6 +181,11 @@ SWITCHES: tuple[Switch, ...] = (
              define="PYSHADE_WITH_OPACITY_TEXTURE", uniform="u_with_opacity_texture"))),
     Flag(label="vertex_colors", fields=("vertex_colors",), define="PYSHADE_WITH_VERTEX_COLOR",
          uniform="u_with_vertex_color", read_in=_VERTEX_STAGES),
+    # Read in features.glsl (PYSHADE_VERTEX_COLORED_SPECULAR): where it is named,
+    # lighting/vertex_colored.glsl declares u_vertex_color_specular and adds its term.
+    Flag(label="vertex_colored_specular", fields=("vertex_colored_specular",),
+         define="PYSHADE_WITH_VERTEX_COLORED_SPECULAR",
+         uniform="u_with_vertex_colored_specular"),
     Flag(label="unlit", fields=("unlit",), define="PYSHADE_WITH_UNLIT", constant="true",
          uniform="u_unlit"),
     Choice(label="alpha_mode", fields=("alpha_mode",), define="PYSHADE_ALPHA_MODE",

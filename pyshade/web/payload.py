@@ -51,7 +51,7 @@ def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeat
     return replace(features, lit_edges=False, shadows=(), reflection=False,
                    reflect_fresnel=False, mirror=False, clip_plane=False,
                    alpha_mode="opaque", opacity_texture=False, surface_outputs=False,
-                   outputs=())
+                   outputs=(), vertex_colored_specular=False)
 
 
 def web_refusals(scene: Scene) -> list[str]:
@@ -73,6 +73,9 @@ def web_refusals(scene: Scene) -> list[str]:
             note("transparency (the page draws opaque objects only)", obj.name)
         if material.reflectivity > 0.0:
             note("reflections (the page has no environment or mirror pass)", obj.name)
+        if features_for(scene, obj, "main").vertex_colored_specular:
+            note("vertex colours in a metal's highlight (the page multiplies rho_a and "
+                 "rho_d by them, not rho_s)", obj.name)
     if any(light.casts_shadows for light in scene.lights):
         note("shadow maps (the page has no shadow passes)", "the scene's lights")
     return [f"{what} (on {', '.join(where)})" for what, where in found.items()]

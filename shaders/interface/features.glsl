@@ -30,6 +30,10 @@ u_with_vertex_color, u_with_emission_texture, ...):
   PYSHADE_WITH_EMISSION_TEXTURE, PYSHADE_WITH_SPECULAR_TEXTURE, PYSHADE_WITH_OPACITY_TEXTURE
     (each map's presence, the one name material_maps.glsl reads: a uniform in the uber
     program, true where the specialised variant has the map, undefined where it has none)
+  PYSHADE_WITH_VERTEX_COLORED_SPECULAR   the vertex colour multiplies part of rho_s
+    (a glTF metal's base x metallic), read as PYSHADE_VERTEX_COLORED_SPECULAR by
+    vertex_colored.glsl: u_with_vertex_colored_specular in the uber program, true where
+    the specialised variant has it, undefined where it has none
 Every default of a switch (what a variant that does not write it reads) is here, and each
 file that reads a switch includes this one.
 */
@@ -54,6 +58,7 @@ uniform bool u_with_uv;  // some map is sampled: Gouraud and flat carry two sums
 uniform bool u_with_emission_texture;
 uniform bool u_with_specular_texture;
 uniform bool u_with_opacity_texture;
+uniform bool u_with_vertex_colored_specular;
 uniform bool u_unlit;
 uniform int u_alpha_mode;
 uniform int u_shadow_count;     // shadow maps in use, 0 to 4 (pyshade.scene.MAX_SHADOW_LIGHTS)
@@ -122,12 +127,14 @@ uniform bool u_with_mirror;
 #endif
 
 // The material maps sampled (material_maps.glsl declares a map's sampler where its name
-// is defined) and the reflections mixed in (reflected_illumination.glsl declares a
-// reflection's inputs where its name is defined).
+// is defined), the vertex colour's part of rho_s (vertex_colored.glsl declares its uniform
+// where the name is defined) and the reflections mixed in (reflected_illumination.glsl
+// declares a reflection's inputs where its name is defined).
 #ifdef PYSHADE_UBER
 #define PYSHADE_EMISSION_MAP u_with_emission_texture
 #define PYSHADE_SPECULAR_MAP u_with_specular_texture
 #define PYSHADE_OPACITY_MAP u_with_opacity_texture
+#define PYSHADE_VERTEX_COLORED_SPECULAR u_with_vertex_colored_specular
 #define PYSHADE_ENVIRONMENT_MAP u_with_environment
 #define PYSHADE_MIRROR_IMAGE u_with_mirror
 #else
@@ -139,6 +146,9 @@ uniform bool u_with_mirror;
 #endif
 #ifdef PYSHADE_WITH_OPACITY_TEXTURE
 #define PYSHADE_OPACITY_MAP true
+#endif
+#ifdef PYSHADE_WITH_VERTEX_COLORED_SPECULAR
+#define PYSHADE_VERTEX_COLORED_SPECULAR true
 #endif
 #ifdef PYSHADE_WITH_ENVIRONMENT
 #define PYSHADE_ENVIRONMENT_MAP true

@@ -74,6 +74,8 @@ def _set_object_uniforms(program: moderngl.Program, surface_pass: SurfacePass, d
     _set(program, "u_alpha", float(obj.material.opacity))
     _set(program, "u_alpha_cutoff", float(obj.material.alpha_cutoff))
     _set(program, "u_object_id", draw.index)
+    # Declared only by variants with vertex_colored_specular (and the uber program).
+    _set(program, "u_vertex_color_specular", tuple(obj.material.vertex_color_specular))
     if surface_pass.clip_plane is not None:
         _set(program, "u_clip_plane", tuple(float(c) for c in surface_pass.clip_plane))
     elif surface_pass.uber:

@@ -12,6 +12,10 @@ glTF 2.0 metallic-roughness (base = baseColorFactor.rgb, m = metallic, r = rough
     f = 2 / alpha^2 - 2, alpha = r^2  (Walter et al. 2007, "Microfacet Models for
     Refraction through Rough Surfaces", eq. 33: Blinn-Phong exponent for a Beckmann
     width alpha; alpha = roughness^2 as glTF's BRDF appendix defines it), f <= 1e6.
+    A vertex colour c (COLOR_0) multiplies the base colour, so on a metal it reaches
+    rho_s = 0.04 (1 - m) + base c m: the material carries the part of rho_s it multiplies,
+    vertex_color_specular = base m (:func:`pbr_vertex_color_specular`), and the renderers
+    draw rho_s' = rho_s + base m (c - 1).
 """
 
 from __future__ import annotations
@@ -36,6 +40,15 @@ def pbr_to_classic(base: Vec3, metallic: float, roughness: float
     shininess = MAX_INTENSITY if alpha == 0 else min(2.0 / (alpha * alpha) - 2.0,
                                                       MAX_INTENSITY)
     return diffuse, specular, max(shininess, 0.0), ("metal" if m >= 0.5 else "plastic")  # type: ignore[return-value]
+
+
+def pbr_vertex_color_specular(base: Vec3, metallic: float) -> Vec3:
+    """The part of rho_s = 0.04 (1 - m) + base m that a vertex colour multiplies: base m
+    (COLOR_0 multiplies the base colour, not glTF's dielectric 0.04). Kept within
+    :func:`pbr_to_classic`'s rho_s, which rounds its sum on its own."""
+    m = min(max(metallic, 0.0), 1.0)
+    _, specular, _, _ = pbr_to_classic(base, m, 1.0)
+    return tuple(min(c * m, s) for c, s in zip(base, specular, strict=True))  # type: ignore[return-value]
 
 
 @dataclass

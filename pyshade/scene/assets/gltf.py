@@ -28,7 +28,7 @@ from ...errors import MeshError
 from ..model import MAX_INTENSITY, Light, Material, Texture
 from .asset import Asset, AssetCamera, AssetPart
 from .build import indexed_mesh
-from .file_materials import pbr_to_classic
+from .file_materials import pbr_to_classic, pbr_vertex_color_specular
 from .gltf_shapes import check_shapes
 from .normals import DEFAULT_CREASE_ANGLE
 
@@ -193,10 +193,12 @@ def _material(f: _File, index: int | None, asset: Asset
                                                                    asset)
     emissive = _emissive(material_json)
     base = (factor[0], factor[1], factor[2])
+    colored_specular: tuple[float, float, float] = (0.0, 0.0, 0.0)
     if unlit:
         diffuse, specular, shininess, kind = base, (0.0, 0.0, 0.0), 0.0, "plastic"
     else:
         diffuse, specular, shininess, kind = pbr_to_classic(base, metallic, roughness)
+        colored_specular = pbr_vertex_color_specular(base, metallic)
     if base_texture is not None and kind == "metal":
         base_texture = replace(base_texture, modulate_specular=True)
     alpha_mode = _alpha_mode(material_json, what, asset)
@@ -205,7 +207,7 @@ def _material(f: _File, index: int | None, asset: Asset
         emission=(emissive[0], emissive[1], emissive[2]), texture=base_texture,
         emission_texture=emission_texture, opacity=min(max(factor[3], 0.0), 1.0),
         alpha_mode=alpha_mode, alpha_cutoff=float(material_json.get("alphaCutoff", 0.5)),  # type: ignore[arg-type]
-        unlit=unlit)
+        unlit=unlit, vertex_color_specular=colored_specular)
     asset.materials[name] = {"baseColorFactor": factor, "metallicFactor": metallic,
                              "roughnessFactor": roughness, "emissiveFactor": emissive,
                              "alphaMode": alpha_mode.upper(),

@@ -73,6 +73,11 @@ class Material:
     emission_texture: Texture | None = None
     specular_texture: Texture | None = None
     opacity_texture: Texture | None = None
+    # The part k of rho_s that a vertex colour c multiplies, rho_s' = rho_s + k (c - 1)
+    # (0 <= k <= rho_s): a glTF metal's base x metallic, since COLOR_0 multiplies the base
+    # colour and so reaches rho_s = 0.04 (1 - m) + base m. Zero (rho_s untouched by vertex
+    # colours, the classic rule) for every other material.
+    vertex_color_specular: Vec3 = ruled((0.0, 0.0, 0.0), COLOR)
 
     @property
     def rho_a(self) -> Vec3:
@@ -93,7 +98,8 @@ def check_maps(material: Material, source: str, prefix: str) -> None:
 
 def check_material(material: Material, source: str, prefix: str) -> None:
     """A material's fields and maps, then how they fit together: Fresnel highlights are
-    a metal's, a mirror reflects by a weight > 0, and rho_s is scaled by one map only."""
+    a metal's, a mirror reflects by a weight > 0, rho_s is scaled by one map only, and the
+    part of rho_s a vertex colour multiplies is within rho_s."""
     check_fields(material, source, prefix)
     check_maps(material, source, prefix)
     if material.fresnel and material.kind != "metal":
@@ -106,3 +112,9 @@ def check_material(material: Material, source: str, prefix: str) -> None:
             and material.texture.modulate_specular:
         raise SceneError(source, join(prefix, "specular_texture"), "and "
                          "texture.modulate_specular both scale rho_s; keep one of them")
+    if any(k > s for k, s in zip(material.vertex_color_specular, material.specular,
+                                 strict=True)):
+        raise SceneError(source, join(prefix, "vertex_color_specular"),
+                         f"{list(material.vertex_color_specular)} is more than rho_s "
+                         f"{list(material.specular)}: it is the part of rho_s that vertex "
+                         "colours multiply", "each channel in [0, specular]")

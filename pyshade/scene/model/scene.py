@@ -74,7 +74,8 @@ class Scene:
         objects = tuple(replace(obj, material=replace(
             obj.material, diffuse=grey(obj.material.diffuse),
             ambient=grey(obj.material.rho_a), specular=grey(obj.material.specular),
-            emission=grey(obj.material.emission)),
+            emission=grey(obj.material.emission),
+            vertex_color_specular=grey(obj.material.vertex_color_specular)),
             edge_color=None if obj.edge_color is None else grey(obj.edge_color))
             for obj in self.objects)
         return replace(self, lights=lights, objects=objects,
