@@ -24,12 +24,15 @@ def asset_objects(asset: Asset, shading: Shading = "phong",
 def override_material(file_material: Material, given: Material,
                       keys: set[str]) -> Material:
     """The file's material with the fields a scene file names replaced by its values (a
-    named material, ``name = "gold"``, replaces every field)."""
+    named material, ``name = "gold"``, replaces every field). A given ``specular`` also
+    drops the file's vertex_color_specular: the scene's rho_s is not the file's base colour."""
     if "name" in keys:
         return given
     fields = {key: getattr(given, key) for key in keys if hasattr(given, key)}
     if "diffuse" in keys and "ambient" not in keys and file_material.ambient is not None:
         fields["ambient"] = given.ambient  # rho_a follows a given rho_d unless named
+    if "specular" in keys:  # a rho_s the scene gives is its own: vertex colours leave it
+        fields["vertex_color_specular"] = (0.0, 0.0, 0.0)
     return replace(file_material, **fields)
 
 
