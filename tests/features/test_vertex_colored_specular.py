@@ -170,3 +170,17 @@ def test_a_scene_files_specular_leaves_the_vertex_colour_out(tmp_path: Path) -> 
         material = load_scene(scene_file).objects[0].material
     assert material.specular == (0.1, 0.1, 0.1)
     assert material.vertex_color_specular == (0.0, 0.0, 0.0)
+
+
+def test_a_scene_file_names_the_part_and_the_web_page_says_it_leaves_it_out(
+        tmp_path: Path) -> None:
+    from pyshade.web.payload import web_refusals
+    scene_file = tmp_path / "s.toml"
+    scene_file.write_text('[[objects]]\nmesh = "sphere"\n[objects.material]\nkind = "metal"\n'
+                          'specular = [0.9, 0.7, 0.4]\n'
+                          'vertex_color_specular = [0.8, 0.6, 0.3]\n')
+    obj = load_scene(scene_file).objects[0]
+    assert obj.material.vertex_color_specular == (0.8, 0.6, 0.3)
+    scene = replace(_scene("phong"), objects=(replace(obj, mesh=coloured(obj.mesh)),))
+    assert any("vertex colours in a metal's highlight" in note for note in web_refusals(scene))
+    assert not web_refusals(replace(scene, objects=(obj,)))

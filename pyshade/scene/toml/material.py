@@ -91,7 +91,7 @@ def material(source: str, prefix: str, data: Any, gl21: bool = False,
         fresnel=table.take(Material, "fresnel", False),  # off unless given, named or not
         **{field: table.take(Material, field) for field in (
             "reflectivity", "reflect_fresnel", "mirror", "opacity", "alpha_mode",
-            "alpha_cutoff", "unlit")},
+            "alpha_cutoff", "unlit", "vertex_color_specular")},
         **_maps(table, base_dir),
     )
     table.finish()
