@@ -119,7 +119,9 @@ def _gltf_material(m: dict, document: dict) -> Material:
                         unlit=True)  # type: ignore[arg-type]
     return Material(diffuse=tuple(c * (1 - metallic) for c in base[:3]),
                     specular=tuple(0.04 + (c - 0.04) * metallic for c in base[:3]),
-                    shininess=2 / alpha ** 2 - 2, kind="metal" if metallic >= 0.5 else "plastic",
+                    # Walter's eq. 33, floored at 1 (docs/mesh-files.md: no constant wash)
+                    shininess=max(2 / alpha ** 2 - 2, 1.0),
+                    kind="metal" if metallic >= 0.5 else "plastic",
                     emission=tuple(e * strength for e in m.get("emissiveFactor", [0, 0, 0])),
                     texture=texture, opacity=base[3],
                     alpha_mode=m.get("alphaMode", "OPAQUE").lower(),  # type: ignore[arg-type]

@@ -126,10 +126,11 @@ def test_gltf_metallic_roughness_formula(tmp_path: Path) -> None:
     assert m.diffuse == pytest.approx((0.6, 0.3, 0.15))               # base (1 - m)
     assert m.specular == pytest.approx([0.04 + (c - 0.04) * 0.25 for c in (0.8, 0.4, 0.2)])
     assert m.shininess == pytest.approx(2 / 0.25 ** 2 - 2) and m.kind == "plastic"
-    # The specification's defaults: metallic 1 and roughness 1 (a rough metal).
+    # The specification's defaults: metallic 1 and roughness 1 (a rough metal). Eq. 33
+    # gives f = 0 there, a constant wash; the mapping's floor makes it f = 1.
     default = _gltf(tmp_path, {}).material  # type: ignore[attr-defined]
     assert default.kind == "metal" and default.diffuse == (0.0, 0.0, 0.0)
-    assert default.specular == (1.0, 1.0, 1.0) and default.shininess == 0.0
+    assert default.specular == (1.0, 1.0, 1.0) and default.shininess == 1.0
 
 
 def test_gltf_emissive_double_sided_alpha_unlit(tmp_path: Path) -> None:

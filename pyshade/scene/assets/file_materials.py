@@ -9,9 +9,15 @@ map_Kd -> texture (x Kd), map_Ks -> specular texture (x Ks), map_d -> opacity te
 
 glTF 2.0 metallic-roughness (base = baseColorFactor.rgb, m = metallic, r = roughness):
     rho_d = base (1 - m)            rho_s = mix(0.04, base, m)     kind = metal if m >= 0.5
-    f = 2 / alpha^2 - 2, alpha = r^2  (Walter et al. 2007, "Microfacet Models for
+    f = max(2 / alpha^2 - 2, 1), alpha = r^2  (Walter et al. 2007, "Microfacet Models for
     Refraction through Rough Surfaces", eq. 33: Blinn-Phong exponent for a Beckmann
     width alpha; alpha = roughness^2 as glTF's BRDF appendix defines it), f <= 1e6.
+    The floor f >= 1 (SPECULAR_FLOOR): eq. 33 reaches 0 at r = 1, and (N.H)^0 = 1 is a
+    constant over the whole lit side, a flat specular wash with no shape (glTF's default
+    material is r = 1). f = 1 is the broadest Blinn lobe that still falls off over the
+    surface; it changes only r > 0.904 (where eq. 33 gives f < 1). Measured on a rough
+    metal sphere against pyrender's GGX render of the same glTF
+    (scripts/rough_lobe_vs_pyrender.py, the figures in docs/mesh-files.md).
     A vertex colour c (COLOR_0) multiplies the base colour, so on a metal it reaches
     rho_s = 0.04 (1 - m) + base c m: the material carries the part of rho_s it multiplies,
     vertex_color_specular = base m (:func:`pbr_vertex_color_specular`), and the renderers
@@ -26,6 +32,8 @@ from pathlib import Path
 from ..model import MAX_INTENSITY, Material, Texture, Vec3
 
 DIELECTRIC_F0 = 0.04
+# The least Blinn exponent a roughness maps to (module docstring: no constant wash).
+SPECULAR_FLOOR = 1.0
 MTL_IGNORED = ("Ni", "Tf", "sharpness")  # refraction index, transmission filter: no term
 
 
@@ -39,7 +47,7 @@ def pbr_to_classic(base: Vec3, metallic: float, roughness: float
     alpha = r * r
     shininess = MAX_INTENSITY if alpha == 0 else min(2.0 / (alpha * alpha) - 2.0,
                                                       MAX_INTENSITY)
-    return diffuse, specular, max(shininess, 0.0), ("metal" if m >= 0.5 else "plastic")  # type: ignore[return-value]
+    return diffuse, specular, max(shininess, SPECULAR_FLOOR), ("metal" if m >= 0.5 else "plastic")  # type: ignore[return-value]
 
 
 def pbr_vertex_color_specular(base: Vec3, metallic: float) -> Vec3:
