@@ -218,10 +218,11 @@ def _material(f: _File, index: int | None, asset: Asset
 
 def vertex_colour_default(asset: Asset, what: str) -> Material:
     """The material of a primitive with COLOR_0 and no material: glTF's default is a white
-    rough metal (m = 1, r = 1), whose colour in the classic model is all in rho_s, where
-    vertex colours do not reach (they multiply rho_a and rho_d), so its colours would
-    vanish into grey; every viewer shows them. It is mapped as the white dielectric
-    (m = 0, r = 1): rho_d = 1 x COLOR_0 (pbr_to_classic, the mapping table)."""
+    rough metal (m = 1, r = 1), whose colour in the classic model is all in rho_s (rho_d =
+    0): under direct lights alone its COLOR_0 would show only inside the broad specular
+    lobe, dark elsewhere, where every viewer (lit by an environment too) shows the colours
+    over the whole model. It is mapped as the white dielectric (m = 0, r = 1): rho_d = 1 x
+    COLOR_0 (pbr_to_classic, the mapping table)."""
     diffuse, specular, shininess, kind = pbr_to_classic((1.0, 1.0, 1.0), 0.0, 1.0)
     asset.skip(f"{what}: no material: its COLOR_0 drawn as the diffuse colour of glTF's "
                "default white, as a dielectric (metallic 0), so the colours show as in "
