@@ -10,6 +10,7 @@ colours as 8-bit integers, so they are divided by 255 by type, never guessed by 
 Paths and point clouds are skipped with a warning. The scene's camera (its fov, z_near,
 z_far) and lights are used when it has them; otherwise a camera frames the model and the
 key, fill and back rig of :func:`pyshade.scene.assets.camera.default_lights` lights it.
+The scene is written sRGB-encoded, as a model file by path is (``output_encoding``).
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ from .model import (
     check_material,
     validate,
 )
+from .model.types import Encoding
 
 if TYPE_CHECKING:
     import trimesh
@@ -203,8 +205,13 @@ def _lights(scene: trimesh.Scene) -> tuple[Light, ...]:
 
 def scene_from_trimesh(source: trimesh.Scene | trimesh.Trimesh,
                        size: tuple[int, int] = (256, 256),
-                       crease_angle: float = DEFAULT_CREASE_ANGLE) -> Scene:
-    """A pyshade scene of a trimesh scene or mesh (module docstring)."""
+                       crease_angle: float = DEFAULT_CREASE_ANGLE,
+                       output_encoding: Encoding = "srgb") -> Scene:
+    """A pyshade scene of a trimesh scene or mesh (module docstring). Its 8-bit images
+    are sRGB-encoded unless ``output_encoding`` says "linear", by the rule of a model file
+    by path (:func:`pyshade.scene.assets.compose.asset_scene`): what trimesh loads is a
+    model file's content, its colours and textures authored as they look on an sRGB
+    display (``render(..., encoding="linear")`` also asks for linear)."""
     import trimesh
     scene = source if isinstance(source, trimesh.Scene) else trimesh.Scene(source)
     if scene.is_empty:
@@ -224,6 +231,6 @@ def scene_from_trimesh(source: trimesh.Scene | trimesh.Trimesh,
         raise MeshError("the trimesh scene holds no triangles (only paths or points)")
     camera = _camera(scene, size, _world_bounds(objects))
     made = Scene(camera=camera, lights=_lights(scene) or default_lights(camera),
-                 objects=tuple(objects), source="<trimesh>")
+                 objects=tuple(objects), source="<trimesh>", output_encoding=output_encoding)
     validate(made)  # the scene rules, as a scene file is held to them
     return made

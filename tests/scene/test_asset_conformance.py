@@ -200,8 +200,9 @@ def test_scene_file_and_trimesh_routes_draw_the_files_values(
         # beside a material and glTF samplers and emissive strength, so those files are
         # compared through the other routes only (docs/mesh-files.md).
         loaded = trimesh.load(path, process=False)
+        # In the expected scene's encoding (the trimesh route's own is sRGB).
         via_trimesh = replace(scene_from_trimesh(loaded, size=SIZE), camera=CAMERA,
-                              lights=LIGHTS)
+                              lights=LIGHTS, output_encoding=expected_scene.output_encoding)
         assert_interior_close(renderer.render(via_trimesh).color, expected)
 
 

@@ -52,7 +52,8 @@ def test_a_trimesh_scene_renders_like_the_same_pyshade_scene(renderer: Renderer)
     np.testing.assert_allclose(scene.objects[1].transform.matrix(), right)
     same = Scene(camera=scene.camera, lights=scene.lights, objects=tuple(
         SceneObject(o.mesh, o.material, Transform.from_matrix(m), name=o.name)
-        for o, m in zip(scene.objects, (left, right), strict=True)))
+        for o, m in zip(scene.objects, (left, right), strict=True)),
+        output_encoding=scene.output_encoding)  # sRGB, as a model file's
     np.testing.assert_array_equal(renderer.render(scene).color, renderer.render(same).color)
     image = pyshade.render(placed, backend=renderer.backend)
     covered = image[..., 3] > 0
