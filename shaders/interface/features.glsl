@@ -31,9 +31,9 @@ u_with_vertex_color, u_with_emission_texture, ...):
     (each map's presence, the one name material_maps.glsl reads: a uniform in the uber
     program, true where the specialised variant has the map, undefined where it has none)
   PYSHADE_WITH_VERTEX_COLORED_SPECULAR   the vertex colour multiplies part of rho_s
-    (a glTF metal's base x metallic), read as PYSHADE_VERTEX_COLORED_SPECULAR by
-    vertex_colored.glsl: u_with_vertex_colored_specular in the uber program, true where
-    the specialised variant has it, undefined where it has none
+    (a glTF metal's base x metallic); vertex_colored.glsl reads it through the one name
+    defined below: u_with_vertex_colored_specular in the uber program, true where the
+    specialised variant has it, undefined where it has none
 Every default of a switch (what a variant that does not write it reads) is here, and each
 file that reads a switch includes this one.
 */
