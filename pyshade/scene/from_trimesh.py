@@ -10,6 +10,7 @@ colours as 8-bit integers, so they are divided by 255 by type, never guessed by 
 Paths and point clouds are skipped with a warning. The scene's camera (its fov, z_near,
 z_far) and lights are used when it has them; otherwise a camera frames the model and the
 key, fill and back rig of :func:`pyshade.scene.assets.camera.default_lights` lights it.
+The scene is written sRGB-encoded, as a model file by path is (``output_encoding``).
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from ..errors import MeshError
 from .assets.asset import AssetWarning
 from .assets.build import indexed_mesh
 from .assets.camera import default_lights, near_far, orbit_camera
-from .assets.file_materials import pbr_to_classic
+from .assets.file_materials import pbr_to_classic, pbr_vertex_color_specular
 from .meshes import DEFAULT_CREASE_ANGLE, Mesh
 from .model import (
     MAX_INTENSITY,
@@ -41,6 +42,7 @@ from .model import (
     check_material,
     validate,
 )
+from .model.types import Encoding
 
 if TYPE_CHECKING:
     import trimesh
@@ -104,7 +106,8 @@ def _material(visual: Any) -> Material:
                         # glTF's default only when none is given: a cut-off of 0 keeps
                         # every fragment and must stay 0.
                         alpha_cutoff=0.5 if material.alphaCutoff is None
-                        else float(material.alphaCutoff))
+                        else float(material.alphaCutoff),
+                        vertex_color_specular=pbr_vertex_color_specular(base, metallic))
     if isinstance(material, trimesh.visual.material.SimpleMaterial):
         shininess = float(np.clip(material.glossiness or 0.0, 0.0, MAX_INTENSITY))
         return Material(diffuse=_rgb(material.diffuse), ambient=_rgb(material.ambient),
@@ -202,8 +205,13 @@ def _lights(scene: trimesh.Scene) -> tuple[Light, ...]:
 
 def scene_from_trimesh(source: trimesh.Scene | trimesh.Trimesh,
                        size: tuple[int, int] = (256, 256),
-                       crease_angle: float = DEFAULT_CREASE_ANGLE) -> Scene:
-    """A pyshade scene of a trimesh scene or mesh (module docstring)."""
+                       crease_angle: float = DEFAULT_CREASE_ANGLE,
+                       output_encoding: Encoding = "srgb") -> Scene:
+    """A pyshade scene of a trimesh scene or mesh (module docstring). Its 8-bit images
+    are sRGB-encoded unless ``output_encoding`` says "linear", by the rule of a model file
+    by path (:func:`pyshade.scene.assets.compose.asset_scene`): what trimesh loads is a
+    model file's content, its colours and textures authored as they look on an sRGB
+    display (``render(..., encoding="linear")`` also asks for linear)."""
     import trimesh
     scene = source if isinstance(source, trimesh.Scene) else trimesh.Scene(source)
     if scene.is_empty:
@@ -223,6 +231,6 @@ def scene_from_trimesh(source: trimesh.Scene | trimesh.Trimesh,
         raise MeshError("the trimesh scene holds no triangles (only paths or points)")
     camera = _camera(scene, size, _world_bounds(objects))
     made = Scene(camera=camera, lights=_lights(scene) or default_lights(camera),
-                 objects=tuple(objects), source="<trimesh>")
+                 objects=tuple(objects), source="<trimesh>", output_encoding=output_encoding)
     validate(made)  # the scene rules, as a scene file is held to them
     return made

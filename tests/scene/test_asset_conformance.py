@@ -119,7 +119,9 @@ def _gltf_material(m: dict, document: dict) -> Material:
                         unlit=True)  # type: ignore[arg-type]
     return Material(diffuse=tuple(c * (1 - metallic) for c in base[:3]),
                     specular=tuple(0.04 + (c - 0.04) * metallic for c in base[:3]),
-                    shininess=2 / alpha ** 2 - 2, kind="metal" if metallic >= 0.5 else "plastic",
+                    # Walter's eq. 33, floored at 1 (docs/mesh-files.md: no constant wash)
+                    shininess=max(2 / alpha ** 2 - 2, 1.0),
+                    kind="metal" if metallic >= 0.5 else "plastic",
                     emission=tuple(e * strength for e in m.get("emissiveFactor", [0, 0, 0])),
                     texture=texture, opacity=base[3],
                     alpha_mode=m.get("alphaMode", "OPAQUE").lower(),  # type: ignore[arg-type]
@@ -198,8 +200,9 @@ def test_scene_file_and_trimesh_routes_draw_the_files_values(
         # beside a material and glTF samplers and emissive strength, so those files are
         # compared through the other routes only (docs/mesh-files.md).
         loaded = trimesh.load(path, process=False)
+        # In the expected scene's encoding (the trimesh route's own is sRGB).
         via_trimesh = replace(scene_from_trimesh(loaded, size=SIZE), camera=CAMERA,
-                              lights=LIGHTS)
+                              lights=LIGHTS, output_encoding=expected_scene.output_encoding)
         assert_interior_close(renderer.render(via_trimesh).color, expected)
 
 
