@@ -2,9 +2,13 @@
 interior difference and the share of covered pixels mismatched on edges (the table in
 docs/web.md). Needs Chromium (Debian's chromium) and Playwright.
 
-    python scripts/web_agreement.py [--size 64x48] [--egl]
+    python scripts/web_agreement.py [--size 64x48] [--egl] [--only TEXT]
 
-With --egl the EGL render at the same size is measured beside it.
+With --egl the EGL render at the same size is measured beside it; --only keeps the rows
+whose label contains TEXT. Scenes with blended objects are measured as
+tests/web/test_web_transparency.py holds them: every object's edges drawn alone and
+opaque, against the twin that rounds after every layer as an 8-bit target does (the
+float twin for sRGB output, which the page blends in a float target).
 """
 
 from __future__ import annotations
@@ -27,6 +31,7 @@ from pyshade.reference.lighting import to_unorm8  # noqa: E402
 from pyshade.scene import Scene, load_scene  # noqa: E402
 from pyshade.viewer.controls import SHADING_KEYS  # noqa: E402
 from pyshade.web import write_page  # noqa: E402
+from tests.support.blend_check import blended_edges  # noqa: E402
 from tests.support.browser import (  # noqa: E402
     SWIFTSHADER_SUBPIXEL_BITS,
     Browser,
@@ -47,19 +52,36 @@ FEATURES: list[tuple[str, str, Callable[[Scene], Scene]]] = [
      lambda scene: replace(scene, objects=scene.objects[1:])),
     ("textured, the trilinear floor", "textured",
      lambda scene: replace(scene, objects=scene.objects[:1])),
+    ("transparency, floor untextured", "transparency", lambda scene: _untextured_floor(scene)),
+    ("transparency, floor untextured, sRGB output", "transparency",
+     lambda scene: replace(_untextured_floor(scene), output_encoding="srgb")),
 ]
+
+
+def _untextured_floor(scene: Scene) -> Scene:
+    # Its trilinear checker at grazing angles is texturing's row, not transparency's.
+    floor = scene.objects[0]
+    return replace(scene, objects=(replace(floor, material=replace(floor.material,
+                                                                   texture=None)),
+                                   *scene.objects[1:]))
 
 
 def measure(image: np.ndarray, scene: Scene, subpixel_bits: int) -> tuple[float, float]:
     """(max interior difference in 1/255, edge mismatches / covered pixels) against the
     twin snapping vertices to ``subpixel_bits``."""
-    reference = render_reference(scene, subpixel_bits=subpixel_bits)
+    blends = any(o.material.alpha_mode == "blend" for o in scene.objects)
+    reference = render_reference(scene, subpixel_bits=subpixel_bits, fixed_point=blends
+                                 and scene.output_encoding == "linear")
     expected = to_unorm8(reference.color, scene.output_encoding)
     flat = [i + 1 for i, o in enumerate(scene.objects) if o.shading == "flat"]
     faces = np.where(np.isin(reference.object_id, flat), reference.primitive_id, -1)
-    edges = edge_pixels(reference.object_id, reference.depth, near=scene.camera.near,
-                        far=scene.camera.far, primitive_id=faces)
-    result = compare_edge_tolerant(image, expected, edges, reference.object_id > 0)
+    edges = blended_edges(scene, subpixel_bits) if blends else edge_pixels(
+        reference.object_id, reference.depth, near=scene.camera.near, far=scene.camera.far,
+        primitive_id=faces)
+    # A pixel under a blended surface alone is no object's in object_id: the share of a
+    # blended scene is of the whole image, as the test states it.
+    covered = np.ones(edges.shape, bool) if blends else reference.object_id > 0
+    result = compare_edge_tolerant(image, expected, edges, covered)
     diff = np.abs(image.astype(np.float64) - expected.astype(np.float64))[..., :3].max(-1)
     return float(diff[~edges].max()), result.edge_mismatch_fraction
 
@@ -68,6 +90,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--size", default="64x48")
     parser.add_argument("--egl", action="store_true")
+    parser.add_argument("--only", default="")
     args = parser.parse_args()
     size = tuple(int(v) for v in args.size.split("x"))
     executable = find_chromium()
@@ -84,6 +107,8 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as folder:
         cases = [(name, name, lambda scene: scene) for name in SCENES] + FEATURES
         for label, name, change in cases:
+            if args.only not in label:
+                continue
             scene = change(load_scene(ROOT / "scenes" / f"{name}.toml")).with_size(size)
             page = browser.open(write_page(scene, folder), size)  # type: ignore[arg-type]
             for key, shading in SHADING_KEYS.items():

@@ -29,6 +29,7 @@ from ..scene.model.types import Shading
 from ..scene.model.validate import validate
 from ..variant.gles import gles_refusals
 from ..variant.source import ShaderFeatures
+from .blending import blend_payload
 from .srgb import srgb_pass_sources
 from .textures import bound_textures
 
@@ -50,8 +51,7 @@ def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeat
     features = features_for(scene, replace(obj, shading=shading), "main")
     return replace(features, lit_edges=False, shadows=(), reflection=False,
                    reflect_fresnel=False, mirror=False, clip_plane=False,
-                   alpha_mode="opaque", opacity_texture=False, surface_outputs=False,
-                   outputs=())
+                   surface_outputs=False, outputs=())
 
 
 def web_refusals(scene: Scene) -> list[str]:
@@ -67,10 +67,6 @@ def web_refusals(scene: Scene) -> list[str]:
         material = obj.material
         for refused in gles_refusals(features_for(scene, obj, "main")):
             note(refused, obj.name)
-        if material.opacity_texture is not None:
-            note("opacity maps (the page draws opaque objects only)", obj.name)
-        if material.alpha_mode != "opaque" or material.opacity < 1.0:
-            note("transparency (the page draws opaque objects only)", obj.name)
         if material.reflectivity > 0.0:
             note("reflections (the page has no environment or mirror pass)", obj.name)
     if any(light.casts_shadows for light in scene.lights):
@@ -148,6 +144,7 @@ def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
         "u_normal_matrix": _b64(normal_matrix),
         "u_winding_sign": winding,
         "u_edge_color": [float(c) for c in obj.wire_color],
+        **blend_payload(obj),
         "variants": variants,
     }
 

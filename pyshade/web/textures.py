@@ -50,7 +50,8 @@ def bound_textures(material: Material, features: ShaderFeatures) -> list[dict[st
                       "uniforms": {"u_texture_scale": list(material.texture.scale)},
                       **texture_payload(material.texture)})
     for name, used in (("emission", features.emission_texture),
-                       ("specular", features.specular_texture)):
+                       ("specular", features.specular_texture),
+                       ("opacity", features.opacity_texture)):
         texture = getattr(material, f"{name}_texture")
         if not used or texture is None:
             continue

@@ -1,7 +1,8 @@
 // pyshade's web viewer: a WebGL2 host of the gles300 target (pyshade.variant.gles).
 // pyshadeViewer(data, canvas, overlay, keys) draws the scene payload (pyshade.web.payload)
 // into the canvas as `pyshade render` does (depth test LESS; wireframe: a depth-only
-// fill pushed back by polygon offset, then the edges with depth test LEQUAL) and answers
+// fill pushed back by polygon offset, then the edges with depth test LEQUAL; opaque and
+// masked objects first, then blended ones back to front, viewer_order.js) and answers
 // keys (from `keys`, the window or the widget's element) and the mouse as `pyshade view`
 // does. It returns the interface the page puts on window.pyshade and the notebook widget
 // keeps; onCamera(camera), when set, hears every camera change.
@@ -118,8 +119,12 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.uvs), gl.STATIC_DRAW);
       }
       const textures = obj.textures.map(createTexture);
+      // A blended object's faces are drawn far to near through an index buffer sorted
+      // per frame (viewer_order.js) from its corners' world positions.
+      const corners = obj.world_corners ? new Float64Array(bytes(obj.world_corners).buffer) : null;
       return { obj, vbo, colors, uvs, textures, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
-               model: floats(obj.u_model), normal: floats(obj.u_normal_matrix) };
+               model: floats(obj.u_model), normal: floats(obj.u_normal_matrix),
+               corners, order: corners ? gl.createBuffer() : null };
     });
     if (data.encode_pass) setupEncodePass(width, height);
   }
@@ -131,6 +136,12 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       throw new Error("pyshade: this scene is written sRGB and the page encodes it from a " +
                       "float image, which needs WebGL2's EXT_color_buffer_float; this " +
                       "browser has none (export the scene with output_encoding = \"linear\")");
+    }
+    // Blending into a float32 target is an extension of its own in WebGL2.
+    if (data.objects.some((obj) => obj.alpha_mode === "blend") && !gl.getExtension("EXT_float_blend")) {
+      throw new Error("pyshade: this scene blends transparent objects into the float image " +
+                      "its sRGB output is encoded from, which needs WebGL2's EXT_float_blend; " +
+                      "this browser has none (export the scene with output_encoding = \"linear\")");
     }
     const linear = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, linear);
@@ -294,8 +305,27 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     set("u_view_projection", (at) => gl.uniformMatrix4fv(at, false, viewProjection));
     set("u_winding_sign", (at) => gl.uniform1f(at, item.obj.u_winding_sign));
     set("u_edge_color", (at) => gl.uniform3fv(at, item.obj.u_edge_color));
-    set("u_alpha", (at) => gl.uniform1f(at, 1.0));
+    set("u_alpha", (at) => gl.uniform1f(at, item.obj.u_alpha));
+    set("u_alpha_cutoff", (at) => gl.uniform1f(at, item.obj.u_alpha_cutoff));
     bindTextures(program, item);
+  }
+
+  // A blended object (pyshade.render.draw.blend): every face (none culled), far to near,
+  // C = a C_src + (1 - a) C_dst and A = a + (1 - a) A_dst, depth tested, not written.
+  function drawBlended(item, program, shading, camera) {
+    setUniforms(program, item, camera.viewProjection);
+    gl.bindVertexArray(vertexArray(item, program, shading));
+    const indices = pyshadeBackToFront(item.corners, camera.eye,
+                                       pyshadeForward(camera.eye, camera.target));
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, item.order);  // held by the vertex array
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, indices, gl.DYNAMIC_DRAW);
+    gl.enable(gl.BLEND);
+    gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    gl.depthMask(false);
+    gl.depthFunc(gl.LESS);
+    gl.drawElements(gl.TRIANGLES, indices.length, gl.UNSIGNED_INT, 0);
+    gl.depthMask(true);
+    gl.disable(gl.BLEND);
   }
 
   function draw() {
@@ -314,9 +344,18 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     uploadBlocks(camera);
     gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeLights, api.lights);
     gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeFrame, api.frame);
-    api.objects.forEach((item, i) => {
-      const shading = state.shading || data.shading[i];
+    // Wireframe edges are drawn opaque whatever the material (draw_order.alpha_mode).
+    const shadings = api.objects.map((item, i) => state.shading || data.shading[i]);
+    const blended = api.objects.map((item, i) =>
+      item.obj.alpha_mode === "blend" && shadings[i] !== "wireframe");
+    const order = pyshadeDrawOrder(blended, api.objects.map((item) => item.obj.centre), camera.eye);
+    for (const i of order) {
+      const item = api.objects[i], shading = shadings[i];
       gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeMaterial, item.material);
+      if (blended[i]) {
+        drawBlended(item, item.variants[shading], shading, camera);
+        continue;
+      }
       if (shading === "wireframe") {
         // Depth only, pushed back, so the edges drawn next pass LEQUAL over their faces.
         const fill = item.variants.phong;
@@ -337,7 +376,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       setUniforms(program, item, camera.viewProjection);
       gl.bindVertexArray(vertexArray(item, program, shading));
       gl.drawArrays(gl.TRIANGLES, 0, item.obj.count);
-    });
+    }
     if (api.encode) encodeToCanvas();
     gl.bindVertexArray(null);
     api.frames += 1;

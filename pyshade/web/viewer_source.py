@@ -1,14 +1,20 @@
-"""The viewer's JavaScript (viewer.js), as the page and the notebook widget embed it."""
+"""The viewer's JavaScript, as the page and the notebook widget embed it: its files, one
+concern each, concatenated in the order below (the helpers before ``viewer.js``, whose
+``pyshadeViewer`` calls them)."""
 
 from __future__ import annotations
 
 from functools import cache
 from pathlib import Path
 
-VIEWER_JS = Path(__file__).with_name("viewer.js")
+HERE = Path(__file__).parent
+# viewer_order.js: the draw order (opaque first, blended back to front) per eye.
+VIEWER_FILES = ("viewer_order.js", "viewer.js")
+VIEWER_JS = HERE / "viewer.js"
 
 
 @cache
 def viewer_script() -> str:
-    """viewer.js's text: the function ``pyshadeViewer(data, canvas, overlay, keys)``."""
-    return VIEWER_JS.read_text()
+    """The files' text: the function ``pyshadeViewer(data, canvas, overlay, keys)`` and
+    the helpers it calls."""
+    return "\n".join((HERE / name).read_text() for name in VIEWER_FILES)
