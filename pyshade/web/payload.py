@@ -30,6 +30,7 @@ from ..scene.model.validate import validate
 from ..variant.gles import gles_refusals
 from ..variant.source import ShaderFeatures
 from .blending import blend_payload
+from .shadows import shadow_payload
 from .srgb import srgb_pass_sources
 from .textures import bound_textures
 
@@ -49,7 +50,7 @@ def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeat
     without what the page does not draw (:func:`web_refusals` names each), so the rest of
     the object is drawn as ``pyshade render`` draws it."""
     features = features_for(scene, replace(obj, shading=shading), "main")
-    return replace(features, lit_edges=False, shadows=(), reflection=False,
+    return replace(features, lit_edges=False, reflection=False,
                    reflect_fresnel=False, mirror=False, clip_plane=False,
                    surface_outputs=False, outputs=())
 
@@ -69,8 +70,6 @@ def web_refusals(scene: Scene) -> list[str]:
             note(refused, obj.name)
         if material.reflectivity > 0.0:
             note("reflections (the page has no environment or mirror pass)", obj.name)
-    if any(light.casts_shadows for light in scene.lights):
-        note("shadow maps (the page has no shadow passes)", "the scene's lights")
     return [f"{what} (on {', '.join(where)})" for what, where in found.items()]
 
 
@@ -107,6 +106,8 @@ def scene_payload(scene: Scene, size: tuple[int, int] | None = None) -> dict[str
             "PyshadeFrame": _b64(pack_frame(camera.eye, view_direction,
                                             scene.total_global_ambient())),
         },
+        # Each shadow-casting light's depth pass (pyshade.web.shadows), or None.
+        "shadows": shadow_payload(scene),
         "shading": [obj.shading for obj in scene.objects],
         "objects": [_object_payload(scene, obj) for obj in scene.objects],
     }

@@ -127,6 +127,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
                corners, order: corners ? gl.createBuffer() : null };
     });
     if (data.encode_pass) setupEncodePass(width, height);
+    api.shadowMaps = data.shadows ? pyshadeDrawShadowMaps(gl, data.shadows, api.objects, compile, floats) : [];
   }
 
   // sRGB output (pyshade.web.srgb): the scene is drawn into a linear RGBA32F target with
@@ -308,6 +309,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     set("u_alpha", (at) => gl.uniform1f(at, item.obj.u_alpha));
     set("u_alpha_cutoff", (at) => gl.uniform1f(at, item.obj.u_alpha_cutoff));
     bindTextures(program, item);
+    pyshadeBindShadowMaps(gl, program, api.shadowMaps);
   }
 
   // A blended object (pyshade.render.draw.blend): every face (none culled), far to near,

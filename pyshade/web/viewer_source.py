@@ -9,7 +9,8 @@ from pathlib import Path
 
 HERE = Path(__file__).parent
 # viewer_order.js: the draw order (opaque first, blended back to front) per eye.
-VIEWER_FILES = ("viewer_order.js", "viewer.js")
+# viewer_shadows.js: the shadow maps' depth passes and their binding.
+VIEWER_FILES = ("viewer_order.js", "viewer_shadows.js", "viewer.js")
 VIEWER_JS = HERE / "viewer.js"
 
 
