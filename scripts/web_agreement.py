@@ -29,7 +29,7 @@ from pyshade.compare import compare_edge_tolerant, edge_pixels  # noqa: E402
 from pyshade.reference.image import render_reference  # noqa: E402
 from pyshade.reference.lighting import to_unorm8  # noqa: E402
 from pyshade.scene import Scene, load_scene  # noqa: E402
-from pyshade.viewer.controls import SHADING_KEYS  # noqa: E402
+from pyshade.viewer.controls import SHADING_KEYS, ViewState, apply  # noqa: E402
 from pyshade.web import write_page  # noqa: E402
 from tests.support.blend_check import blended_edges  # noqa: E402
 from tests.support.browser import (  # noqa: E402
@@ -52,10 +52,17 @@ FEATURES: list[tuple[str, str, Callable[[Scene], Scene]]] = [
      lambda scene: replace(scene, objects=scene.objects[1:])),
     ("textured, the trilinear floor", "textured",
      lambda scene: replace(scene, objects=scene.objects[:1])),
+    ("reflections (bilinear sky, Fresnel on the torus)", "reflections", lambda scene: scene),
+    ("reflections, nearest", "reflections", lambda scene: _nearest_environment(scene)),
     ("transparency, floor untextured", "transparency", lambda scene: _untextured_floor(scene)),
     ("transparency, floor untextured, sRGB output", "transparency",
      lambda scene: replace(_untextured_floor(scene), output_encoding="srgb")),
 ]
+
+
+def _nearest_environment(scene: Scene) -> Scene:
+    assert scene.environment is not None
+    return replace(scene, environment=replace(scene.environment, filter="nearest"))
 
 
 def _untextured_floor(scene: Scene) -> Scene:
@@ -115,8 +122,9 @@ def main() -> None:
                 if shading == "wireframe":
                     continue
                 page.press(key)
-                shaded = replace(scene, objects=tuple(replace(o, shading=shading)
-                                                      for o in scene.objects))
+                # As the page's keys (and `pyshade view`'s) shade it: away from Phong, a
+                # reflective object is drawn without its reflection.
+                shaded = apply(scene, ViewState(shading=shading))
                 interior, edges = measure(page.pixels(), shaded, SWIFTSHADER_SUBPIXEL_BITS)
                 row = f"| {label} | {shading} | {interior:.0f} | {100 * edges:.2f} % |"
                 if renderer is not None:

@@ -30,6 +30,7 @@ from ..scene.model.validate import validate
 from ..variant.gles import gles_refusals
 from ..variant.source import ShaderFeatures
 from .blending import blend_payload
+from .environment import environment_payload
 from .shadows import shadow_payload
 from .srgb import srgb_pass_sources
 from .textures import bound_textures
@@ -50,8 +51,9 @@ def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeat
     without what the page does not draw (:func:`web_refusals` names each), so the rest of
     the object is drawn as ``pyshade render`` draws it."""
     features = features_for(scene, replace(obj, shading=shading), "main")
-    return replace(features, lit_edges=False, reflection=False,
-                   reflect_fresnel=False, mirror=False, clip_plane=False,
+    # The mirror's Fresnel define goes with the mirror (the switch table's only_if).
+    return replace(features, lit_edges=False, mirror=False, clip_plane=False,
+                   reflect_fresnel=features.reflect_fresnel and features.reflection,
                    surface_outputs=False, outputs=())
 
 
@@ -65,11 +67,8 @@ def web_refusals(scene: Scene) -> list[str]:
         found.setdefault(what, []).append(where)
 
     for obj in scene.objects:
-        material = obj.material
         for refused in gles_refusals(features_for(scene, obj, "main")):
             note(refused, obj.name)
-        if material.reflectivity > 0.0:
-            note("reflections (the page has no environment or mirror pass)", obj.name)
     return [f"{what} (on {', '.join(where)})" for what, where in found.items()]
 
 
@@ -108,6 +107,10 @@ def scene_payload(scene: Scene, size: tuple[int, int] | None = None) -> dict[str
         },
         # Each shadow-casting light's depth pass (pyshade.web.shadows), or None.
         "shadows": shadow_payload(scene),
+        # The cube map reflections look up (pyshade.web.environment), where one does.
+        "environment": environment_payload(scene) if any(
+            obj.material.reflectivity > 0 and not obj.material.mirror
+            for obj in scene.objects) else None,
         "shading": [obj.shading for obj in scene.objects],
         "objects": [_object_payload(scene, obj) for obj in scene.objects],
     }
@@ -146,6 +149,7 @@ def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
         "u_winding_sign": winding,
         "u_edge_color": [float(c) for c in obj.wire_color],
         **blend_payload(obj),
+        "u_reflectivity": float(obj.material.reflectivity),
         "variants": variants,
     }
 

@@ -128,6 +128,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     });
     if (data.encode_pass) setupEncodePass(width, height);
     api.shadowMaps = data.shadows ? pyshadeDrawShadowMaps(gl, data.shadows, api.objects, compile, floats) : [];
+    api.environment = data.environment ? pyshadeEnvironment(gl, data.environment, bytes) : null;
   }
 
   // sRGB output (pyshade.web.srgb): the scene is drawn into a linear RGBA32F target with
@@ -308,8 +309,10 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     set("u_edge_color", (at) => gl.uniform3fv(at, item.obj.u_edge_color));
     set("u_alpha", (at) => gl.uniform1f(at, item.obj.u_alpha));
     set("u_alpha_cutoff", (at) => gl.uniform1f(at, item.obj.u_alpha_cutoff));
+    set("u_reflectivity", (at) => gl.uniform1f(at, item.obj.u_reflectivity));
     bindTextures(program, item);
     pyshadeBindShadowMaps(gl, program, api.shadowMaps);
+    pyshadeBindEnvironment(gl, program, api.environment);
   }
 
   // A blended object (pyshade.render.draw.blend): every face (none culled), far to near,
