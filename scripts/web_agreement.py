@@ -54,10 +54,21 @@ FEATURES: list[tuple[str, str, Callable[[Scene], Scene]]] = [
      lambda scene: replace(scene, objects=scene.objects[:1])),
     ("reflections (bilinear sky, Fresnel on the torus)", "reflections", lambda scene: scene),
     ("reflections, nearest", "reflections", lambda scene: _nearest_environment(scene)),
+    ("planar mirror", "mirror", lambda scene: scene),
     ("transparency, floor untextured", "transparency", lambda scene: _untextured_floor(scene)),
     ("transparency, floor untextured, sRGB output", "transparency",
      lambda scene: replace(_untextured_floor(scene), output_encoding="srgb")),
 ]
+
+
+def _shaded(scene: Scene, shading: str) -> Scene:
+    # As controls.apply, and a mirror left without reflectivity no longer a mirror (the
+    # renderer refuses a mirror of reflectivity 0).
+    shaded = apply(scene, ViewState(shading=shading))  # type: ignore[arg-type]
+    return replace(shaded, objects=tuple(
+        replace(o, material=replace(o.material, mirror=False))
+        if o.material.mirror and o.material.reflectivity == 0 else o
+        for o in shaded.objects))
 
 
 def _nearest_environment(scene: Scene) -> Scene:
@@ -85,6 +96,12 @@ def measure(image: np.ndarray, scene: Scene, subpixel_bits: int) -> tuple[float,
     edges = blended_edges(scene, subpixel_bits) if blends else edge_pixels(
         reference.object_id, reference.depth, near=scene.camera.near, far=scene.camera.far,
         primitive_id=faces)
+    if reference.reflection is not None:
+        # A mirror's pixels show the reflection pass: its silhouettes are edges there too.
+        mirror = reference.object_id == scene.mirror_index() + 1  # type: ignore[operator]
+        edges |= mirror & edge_pixels(reference.reflection.object_id,
+                                      reference.reflection.depth, near=scene.camera.near,
+                                      far=scene.camera.far)
     # A pixel under a blended surface alone is no object's in object_id: the share of a
     # blended scene is of the whole image, as the test states it.
     covered = np.ones(edges.shape, bool) if blends else reference.object_id > 0
@@ -124,7 +141,7 @@ def main() -> None:
                 page.press(key)
                 # As the page's keys (and `pyshade view`'s) shade it: away from Phong, a
                 # reflective object is drawn without its reflection.
-                shaded = apply(scene, ViewState(shading=shading))
+                shaded = _shaded(scene, shading)
                 interior, edges = measure(page.pixels(), shaded, SWIFTSHADER_SUBPIXEL_BITS)
                 row = f"| {label} | {shading} | {interior:.0f} | {100 * edges:.2f} % |"
                 if renderer is not None:

@@ -11,10 +11,14 @@ stage) and the programs that need what ES 3.00 lacks:
 - unlit wireframe edges have no polygon-line mode: ``programs/wireframe_es.*`` fill the
   triangles and keep the pixels within half a pixel of an edge (barycentric coordinates).
 
-What ES 3.00 cannot express is refused by name (:func:`gles_refusals`): clip planes
-(``gl_ClipDistance``, so the planar mirror's reflection pass), the surface outputs
-(``gl_PrimitiveID``), lit wireframe edges (polygon-line mode) and the uber program (its
-flat shading is a geometry stage).
+Clip planes (the planar mirror's reflection pass) write ``gl_ClipDistance``, which ES
+3.00 lacks and WebGL2 gives through the ``WEBGL_clip_cull_distance`` extension: such a
+variant's stages name it (``#extension GL_ANGLE_clip_cull_distance : require``), and a
+host enables it (``gl.getExtension``) before compiling them.
+
+What ES 3.00 cannot express is refused by name (:func:`gles_refusals`): the surface
+outputs (``gl_PrimitiveID``), lit wireframe edges (polygon-line mode) and the uber
+program (its flat shading is a geometry stage).
 """
 
 from __future__ import annotations
@@ -38,6 +42,8 @@ GLES_HEADER = (
     "precision highp samplerCube;",
     "precision highp sampler2DShadow;",
 )
+# gl_ClipDistance in WebGL2 (the WEBGL_clip_cull_distance extension's GLSL name).
+CLIP_DISTANCE_EXTENSION = "#extension GL_ANGLE_clip_cull_distance : require"
 # The ES programs that replace a GLSL 3.30 one, per stage (absent: the same file).
 _ES_PROGRAMS = {
     ("flat_shading", "vert"): "flat_shading_es.vert",
@@ -54,12 +60,6 @@ def gles_refusals(features: ShaderFeatures) -> list[str]:
     if features.uber:
         refused.append("the uber program (its flat shading is a geometry stage; ES 3.00 "
                        "has none: draw specialised variants)")
-    if features.clip_plane:
-        refused.append("clip planes (gl_ClipDistance, which ES 3.00 lacks: a planar "
-                       "mirror's reflection pass)")
-    if features.mirror:
-        refused.append("the planar mirror (its reflection pass is clipped by "
-                       "gl_ClipDistance, which ES 3.00 lacks)")
     if features.surface_outputs or features.outputs:
         refused.append("surface outputs (they write gl_PrimitiveID, which ES 3.00 "
                        "fragment stages lack)")
@@ -95,5 +95,8 @@ def gles_sources(features: ShaderFeatures,
             + ": leave these out of the scene or use the default target, glsl330")
     root = root or shader_root()
     defines = features.defines()
-    return {stage: assemble(f"programs/{name}", defines, root, header=GLES_HEADER)
+    header: tuple[str, ...] = GLES_HEADER
+    if features.clip_plane:  # right after #version: before any other token
+        header = (GLES_HEADER[0], CLIP_DISTANCE_EXTENSION, *GLES_HEADER[1:])
+    return {stage: assemble(f"programs/{name}", defines, root, header=header)
             for stage, name in gles_program_files(features, root).items()}

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import base64
 from dataclasses import replace
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
@@ -31,6 +31,7 @@ from ..variant.gles import gles_refusals
 from ..variant.source import ShaderFeatures
 from .blending import blend_payload
 from .environment import environment_payload
+from .mirror import mirror_payload
 from .shadows import shadow_payload
 from .srgb import srgb_pass_sources
 from .textures import bound_textures
@@ -46,15 +47,14 @@ LAYOUT: tuple[tuple[str, int], ...] = (
 COLOR_LAYOUT: tuple[tuple[str, int], ...] = (("corner_color", 4), ("face_color", 4))
 
 
-def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeatures:
-    """The variant the page draws ``obj`` with in ``shading``: its main-pass features
-    without what the page does not draw (:func:`web_refusals` names each), so the rest of
-    the object is drawn as ``pyshade render`` draws it."""
-    features = features_for(scene, replace(obj, shading=shading), "main")
-    # The mirror's Fresnel define goes with the mirror (the switch table's only_if).
-    return replace(features, lit_edges=False, mirror=False, clip_plane=False,
-                   reflect_fresnel=features.reflect_fresnel and features.reflection,
-                   surface_outputs=False, outputs=())
+def web_features(scene: Scene, obj: SceneObject, shading: Shading,
+                 kind: Literal["main", "mirror"] = "main") -> ShaderFeatures:
+    """The variant the page draws ``obj`` with in ``shading`` in the main pass (or the
+    mirror's, of the mirrored scene): its features without what the page does not draw
+    (:func:`web_refusals` names each), so the rest of the object is drawn as ``pyshade
+    render`` draws it."""
+    features = features_for(scene, replace(obj, shading=shading), kind)
+    return replace(features, lit_edges=False, surface_outputs=False, outputs=())
 
 
 def web_refusals(scene: Scene) -> list[str]:
@@ -111,6 +111,8 @@ def scene_payload(scene: Scene, size: tuple[int, int] | None = None) -> dict[str
         "environment": environment_payload(scene) if any(
             obj.material.reflectivity > 0 and not obj.material.mirror
             for obj in scene.objects) else None,
+        # The planar mirror's reflection pass (pyshade.web.mirror), or None.
+        "mirror": mirror_payload(scene, infinite),
         "shading": [obj.shading for obj in scene.objects],
         "objects": [_object_payload(scene, obj) for obj in scene.objects],
     }

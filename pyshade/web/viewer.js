@@ -98,7 +98,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     api.frameBlock = bytes(data.blocks.PyshadeFrame);
     api.lights = uniformBuffer(api.lightBlock);
     api.frame = uniformBuffer(api.frameBlock);
-    api.objects = data.objects.map((obj) => {
+    api.objects = data.objects.map((obj, source) => {
       const vbo = gl.createBuffer();
       gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
       gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.vertices), gl.STATIC_DRAW);
@@ -122,13 +122,14 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       // A blended object's faces are drawn far to near through an index buffer sorted
       // per frame (viewer_order.js) from its corners' world positions.
       const corners = obj.world_corners ? new Float64Array(bytes(obj.world_corners).buffer) : null;
-      return { obj, vbo, colors, uvs, textures, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
+      return { obj, source, vbo, colors, uvs, textures, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
                model: floats(obj.u_model), normal: floats(obj.u_normal_matrix),
                corners, order: corners ? gl.createBuffer() : null };
     });
     if (data.encode_pass) setupEncodePass(width, height);
     api.shadowMaps = data.shadows ? pyshadeDrawShadowMaps(gl, data.shadows, api.objects, compile, floats) : [];
     api.environment = data.environment ? pyshadeEnvironment(gl, data.environment, bytes) : null;
+    api.mirror = data.mirror ? pyshadeMirrorSetup(gl, data.mirror, api.objects, data.size, compile, bytes, floats) : null;
   }
 
   // sRGB output (pyshade.web.srgb): the scene is drawn into a linear RGBA32F target with
@@ -275,15 +276,28 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     const view = unit(sub(camera.eye, camera.target));
     frame.set(camera.eye, 0);
     frame.set(view, 4);
-    // PyshadeLights, 128 bytes (32 floats) per light: a light switched off has no
-    // ambient (8), diffuse (12) or specular (16); an infinite viewer's directional
-    // light carries its halfway vector (28) for the current view direction.
-    const lights = new Float32Array(api.lightBlock.slice().buffer);
-    data.lights.forEach((light, i) => {
-      if (light.type === "ambient") {  // its La leaves u_global_ambient's sum
-        if (state.lightsOff.has(i)) for (let c = 0; c < 3; c++) frame[8 + c] -= light.ambient[c];
-        return;
+    data.lights.forEach((light, i) => {  // an ambient light's La leaves u_global_ambient
+      if (light.type === "ambient" && state.lightsOff.has(i)) {
+        for (let c = 0; c < 3; c++) frame[8 + c] -= light.ambient[c];
       }
+    });
+    gl.bindBuffer(gl.UNIFORM_BUFFER, api.frame);
+    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, frame);
+    gl.bindBuffer(gl.UNIFORM_BUFFER, api.lights);
+    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, switchedLights(api.lightBlock, view));
+    if (api.mirror) {  // the reflected lights, in the same order and slots
+      gl.bindBuffer(gl.UNIFORM_BUFFER, api.mirror.lights);
+      gl.bufferSubData(gl.UNIFORM_BUFFER, 0, switchedLights(api.mirror.lightBlock, view));
+    }
+  }
+
+  // PyshadeLights, 128 bytes (32 floats) per light: a light switched off has no
+  // ambient (8), diffuse (12) or specular (16); an infinite viewer's directional light
+  // carries its halfway vector (28) for the current view direction.
+  function switchedLights(block, view) {
+    const lights = new Float32Array(block.slice().buffer);
+    data.lights.forEach((light, i) => {
+      if (light.type === "ambient") return;
       const at = 32 * light.slot;
       if (state.lightsOff.has(i)) {
         for (const field of [8, 12, 16]) lights.fill(0, at + field, at + field + 3);
@@ -293,13 +307,13 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         lights.set(unit(add(direction, view)), at + 28);
       }
     });
-    gl.bindBuffer(gl.UNIFORM_BUFFER, api.frame);
-    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, frame);
-    gl.bindBuffer(gl.UNIFORM_BUFFER, api.lights);
-    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, lights);
+    return lights;
   }
 
-  function setUniforms(program, item, viewProjection) {
+  // pass: what differs in the mirror's reflection pass (clip plane, shadow lookups and
+  // environment through the reflection) or the main pass (the mirror's image).
+  function setUniforms(program, item, camera, pass) {
+    const viewProjection = camera.viewProjection;
     gl.useProgram(program);
     const set = (name, apply) => { const at = gl.getUniformLocation(program, name); if (at) apply(at); };
     set("u_model", (at) => gl.uniformMatrix4fv(at, false, item.model));
@@ -311,14 +325,26 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     set("u_alpha_cutoff", (at) => gl.uniform1f(at, item.obj.u_alpha_cutoff));
     set("u_reflectivity", (at) => gl.uniform1f(at, item.obj.u_reflectivity));
     bindTextures(program, item);
-    pyshadeBindShadowMaps(gl, program, api.shadowMaps);
-    pyshadeBindEnvironment(gl, program, api.environment);
+    const reflection = pass.reflection;
+    pyshadeBindShadowMaps(gl, program, api.shadowMaps, reflection ? reflection.shadowLookups : null);
+    pyshadeBindEnvironment(gl, program, api.environment,
+                           reflection ? reflection.environmentOrientation : null);
+    if (reflection) {
+      set("u_clip_plane", (at) => gl.uniform4fv(at, pyshadeMirrorPlane(reflection.spec.plane, camera.eye)));
+    }
+    if (pass.mirrorImage) {
+      set("u_mirror_image", (at) => {
+        gl.activeTexture(gl.TEXTURE0 + data.mirror.unit);
+        gl.bindTexture(gl.TEXTURE_2D, pass.mirrorImage);
+        gl.uniform1i(at, data.mirror.unit);
+      });
+    }
   }
 
   // A blended object (pyshade.render.draw.blend): every face (none culled), far to near,
   // C = a C_src + (1 - a) C_dst and A = a + (1 - a) A_dst, depth tested, not written.
-  function drawBlended(item, program, shading, camera) {
-    setUniforms(program, item, camera.viewProjection);
+  function drawBlended(item, program, shading, camera, pass) {
+    setUniforms(program, item, camera, pass);
     gl.bindVertexArray(vertexArray(item, program, shading));
     const indices = pyshadeBackToFront(item.corners, camera.eye,
                                        pyshadeForward(camera.eye, camera.target));
@@ -334,9 +360,33 @@ function pyshadeViewer(data, canvas, overlay, keys) {
   }
 
   function draw() {
-    const [width, height] = data.size;
     const camera = cameraMatrices();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, api.encode ? api.encode.framebuffer : null);
+    uploadBlocks(camera);
+    const shadings = api.objects.map((item, i) => state.shading || data.shading[i]);
+    // The reflection pass first (pyshade.render.draw.mirror), where the mirror is drawn
+    // Phong (`pyshade view`'s other shading keys drop its reflection).
+    const mirror = api.mirror && shadings[api.mirror.spec.mirror] === "phong" ? api.mirror : null;
+    if (mirror) {
+      gl.activeTexture(gl.TEXTURE0 + data.mirror.unit);
+      gl.bindTexture(gl.TEXTURE_2D, null);  // no feedback from last frame's image
+      gl.enable(mirror.clip.CLIP_DISTANCE0_WEBGL);
+      drawPass(mirror.items, shadings, camera, mirror.framebuffer, mirror.lights,
+               { reflection: mirror });
+      gl.disable(mirror.clip.CLIP_DISTANCE0_WEBGL);
+    }
+    drawPass(api.objects, shadings, camera, api.encode ? api.encode.framebuffer : null,
+             api.lights, { mirrorImage: mirror ? mirror.image : null });
+    if (api.encode) encodeToCanvas();
+    gl.bindVertexArray(null);
+    api.frames += 1;
+    if (api.onCamera !== null) api.onCamera(api.camera());
+  }
+
+  // One surface pass: clear, then the items in pyshade.plan.draw_order's order, each
+  // shaded as its scene object (item.source) is.
+  function drawPass(items, shadings, camera, framebuffer, lights, pass) {
+    const [width, height] = data.size;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
     gl.viewport(0, 0, width, height);
     gl.disable(gl.BLEND);
     gl.disable(gl.CULL_FACE);
@@ -346,25 +396,23 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     gl.clearColor(...data.background);
     gl.clearDepth(1.0);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    uploadBlocks(camera);
-    gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeLights, api.lights);
+    gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeLights, lights);
     gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeFrame, api.frame);
     // Wireframe edges are drawn opaque whatever the material (draw_order.alpha_mode).
-    const shadings = api.objects.map((item, i) => state.shading || data.shading[i]);
-    const blended = api.objects.map((item, i) =>
-      item.obj.alpha_mode === "blend" && shadings[i] !== "wireframe");
-    const order = pyshadeDrawOrder(blended, api.objects.map((item) => item.obj.centre), camera.eye);
+    const blended = items.map((item) =>
+      item.obj.alpha_mode === "blend" && shadings[item.source] !== "wireframe");
+    const order = pyshadeDrawOrder(blended, items.map((item) => item.obj.centre), camera.eye);
     for (const i of order) {
-      const item = api.objects[i], shading = shadings[i];
+      const item = items[i], shading = shadings[item.source];
       gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeMaterial, item.material);
       if (blended[i]) {
-        drawBlended(item, item.variants[shading], shading, camera);
+        drawBlended(item, item.variants[shading], shading, camera, pass);
         continue;
       }
       if (shading === "wireframe") {
         // Depth only, pushed back, so the edges drawn next pass LEQUAL over their faces.
         const fill = item.variants.phong;
-        setUniforms(fill, item, camera.viewProjection);
+        setUniforms(fill, item, camera, pass);
         gl.bindVertexArray(vertexArray(item, fill, "phong"));
         gl.colorMask(false, false, false, false);
         gl.enable(gl.POLYGON_OFFSET_FILL);
@@ -378,14 +426,10 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         gl.depthFunc(gl.LESS);
       }
       const program = item.variants[shading];
-      setUniforms(program, item, camera.viewProjection);
+      setUniforms(program, item, camera, pass);
       gl.bindVertexArray(vertexArray(item, program, shading));
       gl.drawArrays(gl.TRIANGLES, 0, item.obj.count);
     }
-    if (api.encode) encodeToCanvas();
-    gl.bindVertexArray(null);
-    api.frames += 1;
-    if (api.onCamera !== null) api.onCamera(api.camera());
   }
 
   function orbitOf() {

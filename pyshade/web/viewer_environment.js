@@ -28,13 +28,14 @@ function pyshadeEnvironment(gl, spec, bytes) {
 }
 
 // The cube on its unit, u_environment and u_environment_orientation, for a program that
-// reads them (a reflective object's Phong variant).
-function pyshadeBindEnvironment(gl, program, environment) {
+// reads them (a reflective object's Phong variant); orientation (or null: the map's
+// own) is the mirror pass's, turned by the reflection.
+function pyshadeBindEnvironment(gl, program, environment, orientation) {
   const sampler = gl.getUniformLocation(program, "u_environment");
   if (environment === null || !sampler) return;
   gl.activeTexture(gl.TEXTURE0 + environment.spec.unit);
   gl.bindTexture(gl.TEXTURE_CUBE_MAP, environment.cube);
   gl.uniform1i(sampler, environment.spec.unit);
-  const orientation = gl.getUniformLocation(program, "u_environment_orientation");
-  if (orientation) gl.uniformMatrix3fv(orientation, false, environment.orientation);
+  const turn = gl.getUniformLocation(program, "u_environment_orientation");
+  if (turn) gl.uniformMatrix3fv(turn, false, orientation || environment.orientation);
 }

@@ -72,8 +72,9 @@ function pyshadeDrawShadowMaps(gl, shadows, items, compile, floats) {
 }
 
 // The maps on their units (u_shadow_map_k) and their matrices, ranges, biases and texel
-// sizes, as pyshade.render.draw.objects.bind_shadow_maps sets them.
-function pyshadeBindShadowMaps(gl, program, maps) {
+// sizes, as pyshade.render.draw.objects.bind_shadow_maps sets them; lookups (or null:
+// the maps' own) are the mirror pass's, through the reflection.
+function pyshadeBindShadowMaps(gl, program, maps, lookups) {
   if (maps.length === 0) return;
   const at = (name) => gl.getUniformLocation(program, name);
   const matrices = new Float32Array(16 * maps.length);
@@ -83,7 +84,7 @@ function pyshadeBindShadowMaps(gl, program, maps) {
     gl.bindTexture(gl.TEXTURE_2D, map.texture);
     const sampler = at("u_shadow_map_" + k);
     if (sampler) gl.uniform1i(sampler, map.spec.unit);
-    matrices.set(map.lookup, 16 * k);
+    matrices.set(lookups ? lookups[k] : map.lookup, 16 * k);
     ranges.set(map.spec.depth_range, 2 * k);
   });
   const set = (name, apply) => { const where = at(name); if (where) apply(where); };

@@ -32,6 +32,12 @@ in vec3 in_corner2;
 uniform mat4 u_model;
 uniform mat4 u_view_projection;
 uniform float u_winding_sign;
+#ifdef PYSHADE_WITH_CLIP_PLANE
+// In a mirror's reflection pass: what the reflection put in front of the mirror is cut
+// away (WebGL2's WEBGL_clip_cull_distance, CLIP_DISTANCE0_WEBGL enabled), kept where
+// dot(u_clip_plane, world) >= 0.
+uniform vec4 u_clip_plane;
+#endif
 
 flat out vec3 g_color;
 #ifdef PYSHADE_WITH_UV
@@ -87,6 +93,9 @@ void main() {
 #if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
     g_normal = m;
     g_position = world.xyz;
+#endif
+#ifdef PYSHADE_WITH_CLIP_PLANE
+    gl_ClipDistance[0] = dot(u_clip_plane, world);
 #endif
     gl_Position = u_view_projection * world;
 }

@@ -109,11 +109,18 @@ def test_orbit_pan_and_zoom_follow_pyshade_views_camera(tmp_path: Path,
 def test_export_web_names_what_the_page_does_not_draw(tmp_path: Path,
                                                       capsys: pytest.CaptureFixture[str]
                                                       ) -> None:
-    _export(tmp_path, "mirror", "--explain")
+    # Lit wireframe edges are drawn in polygon-line mode, which ES 3.00 lacks (the planar
+    # mirror, refused here before, is drawn now: test_web_mirror.py).
+    text = (SCENES / "single_directional.toml").read_text()
+    scene = tmp_path / "lit_edges.toml"
+    scene.write_text(text.replace('mesh = "sphere"',
+                                  'mesh = "sphere"\nshading = "wireframe"\nlit_edges = true'))
+    assert main(["export-web", str(scene), "-o", str(tmp_path / "site"), "--size",
+                 f"{SIZE[0]}x{SIZE[1]}", "--explain"]) == 0
     captured = capsys.readouterr()
-    assert "floor: not drawn by the gles300 target: the planar mirror (its reflection " \
-           "pass is clipped by gl_ClipDistance" in captured.out
-    assert "pyshade: warning: the web page does not draw the planar mirror" in captured.err
+    assert "not drawn by the gles300 target: lit wireframe edges (drawn in polygon-line " \
+           "mode" in captured.out
+    assert "pyshade: warning: the web page does not draw lit wireframe edges" in captured.err
 
 
 

@@ -16,9 +16,12 @@ from ..support.browser import Browser
 from ..variant.test_switch_table import SAMPLE
 
 # Compiles each {vertex, fragment} pair and links it; answers the failures with the log.
+# The clip-plane variants (a mirror's reflection pass) need WEBGL_clip_cull_distance
+# enabled first, as a host enables it (pyshade.variant.gles).
 COMPILE_ALL = """(sources) => {
   const gl = document.createElement("canvas").getContext("webgl2");
   if (!gl) return ["no WebGL2 context"];
+  if (!gl.getExtension("WEBGL_clip_cull_distance")) return ["no WEBGL_clip_cull_distance"];
   const failures = [];
   sources.forEach((source, index) => {
     const program = gl.createProgram();
@@ -58,8 +61,6 @@ def test_the_es_header_and_no_geometry_stage() -> None:
 
 @pytest.mark.parametrize(("features", "named"), [
     (ShaderFeatures.uber_program(), "the uber program"),
-    (ShaderFeatures(mirror=True), "the planar mirror"),
-    (ShaderFeatures(clip_plane=True), "clip planes (gl_ClipDistance"),
     (ShaderFeatures(surface_outputs=True), "surface outputs"),
     (ShaderFeatures(shading="wireframe", lit_edges=True), "lit wireframe edges"),
 ])
@@ -68,6 +69,24 @@ def test_what_es_cannot_draw_is_refused_by_name(features: ShaderFeatures, named:
     with pytest.raises(ShaderCompileError, match=r"GLSL ES 3.00 \(WebGL2\) cannot draw"):
         shader_source(features, target="gles300")
     shader_source(features)  # the desktop target draws it
+
+
+def test_clip_planes_name_webgl2s_clip_distance_extension() -> None:
+    # A mirror's reflection pass writes gl_ClipDistance: ES 3.00 lacks it, WebGL2 has it
+    # through WEBGL_clip_cull_distance, which the stages name right after #version (the
+    # variants of the sample that clip compile and link below).
+    for shading in ("wireframe", "flat", "gouraud", "phong"):
+        features = ShaderFeatures(shading=shading, clip_plane=True)  # type: ignore[arg-type]
+        assert gles_refusals(features) == []
+        source = shader_source(features, target="gles300")
+        assert source.vertex.splitlines()[:2] == ["#version 300 es",
+                                                  "#extension GL_ANGLE_clip_cull_distance : "
+                                                  "require"]
+        assert "gl_ClipDistance[0]" in source.vertex
+    plain = shader_source(ShaderFeatures(shading="phong"), target="gles300")
+    assert "#extension" not in plain.vertex
+    mirror = shader_source(ShaderFeatures(shading="phong", mirror=True), target="gles300")
+    assert "u_mirror_image" in mirror.fragment
 
 
 def test_an_unknown_target_is_named() -> None:

@@ -1,0 +1,64 @@
+// The planar mirror's reflection pass (pyshade.web.mirror): the mirrored scene drawn
+// into a linear RGBA32F image of the canvas's size with its own depth buffer, cut at
+// the mirror's plane by gl_ClipDistance (WebGL2's WEBGL_clip_cull_distance); the
+// mirror's Phong variant then reads the texel under each of its pixels (u_mirror_image).
+
+// spec: the payload's mirror; objects: the viewer's main-pass objects, whose buffers,
+// textures and materials the reflected objects share. Returns the pass's target, its
+// objects (each with `source`, the scene object it reflects) and its lights buffer.
+function pyshadeMirrorSetup(gl, spec, objects, size, compile, bytes, floats) {
+  const clip = gl.getExtension("WEBGL_clip_cull_distance");
+  if (!clip) {
+    throw new Error("pyshade: this scene's planar mirror is drawn by a reflection pass cut " +
+                    "at the mirror's plane by gl_ClipDistance, which WebGL2 gives through " +
+                    "WEBGL_clip_cull_distance; this browser has none (set the mirror's " +
+                    "material.mirror = false to draw it without the reflection)");
+  }
+  if (!gl.getExtension("EXT_color_buffer_float")) {
+    throw new Error("pyshade: the planar mirror's reflection pass draws a float image, " +
+                    "which needs WebGL2's EXT_color_buffer_float; this browser has none");
+  }
+  const image = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, image);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, size[0], size[1]);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  const depth = gl.createRenderbuffer();
+  gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+  gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, size[0], size[1]);
+  const framebuffer = gl.createFramebuffer();
+  gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+  gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, image, 0);
+  gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+  if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) {
+    throw new Error("pyshade: the planar mirror's float target is incomplete");
+  }
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  const items = spec.objects.map((reflected) => {
+    const base = objects[reflected.source];
+    const variants = {};
+    for (const [shading, source] of Object.entries(reflected.variants)) {
+      variants[shading] = compile(source.vertex, source.fragment);
+    }
+    const corners = reflected.world_corners ? new Float64Array(bytes(reflected.world_corners).buffer) : null;
+    return { ...base, source: reflected.source, obj: { ...base.obj, ...reflected }, variants,
+             vaos: new Map(), model: floats(reflected.u_model),
+             normal: floats(reflected.u_normal_matrix), corners,
+             order: corners ? gl.createBuffer() : null };
+  });
+  const lightBlock = bytes(spec.lights);
+  const lights = gl.createBuffer();
+  gl.bindBuffer(gl.UNIFORM_BUFFER, lights);
+  gl.bufferData(gl.UNIFORM_BUFFER, lightBlock, gl.DYNAMIC_DRAW);
+  return { spec, clip, image, framebuffer, items, lights, lightBlock,
+           shadowLookups: spec.shadow_lookups.map(floats),
+           environmentOrientation: spec.environment_orientation ? floats(spec.environment_orientation) : null };
+}
+
+// The clip plane for the current eye: the payload's keeps what lies behind the mirror
+// seen from the scene's eye; seen from the mirror's other side it is turned over, as
+// mirror_plane turns n toward the eye.
+function pyshadeMirrorPlane(plane, eye) {
+  const side = plane[0] * eye[0] + plane[1] * eye[1] + plane[2] * eye[2] + plane[3];
+  return side > 0 ? plane.map((c) => -c) : plane;
+}
