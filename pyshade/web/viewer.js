@@ -2,10 +2,12 @@
 // pyshadeViewer(data, canvas, overlay, keys) draws the scene payload (pyshade.web.payload)
 // into the canvas as `pyshade render` does (depth test LESS; wireframe: a depth-only
 // fill pushed back by polygon offset, then the edges with depth test LEQUAL; opaque and
-// masked objects first, then blended ones back to front, viewer_order.js) and answers
-// keys (from `keys`, the window or the widget's element) and the mouse as `pyshade view`
-// does. It returns the interface the page puts on window.pyshade and the notebook widget
-// keeps; onCamera(camera), when set, hears every camera change.
+// masked objects first, then blended ones back to front, viewer_order.js; the shadow
+// maps once at load, viewer_shadows.js; the planar mirror's reflection pass before the
+// main pass, viewer_mirror.js) and answers keys (from `keys`, the window or the
+// widget's element) and the mouse as `pyshade view` does. It returns the interface the
+// page puts on window.pyshade and the notebook widget keeps; onCamera(camera), when set,
+// hears every camera change.
 function pyshadeViewer(data, canvas, overlay, keys) {
   "use strict";
   const api = { ready: false, error: null, frames: 0, onCamera: null, encode: null };
