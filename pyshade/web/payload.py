@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import base64
 from dataclasses import replace
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
@@ -29,6 +29,10 @@ from ..scene.model.types import Shading
 from ..scene.model.validate import validate
 from ..variant.gles import gles_refusals
 from ..variant.source import ShaderFeatures
+from .blending import blend_payload
+from .environment import environment_payload
+from .mirror import mirror_payload
+from .shadows import shadow_payload
 from .srgb import srgb_pass_sources
 from .textures import bound_textures
 
@@ -43,15 +47,15 @@ LAYOUT: tuple[tuple[str, int], ...] = (
 COLOR_LAYOUT: tuple[tuple[str, int], ...] = (("corner_color", 4), ("face_color", 4))
 
 
-def web_features(scene: Scene, obj: SceneObject, shading: Shading) -> ShaderFeatures:
-    """The variant the page draws ``obj`` with in ``shading``: its main-pass features
-    without what the page does not draw (:func:`web_refusals` names each), so the rest of
-    the object is drawn as ``pyshade render`` draws it."""
-    features = features_for(scene, replace(obj, shading=shading), "main")
-    return replace(features, lit_edges=False, shadows=(), reflection=False,
-                   reflect_fresnel=False, mirror=False, clip_plane=False,
-                   alpha_mode="opaque", opacity_texture=False, surface_outputs=False,
-                   outputs=(), vertex_colored_specular=False)
+def web_features(scene: Scene, obj: SceneObject, shading: Shading,
+                 kind: Literal["main", "mirror"] = "main") -> ShaderFeatures:
+    """The variant the page draws ``obj`` with in ``shading`` in the main pass (or the
+    mirror's, of the mirrored scene): its features without what the page does not draw
+    (:func:`web_refusals` names each), so the rest of the object is drawn as ``pyshade
+    render`` draws it."""
+    features = features_for(scene, replace(obj, shading=shading), kind)
+    return replace(features, lit_edges=False, surface_outputs=False, outputs=(),
+                   vertex_colored_specular=False)
 
 
 def web_refusals(scene: Scene) -> list[str]:
@@ -64,20 +68,11 @@ def web_refusals(scene: Scene) -> list[str]:
         found.setdefault(what, []).append(where)
 
     for obj in scene.objects:
-        material = obj.material
         for refused in gles_refusals(features_for(scene, obj, "main")):
             note(refused, obj.name)
-        if material.opacity_texture is not None:
-            note("opacity maps (the page draws opaque objects only)", obj.name)
-        if material.alpha_mode != "opaque" or material.opacity < 1.0:
-            note("transparency (the page draws opaque objects only)", obj.name)
-        if material.reflectivity > 0.0:
-            note("reflections (the page has no environment or mirror pass)", obj.name)
         if features_for(scene, obj, "main").vertex_colored_specular:
             note("vertex colours in a metal's highlight (the page multiplies rho_a and "
                  "rho_d by them, not rho_s)", obj.name)
-    if any(light.casts_shadows for light in scene.lights):
-        note("shadow maps (the page has no shadow passes)", "the scene's lights")
     return [f"{what} (on {', '.join(where)})" for what, where in found.items()]
 
 
@@ -114,6 +109,14 @@ def scene_payload(scene: Scene, size: tuple[int, int] | None = None) -> dict[str
             "PyshadeFrame": _b64(pack_frame(camera.eye, view_direction,
                                             scene.total_global_ambient())),
         },
+        # Each shadow-casting light's depth pass (pyshade.web.shadows), or None.
+        "shadows": shadow_payload(scene),
+        # The cube map reflections look up (pyshade.web.environment), where one does.
+        "environment": environment_payload(scene) if any(
+            obj.material.reflectivity > 0 and not obj.material.mirror
+            for obj in scene.objects) else None,
+        # The planar mirror's reflection pass (pyshade.web.mirror), or None.
+        "mirror": mirror_payload(scene, infinite),
         "shading": [obj.shading for obj in scene.objects],
         "objects": [_object_payload(scene, obj) for obj in scene.objects],
     }
@@ -151,6 +154,8 @@ def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
         "u_normal_matrix": _b64(normal_matrix),
         "u_winding_sign": winding,
         "u_edge_color": [float(c) for c in obj.wire_color],
+        **blend_payload(obj),
+        "u_reflectivity": float(obj.material.reflectivity),
         "variants": variants,
     }
 

@@ -1,10 +1,13 @@
 // pyshade's web viewer: a WebGL2 host of the gles300 target (pyshade.variant.gles).
 // pyshadeViewer(data, canvas, overlay, keys) draws the scene payload (pyshade.web.payload)
 // into the canvas as `pyshade render` does (depth test LESS; wireframe: a depth-only
-// fill pushed back by polygon offset, then the edges with depth test LEQUAL) and answers
-// keys (from `keys`, the window or the widget's element) and the mouse as `pyshade view`
-// does. It returns the interface the page puts on window.pyshade and the notebook widget
-// keeps; onCamera(camera), when set, hears every camera change.
+// fill pushed back by polygon offset, then the edges with depth test LEQUAL; opaque and
+// masked objects first, then blended ones back to front, viewer_order.js; the shadow
+// maps once at load, viewer_shadows.js; the planar mirror's reflection pass before the
+// main pass, viewer_mirror.js) and answers keys (from `keys`, the window or the
+// widget's element) and the mouse as `pyshade view` does. It returns the interface the
+// page puts on window.pyshade and the notebook widget keeps; onCamera(camera), when set,
+// hears every camera change.
 function pyshadeViewer(data, canvas, overlay, keys) {
   "use strict";
   const api = { ready: false, error: null, frames: 0, onCamera: null, encode: null };
@@ -97,7 +100,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     api.frameBlock = bytes(data.blocks.PyshadeFrame);
     api.lights = uniformBuffer(api.lightBlock);
     api.frame = uniformBuffer(api.frameBlock);
-    api.objects = data.objects.map((obj) => {
+    api.objects = data.objects.map((obj, source) => {
       const vbo = gl.createBuffer();
       gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
       gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.vertices), gl.STATIC_DRAW);
@@ -118,10 +121,17 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.uvs), gl.STATIC_DRAW);
       }
       const textures = obj.textures.map(createTexture);
-      return { obj, vbo, colors, uvs, textures, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
-               model: floats(obj.u_model), normal: floats(obj.u_normal_matrix) };
+      // A blended object's faces are drawn far to near through an index buffer sorted
+      // per frame (viewer_order.js) from its corners' world positions.
+      const corners = obj.world_corners ? new Float64Array(bytes(obj.world_corners).buffer) : null;
+      return { obj, source, vbo, colors, uvs, textures, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
+               model: floats(obj.u_model), normal: floats(obj.u_normal_matrix),
+               corners, order: corners ? gl.createBuffer() : null };
     });
     if (data.encode_pass) setupEncodePass(width, height);
+    api.shadowMaps = data.shadows ? pyshadeDrawShadowMaps(gl, data.shadows, api.objects, compile, floats) : [];
+    api.environment = data.environment ? pyshadeEnvironment(gl, data.environment, bytes) : null;
+    api.mirror = data.mirror ? pyshadeMirrorSetup(gl, data.mirror, api.objects, data.size, compile, bytes, floats) : null;
   }
 
   // sRGB output (pyshade.web.srgb): the scene is drawn into a linear RGBA32F target with
@@ -131,6 +141,12 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       throw new Error("pyshade: this scene is written sRGB and the page encodes it from a " +
                       "float image, which needs WebGL2's EXT_color_buffer_float; this " +
                       "browser has none (export the scene with output_encoding = \"linear\")");
+    }
+    // Blending into a float32 target is an extension of its own in WebGL2.
+    if (data.objects.some((obj) => obj.alpha_mode === "blend") && !gl.getExtension("EXT_float_blend")) {
+      throw new Error("pyshade: this scene blends transparent objects into the float image " +
+                      "its sRGB output is encoded from, which needs WebGL2's EXT_float_blend; " +
+                      "this browser has none (export the scene with output_encoding = \"linear\")");
     }
     const linear = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, linear);
@@ -262,15 +278,28 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     const view = unit(sub(camera.eye, camera.target));
     frame.set(camera.eye, 0);
     frame.set(view, 4);
-    // PyshadeLights, 128 bytes (32 floats) per light: a light switched off has no
-    // ambient (8), diffuse (12) or specular (16); an infinite viewer's directional
-    // light carries its halfway vector (28) for the current view direction.
-    const lights = new Float32Array(api.lightBlock.slice().buffer);
-    data.lights.forEach((light, i) => {
-      if (light.type === "ambient") {  // its La leaves u_global_ambient's sum
-        if (state.lightsOff.has(i)) for (let c = 0; c < 3; c++) frame[8 + c] -= light.ambient[c];
-        return;
+    data.lights.forEach((light, i) => {  // an ambient light's La leaves u_global_ambient
+      if (light.type === "ambient" && state.lightsOff.has(i)) {
+        for (let c = 0; c < 3; c++) frame[8 + c] -= light.ambient[c];
       }
+    });
+    gl.bindBuffer(gl.UNIFORM_BUFFER, api.frame);
+    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, frame);
+    gl.bindBuffer(gl.UNIFORM_BUFFER, api.lights);
+    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, switchedLights(api.lightBlock, view));
+    if (api.mirror) {  // the reflected lights, in the same order and slots
+      gl.bindBuffer(gl.UNIFORM_BUFFER, api.mirror.lights);
+      gl.bufferSubData(gl.UNIFORM_BUFFER, 0, switchedLights(api.mirror.lightBlock, view));
+    }
+  }
+
+  // PyshadeLights, 128 bytes (32 floats) per light: a light switched off has no
+  // ambient (8), diffuse (12) or specular (16); an infinite viewer's directional light
+  // carries its halfway vector (28) for the current view direction.
+  function switchedLights(block, view) {
+    const lights = new Float32Array(block.slice().buffer);
+    data.lights.forEach((light, i) => {
+      if (light.type === "ambient") return;
       const at = 32 * light.slot;
       if (state.lightsOff.has(i)) {
         for (const field of [8, 12, 16]) lights.fill(0, at + field, at + field + 3);
@@ -280,13 +309,13 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         lights.set(unit(add(direction, view)), at + 28);
       }
     });
-    gl.bindBuffer(gl.UNIFORM_BUFFER, api.frame);
-    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, frame);
-    gl.bindBuffer(gl.UNIFORM_BUFFER, api.lights);
-    gl.bufferSubData(gl.UNIFORM_BUFFER, 0, lights);
+    return lights;
   }
 
-  function setUniforms(program, item, viewProjection) {
+  // pass: what differs in the mirror's reflection pass (clip plane, shadow lookups and
+  // environment through the reflection) or the main pass (the mirror's image).
+  function setUniforms(program, item, camera, pass) {
+    const viewProjection = camera.viewProjection;
     gl.useProgram(program);
     const set = (name, apply) => { const at = gl.getUniformLocation(program, name); if (at) apply(at); };
     set("u_model", (at) => gl.uniformMatrix4fv(at, false, item.model));
@@ -294,14 +323,72 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     set("u_view_projection", (at) => gl.uniformMatrix4fv(at, false, viewProjection));
     set("u_winding_sign", (at) => gl.uniform1f(at, item.obj.u_winding_sign));
     set("u_edge_color", (at) => gl.uniform3fv(at, item.obj.u_edge_color));
-    set("u_alpha", (at) => gl.uniform1f(at, 1.0));
+    set("u_alpha", (at) => gl.uniform1f(at, item.obj.u_alpha));
+    set("u_alpha_cutoff", (at) => gl.uniform1f(at, item.obj.u_alpha_cutoff));
+    set("u_reflectivity", (at) => gl.uniform1f(at, item.obj.u_reflectivity));
     bindTextures(program, item);
+    const reflection = pass.reflection;
+    pyshadeBindShadowMaps(gl, program, api.shadowMaps, reflection ? reflection.shadowLookups : null);
+    pyshadeBindEnvironment(gl, program, api.environment,
+                           reflection ? reflection.environmentOrientation : null);
+    if (reflection) {
+      set("u_clip_plane", (at) => gl.uniform4fv(at, pyshadeMirrorPlane(reflection.spec.plane, camera.eye)));
+    }
+    if (pass.mirrorImage) {
+      set("u_mirror_image", (at) => {
+        gl.activeTexture(gl.TEXTURE0 + data.mirror.unit);
+        gl.bindTexture(gl.TEXTURE_2D, pass.mirrorImage);
+        gl.uniform1i(at, data.mirror.unit);
+      });
+    }
+  }
+
+  // A blended object (pyshade.render.draw.blend): every face (none culled), far to near,
+  // C = a C_src + (1 - a) C_dst and A = a + (1 - a) A_dst, depth tested, not written.
+  function drawBlended(item, program, shading, camera, pass) {
+    setUniforms(program, item, camera, pass);
+    gl.bindVertexArray(vertexArray(item, program, shading));
+    const indices = pyshadeBackToFront(item.corners, camera.eye,
+                                       pyshadeForward(camera.eye, camera.target));
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, item.order);  // held by the vertex array
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, indices, gl.DYNAMIC_DRAW);
+    gl.enable(gl.BLEND);
+    gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    gl.depthMask(false);
+    gl.depthFunc(gl.LESS);
+    gl.drawElements(gl.TRIANGLES, indices.length, gl.UNSIGNED_INT, 0);
+    gl.depthMask(true);
+    gl.disable(gl.BLEND);
   }
 
   function draw() {
-    const [width, height] = data.size;
     const camera = cameraMatrices();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, api.encode ? api.encode.framebuffer : null);
+    uploadBlocks(camera);
+    const shadings = api.objects.map((item, i) => state.shading || data.shading[i]);
+    // The reflection pass first (pyshade.render.draw.mirror), where the mirror is drawn
+    // Phong (`pyshade view`'s other shading keys drop its reflection).
+    const mirror = api.mirror && shadings[api.mirror.spec.mirror] === "phong" ? api.mirror : null;
+    if (mirror) {
+      gl.activeTexture(gl.TEXTURE0 + data.mirror.unit);
+      gl.bindTexture(gl.TEXTURE_2D, null);  // no feedback from last frame's image
+      gl.enable(mirror.clip.CLIP_DISTANCE0_WEBGL);
+      drawPass(mirror.items, shadings, camera, mirror.framebuffer, mirror.lights,
+               { reflection: mirror });
+      gl.disable(mirror.clip.CLIP_DISTANCE0_WEBGL);
+    }
+    drawPass(api.objects, shadings, camera, api.encode ? api.encode.framebuffer : null,
+             api.lights, { mirrorImage: mirror ? mirror.image : null });
+    if (api.encode) encodeToCanvas();
+    gl.bindVertexArray(null);
+    api.frames += 1;
+    if (api.onCamera !== null) api.onCamera(api.camera());
+  }
+
+  // One surface pass: clear, then the items in pyshade.plan.draw_order's order, each
+  // shaded as its scene object (item.source) is.
+  function drawPass(items, shadings, camera, framebuffer, lights, pass) {
+    const [width, height] = data.size;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
     gl.viewport(0, 0, width, height);
     gl.disable(gl.BLEND);
     gl.disable(gl.CULL_FACE);
@@ -311,16 +398,23 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     gl.clearColor(...data.background);
     gl.clearDepth(1.0);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    uploadBlocks(camera);
-    gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeLights, api.lights);
+    gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeLights, lights);
     gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeFrame, api.frame);
-    api.objects.forEach((item, i) => {
-      const shading = state.shading || data.shading[i];
+    // Wireframe edges are drawn opaque whatever the material (draw_order.alpha_mode).
+    const blended = items.map((item) =>
+      item.obj.alpha_mode === "blend" && shadings[item.source] !== "wireframe");
+    const order = pyshadeDrawOrder(blended, items.map((item) => item.obj.centre), camera.eye);
+    for (const i of order) {
+      const item = items[i], shading = shadings[item.source];
       gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeMaterial, item.material);
+      if (blended[i]) {
+        drawBlended(item, item.variants[shading], shading, camera, pass);
+        continue;
+      }
       if (shading === "wireframe") {
         // Depth only, pushed back, so the edges drawn next pass LEQUAL over their faces.
         const fill = item.variants.phong;
-        setUniforms(fill, item, camera.viewProjection);
+        setUniforms(fill, item, camera, pass);
         gl.bindVertexArray(vertexArray(item, fill, "phong"));
         gl.colorMask(false, false, false, false);
         gl.enable(gl.POLYGON_OFFSET_FILL);
@@ -334,14 +428,10 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         gl.depthFunc(gl.LESS);
       }
       const program = item.variants[shading];
-      setUniforms(program, item, camera.viewProjection);
+      setUniforms(program, item, camera, pass);
       gl.bindVertexArray(vertexArray(item, program, shading));
       gl.drawArrays(gl.TRIANGLES, 0, item.obj.count);
-    });
-    if (api.encode) encodeToCanvas();
-    gl.bindVertexArray(null);
-    api.frames += 1;
-    if (api.onCamera !== null) api.onCamera(api.camera());
+    }
   }
 
   function orbitOf() {

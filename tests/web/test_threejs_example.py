@@ -249,3 +249,34 @@ def test_a_wireframe_object_is_refused_by_name(tmp_path: Path) -> None:
         in done.stderr
     assert not (tmp_path / "site").exists()  # nothing half-written
     assert _run_example(wired, tmp_path / "site", "--shading", "phong").returncode == 0
+
+
+@pytest.mark.parametrize(("scene_name", "left_out"), [
+    ("shadows.toml", "shadow maps (drawn unshadowed)"),
+    ("blended sphere", "transparency and opacity maps (drawn opaque)"),
+    ("reflections.toml", "reflections and the mirror (drawn without)"),
+])
+def test_what_the_example_leaves_out_is_named_and_drawn_without(
+        browser: Browser, served: tuple[str, Path], scene_name: str, left_out: str) -> None:
+    # pyshade's own page draws these in passes of its own; one three.js material per
+    # object does not, so the example warns and draws the scene without them (no
+    # sampler left unbound), which the twin of the stripped scene then holds.
+    sys.path.insert(0, str(EXAMPLE.parent))
+    try:
+        from make_page import without_what_the_example_leaves_out
+    finally:
+        sys.path.remove(str(EXAMPLE.parent))
+    url, folder = served
+    scene_file = SCENES / scene_name
+    if scene_name == "blended sphere":  # transparency.toml's floor is trilinear: its own bound
+        scene_file = folder / "blended.toml"
+        scene_file.write_text((SCENES / "single_directional.toml").read_text()
+                              + 'opacity = 0.4\nalpha_mode = "blend"\n')
+    done = _run_example(scene_file, folder / "site")
+    assert done.returncode == 0, done.stderr
+    assert f"this example does not draw {left_out}" in done.stderr
+    stripped, notes = without_what_the_example_leaves_out(_expected(scene_file, None))
+    assert any(left_out in note for note in notes)
+    shown = _open(browser, url + "site/index.html", [])
+    check_image_against_reference(shown.pixels(), np.zeros(SIZE[::-1], bool), stripped,
+                                  f"threejs-{scene_name}", SWIFTSHADER_SUBPIXEL_BITS)

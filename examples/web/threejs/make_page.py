@@ -19,6 +19,7 @@ import html
 import json
 import shutil
 import sys
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -70,11 +71,40 @@ try {{
 """
 
 
+def without_what_the_example_leaves_out(scene: Scene) -> tuple[Scene, list[str]]:
+    """``scene`` without what this example does not draw, and a note for each thing left
+    out: what pyshade's own page does not draw (:func:`pyshade.web.web_refusals`), and what
+    the page draws in passes of its own that one three.js material per object does not
+    give (blending in order, shadow-map depth passes, the environment cube, the mirror's
+    reflection pass). Each variant is then made without them, so no sampler is unbound."""
+    notes = list(web_refusals(scene))
+    found: dict[str, list[str]] = {}
+    objects = []
+    for obj in scene.objects:
+        material = obj.material
+        if material.alpha_mode != "opaque" or material.opacity < 1.0 \
+                or material.opacity_texture is not None:
+            found.setdefault("transparency and opacity maps (drawn opaque)", []).append(obj.name)
+            material = replace(material, alpha_mode="opaque", opacity=1.0,
+                               opacity_texture=None)
+        if material.reflectivity > 0.0 or material.mirror:
+            found.setdefault("reflections and the mirror (drawn without)", []).append(obj.name)
+            material = replace(material, reflectivity=0.0, mirror=False)
+        objects.append(replace(obj, material=material))
+    lights = tuple(light for light in scene.lights)
+    if any(light.casts_shadows for light in lights):
+        found.setdefault("shadow maps (drawn unshadowed)", []).append("the scene's lights")
+        lights = tuple(replace(light, casts_shadows=False) for light in lights)
+    notes += [f"{what} (on {', '.join(where)})" for what, where in found.items()]
+    return replace(scene, objects=tuple(objects), lights=lights), notes
+
+
 def write_scene_page(scene: Scene, directory: Path, canvas_size: tuple[int, int] | None = None,
                      shading: str | None = None, title: str | None = None) -> Path:
     """Write the page for ``scene`` into ``directory``, every object drawn in ``shading``
     (default: each object's own); return index.html's path. Nothing is written for a
     scene the example cannot draw (a wireframe object: SceneError naming it)."""
+    scene, left_out = without_what_the_example_leaves_out(scene)
     payload = scene_payload(scene, canvas_size)
     if shading is not None:
         payload["shading"] = [shading] * len(scene.objects)
@@ -89,8 +119,8 @@ def write_scene_page(scene: Scene, directory: Path, canvas_size: tuple[int, int]
     shutil.copyfile(GLUE, directory / GLUE.name)
     path = directory / "index.html"
     path.write_text(page_html(payload, title or scene.source))
-    for refused in web_refusals(scene):
-        print(f"make_page: warning: the page does not draw {refused}", file=sys.stderr)
+    for refused in left_out:
+        print(f"make_page: warning: this example does not draw {refused}", file=sys.stderr)
     return path
 
 
