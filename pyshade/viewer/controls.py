@@ -162,7 +162,8 @@ def zoom_by(state: ViewState, scene: Scene, steps: float) -> ViewState:
 
 def apply(scene: Scene, state: ViewState) -> Scene:
     """The scene with the user's changes. Switching a reflective object away from Phong
-    shading drops its reflection (reflections are looked up per fragment)."""
+    shading drops its reflection (reflections are looked up per fragment), a planar
+    mirror's too: it becomes an ordinary surface of its own material."""
     objects = []
     for obj in scene.objects:
         material = obj.material
@@ -170,7 +171,7 @@ def apply(scene: Scene, state: ViewState) -> Scene:
             material = replace(material, specular_model=state.specular_model)
         shading = state.shading or obj.shading
         if shading != "phong" and material.reflectivity > 0:
-            material = replace(material, reflectivity=0.0)
+            material = replace(material, reflectivity=0.0, mirror=False)
         objects.append(replace(obj, shading=shading, material=material))
     lights = tuple(light if state.shadows else replace(light, casts_shadows=False)
                    for i, light in enumerate(scene.lights) if i not in state.lights_off)

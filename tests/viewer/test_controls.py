@@ -55,6 +55,18 @@ def test_leaving_phong_drops_the_mirror_reflection_only_then() -> None:
     assert phong.objects[0].material.reflectivity == 0.35  # type: ignore[attr-defined]
 
 
+@pytest.mark.parametrize("scene_name", ["mirror", "reflections"])
+@pytest.mark.parametrize("key", ["1", "2", "3", "4"])
+def test_every_shading_key_gives_a_scene_the_renderer_takes(scene_name: str, key: str) -> None:
+    # The mirror floor away from Phong used to keep mirror = true with reflectivity 0,
+    # which validate refuses ("a mirror needs reflectivity > 0"): the window raised.
+    from pyshade.scene.model.validate import validate
+    _, drawn = _press(scene_name, key)
+    validate(drawn)  # type: ignore[arg-type]
+    mirrors = [o.material.mirror for o in drawn.objects]  # type: ignore[attr-defined]
+    assert any(mirrors) == (key == "4" and scene_name == "mirror")
+
+
 def test_b_flips_specular_from_the_scenes_model() -> None:
     scene = load_scene(SCENES / "textured.toml")
     first = scene.objects[0].material.specular_model
