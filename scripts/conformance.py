@@ -297,15 +297,25 @@ def shown_name(path: Path, roots: list[Path]) -> str:
     return path.as_posix()
 
 
+# Folders every file of a source sits under, left out of the names shown.
+SHORTENED = {"/cmeel.prefix/share/example-robot-data/": "/…/", "/pybullet_data/": "/…/"}
+
+
+def short_name(name: str) -> str:
+    for long, short in SHORTENED.items():
+        name = name.replace(long, short, 1)
+    return name
+
+
 def montage_name(name: str) -> str:
     """A montage's file name from the file's corpus path: stable across runs and resumes
-    (an index would shift with the files chosen), unique (the path's folders and suffix kept)."""
-    stem = name.replace("/", "-")
-    return f"{stem[-120:]}.png"
+    (an index would shift with the files chosen), unique (the path's folders and suffix
+    kept)."""
+    return short_name(name).replace("/…/", "/").replace("/", "-") + ".png"
 
 
 def row(result: Result, images_url: str) -> str:
-    name = result.name
+    name = short_name(result.name)
     if result.error:
         return f"| `{name}` | | | | error | {result.error} |"
     colour = "-" if math.isnan(result.colour) else f"{result.colour:.2f}"
