@@ -152,8 +152,10 @@ def look_at_pose(eye: Any, target: Any, up: Any) -> npt.NDArray[np.float64]:
 
 
 def render_pyrender(scene: Any, camera: Any, renderer: Any) -> tuple[Any, Any]:
+    """pyrender's flat render of trimesh's scene and its depth, textures sampled nearest."""
     import pyrender
     import trimesh
+    from pyrender.constants import GLTF
     world = pyrender.Scene(bg_color=(0, 0, 0, 0), ambient_light=(1, 1, 1))
     for node in scene.graph.nodes_geometry:
         pose, name = scene.graph[node]
@@ -162,13 +164,31 @@ def render_pyrender(scene: Any, camera: Any, renderer: Any) -> tuple[Any, Any]:
             continue  # lines and points: pyshade skips them too
         # pyrender refuses face colours on smooth meshes: draw those faceted
         smooth = geometry.visual.kind != "face"
-        world.add(pyrender.Mesh.from_trimesh(geometry, smooth=smooth), pose=pose)
+        mesh = pyrender.Mesh.from_trimesh(geometry, smooth=smooth)
+        for primitive in mesh.primitives:  # each texel as stored, as pyshade's (nearest)
+            texture = getattr(primitive.material, "baseColorTexture", None)
+            if texture is not None:
+                texture.sampler.magFilter = texture.sampler.minFilter = GLTF.NEAREST
+        world.add(mesh, pose=pose)
     lens = pyrender.PerspectiveCamera(yfov=math.radians(camera.fov_y), znear=camera.near,
                                       zfar=camera.far, aspectRatio=1.0)
     world.add(lens, pose=look_at_pose(camera.eye, camera.target, camera.up))
     colour, depth = renderer.render(world, flags=pyrender.RenderFlags.FLAT
                                     | pyrender.RenderFlags.RGBA)
     return colour, depth
+
+
+def nearest_textures(scene: Any) -> Any:
+    """``scene`` with every texture sampled nearest. The colour compares what the two
+    readings hold (texels, factors, vertex colours, texture coordinates), so both renderers
+    sample the texel as stored: filtered, they differ by their filtering space alone, since
+    pyrender uploads sRGB textures as plain RGBA8 and filters the encoded bytes where
+    pyshade (as GL's sRGB texture formats do) decodes before filtering; a magnified
+    two-colour texture's blend is then brighter in pyshade's image by up to 40 / 255."""
+    objects = tuple(replace(o, material=replace(
+        o.material, texture=replace(o.material.texture, filter="nearest")))
+        if o.material.texture is not None else o for o in scene.objects)
+    return replace(scene, objects=objects)
 
 
 def albedo_as_flat_shader_writes(albedo: npt.NDArray[np.float32], mask: npt.NDArray[np.int32],
@@ -232,6 +252,21 @@ def reasons(asset: Any, tm_scene: Any) -> list[str]:
     if any(p.material.kind == "metal" for p in asset.parts):
         found.append("metal: pyshade's albedo is rho_d = base (1 - m), the diffuse "
                      "reflectance; pyrender's flat render the base colour")
+    if any(p.mesh.colors is not None and p.material_name not in asset.materials
+           and asset.format in ("PLY", "OFF", "OBJ") for p in asset.parts):
+        found.append("vertex colours under pyshade's default material (rho_d 0.8): its "
+                     "albedo is 0.8 c, pyrender's flat render c (its default base colour 1)")
+    if any(p.mesh.colors is not None and p.material.alpha_mode == "opaque"
+           and p.mesh.colors.shape[1] == 4 and float(p.mesh.colors[:, 3].min()) < 1.0
+           for p in asset.parts):
+        found.append("vertex alpha below 1 on an opaque material: pyrender blends the mesh, "
+                     "pyshade draws it opaque")
+    if any(p.material.texture is not None
+           and (min(p.material.diffuse) < 0.999 or p.mesh.colors is not None)
+           for p in asset.parts):
+        found.append("a colour factor under a texture: pyrender's flat shader multiplies the "
+                     "stored sRGB texel by it, pyshade the decoded one (encode(f t) is not "
+                     "f encode(t))")
     return found
 
 
@@ -249,7 +284,9 @@ def compare(path: Path, name: str, gl: Any, peer: Any) -> tuple[Result, list[Any
     # still is).
     authored = any(part.material_name in asset.materials or part.mesh.colors is not None
                    or part.material.texture is not None for part in asset.parts)
-    frame = gl.render(scene, outputs=("color", "albedo", "mask"), encoding="srgb")
+    lit = gl.render(scene, encoding="srgb").color
+    frame = gl.render(nearest_textures(scene), outputs=("color", "albedo", "mask"),
+                      encoding="srgb")
     mask = frame.outputs["mask"]
     ours_colour = albedo_as_flat_shader_writes(frame.outputs["albedo"], mask, textured)
     tm_scene, result.note = trimesh_scene(path)
@@ -272,7 +309,7 @@ def compare(path: Path, name: str, gl: Any, peer: Any) -> tuple[Result, list[Any
     edge[..., 1] = 255 * (theirs & ~ours)
     edge[..., 2] = 80 * (ours & theirs)
     edge[..., 3] = 255
-    return result, [frame.color, shown, colour, edge]
+    return result, [lit, shown, colour, edge]
 
 
 def montage(images: list[Any], path: Path) -> None:
