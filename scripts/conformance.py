@@ -151,8 +151,10 @@ def look_at_pose(eye: Any, target: Any, up: Any) -> npt.NDArray[np.float64]:
     return pose
 
 
-def render_pyrender(scene: Any, camera: Any, renderer: Any) -> tuple[Any, Any]:
-    """pyrender's flat render of trimesh's scene and its depth, textures sampled nearest."""
+def render_pyrender(scene: Any, camera: Any, renderer: Any, two_sided: bool
+                    ) -> tuple[Any, Any]:
+    """pyrender's flat render of trimesh's scene and its depth, textures sampled nearest;
+    ``two_sided``: every surface drawn from both sides (see :func:`says_sidedness`)."""
     import pyrender
     import trimesh
     from pyrender.constants import GLTF
@@ -169,6 +171,7 @@ def render_pyrender(scene: Any, camera: Any, renderer: Any) -> tuple[Any, Any]:
             texture = getattr(primitive.material, "baseColorTexture", None)
             if texture is not None:
                 texture.sampler.magFilter = texture.sampler.minFilter = GLTF.NEAREST
+            primitive.material.doubleSided = primitive.material.doubleSided or two_sided
         world.add(mesh, pose=pose)
     lens = pyrender.PerspectiveCamera(yfov=math.radians(camera.fov_y), znear=camera.near,
                                       zfar=camera.far, aspectRatio=1.0)
@@ -176,6 +179,17 @@ def render_pyrender(scene: Any, camera: Any, renderer: Any) -> tuple[Any, Any]:
     colour, depth = renderer.render(world, flags=pyrender.RenderFlags.FLAT
                                     | pyrender.RenderFlags.RGBA)
     return colour, depth
+
+
+def says_sidedness(path: Path) -> bool:
+    """Whether the file says which side of a surface is drawn: glTF does (``doubleSided``,
+    back faces culled by default), and both renderers honour it. OBJ, STL, PLY and OFF say
+    nothing, and COLLADA only where an effect asks for double-sided: pyshade draws their
+    back faces (an open mesh is seen through its holes from inside, as in MeshLab or
+    Blender), pyrender culls them, so its image of an open or inward-wound mesh loses what
+    lies behind the holes. The silhouette compares geometry, so for those files pyrender
+    draws both sides too."""
+    return path.suffix.lower() in (".gltf", ".glb")
 
 
 def nearest_textures(scene: Any) -> Any:
@@ -290,7 +304,8 @@ def compare(path: Path, name: str, gl: Any, peer: Any) -> tuple[Result, list[Any
     mask = frame.outputs["mask"]
     ours_colour = albedo_as_flat_shader_writes(frame.outputs["albedo"], mask, textured)
     tm_scene, result.note = trimesh_scene(path)
-    colour, depth = render_pyrender(tm_scene, scene.camera, peer)
+    two_sided = not says_sidedness(path)
+    colour, depth = render_pyrender(tm_scene, scene.camera, peer, two_sided)
     # Coverage is the lit image's alpha: blended surfaces (opacity < 1) cover pixels but,
     # writing no depth, write no data outputs either (mask and albedo stay 0 there).
     ours, theirs = frame.color[..., 3] > 0, depth > 0
