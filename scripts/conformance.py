@@ -134,7 +134,7 @@ def trimesh_scene(path: Path) -> tuple[Any, str]:
     loaded = trimesh.load(str(path), force="scene", process=False)
     if path.suffix.lower() == ".dae":
         root = dae_root(path)
-        if not np.allclose(root, np.eye(4)):
+        if loaded.geometry and not np.allclose(root, np.eye(4)):  # (empty: no graph)
             loaded.apply_transform(root)
             return loaded, "trimesh ignores <unit>/<up_axis>: applied by the harness"
     return loaded, ""
@@ -267,7 +267,7 @@ def reasons(asset: Any, tm_scene: Any) -> list[str]:
         found.append("metal: pyshade's albedo is rho_d = base (1 - m), the diffuse "
                      "reflectance; pyrender's flat render the base colour")
     if any(p.mesh.colors is not None and p.material_name not in asset.materials
-           and asset.format in ("PLY", "OFF", "OBJ") for p in asset.parts):
+           and asset.format in ("PLY", "OFF", "OBJ", "COLLADA") for p in asset.parts):
         found.append("vertex colours under pyshade's default material (rho_d 0.8): its "
                      "albedo is 0.8 c, pyrender's flat render c (its default base colour 1)")
     if any(p.mesh.colors is not None and p.material.alpha_mode == "opaque"
@@ -293,11 +293,13 @@ def compare(path: Path, name: str, gl: Any, peer: Any) -> tuple[Result, list[Any
     scene = asset_scene(asset, (SIZE, SIZE), azimuth=30.0, elevation=20.0)
     textured = [o.material.texture is not None for o in scene.objects]
     result.textured = any(textured)
-    # Where the file gives no colour at all (no material found, no texture or vertex
-    # colour), each viewer draws its own default grey: nothing to compare (the silhouette
-    # still is).
-    authored = any(part.material_name in asset.materials or part.mesh.colors is not None
-                   or part.material.texture is not None for part in asset.parts)
+    # Where the file gives a part no colour (no material found, no texture or vertex
+    # colour), each viewer draws its own default grey: those parts' pixels are not
+    # compared (the silhouette still is), nor a file's colour where no part has one.
+    authored = np.array([False, *(part.material_name in asset.materials
+                                  or part.mesh.colors is not None
+                                  or part.material.texture is not None
+                                  for part in asset.parts)])
     lit = gl.render(scene, encoding="srgb").color
     frame = gl.render(nearest_textures(scene), outputs=("color", "albedo", "mask"),
                       encoding="srgb")
@@ -313,7 +315,8 @@ def compare(path: Path, name: str, gl: Any, peer: Any) -> tuple[Result, list[Any
     result.silhouette = silhouette_agreement(ours, theirs)
     interior = erode(ours) & erode(theirs) & (mask > 0) & ~blended_cover(gl, scene)
     result.note = "; ".join(filter(None, [result.note, *reasons(asset, tm_scene)]))
-    if interior.any() and authored:
+    interior &= authored[mask]
+    if interior.any():
         diff = np.abs(ours_colour - colour[..., :3].astype(np.float64))
         result.colour = float(diff[interior].mean())
     shown = np.zeros((SIZE, SIZE, 4), np.uint8)
