@@ -8,20 +8,24 @@ read twice: by pyshade (its own readers) and by trimesh (with yourdfpy for URDF)
 pyrender draws. Both render it at 128 x 128 from one camera, pyshade's orbit camera
 framing the model's bounds (azimuth 30, elevation 20 degrees):
 
-- silhouette: pyshade's object mask against pyrender's depth. A pixel covered by one and
-  not the other counts as agreeing when the other covers a pixel within one pixel of it
-  (pyrender blends its edges, so raw coverage differs along every edge); the share that
-  agrees, over the pixels either covers, must be at least 99.5 %.
+- silhouette: pyshade's coverage (the lit image's alpha) against pyrender's depth. A
+  pixel covered by one and not the other counts as agreeing when the other covers a pixel
+  within one pixel of it (pyrender blends its edges, so raw coverage differs along every
+  edge); the share that agrees, over the pixels either covers, must be at least 99.5 %.
+  Files that say nothing of sidedness (all but glTF) are drawn two-sided by both
+  (says_sidedness).
 - colour: pyshade's ``albedo`` output (rho_d x vertex colour x texel, the unlit base
   colour, linear float) against pyrender's FLAT render (base colour factor x texel x
   vertex colour, the texel as stored), both 8-bit in the encoding pyrender's flat shader
   writes: a textured object's albedo sRGB-encoded (pyrender multiplies the stored, sRGB
   texel; pyshade decodes it first), an untextured one's linear (pyrender writes factors and
   vertex colours as given, as pyshade reads them), chosen pixel by pixel from pyshade's
-  object mask. Mean absolute difference over the RGB of interior pixels (covered in both,
-  1 pixel from any edge of either) at most 2 / 255. Files that give no colour at all (no
-  material found, no texture or vertex colour) are drawn in each viewer's own default
-  grey: their colour is not compared ("-").
+  object mask; textures sampled nearest by both (nearest_textures). Mean absolute
+  difference over the RGB of interior pixels (covered in both, 1 pixel from any edge of
+  either and from any edge between two parts) at most 2 / 255. Parts the file gives no
+  colour (no material found, no texture or vertex colour) are drawn in each viewer's own
+  default grey: their pixels are not compared, and a file with no such part shows "-".
+  Blended surfaces are left out of it too (blended_cover).
 
 trimesh ignores COLLADA's <unit> and <up_axis>; the harness applies them to trimesh's
 scene from its own reading of the file (pyshade honours them, as the specification asks),
@@ -242,6 +246,19 @@ def silhouette_agreement(a: npt.NDArray[np.bool_], b: npt.NDArray[np.bool_]) -> 
     return float(agree[union].mean())
 
 
+def part_edges(ids: npt.NDArray[np.int32]) -> npt.NDArray[np.bool_]:
+    """Pixels with a neighbour (8-connected) of another part: where two parts meet, a
+    pixel's colour is either part's by a fraction of a pixel of position, as along the
+    silhouette, so the colour is not compared there."""
+    padded = np.pad(ids, 1, mode="edge")
+    height, width = ids.shape
+    edges = np.zeros(ids.shape, bool)
+    for dy in (0, 1, 2):
+        for dx in (0, 1, 2):
+            edges |= padded[dy:dy + height, dx:dx + width] != ids
+    return edges
+
+
 def erode(mask: npt.NDArray[np.bool_]) -> npt.NDArray[np.bool_]:
     from pyshade.compare import dilate
     return ~dilate(~mask, 1)
@@ -315,7 +332,7 @@ def compare(path: Path, name: str, gl: Any, peer: Any) -> tuple[Result, list[Any
     result.silhouette = silhouette_agreement(ours, theirs)
     interior = erode(ours) & erode(theirs) & (mask > 0) & ~blended_cover(gl, scene)
     result.note = "; ".join(filter(None, [result.note, *reasons(asset, tm_scene)]))
-    interior &= authored[mask]
+    interior &= authored[mask] & ~part_edges(mask)
     if interior.any():
         diff = np.abs(ours_colour - colour[..., :3].astype(np.float64))
         result.colour = float(diff[interior].mean())
@@ -509,14 +526,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--backend", default=None, help="pyshade's backend (egl, osmesa)")
     parser.add_argument("--table-from", type=Path, nargs="+", default=None,
                         metavar="RESULTS", help="measure nothing: write --out's "
-                        "conformance.md from these runs' results.jsonl, in order")
+                        "table (--table) from these runs' results.jsonl, in order")
+    parser.add_argument("--table", default="conformance.md",
+                        help="the table's file name in --out (conformance.md)")
     args = parser.parse_args(argv)
     if args.table_from:
         if args.out is None:
-            parser.error("--table-from writes OUT/conformance.md: give --out")
+            parser.error("--table-from writes the table into --out: give --out")
         merged = [r for path in args.table_from for r in load_results(path).values()]
         args.out.mkdir(parents=True, exist_ok=True)
-        (args.out / "conformance.md").write_text(table(merged, args.images_url))
+        (args.out / args.table).write_text(table(merged, args.images_url))
         print(summary_lines(merged)[-1])
         return 0 if merged and all(r.passed for r in merged) else 1
     if not args.corpus:
