@@ -74,6 +74,9 @@ class Result:
     triangles: int = 0
     silhouette: float = float("nan")
     colour: float = float("nan")
+    # the colour again with pyshade's default rho_d taken out of vertex-coloured parts
+    # that have no material (DEFAULT_UNDER_COLOURS), where the file has such parts
+    colour_white: float = float("nan")
     coverage: float = 0.0
     textured: bool = False
     note: str = ""
@@ -264,6 +267,20 @@ def erode(mask: npt.NDArray[np.bool_]) -> npt.NDArray[np.bool_]:
     return ~dilate(~mask, 1)
 
 
+DEFAULT_DIFFUSE = 0.8  # pyshade's Material().diffuse, each channel
+
+
+def default_under_colours(asset: Any) -> npt.NDArray[np.bool_]:
+    """By object id (index 0 the background): the parts drawn with pyshade's default
+    material (rho_d 0.8) under the file's vertex colours, where the file gives them no
+    material: pyshade's albedo there is 0.8 c, pyrender's flat render (default base colour
+    1) c. glTF is not among them: its reader draws COLOR_0 on a white default."""
+    return np.array([False, *(p.mesh.colors is not None and p.material_name not in
+                              asset.materials and not asset.format.startswith("glTF")
+                              and p.material.diffuse == (DEFAULT_DIFFUSE,) * 3
+                              for p in asset.parts)])
+
+
 def reasons(asset: Any, tm_scene: Any) -> list[str]:
     """Known causes of a difference, found from the two readings."""
     found = []
@@ -283,8 +300,7 @@ def reasons(asset: Any, tm_scene: Any) -> list[str]:
     if any(p.material.kind == "metal" for p in asset.parts):
         found.append("metal: pyshade's albedo is rho_d = base (1 - m), the diffuse "
                      "reflectance; pyrender's flat render the base colour")
-    if any(p.mesh.colors is not None and p.material_name not in asset.materials
-           and asset.format in ("PLY", "OFF", "OBJ", "COLLADA") for p in asset.parts):
+    if default_under_colours(asset).any():
         found.append("vertex colours under pyshade's default material (rho_d 0.8): its "
                      "albedo is 0.8 c, pyrender's flat render c (its default base colour 1)")
     if any(p.mesh.colors is not None and p.material.alpha_mode == "opaque"
@@ -336,6 +352,12 @@ def compare(path: Path, name: str, gl: Any, peer: Any) -> tuple[Result, list[Any
     if interior.any():
         diff = np.abs(ours_colour - colour[..., :3].astype(np.float64))
         result.colour = float(diff[interior].mean())
+        under = default_under_colours(asset)
+        if under[1:].any():  # the convention's whole share, measured
+            white = frame.outputs["albedo"] / np.where(under[mask], DEFAULT_DIFFUSE, 1.0)[
+                ..., None]
+            again = albedo_as_flat_shader_writes(white.astype(np.float32), mask, textured)
+            result.colour_white = float(np.abs(again - colour[..., :3])[interior].mean())
     shown = np.zeros((SIZE, SIZE, 4), np.uint8)
     shown[..., :3] = ours_colour.astype(np.uint8)
     shown[..., 3] = 255 * ours
@@ -392,7 +414,10 @@ def row(result: Result, images_url: str) -> str:
         return f"| `{name}` | | | | error | {result.error} |"
     colour = "-" if math.isnan(result.colour) else f"{result.colour:.2f}"
     verdict = "pass" if result.passed else "FAIL"
-    note = "; ".join(filter(None, [result.note, "textured (sRGB)" if result.textured else ""]))
+    white = ("" if math.isnan(result.colour_white) else
+             f"colour {result.colour_white:.2f} with rho_d 1 under those vertex colours")
+    note = "; ".join(filter(None, [result.note, white,
+                                   "textured (sRGB)" if result.textured else ""]))
     link = f" [montage]({images_url}{result.montage})" if result.montage else ""
     return (f"| `{name}` | {result.triangles} | {100 * result.silhouette:.2f} % | {colour} | "
             f"{verdict} | {note}{link} |")
