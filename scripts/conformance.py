@@ -74,9 +74,10 @@ class Result:
     triangles: int = 0
     silhouette: float = float("nan")
     colour: float = float("nan")
-    # the colour again with pyshade's default rho_d taken out of vertex-coloured parts
-    # that have no material (DEFAULT_UNDER_COLOURS), where the file has such parts
-    colour_white: float = float("nan")
+    # the colour again with pyrender's conventions put on pyshade's albedo, where one of
+    # them applies (as_pyrender_conventions), and which
+    colour_conventions: float = float("nan")
+    conventions: str = ""
     coverage: float = 0.0
     textured: bool = False
     note: str = ""
@@ -281,6 +282,45 @@ def default_under_colours(asset: Any) -> npt.NDArray[np.bool_]:
                               for p in asset.parts)])
 
 
+def as_pyrender_conventions(albedo: npt.NDArray[np.float32], mask: npt.NDArray[np.int32],
+                            asset: Any, textured: list[bool]
+                            ) -> tuple[npt.NDArray[np.float64], str]:
+    """pyshade's albedo in 8-bit steps as pyrender's flat shader would compute it from
+    pyshade's own reading, and which of its two conventions changed anything:
+
+    - rho_d 1, not pyshade's default 0.8, under vertex colours a file gives no material
+      (default_under_colours): albedo / 0.8;
+    - a textured part's factor f = rho_d on the stored texel: f encode(albedo / f) where
+      pyshade's value is encode(f t) (parts with vertex colours too are left as they are:
+      the factor varies by vertex).
+
+    Where the result matches pyrender's image, those conventions are the whole
+    difference."""
+    from pyshade.outputs.encoding import encode_srgb
+    out = albedo_as_flat_shader_writes(albedo, mask, textured)
+    under = default_under_colours(asset)
+    applied = []
+    if under[1:].any():
+        white = albedo / np.where(under[mask], DEFAULT_DIFFUSE, 1.0)[..., None]
+        out = np.where(under[mask][..., None],
+                       albedo_as_flat_shader_writes(white.astype(np.float32), mask, textured),
+                       out)
+        applied.append("rho_d 1 under the file's vertex colours")
+    factored = False
+    for number, part in enumerate(asset.parts, start=1):
+        factor = np.asarray(part.material.diffuse, np.float64)
+        if (part.material.texture is None or part.mesh.colors is not None
+                or factor.min() >= 0.999):
+            continue
+        here = mask == number
+        ratio = np.clip(albedo[here] / np.where(factor > 0, factor, 1.0), 0.0, 1.0)
+        out[here] = np.round(255 * factor * encode_srgb(ratio))
+        factored = True
+    if factored:
+        applied.append("the factor on the stored texel")
+    return out, " and ".join(applied)
+
+
 def reasons(asset: Any, tm_scene: Any) -> list[str]:
     """Known causes of a difference, found from the two readings."""
     found = []
@@ -352,12 +392,11 @@ def compare(path: Path, name: str, gl: Any, peer: Any) -> tuple[Result, list[Any
     if interior.any():
         diff = np.abs(ours_colour - colour[..., :3].astype(np.float64))
         result.colour = float(diff[interior].mean())
-        under = default_under_colours(asset)
-        if under[1:].any():  # the convention's whole share, measured
-            white = frame.outputs["albedo"] / np.where(under[mask], DEFAULT_DIFFUSE, 1.0)[
-                ..., None]
-            again = albedo_as_flat_shader_writes(white.astype(np.float32), mask, textured)
-            result.colour_white = float(np.abs(again - colour[..., :3])[interior].mean())
+        again, result.conventions = as_pyrender_conventions(frame.outputs["albedo"], mask,
+                                                             asset, textured)
+        if result.conventions:  # what of the difference the conventions are, measured
+            result.colour_conventions = float(
+                np.abs(again - colour[..., :3])[interior].mean())
     shown = np.zeros((SIZE, SIZE, 4), np.uint8)
     shown[..., :3] = ours_colour.astype(np.uint8)
     shown[..., 3] = 255 * ours
@@ -414,8 +453,9 @@ def row(result: Result, images_url: str) -> str:
         return f"| `{name}` | | | | error | {result.error} |"
     colour = "-" if math.isnan(result.colour) else f"{result.colour:.2f}"
     verdict = "pass" if result.passed else "FAIL"
-    white = ("" if math.isnan(result.colour_white) else
-             f"colour {result.colour_white:.2f} with rho_d 1 under those vertex colours")
+    white = ("" if math.isnan(result.colour_conventions) else
+             f"colour {result.colour_conventions:.2f} with pyrender's conventions "
+             f"({result.conventions})")
     note = "; ".join(filter(None, [result.note, white,
                                    "textured (sRGB)" if result.textured else ""]))
     link = f" [montage]({images_url}{result.montage})" if result.montage else ""
