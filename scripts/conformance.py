@@ -68,6 +68,10 @@ CURRENT = "measuring.txt"  # the file being measured, for a resume after a crash
 FILE_SECONDS = 300  # one file's limit (the largest robots take some 20 s)
 
 
+class PeerError(Exception):
+    """trimesh, yourdfpy or pyrender could not read or draw a file pyshade drew."""
+
+
 @dataclass
 class Result:
     name: str  # the file's path inside the corpus folder holding it (shown_name)
@@ -378,9 +382,12 @@ def compare(path: Path, name: str, gl: Any, peer: Any) -> tuple[Result, list[Any
                       encoding="srgb")
     mask = frame.outputs["mask"]
     ours_colour = albedo_as_flat_shader_writes(frame.outputs["albedo"], mask, textured)
-    tm_scene, result.note = trimesh_scene(path)
     two_sided = not says_sidedness(path)
-    colour, depth = render_pyrender(tm_scene, scene.camera, peer, two_sided)
+    try:
+        tm_scene, result.note = trimesh_scene(path)
+        colour, depth = render_pyrender(tm_scene, scene.camera, peer, two_sided)
+    except Exception as exc:  # the peer's failure, told apart from pyshade's
+        raise PeerError(f"trimesh/pyrender: {type(exc).__name__}: {exc}") from exc
     # Coverage is the lit image's alpha: blended surfaces (opacity < 1) cover pixels but,
     # writing no depth, write no data outputs either (mask and albedo stay 0 there).
     ours, theirs = frame.color[..., 3] > 0, depth > 0
@@ -558,8 +565,11 @@ def run(roots: list[Path], out: Path | None, limit: int | None = None,
                 if out is not None and result.source not in no_montages_for:
                     result.montage = montage_name(name)
                     montage(images, out / result.montage)
-            except Exception as exc:  # a file either side cannot read: one row, go on
-                result = Result(name, error=f"{type(exc).__name__}: {str(exc)[:160]}")
+            except PeerError as exc:  # pyshade drew it, the peer could not: one row, go on
+                result = Result(name, error=str(exc)[:200])
+            except Exception as exc:  # pyshade could not read it: one row, go on
+                result = Result(name, error=f"pyshade: {type(exc).__name__}: "
+                                            f"{str(exc)[:160]}")
             finally:
                 signal.alarm(0)
             results.append(result)
