@@ -190,3 +190,25 @@ def test_zero_size_shapes_are_skipped_and_bad_scales_named(tmp_path: Path) -> No
       <mesh filename="{stl}" scale="1 1 1 1"/></geometry></visual></link></robot>""")
     with pytest.raises(MeshError, match="link 'foot': mesh scale"):
         load_urdf(path)
+
+
+def test_a_relative_mesh_missing_beside_the_urdf_is_found_above_it(tmp_path: Path) -> None:
+    # pybullet_data's differential/diff_ring.urdf names "differential/diff_ring.stl" from
+    # the data folder's root, as pybullet's search path resolves it: found in the nearest
+    # folder above that holds it, with a note; the triangles are the STL's own (its
+    # header's count, read with struct).
+    stl = ROBOTS / "double_pendulum_description" / "meshes" / "link2.stl"
+    folder = tmp_path / "differential"
+    folder.mkdir()
+    (folder / "ring.stl").write_bytes(stl.read_bytes())
+    path = folder / "ring.urdf"
+    path.write_text("""<robot name="r"><link name="ring"><visual><geometry>
+      <mesh filename="differential/ring.stl"/></geometry></visual></link></robot>""")
+    with pytest.warns(UserWarning, match=r"'differential/ring.stl' is not beside the URDF"):
+        asset = load_urdf(path)
+    (count,) = struct.unpack_from("<I", stl.read_bytes(), 80)
+    assert asset.triangle_count == count
+    path.write_text("""<robot name="r"><link name="ring"><visual><geometry>
+      <mesh filename="elsewhere/ring.stl"/></geometry></visual></link></robot>""")
+    with pytest.raises(MeshError, match=r"link 'ring': mesh 'elsewhere/ring.stl' not found"):
+        load_urdf(path)

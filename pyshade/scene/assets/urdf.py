@@ -7,7 +7,9 @@ visual's URDF ``<material>`` (its own, or one named at the robot's top level) ov
 mesh file's materials, as ROS viewers draw it: ``<color rgba>`` -> rho_d (and rho_a) with
 opacity a, ``<texture filename>`` -> the texture. ``package://PKG/PATH`` is looked up in
 each package path (as PKG/PATH and PATH), then in the URDF's folder and the folders above
-it (a ROS package is the folder named PKG); relative paths are relative to the URDF.
+it (a ROS package is the folder named PKG); relative paths are relative to the URDF, or
+else to the nearest folder above it that holds them (as pybullet's search path resolves
+them; noted).
 
 URDF is z-up; pyshade's world is y-up, so the robot is turned as COLLADA's Z_UP is (a
 COLLADA link mesh keeps its raw axes, whatever its <up_axis>, with its <unit>). Parts
@@ -135,8 +137,15 @@ def resolve(name: str, path: Path, search: list[Path]) -> Path | None:
         return None
     if name.startswith("file://"):
         name = unquote(name[len("file://"):])
-    candidate = Path(name) if Path(name).is_absolute() else path.parent / name
-    return candidate if candidate.is_file() else None
+    if Path(name).is_absolute():
+        return Path(name) if Path(name).is_file() else None
+    # Relative to the URDF; else, as pybullet resolves a name against its search path too
+    # (pybullet_data's differential/diff_ring.urdf names differential/diff_ring.stl from
+    # the data folder's root), in the folders above it, nearest first.
+    for folder in (path.parent, *path.resolve().parent.parents):
+        if (folder / name).is_file():
+            return folder / name
+    return None
 
 
 def _visual_parts(visual: Any, label: str, path: Path, search: list[Path],
@@ -182,6 +191,12 @@ def _mesh_parts(mesh: Any, label: str, path: Path, search: list[Path],
                         "found (looked in the package paths, the URDF's folder and the ones "
                         "above it); give the folder holding the package with --package-path "
                         "(package_paths=)")
+    plain = mesh.filename
+    if "://" not in plain and not Path(plain).is_absolute() and not (
+            path.parent / plain).is_file():
+        asset.skip(f"link {label.split('/')[0]!r}: mesh {plain!r} is not beside the URDF: "
+                   f"drawn from {found} (a folder above it, as pybullet's search path finds "
+                   "it)")
     if found.suffix.lower() == ".dae":
         # A link mesh's coordinates are the link's own, whatever <up_axis> says: exporters
         # write Y_UP over z-up link geometry, and ROS viewers draw the raw axes (with
