@@ -33,6 +33,7 @@ from ...errors import MeshError
 from ..model import MAX_INTENSITY, Material, Texture, Vec3
 from .asset import Asset, AssetPart
 from .build import indexed_mesh
+from .image_paths import find_image
 from .normals import DEFAULT_CREASE_ANGLE
 
 # COLLADA's up axis -> the rotation taking it to +y (column vectors, model to world)
@@ -223,11 +224,13 @@ def _texture(value: Any, base_dir: Path, srgb: bool, what: str, asset: Asset,
         asset.skip(f"material {material!r}: {what} texture has no image: skipped")
         return None
     from urllib.parse import unquote
-    target = base_dir / unquote(str(image.path).removeprefix("file://")).replace("\\", "/")
-    if not target.is_file():
+    target, moved = find_image(unquote(str(image.path).removeprefix("file://")), base_dir)
+    if target is None:
         asset.skip(f"material {material!r}: {what} image {image.path!r} not found next to "
                    "the file: skipped")
         return None
+    if moved:
+        asset.skip(f"material {material!r}: {what} {moved}")
     filters = {sampler.minfilter, sampler.magfilter} - {None}
     nearest = bool(filters) and filters <= set(NEAREST_FILTERS)
     return Texture(image=str(target), srgb=srgb, filter="nearest" if nearest else "bilinear")

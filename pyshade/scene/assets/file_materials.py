@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..model import MAX_INTENSITY, Material, Texture, Vec3
+from .image_paths import find_image
 
 DIELECTRIC_F0 = 0.04
 MTL_IGNORED = ("Ni", "Tf", "sharpness")  # refraction index, transmission filter: no term
@@ -93,10 +94,12 @@ def _map(args: list[str], base_dir: Path, srgb: bool, what: str,
     if len(args) > 1 and args[0].startswith("-"):
         notes.append(f"{what} options {' '.join(args[:-1])!r} are not supported: ignored")
     name = args[-1] if args[0].startswith("-") else " ".join(args)
-    path = (base_dir / name.replace("\\", "/"))
-    if not path.is_file():
+    path, moved = find_image(name, base_dir)
+    if path is None:
         notes.append(f"{what} image {name!r} not found next to the file: skipped")
         return None
+    if moved:
+        notes.append(f"{what}: {moved}")
     return Texture(image=str(path), srgb=srgb)
 
 
