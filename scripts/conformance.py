@@ -43,6 +43,7 @@ import argparse
 import json
 import math
 import os
+import re
 import signal
 import sys
 import warnings
@@ -457,7 +458,10 @@ def montage_name(name: str) -> str:
 def row(result: Result, images_url: str) -> str:
     name = short_name(result.name)
     if result.error:
-        return f"| `{name}` | | | | error | {result.error} |"
+        # the machine's own folders out of the message (the row names the file)
+        error = re.sub(r"/\S*/(?:cmeel\.prefix/share/example-robot-data|pybullet_data)/",
+                       "…/", result.error).replace("|", "/")
+        return f"| `{name}` | | | | error | {error} |"
     colour = "-" if math.isnan(result.colour) else f"{result.colour:.2f}"
     verdict = "pass" if result.passed else "FAIL"
     white = ("" if math.isnan(result.colour_conventions) else
@@ -496,7 +500,8 @@ def table(results: list[Result], images_url: str) -> str:
     rows = ["| file | triangles | silhouette agreement | albedo against flat, mean abs "
             "(8-bit) | verdict | notes |", "|---|---|---|---|---|---|",
             *(row(r, images_url) for r in results)]
-    return "\n".join([head, "", *summary_lines(results), "", *rows, ""])
+    title = "# pyshade against pyrender, file by file (written by scripts/conformance.py)"
+    return "\n".join([title, "", head, "", *summary_lines(results), "", *rows, ""])
 
 
 def load_results(path: Path) -> dict[str, Result]:
