@@ -273,28 +273,13 @@ def erode(mask: npt.NDArray[np.bool_]) -> npt.NDArray[np.bool_]:
     return ~dilate(~mask, 1)
 
 
-DEFAULT_DIFFUSE = 0.8  # pyshade's Material().diffuse, each channel
-
-
-def default_under_colours(asset: Any) -> npt.NDArray[np.bool_]:
-    """By object id (index 0 the background): the parts drawn with pyshade's default
-    material (rho_d 0.8) under the file's vertex colours, where the file gives them no
-    material: pyshade's albedo there is 0.8 c, pyrender's flat render (default base colour
-    1) c. glTF is not among them: its reader draws COLOR_0 on a white default."""
-    return np.array([False, *(p.mesh.colors is not None and p.material_name not in
-                              asset.materials and not asset.format.startswith("glTF")
-                              and p.material.diffuse == (DEFAULT_DIFFUSE,) * 3
-                              for p in asset.parts)])
-
-
 def as_pyrender_conventions(albedo: npt.NDArray[np.float32], mask: npt.NDArray[np.int32],
                             asset: Any, textured: list[bool]
                             ) -> tuple[npt.NDArray[np.float64], str]:
     """pyshade's albedo in 8-bit steps as pyrender's flat shader would compute it from
-    pyshade's own reading, and which of its two conventions changed anything:
+    pyshade's own reading, and whether its convention changed anything (vertex colours
+    under no material are white diffuse in pyshade too, as in pyrender, so need none):
 
-    - rho_d 1, not pyshade's default 0.8, under vertex colours a file gives no material
-      (default_under_colours): albedo / 0.8;
     - a textured part's factor f = rho_d on the stored texel: f encode(albedo / f) where
       pyshade's value is encode(f t) (parts with vertex colours too are left as they are:
       the factor varies by vertex).
@@ -303,14 +288,7 @@ def as_pyrender_conventions(albedo: npt.NDArray[np.float32], mask: npt.NDArray[n
     difference."""
     from pyshade.outputs.encoding import encode_srgb
     out = albedo_as_flat_shader_writes(albedo, mask, textured)
-    under = default_under_colours(asset)
     applied = []
-    if under[1:].any():
-        white = albedo / np.where(under[mask], DEFAULT_DIFFUSE, 1.0)[..., None]
-        out = np.where(under[mask][..., None],
-                       albedo_as_flat_shader_writes(white.astype(np.float32), mask, textured),
-                       out)
-        applied.append("rho_d 1 under the file's vertex colours")
     factored = False
     for number, part in enumerate(asset.parts, start=1):
         factor = np.asarray(part.material.diffuse, np.float64)
@@ -345,9 +323,6 @@ def reasons(asset: Any, tm_scene: Any) -> list[str]:
     if any(p.material.kind == "metal" for p in asset.parts):
         found.append("metal: pyshade's albedo is rho_d = base (1 - m), the diffuse "
                      "reflectance; pyrender's flat render the base colour")
-    if default_under_colours(asset).any():
-        found.append("vertex colours under pyshade's default material (rho_d 0.8): its "
-                     "albedo is 0.8 c, pyrender's flat render c (its default base colour 1)")
     if any(p.mesh.colors is not None and p.material.alpha_mode == "opaque"
            and p.mesh.colors.shape[1] == 4 and float(p.mesh.colors[:, 3].min()) < 1.0
            for p in asset.parts):

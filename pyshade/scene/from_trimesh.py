@@ -27,7 +27,7 @@ from ..errors import MeshError
 from .assets.asset import AssetWarning
 from .assets.build import indexed_mesh
 from .assets.camera import default_lights, near_far, orbit_camera
-from .assets.file_materials import pbr_to_classic, pbr_vertex_color_specular
+from .assets.file_materials import default_material, pbr_to_classic, pbr_vertex_color_specular
 from .meshes import DEFAULT_CREASE_ANGLE, Mesh
 from .model import (
     MAX_INTENSITY,
@@ -116,7 +116,8 @@ def _material(visual: Any) -> Material:
                         opacity=_alpha(material.diffuse))
     if material is not None:
         return Material(diffuse=_rgb(material.main_color))
-    return Material()
+    # Colour visuals: the colours drawn per vertex, as authored (default_material).
+    return default_material(getattr(visual, "kind", None) in ("vertex", "face"))
 
 
 def _mesh(geometry: trimesh.Trimesh, name: str, crease_angle: float) -> Mesh:

@@ -76,22 +76,21 @@ def test_pass_counts_by_source_and_format(harness: ModuleType) -> None:
     assert lines[-1] == "| **all** | 4 | 1 | 2 | 1 |"
 
 
-def test_pyrender_s_conventions_put_on_the_albedo(harness: ModuleType) -> None:
-    # Part 1: textured, rho_d 0.5; part 2: vertex colours under pyshade's default 0.8 with
-    # no material from the file. pyrender's flat shader writes 0.5 t (t the stored byte)
-    # for the first and c for the second: from albedos 0.5 decode(t) and 0.8 c.
+def test_pyrender_s_convention_put_on_the_albedo(harness: ModuleType) -> None:
+    # Part 1: textured, rho_d 0.5; part 2: vertex colours under no material from the file,
+    # white diffuse in pyshade as in pyrender. pyrender's flat shader writes 0.5 t (t the
+    # stored byte) for the first and c for the second: from albedos 0.5 decode(t) and c.
     def part(diffuse: tuple[float, ...], texture: object, colors: object) -> SimpleNamespace:
         return SimpleNamespace(material=SimpleNamespace(diffuse=diffuse, texture=texture),
                                mesh=SimpleNamespace(colors=colors), material_name="")
     asset = SimpleNamespace(format="PLY", materials={}, parts=[
         part((0.5, 0.5, 0.5), object(), None),
-        part((0.8, 0.8, 0.8), None, np.ones((3, 4)))])
+        part((1.0, 1.0, 1.0), None, np.ones((3, 4)))])
     t = 0.4  # the stored texel, 102 / 255
     decoded = ((t + 0.055) / 1.055) ** 2.4
-    albedo = np.array([[[0.5 * decoded] * 3, [0.8 * 0.3] * 3]], np.float32)
+    albedo = np.array([[[0.5 * decoded] * 3, [0.25] * 3]], np.float32)
     mask = np.array([[1, 2]], np.int32)
     out, applied = harness.as_pyrender_conventions(albedo, mask, asset, [True, False])
     assert out[0, 0].tolist() == [round(255 * 0.5 * t)] * 3  # 51
-    assert out[0, 1].tolist() == [round(255 * 0.3)] * 3
-    assert applied == ("rho_d 1 under the file's vertex colours and the factor on the "
-                       "stored texel")
+    assert out[0, 1].tolist() == [round(255 * 0.25)] * 3
+    assert applied == "the factor on the stored texel"

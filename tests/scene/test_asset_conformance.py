@@ -65,6 +65,12 @@ def _mesh(corners: dict[str, np.ndarray | None], name: str) -> Mesh:
                 uvs=corners["uvs"], colors=corners["colors"])
 
 
+def _unstated_material(mesh: Mesh) -> Material:
+    """A part its file gives no material, as the docs state it: white diffuse where the
+    part has vertex colours (drawn as authored, rho_d x c = c), pyshade's grey otherwise."""
+    return Material(diffuse=(1.0, 1.0, 1.0)) if mesh.colors is not None else Material()
+
+
 def _mtl_material(values: dict[str, list], base: Path) -> Material:
     """MTL -> pyshade, as the docs' table states it (written out here, not imported)."""
     kd = tuple(values.get("Kd", [0.8, 0.8, 0.8]))
@@ -81,9 +87,10 @@ def _mtl_material(values: dict[str, list], base: Path) -> Material:
 
 def _obj_objects(path: Path) -> list[SceneObject]:
     parts, mtl = asset_reader.obj(path)
-    return [SceneObject(_mesh(corners.arrays(), name),
-                        _mtl_material(mtl[name], path.parent) if name in mtl else Material(),
-                        name=name) for name, corners in parts.items()]
+    meshes = {name: _mesh(corners.arrays(), name) for name, corners in parts.items()}
+    return [SceneObject(mesh, _mtl_material(mtl[name], path.parent) if name in mtl
+                        else _unstated_material(mesh), name=name)
+            for name, mesh in meshes.items()]
 
 
 def _gltf_texture(document: dict, info: dict) -> Texture:
@@ -136,15 +143,16 @@ def _gltf_objects(path: Path) -> list[SceneObject]:
 
 
 def _ply_objects(path: Path) -> list[SceneObject]:
-    return [SceneObject(_mesh(asset_reader.ply_ascii(path).arrays(), path.name))]
+    mesh = _mesh(asset_reader.ply_ascii(path).arrays(), path.name)
+    return [SceneObject(mesh, _unstated_material(mesh))]
 
 
 def _binary_ply_objects(path: Path) -> list[SceneObject]:
     positions, faces, colours = asset_reader.ply_binary(path)  # no normals: crease angle
     corners = faces.reshape(-1)
-    return [SceneObject(Mesh(positions[corners], asset_reader.crease_normals(positions, faces),
-                             np.arange(len(corners)).reshape(-1, 3), path.name,
-                             colors=colours[corners]))]
+    mesh = Mesh(positions[corners], asset_reader.crease_normals(positions, faces),
+                np.arange(len(corners)).reshape(-1, 3), path.name, colors=colours[corners])
+    return [SceneObject(mesh, _unstated_material(mesh))]
 
 
 def _stl_objects(path: Path) -> list[SceneObject]:
@@ -157,9 +165,9 @@ def _stl_objects(path: Path) -> list[SceneObject]:
 def _off_objects(path: Path) -> list[SceneObject]:
     positions, faces, colours = asset_reader.off(path)
     corners = faces.reshape(-1)
-    return [SceneObject(Mesh(positions[corners], asset_reader.crease_normals(positions, faces),
-                             np.arange(len(corners)).reshape(-1, 3), path.name,
-                             colors=colours[corners]))]
+    mesh = Mesh(positions[corners], asset_reader.crease_normals(positions, faces),
+                np.arange(len(corners)).reshape(-1, 3), path.name, colors=colours[corners])
+    return [SceneObject(mesh, _unstated_material(mesh))]
 
 
 CASES = {"link.obj": _obj_objects, "ball.stl": _stl_objects, "ball.off": _off_objects,

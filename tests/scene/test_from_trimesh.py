@@ -22,7 +22,8 @@ def _box(colour: list[int]) -> trimesh.Trimesh:
 def test_visuals_map_to_materials() -> None:
     # Face colours are drawn per face (each face's corners get its colour), not averaged.
     red = scene_from_trimesh(_box([255, 0, 0, 255])).objects[0]
-    assert red.material == pyshade.Material()
+    # No material but colours: white diffuse, so the colours show as authored.
+    assert red.material == pyshade.Material(diffuse=(1.0, 1.0, 1.0))
     assert red.mesh.colors is not None and np.all(red.mesh.colors == [1.0, 0.0, 0.0, 1.0])
     pbr = trimesh.visual.TextureVisuals(material=trimesh.visual.material.PBRMaterial(
         baseColorFactor=[0.9, 0.6, 0.2, 1.0], metallicFactor=1.0, roughnessFactor=0.2))

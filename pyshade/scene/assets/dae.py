@@ -33,6 +33,7 @@ from ...errors import MeshError
 from ..model import MAX_INTENSITY, Material, Texture, Vec3
 from .asset import Asset, AssetPart
 from .build import indexed_mesh
+from .file_materials import default_material
 from .image_paths import find_image
 from .normals import DEFAULT_CREASE_ANGLE
 
@@ -152,15 +153,15 @@ def _add_primitive(asset: Asset, path: Path, geometry: Any, index: int, primitiv
     symbol = primitive.material
     bound = geometry.materialnodebysymbol.get(symbol)
     effect = None if bound is None or bound.target is None else bound.target.effect
+    mesh, how = _mesh(f"{path.name}:{label}", primitive, crease_angle)
     if effect is None:
-        material, two_sided, name = Material(), None, ""
+        material, two_sided, name = default_material(mesh.colors is not None), None, ""
         if symbol:
             asset.skip(f"geometry {label!r}: material symbol {symbol!r} is not bound "
                        "(bind_material): default drawn")
     else:
         name = bound.target.name or bound.target.id
         material, two_sided = effect_material(effect, path.parent, asset, name)
-    mesh, how = _mesh(f"{path.name}:{label}", primitive, crease_angle)
     matrix = root @ np.asarray(geometry.matrix, np.float64)
     if not np.isfinite(matrix).all():
         raise MeshError(f"{path}: geometry {label!r} is placed by a non-finite node "

@@ -26,7 +26,7 @@ glTF 2.0 metallic-roughness (base = baseColorFactor.rgb, m = metallic, r = rough
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from ..model import MAX_INTENSITY, Material, Texture, Vec3
@@ -136,6 +136,16 @@ def tr_opacity(tr: float, notes: list[str]) -> float:
                      "write Tr 1 for an opaque material; write d 0 for an invisible one")
         return 1.0
     return 1.0 - tr
+
+
+def default_material(colored: bool) -> Material:
+    """The material of a part its file gives none: pyshade's default (rho_d = 0.8 grey),
+    or, for a part with vertex colours c, the same with rho_d = 1, so that rho_d x c = c:
+    the colours show as authored, as trimesh, pyrender, MeshLab and Blender show them (the
+    grey would darken every colour by a fifth). glTF's own default is
+    :func:`pyshade.scene.assets.gltf.vertex_colour_default`."""
+    plain = Material()
+    return replace(plain, diffuse=(1.0, 1.0, 1.0)) if colored else plain
 
 
 def mtl_to_material(mtl: MtlMaterial, base_dir: Path) -> tuple[Material, list[str]]:

@@ -14,7 +14,7 @@ from ...errors import MeshError
 from ..model import Material
 from .asset import Asset, AssetPart
 from .build import corner_mesh, fan
-from .file_materials import MtlMaterial, mtl_to_material, parse_mtl
+from .file_materials import MtlMaterial, default_material, mtl_to_material, parse_mtl
 from .normals import DEFAULT_CREASE_ANGLE
 from .text import read_text
 
@@ -154,10 +154,10 @@ def _add_part(asset: Asset, path: Path, obj: _ObjStatements, name: str,
     found = library.get(name)
     if name and found is None:
         asset.skip(f"usemtl {name!r}: no such material in the MTL files; default drawn")
-    material_value = found if found is not None else Material()
     label = name or "default"
     mesh, how = corner_mesh(f"{path.name}:{label}", keys, obj.positions,
                             obj.normals or None, obj.uvs or None, colours, crease_angle)
+    material_value = found if found is not None else default_material(mesh.colors is not None)
     if obj.smoothing and how != "file":
         asset.skip(f"part {label!r}: smoothing groups (s) not used; normals computed "
                    "with the crease angle instead")

@@ -9,9 +9,9 @@ from pathlib import Path
 import numpy as np
 
 from ...errors import MeshError
-from ..model import Material
 from .asset import Asset, AssetPart
 from .build import fan, indexed_mesh
+from .file_materials import default_material
 from .normals import DEFAULT_CREASE_ANGLE
 from .text import read_text
 
@@ -71,5 +71,6 @@ def read_off(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     else:
         mesh, how = indexed_mesh(path.name, positions, flat[corners], normals, None, colours,
                                  crease_angle)
-    asset.parts.append(AssetPart(mesh, Material(), np.eye(4), path.stem, how))
+    material = default_material(mesh.colors is not None)
+    asset.parts.append(AssetPart(mesh, material, np.eye(4), path.stem, how))
     return asset

@@ -17,9 +17,9 @@ import numpy.typing as npt
 
 from ...errors import MeshError
 from ..meshes import Mesh
-from ..model import Material
 from .asset import Asset, AssetPart
 from .build import corner_mesh, fan, indexed_mesh
+from .file_materials import default_material
 from .normals import DEFAULT_CREASE_ANGLE
 
 TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2",
@@ -207,7 +207,8 @@ def read_ply(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
     face_element, face = read["face"]
     faces = _faces(path, face_element, face, vertices, asset)
     mesh, how = _mesh(path, vertices, faces, face, crease_angle)
-    asset.parts.append(AssetPart(mesh, Material(), np.eye(4), path.stem, how))
+    material = default_material(mesh.colors is not None)
+    asset.parts.append(AssetPart(mesh, material, np.eye(4), path.stem, how))
     return asset
 
 
