@@ -14,6 +14,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..scene import Light, Scene, Transform
+from ..scene.mesh_origin import placed
 from ..scene.meshes import Mesh
 
 # World boxes by (mesh.key, transform): keyed on the mesh's digest, so the cache keeps no
@@ -27,7 +28,7 @@ def mesh_bounds(mesh: Mesh, transform: Transform) -> npt.NDArray[np.float64]:
     key = (mesh.key, transform)
     bounds = _MESH_BOUNDS.get(key)
     if bounds is None:
-        model = transform.matrix()
+        model = placed(transform.matrix(), mesh.origin)
         points = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
         bounds = np.array([points.min(axis=0), points.max(axis=0)])
         bounds.flags.writeable = False

@@ -64,7 +64,9 @@ class ShadowPass:
     ``views``: (world to clip space, lower-left corner of the tile) per face drawn, each
     face ``face_size`` texels square; ``lookup``: world to the map's light space as the
     main pass reads it (a point light: the offset from the light); ``depth_range``: a
-    point light's near and far planes (else unused)."""
+    point light's near and far planes (else unused); ``origin``: the render origin the
+    map is drawn from (pyshade.plan.render_origin; its bounds' centre, 0 unless far), on
+    which the map's depths do not depend."""
 
     index: int
     light_index: int
@@ -76,6 +78,7 @@ class ShadowPass:
     depth_range: tuple[float, float]
     draws: tuple[Draw, ...]
     kind: PassKind = "shadow"
+    origin: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     @property
     def casters(self) -> tuple[tuple[str, Transform], ...]:

@@ -25,7 +25,7 @@ from ..variant.source import ShaderFeatures
 from .culling import back_faces_hidden
 from .draw_order import draw_order
 from .features import SHADOW_FEATURES, features_for
-from .light_views import light_view_projection, point_light_faces, scene_bounds
+from .light_views import bounding_sphere, light_view_projection, point_light_faces, scene_bounds
 from .outputs import OutputPlan, PlanKey
 from .passes import (
     Draw,
@@ -36,6 +36,7 @@ from .passes import (
     ShadowPass,
     reflection_matrix,
 )
+from .render_origin import relative_origin
 
 _DTYPE_NAMES = {"uint8": "RGBA8", "float16": "RGBA16F", "float32": "RGBA32F"}
 
@@ -229,6 +230,7 @@ def shadow_passes(scene: Scene) -> tuple[ShadowPass, ...]:
     if not casting or not scene.objects:
         return ()  # nothing casts, nothing is shadowed: an empty scene has no bounds to fit
     bounds = scene_bounds(scene)
+    origin = relative_origin(*bounding_sphere(bounds))
     draws = tuple(Draw(i, obj, SHADOW_FEATURES) for i, obj in enumerate(scene.objects))
     passes = []
     for k, (j, light) in enumerate(casting):
@@ -241,9 +243,9 @@ def shadow_passes(scene: Scene) -> tuple[ShadowPass, ...]:
             lookup = np.eye(4)
             lookup[:3, 3] = -np.asarray(light.position, np.float64)
             passes.append(ShadowPass(k, j, light, (3 * size, 2 * size), size, views, lookup,
-                                     (near, far), draws))
+                                     (near, far), draws, origin=origin))
         else:
             lookup = light_view_projection(light, bounds)
             passes.append(ShadowPass(k, j, light, (size, size), size, ((lookup, (0, 0)),),
-                                     lookup, (0.0, 0.0), draws))
+                                     lookup, (0.0, 0.0), draws, origin=origin))
     return tuple(passes)

@@ -23,7 +23,7 @@ def scene_triangles(scene: Scene) -> Array:
     """(T, 3, 3) world-space corners of every triangle in the scene."""
     chunks = []
     for obj in scene.objects:
-        model = obj.transform.matrix()
+        model = obj.model_matrix()
         points = obj.mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
         chunks.append(points[obj.mesh.faces.astype(np.int64)])
     return np.concatenate(chunks)

@@ -41,7 +41,7 @@ class World:
 def world_of(obj: SceneObject, features: ShaderFeatures) -> World:
     """The object's mesh in world space, as the renderer draws it for ``features``."""
     mesh = with_uvs(obj.mesh) if features.uv else obj.mesh
-    model = obj.transform.matrix()
+    model = obj.model_matrix()
     positions = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
     normal_matrix = np.linalg.inv(model[:3, :3]).T
     normals = mesh.normals.astype(np.float64) @ normal_matrix.T

@@ -11,6 +11,7 @@ import numpy.typing as npt
 
 from ..outputs.encoding import Encoding
 from ..plan.outputs import OutputPlan
+from ..plan.render_origin import ZERO, Origin, camera_origin, shifted_eye
 from ..scene import Scene
 from ..variant.output_layout import RAW_SURFACE_PLANES
 from .readback import coverage, object_ids, surface_outputs
@@ -72,11 +73,20 @@ OUTPUTS: dict[str, str] = {
 def planned_frame(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan, scene: Scene,
                   backend: str) -> Frame:
     """The Frame of an output plan's read-back planes (pyshade.gpu.plan_target.finish_planes):
-    every output already in its final form, alpha from the colour's alpha. Without
-    colour or alpha asked for, ``color`` is an empty (0, 0, 4) array."""
+    every output already in its final form, alpha from the colour's alpha, a far
+    camera's positions moved back from its render origin. Without colour or alpha asked
+    for, ``color`` is an empty (0, 0, 4) array."""
     color = planes.get("color")
     outputs = {name: planes[name] for name in ("color", *plan.data, "window_depth")
                if name in planes and (name != "color" or plan.color_output)}
+    origin = camera_origin(scene.camera)
+    if "position" in outputs and origin != ZERO:
+        # The GPU wrote positions relative to the render origin; the background's 0 stays
+        # 0 (a surface point exactly at the origin, to float32's last bit, would too).
+        position = outputs["position"]
+        outputs["position"] = np.where(
+            (position != 0).any(axis=-1, keepdims=True),
+            position.astype(np.float64) + np.asarray(origin, np.float64), 0.0).astype(np.float32)
     if color is None:
         color = _NO_COLOR
     elif plan.alpha:
@@ -96,13 +106,24 @@ def surface_frame(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan, 
     them on the CPU (pyshade.render.readback.surface_outputs)."""
     position, normal, uv = (planes[name] for name in RAW_SURFACE_PLANES)
     camera = scene.camera
-    outputs = surface_outputs(planes, plan, camera.eye, camera.forward(), scene.background[3])
+    origin = camera_origin(camera)
+    outputs = surface_outputs(planes, plan, shifted_eye(camera.eye, origin), camera.forward(),
+                              scene.background[3], origin)
     return Frame(
         color=planes["color"],  # type: ignore[arg-type]
         backend=backend,
-        position=position[..., :3].copy(),  # type: ignore[arg-type]
+        position=_unshifted(position[..., :3], origin),  # type: ignore[arg-type]
         normal=normal[..., :3].copy(),  # type: ignore[arg-type]
         object_id=object_ids(position),
         uv=uv[..., :2].copy(),  # type: ignore[arg-type]
         visibility=uv[..., 2].copy(),  # type: ignore[arg-type]
         outputs=outputs, camera=camera.name)
+
+
+def _unshifted(position: npt.NDArray[np.generic], origin: Origin) -> npt.NDArray[np.float32]:
+    """A raw position plane (relative to the render origin) in world space, float32."""
+    if origin == ZERO:
+        return position.copy()  # type: ignore[return-value]
+    moved: npt.NDArray[np.float32] = (position.astype(np.float64)
+                                      + np.asarray(origin, np.float64)).astype(np.float32)
+    return moved

@@ -27,11 +27,16 @@ def object_ids(position: npt.NDArray[np.generic]) -> npt.NDArray[np.int32]:
 
 
 def surface_outputs(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan,
-                    eye: tuple[float, ...], forward: npt.ArrayLike, background_alpha: float
+                    eye: tuple[float, ...], forward: npt.ArrayLike, background_alpha: float,
+                    origin: tuple[float, float, float] = (0.0, 0.0, 0.0)
                     ) -> dict[str, npt.NDArray[np.generic]]:
     """A surface plan's outputs from its finished planes, computed on the CPU: float32,
     background 0 (object id 0): the mask as the rounded id, the normal re-normalised,
-    depth along ``forward`` from ``eye`` (view_depth), alpha as :func:`coverage`."""
+    depth along ``forward`` from ``eye`` (view_depth), alpha as :func:`coverage`.
+
+    The position plane and ``eye`` are relative to the pass's render ``origin``
+    (pyshade.plan.render_origin): depth is taken between them, the position output is
+    moved back by ``origin`` in float64."""
     color = planes["color"]
     position = planes["surface_position"]
     ids = object_ids(position)
@@ -42,8 +47,9 @@ def surface_outputs(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan
     if "mask" in plan.derived:
         outputs["mask"] = ids
     if "position" in plan.derived:
-        outputs["position"] = np.where(covered[..., None], position[..., :3], 0.0).astype(
-            np.float32)
+        world = position[..., :3] if not any(origin) else \
+            position[..., :3].astype(np.float64) + np.asarray(origin, np.float64)
+        outputs["position"] = np.where(covered[..., None], world, 0.0).astype(np.float32)
     if "normal" in plan.derived:
         n = planes["surface_normal"][..., :3].astype(np.float64)
         length = np.linalg.norm(n, axis=-1, keepdims=True)

@@ -150,7 +150,7 @@ def _mesh(geometry: trimesh.Trimesh, name: str, crease_angle: float) -> Mesh:
 def _world_bounds(objects: list[SceneObject]) -> npt.NDArray[np.float64]:
     corners = []
     for obj in objects:
-        model = obj.transform.matrix()
+        model = obj.model_matrix()
         points = obj.mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
         corners += [points.min(axis=0), points.max(axis=0)]
     stacked = np.array(corners)

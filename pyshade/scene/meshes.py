@@ -18,6 +18,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import MeshError
+from .mesh_origin import ZERO, Origin, mesh_origin
 
 if TYPE_CHECKING:
     from .model import Scene
@@ -58,22 +59,35 @@ class Mesh:
 
     The arrays are copied, validated (finite, in range) and made read-only; ``key`` is a
     digest of their contents, so equal meshes share GPU buffers.
+
+    ``positions`` are stored relative to ``origin`` (float64, the mesh's own coordinates
+    of its stored (0, 0, 0)): a vertex is at ``positions[i] + origin``. With ``origin``
+    None it is chosen by :func:`pyshade.scene.mesh_origin.mesh_origin` from the positions
+    as given, in float64 before the cast to float32: (0, 0, 0) unless the mesh lies
+    farther than 256 times its size from (0, 0, 0), then the centre of its box. Every
+    model matrix built for the stored positions carries it (``SceneObject.model_matrix``).
     """
 
-    __slots__ = ("bounds", "closed", "colors", "faces", "key", "name", "normals", "positions",
-                 "shape", "uvs")
+    __slots__ = ("bounds", "closed", "colors", "faces", "key", "name", "normals", "origin",
+                 "positions", "shape", "uvs")
 
     def __init__(self, positions: npt.ArrayLike, normals: npt.ArrayLike, faces: npt.ArrayLike,
                  name: str = "mesh", shape: Shape | None = None,
                  uvs: npt.ArrayLike | None = None, closed: bool = False,
-                 colors: npt.ArrayLike | None = None) -> None:
+                 colors: npt.ArrayLike | None = None,
+                 origin: npt.ArrayLike | None = None) -> None:
         self.name = name
         # A closed surface wound counter-clockwise seen from outside: from outside it, its
         # back faces are always behind its front faces (pyshade.plan.culling may skip them).
         self.closed = closed
         # The exact surface a built-in shape tessellates (None for meshes from files).
         self.shape = shape
-        self.positions: npt.NDArray[np.float32] = np.array(positions, dtype=np.float32)
+        given = np.asarray(positions, dtype=np.float64)
+        self.origin: Origin = mesh_origin(given) if origin is None else _origin(origin, name)
+        # The subtraction in float64, then float32: the digits a far mesh would lose.
+        self.positions: npt.NDArray[np.float32] = (
+            np.array(given, dtype=np.float32) if self.origin == ZERO
+            else (given - np.asarray(self.origin, np.float64)).astype(np.float32))
         self.normals: npt.NDArray[np.float32] = np.array(normals, dtype=np.float32)
         self.faces: npt.NDArray[np.uint32] = np.array(faces, dtype=np.uint32)
         # Texture coordinates (N, 2), (0, 0) at the texture's bottom left; None if untextured.
@@ -94,10 +108,13 @@ class Mesh:
                 or self.colors.min(initial=0.0) < 0.0 or self.colors.max(initial=0.0) > 1.0):
             raise MeshError(f"mesh {name!r}: vertex colours must be one RGBA in [0, 1] per "
                             f"vertex; got shape {self.colors.shape}")
-        # (2, 3) local bounding box, low and high corner (positions are read-only).
+        # (2, 3) bounding box in the mesh's own coordinates (the stored positions' box
+        # moved by origin), low and high corner (positions are read-only).
         self.bounds: npt.NDArray[np.float64] = np.array(
             [self.positions.min(axis=0), self.positions.max(axis=0)], np.float64) \
             if len(self.positions) else np.zeros((2, 3))
+        if self.origin != ZERO:
+            self.bounds += np.asarray(self.origin, np.float64)
         digest = hashlib.blake2b(digest_size=16)
         arrays = [self.positions, self.normals, self.faces]
         if self.uvs is not None:
@@ -105,6 +122,8 @@ class Mesh:
         if self.colors is not None:
             digest.update(b"colors")
             arrays.append(self.colors)
+        if self.origin != ZERO:  # a mesh at (0, 0, 0) keeps the key it always had
+            digest.update(b"origin" + np.asarray(self.origin, np.float64).tobytes())
         for array in arrays:
             array.flags.writeable = False
             digest.update(array.tobytes())
@@ -117,6 +136,22 @@ class Mesh:
     @property
     def triangle_count(self) -> int:
         return int(self.faces.shape[0])
+
+    def float64_positions(self) -> npt.NDArray[np.float64]:
+        """The vertices in the mesh's own coordinates, float64: positions + origin (a new
+        array)."""
+        positions: npt.NDArray[np.float64] = self.positions.astype(np.float64)
+        if self.origin != ZERO:
+            positions += np.asarray(self.origin, np.float64)
+        return positions
+
+
+def _origin(origin: npt.ArrayLike, name: str) -> Origin:
+    """A given origin as three finite floats."""
+    values = np.asarray(origin, np.float64)
+    if values.shape != (3,) or not np.isfinite(values).all():
+        raise MeshError(f"mesh {name!r}: origin must be 3 finite numbers, got {origin!r}")
+    return (float(values[0]), float(values[1]), float(values[2]))
 
 
 def validate_arrays(
@@ -180,7 +215,7 @@ def with_uvs(mesh: Mesh) -> Mesh:
     if shape is None:
         raise MeshError(f"mesh {mesh.name!r} has no texture coordinates; export it with UVs")
     corners = mesh.faces.reshape(-1)
-    p = mesh.positions.astype(np.float64)[corners]
+    p = mesh.float64_positions()[corners]
     if shape.kind in ("sphere", "torus"):
         u = (np.arctan2(p[:, 0], p[:, 2]) / (2 * np.pi)) % 1.0
         if shape.kind == "sphere":
@@ -212,8 +247,9 @@ def with_uvs(mesh: Mesh) -> Mesh:
     else:  # plane
         uvs = np.stack([p[:, 0] / shape.size[0] + 0.5, 0.5 - p[:, 2] / shape.size[1]], axis=1)
     colors = None if mesh.colors is None else mesh.colors[corners]
-    return Mesh(p, mesh.normals[corners], np.arange(len(corners)).reshape(-1, 3),
-                f"{mesh.name} with uvs", shape, uvs, closed=mesh.closed, colors=colors)
+    return Mesh(mesh.positions[corners], mesh.normals[corners],
+                np.arange(len(corners)).reshape(-1, 3), f"{mesh.name} with uvs", shape, uvs,
+                closed=mesh.closed, colors=colors, origin=mesh.origin)
 
 
 def _grid_faces(rows: int, columns: int, wrap_columns: bool) -> npt.NDArray[np.int64]:
@@ -331,7 +367,7 @@ def load_mesh(path: str | Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> M
     offset = 0
     for part in parts:
         m = part.matrix
-        positions.append(part.mesh.positions.astype(np.float64) @ m[:3, :3].T + m[:3, 3])
+        positions.append(part.mesh.float64_positions() @ m[:3, :3].T + m[:3, 3])
         normal_matrix = np.linalg.inv(m[:3, :3]).T
         normals.append(part.mesh.normals.astype(np.float64) @ normal_matrix.T)
         faces.append(part.mesh.faces.astype(np.int64) + offset)

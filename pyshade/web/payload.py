@@ -129,7 +129,7 @@ def _light_switches(scene: Scene) -> list[dict[str, Any]]:
 
 
 def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
-    model, normal_matrix, winding = model_matrices(obj.transform)
+    model, normal_matrix, winding = model_matrices(obj.transform, obj.mesh.origin)
     variants = {}
     for shading in SHADINGS:
         source = shader_source(web_features(scene, obj, shading), target="gles300")

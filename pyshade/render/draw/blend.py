@@ -20,7 +20,7 @@ def draw_blended(draw: DrawContext, scene: Scene, obj: SceneObject, mesh: Mesh,
     and A = a + (1 - a) A_dst, depth tested but not written; the surface planes keep the
     opaque surface under it."""
     ctx = draw.ctx
-    model = obj.transform.matrix()
+    model = obj.model_matrix()
     world = mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
     faces = np.ascontiguousarray(mesh.faces[back_to_front(world, mesh.faces, scene)])
     index_buffer = ctx.buffer(faces.tobytes())

@@ -10,9 +10,11 @@ import numpy as np
 import numpy.typing as npt
 
 from ...gpu.std140 import pack_frame, pack_lights, pack_material
+from ...plan.render_origin import ZERO, Origin, camera_origin, shifted_eye, shifted_model
 from ...scene import Camera, Light, Material, Transform
+from ...scene.mesh_origin import placed
 from ...scene.vectors import FLOAT32_TINY
-from .look_at import camera_view, projection, view_direction
+from .look_at import camera_view, look_at, projection, view_direction
 
 
 # The uniform blocks' bytes, packed once per value (lights, materials and frames are frozen
@@ -55,15 +57,28 @@ _FRAME = struct.Struct("<3f4x3f4x3f4x")
 def camera_matrices(camera: Camera, size: tuple[int, int]) -> tuple[bytes, tuple[float, ...]]:
     """The view-projection uniform (bytes) and the view direction, computed once per camera
     (cameras are frozen; a turntable's are each used once, a re-render's again) in plain
-    floats, the projection once per lens (pyshade.render.draw.look_at)."""
-    view_projection = projection(camera, size) @ camera_view(camera)
+    floats, the projection once per lens (pyshade.render.draw.look_at). The view looks
+    from the eye in the camera's render origin's shifted world (pyshade.plan.render_origin):
+    look_at(eye - o, target - o, up), composed in float64."""
+    origin = camera_origin(camera)
+    if origin == ZERO:
+        view = camera_view(camera)
+    else:
+        eye, target = shifted_eye(camera.eye, origin), shifted_eye(camera.target, origin)
+        view = look_at(eye, target, tuple(float(c) for c in camera.up))  # type: ignore[arg-type]
+    view_projection = projection(camera, size) @ view
     return matrix_bytes(view_projection), view_direction(camera)
 
 
 @lru_cache(maxsize=1024)
-def model_matrices(transform: Transform) -> tuple[bytes, bytes, float]:
-    """u_model, u_normal_matrix (bytes) and the winding sign of a (frozen) transform."""
-    model = transform.matrix()
+def model_matrices(transform: Transform, origin: Origin = ZERO,
+                   render_origin: Origin = ZERO) -> tuple[bytes, bytes, float]:
+    """u_model, u_normal_matrix (bytes) and the winding sign of a (frozen) transform, for a
+    mesh stored relative to ``origin`` (Mesh.origin) drawn in the world shifted by
+    ``render_origin``: u_model = translate(-render_origin) @ transform @ translate(origin),
+    composed in float64 and only then rounded to float32 (the two translations cancel
+    there, not on the GPU). The normal matrix and winding are the transform's."""
+    model = shifted_model(placed(transform.matrix(), origin), render_origin)
     normal_matrix = np.linalg.inv(model[:3, :3]).T.astype(np.float64)
     winding = float(np.sign(np.linalg.det(model[:3, :3])))
     return matrix_bytes(model), matrix_bytes(normal_matrix), winding

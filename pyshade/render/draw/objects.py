@@ -15,6 +15,7 @@ from ...gpu.units import (
     TEXTURE_UNIT,
 )
 from ...plan import Draw
+from ...plan.render_origin import ZERO, Origin, shifted_lookup, shifted_plane
 from ...scene import Material
 from ...scene.meshes import with_uvs
 from ...variant.report import set_switches as _set_switches
@@ -65,7 +66,8 @@ def _program(draw: DrawContext, surface_pass: SurfacePass, item: Draw) -> modern
 def _set_object_uniforms(program: moderngl.Program, surface_pass: SurfacePass, draw: Draw,
                          view_projection: bytes) -> None:
     obj = draw.obj
-    model, normal_matrix, winding = model_matrices(obj.transform)
+    model, normal_matrix, winding = model_matrices(obj.transform, obj.mesh.origin,
+                                                   surface_pass.origin)
     _set(program, "u_winding_sign", winding)
     _set(program, "u_edge_color", tuple(obj.wire_color))
     _set(program, "u_view_projection", view_projection)
@@ -75,7 +77,8 @@ def _set_object_uniforms(program: moderngl.Program, surface_pass: SurfacePass, d
     _set(program, "u_alpha_cutoff", float(obj.material.alpha_cutoff))
     _set(program, "u_object_id", draw.index)
     if surface_pass.clip_plane is not None:
-        _set(program, "u_clip_plane", tuple(float(c) for c in surface_pass.clip_plane))
+        plane = shifted_plane(surface_pass.clip_plane, surface_pass.origin)
+        _set(program, "u_clip_plane", tuple(float(c) for c in plane))
     elif surface_pass.uber:
         # The uber program always writes gl_ClipDistance[0], and llvmpipe clips by it even
         # with GL_CLIP_DISTANCE0 off: a zero plane keeps everything.
@@ -91,7 +94,7 @@ def _bind_textures(draw: DrawContext, program: moderngl.Program, surface_pass: S
         _set(program, "u_mirror_image", MIRROR_UNIT)
         _set(program, "u_reflectivity", float(material.reflectivity))
     if features.shadows:
-        bind_shadow_maps(program, surface_pass.shadow_maps)
+        bind_shadow_maps(program, surface_pass.shadow_maps, surface_pass.origin)
     if features.reflection:
         environment = surface_pass.scene.environment
         assert environment is not None
@@ -109,14 +112,17 @@ def _bind_textures(draw: DrawContext, program: moderngl.Program, surface_pass: S
     bind_maps(draw, program, material, features)
 
 
-def bind_shadow_maps(program: moderngl.Program, shadow_maps: list[ShadowMap]) -> None:
-    """The maps on their units and their matrices, ranges, biases and texel sizes."""
+def bind_shadow_maps(program: moderngl.Program, shadow_maps: list[ShadowMap],
+                     origin: Origin = ZERO) -> None:
+    """The maps on their units and their matrices (from the world shifted by ``origin``,
+    the pass's render origin), ranges, biases and texel sizes."""
     member = program.get("u_shadow_matrix", None)
     if isinstance(member, moderngl.Uniform):
         # The compiler keeps only the array elements the shader reads (the uber program
         # keeps all four: the rest are padding).
-        matrices = b"".join(m.matrix for m in shadow_maps).ljust(64 * member.array_length,
-                                                                   b"\0")
+        matrices = b"".join(
+            m.matrix if origin == ZERO else matrix_bytes(shifted_lookup(m.lookup, origin))
+            for m in shadow_maps).ljust(64 * member.array_length, b"\0")
         member.write(matrices[:64 * member.array_length])
     for k, shadow_map in enumerate(shadow_maps):
         shadow_map.texture.use(location=FIRST_SHADOW_UNIT + k)

@@ -8,6 +8,8 @@ import moderngl
 
 from ...gpu import gl_state
 from ...plan import MirrorPass, ShadowPass
+from ...plan.render_origin import shifted_lookup
+from ...scene.model.types import Matrix
 from ...variant.report import set_uniform as _set
 from .context import DrawContext
 from .matrices import matrix_bytes, model_matrices
@@ -21,6 +23,7 @@ class ShadowMap(NamedTuple):
     bias: float
     texel: float  # one texel of a face, in texture coordinates of the face
     depth_range: tuple[float, float]  # a point light's near and far planes (else unused)
+    lookup: Matrix  # ``matrix`` in float64, composed with a far pass's render origin
 
 
 def draw_shadow_maps(draw: DrawContext, shadows: tuple[ShadowPass, ...]) -> list[ShadowMap]:
@@ -35,7 +38,7 @@ def draw_shadow_maps(draw: DrawContext, shadows: tuple[ShadowPass, ...]) -> list
         target = draw.shadow_maps.for_light(shadow.index, shadow.map_size)
         maps.append(ShadowMap(matrix_bytes(shadow.lookup), target.texture,
                               shadow.light.shadow_bias, 1.0 / shadow.face_size,
-                              shadow.depth_range))
+                              shadow.depth_range, shadow.lookup))
         content = (shadow.light, shadow.casters)
         if target.holds == content:
             continue  # this light and its casters are already in the map
@@ -50,15 +53,18 @@ def _draw_depth(draw: DrawContext, program: moderngl.Program, shadow: ShadowPass
     draw.counters.shadow_passes += 1
     size = shadow.face_size
     # Slope-scaled bias against acne: the map's depths pushed back by the slope.
+    origin = shadow.origin  # the map's own render origin (ShadowPass)
     with gl_state.drawing_into(draw.ctx, framebuffer), \
             gl_state.depth_test(draw.gl_state, "<"), \
             gl_state.polygon_offset(draw.ctx, shadow.light.shadow_slope_bias, 1.0):
         framebuffer.clear(depth=1.0)
         for matrix, corner in shadow.views:
             framebuffer.viewport = (*corner, size, size)
-            _set(program, "u_light_view_projection", matrix_bytes(matrix))
+            _set(program, "u_light_view_projection",
+                 matrix_bytes(shifted_lookup(matrix, origin)))
             for caster in shadow.draws:
-                model, _, _ = model_matrices(caster.obj.transform)
+                model, _, _ = model_matrices(caster.obj.transform, caster.obj.mesh.origin,
+                                             origin)
                 _set(program, "u_model", model)
                 draw.meshes.vertex_array(draw.meshes.upload(caster.obj.mesh),
                                          program).render(moderngl.TRIANGLES)
@@ -69,5 +75,6 @@ def seen_in_mirror(maps: list[ShadowMap], shadows: tuple[ShadowPass, ...],
     """The same maps as the mirror pass reads them: a point of the reflected scene is the
     reflection of a real one, so its light-space position is ``lookup @ reflect`` of it
     (the reflected scene's lights and casters are the real ones reflected)."""
-    return [shadow_map._replace(matrix=matrix_bytes(mirror.shadow_lookup(shadow)))
-            for shadow_map, shadow in zip(maps, shadows, strict=True)]
+    return [shadow_map._replace(matrix=matrix_bytes(lookup), lookup=lookup)
+            for shadow_map, shadow in zip(maps, shadows, strict=True)
+            for lookup in (mirror.shadow_lookup(shadow),)]

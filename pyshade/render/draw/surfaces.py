@@ -13,6 +13,7 @@ import numpy.typing as npt
 from ...gpu import gl_state
 from ...gpu.units import BINDINGS, MATERIAL_BYTES
 from ...plan import Draw
+from ...plan.render_origin import Origin, camera_origin, shifted_eye, shifted_lights
 from ...scene import Scene
 from ...variant.output_layout import RAW_SURFACE_PLANES
 from ...variant.switch_table import UBER_MAX_LIGHTS
@@ -38,6 +39,12 @@ class SurfacePass:
     clip_plane: npt.NDArray[np.float64] | None = None
     mirror_image: moderngl.Texture | None = None
     corner: tuple[int, int] = (0, 0)
+
+    @property
+    def origin(self) -> Origin:
+        """The render origin the pass draws from (its camera's; pyshade.plan.render_origin):
+        every world-space uniform of the pass is relative to it."""
+        return camera_origin(self.scene.camera)
 
     @property
     def uber(self) -> bool:
@@ -94,13 +101,15 @@ def _write_frame_blocks(draw: DrawContext, surface_pass: SurfacePass
     scene = surface_pass.scene
     camera = scene.camera
     view_projection, view_direction = camera_matrices(camera, surface_pass.size)
-    lights = scene.directed_lights()
+    origin = surface_pass.origin
+    lights = shifted_lights(scene.directed_lights(), origin)
     slots = max(len(lights), 1, UBER_MAX_LIGHTS if surface_pass.uber else 1)
     # The lights' halfway vectors are constant, and packed, only for an infinite viewer
     # (the uber program too reads them only then).
     draw.blocks.write("PyshadeLights", packed_lights(
         lights, slots, view_direction if scene.viewer == "infinite" else None))
-    draw.blocks.write("PyshadeFrame", packed_frame(camera.eye, view_direction,
+    draw.blocks.write("PyshadeFrame", packed_frame(shifted_eye(camera.eye, origin),
+                                                   view_direction,
                                                        tuple(scene.total_global_ambient())))
     # Every object's material in one buffer written once, each draw binding its range:
     # writing a buffer that queued draws still read makes llvmpipe flush them first.

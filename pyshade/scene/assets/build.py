@@ -8,6 +8,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ...errors import MeshError
+from ..mesh_origin import ZERO, Origin, mesh_origin
 from ..meshes import Mesh
 from .normals import DEFAULT_CREASE_ANGLE, closed_surface, crease_normals, face_normals, weld
 from .repairs import bad_normals, drop_degenerate, note, repaired_normals
@@ -30,8 +31,13 @@ def fan(polygon_sizes: npt.NDArray[np.int64]) -> tuple[npt.NDArray[np.int64],
 def indexed_mesh(name: str, positions: npt.ArrayLike, faces: npt.ArrayLike,
                  normals: npt.ArrayLike | None = None, uvs: npt.ArrayLike | None = None,
                  colors: npt.ArrayLike | None = None,
-                 crease_angle: float = DEFAULT_CREASE_ANGLE) -> tuple[Mesh, str]:
-    """The mesh, and where its normals came from ("file" or "computed, crease N deg")."""
+                 crease_angle: float = DEFAULT_CREASE_ANGLE, origin: Origin = ZERO
+                 ) -> tuple[Mesh, str]:
+    """The mesh, and where its normals came from ("file" or "computed, crease N deg").
+
+    ``positions`` are relative to ``origin``; with the zero origin, a mesh far from it is
+    recentred here (:func:`pyshade.scene.mesh_origin.mesh_origin`), in float64 before
+    welding and normals, which work in float32 and would merge a far mesh's vertices."""
     p = np.asarray(positions, np.float64)
     f = np.asarray(faces, np.int64)
     if len(f) == 0 or len(p) == 0:
@@ -43,6 +49,10 @@ def indexed_mesh(name: str, positions: npt.ArrayLike, faces: npt.ArrayLike,
     if bad.size:
         raise MeshError(f"{name}: {bad.size} vertex position(s) are NaN or infinite (first at "
                         f"vertex {int(bad[0])}); repair the file before rendering")
+    if origin == ZERO:
+        origin = mesh_origin(p)
+        if origin != ZERO:
+            p = p - np.asarray(origin, np.float64)
     f = f[drop_degenerate(name, p, f)]
     if len(f) == 0:
         raise MeshError(f"{name}: holds no triangles of any area (every face is degenerate)")
@@ -52,14 +62,14 @@ def indexed_mesh(name: str, positions: npt.ArrayLike, faces: npt.ArrayLike,
         broken = int(bad_normals(normals).sum())
         n = repaired_normals(name, p, f, normals) if broken else normals
         how = f"file ({broken} bad one(s) recomputed from the faces)" if broken else "file"
-        return Mesh(p, n, f, name, uvs=uvs, colors=colors, closed=closed), how
+        return Mesh(p, n, f, name, uvs=uvs, colors=colors, closed=closed, origin=origin), how
     unit, weights, volume6 = face_normals(p, f)
     closed = closed_surface(p, f, welded, volume6)
     p, n, f, source = crease_normals(p, f, crease_angle, welded, (unit, weights))
     del unit, weights
     uv = None if uvs is None else np.asarray(uvs)[source]
     colour = None if colors is None else np.asarray(colors)[source]
-    return (Mesh(p, n, f, name, uvs=uv, colors=colour, closed=closed),
+    return (Mesh(p, n, f, name, uvs=uv, colors=colour, closed=closed, origin=origin),
             f"computed (crease angle {crease_angle:g} deg)")
 
 
@@ -87,6 +97,10 @@ def corner_mesh(name: str, corner_keys: npt.NDArray[np.int64], positions: npt.Ar
     corner_vertex = corner_vertex.reshape(-1)
     faces = corner_vertex.reshape(-1, 3)
     p = np.asarray(positions, np.float64)[keys[:, 0]]
+    # Relative to a far mesh's centre before any step in float32 (see indexed_mesh).
+    origin = mesh_origin(p)
+    if origin != ZERO:
+        p = p - np.asarray(origin, np.float64)
     faces = faces[drop_degenerate(name, p, faces)]
     if len(faces) == 0:
         raise MeshError(f"{name}: holds no triangles of any area (every face is degenerate)")
@@ -97,13 +111,14 @@ def corner_mesh(name: str, corner_keys: npt.NDArray[np.int64], positions: npt.Ar
     colour = None if colors is None else np.asarray(colors)[keys[:, 0]]
     has = keys[:, 1] >= 0
     if normals is not None and has.all():
-        return indexed_mesh(name, p, faces, np.asarray(normals)[keys[:, 1]], uv, colour)
-    mesh, how = indexed_mesh(name, p, faces, None, uv, colour, crease_angle)
+        return indexed_mesh(name, p, faces, np.asarray(normals)[keys[:, 1]], uv, colour,
+                            origin=origin)
+    mesh, how = indexed_mesh(name, p, faces, None, uv, colour, crease_angle, origin)
     if normals is None or not has.any():
         return mesh, how
     _, n, _, source = crease_normals(p, faces, crease_angle)
     n = np.where(has[source][:, None], np.asarray(normals, np.float64)[
         np.maximum(keys[source, 1], 0)], n)
     return (Mesh(mesh.positions, n, mesh.faces, name, uvs=mesh.uvs, colors=mesh.colors,
-                 closed=mesh.closed),
+                 closed=mesh.closed, origin=mesh.origin),
             f"file where given, else {how}")

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from ...errors import MeshError
+from ..mesh_origin import mesh_origin
 from ..model import Material
 from .asset import Asset, AssetPart
 from .build import indexed_mesh
@@ -39,7 +40,10 @@ def read_stl(path: Path, crease_angle: float = DEFAULT_CREASE_ANGLE) -> Asset:
         raise MeshError(f"mesh file {str(path)!r} holds no triangles")
     asset.notes.append("facet normals in the file are not used (flat and often zero); "
                        "vertex normals computed over welded corners")
-    point, _ = weld(corners)
+    # Welded relative to a far mesh's centre: float32 bits of coordinates near 1e7 would
+    # merge corners a unit apart (an ASCII file's float64 corners keep their digits).
+    origin = np.asarray(mesh_origin(np.asarray(corners, np.float64)), np.float64)
+    point, _ = weld(corners - origin)
     first = np.zeros(int(point.max()) + 1, np.int64)
     first[point[::-1]] = np.arange(len(point))[::-1]
     mesh, how = indexed_mesh(path.name, np.asarray(corners, np.float64)[first],

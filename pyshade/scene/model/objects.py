@@ -11,6 +11,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ...errors import SceneError
+from ..mesh_origin import placed
 from .material import Material, check_material
 from .rules import (
     COLOR,
@@ -133,6 +134,12 @@ class SceneObject:
     def wire_color(self) -> Vec3:
         return self.material.diffuse if self.edge_color is None else self.edge_color
 
+    def model_matrix(self) -> Matrix:
+        """World from the mesh's stored positions: ``transform.matrix() @
+        translate(mesh.origin)`` in float64 (the transform's own matrix where the origin is
+        0); whatever pairs the stored positions with a placement uses this one."""
+        return placed(self.transform.matrix(), self.mesh.origin)
+
 
 def check_object(obj: SceneObject, source: str, prefix: str) -> None:
     """An object's fields, its material and transform, and edge settings only on
@@ -163,7 +170,7 @@ def mirror_plane(obj: SceneObject, eye: Vec3) -> tuple[npt.NDArray[np.float64], 
 
     Raises ValueError when the object is not flat (its vertices off their best-fitting
     plane by more than 1e-6 of its size)."""
-    model = obj.transform.matrix()
+    model = obj.model_matrix()
     points = obj.mesh.positions.astype(np.float64) @ model[:3, :3].T + model[:3, 3]
     centre = points.mean(axis=0)
     _, spread, axes = np.linalg.svd(points - centre, full_matrices=False)
