@@ -82,12 +82,16 @@ class Mesh:
         self.closed = closed
         # The exact surface a built-in shape tessellates (None for meshes from files).
         self.shape = shape
-        given = np.asarray(positions, dtype=np.float64)
-        self.origin: Origin = mesh_origin(given) if origin is None else _origin(origin, name)
-        # The subtraction in float64, then float32: the digits a far mesh would lose.
-        self.positions: npt.NDArray[np.float32] = (
-            np.array(given, dtype=np.float32) if self.origin == ZERO
-            else (given - np.asarray(self.origin, np.float64)).astype(np.float32))
+        if origin is None:  # positions in the mesh's own coordinates: recentre if far
+            given = np.asarray(positions, dtype=np.float64)
+            self.origin: Origin = mesh_origin(given)
+            # The subtraction in float64, then float32: the digits a far mesh would lose.
+            self.positions: npt.NDArray[np.float32] = (
+                np.array(given, dtype=np.float32) if self.origin == ZERO
+                else (given - np.asarray(self.origin, np.float64)).astype(np.float32))
+        else:  # positions already relative to the given origin
+            self.origin = _origin(origin, name)
+            self.positions = np.array(positions, dtype=np.float32)
         self.normals: npt.NDArray[np.float32] = np.array(normals, dtype=np.float32)
         self.faces: npt.NDArray[np.uint32] = np.array(faces, dtype=np.uint32)
         # Texture coordinates (N, 2), (0, 0) at the texture's bottom left; None if untextured.
