@@ -82,16 +82,9 @@ class Mesh:
         self.closed = closed
         # The exact surface a built-in shape tessellates (None for meshes from files).
         self.shape = shape
-        if origin is None:  # positions in the mesh's own coordinates: recentre if far
-            given = np.asarray(positions, dtype=np.float64)
-            self.origin: Origin = mesh_origin(given)
-            # The subtraction in float64, then float32: the digits a far mesh would lose.
-            self.positions: npt.NDArray[np.float32] = (
-                np.array(given, dtype=np.float32) if self.origin == ZERO
-                else (given - np.asarray(self.origin, np.float64)).astype(np.float32))
-        else:  # positions already relative to the given origin
-            self.origin = _origin(origin, name)
-            self.positions = np.array(positions, dtype=np.float32)
+        self.positions: npt.NDArray[np.float32]
+        self.origin: Origin
+        self.positions, self.origin = _stored_positions(positions, origin, name)
         self.normals: npt.NDArray[np.float32] = np.array(normals, dtype=np.float32)
         self.faces: npt.NDArray[np.uint32] = np.array(faces, dtype=np.uint32)
         # Texture coordinates (N, 2), (0, 0) at the texture's bottom left; None if untextured.
@@ -150,12 +143,22 @@ class Mesh:
         return positions
 
 
-def _origin(origin: npt.ArrayLike, name: str) -> Origin:
-    """A given origin as three finite floats."""
-    values = np.asarray(origin, np.float64)
-    if values.shape != (3,) or not np.isfinite(values).all():
-        raise MeshError(f"mesh {name!r}: origin must be 3 finite numbers, got {origin!r}")
-    return (float(values[0]), float(values[1]), float(values[2]))
+def _stored_positions(positions: npt.ArrayLike, origin: npt.ArrayLike | None, name: str
+                      ) -> tuple[npt.NDArray[np.float32], Origin]:
+    """(float32 positions as stored, their origin): positions in the mesh's own coordinates
+    recentred when far (``origin`` None), or already relative to the given ``origin``."""
+    if origin is not None:
+        values = np.asarray(origin, np.float64)
+        if values.shape != (3,) or not np.isfinite(values).all():
+            raise MeshError(f"mesh {name!r}: origin must be 3 finite numbers, got {origin!r}")
+        given_origin = (float(values[0]), float(values[1]), float(values[2]))
+        return np.array(positions, dtype=np.float32), given_origin
+    given = np.asarray(positions, dtype=np.float64)
+    chosen = mesh_origin(given)
+    if chosen == ZERO:
+        return np.array(given, dtype=np.float32), ZERO
+    # The subtraction in float64, then float32: the digits a far mesh would lose.
+    return (given - np.asarray(chosen, np.float64)).astype(np.float32), chosen
 
 
 def validate_arrays(
