@@ -2,7 +2,7 @@
 camera, light and model together, against the scene at the origin.
 
     .venv/bin/python scripts/large_coordinates.py [--backend egl|osmesa] [--size N]
-        [--figure PATH [--above EARLIER.png]]
+        [--figure PATH [--above EARLIER.png]] [--timing FRAMES]
 
 Three routes put the model far away: ``mesh`` (a Mesh built in code from far vertices),
 ``transform`` (the mesh at the origin, its Transform translated) and ``OBJ`` (an
@@ -13,6 +13,10 @@ for each distance, the share of covered pixels (of either image) differing by mo
 Phong images of the mesh route side by side (origin, then each distance), under
 ``--above``'s rows when given.
 
+``--timing FRAMES`` times instead: the median of FRAMES renders of the Phong sphere at the
+origin and at 1e7 (alternating, each frame a new camera a little further round the orbit,
+so no per-camera cache is warm), to show what the float64 composition costs per frame.
+
 The scenes use only the public API, so the same command run on an older checkout
 measures it too (docs/checking.md, "Far from the origin", shows both).
 """
@@ -20,7 +24,9 @@ measures it too (docs/checking.md, "Far from the origin", shows both).
 from __future__ import annotations
 
 import argparse
+import statistics
 import tempfile
+import time
 from dataclasses import replace
 from pathlib import Path
 
@@ -113,6 +119,26 @@ def difference(renderer: Renderer, near: Scene, far: Scene) -> tuple[float, int,
     return float((off[covered] > 1).mean()), int(off.max()), b
 
 
+def timing(renderer: Renderer, frames: int, size: int) -> None:
+    """Median render time at the origin and at 1e7, interleaved, new camera every frame."""
+    scenes = {0.0: sphere_scene(0.0, "phong", "mesh", size),
+              1e7: sphere_scene(1e7, "phong", "mesh", size)}
+    times: dict[float, list[float]] = {d: [] for d in scenes}
+    for k in range(frames + 2):  # two warm-up frames: programs compiled, buffers made
+        for d, scene in scenes.items():
+            angle = 0.01 * k
+            offset = DIRECTION * d
+            eye = _at(offset, 3.3 * np.sin(angle), 0.8, 3.3 * np.cos(angle))
+            view = replace(scene, camera=replace(scene.camera, eye=eye))
+            start = time.perf_counter()
+            renderer.render(view)
+            if k >= 2:
+                times[d].append(time.perf_counter() - start)
+    for d, values in times.items():
+        print(f"d = {d:g}: median {1e3 * statistics.median(values):.3f} ms per frame "
+              f"({frames} frames, {size} x {size})")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--backend", default="egl", choices=("egl", "osmesa"))
@@ -121,8 +147,13 @@ def main() -> None:
     parser.add_argument("--above", type=Path,
                         help="an earlier run's --figure (another checkout's), put above this "
                              "run's images in --figure")
+    parser.add_argument("--timing", type=int, metavar="FRAMES",
+                        help="time FRAMES renders at the origin and at 1e7 instead")
     args = parser.parse_args()
     renderer = get_renderer(args.backend)
+    if args.timing:
+        timing(renderer, args.timing, args.size)
+        return
     print(f"{args.size} x {args.size}, {args.backend}; pixels off by more than 1/255 "
           "(share of covered pixels, largest difference in 1/255)\n")
     print("| route | shading | " + " | ".join(f"d = {d:g}" for d in DISTANCES) + " |")
