@@ -206,7 +206,7 @@ class Viewer:
         for index, obj in enumerate(scene.objects):
             features = replace(features_for(scene, obj, "main"), **UNDRAWN)
             program = self.program(features)
-            model = obj.transform.matrix()
+            model = obj.model_matrix()  # the transform with the mesh's origin (far meshes)
             uniforms = {
                 "u_model": model, "u_view_projection": view_projection,
                 "u_normal_matrix": np.linalg.inv(model[:3, :3]).T,
