@@ -17,8 +17,12 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
+from .model.objects import placed
+
+__all__ = ["FAR_RATIO", "ZERO", "Origin", "mesh_origin", "placed"]
+
 Origin = tuple[float, float, float]
-ZERO: Origin = (0.0, 0.0, 0.0)
+ZERO: Origin = (0.0, 0.0, 0.0)  # where a mesh of ordinary coordinates keeps its positions
 
 # How far (in multiples of its size) a mesh may sit from its origin before it is recentred.
 FAR_RATIO = 256.0
@@ -36,14 +40,3 @@ def mesh_origin(positions: npt.NDArray[np.float64]) -> Origin:
     if float(np.abs(centre).max()) <= FAR_RATIO * float((high - low).max()):
         return ZERO
     return (float(centre[0]), float(centre[1]), float(centre[2]))
-
-
-def placed(model: npt.NDArray[np.float64], origin: Origin) -> npt.NDArray[np.float64]:
-    """``model @ translate(origin)``: the matrix that takes positions stored relative to
-    ``origin`` where ``model`` takes the mesh's own coordinates; ``model`` itself (the same
-    array) for the zero origin."""
-    if origin == ZERO:
-        return model
-    result = model.copy()
-    result[:3, 3] = model[:3, :3] @ np.asarray(origin, np.float64) + model[:3, 3]
-    return result

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from contextlib import nullcontext
 from dataclasses import dataclass
+from functools import cached_property
 
 import moderngl
 import numpy as np
@@ -40,7 +41,7 @@ class SurfacePass:
     mirror_image: moderngl.Texture | None = None
     corner: tuple[int, int] = (0, 0)
 
-    @property
+    @cached_property  # asked once per object: the camera is hashed once per pass
     def origin(self) -> Origin:
         """The render origin the pass draws from (its camera's; pyshade.plan.render_origin):
         every world-space uniform of the pass is relative to it."""

@@ -11,7 +11,6 @@ import numpy as np
 import numpy.typing as npt
 
 from ...errors import SceneError
-from ..mesh_origin import placed
 from .material import Material, check_material
 from .rules import (
     COLOR,
@@ -139,6 +138,17 @@ class SceneObject:
         translate(mesh.origin)`` in float64 (the transform's own matrix where the origin is
         0); whatever pairs the stored positions with a placement uses this one."""
         return placed(self.transform.matrix(), self.mesh.origin)
+
+
+def placed(model: Matrix, origin: tuple[float, float, float]) -> Matrix:
+    """``model @ translate(origin)``: the matrix that takes positions stored relative to
+    ``origin`` (a far mesh's, pyshade.scene.mesh_origin) where ``model`` takes the mesh's
+    own coordinates; ``model`` itself (the same array) for the zero origin."""
+    if origin == (0.0, 0.0, 0.0):
+        return model
+    result = model.copy()
+    result[:3, 3] = model[:3, :3] @ np.asarray(origin, np.float64) + model[:3, 3]
+    return result
 
 
 def check_object(obj: SceneObject, source: str, prefix: str) -> None:
