@@ -111,7 +111,7 @@ def _write_frame_blocks(draw: DrawContext, surface_pass: SurfacePass
         lights, slots, view_direction if scene.viewer == "infinite" else None))
     draw.blocks.write("PyshadeFrame", packed_frame(shifted_eye(camera.eye, origin),
                                                    view_direction,
-                                                       tuple(scene.total_global_ambient())))
+                                                   tuple(scene.total_global_ambient())))
     # Every object's material in one buffer written once, each draw binding its range:
     # writing a buffer that queued draws still read makes llvmpipe flush them first.
     stride = draw.material_stride
