@@ -48,6 +48,8 @@ figures: $(STAMP) system-deps
 	$(BIN)/pyshade render scenes/mirror.toml -o docs/images/mirror.png --size 384x288
 	$(BIN)/pyshade render scenes/transparency.toml -o docs/images/transparency.png
 	$(BIN)/pyshade figure twin-heatmaps -o docs/images/twin-heatmaps.png --size 160x128
+	$(BIN)/python scripts/large_coordinates.py --figure docs/images/large-coordinates.png \
+		--above docs/records/large-coordinates-before.png
 	$(BIN)/pyshade render tests/assets/Duck.glb -o docs/images/model-duck.png --size 256x256 \
 		--elevation 15
 	$(BIN)/pyshade render tests/assets/link.obj -o docs/images/model-link.png --size 256x256
