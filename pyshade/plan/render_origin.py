@@ -28,11 +28,12 @@ import numpy.typing as npt
 
 from ..scene import Camera, Light
 from ..scene.mesh_origin import FAR_RATIO, ZERO, Origin
+from ..scene.model.types import Vec3
 
 Matrix = npt.NDArray[np.float64]
 
-__all__ = ["FAR_RATIO", "ZERO", "Origin", "camera_origin", "relative_origin", "shifted_eye",
-           "shifted_lights", "shifted_lookup", "shifted_model", "shifted_plane"]
+__all__ = ["FAR_RATIO", "ZERO", "Origin", "camera_origin", "relative_origin", "shifted_lights",
+           "shifted_lookup", "shifted_model", "shifted_plane", "shifted_point"]
 
 
 def relative_origin(point: npt.ArrayLike, scale: float) -> Origin:
@@ -85,11 +86,13 @@ def shifted_plane(plane: npt.NDArray[np.float64], origin: Origin) -> npt.NDArray
     return result
 
 
-def shifted_eye(eye: tuple[float, ...], origin: Origin) -> tuple[float, ...]:
-    """eye - origin, in float64 (``eye`` itself for the zero origin)."""
+def shifted_point(point: Vec3, origin: Origin) -> Vec3:
+    """point - origin, in float64: an eye, a target, a light's position (``point`` itself
+    for the zero origin)."""
     if origin == ZERO:
-        return eye
-    return tuple(float(e) - o for e, o in zip(eye, origin, strict=True))
+        return point
+    return (float(point[0]) - origin[0], float(point[1]) - origin[1],
+            float(point[2]) - origin[2])
 
 
 @lru_cache(maxsize=256)
@@ -99,5 +102,5 @@ def shifted_lights(lights: tuple[Light, ...], origin: Origin) -> tuple[Light, ..
         return lights
     from dataclasses import replace
 
-    return tuple(replace(light, position=shifted_eye(light.position, origin))  # type: ignore[arg-type]
+    return tuple(replace(light, position=shifted_point(light.position, origin))
                  for light in lights)

@@ -11,7 +11,7 @@ import numpy.typing as npt
 
 from ..outputs.encoding import Encoding
 from ..plan.outputs import OutputPlan
-from ..plan.render_origin import ZERO, Origin, camera_origin, shifted_eye
+from ..plan.render_origin import ZERO, Origin, camera_origin, shifted_point
 from ..scene import Scene
 from ..variant.output_layout import RAW_SURFACE_PLANES
 from .readback import coverage, object_ids, surface_outputs
@@ -107,7 +107,7 @@ def surface_frame(planes: dict[str, npt.NDArray[np.generic]], plan: OutputPlan, 
     position, normal, uv = (planes[name] for name in RAW_SURFACE_PLANES)
     camera = scene.camera
     origin = camera_origin(camera)
-    outputs = surface_outputs(planes, plan, shifted_eye(camera.eye, origin), camera.forward(),
+    outputs = surface_outputs(planes, plan, shifted_point(camera.eye, origin), camera.forward(),
                               scene.background[3], origin)
     return Frame(
         color=planes["color"],  # type: ignore[arg-type]

@@ -11,11 +11,11 @@ from pyshade.plan.render_origin import (
     ZERO,
     camera_origin,
     relative_origin,
-    shifted_eye,
     shifted_lights,
     shifted_lookup,
     shifted_model,
     shifted_plane,
+    shifted_point,
 )
 from pyshade.scene import Camera, Light, Scene, SceneObject, Transform
 from pyshade.scene.meshes import plane, sphere
@@ -64,7 +64,7 @@ def test_shifted_matrices_and_planes_describe_the_same_geometry() -> None:
     plane_vector = np.array([*n, -float(n @ world[0, :3])])  # through the first point
     moved = shifted_plane(plane_vector, origin)
     assert abs(float(moved[:3] @ shifted[0, :3] + moved[3])) < 1e-6
-    np.testing.assert_allclose(shifted_eye((o[0] + 1.0, o[1], o[2] - 2.0), origin),
+    np.testing.assert_allclose(shifted_point((o[0] + 1.0, o[1], o[2] - 2.0), origin),
                                (1.0, 0.0, -2.0))
     light = Light("point", position=(o[0] + 3.0, o[1], o[2]))
     assert shifted_lights((light,), origin)[0].position == (3.0, 0.0, 0.0)
@@ -78,7 +78,7 @@ def test_the_zero_origin_changes_nothing() -> None:
     assert shifted_plane(plane_vector, ZERO) is plane_vector
     assert shifted_lights(lights, ZERO) is lights
     eye = (1.0, 2.0, 3.0)
-    assert shifted_eye(eye, ZERO) is eye
+    assert shifted_point(eye, ZERO) is eye
 
 
 def test_a_shadow_pass_draws_from_its_bounds_centre() -> None:

@@ -10,7 +10,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ...gpu.std140 import pack_frame, pack_lights, pack_material
-from ...plan.render_origin import ZERO, Origin, camera_origin, shifted_eye, shifted_model
+from ...plan.render_origin import ZERO, Origin, camera_origin, shifted_model, shifted_point
 from ...scene import Camera, Light, Material, Transform
 from ...scene.mesh_origin import placed
 from ...scene.vectors import FLOAT32_TINY
@@ -64,8 +64,9 @@ def camera_matrices(camera: Camera, size: tuple[int, int]) -> tuple[bytes, tuple
     if origin == ZERO:
         view = camera_view(camera)
     else:
-        eye, target = shifted_eye(camera.eye, origin), shifted_eye(camera.target, origin)
-        view = look_at(eye, target, tuple(float(c) for c in camera.up))  # type: ignore[arg-type]
+        eye, target = shifted_point(camera.eye, origin), shifted_point(camera.target, origin)
+        up = camera.up
+        view = look_at(eye, target, (float(up[0]), float(up[1]), float(up[2])))
     view_projection = projection(camera, size) @ view
     return matrix_bytes(view_projection), view_direction(camera)
 

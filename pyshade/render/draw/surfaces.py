@@ -14,7 +14,7 @@ import numpy.typing as npt
 from ...gpu import gl_state
 from ...gpu.units import BINDINGS, MATERIAL_BYTES
 from ...plan import Draw
-from ...plan.render_origin import Origin, camera_origin, shifted_eye, shifted_lights
+from ...plan.render_origin import Origin, camera_origin, shifted_lights, shifted_point
 from ...scene import Scene
 from ...variant.output_layout import RAW_SURFACE_PLANES
 from ...variant.switch_table import UBER_MAX_LIGHTS
@@ -109,7 +109,7 @@ def _write_frame_blocks(draw: DrawContext, surface_pass: SurfacePass
     # (the uber program too reads them only then).
     draw.blocks.write("PyshadeLights", packed_lights(
         lights, slots, view_direction if scene.viewer == "infinite" else None))
-    draw.blocks.write("PyshadeFrame", packed_frame(shifted_eye(camera.eye, origin),
+    draw.blocks.write("PyshadeFrame", packed_frame(shifted_point(camera.eye, origin),
                                                    view_direction,
                                                    tuple(scene.total_global_ambient())))
     # Every object's material in one buffer written once, each draw binding its range:
