@@ -11,6 +11,7 @@ import pytest
 from pyshade.errors import MeshError
 from pyshade.scene import SceneObject, Transform
 from pyshade.scene.assets import load_asset
+from pyshade.scene.assets.info import describe
 from pyshade.scene.mesh_origin import FAR_RATIO, ZERO, mesh_origin, placed
 from pyshade.scene.meshes import Mesh, load_mesh, sphere, with_uvs
 
@@ -139,3 +140,16 @@ def test_ascii_stl_is_welded_relative_to_the_centre(tmp_path: Path) -> None:
     near = load_asset(tmp_path / "near.stl").parts[0].mesh
     assert far.triangle_count == near.triangle_count
     assert len(far.positions) == len(near.positions)
+
+
+def test_info_says_where_a_far_part_is_stored(tmp_path: Path) -> None:
+    ball = sphere(1.0, (16, 8))
+    _write_obj(tmp_path / "far.obj", ball.positions.astype(np.float64) + 1e7, ball.faces)
+    _write_obj(tmp_path / "near.obj", ball.positions.astype(np.float64), ball.faces)
+    far = describe(load_asset(tmp_path / "far.obj"))
+    assert "  vertices stored relative to [10000000.0, 10000000.0, 10000000.0] (far from the " \
+           "origin for its size)" in far
+    assert not any("stored relative" in line for line in describe(load_asset(
+        tmp_path / "near.obj")))
+    assert "bounds [9999999.0, 9999999.0, 9999999.0] .. [10000001.0, 10000001.0, 10000001.0]" \
+        in far

@@ -71,6 +71,9 @@ def describe(asset: Asset) -> list[str]:
                      f"{len(mesh.positions)} vertices, normals: {part.normals}"
                      + (", " + ", ".join(extras) if extras else "") + sided
                      + (", closed" if mesh.closed else ""))
+        if any(mesh.origin):  # far from the origin: stored relative to its centre
+            lines.append(f"  vertices stored relative to {np.round(mesh.origin, 6).tolist()}"
+                         " (far from the origin for its size)")
         lines.append(f"  material {part.material_name or '(none: default)'!r}")
         lines += ["    " + line for line in _material(part.material)]
     for name, values in asset.materials.items():
