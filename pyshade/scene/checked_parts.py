@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Callable
+from functools import partial
 from typing import TypeVar
 
 Part = TypeVar("Part")
@@ -39,8 +40,11 @@ class CheckedParts:
         check(part, source, prefix)
         if entry is None or entry[0]() is not part:
             try:
+                # partial holds _forget itself: a lambda would look the name up in the
+                # module's globals, which interpreter shutdown has already set to None
+                # when the last parts die ("'NoneType' object is not callable").
                 reference: weakref.ref[object] = weakref.ref(
-                    part, lambda _: _forget(passed, key))  # type: ignore[arg-type]
+                    part, partial(_forget, passed, key))  # type: ignore[arg-type]
             except TypeError:  # not weakly referable (a subclass with __slots__): not kept
                 return
             entry = (reference, set())
@@ -52,7 +56,7 @@ class CheckedParts:
         self.passed.clear()
 
 
-def _forget(passed: Passed, key: int) -> None:
+def _forget(passed: Passed, key: int, _dead: object = None) -> None:
     entry = passed.get(key)
     if entry is not None and entry[0]() is None:
         del passed[key]

@@ -99,3 +99,23 @@ def test_the_renderer_refuses_a_bad_part_after_rendering_good_views(renderer: Re
         renderer.render(bad)
     with pytest.raises(SceneError, match=r"lights\[1\]\.direction"):
         list(renderer.iter_views(bad, [Camera(size=(8, 8))]))
+
+
+def test_a_part_dying_after_the_module_s_globals_are_gone_forgets_quietly(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    # At interpreter shutdown a module's globals are set to None before the last parts
+    # die; the weak reference's callback must not look _forget up by name then (it
+    # printed "Exception ignored ... 'NoneType' object is not callable" after each run).
+    import sys
+
+    import pyshade.scene.checked_parts as module
+    memo = CheckedParts()
+    part = Light("directional", direction=(0.0, 1.0, 1.0))
+    memo.check_once(lambda *_: None, part, "scene", "lights[0]")
+    assert len(memo.passed) == 1
+    monkeypatch.setattr(module, "_forget", None)
+    reported: list[object] = []
+    monkeypatch.setattr(sys, "unraisablehook", reported.append)
+    del part
+    gc.collect()
+    assert reported == [] and memo.passed == {}
