@@ -127,7 +127,10 @@ def _gltf_seed(v: list[tuple[float, float, float]], f: list[tuple[int, int, int]
                kind: str) -> dict[str, bytes]:
     positions = b"".join(struct.pack("<3f", *p) for p in v)
     indices = b"".join(struct.pack("<3H", *t) for t in f) + b"\0\0"
-    data = positions + indices
+    # A sparse substitution of the last vertex by its own value: the seed's shape stays,
+    # and the mutations reach the sparse reader (count, indices, values, their views).
+    sparse_rows, sparse_values = struct.pack("<HH", len(v) - 1, 0), struct.pack("<3f", *v[-1])
+    data = positions + indices + sparse_rows + sparse_values
     document: dict[str, Any] = {
         "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
         "nodes": [{"mesh": 0, "translation": [0, 0, 0], "scale": [1, 1, 1],
@@ -140,10 +143,17 @@ def _gltf_seed(v: list[tuple[float, float, float]], f: list[tuple[int, int, int]
                                                 "metallicFactor": 0.2, "roughnessFactor": 0.6},
                        "doubleSided": True}],
         "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
-                       "min": [0, 0, 0], "max": [1, 1, 1]},
+                       "min": [0, 0, 0], "max": [1, 1, 1],
+                       "sparse": {"count": 1, "indices": {"bufferView": 2,
+                                                          "componentType": 5123},
+                                  "values": {"bufferView": 3}}},
                       {"bufferView": 1, "componentType": 5123, "count": 12, "type": "SCALAR"}],
         "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(positions)},
-                        {"buffer": 0, "byteOffset": len(positions), "byteLength": 24}],
+                        {"buffer": 0, "byteOffset": len(positions), "byteLength": 24},
+                        {"buffer": 0, "byteOffset": len(positions) + len(indices),
+                         "byteLength": 2},
+                        {"buffer": 0, "byteOffset": len(positions) + len(indices) + 4,
+                         "byteLength": 12}],
         "buffers": [{"byteLength": len(data)}]}
     if kind == "gltf":
         document["buffers"][0]["uri"] = "t.bin"

@@ -7,7 +7,7 @@ TRS) placing each primitive; metallic-roughness materials mapped as
 wrap, sRGB), emissiveFactor x emissiveTexture (x KHR_materials_emissive_strength),
 doubleSided, alphaMode / alphaCutoff and KHR_materials_unlit; cameras with their znear,
 zfar, aspect ratio and yfov; KHR_lights_punctual lights. Points and lines, unknown
-extensions, sparse accessors and unused maps are reported as skipped.
+extensions and unused maps are reported as skipped; sparse accessors are read.
 """
 
 from __future__ import annotations
@@ -99,9 +99,6 @@ class _File:
         component = COMPONENTS[a["componentType"]]
         width = WIDTH[a["type"]]
         count = a["count"]
-        if "sparse" in a:
-            raise MeshError(f"{self.path}: accessor {index} is sparse; pyshade does not read "
-                            "sparse accessors (re-export without them)")
         if "bufferView" not in a:
             values = np.zeros((count, width))
         else:
@@ -113,8 +110,36 @@ class _File:
             rows = np.ndarray((count, width), np.dtype("<" + component), raw, start,
                               (stride, size))
             values = rows.astype(np.float64)
+        if "sparse" in a:
+            values = self._sparse(index, a["sparse"], values, component, width)
         if a.get("normalized") and normalize and component in NORMALIZE:
             values = np.maximum(values / NORMALIZE[component], -1.0)
+        return values
+
+    def _sparse(self, index: int, sparse: dict[str, Any], values: npt.NDArray[np.float64],
+                component: str, width: int) -> npt.NDArray[np.float64]:
+        """``values`` with the sparse substitution applied: ``sparse.count`` rows, their
+        indices (unsigned, strictly increasing, below the accessor's count) and their
+        values (tightly packed, in the accessor's own component type) each from a
+        bufferView; the base is the bufferView's rows, or zeros (glTF 2.0, 3.6.2.3)."""
+        count = sparse["count"]
+        indices_json, values_json = sparse["indices"], sparse["values"]
+        index_type = indices_json["componentType"]
+        if index_type not in (5121, 5123, 5125):
+            raise MeshError(f"{self.path}: accessor {index}: sparse indices of component "
+                            f"type {index_type}; glTF allows 5121, 5123 or 5125 (unsigned)")
+        rows = np.frombuffer(self.view(indices_json["bufferView"]),
+                             np.dtype("<" + COMPONENTS[index_type]), count,
+                             indices_json.get("byteOffset", 0)).astype(np.int64)
+        if count and (rows.min() < 0 or rows.max() >= len(values)
+                      or (np.diff(rows) <= 0).any()):
+            raise MeshError(f"{self.path}: accessor {index}: sparse indices must be strictly "
+                            f"increasing and below its count {len(values)}; repair the file")
+        replaced = np.frombuffer(self.view(values_json["bufferView"]),
+                                 np.dtype("<" + component), count * width,
+                                 values_json.get("byteOffset", 0))
+        values = values.copy()
+        values[rows] = replaced.reshape(count, width)
         return values
 
     def image(self, index: int) -> tuple[str, bytes]:

@@ -79,10 +79,28 @@ def _object(node: dict[str, Any], where: str, path: Path, top: bool = False) -> 
                 bad = [k for k, v in value.items() if not _is_index(v)]
                 if bad:
                     raise _fail(f"{here}.{bad[0]}", value[bad[0]], "an accessor index", path)
-            elif key != "sparse":  # refused by the reader, whatever its shape
+            elif key == "sparse":  # its "indices" is an object, not an accessor index
+                _sparse(value, here, path)
+            else:
                 _object(value, here, path)
         else:
             _scalar(key, value, here, path)
+
+
+def _sparse(sparse: dict[str, Any], where: str, path: Path) -> None:
+    """A sparse accessor's count, and its indices' and values' bufferView, byteOffset and
+    (for indices) componentType."""
+    if not _is_index(sparse.get("count")):
+        raise _fail(f"{where}.count", sparse.get("count"), "an integer >= 1", path)
+    for part, keys in (("indices", ("bufferView", "byteOffset", "componentType")),
+                       ("values", ("bufferView", "byteOffset"))):
+        value = sparse.get(part)
+        if not isinstance(value, dict):
+            raise _fail(f"{where}.{part}", value, "an object", path)
+        for key in keys:
+            if (key in value or key != "byteOffset") and not _is_index(value.get(key)):
+                raise _fail(f"{where}.{part}.{key}", value.get(key),
+                            "an integer >= 0", path)
 
 
 def _scalar(key: str, value: Any, here: str, path: Path) -> None:
