@@ -127,7 +127,7 @@ def _gltf_seed(v: list[tuple[float, float, float]], f: list[tuple[int, int, int]
                kind: str) -> dict[str, bytes]:
     positions = b"".join(struct.pack("<3f", *p) for p in v)
     indices = b"".join(struct.pack("<3H", *t) for t in f) + b"\0\0"
-    # A sparse substitution of the last vertex by its own value: the seed's shape stays,
+    # A sparse substitution of the last vertex by its own value: the file's shape stays,
     # and the mutations reach the sparse reader (count, indices, values, their views).
     sparse_rows, sparse_values = struct.pack("<HH", len(v) - 1, 0), struct.pack("<3f", *v[-1])
     data = positions + indices + sparse_rows + sparse_values
