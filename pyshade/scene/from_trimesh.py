@@ -26,7 +26,7 @@ import numpy.typing as npt
 from ..errors import MeshError
 from .assets.asset import AssetWarning
 from .assets.build import indexed_mesh
-from .assets.camera import default_lights, near_far, orbit_camera
+from .assets.camera import default_lights, fitting_distance, look_at_point, near_far, orbit_camera
 from .assets.file_materials import default_material, pbr_to_classic, pbr_vertex_color_specular
 from .meshes import DEFAULT_CREASE_ANGLE, Mesh
 from .model import (
@@ -161,6 +161,11 @@ def _world_bounds(objects: list[SceneObject]) -> npt.NDArray[np.float64]:
     return np.array([stacked.min(axis=0), stacked.max(axis=0)])
 
 
+# A camera farther from the model's centre than this many framing distances sees it at
+# under a twentieth of the view: taken as misplaced (see _camera).
+MISPLACED_CAMERA = 20.0
+
+
 def _camera(scene: trimesh.Scene, size: tuple[int, int],
             bounds: npt.NDArray[np.float64]) -> Camera:
     if not scene.has_camera:
@@ -168,13 +173,31 @@ def _camera(scene: trimesh.Scene, size: tuple[int, int],
     transform = np.asarray(scene.camera_transform, np.float64)  # camera to world
     eye = transform[:3, 3]
     forward = -transform[:3, 2]  # trimesh cameras look along -z, like GL's
+    forward = forward / (np.linalg.norm(forward) or 1.0)
+    up = transform[:3, 1]
     camera = scene.camera
-    near, far = near_far(eye, forward, bounds)
-    z_near = float(getattr(camera, "z_near", None) or near)
+    fov_y = float(camera.fov[1])
+    z_near = getattr(camera, "z_near", None)
     z_far = getattr(camera, "z_far", None)
-    return Camera(eye=_vec(eye), target=_vec(eye + forward), up=_vec(transform[:3, 1]),
-                  fov_y=float(camera.fov[1]), near=z_near,
-                  far=float(z_far) if z_far else max(far, z_near * 2), size=size)
+    centre = bounds.mean(axis=0)
+    fit = fitting_distance(bounds, -forward, up, size, fov_y)
+    ahead = float((centre - eye) @ forward)
+    if ahead <= 0.0 or ahead > MISPLACED_CAMERA * fit:
+        # trimesh hangs a glTF camera node on the world with its own transform alone, its
+        # parents' dropped (Duck.glb's camera sits under a 0.01 scale: 400 units out, not
+        # 4); such a camera sees the model as a speck or not at all.
+        warnings.warn(f"the trimesh scene's camera sees the model from {ahead:.4g} units "
+                      f"where {fit:.4g} frames it (trimesh drops a glTF camera's parent "
+                      "transforms): moved along its view to frame the model; "
+                      "pyshade.render(PATH) reads the file's camera as placed",
+                      AssetWarning, stacklevel=3)
+        eye = centre - fit * forward
+        z_near = z_far = None
+    near, far = near_far(eye, forward, bounds)
+    near = float(z_near or near)
+    return Camera(eye=_vec(eye), target=_vec(look_at_point(eye, forward, bounds)),
+                  up=_vec(up), fov_y=fov_y, near=near,
+                  far=float(z_far) if z_far else max(far, near * 2), size=size)
 
 
 def _vec(values: npt.ArrayLike) -> Vec3:
@@ -226,8 +249,12 @@ def scene_from_trimesh(source: trimesh.Scene | trimesh.Trimesh,
                           "pyshade draws triangles", AssetWarning, stacklevel=2)
             continue
         material = _material(geometry.visual)
+        # glTF's doubleSided, which trimesh keeps on its PBRMaterial: lit from both sides.
+        two_sided = bool(getattr(getattr(geometry.visual, "material", None), "doubleSided",
+                                 False))
         objects.append(SceneObject(_mesh(geometry, str(node), crease_angle), material,
-                                   Transform.from_matrix(transform), name=str(node)))
+                                   Transform.from_matrix(transform), name=str(node),
+                                   two_sided=two_sided))
     if not objects:
         raise MeshError("the trimesh scene holds no triangles (only paths or points)")
     camera = _camera(scene, size, _world_bounds(objects))

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import warnings
+from pathlib import Path
+
 import numpy as np
 import pytest
 import trimesh
@@ -10,7 +13,10 @@ import pyshade
 from pyshade.errors import MeshError, RenderError
 from pyshade.render import Renderer
 from pyshade.scene import Camera, Scene, SceneObject, Transform
+from pyshade.scene.assets.asset import AssetWarning
 from pyshade.scene.from_trimesh import material_from_visual, scene_from_trimesh
+
+ASSETS = Path(__file__).resolve().parents[1] / "assets"
 
 
 def _box(colour: list[int]) -> trimesh.Trimesh:
@@ -93,3 +99,41 @@ def test_camera_fits_the_whole_scene() -> None:
     assert camera.near < depth.min() and depth.max() < camera.far  # near/far from the box
     image = pyshade.render(scene)
     assert image[..., 3].any() and not image[0, :, 3].any()  # the edges of the view are empty
+
+
+def test_a_camera_trimesh_misplaces_is_moved_along_its_view_to_frame_the_model() -> None:
+    # Duck.glb's camera node sits under the duck's 0.01 scale: the file route reads it 6.4
+    # units from the duck; trimesh hangs it on the world with its own transform alone,
+    # about 700 units out, where the duck covers no pixel.
+    loaded = trimesh.load(ASSETS / "Duck.glb")
+    forward = -np.asarray(loaded.camera_transform, np.float64)[:3, 2]
+    assert np.linalg.norm(loaded.camera_transform[:3, 3]) > 500  # trimesh's placement
+    with pytest.warns(AssetWarning, match="drops a glTF camera's parent transforms"):
+        scene = scene_from_trimesh(loaded, size=(64, 64))
+    eye, target = np.asarray(scene.camera.eye), np.asarray(scene.camera.target)
+    view = (target - eye) / np.linalg.norm(target - eye)
+    assert np.allclose(view, forward / np.linalg.norm(forward), atol=1e-9)  # its direction
+    assert np.linalg.norm(eye) < 10
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", AssetWarning)
+        image = pyshade.render(loaded, size=(64, 64))
+    assert (image[..., 3] > 0).mean() > 0.05
+
+
+def test_a_camera_that_frames_the_model_is_kept() -> None:
+    placed = trimesh.Scene(_box([255, 255, 255, 255]))
+    placed.set_camera(angles=[0.3, 0.2, 0.0], distance=4.0, fov=[50.0, 40.0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", AssetWarning)
+        scene = scene_from_trimesh(placed, size=(32, 32))
+    assert np.allclose(scene.camera.eye, placed.camera_transform[:3, 3])
+
+
+def test_a_double_sided_gltf_material_is_lit_from_both_sides() -> None:
+    quad = trimesh.Trimesh([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], [[0, 1, 2], [0, 2, 3]],
+                           process=False)
+    quad.visual = trimesh.visual.TextureVisuals(
+        material=trimesh.visual.material.PBRMaterial(doubleSided=True))
+    assert scene_from_trimesh(quad).objects[0].two_sided
+    quad.visual = trimesh.visual.TextureVisuals(material=trimesh.visual.material.PBRMaterial())
+    assert not scene_from_trimesh(quad).objects[0].two_sided
