@@ -19,6 +19,7 @@ what the surface itself shows.
 
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 
 import numpy as np
@@ -55,19 +56,28 @@ def back_faces_hidden(obj: SceneObject, camera: Camera) -> bool:
 @lru_cache(maxsize=1024)
 def _box_beyond_near_plane(bounds: tuple[float, ...], transform: Transform,
                            camera: Camera) -> bool:
-    # Asked again for every object every frame: cached by value (no mesh held).
+    # Asked again for every object every frame: cached by value (no mesh held). Each view
+    # of a dataset has a new camera, so the test runs once per view and object: in plain
+    # floats, (corner - eye) . forward for the eight corners, as the NumPy version did
+    # (the same value up to the last bit; the margin below is a million times wider).
     k = camera.intrinsics
     if k is not None and k.fx * k.fy < 0:
         return False  # the projection mirrors the image: on-screen winding flips
-    eye, forward = _eye_and_forward(camera)
-    depth = (_corners(bounds, transform) - eye) @ forward
+    ex, ey, ez = (float(c) for c in camera.eye)
+    dx, dy, dz = (float(t) - e for t, e in zip(camera.target, (ex, ey, ez), strict=True))
+    length = math.sqrt(dx * dx + dy * dy + dz * dz)
+    fx, fy, fz = dx / length, dy / length, dz / length  # Camera.forward(): eye to target
+    nearest = min((x - ex) * fx + (y - ey) * fy + (z - ez) * fz
+                  for x, y, z in _corner_rows(bounds, transform))
     # A margin over the near plane for the clip-space rounding of the nearest corner.
-    return bool(depth.min() > camera.near * (1.0 + 1e-6))
+    return nearest > camera.near * (1.0 + 1e-6)
 
 
-@lru_cache(maxsize=256)
-def _eye_and_forward(camera: Camera) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-    return np.asarray(camera.eye, np.float64), camera.forward()
+@lru_cache(maxsize=1024)
+def _corner_rows(bounds: tuple[float, ...], transform: Transform
+                 ) -> tuple[tuple[float, float, float], ...]:
+    """:func:`_corners` as tuples of floats, for the per-view test above."""
+    return tuple((float(x), float(y), float(z)) for x, y, z in _corners(bounds, transform))
 
 
 def surely_culled(p0: npt.ArrayLike, p1: npt.ArrayLike, p2: npt.ArrayLike,

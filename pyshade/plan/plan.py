@@ -123,9 +123,14 @@ def plan_frame(scene: Scene, *, surface: bool = False, outputs: tuple[str, ...] 
     if readback is None:
         readback = OutputPlan.of({"color", *outputs}, surface=surface)
     _check_samples(readback, samples)
-    known = {id(d.obj): d.features for d in again.main.draws} if same and again else {}
-    main = _main_pass(scene, surface, outputs, uber, cull_hidden_back_faces, (0, 0), size,
-                      known)
+    draws = _same_draws(scene, again.main, surface, outputs, uber, cull_hidden_back_faces) \
+        if same and again else None
+    if draws is not None:
+        main = MainPass(scene, draws, surface, outputs, (0, 0), size)
+    else:
+        known = {id(d.obj): d.features for d in again.main.draws} if same and again else {}
+        main = _main_pass(scene, surface, outputs, uber, cull_hidden_back_faces, (0, 0), size,
+                          known)
     encode_srgb = encoding == "srgb" and dtype == "uint8"
     target = PlanKey(size[0], size[1], "float32" if encode_srgb else dtype, samples,
                      readback.attachments)
@@ -191,6 +196,24 @@ def _main_pass(scene: Scene, surface: bool, outputs: tuple[str, ...], uber: bool
 
     draws = _draws(scene, features, cull, program)
     return MainPass(scene, draws, surface, outputs, corner, size)
+
+
+def _same_draws(scene: Scene, again: MainPass, surface: bool, outputs: tuple[str, ...],
+                uber: bool, cull: bool) -> tuple[Draw, ...] | None:
+    """``again``'s draws, when the same objects seen from ``scene``'s camera are drawn
+    alike: the same layout and programs, no blended object (their order follows the
+    eye), every back-face decision the same. Then the view's plan keeps them (Draw holds
+    no camera) instead of building each again; None otherwise."""
+    if again.surface != surface or again.outputs != outputs:
+        return None
+    program = _uber_program(surface, outputs) if uber else None
+    camera = scene.camera
+    for draw in again.draws:
+        if draw.blended or draw.uber_program != program:
+            return None
+        if (cull and back_faces_hidden(draw.obj, camera)) != draw.cull_back_faces:
+            return None
+    return again.draws
 
 
 def _uber_program(surface: bool, outputs: tuple[str, ...]) -> ShaderFeatures:

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import Future, ThreadPoolExecutor
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -102,7 +101,7 @@ class _Views:
         (the rules of ``scene.seen_by(camera)`` that a camera can break: a bad camera
         gets the same error as a single render; the rest passed when iter_views began)."""
         validate_view(self.scene, camera)
-        return replace(self.prepared, camera=camera, cameras=())
+        return self.prepared.seen_by(camera)
 
     def plan(self, camera: Camera) -> FramePlan:
         """The view's plan; what does not depend on the camera is the last view's."""

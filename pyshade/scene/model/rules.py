@@ -170,6 +170,17 @@ class Vector(Rule):
                              "shading", f"magnitudes up to {self.limit:g}")
         return values
 
+    def check(self, source: str, key: str, value: Any) -> None:
+        # A scene built in code mostly holds tuples of floats, and a dataset checks one
+        # camera per view: those in range pass here without parse's per-number steps.
+        # Anything else (NaN and inf fail the range test) gets parse's verdict and words.
+        if type(value) is tuple and len(value) == self.length \
+                and all(type(v) is float for v in value):
+            low = 0.0 if self.non_negative else -self.limit
+            if all(low <= v <= self.limit for v in value):
+                return
+        self.parse(source, key, value)
+
     def describe(self) -> str:
         sign = " >= 0" if self.non_negative else ""
         return f"{self.length} numbers{sign}, magnitudes up to {self.limit:g}"

@@ -61,8 +61,18 @@ class Scene:
         return (self.camera, *self.cameras)
 
     def seen_by(self, camera: Camera) -> Scene:
-        """The scene drawn from ``camera``."""
-        return replace(self, camera=camera, cameras=())
+        """The scene drawn from ``camera``: ``replace(self, camera=camera, cameras=())``.
+
+        Built by copying the fields rather than through ``replace``, which runs the
+        generated ``__init__`` over all of Scene's fields (a tenth of a dataset view's
+        Python); Scene has no ``__post_init__`` and keeps no derived state, so the two
+        are equal field for field (tests/scene/test_seen_by.py)."""
+        seen = object.__new__(Scene)
+        fields = seen.__dict__
+        fields.update(self.__dict__)
+        fields["camera"] = camera
+        fields["cameras"] = ()
+        return seen
 
     def prepared(self) -> Scene:
         """The scene as the renderers draw it: in achromatic mode every colour becomes
