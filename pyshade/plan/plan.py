@@ -117,18 +117,22 @@ def plan_frame(scene: Scene, *, surface: bool = False, outputs: tuple[str, ...] 
     reads 8-bit sRGB colour encoded on the GPU (a float ``dtype`` stays linear).
     ``again``: the plan of the same scene seen by another camera (every field but the
     cameras the same objects): its camera-independent parts, the shadow passes and each
-    object's features, are taken over instead of decided again."""
+    object's features (when drawn with the same outputs), are taken over instead of
+    decided again, and its draws as they are when the new camera culls alike."""
     size = size or scene.camera.size
     same = again is not None and same_but_cameras(again.scene, scene)
     if readback is None:
         readback = OutputPlan.of({"color", *outputs}, surface=surface)
     _check_samples(readback, samples)
-    draws = _same_draws(scene, again.main, surface, outputs, uber, cull_hidden_back_faces) \
-        if same and again else None
+    # Features follow the output layout: a plan drawn with other outputs lends none.
+    alike = same and again is not None and again.main.surface == surface \
+        and again.main.outputs == outputs
+    draws = _same_draws(scene, again.main, uber, cull_hidden_back_faces) \
+        if alike and again else None
     if draws is not None:
         main = MainPass(scene, draws, surface, outputs, (0, 0), size)
     else:
-        known = {id(d.obj): d.features for d in again.main.draws} if same and again else {}
+        known = {id(d.obj): d.features for d in again.main.draws} if alike and again else {}
         main = _main_pass(scene, surface, outputs, uber, cull_hidden_back_faces, (0, 0), size,
                           known)
     encode_srgb = encoding == "srgb" and dtype == "uint8"
@@ -143,8 +147,12 @@ def same_but_cameras(a: Scene, b: Scene) -> bool:
     """Whether ``a`` and ``b`` hold the very same objects in every field but their
     cameras (``b`` is ``a`` seen by another camera: what a plan decided without the camera
     holds for both)."""
-    return all(getattr(a, f.name) is getattr(b, f.name) for f in fields(Scene)
-               if f.name not in ("camera", "cameras"))
+    return all(getattr(a, name) is getattr(b, name) for name in _BUT_CAMERAS)
+
+
+# Scene's fields less the cameras, listed once (dataclasses.fields builds its tuple anew on
+# every call, and this is asked once per view).
+_BUT_CAMERAS = tuple(f.name for f in fields(Scene) if f.name not in ("camera", "cameras"))
 
 
 def plan_atlas(views: Sequence[Scene], sizes: Sequence[tuple[int, int]], *,
@@ -198,15 +206,13 @@ def _main_pass(scene: Scene, surface: bool, outputs: tuple[str, ...], uber: bool
     return MainPass(scene, draws, surface, outputs, corner, size)
 
 
-def _same_draws(scene: Scene, again: MainPass, surface: bool, outputs: tuple[str, ...],
-                uber: bool, cull: bool) -> tuple[Draw, ...] | None:
-    """``again``'s draws, when the same objects seen from ``scene``'s camera are drawn
-    alike: the same layout and programs, no blended object (their order follows the
-    eye), every back-face decision the same. Then the view's plan keeps them (Draw holds
-    no camera) instead of building each again; None otherwise."""
-    if again.surface != surface or again.outputs != outputs:
-        return None
-    program = _uber_program(surface, outputs) if uber else None
+def _same_draws(scene: Scene, again: MainPass, uber: bool, cull: bool
+                ) -> tuple[Draw, ...] | None:
+    """``again``'s draws (of the same objects and output layout), when seen from
+    ``scene``'s camera they are drawn alike: the same programs, no blended object (their
+    order follows the eye), every back-face decision the same. Then the view's plan keeps
+    them (Draw holds no camera) instead of building each again; None otherwise."""
+    program = _uber_program(again.surface, again.outputs) if uber else None
     camera = scene.camera
     for draw in again.draws:
         if draw.blended or draw.uber_program != program:
