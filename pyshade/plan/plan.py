@@ -147,7 +147,11 @@ def same_but_cameras(a: Scene, b: Scene) -> bool:
     """Whether ``a`` and ``b`` hold the very same objects in every field but their
     cameras (``b`` is ``a`` seen by another camera: what a plan decided without the camera
     holds for both)."""
-    return all(getattr(a, name) is getattr(b, name) for name in _BUT_CAMERAS)
+    held, other = vars(a), vars(b)  # asked once per view: no getattr per field
+    for name in _BUT_CAMERAS:
+        if held[name] is not other[name]:
+            return False
+    return True
 
 
 # Scene's fields less the cameras, listed once (dataclasses.fields builds its tuple anew on

@@ -108,6 +108,10 @@ class Renderer:
             textures=self.textures, blocks=self.blocks, shadow_maps=self.shadow_maps,
             mirror_targets=self.mirror_targets, block_alignment=block_alignment)
         self.executor = FrameExecutor(self.draw_context, encode_passes, self.backend)
+        # The last frame's plan: render() of the same scene from another camera (the loop
+        # users coming from pyrender write) takes over its camera-free parts, as
+        # iter_views does (plan_frame's again=, which checks that only the camera changed).
+        self._last_plan: FramePlan | None = None
 
     def current(self) -> AbstractContextManager[None]:
         """Make the context current for the block; re-entrant (pyshade.gpu.current)."""
@@ -176,6 +180,7 @@ class Renderer:
 
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""
+        self._last_plan = None  # nor does it hold the last scene any longer
         with self.current():
             self.caches.release()
 
@@ -240,10 +245,13 @@ class Renderer:
         readback = OutputPlan.of(wanted, surface=surface_outputs)
         # 8-bit sRGB is drawn in float32 and its colour encoded by the GPU pass; the other
         # planes are the linear render's, whatever the encoding.
-        return plan_frame(scene, surface=bool(readback.attachments), outputs=readback.data,
+        plan = plan_frame(scene, surface=bool(readback.attachments), outputs=readback.data,
                           readback=readback, size=size, dtype=dtype, samples=samples,
                           uber=uber, encoding=checked,
-                          cull_hidden_back_faces=self.cull_hidden_back_faces)
+                          cull_hidden_back_faces=self.cull_hidden_back_faces,
+                          again=self._last_plan)
+        self._last_plan = plan
+        return plan
 
     def render_views(self, scene: Scene, cameras: Iterable[Camera] | None = None,
                      **kwargs: Any) -> dict[str, Frame]:

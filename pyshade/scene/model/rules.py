@@ -17,7 +17,7 @@ import numbers
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import MISSING, dataclass, field, fields, is_dataclass
-from functools import cache
+from functools import cache, lru_cache
 from typing import Any, TypeVar
 
 import numpy as np
@@ -174,10 +174,12 @@ class Vector(Rule):
         # A scene built in code mostly holds tuples of floats, and a dataset checks one
         # camera per view: those in range pass here without parse's per-number steps.
         # Anything else (NaN and inf fail the range test) gets parse's verdict and words.
-        if type(value) is tuple and len(value) == self.length \
-                and all(type(v) is float for v in value):
-            low = 0.0 if self.non_negative else -self.limit
-            if all(low <= v <= self.limit for v in value):
+        if type(value) is tuple and len(value) == self.length:
+            low, high = (0.0 if self.non_negative else -self.limit), self.limit
+            for v in value:
+                if type(v) is not float or not low <= v <= high:
+                    break
+            else:
                 return
         self.parse(source, key, value)
 
@@ -383,12 +385,18 @@ def _checked_fields(cls: type) -> tuple[tuple[str, str, Rule], ...]:
                  if "rule" in f.metadata and f.metadata.get("in_code", True))
 
 
+@lru_cache(maxsize=256)
+def _checked_keys(cls: type, prefix: str) -> tuple[tuple[str, str, Rule], ...]:
+    """:func:`_checked_fields` with each key joined to ``prefix``: a dataset checks a
+    camera per view under the same prefix, and the keys are the same strings each time."""
+    return tuple((name, join(prefix, key), rule) for name, key, rule in _checked_fields(cls))
+
+
 def check_fields(obj: Any, source: str, prefix: str) -> None:
     """Hold every field of dataclass ``obj`` that declares a rule to it (in field order)."""
     assert is_dataclass(obj)
-    cls: type = type(obj)
-    for name, key, rule in _checked_fields(cls):
-        rule.check(source, join(prefix, key), getattr(obj, name))
+    for name, key, rule in _checked_keys(type(obj), prefix):
+        rule.check(source, key, getattr(obj, name))
 
 
 def nonzero(source: str, key: str, vector: Sequence[float]) -> None:
