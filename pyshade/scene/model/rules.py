@@ -395,7 +395,8 @@ def _checked_keys(cls: type, prefix: str) -> tuple[tuple[str, str, Rule], ...]:
 def check_fields(obj: Any, source: str, prefix: str) -> None:
     """Hold every field of dataclass ``obj`` that declares a rule to it (in field order)."""
     assert is_dataclass(obj)
-    for name, key, rule in _checked_keys(type(obj), prefix):
+    cls: type = type(obj)
+    for name, key, rule in _checked_keys(cls, prefix):
         rule.check(source, key, getattr(obj, name))
 
 
