@@ -16,6 +16,9 @@ slowdown of every Python call (``benchmarks/datasets.py --profile``). The whole 
 also timed unwrapped first: ``time.process_time`` (every thread of the process) beside
 wall and main-thread time. Each figure is the median of ``--repeats`` passes in one
 process, in ms a view; run it with PYTHONPATH set to another checkout to compare code.
+``--no-gl`` replaces the draw call and the readback by no-ops after the warm-up (nothing
+is drawn then): what is left is pyshade's own Python a view, which other jobs' threads on
+the machine disturb far less than any timing with llvmpipe's work in it.
 """
 
 from __future__ import annotations
@@ -76,6 +79,8 @@ def main() -> None:
     parser.add_argument("--outputs", default="color,depth")
     parser.add_argument("--size", type=int, default=128)
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--no-gl", action="store_true",
+                        help="the draw call and the readback as no-ops: Python alone")
     args = parser.parse_args()
     from datasets import WARMUP, cpu_name, load_average, scene_and_cameras
 
@@ -87,6 +92,11 @@ def main() -> None:
                                          for o in scene.objects))  # type: ignore[attr-defined]
     renderer = Renderer("egl")
     list(renderer.iter_views(scene, cameras[:WARMUP], outputs=outputs))
+    if args.no_gl:
+        import moderngl
+
+        moderngl.VertexArray.render = lambda *_, **__: None  # type: ignore[method-assign]
+        moderngl.Framebuffer.read_into = lambda *_, **__: None  # type: ignore[method-assign]
 
     def loop() -> None:
         if args.loop == "render":
@@ -126,7 +136,9 @@ def main() -> None:
     root = Path(importlib.import_module("pyshade").__file__ or "").resolve().parent.parent
     print(f"CPU: {cpu_name()}; GL: Mesa llvmpipe (EGL); load average {load_average()}; "
           f"pyshade from {root}; {views} views ({args.loop}, {args.shading}, "
-          f"{' + '.join(outputs)}, {args.size} x {args.size}), medians of {args.repeats} "
+          f"{' + '.join(outputs)}, {args.size} x {args.size}"
+          f"{', GL draw and readback as no-ops' if args.no_gl else ''}), medians of "
+          f"{args.repeats} "
           "passes, ms a view\n")
     print("unwrapped: wall " + ms(whole["wall"]) + ", main thread " + ms(whole["main thread"])
           + ", process (every thread) " + ms(whole["process"]) + "\n")
