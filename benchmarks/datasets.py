@@ -5,6 +5,7 @@
     /work/shared/tools/quiet .venv/bin/python benchmarks/datasets.py ...  # on a quiet machine
     .venv/bin/python benchmarks/datasets.py --profile 300 [--loop render]  # a view's split
     .venv/bin/python benchmarks/datasets.py --ratios --views 40 --rounds 5   # planes' cost
+    .venv/bin/python benchmarks/view_split.py [--no-gl]  # a view's split without cProfile
 
 A UV sphere of 3,968 or 81,408 triangles ("4k", "80k"), one directional light, seen by an
 orbit of cameras at 128 x 128 and 512 x 512; each view's outputs read back into NumPy
