@@ -39,6 +39,7 @@ STEPS = (  # (label, module, attribute): wrapped where the caller looks the name
     ("rules", "pyshade.render.views", "validate_view"),
     ("rules", "pyshade.render.views", "validate"),
     ("rules", "pyshade.render.renderer", "validate"),
+    ("rules", "pyshade.render.renderer", "validate_view"),
     ("planning", "pyshade.render.views", "plan_frame"),
     ("planning", "pyshade.render.renderer", "plan_frame"),
     ("matrices", "pyshade.render.draw.surfaces", "camera_matrices"),
@@ -56,7 +57,9 @@ def wrap_steps(spent: dict[str, list[float]]) -> None:
         *path, name = attribute.split(".")
         for part in path:
             owner = getattr(owner, part)
-        function = getattr(owner, name)
+        function = getattr(owner, name, None)
+        if function is None:  # not in the checkout timed (an older one, say)
+            continue
 
         def timed(*args: Any, _function: Callable[..., Any] = function, _label: str = label,
                   **kwargs: Any) -> Any:

@@ -38,10 +38,11 @@ from ..outputs.encoding import Encoding, check_encoding
 from ..outputs.images import IMAGE_FORMATS, image_format, save_png
 from ..plan import FramePlan, plan_frame
 from ..plan.outputs import OutputPlan, PlanKey
+from ..plan.plan import same_but_cameras
 from ..scene import MAX_IMAGE_SIDE, Camera, Scene, load_scene
 from ..scene.checked_parts import RENDERED_PARTS
 from ..scene.meshes import check_texture_coordinates
-from ..scene.model import validate
+from ..scene.model import validate, validate_view
 from ..variant.report import VariantReport
 from ..variant.source import ShaderFeatures
 from ..variant.switch_table import UBER_MAX_LIGHTS
@@ -112,6 +113,9 @@ class Renderer:
         # users coming from pyrender write) takes over its camera-free parts, as
         # iter_views does (plan_frame's again=, which checks that only the camera changed).
         self._last_plan: FramePlan | None = None
+        # The last scene that passed its rules here: the same scene from another camera
+        # (scene.seen_by) then runs only the rules a camera can break (validate_view).
+        self._last_checked: Scene | None = None
 
     def current(self) -> AbstractContextManager[None]:
         """Make the context current for the block; re-entrant (pyshade.gpu.current)."""
@@ -180,7 +184,7 @@ class Renderer:
 
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""
-        self._last_plan = None  # nor does it hold the last scene any longer
+        self._last_plan = self._last_checked = None  # nor does it hold the last scene
         with self.current():
             self.caches.release()
 
@@ -324,7 +328,14 @@ class Renderer:
         scene = scene.prepared()
         if uber:
             _check_uber(scene)
-        validate(scene, parts=RENDERED_PARTS)
+        last = self._last_checked
+        if last is not None and not scene.cameras and same_but_cameras(last, scene):
+            # The scene that passed, seen by one other camera: only the camera's own rules
+            # can fail (validate_view says why), reported as validate would report them.
+            validate_view(last, scene.camera)
+        else:
+            validate(scene, parts=RENDERED_PARTS)
+            self._last_checked = scene
         check_texture_coordinates(scene)
         lights = len(scene.directed_lights())
         if lights * LIGHT_DTYPE.itemsize > self.max_block_bytes:

@@ -75,3 +75,35 @@ def test_iter_views_refuses_a_bad_camera_as_render_does(renderer: Renderer, why:
     views = renderer.iter_views(scene, [GOOD, replace(GOOD, eye=(1.0, 1.0, 3.0)), camera])
     assert next(views).color.shape[:2] == (8, 8)
     assert _failure(lambda: list(views)) == alone
+
+
+@pytest.mark.parametrize("why", sorted(BAD))
+def test_a_render_loop_refuses_a_bad_camera_as_a_first_render_does(backend: str,
+                                                                   why: str) -> None:
+    """render() of scene.seen_by(camera) after good views of the same scene checks the
+    camera alone; a bad one gets the error a renderer that never saw the scene gives."""
+    scene, camera = _scene(), BAD[why]
+    fresh = Renderer(backend)
+    try:
+        alone = _failure(lambda: fresh.render(scene.seen_by(camera)))
+    finally:
+        fresh.release()
+    looped = Renderer(backend)
+    try:
+        for eye in ((0.0, 1.0, 3.0), (1.0, 1.0, 3.0)):
+            looped.render(scene.seen_by(replace(GOOD, eye=eye)))
+        assert _failure(lambda: looped.render(scene.seen_by(camera))) == alone
+        # A good view after the refused one still draws.
+        assert looped.render(scene.seen_by(GOOD)).color.shape[:2] == (8, 8)
+    finally:
+        looped.release()
+
+
+def test_a_render_loop_checks_the_whole_of_another_scene(renderer: Renderer) -> None:
+    """Only the very same parts skip their rules: a scene that differs in anything but
+    its camera is checked whole, so its broken light is found."""
+    scene = _scene()
+    renderer.render(scene)
+    broken = replace(scene, lights=(Light("directional", direction=(0.0, 0.0, 0.0)),))
+    source, key, _ = _failure(lambda: renderer.render(broken.seen_by(GOOD)))
+    assert (source, key) == ("orbit", "lights[0].direction")
