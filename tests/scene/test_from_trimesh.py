@@ -102,9 +102,9 @@ def test_camera_fits_the_whole_scene() -> None:
 
 
 def test_a_camera_trimesh_misplaces_is_moved_along_its_view_to_frame_the_model() -> None:
-    # Duck.glb's camera node sits under the duck's 0.01 scale: the file route reads it 6.4
+    # Duck.glb's camera node sits under the duck's 0.01 scale: the file route reads it 6.9
     # units from the duck; trimesh hangs it on the world with its own transform alone,
-    # about 700 units out, where the duck covers no pixel.
+    # 748 units from the duck, where the duck covers no pixel.
     loaded = trimesh.load(ASSETS / "Duck.glb")
     forward = -np.asarray(loaded.camera_transform, np.float64)[:3, 2]
     assert np.linalg.norm(loaded.camera_transform[:3, 3]) > 500  # trimesh's placement
