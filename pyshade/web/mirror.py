@@ -21,7 +21,6 @@ from typing import Any
 
 import numpy as np
 
-from ..gpu.embedding import shader_source
 from ..gpu.std140 import pack_lights
 from ..gpu.units import MIRROR_UNIT
 from ..plan import mirror_pass, shadow_passes
@@ -35,7 +34,7 @@ def mirror_payload(scene: Scene, infinite_viewer: bool) -> dict[str, Any] | None
     (keep dot(plane, (x, 1)) >= 0, for the scene's eye), ``mirror`` (the mirror's index),
     ``lights`` (the reflected lights' block), ``shadow_lookups``, ``environment_orientation``
     and ``objects``."""
-    from .payload import SHADINGS, web_features
+    from .payload import web_variants
 
     mirror = mirror_pass(scene)
     if mirror is None:
@@ -45,16 +44,12 @@ def mirror_payload(scene: Scene, infinite_viewer: bool) -> dict[str, Any] | None
     objects = []
     for i, obj in enumerate(mirrored.objects):
         model, normal_matrix, winding = model_matrices(obj.transform)
-        variants = {}
-        for shading in SHADINGS:
-            source = shader_source(web_features(mirrored, obj, shading, "mirror"),
-                                   target="gles300")
-            variants[shading] = {"vertex": source.vertex, "fragment": source.fragment}
         objects.append({
             # mirrored.objects is scene.objects without the mirror, in order.
             "source": i if i < mirror.mirror_index else i + 1,
             "u_model": _b64(model), "u_normal_matrix": _b64(normal_matrix),
-            "u_winding_sign": winding, **blend_payload(obj), "variants": variants})
+            "u_winding_sign": winding, **blend_payload(obj),
+            **web_variants(mirrored, obj, "mirror")})
     environment = mirrored.environment
     return {
         "plane": [float(c) for c in mirror.plane],

@@ -54,8 +54,28 @@ def web_features(scene: Scene, obj: SceneObject, shading: Shading,
     (:func:`web_refusals` names each), so the rest of the object is drawn as ``pyshade
     render`` draws it."""
     features = features_for(scene, replace(obj, shading=shading), kind)
-    return replace(features, lit_edges=False, surface_outputs=False, outputs=(),
-                   vertex_colored_specular=False)
+    return replace(features, lit_edges=False, surface_outputs=False, outputs=())
+
+
+def web_variants(scene: Scene, obj: SceneObject,
+                 kind: Literal["main", "mirror"] = "main") -> dict[str, Any]:
+    """The ES stages of every shading model of ``obj`` (``variants``) and, where a light
+    of ``scene`` casts shadows, of the same models without shadow lookups
+    (``unshadowed``, the variants ``pyshade view``'s H key draws with: controls.apply
+    turns every light's casts_shadows off, which only empties ShaderFeatures.shadows)."""
+    variants: dict[str, dict[str, str]] = {}
+    unshadowed: dict[str, dict[str, str]] = {}
+    for shading in SHADINGS:
+        features = web_features(scene, obj, shading, kind)
+        variants[shading] = _stages(features)
+        unshadowed[shading] = _stages(replace(features, shadows=()))
+    casting = any(light.casts_shadows for light in scene.lights)
+    return {"variants": variants, "unshadowed": unshadowed if casting else None}
+
+
+def _stages(features: ShaderFeatures) -> dict[str, str]:
+    source = shader_source(features, target="gles300")
+    return {"vertex": source.vertex, "fragment": source.fragment}
 
 
 def web_refusals(scene: Scene) -> list[str]:
@@ -70,9 +90,6 @@ def web_refusals(scene: Scene) -> list[str]:
     for obj in scene.objects:
         for refused in gles_refusals(features_for(scene, obj, "main")):
             note(refused, obj.name)
-        if features_for(scene, obj, "main").vertex_colored_specular:
-            note("vertex colours in a metal's highlight (the page multiplies rho_a and "
-                 "rho_d by them, not rho_s)", obj.name)
     return [f"{what} (on {', '.join(where)})" for what, where in found.items()]
 
 
@@ -136,10 +153,6 @@ def _light_switches(scene: Scene) -> list[dict[str, Any]]:
 
 def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
     model, normal_matrix, winding = model_matrices(obj.transform)
-    variants = {}
-    for shading in SHADINGS:
-        source = shader_source(web_features(scene, obj, shading), target="gles300")
-        variants[shading] = {"vertex": source.vertex, "fragment": source.fragment}
     return {
         "name": obj.name,
         "vertices": _b64(face_vertices(obj.mesh.positions, obj.mesh.normals,
@@ -154,9 +167,12 @@ def _object_payload(scene: Scene, obj: SceneObject) -> dict[str, Any]:
         "u_normal_matrix": _b64(normal_matrix),
         "u_winding_sign": winding,
         "u_edge_color": [float(c) for c in obj.wire_color],
+        # k, the part of rho_s the vertex colour multiplies (a glTF metal's base x
+        # metallic); read only by variants with vertex_colored_specular.
+        "u_vertex_color_specular": [float(c) for c in obj.material.vertex_color_specular],
         **blend_payload(obj),
         "u_reflectivity": float(obj.material.reflectivity),
-        "variants": variants,
+        **web_variants(scene, obj),
     }
 
 

@@ -5,7 +5,8 @@
 // masked objects first, then blended ones back to front, viewer_order.js; the shadow
 // maps once at load, viewer_shadows.js; the planar mirror's reflection pass before the
 // main pass, viewer_mirror.js) and answers keys (from `keys`, the window or the
-// widget's element) and the mouse as `pyshade view` does. It returns the interface the
+// widget's element) and the mouse as `pyshade view` does (H draws every object with its
+// variants without shadow lookups, `unshadowed`, as controls.apply turns casts_shadows off). It returns the interface the
 // page puts on window.pyshade and the notebook widget keeps; onCamera(camera), when set,
 // hears every camera change.
 function pyshadeViewer(data, canvas, overlay, keys) {
@@ -51,7 +52,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
 
   let gl = null;
   const programs = new Map();  // vertex + fragment source -> WebGLProgram
-  const state = { shading: null, lightsOff: new Set(), orbit: null };
+  const state = { shading: null, lightsOff: new Set(), orbit: null, shadows: true };
 
   function compile(vertex, fragment) {
     const key = vertex + "\u0000" + fragment;
@@ -79,6 +80,23 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     }
     programs.set(key, program);
     return program;
+  }
+
+  // Every shading model's program; null where no light casts shadows (none to drop).
+  function compileVariants(sources) {
+    if (!sources) return null;
+    const variants = {};
+    for (const [shading, source] of Object.entries(sources)) {
+      variants[shading] = compile(source.vertex, source.fragment);
+    }
+    return variants;
+  }
+
+  // The program an item is drawn with in `shading`: with shadows off (H), the variant
+  // without shadow lookups, as `pyshade view` draws the scene controls.apply makes.
+  function programFor(item, shading) {
+    const variants = state.shadows || !item.unshadowed ? item.variants : item.unshadowed;
+    return variants[shading];
   }
 
   function uniformBuffer(data) {
@@ -110,10 +128,8 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         gl.bindBuffer(gl.ARRAY_BUFFER, colors);
         gl.bufferData(gl.ARRAY_BUFFER, bytes(obj.colors), gl.STATIC_DRAW);
       }
-      const variants = {};
-      for (const [shading, source] of Object.entries(obj.variants)) {
-        variants[shading] = compile(source.vertex, source.fragment);
-      }
+      const variants = compileVariants(obj.variants);
+      const unshadowed = compileVariants(obj.unshadowed);
       let uvs = null;  // texture coordinates, one (u, v) per per-face vertex
       if (obj.uvs) {
         uvs = gl.createBuffer();
@@ -124,14 +140,16 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       // A blended object's faces are drawn far to near through an index buffer sorted
       // per frame (viewer_order.js) from its corners' world positions.
       const corners = obj.world_corners ? new Float64Array(bytes(obj.world_corners).buffer) : null;
-      return { obj, source, vbo, colors, uvs, textures, variants, vaos: new Map(), material: uniformBuffer(bytes(obj.material)),
+      return { obj, source, vbo, colors, uvs, textures, variants, unshadowed, vaos: new Map(),
+               material: uniformBuffer(bytes(obj.material)),
                model: floats(obj.u_model), normal: floats(obj.u_normal_matrix),
                corners, order: corners ? gl.createBuffer() : null };
     });
     if (data.encode_pass) setupEncodePass(width, height);
     api.shadowMaps = data.shadows ? pyshadeDrawShadowMaps(gl, data.shadows, api.objects, compile, floats) : [];
     api.environment = data.environment ? pyshadeEnvironment(gl, data.environment, bytes) : null;
-    api.mirror = data.mirror ? pyshadeMirrorSetup(gl, data.mirror, api.objects, data.size, compile, bytes, floats) : null;
+    api.mirror = data.mirror ? pyshadeMirrorSetup(gl, data.mirror, api.objects, data.size,
+                                                  compileVariants, bytes, floats) : null;
   }
 
   // sRGB output (pyshade.web.srgb): the scene is drawn into a linear RGBA32F target with
@@ -326,6 +344,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
     set("u_alpha", (at) => gl.uniform1f(at, item.obj.u_alpha));
     set("u_alpha_cutoff", (at) => gl.uniform1f(at, item.obj.u_alpha_cutoff));
     set("u_reflectivity", (at) => gl.uniform1f(at, item.obj.u_reflectivity));
+    set("u_vertex_color_specular", (at) => gl.uniform3fv(at, item.obj.u_vertex_color_specular));
     bindTextures(program, item);
     const reflection = pass.reflection;
     pyshadeBindShadowMaps(gl, program, api.shadowMaps, reflection ? reflection.shadowLookups : null);
@@ -408,12 +427,12 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       const item = items[i], shading = shadings[item.source];
       gl.bindBufferBase(gl.UNIFORM_BUFFER, BINDINGS.PyshadeMaterial, item.material);
       if (blended[i]) {
-        drawBlended(item, item.variants[shading], shading, camera, pass);
+        drawBlended(item, programFor(item, shading), shading, camera, pass);
         continue;
       }
       if (shading === "wireframe") {
         // Depth only, pushed back, so the edges drawn next pass LEQUAL over their faces.
-        const fill = item.variants.phong;
+        const fill = programFor(item, "phong");
         setUniforms(fill, item, camera, pass);
         gl.bindVertexArray(vertexArray(item, fill, "phong"));
         gl.colorMask(false, false, false, false);
@@ -427,7 +446,7 @@ function pyshadeViewer(data, canvas, overlay, keys) {
       } else {
         gl.depthFunc(gl.LESS);
       }
-      const program = item.variants[shading];
+      const program = programFor(item, shading);
       setUniforms(program, item, camera, pass);
       gl.bindVertexArray(vertexArray(item, program, shading));
       gl.drawArrays(gl.TRIANGLES, 0, item.obj.count);
@@ -443,7 +462,8 @@ function pyshadeViewer(data, canvas, overlay, keys) {
   }
 
   // Keys as in `pyshade view`: 1-4 the shading model, 0 the scene's, F1..F12 a light
-  // on/off, R reset; ? shows or hides the key help (the first frame has no overlay).
+  // on/off, H shadows on/off, R reset; ? shows or hides the key help (the first frame
+  // has no overlay).
   function press(key) {
     const name = key.toUpperCase();
     if (name in SHADING_KEYS) state.shading = SHADING_KEYS[name];
@@ -454,7 +474,10 @@ function pyshadeViewer(data, canvas, overlay, keys) {
         if (state.lightsOff.has(index)) state.lightsOff.delete(index);
         else state.lightsOff.add(index);
       }
-    } else if (name === "R") { state.shading = null; state.lightsOff.clear(); state.orbit = null; }
+    } else if (name === "H") state.shadows = !state.shadows;
+    else if (name === "R") {
+      state.shading = null; state.lightsOff.clear(); state.orbit = null; state.shadows = true;
+    }
     else if (name === "?") { overlay.hidden = !overlay.hidden; return true; }
     else return false;
     draw();

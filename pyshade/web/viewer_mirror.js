@@ -4,9 +4,10 @@
 // mirror's Phong variant then reads the texel under each of its pixels (u_mirror_image).
 
 // spec: the payload's mirror; objects: the viewer's main-pass objects, whose buffers,
-// textures and materials the reflected objects share. Returns the pass's target, its
+// textures and materials the reflected objects share; compileVariants(sources) gives
+// the programs of a payload's variants (null for null). Returns the pass's target, its
 // objects (each with `source`, the scene object it reflects) and its lights buffer.
-function pyshadeMirrorSetup(gl, spec, objects, size, compile, bytes, floats) {
+function pyshadeMirrorSetup(gl, spec, objects, size, compileVariants, bytes, floats) {
   const clip = gl.getExtension("WEBGL_clip_cull_distance");
   if (!clip) {
     throw new Error("pyshade: this scene's planar mirror is drawn by a reflection pass cut " +
@@ -36,12 +37,10 @@ function pyshadeMirrorSetup(gl, spec, objects, size, compile, bytes, floats) {
   gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   const items = spec.objects.map((reflected) => {
     const base = objects[reflected.source];
-    const variants = {};
-    for (const [shading, source] of Object.entries(reflected.variants)) {
-      variants[shading] = compile(source.vertex, source.fragment);
-    }
+    const variants = compileVariants(reflected.variants);
+    const unshadowed = compileVariants(reflected.unshadowed);
     const corners = reflected.world_corners ? new Float64Array(bytes(reflected.world_corners).buffer) : null;
-    return { ...base, source: reflected.source, obj: { ...base.obj, ...reflected }, variants,
+    return { ...base, source: reflected.source, obj: { ...base.obj, ...reflected }, variants, unshadowed,
              vaos: new Map(), model: floats(reflected.u_model),
              normal: floats(reflected.u_normal_matrix), corners,
              order: corners ? gl.createBuffer() : null };
