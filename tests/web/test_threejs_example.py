@@ -280,3 +280,27 @@ def test_what_the_example_leaves_out_is_named_and_drawn_without(
     shown = _open(browser, url + "site/index.html", [])
     check_image_against_reference(shown.pixels(), np.zeros(SIZE[::-1], bool), stripped,
                                   f"threejs-{scene_name}", SWIFTSHADER_SUBPIXEL_BITS)
+
+
+# A metal with vertex colours (Material.vertex_color_specular: the part k of rho_s the
+# colour multiplies, a glTF metal's base x metallic): the glue sets u_vertex_color_specular
+# per object as a material uniform (an unset one reads 0, the classic highlight, which
+# the twin's bound tells apart).
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_vertex_coloured_metals_match_the_twin(browser: Browser, served: tuple[str, Path],
+                                               shading: str) -> None:
+    from ..features.test_vertex_colored_specular import _scene
+
+    sys.path.insert(0, str(EXAMPLE.parent))
+    try:
+        from make_page import write_scene_page
+    finally:
+        sys.path.remove(str(EXAMPLE.parent))
+    url, folder = served
+    scene = _scene(shading).with_size(SIZE)
+    assert all(obj.material.vertex_color_specular != (0.0, 0.0, 0.0) for obj in scene.objects)
+    write_scene_page(scene, folder / "site")
+    shown = _open(browser, url + "site/index.html", [])
+    check_image_against_reference(shown.pixels(), np.zeros(SIZE[::-1], bool), scene,
+                                  f"threejs-vertex-colored-specular-{shading}",
+                                  SWIFTSHADER_SUBPIXEL_BITS)

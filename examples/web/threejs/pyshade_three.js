@@ -144,6 +144,8 @@ export function pyshadeMesh(obj, shading, viewProjection, sharedBlocks) {
       u_view_projection: { value: viewProjection },
       u_winding_sign: { value: obj.u_winding_sign },
       u_edge_color: { value: new THREE.Vector3(...obj.u_edge_color) },
+      // k of rho_s' = rho_s + k (c - 1), read where a metal has vertex colours.
+      u_vertex_color_specular: { value: new THREE.Vector3(...obj.u_vertex_color_specular) },
       ...textureUniforms(obj),
     },
     // As `pyshade render` draws: both faces, depth test LESS, no blending.
