@@ -4,7 +4,9 @@ mismatched on edges (the three.js table in docs/web.md), on the rows of the web 
 table (scripts/web_agreement.py: five scenes, then sRGB output, vertex colours, bilinear
 textures and the trilinear floor). Needs Chromium (Debian's chromium) and Playwright.
 
-    python scripts/threejs_agreement.py [--size 64x48]
+    python scripts/threejs_agreement.py [--size 64x48] [--only TEXT]
+
+--only keeps the rows whose label contains TEXT, as in scripts/web_agreement.py.
 """
 
 from __future__ import annotations
@@ -43,6 +45,7 @@ class _QuietHandler(SimpleHTTPRequestHandler):
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--size", default="64x48")
+    parser.add_argument("--only", default="")
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
     executable = find_chromium()
@@ -58,6 +61,8 @@ def main() -> None:
         url = f"http://127.0.0.1:{server.server_address[1]}/"
         cases = [(name, name, lambda scene: scene) for name in SCENES] + FEATURES
         for index, (label, name, change) in enumerate(cases):
+            if args.only not in label:
+                continue
             scene = change(load_scene(ROOT / "scenes" / f"{name}.toml")).with_size(
                 (width, height))
             for shading in ("flat", "gouraud", "phong"):

@@ -48,6 +48,8 @@ FEATURES: list[tuple[str, str, Callable[[Scene], Scene]]] = [
     ("materials, vertex colours", "materials",
      lambda scene: replace(scene, objects=tuple(replace(o, mesh=coloured(o.mesh, seed=i))
                                                 for i, o in enumerate(scene.objects)))),
+    ("materials, vertex-coloured metals (k = 3/4 rho_s)", "materials",
+     lambda scene: _coloured_metals(scene)),
     ("textured, bilinear (repeat, mirror, clamp)", "textured",
      lambda scene: replace(scene, objects=scene.objects[1:])),
     ("textured, the trilinear floor", "textured",
@@ -69,6 +71,15 @@ def _shaded(scene: Scene, shading: str) -> Scene:
         replace(o, material=replace(o.material, mirror=False))
         if o.material.mirror and o.material.reflectivity == 0 else o
         for o in shaded.objects))
+
+
+def _coloured_metals(scene: Scene) -> Scene:
+    # Vertex colours reaching the highlight (Material.vertex_color_specular = k, as a
+    # glTF metal's base x metallic): rho_s' = rho_s + k (c - 1).
+    return replace(scene, objects=tuple(
+        replace(o, mesh=coloured(o.mesh, seed=i), material=replace(
+            o.material, vertex_color_specular=tuple(0.75 * s for s in o.material.specular)))
+        for i, o in enumerate(scene.objects)))
 
 
 def _nearest_environment(scene: Scene) -> Scene:
