@@ -13,8 +13,7 @@ from .viewer_source import viewer_script
 
 HELP = ("1 wireframe, 2 flat, 3 Gouraud, 4 Phong, 0 the scene's shading; F1..F12 light "
         "1..12 on/off; H shadows on/off; R reset; ? this help. Mouse: left drag orbits, "
-        "right (or middle) "
-        "drag pans, the wheel zooms.")
+        "right (or middle) drag pans, the wheel zooms.")
 
 
 def page_html(scene: Scene, size: tuple[int, int] | None = None,
