@@ -172,8 +172,9 @@ def test_a_scene_files_specular_leaves_the_vertex_colour_out(tmp_path: Path) -> 
     assert material.vertex_color_specular == (0.0, 0.0, 0.0)
 
 
-def test_a_scene_file_names_the_part_and_the_web_page_says_it_leaves_it_out(
-        tmp_path: Path) -> None:
+def test_a_scene_file_names_the_part_and_the_web_page_draws_it(tmp_path: Path) -> None:
+    # The page draws the part now (tests/web/test_web_vertex_colored_specular.py holds it
+    # to the twin), so it no longer names it among what it leaves out.
     from pyshade.web.payload import web_refusals
     scene_file = tmp_path / "s.toml"
     scene_file.write_text('[[objects]]\nmesh = "sphere"\n[objects.material]\nkind = "metal"\n'
@@ -182,5 +183,6 @@ def test_a_scene_file_names_the_part_and_the_web_page_says_it_leaves_it_out(
     obj = load_scene(scene_file).objects[0]
     assert obj.material.vertex_color_specular == (0.8, 0.6, 0.3)
     scene = replace(_scene("phong"), objects=(replace(obj, mesh=coloured(obj.mesh)),))
-    assert any("vertex colours in a metal's highlight" in note for note in web_refusals(scene))
+    assert features_for(scene, scene.objects[0]).vertex_colored_specular
+    assert web_refusals(scene) == []
     assert not web_refusals(replace(scene, objects=(obj,)))
