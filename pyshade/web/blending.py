@@ -32,7 +32,7 @@ def blend_payload(obj: SceneObject) -> dict[str, Any]:
                                "u_alpha": float(material.opacity),
                                "u_alpha_cutoff": float(material.alpha_cutoff)}
     if material.alpha_mode == "blend":
-        model = obj.transform.matrix()
+        model = obj.model_matrix()  # the mesh origin too
         positions = np.asarray(obj.mesh.positions).astype(np.float64)
         world = positions @ model[:3, :3].T + model[:3, 3]
         corners = world[np.asarray(obj.mesh.faces, np.intp)].reshape(-1, 3)

@@ -43,7 +43,7 @@ def mirror_payload(scene: Scene, infinite_viewer: bool) -> dict[str, Any] | None
     lights = mirrored.directed_lights()
     objects = []
     for i, obj in enumerate(mirrored.objects):
-        model, normal_matrix, winding = model_matrices(obj.transform)
+        model, normal_matrix, winding = model_matrices(obj.transform, obj.mesh.origin)
         objects.append({
             # mirrored.objects is scene.objects without the mirror, in order.
             "source": i if i < mirror.mirror_index else i + 1,
