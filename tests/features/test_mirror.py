@@ -25,6 +25,7 @@ from pyshade.scene import (
 )
 
 from ..conftest import SCENES
+from ..support.cut_pass import check_reflection_pass_is_cut
 from ..support.reference_check import check_against_reference
 
 
@@ -91,17 +92,7 @@ def test_reflection_pass_is_cut_at_the_mirror(renderer: Renderer) -> None:
     mirrored, plane = scene.mirrored()
     cut = render_reference(mirrored, clip_plane=plane)
     uncut = render_reference(mirrored)
-    differs = np.abs(cut.color - uncut.color).max(axis=-1) > 0.02
-    assert differs.sum() > 20
-    interior = (cut.object_id == np.roll(cut.object_id, 1, 0)) \
-        & (cut.object_id == np.roll(cut.object_id, 1, 1)) \
-        & (cut.object_id == np.roll(cut.object_id, -1, 0)) \
-        & (cut.object_id == np.roll(cut.object_id, -1, 1))
-    # Float colour, so the pass is held closer than 1/255 (measured 7.3e-4 at most: the
-    # Gouraud torus and flat cube interpolate in float32 on the GPU).
-    np.testing.assert_allclose(gpu[interior][:, :3], cut.color[interior][:, :3], atol=1e-3)
-    assert np.abs(gpu[differs & interior][:, :3]
-                  - uncut.color[differs & interior][:, :3]).max() > 0.02
+    check_reflection_pass_is_cut(gpu, cut, uncut)
 
 
 def test_mirrored_scene_reflects_objects_and_lights() -> None:

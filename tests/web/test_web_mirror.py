@@ -21,6 +21,7 @@ from pyshade.web import web_refusals, write_page
 
 from ..conftest import SCENES
 from ..support.browser import SWIFTSHADER_SUBPIXEL_BITS, Browser
+from ..support.cut_pass import check_reflection_pass_is_cut
 from ..support.reference_check import check_image_against_reference
 
 SIZE = (64, 48)
@@ -91,12 +92,4 @@ def test_the_reflection_pass_is_cut_at_the_mirror(browser: Browser, tmp_path: Pa
     mirrored, plane = scene.mirrored()
     cut = render_reference(mirrored, clip_plane=plane, subpixel_bits=SWIFTSHADER_SUBPIXEL_BITS)
     uncut = render_reference(mirrored, subpixel_bits=SWIFTSHADER_SUBPIXEL_BITS)
-    differs = np.abs(cut.color - uncut.color).max(axis=-1) > 0.02
-    assert differs.sum() > 20
-    interior = (cut.object_id == np.roll(cut.object_id, 1, 0)) \
-        & (cut.object_id == np.roll(cut.object_id, 1, 1)) \
-        & (cut.object_id == np.roll(cut.object_id, -1, 0)) \
-        & (cut.object_id == np.roll(cut.object_id, -1, 1))
-    np.testing.assert_allclose(image[interior][:, :3], cut.color[interior][:, :3], atol=1e-3)
-    assert np.abs(image[differs & interior][:, :3]
-                  - uncut.color[differs & interior][:, :3]).max() > 0.02
+    check_reflection_pass_is_cut(image, cut, uncut)
