@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 import numpy.typing as npt
+import trimesh
 
 from pyshade.outputs.images import save_png
 from pyshade.render import Renderer, get_renderer
@@ -71,32 +72,8 @@ def sphere_scene(distance: float, shading: str, route: str, size: int) -> Scene:
 
 def icosphere() -> tuple[npt.NDArray[np.float64], npt.NDArray[np.int64]]:
     """A twice-subdivided icosahedron on the unit sphere (162 vertices, 320 faces)."""
-    t = (1.0 + 5.0 ** 0.5) / 2.0
-    points = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t),
-              (0, -1, -t), (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
-    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
-             (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8),
-             (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
-    vertices = [np.array(p, np.float64) / np.linalg.norm(p) for p in points]
-    middle: dict[tuple[int, int], int] = {}
-    for _ in range(2):
-        middle.clear()
-        split = []
-        for corners in faces:
-            mids = []
-            for a, b in ((corners[0], corners[1]), (corners[1], corners[2]),
-                         (corners[2], corners[0])):
-                key = (min(a, b), max(a, b))
-                if key not in middle:
-                    m = vertices[a] + vertices[b]
-                    vertices.append(m / np.linalg.norm(m))
-                    middle[key] = len(vertices) - 1
-                mids.append(middle[key])
-            a, b, c = corners
-            ab, bc, ca = mids
-            split += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
-        faces = split
-    return np.array(vertices), np.array(faces, np.int64)
+    mesh = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
+    return np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int64)
 
 
 def obj_scene(distance: float, shading: str, size: int, folder: Path) -> Scene:

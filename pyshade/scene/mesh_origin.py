@@ -19,7 +19,7 @@ import numpy.typing as npt
 
 from .model.objects import placed
 
-__all__ = ["FAR_RATIO", "ZERO", "Origin", "mesh_origin", "placed"]
+__all__ = ["FAR_RATIO", "ZERO", "Origin", "mesh_origin", "placed", "recentred"]
 
 Origin = tuple[float, float, float]
 ZERO: Origin = (0.0, 0.0, 0.0)  # where a mesh of ordinary coordinates keeps its positions
@@ -40,3 +40,13 @@ def mesh_origin(positions: npt.NDArray[np.float64]) -> Origin:
     if float(np.abs(centre).max()) <= FAR_RATIO * float((high - low).max()):
         return ZERO
     return (float(centre[0]), float(centre[1]), float(centre[2]))
+
+
+def recentred(positions: npt.NDArray[np.float64]
+              ) -> tuple[npt.NDArray[np.float64], Origin]:
+    """``positions`` relative to their :func:`mesh_origin`, subtracted in float64 (the
+    same array where the origin is (0, 0, 0)), and that origin."""
+    origin = mesh_origin(positions)
+    if origin == ZERO:
+        return positions, ZERO
+    return positions - np.asarray(origin, np.float64), origin

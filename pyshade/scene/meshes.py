@@ -18,7 +18,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import MeshError
-from .mesh_origin import ZERO, Origin, mesh_origin
+from .mesh_origin import ZERO, Origin, recentred
 
 if TYPE_CHECKING:
     from .model import Scene
@@ -153,12 +153,9 @@ def _stored_positions(positions: npt.ArrayLike, origin: npt.ArrayLike | None, na
             raise MeshError(f"mesh {name!r}: origin must be 3 finite numbers, got {origin!r}")
         given_origin = (float(values[0]), float(values[1]), float(values[2]))
         return np.array(positions, dtype=np.float32), given_origin
-    given = np.asarray(positions, dtype=np.float64)
-    chosen = mesh_origin(given)
-    if chosen == ZERO:
-        return np.array(given, dtype=np.float32), ZERO
     # The subtraction in float64, then float32: the digits a far mesh would lose.
-    return (given - np.asarray(chosen, np.float64)).astype(np.float32), chosen
+    relative, chosen = recentred(np.asarray(positions, dtype=np.float64))
+    return relative.astype(np.float32), chosen
 
 
 def validate_arrays(

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 import pytest
+import trimesh
 
 from pyshade.compare import edge_pixels
 from pyshade.reference.image import render_reference
@@ -150,32 +151,9 @@ def _write_obj(path: Path, positions: npt.NDArray[np.float64],
 
 
 def _icosphere() -> tuple[npt.NDArray[np.float64], npt.NDArray[np.int64]]:
-    """A twice-subdivided icosahedron on the unit sphere (162 vertices), built here."""
-    t = (1.0 + 5.0 ** 0.5) / 2.0
-    points = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t),
-              (0, -1, -t), (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
-    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
-             (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8),
-             (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
-    vertices = [np.array(p, np.float64) / np.linalg.norm(p) for p in points]
-    middle: dict[tuple[int, int], int] = {}  # the vertex halfway along each edge
-    for _ in range(2):
-        middle.clear()
-
-        def halfway(a: int, b: int) -> int:
-            key = (min(a, b), max(a, b))
-            if key not in middle:
-                m = vertices[a] + vertices[b]
-                vertices.append(m / np.linalg.norm(m))
-                middle[key] = len(vertices) - 1
-            return middle[key]
-
-        split = []
-        for a, b, c in faces:
-            ab, bc, ca = halfway(a, b), halfway(b, c), halfway(c, a)
-            split += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
-        faces = split
-    return np.array(vertices), np.array(faces, np.int64)
+    """A twice-subdivided icosahedron on the unit sphere (162 vertices), from trimesh."""
+    mesh = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
+    return np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int64)
 
 
 @pytest.mark.parametrize("distance", DISTANCES)

@@ -91,7 +91,7 @@ def without_what_the_example_leaves_out(scene: Scene) -> tuple[Scene, list[str]]
             found.setdefault("reflections and the mirror (drawn without)", []).append(obj.name)
             material = replace(material, reflectivity=0.0, mirror=False)
         objects.append(replace(obj, material=material))
-    lights = tuple(light for light in scene.lights)
+    lights = scene.lights
     if any(light.casts_shadows for light in lights):
         found.setdefault("shadow maps (drawn unshadowed)", []).append("the scene's lights")
         lights = tuple(replace(light, casts_shadows=False) for light in lights)

@@ -8,7 +8,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ...errors import MeshError
-from ..mesh_origin import ZERO, Origin, mesh_origin
+from ..mesh_origin import ZERO, Origin, recentred
 from ..meshes import Mesh
 from .normals import DEFAULT_CREASE_ANGLE, closed_surface, crease_normals, face_normals, weld
 from .repairs import bad_normals, drop_degenerate, note, repaired_normals
@@ -36,7 +36,7 @@ def indexed_mesh(name: str, positions: npt.ArrayLike, faces: npt.ArrayLike,
     """The mesh, and where its normals came from ("file" or "computed, crease N deg").
 
     ``positions`` are relative to ``origin``; with the zero origin, a mesh far from it is
-    recentred here (:func:`pyshade.scene.mesh_origin.mesh_origin`), in float64 before
+    recentred here (:func:`pyshade.scene.mesh_origin.recentred`), in float64 before
     welding and normals, which work in float32 and would merge a far mesh's vertices."""
     p = np.asarray(positions, np.float64)
     f = np.asarray(faces, np.int64)
@@ -50,9 +50,7 @@ def indexed_mesh(name: str, positions: npt.ArrayLike, faces: npt.ArrayLike,
         raise MeshError(f"{name}: {bad.size} vertex position(s) are NaN or infinite (first at "
                         f"vertex {int(bad[0])}); repair the file before rendering")
     if origin == ZERO:
-        origin = mesh_origin(p)
-        if origin != ZERO:
-            p = p - np.asarray(origin, np.float64)
+        p, origin = recentred(p)
     f = f[drop_degenerate(name, p, f)]
     if len(f) == 0:
         raise MeshError(f"{name}: holds no triangles of any area (every face is degenerate)")
@@ -98,9 +96,7 @@ def corner_mesh(name: str, corner_keys: npt.NDArray[np.int64], positions: npt.Ar
     faces = corner_vertex.reshape(-1, 3)
     p = np.asarray(positions, np.float64)[keys[:, 0]]
     # Relative to a far mesh's centre before any step in float32 (see indexed_mesh).
-    origin = mesh_origin(p)
-    if origin != ZERO:
-        p = p - np.asarray(origin, np.float64)
+    p, origin = recentred(p)
     faces = faces[drop_degenerate(name, p, faces)]
     if len(faces) == 0:
         raise MeshError(f"{name}: holds no triangles of any area (every face is degenerate)")
