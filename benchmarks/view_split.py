@@ -6,14 +6,16 @@
 The 4k sphere of benchmarks/datasets.py, seen by an orbit. Each step of a view is wrapped
 with ``time.perf_counter`` (wall) and ``time.thread_time`` (the main thread's CPU, in
 which waits for llvmpipe's rasteriser threads do not count): the scene rules
-(``validate`` / ``validate_view``), planning (``plan_frame``), the camera's matrices
-(``camera_matrices``), the uniform block writes (``_write_frame_blocks`` less the
-matrices), the draw call (``VertexArray.render``: llvmpipe runs the vertex stage and
-binning in the calling thread), the readback (``Framebuffer.read_into``: the wait for the
-frame, then the copy) and the rest (the remaining Python: passes, per-object uniforms,
-GL state, frames). A wrapper costs about a microsecond, far less than cProfile's
-slowdown of every Python call (``benchmarks/datasets.py --profile``). The whole loop is
-also timed unwrapped first: ``time.process_time`` (every thread of the process) beside
+(``validate`` / ``validate_view``), planning (``plan_frame``), recording the main pass
+(``record_pass``, or ``RecordedPass.seen_by`` for the next view of the same scene, less
+the camera's matrices, ``camera_matrices``), playing it (``RecordedPass.play``: clear,
+blocks, uniforms, state, less the draw call), the draw call (``VertexArray.render``:
+llvmpipe runs the vertex stage and binning in the calling thread), the frames
+(``DrawnFrame.frames``, less the readback), the readback (``Framebuffer.read_into``: the
+wait for the frame, then the copy) and the rest (the remaining Python: the loop, the
+context made current, the GL baseline, the shadow maps' check). A wrapper costs about a
+microsecond, far less than cProfile's slowdown of every Python call
+(``benchmarks/datasets.py --profile``). The whole loop is also timed unwrapped first: ``time.process_time`` (every thread of the process) beside
 wall and main-thread time. Each figure is the median of ``--repeats`` passes in one
 process, in ms a view; run it with PYTHONPATH set to another checkout to compare code.
 ``--no-gl`` replaces the draw call and the readback by no-ops after the warm-up (nothing
@@ -42,12 +44,18 @@ STEPS = (  # (label, module, attribute): wrapped where the caller looks the name
     ("rules", "pyshade.render.renderer", "validate_view"),
     ("planning", "pyshade.render.views", "plan_frame"),
     ("planning", "pyshade.render.renderer", "plan_frame"),
+    ("recording", "pyshade.render.executor", "record_pass"),
+    ("recording", "pyshade.render.draw.surfaces", "RecordedPass.seen_by"),
     ("matrices", "pyshade.render.draw.surfaces", "camera_matrices"),
-    ("block writes", "pyshade.render.draw.surfaces", "_write_frame_blocks"),
+    ("playing", "pyshade.render.draw.surfaces", "RecordedPass.play"),
     ("draw call", "moderngl", "VertexArray.render"),
+    ("frames", "pyshade.render.executor", "DrawnFrame.frames"),
     ("readback", "moderngl", "Framebuffer.read_into"),
 )
-LABELS = ("rules", "planning", "matrices", "block writes", "draw call", "readback")
+LABELS = ("rules", "planning", "recording", "matrices", "playing", "draw call", "frames",
+          "readback")
+# Steps timed inside another: their time is taken out of the outer one's.
+INSIDE = {"matrices": "recording", "draw call": "playing", "readback": "frames"}
 
 
 def wrap_steps(spent: dict[str, list[float]]) -> None:
@@ -127,8 +135,9 @@ def main() -> None:
         loop()
         wall, cpu = time.perf_counter() - wall, time.thread_time() - cpu
         steps = {label: (w, c) for label, (w, c) in spent.items()}
-        steps["block writes"] = (steps["block writes"][0] - steps["matrices"][0],
-                                 steps["block writes"][1] - steps["matrices"][1])
+        for inner, outer in INSIDE.items():
+            steps[outer] = (steps[outer][0] - steps[inner][0],
+                            steps[outer][1] - steps[inner][1])
         steps["the rest"] = (wall - sum(w for w, _ in steps.values()),
                              cpu - sum(c for _, c in steps.values()))
         passes.append(steps)

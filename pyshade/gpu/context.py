@@ -10,6 +10,7 @@ per backend (and device) and process and reused by every render.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, Literal
 
 import moderngl
@@ -193,6 +194,19 @@ def gl_function_address(backend: str, name: str) -> int:
     egl.eglGetProcAddress.restype = ctypes.c_void_p
     egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
     return int(egl.eglGetProcAddress(name.encode("ascii")) or 0)
+
+
+def gl_flush(backend: str) -> Callable[[], None] | None:
+    """``glFlush`` of ``backend``'s context (moderngl wraps glFinish, not glFlush): it
+    hands the commands queued so far to the driver without waiting for them (llvmpipe
+    starts rasterising the binned frame on its threads). None where the address is
+    unknown (a host's window context, whose loader pyshade does not hold)."""
+    if backend not in BACKENDS:
+        return None
+    import ctypes
+
+    address = gl_function_address(backend, "glFlush")
+    return ctypes.CFUNCTYPE(None)(address) if address else None
 
 
 def release_contexts() -> None:

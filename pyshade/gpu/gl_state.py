@@ -190,7 +190,7 @@ def depth_writes(fbo: moderngl.Framebuffer, on: bool) -> Iterator[None]:
         fbo.use()
 
 
-def _released(fbo: moderngl.Framebuffer) -> bool:
+def released(fbo: moderngl.Framebuffer) -> bool:
     # The framebuffer bound before may since have been released (a cache evicted it).
     return isinstance(fbo.mglo, moderngl.InvalidObject)
 
@@ -200,7 +200,7 @@ def drawing_into(ctx: moderngl.Context, fbo: moderngl.Framebuffer,
                  viewport: tuple[int, int, int, int] | None = None) -> Iterator[None]:
     """``fbo`` bound (with ``viewport``, default its whole size) for the block; then the
     framebuffer bound before, with its viewport."""
-    previous = ctx.fbo if ctx.fbo is not None and not _released(ctx.fbo) else None
+    previous = ctx.fbo if ctx.fbo is not None and not released(ctx.fbo) else None
     previous_viewport = previous.viewport if previous is not None else None
     was = fbo.viewport
     fbo.use()
@@ -211,7 +211,7 @@ def drawing_into(ctx: moderngl.Context, fbo: moderngl.Framebuffer,
     finally:
         if viewport is not None:
             fbo.viewport = was
-        if previous is not None and previous is not fbo and not _released(previous):
+        if previous is not None and previous is not fbo and not released(previous):
             previous.use()
             if previous_viewport is not None:
                 previous.viewport = previous_viewport

@@ -88,6 +88,7 @@ class Cache(Mapping[K, V], Generic[K, V]):
         self.memory = memory
         self._entries: OrderedDict[K, V] = OrderedDict()
         self.hits = self.misses = self.evictions = 0
+        self.releases = 0  # values released so far, for Registry.releases
 
     # -------------------------------------------------------------- the mapping
     def __getitem__(self, key: K) -> V:
@@ -146,12 +147,12 @@ class Cache(Mapping[K, V], Generic[K, V]):
         first."""
         old = self._entries.pop(key, None)
         if old is not None and old is not value:
-            self._release(old)
+            self._let_go(old)
         self._entries[key] = value
         while self._limit is not None and len(self._entries) > self._limit:
             _, evicted = self._entries.popitem(last=False)
             self.evictions += 1
-            self._release(evicted)
+            self._let_go(evicted)
 
     def take(self, key: K) -> V | None:
         """Remove ``key``'s value without releasing it: the caller owns it now."""
@@ -161,13 +162,17 @@ class Cache(Mapping[K, V], Generic[K, V]):
         """Remove and release ``key``'s value, if held."""
         value = self._entries.pop(key, None)
         if value is not None:
-            self._release(value)
+            self._let_go(value)
 
     def clear(self) -> None:
         """Release every value (the statistics stay)."""
         entries, self._entries = self._entries, OrderedDict()
         for value in entries.values():
-            self._release(value)
+            self._let_go(value)
+
+    def _let_go(self, value: V) -> None:
+        self.releases += 1
+        self._release(value)
 
     # -------------------------------------------------------------- statistics
     def live_objects(self) -> int:
@@ -223,6 +228,11 @@ class Registry:
 
     def names(self) -> tuple[str, ...]:
         return tuple(self._caches)
+
+    def releases(self) -> int:
+        """Values every cache has released so far: a recording of GL objects taken from
+        them is stale once this changes (pyshade.render.draw.surfaces.RecordedPass)."""
+        return sum(cache.releases for cache in self._caches.values())
 
     def live_objects(self) -> int:
         """GL objects held by every cache."""

@@ -48,13 +48,19 @@ def relative_origin(point: npt.ArrayLike, scale: float) -> Origin:
     return (x, y, z)
 
 
-@lru_cache(maxsize=256)
 def camera_origin(camera: Camera) -> Origin:
     """A camera's render origin: :func:`relative_origin` of its eye at the scale of its
-    distance to the target (cameras are frozen: once per camera)."""
-    eye = np.asarray(camera.eye, np.float64)
-    return relative_origin(eye, float(np.linalg.norm(eye - np.asarray(camera.target,
-                                                                        np.float64))))
+    distance to the target. In plain floats: a dataset asks once per view of a new camera,
+    where NumPy's small arrays cost ten times the arithmetic; only a far eye goes on to
+    relative_origin's rounding."""
+    eye, target = camera.eye, camera.target
+    x, y, z = float(eye[0]), float(eye[1]), float(eye[2])
+    dx, dy, dz = x - float(target[0]), y - float(target[1]), z - float(target[2])
+    scale = math.sqrt(dx * dx + dy * dy + dz * dz)
+    # NaN and infinities fail the first test, as they fail relative_origin's.
+    if 0.0 < scale < math.inf and max(abs(x), abs(y), abs(z)) <= FAR_RATIO * scale:
+        return ZERO
+    return relative_origin((x, y, z), scale)
 
 
 def shifted_model(model: Matrix, origin: Origin) -> Matrix:

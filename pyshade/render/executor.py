@@ -11,18 +11,19 @@ turned into :class:`~pyshade.render.frame.Frame` values.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
 import numpy.typing as npt
 
 from ..gpu.plan_target import PlanTarget, finish_planes
-from ..gpu.registry import Cache
+from ..gpu.registry import Cache, Registry
 from ..plan import FramePlan
 from .draw.context import DrawContext
 from .draw.mirror import draw_mirror
 from .draw.shadow import draw_shadow_maps
-from .draw.surfaces import SurfacePass, draw_surfaces
+from .draw.surfaces import RecordedPass, SurfacePass, record_pass
 from .frame import Frame, planned_frame, surface_frame
 from .srgb_pass import SrgbPass
 
@@ -33,10 +34,16 @@ class FrameExecutor:
     """Runs frame plans with a draw context; the sRGB pass is kept in ``encode_passes``."""
 
     def __init__(self, draw: DrawContext, encode_passes: Cache[str, SrgbPass],
-                 backend: str) -> None:
+                 backend: str, caches: Registry,
+                 flush: Callable[[], None] | None = None) -> None:
         self.draw = draw
         self.encode_passes = encode_passes
         self.backend = backend  # named in each Frame
+        self.caches = caches  # whose releases make a recorded pass stale
+        self.gl_flush = flush  # the context's glFlush, where pyshade knows it
+        # The last single-view main pass as recorded: the next view of the same scene
+        # plays it with its own camera's uniforms (RecordedPass.seen_by).
+        self.last_pass: RecordedPass | None = None
 
     def execute(self, plan: FramePlan, target: PlanTarget) -> DrawnFrame:
         """Draw ``plan``'s passes into ``target`` (made for ``plan.target``) and resolve
@@ -52,14 +59,29 @@ class FrameExecutor:
         if plan.mirror is not None:
             mirror_image = draw_mirror(draw, plan.mirror, plan.shadows, shadow_maps,
                                        plan.main.size)
+        releases = self.caches.releases()
         for view in plan.views:
-            draw_surfaces(draw, SurfacePass(
+            surface_pass = SurfacePass(
                 scene=view.scene, draws=view.draws, fbo=target.framebuffer, size=view.size,
                 surface=view.surface, outputs=view.outputs, shadow_maps=shadow_maps,
-                mirror_image=mirror_image, corner=view.corner))
+                mirror_image=mirror_image, corner=view.corner)
+            last = self.last_pass
+            recorded = None if last is None else last.seen_by(surface_pass, releases)
+            if recorded is None:
+                recorded = record_pass(draw, surface_pass, releases)
+            recorded.play(draw, target.framebuffer)
+            if len(plan.views) == 1:
+                self.last_pass = recorded
         if plan.readback.resolve:
             target.resolve_samples(draw.ctx)
         return DrawnFrame(self, plan, target)
+
+    def flush(self) -> None:
+        """Hand the frame drawn so far to the driver without waiting (glFlush): a
+        pipelined caller does, so that llvmpipe's rasteriser threads draw view k while
+        the calling thread reads view k - 1 and prepares view k + 1."""
+        if self.gl_flush is not None:
+            self.gl_flush()
 
     def encode_pass(self) -> SrgbPass:
         """The GPU's sRGB pass (pyshade.render.srgb_pass), made on first use."""

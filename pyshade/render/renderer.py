@@ -23,7 +23,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import RenderError, did_you_mean
-from ..gpu.context import get_context, resolve_backend
+from ..gpu.context import get_context, gl_flush, resolve_backend
 from ..gpu.current import CurrentContext
 from ..gpu.gl_state import GlState
 from ..gpu.meshes import GpuMeshes
@@ -108,7 +108,8 @@ class Renderer:
             ctx=self.ctx, gl_state=self.gl_state, programs=self.programs, meshes=self.meshes,
             textures=self.textures, blocks=self.blocks, shadow_maps=self.shadow_maps,
             mirror_targets=self.mirror_targets, block_alignment=block_alignment)
-        self.executor = FrameExecutor(self.draw_context, encode_passes, self.backend)
+        self.executor = FrameExecutor(self.draw_context, encode_passes, self.backend,
+                                      self.caches, gl_flush(self.backend))
         # The last frame's plan: render() of the same scene from another camera (the loop
         # users coming from pyrender write) takes over its camera-free parts, as
         # iter_views does (plan_frame's again=, which checks that only the camera changed).
@@ -185,6 +186,7 @@ class Renderer:
     def release(self) -> None:
         """Release every GL object this renderer created (the context stays)."""
         self._last_plan = self._last_checked = None  # nor does it hold the last scene
+        self.executor.last_pass = None
         with self.current():
             self.caches.release()
 
@@ -331,8 +333,10 @@ class Renderer:
         last = self._last_checked
         if last is not None and not scene.cameras and same_but_cameras(last, scene):
             # The scene that passed, seen by one other camera: only the camera's own rules
-            # can fail (validate_view says why), reported as validate would report them.
+            # can fail (validate_view says why), reported as validate would report them;
+            # the texture coordinates and the lights' block passed with ``last``.
             validate_view(last, scene.camera)
+            return size, scene
         else:
             validate(scene, parts=RENDERED_PARTS)
             self._last_checked = scene

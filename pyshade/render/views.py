@@ -137,6 +137,9 @@ def _double_buffered(renderer: Renderer, views: _Views, cameras: tuple[Camera, .
                     pair = pairs[plan.target] = (renderer.targets.lend(plan.target),
                                                  renderer.targets.lend(plan.target))
                 done, pending = pending, renderer.executor.execute(plan, pair[index % 2])
+                # View k to the rasteriser now, not when the context is next switched:
+                # it is drawn while view k - 1 is read and view k + 1 prepared.
+                renderer.executor.flush()
                 frame = None if done is None else done.frames()[0]
             if frame is not None:
                 yield frame

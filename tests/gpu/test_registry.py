@@ -156,14 +156,22 @@ def test_every_gl_object_is_in_a_registry_cache(renderer: Renderer) -> None:
 def test_a_rerender_hits_every_cache_it_uses(renderer: Renderer) -> None:
     scene = load_scene(SCENES / "textured.toml").with_size((40, 30))
     renderer.render(scene)
+    # Another background: the main pass is recorded again (a render of the very same
+    # scene, or of it seen by another camera, replays the last recording instead and asks
+    # no cache), from the programs, meshes and textures the first render made.
+    other = replace(scene, background=(0.2, 0.1, 0.0, 1.0))
     before = renderer.cache_stats()
-    renderer.render(scene)
+    renderer.render(other)
     after = renderer.cache_stats()
     for name in ("programs", "meshes", "targets", "textures"):
         assert after[name].misses == before[name].misses, name
         assert after[name].hits > before[name].hits, name
         assert after[name].evictions == before[name].evictions, name
     assert after["programs"].hit_rate > 0
+    renderer.render(other)
+    again = renderer.cache_stats()
+    for name in ("programs", "meshes", "textures"):
+        assert again[name].misses == after[name].misses, name
 
 
 def test_limits_evict_and_count(renderer: Renderer) -> None:

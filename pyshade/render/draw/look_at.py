@@ -57,9 +57,10 @@ def view_direction(camera: Camera) -> Vector:
 
 def camera_view(camera: Camera) -> Matrix:
     """``camera``'s view matrix (see :func:`look_at`)."""
-    eye, target, up = (tuple(float(c) for c in v) for v in
-                       (camera.eye, camera.target, camera.up))
-    return look_at(eye, target, up)  # type: ignore[arg-type]
+    eye, target, up = camera.eye, camera.target, camera.up
+    return look_at((float(eye[0]), float(eye[1]), float(eye[2])),
+                   (float(target[0]), float(target[1]), float(target[2])),
+                   (float(up[0]), float(up[1]), float(up[2])))
 
 
 def projection(camera: Camera, size: tuple[int, int]) -> Matrix:

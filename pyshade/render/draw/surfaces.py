@@ -3,17 +3,17 @@ uniform blocks, then draw the pass's objects in their order."""
 
 from __future__ import annotations
 
-from contextlib import nullcontext
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import moderngl
 import numpy as np
 import numpy.typing as npt
 
 from ...gpu import gl_state
-from ...gpu.units import BINDINGS, MATERIAL_BYTES
 from ...plan import Draw
+from ...plan.plan import same_but_cameras
 from ...plan.render_origin import Origin, camera_origin, shifted_lights, shifted_point
 from ...scene import Scene
 from ...variant.output_layout import RAW_SURFACE_PLANES
@@ -21,6 +21,9 @@ from ...variant.switch_table import UBER_MAX_LIGHTS
 from .context import DrawContext
 from .matrices import camera_matrices, packed_frame, packed_lights, packed_material
 from .shadow import ShadowMap
+
+if TYPE_CHECKING:
+    from .objects import ObjectCall
 
 
 @dataclass(frozen=True, eq=False)
@@ -62,65 +65,149 @@ class SurfacePass:
         return 1 + self.planes if self.surface else 1
 
 
-def draw_surfaces(draw: DrawContext, surface_pass: SurfacePass) -> None:
-    """Clear the pass's target (only its tile), write the lights and frame blocks, draw
-    every object from the frame's GL baseline (set by the executor: depth test "<", no
-    blending or culling, GL_FLAT from the last vertex); GL_CLIP_DISTANCE0 is on for the
-    mirror pass only, and off again even when a draw raised."""
-    from .objects import draw_objects
+@dataclass(frozen=True, eq=False)
+class RecordedPass:
+    """A surface pass as the GL calls it makes (pyshade.render.draw.objects.ObjectCall per
+    draw), recorded once and played into a framebuffer: its clear, its three uniform
+    blocks' bytes, its view-projection and its draws. :meth:`seen_by` records again only
+    what a camera changes, for the next view of the same scene."""
 
-    viewport = (*surface_pass.corner, *surface_pass.size)
-    # Bound for the pass, then the framebuffer bound before (a host's, say) again.
-    with gl_state.drawing_into(draw.ctx, surface_pass.fbo, viewport):
-        _clear(surface_pass)
-        view_projection, materials = _write_frame_blocks(draw, surface_pass)
-        # Even when a draw raises, later passes do not clip.
-        clipping = gl_state.clip_distance(draw.gl_state) \
-            if surface_pass.clip_plane is not None else nullcontext()
-        with clipping:
-            draw_objects(draw, surface_pass, view_projection, materials)
+    surface_pass: SurfacePass
+    calls: tuple[ObjectCall, ...]
+    view_projection: bytes
+    lights: bytes
+    frame: bytes
+    materials: bytes
+    # Which GL objects the calls hold: any cache release since makes them stale.
+    releases: int
+    global_ambient: tuple[float, ...]  # the frame block's, which no camera changes
+
+    def seen_by(self, surface_pass: SurfacePass, releases: int) -> RecordedPass | None:
+        """This recording for ``surface_pass``, when it is the same pass of the same
+        scene seen by another camera: the same draws (pyshade.plan.plan_frame keeps them
+        when the camera culls alike), at the same size and tile, with the same shadow
+        maps and render origin, no mirror and no clip plane, no GL object released since.
+        Only the camera's uniforms are recorded again then; None otherwise."""
+        recorded = self.surface_pass
+        if surface_pass.draws is not recorded.draws or releases != self.releases \
+                or surface_pass.size != recorded.size \
+                or surface_pass.corner != recorded.corner \
+                or surface_pass.mirror_image is not None or recorded.mirror_image is not None \
+                or surface_pass.clip_plane is not None or recorded.clip_plane is not None \
+                or surface_pass.surface != recorded.surface \
+                or surface_pass.outputs != recorded.outputs \
+                or not _same_maps(surface_pass.shadow_maps, recorded.shadow_maps) \
+                or not same_but_cameras(recorded.scene, surface_pass.scene) \
+                or surface_pass.origin != recorded.origin:
+            return None
+        scene = surface_pass.scene
+        camera = scene.camera
+        view_projection, view_direction = camera_matrices(camera, surface_pass.size)
+        lights = self.lights
+        if scene.viewer == "infinite":  # its halfway vectors follow the view direction
+            lights = _lights_block(surface_pass, view_direction)
+        frame = packed_frame(shifted_point(camera.eye, surface_pass.origin), view_direction,
+                             self.global_ambient)
+        return RecordedPass(surface_pass, self.calls, view_projection, lights, frame,
+                            self.materials, releases, self.global_ambient)
+
+    def play(self, draw: DrawContext, fbo: moderngl.Framebuffer) -> None:
+        """Clear the pass's target (only its tile), write the lights and frame blocks,
+        draw every object from the frame's GL baseline (set by the executor: depth test
+        "<", no blending or culling, GL_FLAT from the last vertex); GL_CLIP_DISTANCE0 is
+        on for the mirror pass only, and off again even when a draw raised. The
+        framebuffer bound before (a host's, say) is bound again after, with its viewport
+        (gl_state.drawing_into's steps, written out: this runs once per view)."""
+        surface_pass, ctx = self.surface_pass, draw.ctx
+        previous = ctx.fbo if ctx.fbo is not None and not gl_state.released(ctx.fbo) \
+            else None
+        previous_viewport = previous.viewport if previous is not None else None
+        was = fbo.viewport
+        fbo.use()
+        fbo.viewport = (*surface_pass.corner, *surface_pass.size)
+        clipping = surface_pass.clip_plane is not None
+        was_clipping = gl_state.GL_CLIP_DISTANCE0 in draw.gl_state.enabled
+        try:
+            _clear(surface_pass, fbo)
+            blocks = draw.blocks
+            blocks.write("PyshadeLights", self.lights)
+            blocks.write("PyshadeFrame", self.frame)
+            # Every object's material in one buffer written once, each draw binding its
+            # range: writing a buffer that queued draws still read makes llvmpipe flush
+            # them first.
+            materials = blocks.write("PyshadeMaterial", self.materials)
+            if clipping:
+                draw.gl_state.switch(gl_state.GL_CLIP_DISTANCE0, True)
+            attachments, scene = surface_pass.attachments, surface_pass.scene
+            view_projection = self.view_projection
+            for call in self.calls:
+                call.play(draw, view_projection, materials, fbo, attachments, scene)
+        finally:
+            if clipping:  # even when a draw raised, later passes do not clip
+                draw.gl_state.switch(gl_state.GL_CLIP_DISTANCE0, was_clipping)
+            fbo.viewport = was
+            if previous is not None and previous is not fbo \
+                    and not gl_state.released(previous):
+                previous.use()
+                if previous_viewport is not None:
+                    previous.viewport = previous_viewport
 
 
-def _clear(surface_pass: SurfacePass) -> None:
-    fbo, scene = surface_pass.fbo, surface_pass.scene
+def _same_maps(a: list[ShadowMap], b: list[ShadowMap]) -> bool:
+    """The same shadow maps as a pass reads them (the same textures, lookups and biases)."""
+    return len(a) == len(b) and all(
+        x.texture is y.texture and x.matrix == y.matrix and x.bias == y.bias
+        and x.texel == y.texel and x.depth_range == y.depth_range for x, y in zip(a, b, strict=True))
+
+
+def record_pass(draw: DrawContext, surface_pass: SurfacePass, releases: int) -> RecordedPass:
+    """Everything ``surface_pass`` hands GL, decided without drawing (``releases``: the
+    context's cache releases so far, pyshade.gpu.registry.Registry.releases)."""
+    from .objects import record_objects
+
+    scene = surface_pass.scene
+    camera = scene.camera
+    view_projection, view_direction = camera_matrices(camera, surface_pass.size)
+    global_ambient = tuple(scene.total_global_ambient())
+    frame = packed_frame(shifted_point(camera.eye, surface_pass.origin), view_direction,
+                         global_ambient)
+    stride = draw.material_stride
+    materials = b"".join(packed_material(obj.material).ljust(stride, b"\0")
+                         for obj in scene.objects)
+    return RecordedPass(surface_pass, record_objects(draw, surface_pass), view_projection,
+                        _lights_block(surface_pass, view_direction), frame, materials,
+                        releases, global_ambient)
+
+
+def draw_surfaces(draw: DrawContext, surface_pass: SurfacePass, releases: int = 0) -> None:
+    """Record the pass and play it into its framebuffer (see :class:`RecordedPass`)."""
+    record_pass(draw, surface_pass, releases).play(draw, surface_pass.fbo)
+
+
+def _clear(surface_pass: SurfacePass, fbo: moderngl.Framebuffer) -> None:
+    scene = surface_pass.scene
     corner, size = surface_pass.corner, surface_pass.size
     tile = None if corner == (0, 0) else (*corner, *size)  # clear only the tile
     if surface_pass.surface:
         # Surface planes clear to 0 (object id 0 = background), colour to the background.
-        planes = surface_pass.planes
         fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0, viewport=tile)
-        with gl_state.color_writes(fbo, [True] + [False] * planes):
+        was = fbo.color_mask
+        gl_state.set_color_mask(fbo, [True] + [False] * surface_pass.planes)
+        try:
             fbo.clear(*scene.background, viewport=tile)
+        finally:
+            fbo.color_mask = was
+            fbo.use()
     else:
         fbo.clear(*scene.background, depth=1.0, viewport=tile)
 
 
-def _write_frame_blocks(draw: DrawContext, surface_pass: SurfacePass
-                        ) -> tuple[bytes, moderngl.Buffer]:
-    """The lights and the frame once per pass, every object's material in one buffer;
-    returns the camera's view-projection uniform and the materials' buffer."""
+def _lights_block(surface_pass: SurfacePass, view_direction: tuple[float, ...]) -> bytes:
+    """The pass's lights block: positions in its render origin's shifted world; the
+    lights' halfway vectors are constant, and packed, only for an infinite viewer (the
+    uber program too reads them only then)."""
     scene = surface_pass.scene
-    camera = scene.camera
-    view_projection, view_direction = camera_matrices(camera, surface_pass.size)
-    origin = surface_pass.origin
-    lights = shifted_lights(scene.directed_lights(), origin)
+    lights = shifted_lights(scene.directed_lights(), surface_pass.origin)
     slots = max(len(lights), 1, UBER_MAX_LIGHTS if surface_pass.uber else 1)
-    # The lights' halfway vectors are constant, and packed, only for an infinite viewer
-    # (the uber program too reads them only then).
-    draw.blocks.write("PyshadeLights", packed_lights(
-        lights, slots, view_direction if scene.viewer == "infinite" else None))
-    draw.blocks.write("PyshadeFrame", packed_frame(shifted_point(camera.eye, origin),
-                                                   view_direction,
-                                                   tuple(scene.total_global_ambient())))
-    # Every object's material in one buffer written once, each draw binding its range:
-    # writing a buffer that queued draws still read makes llvmpipe flush them first.
-    stride = draw.material_stride
-    materials = draw.blocks.write("PyshadeMaterial", b"".join(
-        packed_material(obj.material).ljust(stride, b"\0") for obj in scene.objects))
-    return view_projection, materials
-
-
-def bind_material(materials: moderngl.Buffer, stride: int, index: int) -> None:
-    """Object ``index``'s range of the materials buffer on the material block."""
-    materials.bind_to_uniform_block(BINDINGS["PyshadeMaterial"], offset=index * stride,
-                                    size=MATERIAL_BYTES)
+    return packed_lights(lights, slots,
+                         view_direction if scene.viewer == "infinite" else None)

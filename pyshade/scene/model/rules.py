@@ -393,11 +393,43 @@ def _checked_keys(cls: type, prefix: str) -> tuple[tuple[str, str, Rule], ...]:
 
 
 def check_fields(obj: Any, source: str, prefix: str) -> None:
-    """Hold every field of dataclass ``obj`` that declares a rule to it (in field order)."""
+    """Hold every field of dataclass ``obj`` that declares a rule to it (in field order).
+
+    A field's rule depends on its value alone (``source`` and the key only word the
+    error), so a value that passed once passes again: the last passing value of each
+    field of each class is kept, and the very same object (``is``) is not checked twice
+    when it cannot have changed (numbers, strings, None and flat tuples of those). A
+    dataset's cameras share their lens, size and up vector with the camera they were
+    made from; each new eye is still checked."""
     assert is_dataclass(obj)
     cls: type = type(obj)
-    for name, key, rule in _checked_keys(cls, prefix):
-        rule.check(source, key, getattr(obj, name))
+    keys = _checked_keys(cls, prefix)
+    passed = _passed.get(cls)
+    if passed is None:
+        passed = _passed[cls] = [_NOTHING] * len(keys)
+    for i, (name, key, rule) in enumerate(keys):
+        value = getattr(obj, name)
+        if value is passed[i]:
+            continue
+        rule.check(source, key, value)
+        if _unchangeable(value):
+            passed[i] = value
+
+
+_NOTHING = object()
+# Per dataclass, the last value of each checked field that passed its rule (kept alive
+# here, so that an ``is`` test can never meet a new object at a reused address).
+_passed: dict[type, list[object]] = {}
+_SCALARS = (float, int, str, bool, type(None))
+
+
+def _unchangeable(value: object) -> bool:
+    """Whether ``value`` can never hold other contents: a number, string or None, or a
+    tuple of those."""
+    kind = type(value)
+    if kind in _SCALARS:
+        return True
+    return kind is tuple and all(type(v) in _SCALARS for v in value)  # type: ignore[attr-defined]
 
 
 def nonzero(source: str, key: str, vector: Sequence[float]) -> None:
