@@ -15,8 +15,8 @@ llvmpipe runs the vertex stage and binning in the calling thread), the frames
 wait for the frame, then the copy) and the rest (the remaining Python: the loop, the
 context made current, the GL baseline, the shadow maps' check). A wrapper costs about a
 microsecond, far less than cProfile's slowdown of every Python call
-(``benchmarks/datasets.py --profile``). The whole loop is also timed unwrapped first: ``time.process_time`` (every thread of the process) beside
-wall and main-thread time. Each figure is the median of ``--repeats`` passes in one
+(``benchmarks/datasets.py --profile``). The whole loop is also timed unwrapped first:
+``time.process_time`` (every thread of the process) beside wall and main-thread time. Each figure is the median of ``--repeats`` passes in one
 process, in ms a view; run it with PYTHONPATH set to another checkout to compare code.
 ``--no-gl`` replaces the draw call and the readback by no-ops after the warm-up (nothing
 is drawn then): what is left is pyshade's own Python a view, which other jobs' threads on

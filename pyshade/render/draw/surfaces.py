@@ -157,7 +157,8 @@ def _same_maps(a: list[ShadowMap], b: list[ShadowMap]) -> bool:
     """The same shadow maps as a pass reads them (the same textures, lookups and biases)."""
     return len(a) == len(b) and all(
         x.texture is y.texture and x.matrix == y.matrix and x.bias == y.bias
-        and x.texel == y.texel and x.depth_range == y.depth_range for x, y in zip(a, b, strict=True))
+        and x.texel == y.texel and x.depth_range == y.depth_range
+        for x, y in zip(a, b, strict=True))
 
 
 def record_pass(draw: DrawContext, surface_pass: SurfacePass, releases: int) -> RecordedPass:
