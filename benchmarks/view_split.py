@@ -5,18 +5,18 @@
 
 The 4k sphere of benchmarks/datasets.py, seen by an orbit. Each step of a view is wrapped
 with ``time.perf_counter`` (wall) and ``time.thread_time`` (the main thread's CPU, in
-which waits for llvmpipe's rasteriser threads do not count): the scene rules
-(``validate`` / ``validate_view``), planning (``plan_frame``), recording the main pass
-(``record_pass``, or ``RecordedPass.seen_by`` for the next view of the same scene, less
-the camera's matrices, ``camera_matrices``), playing it (``RecordedPass.play``: clear,
-blocks, uniforms, state, less the draw call), the draw call (``VertexArray.render``:
-llvmpipe runs the vertex stage and binning in the calling thread), the frames
-(``DrawnFrame.frames``, less the readback), the readback (``Framebuffer.read_into``: the
-wait for the frame, then the copy) and the rest (the remaining Python: the loop, the
-context made current, the GL baseline, the shadow maps' check). A wrapper costs about a
-microsecond, far less than cProfile's slowdown of every Python call
-(``benchmarks/datasets.py --profile``). The whole loop is also timed unwrapped first:
-``time.process_time`` (every thread of the process) beside wall and main-thread time. Each figure is the median of ``--repeats`` passes in one
+which waits for llvmpipe's rasteriser threads do not count): the scene rules (``validate``
+/ ``validate_view``), planning (``plan_frame``), recording the main pass (``record_pass``,
+or ``RecordedPass.seen_by`` for the next view of the same scene, less the camera's
+matrices, ``camera_matrices``), playing it (``RecordedPass.play``: clear, blocks,
+uniforms, state, less the draw call), the draw call (``VertexArray.render``: llvmpipe runs
+the vertex stage and binning in the calling thread), the frames (``DrawnFrame.frames``,
+less the readback), the readback (``Framebuffer.read_into``: the wait for the frame, then
+the copy) and the rest (the remaining Python: the loop, the context made current, the GL
+baseline, the shadow maps' check). A wrapper costs about a microsecond, far less than
+cProfile's slowdown of every Python call (``benchmarks/datasets.py --profile``). The whole
+loop is also timed unwrapped first: ``time.process_time`` (every thread of the process)
+beside wall and main-thread time. Each figure is the median of ``--repeats`` passes in one
 process, in ms a view; run it with PYTHONPATH set to another checkout to compare code.
 ``--no-gl`` replaces the draw call and the readback by no-ops after the warm-up (nothing
 is drawn then): what is left is pyshade's own Python a view, which other jobs' threads on
