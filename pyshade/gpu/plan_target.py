@@ -44,6 +44,9 @@ class PlanTarget:
     # The colour attachment alone, for copies that take single-attachment framebuffers
     # (the sRGB pass): made on first use, kept and released with the target.
     colour_view: moderngl.Framebuffer | None = None
+    # planes() by output plan: a dataset reads the same planes every view.
+    read_lists: dict[OutputPlan, list[tuple[str, moderngl.Framebuffer, int, int, str]]] = \
+        field(default_factory=dict)
 
     @classmethod
     def create(cls, ctx: moderngl.Context, key: PlanKey) -> PlanTarget:
@@ -108,6 +111,9 @@ class PlanTarget:
 
     def planes(self, plan: OutputPlan) -> list[tuple[str, moderngl.Framebuffer, int, int, str]]:
         """(name, framebuffer, attachment, components, GL dtype) of each plane to read."""
+        held = self.read_lists.get(plan)
+        if held is not None:
+            return held
         planes = []
         if plan.color:
             planes.append(("color", self.read_framebuffer, 0, 4, _GL_DTYPES[self.key.dtype]))
@@ -116,6 +122,7 @@ class PlanTarget:
                            ATTACHMENTS[name][0], "f4"))
         if plan.window_depth:
             planes.append(("window_depth", self.framebuffer, -1, 1, "f4"))
+        self.read_lists[plan] = planes
         return planes
 
     def read_staged(self, plan: OutputPlan) -> dict[str, npt.NDArray[np.generic]]:

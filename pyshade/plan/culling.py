@@ -49,26 +49,42 @@ def back_faces_hidden(obj: SceneObject, camera: Camera) -> bool:
     through its translucent front."""
     if not obj.mesh.closed or obj.shading == "wireframe" or obj.material.alpha_mode != "opaque":
         return False
+    return _box_beyond_near_plane(_object_corners(obj), camera)
+
+
+def _object_corners(obj: SceneObject) -> tuple[tuple[float, float, float], ...]:
+    """:func:`_corner_rows` of the object's mesh box and transform, kept by the (frozen)
+    object itself for the next view: hashing a transform and a box costs more than the
+    per-view test."""
+    held = _corners_of.get(id(obj))
+    if held is not None and held[0] is obj:
+        return held[1]
     low, high = obj.mesh.bounds
-    return _box_beyond_near_plane((*low, *high), obj.transform, camera)
+    rows = _corner_rows((*low, *high), obj.transform)
+    if len(_corners_of) >= 256:
+        del _corners_of[next(iter(_corners_of))]
+    _corners_of[id(obj)] = (obj, rows)  # the object kept alive: its id is not reused
+    return rows
 
 
-@lru_cache(maxsize=1024)
-def _box_beyond_near_plane(bounds: tuple[float, ...], transform: Transform,
+_corners_of: dict[int, tuple[SceneObject, tuple[tuple[float, float, float], ...]]] = {}
+
+
+def _box_beyond_near_plane(corners: tuple[tuple[float, float, float], ...],
                            camera: Camera) -> bool:
-    # Asked again for every object every frame: cached by value (no mesh held). Each view
-    # of a dataset has a new camera, so the test runs once per view and object: in plain
-    # floats, (corner - eye) . forward for the eight corners, as the NumPy version did
-    # (the same value up to the last bit; the margin below is a million times wider).
+    # Asked for every object every view, with a new camera for each view of a dataset:
+    # in plain floats, (corner - eye) . forward for the eight corners, as the NumPy
+    # version did (the same value up to the last bit; the margin below is a million
+    # times wider).
     k = camera.intrinsics
     if k is not None and k.fx * k.fy < 0:
         return False  # the projection mirrors the image: on-screen winding flips
-    ex, ey, ez = (float(c) for c in camera.eye)
-    dx, dy, dz = (float(t) - e for t, e in zip(camera.target, (ex, ey, ez), strict=True))
+    eye, target = camera.eye, camera.target
+    ex, ey, ez = float(eye[0]), float(eye[1]), float(eye[2])
+    dx, dy, dz = float(target[0]) - ex, float(target[1]) - ey, float(target[2]) - ez
     length = math.sqrt(dx * dx + dy * dy + dz * dz)
     fx, fy, fz = dx / length, dy / length, dz / length  # Camera.forward(): eye to target
-    nearest = min((x - ex) * fx + (y - ey) * fy + (z - ez) * fz
-                  for x, y, z in _corner_rows(bounds, transform))
+    nearest = min((x - ex) * fx + (y - ey) * fy + (z - ez) * fz for x, y, z in corners)
     # A margin over the near plane for the clip-space rounding of the nearest corner.
     return nearest > camera.near * (1.0 + 1e-6)
 

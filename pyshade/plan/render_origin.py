@@ -53,14 +53,24 @@ def camera_origin(camera: Camera) -> Origin:
     distance to the target. In plain floats: a dataset asks once per view of a new camera,
     where NumPy's small arrays cost ten times the arithmetic; only a far eye goes on to
     relative_origin's rounding."""
+    global _last
+    held = _last
+    if held[0] is camera:  # a view asks for its camera's origin in several places
+        return held[1]
     eye, target = camera.eye, camera.target
     x, y, z = float(eye[0]), float(eye[1]), float(eye[2])
     dx, dy, dz = x - float(target[0]), y - float(target[1]), z - float(target[2])
     scale = math.sqrt(dx * dx + dy * dy + dz * dz)
     # NaN and infinities fail the first test, as they fail relative_origin's.
     if 0.0 < scale < math.inf and max(abs(x), abs(y), abs(z)) <= FAR_RATIO * scale:
-        return ZERO
-    return relative_origin((x, y, z), scale)
+        origin = ZERO
+    else:
+        origin = relative_origin((x, y, z), scale)
+    _last = (camera, origin)
+    return origin
+
+
+_last: tuple[Camera | None, Origin] = (None, ZERO)  # the last camera asked, and its origin
 
 
 def shifted_model(model: Matrix, origin: Origin) -> Matrix:

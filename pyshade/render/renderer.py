@@ -114,6 +114,8 @@ class Renderer:
         # users coming from pyrender write) takes over its camera-free parts, as
         # iter_views does (plan_frame's again=, which checks that only the camera changed).
         self._last_plan: FramePlan | None = None
+        # frame_plan's checked outputs and encoding, by its arguments.
+        self._readbacks: dict[tuple[object, ...], tuple[OutputPlan, Encoding]] = {}
         # The last scene that passed its rules here: the same scene from another camera
         # (scene.seen_by) then runs only the rules a camera can break (validate_view).
         self._last_checked: Scene | None = None
@@ -246,9 +248,23 @@ class Renderer:
         its passes, target, programs, MSAA resolve, sRGB encoding and readback (see
         pyshade.plan.plan_frame; back faces culled by this renderer's
         ``cull_hidden_back_faces``)."""
-        wanted = check_outputs(outputs, samples, scene)
-        checked = check_encoding(scene.output_encoding if encoding is None else encoding)
-        readback = OutputPlan.of(wanted, surface=surface_outputs)
+        asked = scene.output_encoding if encoding is None else encoding
+        # What these arguments read back, decided once per kind of call: a render loop
+        # asks with the same ones every view (the scene's part of the rules: whether its
+        # background is opaque, which the alpha output needs not to be).
+        key = (outputs, samples, surface_outputs, asked, scene.background[3] >= 1.0)
+        try:
+            held = self._readbacks.get(key) if type(outputs) is tuple else None
+        except TypeError:  # something unhashable: the checks below name what is wrong
+            held, outputs_key = None, False
+        else:
+            outputs_key = type(outputs) is tuple
+        if held is None:
+            wanted = check_outputs(outputs, samples, scene)
+            held = (OutputPlan.of(wanted, surface=surface_outputs), check_encoding(asked))
+            if outputs_key and len(self._readbacks) < 64:
+                self._readbacks[key] = held
+        readback, checked = held
         # 8-bit sRGB is drawn in float32 and its colour encoded by the GPU pass; the other
         # planes are the linear render's, whatever the encoding.
         plan = plan_frame(scene, surface=bool(readback.attachments), outputs=readback.data,

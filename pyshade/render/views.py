@@ -25,6 +25,7 @@ from ..plan.outputs import OutputPlan, PlanKey
 from ..scene import Camera, Scene
 from ..scene.checked_parts import RENDERED_PARTS
 from ..scene.model import validate, validate_view
+from .draw.matrices import prepare_cameras
 from .executor import DrawnFrame
 from .frame import Frame
 from .renderer import OutputType, Renderer, check_outputs, check_size
@@ -103,6 +104,15 @@ class _Views:
         validate_view(self.scene, camera)
         return self.prepared.seen_by(camera)
 
+    def prepare(self, cameras: tuple[Camera, ...]) -> None:
+        """The view matrices of these cameras, computed together (camera_matrices keeps
+        them for their views)."""
+        sizes: dict[tuple[int, int], list[Camera]] = {}
+        for camera in cameras:
+            sizes.setdefault(self.size or camera.size, []).append(camera)
+        for size, group in sizes.items():
+            prepare_cameras(group, size)
+
     def plan(self, camera: Camera) -> FramePlan:
         """The view's plan; what does not depend on the camera is the last view's."""
         output = self.output
@@ -130,6 +140,8 @@ def _double_buffered(renderer: Renderer, views: _Views, cameras: tuple[Camera, .
     pending: DrawnFrame | None = None
     try:
         for index, camera in enumerate(cameras):
+            if index % _PREPARED == 0:
+                views.prepare(cameras[index:index + _PREPARED])
             plan = views.plan(camera)
             with renderer.current():
                 pair = pairs.get(plan.target)
@@ -152,6 +164,10 @@ def _double_buffered(renderer: Renderer, views: _Views, cameras: tuple[Camera, .
             for pair in pairs.values():
                 for owned in pair:
                     renderer.targets.give_back(owned)
+
+
+# Cameras whose matrices are computed together, ahead of their views.
+_PREPARED = 256
 
 
 def save_views(renderer: Renderer, scene: Scene, stem: Callable[[Frame, int], str | Path],

@@ -16,7 +16,7 @@ from ...plan import Draw
 from ...plan.plan import same_but_cameras
 from ...plan.render_origin import Origin, camera_origin, shifted_lights, shifted_point
 from ...scene import Scene
-from ...variant.output_layout import RAW_SURFACE_PLANES
+from ...variant.output_layout import ATTACHMENTS, RAW_SURFACE_PLANES
 from ...variant.switch_table import UBER_MAX_LIGHTS
 from .context import DrawContext
 from .matrices import camera_matrices, packed_frame, packed_lights, packed_material
@@ -189,7 +189,7 @@ def _clear(surface_pass: SurfacePass, fbo: moderngl.Framebuffer) -> None:
     scene = surface_pass.scene
     corner, size = surface_pass.corner, surface_pass.size
     tile = None if corner == (0, 0) else (*corner, *size)  # clear only the tile
-    if surface_pass.surface:
+    if surface_pass.surface and not _background_clears_planes(surface_pass):
         # Surface planes clear to 0 (object id 0 = background), colour to the background.
         fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0, viewport=tile)
         was = fbo.color_mask
@@ -201,6 +201,16 @@ def _clear(surface_pass: SurfacePass, fbo: moderngl.Framebuffer) -> None:
             fbo.use()
     else:
         fbo.clear(*scene.background, depth=1.0, viewport=tile)
+
+
+def _background_clears_planes(surface_pass: SurfacePass) -> bool:
+    """Whether clearing every attachment to the background colour leaves the data planes
+    at 0 where they are read: each plane keeps the clear colour's first components (a
+    one-component depth plane its red), and the background's are 0 as far as the widest
+    plane reads (a black background, for depth, mask and normal)."""
+    names = surface_pass.outputs or RAW_SURFACE_PLANES
+    read = max(ATTACHMENTS[name][0] for name in names)
+    return all(c == 0.0 for c in surface_pass.scene.background[:read])
 
 
 def _lights_block(surface_pass: SurfacePass, view_direction: tuple[float, ...]) -> bytes:
