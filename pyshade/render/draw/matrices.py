@@ -89,7 +89,8 @@ def prepare_cameras(cameras: Sequence[Camera], size: tuple[int, int]) -> None:
     operations as look_at's, in the same order, on arrays of all the eyes at once (so the
     same IEEE doubles, bit for bit; tests/render/test_look_at.py holds them to it), then
     one matrix product per lens. Cameras far from the origin, and degenerate views (which
-    the scene rules refuse), are left to camera_matrices' own path. At most the memo's size at a time."""
+    the scene rules refuse), are left to camera_matrices' own path. At most half the memo's
+    size at a time (the rest waits for a later call)."""
     todo = [c for c in cameras[:_MEMO // 2] if (c, size) not in _MATRICES
             and camera_origin(c) == ZERO]
     if not todo:
