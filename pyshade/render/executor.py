@@ -44,6 +44,8 @@ class FrameExecutor:
         # The last single-view main pass as recorded: the next view of the same scene
         # plays it with its own camera's uniforms (RecordedPass.seen_by).
         self.last_pass: RecordedPass | None = None
+        # False records every pass anew (the same pixels; for comparisons and tests).
+        self.replays = True
 
     def execute(self, plan: FramePlan, target: PlanTarget) -> DrawnFrame:
         """Draw ``plan``'s passes into ``target`` (made for ``plan.target``) and resolve
@@ -65,10 +67,12 @@ class FrameExecutor:
                 scene=view.scene, draws=view.draws, fbo=target.framebuffer, size=view.size,
                 surface=view.surface, outputs=view.outputs, shadow_maps=shadow_maps,
                 mirror_image=mirror_image, corner=view.corner)
-            last = self.last_pass
+            last = self.last_pass if self.replays else None
             recorded = None if last is None else last.seen_by(surface_pass, releases)
             if recorded is None:
                 recorded = record_pass(draw, surface_pass, releases)
+            else:
+                draw.counters.passes_replayed += 1
             recorded.play(draw, target.framebuffer)
             if len(plan.views) == 1:
                 self.last_pass = recorded

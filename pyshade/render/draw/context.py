@@ -27,6 +27,8 @@ class DrawCounters:
     """What the passes did so far, for tests and profiles."""
 
     shadow_passes: int = 0  # shadow maps drawn (one per light per redraw)
+    passes_recorded: int = 0  # surface passes recorded (pyshade.render.draw.surfaces)
+    passes_replayed: int = 0  # main passes played again from the last view's recording
 
 
 @dataclass(frozen=True, eq=False)

@@ -166,6 +166,7 @@ def record_pass(draw: DrawContext, surface_pass: SurfacePass, releases: int) -> 
     context's cache releases so far, pyshade.gpu.registry.Registry.releases)."""
     from .objects import record_objects
 
+    draw.counters.passes_recorded += 1
     scene = surface_pass.scene
     camera = scene.camera
     view_projection, view_direction = camera_matrices(camera, surface_pass.size)
