@@ -248,23 +248,8 @@ class Renderer:
         its passes, target, programs, MSAA resolve, sRGB encoding and readback (see
         pyshade.plan.plan_frame; back faces culled by this renderer's
         ``cull_hidden_back_faces``)."""
-        asked = scene.output_encoding if encoding is None else encoding
-        # What these arguments read back, decided once per kind of call: a render loop
-        # asks with the same ones every view (the scene's part of the rules: whether its
-        # background is opaque, which the alpha output needs not to be).
-        key = (outputs, samples, surface_outputs, asked, scene.background[3] >= 1.0)
-        try:
-            held = self._readbacks.get(key) if type(outputs) is tuple else None
-        except TypeError:  # something unhashable: the checks below name what is wrong
-            held, outputs_key = None, False
-        else:
-            outputs_key = type(outputs) is tuple
-        if held is None:
-            wanted = check_outputs(outputs, samples, scene)
-            held = (OutputPlan.of(wanted, surface=surface_outputs), check_encoding(asked))
-            if outputs_key and len(self._readbacks) < 64:
-                self._readbacks[key] = held
-        readback, checked = held
+        readback, checked = _checked_readback(self._readbacks, outputs, samples,
+                                              surface_outputs, encoding, scene)
         # 8-bit sRGB is drawn in float32 and its colour encoded by the GPU pass; the other
         # planes are the linear render's, whatever the encoding.
         plan = plan_frame(scene, surface=bool(readback.attachments), outputs=readback.data,
@@ -397,6 +382,29 @@ def check_outputs(outputs: tuple[str, ...], samples: int, scene: Scene) -> set[s
         raise RenderError("alpha coverage is read from the colour's alpha, which an opaque "
                           "background (alpha 1) hides; set render.background's alpha below 1")
     return wanted
+
+
+def _checked_readback(held: dict[tuple[object, ...], tuple[OutputPlan, Encoding]],
+                      outputs: tuple[str, ...], samples: int, surface_outputs: bool,
+                      encoding: Encoding | None, scene: Scene) -> tuple[OutputPlan, Encoding]:
+    """The output plan read back and the encoding checked, decided once per kind of call
+    and kept in ``held``: a render loop asks with the same arguments every view (the
+    scene's part of the rules: whether its background is opaque, which the alpha output
+    needs not to be)."""
+    asked = scene.output_encoding if encoding is None else encoding
+    key = (outputs, samples, surface_outputs, asked, scene.background[3] >= 1.0)
+    try:
+        known = held.get(key) if type(outputs) is tuple else None
+    except TypeError:  # something unhashable: the checks below name what is wrong
+        known, keep = None, False
+    else:
+        keep = type(outputs) is tuple
+    if known is None:
+        wanted = check_outputs(outputs, samples, scene)
+        known = (OutputPlan.of(wanted, surface=surface_outputs), check_encoding(asked))
+        if keep and len(held) < 64:
+            held[key] = known
+    return known
 
 
 def _check_uber(scene: Scene) -> None:
