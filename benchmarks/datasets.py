@@ -212,7 +212,9 @@ SPLIT = (
      ("validate.py:", "(validate)|(validate_view)")),
     ("planning (plan_frame)", ("plan.py:", "(plan_frame)")),
     ("matrices (camera_matrices)", ("matrices.py:", "(camera_matrices)")),
-    ("block writes (_write_frame_blocks less matrices)", ("surfaces.py:", "(_write_frame_blocks)")),
+    ("recording (record_pass, RecordedPass.seen_by, less matrices)",
+     ("surfaces.py:", "(record_pass)|(seen_by)")),
+    ("playing (RecordedPass.play less the draw call)", ("surfaces.py:", "(play)")),
     ("draw call (vertex stage, binning)", ("~", "'render' of 'mgl.VertexArray'")),
     ("readback wait (glReadPixels)", ("~", "'read_into' of 'mgl.Framebuffer'")),
 )
@@ -221,7 +223,7 @@ SPLIT = (
 def profile(views: int, shading: str = "gouraud", loop: str = "iter_views") -> str:
     """cProfile of ``views`` colour + depth views (4k sphere, 128 x 128) through
     ``iter_views`` or ``render`` in a loop: the per-view split (rules, planning,
-    matrices, block writes, draw call, readback wait, the rest) and the Python functions
+    matrices, recording, playing, draw call, readback wait, the rest) and the Python functions
     that take the most own time. The profiler slows Python (not the GL calls) down, so
     the Python shares read high."""
     import cProfile
@@ -255,8 +257,10 @@ def profile(views: int, shading: str = "gouraud", loop: str = "iter_views") -> s
                    if Path(file).name + ":" == where and f"({function})" in name.split("|"))
 
     split = {label: cumulative(*key) for label, key in SPLIT}
-    split["block writes (_write_frame_blocks less matrices)"] -= split[
+    split["recording (record_pass, RecordedPass.seen_by, less matrices)"] -= split[
         "matrices (camera_matrices)"]
+    split["playing (RecordedPass.play less the draw call)"] -= split[
+        "draw call (vertex stage, binning)"]
     lines = [f"{views} views ({loop}, {shading}) in {wall:.2f} s with the profiler on "
              f"({views / wall:.0f} views/s; {1000 * wall / views:.2f} ms a view):", "",
              "| where | ms a view | share |", "|---|---|---|"]
