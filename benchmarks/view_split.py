@@ -64,7 +64,7 @@ def wrap_steps(spent: dict[str, list[float]]) -> None:
         owner: Any = importlib.import_module(module)
         *path, name = attribute.split(".")
         for part in path:
-            owner = getattr(owner, part)
+            owner = getattr(owner, part, None)
         function = getattr(owner, name, None)
         if function is None:  # not in the checkout timed (an older one, say)
             continue
