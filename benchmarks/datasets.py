@@ -212,8 +212,7 @@ SPLIT = (
      ("validate.py:", "(validate)|(validate_view)")),
     ("planning (plan_frame)", ("plan.py:", "(plan_frame)")),
     ("matrices (camera_matrices)", ("matrices.py:", "(camera_matrices)")),
-    ("recording (record_pass, RecordedPass.seen_by, less matrices)",
-     ("surfaces.py:", "(record_pass)|(seen_by)")),
+    ("recording (RecordedPass.seen_by, less matrices)", ("surfaces.py:", "(seen_by)")),
     ("playing (RecordedPass.play less the draw call)", ("surfaces.py:", "(play)")),
     ("draw call (vertex stage, binning)", ("~", "'render' of 'mgl.VertexArray'")),
     ("readback wait (glReadPixels)", ("~", "'read_into' of 'mgl.Framebuffer'")),
@@ -257,7 +256,7 @@ def profile(views: int, shading: str = "gouraud", loop: str = "iter_views") -> s
                    if Path(file).name + ":" == where and f"({function})" in name.split("|"))
 
     split = {label: cumulative(*key) for label, key in SPLIT}
-    split["recording (record_pass, RecordedPass.seen_by, less matrices)"] -= split[
+    split["recording (RecordedPass.seen_by, less matrices)"] -= split[
         "matrices (camera_matrices)"]
     split["playing (RecordedPass.play less the draw call)"] -= split[
         "draw call (vertex stage, binning)"]

@@ -6,9 +6,10 @@
 The 4k sphere of benchmarks/datasets.py, seen by an orbit. Each step of a view is wrapped
 with ``time.perf_counter`` (wall) and ``time.thread_time`` (the main thread's CPU, in
 which waits for llvmpipe's rasteriser threads do not count): the scene rules (``validate``
-/ ``validate_view``), planning (``plan_frame``), recording the main pass (``record_pass``,
-or ``RecordedPass.seen_by`` for the next view of the same scene, less the camera's
-matrices, ``camera_matrices``), playing it (``RecordedPass.play``: clear, blocks,
+/ ``validate_view``), planning (``plan_frame``), recording the camera's part of the main
+pass for the next view of the same scene (``RecordedPass.seen_by``, less the camera's
+matrices, ``camera_matrices``; a pass recorded whole, the first view's, plays as it
+records and counts under playing), playing it (``RecordedPass.play``: clear, blocks,
 uniforms, state, less the draw call), the draw call (``VertexArray.render``: llvmpipe runs
 the vertex stage and binning in the calling thread), the frames (``DrawnFrame.frames``,
 less the readback), the readback (``Framebuffer.read_into``: the wait for the frame, then
@@ -44,7 +45,6 @@ STEPS = (  # (label, module, attribute): wrapped where the caller looks the name
     ("rules", "pyshade.render.renderer", "validate_view"),
     ("planning", "pyshade.render.views", "plan_frame"),
     ("planning", "pyshade.render.renderer", "plan_frame"),
-    ("recording", "pyshade.render.executor", "record_pass"),
     ("recording", "pyshade.render.draw.surfaces", "RecordedPass.seen_by"),
     ("matrices", "pyshade.render.draw.surfaces", "camera_matrices"),
     ("playing", "pyshade.render.draw.surfaces", "RecordedPass.play"),

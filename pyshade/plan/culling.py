@@ -20,6 +20,8 @@ what the surface itself shows.
 from __future__ import annotations
 
 import math
+import threading
+import weakref
 from functools import lru_cache
 
 import numpy as np
@@ -53,21 +55,25 @@ def back_faces_hidden(obj: SceneObject, camera: Camera) -> bool:
 
 
 def _object_corners(obj: SceneObject) -> tuple[tuple[float, float, float], ...]:
-    """:func:`_corner_rows` of the object's mesh box and transform, kept by the (frozen)
-    object itself for the next view: hashing a transform and a box costs more than the
-    per-view test."""
+    """:func:`_corner_rows` of the object's mesh box and transform, kept beside the
+    (frozen) object for the next view: hashing a transform and a box costs more than the
+    per-view test. Held by a weak reference, so no object or mesh is kept alive, and an
+    id reused by a new object finds its reference dead."""
     held = _corners_of.get(id(obj))
-    if held is not None and held[0] is obj:
+    if held is not None and held[0]() is obj:
         return held[1]
     low, high = obj.mesh.bounds
     rows = _corner_rows((*low, *high), obj.transform)
-    if len(_corners_of) >= 256:
-        del _corners_of[next(iter(_corners_of))]
-    _corners_of[id(obj)] = (obj, rows)  # the object kept alive: its id is not reused
+    with _corners_lock:  # renderers on other threads share the memo
+        if len(_corners_of) >= 256:
+            del _corners_of[next(iter(_corners_of))]
+        _corners_of[id(obj)] = (weakref.ref(obj), rows)
     return rows
 
 
-_corners_of: dict[int, tuple[SceneObject, tuple[tuple[float, float, float], ...]]] = {}
+_corners_of: dict[int, tuple[weakref.ref[SceneObject],
+                             tuple[tuple[float, float, float], ...]]] = {}
+_corners_lock = threading.Lock()
 
 
 def _box_beyond_near_plane(corners: tuple[tuple[float, float, float], ...],

@@ -23,7 +23,7 @@ from ..plan import FramePlan
 from .draw.context import DrawContext
 from .draw.mirror import draw_mirror
 from .draw.shadow import draw_shadow_maps
-from .draw.surfaces import RecordedPass, SurfacePass, record_pass
+from .draw.surfaces import RecordedPass, SurfacePass, draw_recorded
 from .frame import Frame, planned_frame, surface_frame
 from .srgb_pass import SrgbPass
 
@@ -61,21 +61,21 @@ class FrameExecutor:
         if plan.mirror is not None:
             mirror_image = draw_mirror(draw, plan.mirror, plan.shadows, shadow_maps,
                                        plan.main.size)
-        releases = self.caches.releases()
+        releases = self.caches.releases
         for view in plan.views:
             surface_pass = SurfacePass(
                 scene=view.scene, draws=view.draws, fbo=target.framebuffer, size=view.size,
                 surface=view.surface, outputs=view.outputs, shadow_maps=shadow_maps,
                 mirror_image=mirror_image, corner=view.corner)
             last = self.last_pass if self.replays else None
-            recorded = None if last is None else last.seen_by(surface_pass, releases)
+            recorded = None if last is None else last.seen_by(surface_pass, releases())
             if recorded is None:
-                recorded = record_pass(draw, surface_pass, releases)
+                recorded = draw_recorded(draw, surface_pass, target.framebuffer, releases)
             else:
                 draw.counters.passes_replayed += 1
-            recorded.play(draw, target.framebuffer)
-            if len(plan.views) == 1:
-                self.last_pass = recorded
+                recorded.play(draw, target.framebuffer)
+            # The next view replays this one (None: it cannot, see draw_recorded).
+            self.last_pass = recorded if len(plan.views) == 1 else None
         if plan.readback.resolve:
             target.resolve_samples(draw.ctx)
         return DrawnFrame(self, plan, target)

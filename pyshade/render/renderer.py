@@ -338,9 +338,8 @@ class Renderer:
             # the texture coordinates and the lights' block passed with ``last``.
             validate_view(last, scene.camera)
             return size, scene
-        else:
-            validate(scene, parts=RENDERED_PARTS)
-            self._last_checked = scene
+        self._last_checked = None  # until every check below has passed for this scene
+        validate(scene, parts=RENDERED_PARTS)
         check_texture_coordinates(scene)
         lights = len(scene.directed_lights())
         if lights * LIGHT_DTYPE.itemsize > self.max_block_bytes:
@@ -350,6 +349,7 @@ class Renderer:
                 f"{lights * LIGHT_DTYPE.itemsize} bytes and this GL driver's hold at most "
                 f"{self.max_block_bytes} ({most} lights of {LIGHT_DTYPE.itemsize} bytes); "
                 "use fewer lights (ambient lights do not count: they merge into one term)")
+        self._last_checked = scene
         return size, scene
 
 

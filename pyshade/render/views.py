@@ -106,10 +106,16 @@ class _Views:
 
     def prepare(self, cameras: tuple[Camera, ...]) -> None:
         """The view matrices of these cameras, computed together (camera_matrices keeps
-        them for their views)."""
+        them for their views). The cameras are not checked yet (each is, by its own
+        view): one whose size or vectors cannot be read is left to its view, which
+        refuses it by name after the views before it."""
         sizes: dict[tuple[int, int], list[Camera]] = {}
         for camera in cameras:
-            sizes.setdefault(self.size or camera.size, []).append(camera)
+            try:
+                size = check_size(self.size or camera.size)
+            except RenderError:
+                continue
+            sizes.setdefault(size, []).append(camera)
         for size, group in sizes.items():
             prepare_cameras(group, size)
 

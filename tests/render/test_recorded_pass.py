@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -201,3 +202,66 @@ def test_a_bad_camera_after_good_ones_is_refused_by_name(renderer: Renderer) -> 
     same_as_target = replace(good[1], eye=good[1].target, name="blind")
     with pytest.raises(SceneError, match=r"camera\.target"):
         renderer.render(scene.seen_by(same_as_target))
+
+
+def test_a_pass_of_more_meshes_than_the_cache_holds_draws_each(renderer: Renderer) -> None:
+    # Each draw fetches its mesh just before it is drawn: a later draw's upload may
+    # evict an earlier one's (already drawn), and that pass is not kept for a replay.
+    from pyshade.scene import SceneObject, Transform, meshes
+
+    shapes = (meshes.sphere(0.6, (16, 8)), meshes.cube(0.8), meshes.torus(0.5, 0.2))
+    base = load_scene(SCENES / "single_directional.toml")
+    scene = replace(base, objects=tuple(
+        SceneObject(shape, base.objects[0].material, transform=Transform(
+            translate=(1.6 * i - 1.6, 0.0, 0.0)), name=f"shape{i}")
+        for i, shape in enumerate(shapes)))
+    cameras = orbit(scene, 3, radius=6.0, height=1.0)
+    saved = renderer.max_meshes
+    renderer.max_meshes = 1
+    try:
+        with counted(renderer) as spent:
+            frames = list(renderer.iter_views(scene, cameras, outputs=OUTPUTS))
+        assert spent == {"recorded": 3, "replayed": 0}
+    finally:
+        renderer.max_meshes = saved
+    expected = recorded_anew(renderer, lambda: list(
+        renderer.iter_views(scene, cameras, outputs=OUTPUTS)))
+    assert_same_frames(frames, expected)
+    assert set(np.unique(frames[0].outputs["mask"])) == {0, 1, 2, 3}
+
+
+def test_a_scene_refused_once_is_refused_again(renderer: Renderer, tmp_path: Path) -> None:
+    # The checks after the rules (texture coordinates, the lights' block) must pass
+    # before a scene counts as checked for the next view.
+    import trimesh
+
+    from pyshade.errors import MeshError
+    from pyshade.scene import scene_from_dict
+
+    trimesh.creation.icosphere(subdivisions=1).export(tmp_path / "ball.stl")
+    scene = scene_from_dict({"objects": [{"mesh": "ball.stl", "material": {
+        "emission_texture": {"checker": [2, 2]}}}]}, "s.toml", base_dir=tmp_path)
+    for attempt in (scene, scene, scene.seen_by(orbit(scene, 2)[1])):
+        with pytest.raises(MeshError, match="has no texture coordinates"):
+            renderer.render(attempt)
+
+
+def test_iter_views_refuses_a_malformed_camera_after_the_good_views(
+        renderer: Renderer) -> None:
+    # The cameras' matrices are prepared ahead of their views, before each is checked:
+    # one that cannot be read is left to its own view, refused by name there.
+    from pyshade.errors import SceneError
+
+    scene = load_scene(SCENES / "single_directional.toml")
+    good = orbit(scene, 2)
+    short = replace(good[0], eye=(1.0, 2.0), name="short")  # type: ignore[arg-type]
+    seen = []
+    with pytest.raises(SceneError, match=r"camera\.eye"):
+        views = renderer.iter_views(scene, [*good, short],
+                                    size=[40, 30])  # type: ignore[arg-type]
+        for frame in views:
+            seen.append(frame.camera)
+    # The pipeline reads view k - 1 after it checks and draws view k: the last good view
+    # is still waiting to be read when the bad one is refused (as before the matrices
+    # were prepared ahead).
+    assert seen == ["view0"]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import struct
+import threading
 from collections.abc import Sequence
 from functools import lru_cache
 
@@ -91,8 +92,17 @@ def prepare_cameras(cameras: Sequence[Camera], size: tuple[int, int]) -> None:
     one matrix product per lens. Cameras far from the origin, and degenerate views (which
     the scene rules refuse), are left to camera_matrices' own path. At most half the memo's
     size at a time (the rest waits for a later call)."""
-    todo = [c for c in cameras[:_MEMO // 2] if (c, size) not in _MATRICES
-            and camera_origin(c) == ZERO]
+    todo, lenses = [], []
+    for camera in cameras[:_MEMO // 2]:
+        if not _well_formed(camera) or (camera, size) in _MATRICES \
+                or camera_origin(camera) != ZERO:
+            continue
+        try:
+            lens = projection(camera, size)
+        except Exception:  # a lens the rules refuse: its own view says why
+            continue
+        todo.append(camera)
+        lenses.append(lens)
     if not todo:
         return
     eye, target, up = (np.array([getattr(c, name) for c in todo], np.float64)
@@ -108,20 +118,24 @@ def prepare_cameras(cameras: Sequence[Camera], size: tuple[int, int]) -> None:
         view[:, 3, 3] = 1.0
         back = _normalized(eye - target)
     by_lens: dict[int, list[int]] = {}
-    lenses: dict[int, npt.NDArray[np.float64]] = {}
-    for i, camera in enumerate(todo):
-        lens = projection(camera, size)
-        lenses[id(lens)] = lens
+    for i, lens in enumerate(lenses):
         by_lens.setdefault(id(lens), []).append(i)
-    for key, rows in by_lens.items():
+    for rows in by_lens.values():
         products = np.ascontiguousarray(
-            (lenses[key] @ view[rows]).transpose(0, 2, 1), dtype=np.float32)
+            (lenses[rows[0]] @ view[rows]).transpose(0, 2, 1), dtype=np.float32)
         for row, product in zip(rows, products, strict=True):
             direction = back[row]
             if not (np.isfinite(view[row]).all() and np.isfinite(direction).all()):
                 continue  # a degenerate view: camera_matrices' own path says what it is
             _remember((todo[row], size), (product.tobytes(), (float(direction[0]),
                                           float(direction[1]), float(direction[2]))))
+
+
+def _well_formed(camera: Camera) -> bool:
+    """Whether a camera not checked yet can be prepared: three floats in each vector (any
+    other camera is left to its view's checks, which name what is wrong)."""
+    return all(type(v) is tuple and len(v) == 3 and all(type(c) is float for c in v)
+               for v in (camera.eye, camera.target, camera.up))
 
 
 def _normalized(v: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
@@ -148,10 +162,14 @@ _MATRICES: dict[tuple[Camera, tuple[int, int]], CameraMatrices] = {}
 
 
 def _remember(key: tuple[Camera, tuple[int, int]], value: CameraMatrices) -> CameraMatrices:
-    if len(_MATRICES) >= _MEMO:
-        del _MATRICES[next(iter(_MATRICES))]
-    _MATRICES[key] = value
+    with _MEMO_LOCK:  # renderers on other threads share the memo
+        if len(_MATRICES) >= _MEMO:
+            del _MATRICES[next(iter(_MATRICES))]
+        _MATRICES[key] = value
     return value
+
+
+_MEMO_LOCK = threading.Lock()
 
 
 def forget_cameras() -> None:

@@ -4,6 +4,7 @@ as an :class:`ObjectCall` first and played after (pyshade.render.draw.recorded).
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import moderngl
@@ -128,13 +129,14 @@ class ObjectCall:
             vao.render(moderngl.TRIANGLES)
 
 
-def record_objects(draw: DrawContext, surface_pass: SurfacePass) -> tuple[ObjectCall, ...]:
-    """Every draw of the pass in its order; ``Draw.index`` stays the object's place in
-    the scene (its id in the mask) and picks its range of the materials buffer."""
+def record_objects(draw: DrawContext, surface_pass: SurfacePass) -> Iterator[ObjectCall]:
+    """Every draw of the pass in its order, each made when asked for (so that the pass
+    plays it before the next fetches its own from the caches); ``Draw.index`` stays the
+    object's place in the scene (its id in the mask) and picks its range of the materials
+    buffer."""
     stride = draw.material_stride
     width, height = surface_pass.size
     viewport_half = (width / 2.0, height / 2.0)
-    calls = []
     for item in surface_pass.draws:
         program = draw.programs.get(item.program)
         writes = UniformWrites(program)
@@ -164,11 +166,10 @@ def record_objects(draw: DrawContext, surface_pass: SurfacePass) -> tuple[Object
                 reset = writes.member("u_cull_winding")
                 if reset is not None:
                     after.append((reset, 0.0))
-        calls.append(ObjectCall(
+        yield ObjectCall(
             program, tuple(writes.values), writes.member("u_view_projection"),
             tuple(writes.textures), item.index * stride, how, vao, cull_face, tuple(after),
-            item.obj if how == "blended" else None, mesh if how == "blended" else None))
-    return tuple(calls)
+            item.obj if how == "blended" else None, mesh if how == "blended" else None)
 
 
 def _set_object_uniforms(writes: UniformWrites, surface_pass: SurfacePass, draw: Draw

@@ -3,7 +3,8 @@ uniform blocks, then draw the pass's objects in their order."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, replace
 from functools import cached_property
 from typing import TYPE_CHECKING
 
@@ -111,13 +112,16 @@ class RecordedPass:
         return RecordedPass(surface_pass, self.calls, view_projection, lights, frame,
                             self.materials, releases, self.global_ambient)
 
-    def play(self, draw: DrawContext, fbo: moderngl.Framebuffer) -> None:
+    def play(self, draw: DrawContext, fbo: moderngl.Framebuffer,
+             calls: Iterable[ObjectCall] | None = None) -> tuple[ObjectCall, ...]:
         """Clear the pass's target (only its tile), write the lights and frame blocks,
         draw every object from the frame's GL baseline (set by the executor: depth test
         "<", no blending or culling, GL_FLAT from the last vertex); GL_CLIP_DISTANCE0 is
         on for the mirror pass only, and off again even when a draw raised. The
         framebuffer bound before (a host's, say) is bound again after, with its viewport
-        (gl_state.drawing_into's steps, written out: this runs once per view)."""
+        (gl_state.drawing_into's steps, written out: this runs once per view). ``calls``:
+        the draws as they are recorded (:func:`draw_recorded`), each played as soon as it
+        is made, instead of the recording's own; returns the calls played."""
         surface_pass, ctx = self.surface_pass, draw.ctx
         previous = ctx.fbo if ctx.fbo is not None and not gl_state.released(ctx.fbo) \
             else None
@@ -140,8 +144,11 @@ class RecordedPass:
                 draw.gl_state.switch(gl_state.GL_CLIP_DISTANCE0, True)
             attachments, scene = surface_pass.attachments, surface_pass.scene
             view_projection = self.view_projection
-            for call in self.calls:
+            played: list[ObjectCall] = []
+            for call in self.calls if calls is None else calls:
                 call.play(draw, view_projection, materials, fbo, attachments, scene)
+                if calls is not None:
+                    played.append(call)
         finally:
             if clipping:  # even when a draw raised, later passes do not clip
                 draw.gl_state.switch(gl_state.GL_CLIP_DISTANCE0, was_clipping)
@@ -151,6 +158,7 @@ class RecordedPass:
                 previous.use()
                 if previous_viewport is not None:
                     previous.viewport = previous_viewport
+        return self.calls if calls is None else tuple(played)
 
 
 def _same_maps(a: list[ShadowMap], b: list[ShadowMap]) -> bool:
@@ -161,11 +169,18 @@ def _same_maps(a: list[ShadowMap], b: list[ShadowMap]) -> bool:
         for x, y in zip(a, b, strict=True))
 
 
-def record_pass(draw: DrawContext, surface_pass: SurfacePass, releases: int) -> RecordedPass:
-    """Everything ``surface_pass`` hands GL, decided without drawing (``releases``: the
-    context's cache releases so far, pyshade.gpu.registry.Registry.releases)."""
+def draw_recorded(draw: DrawContext, surface_pass: SurfacePass, fbo: moderngl.Framebuffer,
+                  releases: Callable[[], int]) -> RecordedPass | None:
+    """Record ``surface_pass`` and play it into ``fbo``: each draw's program, vertex array
+    and textures are fetched from their caches just before it is drawn, as the caches'
+    limits assume (one draw's worth at a time, pyshade.gpu.registry.Cache.minimum), not
+    the whole pass's at once. Returns the recording, or None where a cache released
+    something while the pass drew (``releases()``, pyshade.gpu.registry.Registry.releases,
+    changed): a draw of a larger scene than the caches hold may have let go of what an
+    earlier draw of the same pass holds, so that recording could not be played again."""
     from .objects import record_objects
 
+    before = releases()
     draw.counters.passes_recorded += 1
     scene = surface_pass.scene
     camera = scene.camera
@@ -176,14 +191,18 @@ def record_pass(draw: DrawContext, surface_pass: SurfacePass, releases: int) -> 
     stride = draw.material_stride
     materials = b"".join(packed_material(obj.material).ljust(stride, b"\0")
                          for obj in scene.objects)
-    return RecordedPass(surface_pass, record_objects(draw, surface_pass), view_projection,
-                        _lights_block(surface_pass, view_direction), frame, materials,
-                        releases, global_ambient)
+    recorded = RecordedPass(surface_pass, (), view_projection,
+                            _lights_block(surface_pass, view_direction), frame, materials,
+                            before, global_ambient)
+    calls = recorded.play(draw, fbo, record_objects(draw, surface_pass))
+    if releases() != before:
+        return None
+    return replace(recorded, calls=calls)
 
 
-def draw_surfaces(draw: DrawContext, surface_pass: SurfacePass, releases: int = 0) -> None:
+def draw_surfaces(draw: DrawContext, surface_pass: SurfacePass) -> None:
     """Record the pass and play it into its framebuffer (see :class:`RecordedPass`)."""
-    record_pass(draw, surface_pass, releases).play(draw, surface_pass.fbo)
+    draw_recorded(draw, surface_pass, surface_pass.fbo, lambda: 0)
 
 
 def _clear(surface_pass: SurfacePass, fbo: moderngl.Framebuffer) -> None:
