@@ -130,28 +130,23 @@ def plan_frame(scene: Scene, *, surface: bool = False, outputs: tuple[str, ...] 
         and again.main.outputs == outputs
     draws = _same_draws(scene, again.main, uber, cull_hidden_back_faces) \
         if alike and again else None
+    encode_srgb = encoding == "srgb" and dtype == "uint8"
+    target = PlanKey(size[0], size[1], "float32" if encode_srgb else dtype, samples,
+                     readback.attachments)
+    read = ReadbackPass(readback, target, encode_srgb, ((0, 0),), size, encoding)
     if draws is not None:
         main = MainPass(scene, draws, surface, outputs, (0, 0), size)
-        held = again.readback if again is not None else None
-        if again is not None and held is not None and again.mirror is None \
-                and again.more_views == () and held.output == readback \
-                and held.tile_size == size and held.target.dtype == (
-                    "float32" if encoding == "srgb" and dtype == "uint8" else dtype) \
-                and held.target.samples == samples and held.encoding == encoding \
-                and held.encode_srgb == (encoding == "srgb" and dtype == "uint8"):
-            # Only the camera differs, and it draws alike: the last plan's readback and
-            # shadows, and no mirror (the objects are the same ones), as decided then.
-            return FramePlan(scene, again.shadows, None, main, held)
+        if again is not None and again.mirror is None and not again.more_views \
+                and again.readback == read:
+            # Only the camera differs, and it draws alike: the last plan's shadows and
+            # readback, and no mirror (the objects are the same ones), as decided then.
+            return FramePlan(scene, again.shadows, None, main, again.readback)
     else:
         known = {id(d.obj): d.features for d in again.main.draws} if alike and again else {}
         main = _main_pass(scene, surface, outputs, uber, cull_hidden_back_faces, (0, 0), size,
                           known)
-    encode_srgb = encoding == "srgb" and dtype == "uint8"
-    target = PlanKey(size[0], size[1], "float32" if encode_srgb else dtype, samples,
-                     readback.attachments)
     shadows = again.shadows if same and again else shadow_passes(scene)
-    return FramePlan(scene, shadows, mirror_pass(scene, uber), main,
-                     ReadbackPass(readback, target, encode_srgb, ((0, 0),), size, encoding))
+    return FramePlan(scene, shadows, mirror_pass(scene, uber), main, read)
 
 
 def same_but_cameras(a: Scene, b: Scene) -> bool:

@@ -4,6 +4,7 @@ table (:mod:`pyshade.variant.switch_table`)."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import moderngl
@@ -38,21 +39,34 @@ class VariantReport:
         ]
 
 
-def set_uniform(program: moderngl.Program, name: str, value: object) -> None:
-    """``program[name] = value`` (bytes written raw); nothing if the program has no such
-    uniform."""
-    # The GLSL compiler drops unused uniforms (u_view_direction for a local viewer, ...).
+def uniform_member(program: moderngl.Program, name: str) -> moderngl.Uniform | None:
+    """``program``'s uniform ``name``, or None where the program has none (the GLSL
+    compiler drops unused uniforms: u_view_direction for a local viewer, ...)."""
     member = program.get(name, None)
-    if not isinstance(member, moderngl.Uniform):
-        return
+    return member if isinstance(member, moderngl.Uniform) else None
+
+
+def write_member(member: moderngl.Uniform, value: object) -> None:
+    """``member = value``: bytes written raw, anything else through ``.value``."""
     if isinstance(value, bytes):
         member.write(value)
     else:
         member.value = value
 
 
-def set_switches(program: moderngl.Program, features: ShaderFeatures, lights: int) -> None:
+def set_uniform(program: moderngl.Program, name: str, value: object) -> None:
+    """``program[name] = value`` (bytes written raw); nothing if the program has no such
+    uniform."""
+    member = uniform_member(program, name)
+    if member is not None:
+        write_member(member, value)
+
+
+def set_switches(set_value: Callable[[str, object], None], features: ShaderFeatures,
+                 lights: int) -> None:
     """The uber program's run-time choices for one object whose specialised variant would
-    be ``features``, summing ``lights`` lights: the switch table's uniforms."""
+    be ``features``, summing ``lights`` lights: each of the switch table's uniforms handed
+    to ``set_value(name, value)`` (``set_uniform`` on a program, or a pass's recording of
+    its draws, pyshade.render.draw.objects.UniformWrites.set)."""
     for name, value in uber_uniforms(features, lights):
-        set_uniform(program, name, value)
+        set_value(name, value)

@@ -166,22 +166,8 @@ function pyshadeViewer(data, canvas, overlay, keys) {
                       "its sRGB output is encoded from, which needs WebGL2's EXT_float_blend; " +
                       "this browser has none (export the scene with output_encoding = \"linear\")");
     }
-    const linear = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, linear);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    const depth = gl.createRenderbuffer();
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
-    const framebuffer = gl.createFramebuffer();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, linear, 0);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) {
-      throw new Error("pyshade: the float target of the sRGB pass is incomplete");
-    }
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    const { texture: linear, framebuffer } = pyshadeFloatTarget(
+      gl, width, height, "the float target of the sRGB pass");
     const program = compile(data.encode_pass.vertex, data.encode_pass.fragment);
     api.encode = { linear, framebuffer, program, vao: gl.createVertexArray() };
   }

@@ -19,22 +19,8 @@ function pyshadeMirrorSetup(gl, spec, objects, size, compileVariants, bytes, flo
     throw new Error("pyshade: the planar mirror's reflection pass draws a float image, " +
                     "which needs WebGL2's EXT_color_buffer_float; this browser has none");
   }
-  const image = gl.createTexture();
-  gl.bindTexture(gl.TEXTURE_2D, image);
-  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, size[0], size[1]);
-  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-  const depth = gl.createRenderbuffer();
-  gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-  gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, size[0], size[1]);
-  const framebuffer = gl.createFramebuffer();
-  gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-  gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, image, 0);
-  gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-  if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) {
-    throw new Error("pyshade: the planar mirror's float target is incomplete");
-  }
-  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  const { texture: image, framebuffer } = pyshadeFloatTarget(
+    gl, size[0], size[1], "the planar mirror's float target");
   const items = spec.objects.map((reflected) => {
     const base = objects[reflected.source];
     const variants = compileVariants(reflected.variants);

@@ -18,7 +18,7 @@ import pytest
 
 from pyshade.render import Renderer
 from pyshade.scene import MAX_SHADOW_LIGHTS
-from pyshade.variant.report import set_switches
+from pyshade.variant.report import set_switches, set_uniform
 from pyshade.variant.source import ShaderFeatures, shader_root, variant_sources
 from pyshade.variant.switch_table import SWITCHES, report_features, uber_uniforms
 
@@ -265,7 +265,7 @@ def test_the_compiled_uber_program_has_the_table_uniforms(renderer: Renderer,
                               shadows=((1, 3, True),), texture=True, alpha_mode="blend",
                               reflection=True, vertex_colors=True, opacity_texture=True)
     with renderer.current():
-        set_switches(program, features, 2)
+        set_switches(lambda name, value: set_uniform(program, name, value), features, 2)
         for name, value in uber_uniforms(features, 2):
             member = program.get(name, None)
             if not isinstance(member, moderngl.Uniform):

@@ -4,7 +4,6 @@ edges and lines within the suite's usual bounds (tests/support/reference_check.p
 
 from __future__ import annotations
 
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -14,28 +13,24 @@ from pyshade.compare import dilate, edge_pixels, neighbourhood_mismatches
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
 from pyshade.render import Renderer
-from pyshade.scene import Scene, load_scene
-from pyshade.viewer.controls import SHADING_KEYS
+from pyshade.scene import load_scene
 from pyshade.web import web_refusals, write_page
 
 from ..conftest import SCENES
 from ..support.browser import SWIFTSHADER_SUBPIXEL_BITS, Browser
 from ..support.reference_check import check_image_against_reference
+from ..support.shading import SURFACE_KEYS, shaded
 
 SIZE = (64, 48)
 # One scene per light type (directional, point with attenuation, spot), one with all three
 # and several materials.
 SCENE_NAMES = ["single_directional", "point_attenuated", "spot", "mixed_lights", "materials"]
-SURFACE_KEYS = {key: shading for key, shading in SHADING_KEYS.items() if shading != "wireframe"}
 # Barycentric edges are not GL's line rasterisation: a face seen edge-on (at a
 # silhouette) covers no pixel centre, so its edges, which GL draws as lines, are missing.
 # Stated bound: line pixels with no match within one pixel, as a share of the twin's line
 # pixels (measured: at most 4.4 %, on single_directional's dense sphere).
 MAX_UNMATCHED_BARYCENTRIC_FRACTION = 0.06
 
-
-def _shaded(scene: Scene, shading: str) -> Scene:
-    return replace(scene, objects=tuple(replace(o, shading=shading) for o in scene.objects))
 
 
 @pytest.mark.parametrize("name", SCENE_NAMES)
@@ -47,7 +42,7 @@ def test_every_shading_model_matches_the_twin_in_the_browser(browser: Browser, t
     for key, shading in SURFACE_KEYS.items():
         page.press(key)  # the viewer's keys switch every object's shading model
         check_image_against_reference(page.pixels(), np.zeros(SIZE[::-1], bool),
-                                      _shaded(scene, shading), f"web-{name}-{shading}",
+                                      shaded(scene, shading), f"web-{name}-{shading}",
                                       SWIFTSHADER_SUBPIXEL_BITS)
 
 
@@ -58,7 +53,7 @@ def test_barycentric_wireframe_edges_lie_on_the_twins_lines(browser: Browser, tm
     page = browser.open(write_page(scene, tmp_path), SIZE)
     page.press("1")
     image = page.pixels()
-    reference = render_reference(_shaded(scene, "wireframe"),
+    reference = render_reference(shaded(scene, "wireframe"),
                                  subpixel_bits=SWIFTSHADER_SUBPIXEL_BITS)
     expected = to_unorm8(reference.color, scene.output_encoding)
     background = np.round(np.asarray(scene.background) * 255)
@@ -78,7 +73,7 @@ def test_the_browser_draws_the_headless_renderers_pixels(browser: Browser, rende
     # rasteriser's twin sees: they differ by no more than the twin snapped as each
     # snaps (4 subpixel bits in the browser, 8 in Mesa) differs from itself, plus 1/255.
     # (At 64 x 48 a highlight moves by a few 1/255 when its vertices move 1/32 pixel.)
-    scene = _shaded(load_scene(SCENES / "mixed_lights.toml").with_size(SIZE), shading)
+    scene = shaded(load_scene(SCENES / "mixed_lights.toml").with_size(SIZE), shading)
     page = browser.open(write_page(scene, tmp_path), SIZE)
     drawn = page.pixels().astype(int)
     headless = renderer.render(scene).color.astype(int)

@@ -22,21 +22,17 @@ from pyshade.scene import (
     load_scene,
     meshes,
 )
-from pyshade.viewer.controls import SHADING_KEYS
 from pyshade.web import web_refusals, write_page
 
 from ..conftest import SCENES
 from ..features.test_textures import TRILINEAR_TOLERANCE, TRILINEAR_WORST
 from ..support.browser import SWIFTSHADER_SUBPIXEL_BITS, Browser
 from ..support.reference_check import check_image_against_reference
+from ..support.shading import SURFACE_KEYS, shaded
 from ..support.vertex_colors import coloured
 
 SIZE = (64, 48)
-SURFACE_KEYS = {key: shading for key, shading in SHADING_KEYS.items() if shading != "wireframe"}
 
-
-def _shaded(scene: Scene, shading: str) -> Scene:
-    return replace(scene, objects=tuple(replace(o, shading=shading) for o in scene.objects))
 
 
 def _check(browser: Browser, tmp_path: Path, scene: Scene, name: str) -> None:
@@ -47,7 +43,7 @@ def _check(browser: Browser, tmp_path: Path, scene: Scene, name: str) -> None:
     for key, shading in SURFACE_KEYS.items():
         page.press(key)
         check_image_against_reference(page.pixels(), np.zeros(SIZE[::-1], bool),
-                                      _shaded(scene, shading), f"web-{name}-{shading}",
+                                      shaded(scene, shading), f"web-{name}-{shading}",
                                       SWIFTSHADER_SUBPIXEL_BITS)
 
 

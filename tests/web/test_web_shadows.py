@@ -21,16 +21,15 @@ import pytest
 
 from pyshade.render import Renderer
 from pyshade.scene import Light, Scene, load_scene
-from pyshade.viewer.controls import SHADING_KEYS
 from pyshade.web import web_refusals, write_page
 
 from ..conftest import SCENES
 from ..features.test_shadows import DEFAULT_BOUND, LAMP
 from ..support.browser import SWIFTSHADER_SUBPIXEL_BITS, Browser
+from ..support.shading import SURFACE_KEYS, shaded
 from ..support.shadow_check import shadow_agreement
 
 SIZE = (64, 48)
-SURFACE_KEYS = {key: shading for key, shading in SHADING_KEYS.items() if shading != "wireframe"}
 SPOT = Light("spot", position=(-0.5, 2.5, 1.0), direction=(0.25, -1.0, -0.3), spot_cutoff=40,
              diffuse=(0.9, 0.9, 1.0), casts_shadows=True, shadow_filter="none")
 
@@ -51,9 +50,6 @@ def _scene(case: str) -> Scene:
         return replace(scene, lights=(fill, half, half))
     return scene
 
-
-def _shaded(scene: Scene, shading: str) -> Scene:
-    return replace(scene, objects=tuple(replace(o, shading=shading) for o in scene.objects))
 
 
 CASES = ["directional", "spot, unfiltered", "point", "two maps, PCF 5 x 5"]
@@ -81,10 +77,10 @@ def test_shadow_maps_match_the_gl_targets_shadows(
         drawn: dict[tuple[str, str], npt.NDArray[np.uint8]], renderer: Renderer,
         case: str) -> None:
     for shading in SURFACE_KEYS.values():
-        shaded = _shaded(_scene(case), shading)
-        frame = renderer.render(shaded, surface_outputs=True)
+        scene = shaded(_scene(case), shading)
+        frame = renderer.render(scene, surface_outputs=True)
         assert frame.visibility is not None and (frame.visibility < 0.5).any()  # shadows
-        found = shadow_agreement(drawn[case, shading], shaded, frame.visibility,
+        found = shadow_agreement(drawn[case, shading], scene, frame.visibility,
                                  SWIFTSHADER_SUBPIXEL_BITS)
         name = f"{case}, {shading}: {found}"
         assert found.lit_differently <= DEFAULT_BOUND * found.reached, name

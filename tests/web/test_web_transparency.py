@@ -27,17 +27,16 @@ from pyshade.scene import (
     meshes,
 )
 from pyshade.viewer import controls
-from pyshade.viewer.controls import SHADING_KEYS
 from pyshade.web import web_refusals, write_page
 
 from ..conftest import SCENES
 from ..support.blend_check import check_blended_image
 from ..support.browser import SWIFTSHADER_SUBPIXEL_BITS, Browser, ShownPage
+from ..support.shading import SURFACE_KEYS, shaded
 from ..support.vertex_colors import coloured
 
 SIZE = (64, 48)
 BACKGROUND = (0.1, 0.2, 0.3, 0.25)
-SURFACE_KEYS = {key: shading for key, shading in SHADING_KEYS.items() if shading != "wireframe"}
 # The GL target's bounds: an 8-bit target rounds each layer and its blend unit rounds in
 # fixed point (2/255); a float target blends exactly (1/255, the final rounding).
 EIGHT_BIT_LEVELS = 2
@@ -75,9 +74,6 @@ def _scene(mode: str) -> Scene:
         ))
 
 
-def _shaded(scene: Scene, shading: str) -> Scene:
-    return replace(scene, objects=tuple(replace(o, shading=shading) for o in scene.objects))
-
 
 def _open(browser: Browser, tmp_path: Path, scene: Scene) -> ShownPage:
     assert web_refusals(scene) == []  # the page draws all of it
@@ -94,7 +90,7 @@ def test_transparency_in_every_shading_model_matches_the_twin(browser: Browser,
     page = _open(browser, tmp_path, scene)
     for key, shading in SURFACE_KEYS.items():
         page.press(key)
-        check_blended_image(page.pixels(), _shaded(scene, shading), f"web-{mode}-{shading}",
+        check_blended_image(page.pixels(), shaded(scene, shading), f"web-{mode}-{shading}",
                             subpixel_bits=SWIFTSHADER_SUBPIXEL_BITS, fixed_point=True,
                             levels=EIGHT_BIT_LEVELS)
 
@@ -105,7 +101,7 @@ def test_blending_into_the_float_target_of_srgb_output_matches_the_float_twin(
     page = _open(browser, tmp_path, scene)
     for key, shading in SURFACE_KEYS.items():
         page.press(key)
-        check_blended_image(page.pixels(), _shaded(scene, shading), f"web-blend-srgb-{shading}",
+        check_blended_image(page.pixels(), shaded(scene, shading), f"web-blend-srgb-{shading}",
                             subpixel_bits=SWIFTSHADER_SUBPIXEL_BITS, fixed_point=False,
                             levels=FLOAT_LEVELS)
 

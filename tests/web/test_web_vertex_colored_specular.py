@@ -15,16 +15,15 @@ from pyshade.plan import features_for
 from pyshade.reference.image import render_reference
 from pyshade.reference.lighting import to_unorm8
 from pyshade.scene import Scene
-from pyshade.viewer.controls import SHADING_KEYS
 from pyshade.web import web_refusals, write_page
 from pyshade.web.payload import scene_payload
 
 from ..features.test_vertex_colored_specular import _scene
 from ..support.browser import SWIFTSHADER_SUBPIXEL_BITS, Browser
 from ..support.reference_check import check_image_against_reference
+from ..support.shading import SURFACE_KEYS
 
 SIZE = (64, 48)
-SURFACE_KEYS = {key: shading for key, shading in SHADING_KEYS.items() if shading != "wireframe"}
 # Where the coloured highlight and the classic one (k = 0) differ by more than this, the
 # page's pixel tells which rule it drew: far beyond the 1/255 the check allows.
 TELLING = 4 / 255

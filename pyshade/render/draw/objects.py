@@ -24,8 +24,8 @@ from ...plan import Draw
 from ...plan.render_origin import ZERO, Origin, shifted_lookup, shifted_plane
 from ...scene import Material, Scene, SceneObject
 from ...scene.meshes import Mesh, with_uvs
+from ...variant.report import set_switches, uniform_member, write_member
 from ...variant.source import ShaderFeatures
-from ...variant.switch_table import uber_uniforms
 from .blend import draw_blended
 from .context import DrawContext
 from .matrices import matrix_bytes, model_matrices
@@ -48,8 +48,7 @@ class UniformWrites:
         self.textures: list[tuple[Texture, int]] = []
 
     def member(self, name: str) -> moderngl.Uniform | None:
-        member = self.program.get(name, None)
-        return member if isinstance(member, moderngl.Uniform) else None
+        return uniform_member(self.program, name)
 
     def set(self, name: str, value: object) -> None:
         """``program[name] = value`` when played (bytes written raw); nothing if the
@@ -63,12 +62,9 @@ class UniformWrites:
 
 
 def write_uniforms(values: tuple[tuple[moderngl.Uniform, object], ...]) -> None:
-    """Play recorded uniform values: bytes written raw, the rest through ``.value``."""
+    """Play recorded uniform values (pyshade.variant.report.write_member each)."""
     for member, value in values:
-        if type(value) is bytes:
-            member.write(value)
-        else:
-            member.value = value
+        write_member(member, value)
 
 
 @dataclass(frozen=True, eq=False, slots=True)
@@ -142,9 +138,7 @@ def record_objects(draw: DrawContext, surface_pass: SurfacePass) -> Iterator[Obj
         writes = UniformWrites(program)
         if item.uber_program is not None:
             # The uber program switched to the draw's variant.
-            for name, value in uber_uniforms(item.features,
-                                             len(surface_pass.scene.directed_lights())):
-                writes.set(name, value)
+            set_switches(writes.set, item.features, len(surface_pass.scene.directed_lights()))
         _set_object_uniforms(writes, surface_pass, item)
         _bind_textures(draw, writes, surface_pass, item)
         mesh = with_uvs(item.obj.mesh) if item.features.uv else item.obj.mesh

@@ -101,14 +101,8 @@ class RecordedPass:
                 or not same_but_cameras(recorded.scene, surface_pass.scene) \
                 or surface_pass.origin != recorded.origin:
             return None
-        scene = surface_pass.scene
-        camera = scene.camera
-        view_projection, view_direction = camera_matrices(camera, surface_pass.size)
-        lights = self.lights
-        if scene.viewer == "infinite":  # its halfway vectors follow the view direction
-            lights = _lights_block(surface_pass, view_direction)
-        frame = packed_frame(shifted_point(camera.eye, surface_pass.origin), view_direction,
-                             self.global_ambient)
+        view_projection, lights, frame = _camera_blocks(surface_pass, self.global_ambient,
+                                                        self.lights)
         return RecordedPass(surface_pass, self.calls, view_projection, lights, frame,
                             self.materials, releases, self.global_ambient)
 
@@ -183,16 +177,12 @@ def draw_recorded(draw: DrawContext, surface_pass: SurfacePass, fbo: moderngl.Fr
     before = releases()
     draw.counters.passes_recorded += 1
     scene = surface_pass.scene
-    camera = scene.camera
-    view_projection, view_direction = camera_matrices(camera, surface_pass.size)
     global_ambient = tuple(scene.total_global_ambient())
-    frame = packed_frame(shifted_point(camera.eye, surface_pass.origin), view_direction,
-                         global_ambient)
+    view_projection, lights, frame = _camera_blocks(surface_pass, global_ambient, None)
     stride = draw.material_stride
     materials = b"".join(packed_material(obj.material).ljust(stride, b"\0")
                          for obj in scene.objects)
-    recorded = RecordedPass(surface_pass, (), view_projection,
-                            _lights_block(surface_pass, view_direction), frame, materials,
+    recorded = RecordedPass(surface_pass, (), view_projection, lights, frame, materials,
                             before, global_ambient)
     calls = recorded.play(draw, fbo, record_objects(draw, surface_pass))
     if releases() != before:
@@ -231,6 +221,22 @@ def _background_clears_planes(surface_pass: SurfacePass) -> bool:
     names = surface_pass.outputs or RAW_SURFACE_PLANES
     read = max(ATTACHMENTS[name][0] for name in names)
     return all(c == 0.0 for c in surface_pass.scene.background[:read])
+
+
+def _camera_blocks(surface_pass: SurfacePass, global_ambient: tuple[float, ...],
+                   lights_before: bytes | None) -> tuple[bytes, bytes, bytes]:
+    """What the pass's camera decides: the view-projection uniform and the lights and
+    frame blocks' bytes. ``lights_before``: the lights block of the same pass seen by
+    another camera, which only an infinite viewer changes (its halfway vectors follow
+    the view direction)."""
+    camera = surface_pass.scene.camera
+    view_projection, view_direction = camera_matrices(camera, surface_pass.size)
+    lights = lights_before
+    if lights is None or surface_pass.scene.viewer == "infinite":
+        lights = _lights_block(surface_pass, view_direction)
+    frame = packed_frame(shifted_point(camera.eye, surface_pass.origin), view_direction,
+                         global_ambient)
+    return view_projection, lights, frame
 
 
 def _lights_block(surface_pass: SurfacePass, view_direction: tuple[float, ...]) -> bytes:
