@@ -2,7 +2,8 @@
 surface_outputs: the data attachments a fragment stage writes besides its colour.
 With PYSHADE_OUTPUT_PLAN only the outputs asked for, each at the attachment its define
 names (pyshade.plan.outputs.OutputPlan assigns them): PYSHADE_OUT_DEPTH (metric depth,
-view_depth), PYSHADE_OUT_NORMAL (the unit normal, safe_normalize of the interpolated
+view_depth; with PYSHADE_VERTEX_VIEW_DEPTH the stage's v_view_depth, view_depth at the
+vertices interpolated, which is the same affine function of the position), PYSHADE_OUT_NORMAL (the unit normal, safe_normalize of the interpolated
 one), PYSHADE_OUT_POSITION (world position), PYSHADE_OUT_MASK (object id + 1, a float
 that holds integers exactly to 2^24), PYSHADE_OUT_UV (texture coordinates),
 PYSHADE_OUT_ALBEDO (the unlit base colour the caller passes, surface_albedo). Without it,
@@ -47,7 +48,11 @@ void surface_outputs(vec3 position, vec3 normal, int object_id, vec2 uv, float v
                      vec3 albedo) {
 #ifdef PYSHADE_OUTPUT_PLAN
 #ifdef PYSHADE_OUT_DEPTH
+#ifdef PYSHADE_VERTEX_VIEW_DEPTH
+    out_depth = v_view_depth;
+#else
     out_depth = view_depth(position, u_eye, -u_view_direction);
+#endif
 #endif
 #ifdef PYSHADE_OUT_NORMAL
     out_normal = vec4(safe_normalize(normal), 0.0);

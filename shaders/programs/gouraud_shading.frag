@@ -15,6 +15,7 @@ with flat_shading.frag, which passes the face's values instead.
 #include "interface/uniform_blocks.glsl"
 #include "texture/sample_texture.glsl"
 #include "lighting/vertex_lit_fragment.glsl"
+#include "outputs/vertex_view_depth.glsl"
 
 in vec3 v_color;
 // Stand-ins where the stage has no such input: no map (0), no vertex colours (1).
@@ -34,7 +35,10 @@ in vec4 v_vertex_color;
 #else
 const vec4 v_vertex_color = vec4(1.0);
 #endif
-#if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
+#ifdef PYSHADE_VERTEX_VIEW_DEPTH
+in float v_view_depth;  // surface_outputs writes it as the metric depth
+const vec3 v_position = vec3(0.0);  // read by no output of this variant
+#elif defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
 in vec3 v_position;
 #endif
 #ifdef PYSHADE_SURFACE_OUTPUTS

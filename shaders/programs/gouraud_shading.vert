@@ -2,7 +2,9 @@
 Gouraud shading, vertex stage: the lighting equation once per vertex with the vertex
 normal; the fragment stage interpolates the colour (perspective-correct). With shadow
 maps the shadow-casting lights' diffuse and specular terms travel apart (shadowed_split),
-for the fragment stage to scale by their visibility there.
+for the fragment stage to scale by their visibility there. Where metric depth is the only
+use of the world position per fragment (vertex_view_depth.glsl), the depth itself is the
+varying: one float interpolated instead of three.
 */
 #include "interface/features.glsl"
 #include "interface/light.glsl"
@@ -16,6 +18,8 @@ for the fragment stage to scale by their visibility there.
 #include "texture/textured.glsl"
 #include "texture/textured_illumination.glsl"
 #include "lighting/vertex_colored.glsl"
+#include "outputs/view_depth.glsl"
+#include "outputs/vertex_view_depth.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -40,8 +44,10 @@ out vec2 v_uv;
 out vec3 v_specular;
 #endif
 // Only surface outputs (and shadow lookups, the position) need these per fragment: every
-// varying costs interpolation.
-#if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
+// varying costs llvmpipe a plane equation per triangle and an interpolation per fragment.
+#ifdef PYSHADE_VERTEX_VIEW_DEPTH
+out float v_view_depth;
+#elif defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
 out vec3 v_position;
 #endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
@@ -82,7 +88,9 @@ void main() {
 #else
     v_color = illumination(world.xyz, normal, v, material, u_global_ambient, u_lights);
 #endif
-#if defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
+#ifdef PYSHADE_VERTEX_VIEW_DEPTH
+    v_view_depth = view_depth(world.xyz, u_eye, -u_view_direction);
+#elif defined(PYSHADE_SURFACE_OUTPUTS) || defined(PYSHADE_NUM_SHADOWS)
     v_position = world.xyz;
 #endif
 #ifdef PYSHADE_SURFACE_OUTPUTS
