@@ -16,9 +16,10 @@ arrays: colour; colour + metric depth; colour + depth + object mask + normal. Re
   Lambert + Blinn-Phong, per vertex or per fragment, no guards), back faces culled as
   pyshade culls a closed mesh's hidden ones, matrices computed before the clock starts:
   what the draw and the readback cost with nothing else;
-- pyshade gouraud / phong: ``Renderer.iter_views`` (which ``render_views`` wraps;
-  double-buffered targets: view k - 1 read while view k is drawn); with ``--variants``
-  also ``pipelined=False`` and ``atlas=16``;
+- pyshade gouraud / phong: ``Renderer.iter_views`` (which ``render_views`` wraps) as
+  it runs by default (on llvmpipe each view drawn and read in turn; double-buffered
+  targets, view k - 1 read while view k is drawn, where the driver overlaps them); with
+  ``--variants`` also forced ``pipelined=True`` and ``atlas=16``;
 - pyshade gouraud / phong render(): ``renderer.render(scene.seen_by(camera))`` per view,
   the loop users coming from pyrender write;
 - pyrender: ``OffscreenRenderer.render`` per view (it always returns colour and depth;
@@ -98,7 +99,8 @@ def scene_and_cameras(mesh: str, size: int, views: int) -> tuple[object, list[ob
 
 
 # ---------------------------------------------------------------------- one renderer
-def time_pyshade(shading: str, mesh: str, size: int, views: int, pipelined: bool = True,
+def time_pyshade(shading: str, mesh: str, size: int, views: int,
+                 pipelined: bool | None = None,
                  atlas: int = 0, loop: str = "iter_views") -> dict[str, float]:
     """Views/s of each output set: ``loop="iter_views"`` (``Renderer.iter_views``, which
     ``render_views`` wraps) or ``"render"`` (``render(scene.seen_by(camera))`` per view,
@@ -330,8 +332,8 @@ def child(spec: dict[str, object]) -> None:
         loop = "render" if name.endswith("render()") else "iter_views"
         rates = time_pyshade(shading, mesh, size, views, loop=loop)
         if spec.get("variants") and loop == "iter_views":
-            plain = time_pyshade(shading, mesh, size, views, pipelined=False)
-            rates.update({f"{k} (not pipelined)": v for k, v in plain.items()})
+            double = time_pyshade(shading, mesh, size, views, pipelined=True)
+            rates.update({f"{k} (pipelined)": v for k, v in double.items()})
             tiles = time_pyshade(shading, mesh, size, views, atlas=ATLAS)
             rates.update({f"{k} (atlas)": v for k, v in tiles.items()})
     print(json.dumps(rates))
@@ -383,7 +385,7 @@ def main() -> None:
     parser.add_argument("--sizes", default=",".join(str(s) for s in SIZES))
     parser.add_argument("--markdown", type=Path)
     parser.add_argument("--variants", action="store_true",
-                        help="also iter_views not pipelined and as a 16-view atlas")
+                        help="also iter_views pipelined (double-buffered) and as a 16-view atlas")
     parser.add_argument("--workers", action="store_true",
                         help="also 1 and 2 processes rendering at the same time")
     parser.add_argument("--profile", type=int, metavar="VIEWS",
@@ -482,7 +484,7 @@ def main() -> None:
             for r in pyshade:
                 cells = [f"{variant} "
                          f"{median(mesh, size, r, f'colour + depth ({variant})') or 0:.0f}"
-                         for variant in ("not pipelined", "atlas")]
+                         for variant in ("pipelined", "atlas")]
                 if not r.endswith("render()"):
                     lines.append(f"- {mesh}, {size}, {r}: " + ", ".join(cells))
     if args.workers:

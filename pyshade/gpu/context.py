@@ -209,6 +209,17 @@ def gl_flush(backend: str) -> Callable[[], None] | None:
     return ctypes.CFUNCTYPE(None)(address) if address else None
 
 
+def pipelines_readback(gl_renderer: str) -> bool:
+    """Whether reading one frame back can overlap drawing the next on this driver
+    (GL_RENDERER): not on Mesa's CPU rasterisers (llvmpipe, softpipe). There
+    ``glReadPixels`` of view k - 1 waits for every frame queued, view k's too, so a second
+    target buys no overlap and costs its memory and a flush a view: one view drawn and read
+    at a time measured 0.78 to 1.01x the double-buffered loop's time a view on llvmpipe
+    (benchmarks/datasets.py --variants; docs/performance.md)."""
+    name = gl_renderer.lower()
+    return not any(cpu in name for cpu in ("llvmpipe", "softpipe"))
+
+
 def release_contexts() -> None:
     """Release every context this process created (they are re-created on next use)."""
     for ctx in _contexts.values():

@@ -23,7 +23,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import RenderError, did_you_mean
-from ..gpu.context import get_context, gl_flush, resolve_backend
+from ..gpu.context import get_context, gl_flush, pipelines_readback, resolve_backend
 from ..gpu.current import CurrentContext
 from ..gpu.gl_state import GlState
 from ..gpu.meshes import GpuMeshes
@@ -91,6 +91,8 @@ class Renderer:
             max_texture = int(self.ctx.info["GL_MAX_TEXTURE_SIZE"])
             block_alignment = int(self.ctx.info["GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT"])
             self.max_block_bytes = int(self.ctx.info["GL_MAX_UNIFORM_BLOCK_SIZE"])
+            # iter_views' default: double-buffered readback, where the driver overlaps it.
+            self.pipelines_readback = pipelines_readback(str(self.ctx.info["GL_RENDERER"]))
         self.caches = Registry()  # every long-lived GL object, in one named cache each
         self.gl_state = GlState(self.ctx)  # what the passes enabled (pyshade.gpu.gl_state)
         self.programs = Programs(self.ctx, self.caches, shader_root)
@@ -276,7 +278,8 @@ class Renderer:
                    **kwargs: Any) -> Iterator[Frame]:
         """Frames of ``scene`` seen by each camera in turn, each equal to ``render`` of
         ``scene.seen_by(camera)``; what does not depend on the camera (uploaded meshes,
-        programs, materials, shadow maps) is kept, and view k - 1 is read back while view
+        programs, materials, shadow maps) is kept, and, where the driver overlaps the two
+        (``pipelines_readback``: a GPU, not llvmpipe), view k - 1 is read back while view
         k is drawn (double-buffered targets; pyshade.render.views)."""
         from .views import iter_views
 

@@ -1,13 +1,15 @@
-"""Many cameras, one scene: frames drawn back to back with their readback pipelined.
+"""Many cameras, one scene: frames drawn back to back, their readback pipelined where the
+driver can overlap it.
 
 What does not depend on the camera is done once per scene and kept: the scene's checks
 and preparation, uploaded meshes, compiled programs, packed materials and lights, and the
 shadow maps (``Renderer`` redraws a map only when its light or casters change, so a
-second camera finds it drawn). Targets are double-buffered: view k is drawn into one,
-then view k - 1 is read from the other, so the GPU (or llvmpipe's rasteriser threads)
-draws view k while view k - 1 is read back and converted. :func:`save_views` writes each
-view's files on background threads while the next views render, as ``render_batch``
-does for turntables.
+second camera finds it drawn). On a GPU targets are double-buffered: view k is drawn
+into one, then view k - 1 is read from the other, so the GPU draws view k while view
+k - 1 is read back and converted. On llvmpipe (``Renderer.pipelines_readback`` false) a
+read waits for every queued frame, the next one's too, so each view is drawn and read in
+turn, which measured faster there. :func:`save_views` writes each view's files on
+background threads while the next views render, as ``render_batch`` does for turntables.
 """
 
 from __future__ import annotations
@@ -35,12 +37,15 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
                size: tuple[int, int] | None = None, dtype: OutputType = "uint8",
                surface_outputs: bool = False, uber: bool = False, samples: int = 0,
                outputs: tuple[str, ...] = ("color",),
-               pipelined: bool = True, atlas: int = 0,
+               pipelined: bool | None = None, atlas: int = 0,
                encoding: str | None = None) -> Iterator[Frame]:
     """Yield ``renderer.render(scene.seen_by(camera), ...)`` for each camera, in order.
 
-    ``cameras`` defaults to ``scene.views()``. ``pipelined=False`` reads each view back
-    before drawing the next (the same pixels; for comparison). ``atlas=N`` draws N views
+    ``cameras`` defaults to ``scene.views()``. ``pipelined``: True draws view k before
+    reading view k - 1 from a second target, False reads each view back before drawing
+    the next (the same pixels either way); None (the default) pipelines where
+    ``renderer.pipelines_readback`` says the driver overlaps the two (a GPU; not
+    llvmpipe or softpipe). ``atlas=N`` draws N views
     at a time into the tiles of one target and reads them back together (not for a
     scene with a planar mirror, whose reflection is looked up by window position).
     """
@@ -73,8 +78,10 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
                 frames = renderer.executor.execute(plan, renderer.targets.get(plan.target))
                 yield from frames.frames()
         return
-    if not pipelined:
-        for camera in cameras:
+    if not (renderer.pipelines_readback if pipelined is None else pipelined):
+        for index, camera in enumerate(cameras):
+            if index % _PREPARED == 0:
+                views.prepare(cameras[index:index + _PREPARED])
             plan = views.plan(camera)
             with renderer.current():
                 frame = renderer.executor.execute(

@@ -228,7 +228,7 @@ def test_lent_targets_count_until_given_back(renderer: Renderer) -> None:
     single = renderer.gpu_memory(scene)["render_targets"]
     assert renderer.gpu_memory(scene, pipelined=True)["render_targets"] == 2 * single
     cameras = [replace(scene.camera, name=f"c{i}") for i in range(3)]
-    views = renderer.iter_views(scene, cameras)
+    views = renderer.iter_views(scene, cameras, pipelined=True)
     next(views)
     assert len(renderer.targets.lent) == 2
     views.close()  # type: ignore[attr-defined]

@@ -61,14 +61,16 @@ def assert_same_frames(frames: list[Frame], expected: list[Frame]) -> None:
             assert np.array_equal(frame.outputs[name], plane), (frame.camera, name)
 
 
+@pytest.mark.parametrize("pipelined", [False, True])
 @pytest.mark.parametrize("name", ["shadows.toml", "textured.toml", "materials.toml",
                                   "gl21_fixed_function.toml", "spot.toml"])
-def test_replayed_views_are_the_views_recorded_anew(renderer: Renderer, name: str) -> None:
+def test_replayed_views_are_the_views_recorded_anew(renderer: Renderer, name: str,
+                                                     pipelined: bool) -> None:
     scene = load_scene(SCENES / name)
     cameras = orbit(scene, 5)
 
     def views() -> list[Frame]:
-        return list(renderer.iter_views(scene, cameras, outputs=OUTPUTS))
+        return list(renderer.iter_views(scene, cameras, outputs=OUTPUTS, pipelined=pipelined))
 
     def loop() -> list[Frame]:
         return [renderer.render(scene.seen_by(c), outputs=OUTPUTS) for c in cameras]
@@ -246,8 +248,9 @@ def test_a_scene_refused_once_is_refused_again(renderer: Renderer, tmp_path: Pat
             renderer.render(attempt)
 
 
+@pytest.mark.parametrize("pipelined", [False, True])
 def test_iter_views_refuses_a_malformed_camera_after_the_good_views(
-        renderer: Renderer) -> None:
+        renderer: Renderer, pipelined: bool) -> None:
     # The cameras' matrices are prepared ahead of their views, before each is checked:
     # one that cannot be read is left to its own view, refused by name there.
     from pyshade.errors import SceneError
@@ -257,11 +260,11 @@ def test_iter_views_refuses_a_malformed_camera_after_the_good_views(
     short = replace(good[0], eye=(1.0, 2.0), name="short")  # type: ignore[arg-type]
     seen = []
     with pytest.raises(SceneError, match=r"camera\.eye"):
-        views = renderer.iter_views(scene, [*good, short],
+        views = renderer.iter_views(scene, [*good, short], pipelined=pipelined,
                                     size=[40, 30])  # type: ignore[arg-type]
         for frame in views:
             seen.append(frame.camera)
     # The pipeline reads view k - 1 after it checks and draws view k: the last good view
     # is still waiting to be read when the bad one is refused (as before the matrices
-    # were prepared ahead).
-    assert seen == ["view0"]
+    # were prepared ahead). One view at a time, every good view comes out first.
+    assert seen == (["view0"] if pipelined else ["view0", "view1"])

@@ -11,6 +11,7 @@ import pytest
 
 from pyshade.batch import turntable
 from pyshade.errors import RenderError, SceneError
+from pyshade.gpu.context import pipelines_readback
 from pyshade.render import Renderer
 from pyshade.render.views import iter_views, save_views
 from pyshade.scene import Camera, Scene, load_scene
@@ -79,13 +80,39 @@ def test_pipelined_and_plain_readback_agree(renderer: Renderer) -> None:
     scene = load_scene(SCENES / "textured.toml").with_size((40, 32))
     cameras = _orbit(scene, 4)
     outputs = ("color", "depth", "uv", "window_depth")
-    pipelined = list(iter_views(renderer, scene, cameras, outputs=outputs))
+    pipelined = list(iter_views(renderer, scene, cameras, outputs=outputs, pipelined=True))
     plain = list(iter_views(renderer, scene, cameras, outputs=outputs, pipelined=False))
     assert [f.camera for f in pipelined] == [c.name for c in cameras]
     for a, b in zip(pipelined, plain, strict=True):
         _assert_same(a.outputs, b.outputs)
     # Each frame owns its arrays: a later view does not overwrite an earlier one.
     assert not np.array_equal(pipelined[0].outputs["depth"], pipelined[1].outputs["depth"])
+
+
+def test_pipelines_readback_names_the_cpu_rasterisers() -> None:
+    assert not pipelines_readback("llvmpipe (LLVM 15.0.6, 256 bits)")
+    assert not pipelines_readback("softpipe")
+    assert pipelines_readback("NVIDIA GeForce RTX 4090/PCIe/SSE2")
+    assert pipelines_readback("AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.6, DRM 3.52)")
+
+
+@pytest.mark.parametrize("pipelines", [False, True])
+def test_iter_views_double_buffers_only_where_the_driver_overlaps_readback(
+        renderer: Renderer, monkeypatch: pytest.MonkeyPatch, pipelines: bool) -> None:
+    # llvmpipe (both backends here) says no: its read of view k - 1 would wait for view k.
+    assert renderer.pipelines_readback is False
+    scene = load_scene(SCENES / "spot.toml").with_size((24, 16))
+    cameras = _orbit(scene, 3)
+    lent: list[object] = []
+    lend = renderer.targets.lend
+    monkeypatch.setattr(renderer.targets, "lend", lambda key: lent.append(key) or lend(key))
+    monkeypatch.setattr(renderer, "pipelines_readback", pipelines)
+    default = list(iter_views(renderer, scene, cameras, outputs=("color", "depth")))
+    assert len(lent) == (2 if pipelines else 0)  # two targets, drawn and read in turn
+    plain = list(iter_views(renderer, scene, cameras, outputs=("color", "depth"),
+                            pipelined=False))
+    for a, b in zip(default, plain, strict=True):
+        _assert_same(a.outputs, b.outputs)
 
 
 def test_views_of_different_sizes_and_the_scene_cameras(renderer: Renderer) -> None:
