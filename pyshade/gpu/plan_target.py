@@ -17,6 +17,7 @@ import numpy.typing as npt
 from ..errors import RenderError
 from ..plan.outputs import OutputPlan, PlanKey
 from ..variant.output_layout import ATTACHMENTS, RAW_SURFACE_PLANES
+from .output_arrays import OutputArrays
 
 _GL_DTYPES = {"uint8": "f1", "float16": "f2", "float32": "f4"}
 _NUMPY_DTYPES = {"uint8": np.uint8, "float16": np.float16, "float32": np.float32}
@@ -47,6 +48,8 @@ class PlanTarget:
     # planes() by output plan: a dataset reads the same planes every view.
     read_lists: dict[OutputPlan, list[tuple[str, moderngl.Framebuffer, int, int, str]]] = \
         field(default_factory=dict)
+    # The frames' planes, copied into arrays of earlier frames nothing refers to any more.
+    outputs: OutputArrays = field(default_factory=OutputArrays)
 
     @classmethod
     def create(cls, ctx: moderngl.Context, key: PlanKey) -> PlanTarget:
@@ -135,9 +138,10 @@ class PlanTarget:
 
     def read(self, plan: OutputPlan) -> dict[str, npt.NDArray[np.generic]]:
         """Read the plan's planes; return top-row-first copies (:func:`finish_planes`)."""
-        return finish_planes(self.read_staged(plan), plan)
+        return finish_planes(self.read_staged(plan), plan, self.outputs)
 
     def release(self) -> None:
+        self.outputs.release()
         if self.colour_view is not None:
             self.colour_view.release()
         self.framebuffer.release()
@@ -147,27 +151,37 @@ class PlanTarget:
             attachment.release()
 
 
-def finish_planes(staging: dict[str, npt.NDArray[np.generic]], plan: OutputPlan
-                  ) -> dict[str, npt.NDArray[np.generic]]:
+def finish_planes(staging: dict[str, npt.NDArray[np.generic]], plan: OutputPlan,
+                  arrays: OutputArrays | None = None) -> dict[str, npt.NDArray[np.generic]]:
     """Top-row-first copies of the read planes (GL reads the bottom row first): colour as
     read (float16 widened to float32), depth, mask (as int32), window depth as (H, W).
     Raw surface planes come back as flipped views of the staging arrays, not copies:
-    their consumer (render.surface_frame) copies the parts it keeps, once."""
+    their consumer (render.surface_frame) copies the parts it keeps, once. ``arrays``: where
+    the copies are made (pyshade.gpu.output_arrays: arrays of earlier frames that nothing
+    refers to any more), instead of new arrays."""
+    def copied(plane: npt.NDArray[np.generic], dtype: npt.DTypeLike | None = None
+               ) -> npt.NDArray[np.generic]:
+        kind = plane.dtype if dtype is None else np.dtype(dtype)
+        if arrays is None:
+            return plane.astype(kind) if dtype is not None else plane.copy()
+        owned = arrays.take(plane.shape, kind)
+        np.copyto(owned, plane, casting="unsafe")  # as astype: mask ids are whole floats
+        return owned
+
     planes: dict[str, npt.NDArray[np.generic]] = {}
     if plan.color:
         color = staging["color"][::-1]
-        planes["color"] = color.astype(np.float32) if color.dtype == np.float16 \
-            else color.copy()
+        planes["color"] = copied(color, np.float32 if color.dtype == np.float16 else None)
     for name in plan.attachments:
         plane = staging[name][::-1]
         if name in RAW_SURFACE_PLANES:
             planes[name] = plane
         elif name == "mask":
-            planes[name] = plane[..., 0].astype(np.int32)  # exact: ids are whole floats
+            planes[name] = copied(plane[..., 0], np.int32)  # exact: ids are whole floats
         elif ATTACHMENTS[name][0] == 1:
-            planes[name] = plane[..., 0].copy()
+            planes[name] = copied(plane[..., 0])
         else:
-            planes[name] = plane.copy()
+            planes[name] = copied(plane)
     if plan.window_depth:
-        planes["window_depth"] = staging["window_depth"][::-1].copy()
+        planes["window_depth"] = copied(staging["window_depth"][::-1])
     return planes

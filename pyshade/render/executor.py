@@ -116,7 +116,7 @@ class DrawnFrame:
         whole = len(readback.tiles) == 1
         return [finish_planes(staging if whole else
                               {name: plane[y:y + height, x:x + width]
-                               for name, plane in staging.items()}, output)
+                               for name, plane in staging.items()}, output, target.outputs)
                 for x, y in readback.tiles]
 
     def frames(self) -> list[Frame]:
