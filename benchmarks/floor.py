@@ -6,7 +6,11 @@ light, ambient + Lambert + Blinn-Phong, per vertex for Gouraud, per fragment for
 the same attachments as pyshade's output plans (RGBA8 colour, R32F metric depth, R32F
 object id, RGBA32F normal), one ``u_mvp`` and one eye written per view, and each plane
 read back with ``glReadPixels`` into a preallocated array and handed out top row first,
-as pyshade hands its planes out. benchmarks/datasets.py times it beside pyshade.
+as pyshade hands its planes out, copied into arrays the floor keeps: the planes a view
+returns hold until the next view (a bare loop needs no more, and fresh arrays a view cost
+this machine's VM a page fault per 4 KiB page, 1.9 ms a view at 512 x 512 for colour +
+depth, which is not the draw's or the readback's cost). benchmarks/datasets.py times it
+beside pyshade.
 
     I = rho_a (global_ambient + La) + Ld rho_d max(n.l, 0)
         + Ls rho_s max(n.h, 0)^f [n.l > 0],   h = normalize(l + normalize(eye - P))
@@ -89,12 +93,13 @@ class Floor:
                                    depth_attachment=ctx.depth_renderbuffer((size, size)))
         self.staging = [np.empty((size, size, 4), np.uint8)]
         self.staging += [np.empty((size, size, PLANES[name][1]), np.float32) for name in planes]
+        self.handed = [np.empty_like(plane) for plane in self.staging]
         self.uniforms = [self.program[n] for n in ("u_mvp", "u_eye", "u_eye_depth",
                                                    "u_forward") if n in self.program]
 
     def view(self, mvp: bytes, eye: tuple[float, float, float],
              forward: tuple[float, float, float]) -> list[npt.NDArray[Any]]:
-        """Draw one view and read its planes back, top row first."""
+        """Draw one view and read its planes back, top row first (valid until the next)."""
         ctx, fbo = self.ctx, self.fbo
         self.program["u_mvp"].write(mvp)
         for name, value in (("u_eye", eye), ("u_eye_depth", eye), ("u_forward", forward)):
@@ -108,4 +113,6 @@ class Floor:
         for k, name in enumerate(self.planes, start=1):
             fbo.read_into(self.staging[k], components=PLANES[name][1], attachment=k,
                           dtype="f4")
-        return [plane[::-1].copy() for plane in self.staging]
+        for handed, plane in zip(self.handed, self.staging, strict=True):
+            np.copyto(handed, plane[::-1])
+        return self.handed
