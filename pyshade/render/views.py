@@ -27,7 +27,6 @@ from ..plan.outputs import OutputPlan, PlanKey
 from ..scene import Camera, Scene
 from ..scene.checked_parts import RENDERED_PARTS
 from ..scene.model import validate, validate_view
-from .draw.matrices import prepare_cameras
 from .executor import DrawnFrame
 from .frame import Frame
 from .renderer import OutputType, Renderer, check_outputs, check_size
@@ -79,9 +78,7 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
                 yield from frames.frames()
         return
     if not (renderer.pipelines_readback if pipelined is None else pipelined):
-        for index, camera in enumerate(cameras):
-            if index % _PREPARED == 0:
-                views.prepare(cameras[index:index + _PREPARED])
+        for camera in cameras:
             plan = views.plan(camera)
             with renderer.current():
                 frame = renderer.executor.execute(
@@ -111,21 +108,6 @@ class _Views:
         validate_view(self.scene, camera)
         return self.prepared.seen_by(camera)
 
-    def prepare(self, cameras: tuple[Camera, ...]) -> None:
-        """The view matrices of these cameras, computed together (camera_matrices keeps
-        them for their views). The cameras are not checked yet (each is, by its own
-        view): one whose size or vectors cannot be read is left to its view, which
-        refuses it by name after the views before it."""
-        sizes: dict[tuple[int, int], list[Camera]] = {}
-        for camera in cameras:
-            try:
-                size = check_size(self.size or camera.size)
-            except RenderError:
-                continue
-            sizes.setdefault(size, []).append(camera)
-        for size, group in sizes.items():
-            prepare_cameras(group, size)
-
     def plan(self, camera: Camera) -> FramePlan:
         """The view's plan; what does not depend on the camera is the last view's."""
         output = self.output
@@ -153,8 +135,6 @@ def _double_buffered(renderer: Renderer, views: _Views, cameras: tuple[Camera, .
     pending: DrawnFrame | None = None
     try:
         for index, camera in enumerate(cameras):
-            if index % _PREPARED == 0:
-                views.prepare(cameras[index:index + _PREPARED])
             plan = views.plan(camera)
             with renderer.current():
                 pair = pairs.get(plan.target)
@@ -177,10 +157,6 @@ def _double_buffered(renderer: Renderer, views: _Views, cameras: tuple[Camera, .
             for pair in pairs.values():
                 for owned in pair:
                     renderer.targets.give_back(owned)
-
-
-# Cameras whose matrices are computed together, ahead of their views.
-_PREPARED = 256
 
 
 def save_views(renderer: Renderer, scene: Scene, stem: Callable[[Frame, int], str | Path],

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pyrr
-import pytest
 
 from pyshade.gpu.std140 import pack_frame
 from pyshade.render.draw.look_at import camera_view, projection, view_direction
@@ -13,7 +12,6 @@ from pyshade.render.draw.matrices import (
     forget_cameras,
     matrix_bytes,
     packed_frame,
-    prepare_cameras,
 )
 from pyshade.scene import Camera
 
@@ -78,18 +76,3 @@ def test_frame_block_bytes_are_pack_frames() -> None:
             (0.0, 0.0, 1.0), odd, (0.1, 0.1, 0.1))
     assert packed_frame((1e39, 0.0, 0.0), (0.0, 0.0, 1.0), (0.1, 0.1, 0.1)) == pack_frame(
         (1e39, 0.0, 0.0), (0.0, 0.0, 1.0), (0.1, 0.1, 0.1))
-
-
-def test_cameras_prepared_together_are_each_one_bit_for_bit() -> None:
-    cameras = _cameras(600)
-    far = Camera(eye=(3e7, 1.0, 2.0), target=(3e7 - 1.0, 0.0, 0.0), size=(64, 48))
-    upright = Camera(eye=(0.0, 5.0, 0.0), up=(0.0, 1.0, 0.0), size=(64, 48))  # no view
-    for size in ((64, 48), (17, 90)):
-        forget_cameras()
-        alone = [camera_matrices(c, size) for c in (*cameras, far)]
-        forget_cameras()
-        prepare_cameras([*cameras, far, upright], size)
-        together = [camera_matrices(c, size) for c in (*cameras, far)]
-        assert together == alone
-        with pytest.raises(ZeroDivisionError):  # left to the one-camera path, refused there
-            camera_matrices(upright, size)

@@ -251,8 +251,8 @@ def test_a_scene_refused_once_is_refused_again(renderer: Renderer, tmp_path: Pat
 @pytest.mark.parametrize("pipelined", [False, True])
 def test_iter_views_refuses_a_malformed_camera_after_the_good_views(
         renderer: Renderer, pipelined: bool) -> None:
-    # The cameras' matrices are prepared ahead of their views, before each is checked:
-    # one that cannot be read is left to its own view, refused by name there.
+    # Each camera is checked by its own view, refused by name there, after the good ones
+    # (a list size, too, is read only then).
     from pyshade.errors import SceneError
 
     scene = load_scene(SCENES / "single_directional.toml")
@@ -265,6 +265,6 @@ def test_iter_views_refuses_a_malformed_camera_after_the_good_views(
         for frame in views:
             seen.append(frame.camera)
     # The pipeline reads view k - 1 after it checks and draws view k: the last good view
-    # is still waiting to be read when the bad one is refused (as before the matrices
-    # were prepared ahead). One view at a time, every good view comes out first.
+    # is still waiting to be read when the bad one is refused. One view at a time, every
+    # good view comes out first.
     assert seen == (["view0"] if pipelined else ["view0", "view1"])

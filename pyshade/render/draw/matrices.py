@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 import struct
 import threading
-from collections.abc import Sequence
 from functools import lru_cache
 
 import numpy as np
@@ -64,8 +63,7 @@ def camera_matrices(camera: Camera, size: tuple[int, int]) -> CameraMatrices:
     (cameras are frozen; a turntable's are each used once, a re-render's again) in plain
     floats, the projection once per lens (pyshade.render.draw.look_at). The view looks
     from the eye in the camera's render origin's shifted world (pyshade.plan.render_origin):
-    look_at(eye - o, target - o, up), composed in float64. :func:`prepare_cameras` computes
-    many cameras' together."""
+    look_at(eye - o, target - o, up), composed in float64."""
     key = (camera, size)
     held = _MATRICES.get(key)
     if held is None:
@@ -83,77 +81,6 @@ def _camera_matrices(camera: Camera, size: tuple[int, int]) -> CameraMatrices:
         view = look_at(eye, target, (float(up[0]), float(up[1]), float(up[2])))
     view_projection = projection(camera, size) @ view
     return matrix_bytes(view_projection), view_direction(camera)
-
-
-def prepare_cameras(cameras: Sequence[Camera], size: tuple[int, int]) -> None:
-    """:func:`camera_matrices` of every camera at ``size``, computed together: the same
-    operations as look_at's, in the same order, on arrays of all the eyes at once (so the
-    same IEEE doubles, bit for bit; tests/render/test_look_at.py holds them to it), then
-    one matrix product per lens. Cameras far from the origin, and degenerate views (which
-    the scene rules refuse), are left to camera_matrices' own path. At most half the memo's
-    size at a time (the rest waits for a later call)."""
-    todo, lenses = [], []
-    for camera in cameras[:_MEMO // 2]:
-        if not _well_formed(camera) or (camera, size) in _MATRICES \
-                or camera_origin(camera) != ZERO:
-            continue
-        try:
-            lens = projection(camera, size)
-        except Exception:  # a lens the rules refuse: its own view says why
-            continue
-        todo.append(camera)
-        lenses.append(lens)
-    if not todo:
-        return
-    eye, target, up = (np.array([getattr(c, name) for c in todo], np.float64)
-                       for name in ("eye", "target", "up"))
-    with np.errstate(all="ignore"):  # a degenerate camera's NaNs are look_at's too
-        f = _normalized(target - eye)
-        s = _normalized(_crossed(f, up))
-        u = _normalized(_crossed(s, f))
-        view = np.zeros((len(todo), 4, 4))
-        view[:, 0, :3], view[:, 1, :3], view[:, 2, :3] = s, u, -f
-        view[:, 0, 3], view[:, 1, 3] = -_dotted(s, eye), -_dotted(u, eye)
-        view[:, 2, 3] = _dotted(f, eye)
-        view[:, 3, 3] = 1.0
-        back = _normalized(eye - target)
-    by_lens: dict[int, list[int]] = {}
-    for i, lens in enumerate(lenses):
-        by_lens.setdefault(id(lens), []).append(i)
-    for rows in by_lens.values():
-        products = np.ascontiguousarray(
-            (lenses[rows[0]] @ view[rows]).transpose(0, 2, 1), dtype=np.float32)
-        for row, product in zip(rows, products, strict=True):
-            direction = back[row]
-            if not (np.isfinite(view[row]).all() and np.isfinite(direction).all()):
-                continue  # a degenerate view: camera_matrices' own path says what it is
-            _remember((todo[row], size), (product.tobytes(), (float(direction[0]),
-                                          float(direction[1]), float(direction[2]))))
-
-
-def _well_formed(camera: Camera) -> bool:
-    """Whether a camera not checked yet can be prepared: three floats in each vector (any
-    other camera is left to its view's checks, which name what is wrong)."""
-    return all(type(v) is tuple and len(v) == 3 and all(type(c) is float for c in v)
-               for v in (camera.eye, camera.target, camera.up))
-
-
-def _normalized(v: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
-    """Each row / sqrt(x * x + y * y + z * z), look_at's _normalize on every row."""
-    x, y, z = v[:, 0], v[:, 1], v[:, 2]
-    length = np.sqrt(x * x + y * y + z * z)
-    return np.stack((x / length, y / length, z / length), axis=1)
-
-
-def _crossed(a: npt.NDArray[np.float64], b: npt.NDArray[np.float64]
-             ) -> npt.NDArray[np.float64]:
-    return np.stack((a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]), axis=1)
-
-
-def _dotted(a: npt.NDArray[np.float64], b: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
-    result: npt.NDArray[np.float64] = a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
-    return result
 
 
 # camera_matrices' results by (camera, size), the oldest dropped first past _MEMO.
