@@ -214,8 +214,9 @@ def pipelines_readback(gl_renderer: str) -> bool:
     (GL_RENDERER): not on Mesa's CPU rasterisers (llvmpipe, softpipe). There
     ``glReadPixels`` of view k - 1 waits for every frame queued, view k's too, so a second
     target buys no overlap and costs its memory and a flush a view: one view drawn and read
-    at a time measured 0.78 to 1.01x the double-buffered loop's time a view on llvmpipe
-    (benchmarks/datasets.py --variants; docs/performance.md)."""
+    at a time took 0.78x the double-buffered loop's time a view on llvmpipe at 512 x 512
+    and the same within noise at 128 x 128 (benchmarks/datasets.py --variants;
+    docs/performance.md)."""
     name = gl_renderer.lower()
     return not any(cpu in name for cpu in ("llvmpipe", "softpipe"))
 
