@@ -115,4 +115,4 @@ class Floor:
                           dtype="f4")
         for handed, plane in zip(self.handed, self.staging, strict=True):
             np.copyto(handed, plane[::-1])
-        return self.handed
+        return list(self.handed)

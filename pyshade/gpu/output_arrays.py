@@ -30,41 +30,42 @@ SMALLEST = 64 * 1024  # bytes: smaller planes come from the allocator's own free
 MOST_BYTES = 64 * 1024 * 1024  # bytes of arrays one target keeps
 
 
-def _free_count() -> int | None:
-    """What ``sys.getrefcount`` reports, in :meth:`OutputArrays.take`'s loop, for an array
-    that only the pool's list refers to; None where the interpreter has no refcounts."""
-    if not hasattr(sys, "getrefcount"):
-        return None
-    held = [np.empty(1)]
-    for array in held:
-        return int(sys.getrefcount(array))
-    return None
-
-
-_FREE = _free_count()
-
-
 class OutputArrays:
     """Arrays by (shape, dtype), handed out again once no one else refers to them."""
 
     def __init__(self) -> None:
+        # Per (shape, dtype): a sentinel first, which nothing else refers to, then the
+        # arrays handed out. The sentinel's count, taken in the same loop, is what a free
+        # array's reads: whatever the interpreter or a tracer adds, it adds to both.
         self.held: dict[tuple[tuple[int, ...], np.dtype[np.generic]],
                         list[npt.NDArray[np.generic]]] = {}
         self.nbytes = 0
 
     def take(self, shape: tuple[int, ...], dtype: npt.DTypeLike) -> npt.NDArray[np.generic]:
         """An array of ``shape`` and ``dtype`` whose contents the caller overwrites: one
-        this pool handed out before and nothing refers to now, or a new one."""
+        this pool handed out before and nothing refers to now, or a new one. An array its
+        holder changed (made read-only, reshaped or retyped in place) is let go instead."""
         kind = np.dtype(dtype)
-        held = self.held.get((shape, kind))
-        if held is not None and _FREE is not None:
-            for array in held:
-                if sys.getrefcount(array) == _FREE:
-                    return array
+        key = (shape, kind)
+        held = self.held.get(key)
+        if held is not None:
+            free = -1
+            for index, array in enumerate(held):
+                count = sys.getrefcount(array)
+                if free < 0:  # the sentinel
+                    free = count
+                elif count == free:
+                    if _as_handed(array, shape, kind):
+                        return array
+                    del held[index]  # by place: arrays compare by element
+                    self.nbytes -= array.nbytes
+                    break
         made: npt.NDArray[np.generic] = np.empty(shape, kind)
-        if made.nbytes >= SMALLEST and self.nbytes + made.nbytes <= MOST_BYTES \
-                and (held is None or len(held) < KEPT):
-            self.held.setdefault((shape, kind), []).append(made)
+        if _COUNTED and made.nbytes >= SMALLEST and self.nbytes + made.nbytes <= MOST_BYTES \
+                and (held is None or len(held) <= KEPT):
+            if held is None:
+                held = self.held[key] = [np.empty(0, kind)]
+            held.append(made)
             self.nbytes += made.nbytes
         return made
 
@@ -72,3 +73,17 @@ class OutputArrays:
         """Forget every array (frames still holding one keep it)."""
         self.held.clear()
         self.nbytes = 0
+
+
+def _as_handed(array: npt.NDArray[np.generic], shape: tuple[int, ...],
+               kind: np.dtype[np.generic]) -> bool:
+    """Whether ``array`` is still as it was made: writeable, of its shape and type, one
+    C-contiguous block (its last holder may have changed any of these in place)."""
+    flags = array.flags
+    return bool(flags.writeable and flags.c_contiguous and array.shape == shape
+                and array.dtype == kind)
+
+
+# Where the interpreter counts no references (PyPy), nothing is kept: no array could be
+# known free.
+_COUNTED = hasattr(sys, "getrefcount")

@@ -1,7 +1,7 @@
 """The frame step: a :class:`Renderer` checks a request, has the frame plan executed
 (:mod:`.executor` with the pass drawers of :mod:`.draw`) and reads back only the planes
 asked for (:mod:`.readback`, the sRGB pass in :mod:`.srgb_pass`); :mod:`.views` draws many
-cameras of one scene with pipelined readback."""
+cameras of one scene (readback pipelined where the driver overlaps it)."""
 
 from .renderer import (
     IMAGE_FORMATS,

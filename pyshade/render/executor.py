@@ -82,8 +82,8 @@ class FrameExecutor:
 
     def flush(self) -> None:
         """Hand the frame drawn so far to the driver without waiting (glFlush): a
-        pipelined caller does, so that llvmpipe's rasteriser threads draw view k while
-        the calling thread reads view k - 1 and prepares view k + 1."""
+        pipelined caller does, so that the GPU draws view k while the calling thread reads
+        view k - 1 and prepares view k + 1."""
         if self.gl_flush is not None:
             self.gl_flush()
 

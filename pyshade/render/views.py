@@ -127,10 +127,11 @@ class _Views:
 
 def _double_buffered(renderer: Renderer, views: _Views, cameras: tuple[Camera, ...]
                      ) -> Iterator[Frame]:
-    """View k drawn into target k % 2, then view k - 1 read from the other: the GPU (or
-    llvmpipe's rasteriser threads) works on view k while view k - 1 is read back. The
-    two targets are lent to this generator (given back when it ends), so renders between
-    its frames cannot overwrite the view it still has to read."""
+    """View k drawn into target k % 2, then view k - 1 read from the other: the GPU works
+    on view k while view k - 1 is read back (not llvmpipe, whose read waits for view k
+    too: Renderer.pipelines_readback). The two targets are lent to this generator (given
+    back when it ends), so renders between its frames cannot overwrite the view it still
+    has to read."""
     pairs: dict[PlanKey, tuple[PlanTarget, PlanTarget]] = {}
     pending: DrawnFrame | None = None
     try:

@@ -60,10 +60,50 @@ def test_small_planes_and_more_than_the_bound_are_not_kept() -> None:
     arrays.take((big, 1024), np.float32)
     assert arrays.nbytes == 0
     kept = [arrays.take((256, 256), np.float32) for _ in range(5)]
-    assert len(arrays.held[((256, 256), np.dtype(np.float32))]) == 3  # KEPT of them
+    assert len(arrays.held[((256, 256), np.dtype(np.float32))]) == 1 + 3  # sentinel, KEPT
     assert len({id(a) for a in kept}) == 5
     arrays.release()
     assert arrays.nbytes == 0 and not arrays.held
+
+
+@pytest.mark.parametrize("change", ["read-only", "reshaped", "retyped"])
+def test_an_array_its_last_holder_changed_is_let_go(change: str) -> None:
+    arrays = OutputArrays()
+    array = arrays.take((128, 128), np.float32)
+    if change == "read-only":
+        array.flags.writeable = False
+    elif change == "reshaped":
+        array.shape = (-1,)
+    else:
+        array.dtype = np.int32
+    changed = id(array)
+    del array
+    again = arrays.take((128, 128), np.float32)
+    assert id(again) != changed
+    assert again.flags.writeable and again.shape == (128, 128) and again.dtype == np.float32
+    assert len(arrays.held[((128, 128), np.dtype(np.float32))]) == 1 + 1  # the new one
+    assert arrays.nbytes == again.nbytes
+
+
+def test_a_tracer_reading_locals_does_not_make_a_held_array_free() -> None:
+    # The free count is the sentinel's, read in the same loop: a tracer that holds every
+    # frame's locals adds a reference to both alike.
+    import sys
+
+    arrays = OutputArrays()
+    held = arrays.take((128, 128), np.float32)
+    seen: list[object] = []
+
+    def tracer(frame, event, arg):  # type: ignore[no-untyped-def]
+        seen.append(frame.f_locals)
+        return tracer
+
+    sys.settrace(tracer)
+    try:
+        again = arrays.take((128, 128), np.float32)
+    finally:
+        sys.settrace(None)
+    assert again is not held
 
 
 def test_frames_kept_are_never_overwritten(renderer: Renderer) -> None:
