@@ -11,8 +11,8 @@ hands one out again only when nothing but it refers to it any more (``sys.getref
 a frame, a plane taken from it, any view of it (NumPy views hold their base) or any buffer
 taken through the buffer protocol (a ``memoryview``, ``torch.from_numpy``, Pillow's
 ``frombuffer``) keeps its array out of reuse. The caller overwrites the whole array before
-handing it out. Small planes (under 64 KiB) are left to the allocator, which reuses them
-well, and a target holds at most :data:`MOST_BYTES` of arrays, so one large render leaves
+handing it out (:meth:`OutputArrays.copy`). Small planes (under 64 KiB) are left to the
+allocator, and a target holds at most :data:`MOST_BYTES` of arrays, so one large render leaves
 no large buffers behind it.
 """
 
@@ -26,7 +26,10 @@ import numpy.typing as npt
 # Arrays kept per shape and type: a frame and the one after it, with one to spare for a
 # caller that keeps the last two.
 KEPT = 3
-SMALLEST = 64 * 1024  # bytes: smaller planes come from the allocator's own free lists
+# Bytes: smaller planes are copied into new arrays, which the allocator's free lists serve.
+# 128 x 128 planes (64 KiB) are kept; they did not fault as new arrays either, and the two
+# measured alike within this machine's noise.
+SMALLEST = 64 * 1024
 MOST_BYTES = 64 * 1024 * 1024  # bytes of arrays one target keeps
 
 
@@ -68,6 +71,18 @@ class OutputArrays:
             held.append(made)
             self.nbytes += made.nbytes
         return made
+
+    def copy(self, plane: npt.NDArray[np.generic], dtype: np.dtype[np.generic] | None = None
+             ) -> npt.NDArray[np.generic]:
+        """``plane`` (a view, flipped say) as a new C-contiguous array of ``dtype`` (default:
+        its own), as ``plane.astype(dtype)`` makes it: one taken back, where the plane is
+        large enough to be worth it."""
+        kind = plane.dtype if dtype is None else dtype
+        if plane.size * kind.itemsize < SMALLEST:
+            return plane.astype(kind, order="C")
+        owned = self.take(plane.shape, kind)
+        np.copyto(owned, plane, casting="unsafe")  # as astype: mask ids are whole floats
+        return owned
 
     def release(self) -> None:
         """Forget every array (frames still holding one keep it)."""

@@ -152,32 +152,24 @@ class PlanTarget:
 
 
 def finish_planes(staging: dict[str, npt.NDArray[np.generic]], plan: OutputPlan,
-                  arrays: OutputArrays | None = None) -> dict[str, npt.NDArray[np.generic]]:
+                  arrays: OutputArrays) -> dict[str, npt.NDArray[np.generic]]:
     """Top-row-first copies of the read planes (GL reads the bottom row first): colour as
     read (float16 widened to float32), depth, mask (as int32), window depth as (H, W).
     Raw surface planes come back as flipped views of the staging arrays, not copies:
-    their consumer (render.surface_frame) copies the parts it keeps, once. ``arrays``: where
-    the copies are made (pyshade.gpu.output_arrays: arrays of earlier frames that nothing
-    refers to any more), instead of new arrays."""
-    def copied(plane: npt.NDArray[np.generic], dtype: npt.DTypeLike | None = None
-               ) -> npt.NDArray[np.generic]:
-        kind = plane.dtype if dtype is None else np.dtype(dtype)
-        if arrays is None:
-            return plane.astype(kind) if dtype is not None else plane.copy()
-        owned = arrays.take(plane.shape, kind)
-        np.copyto(owned, plane, casting="unsafe")  # as astype: mask ids are whole floats
-        return owned
-
+    their consumer (render.surface_frame) copies the parts it keeps, once. ``arrays``: the
+    target's, which makes the copies (pyshade.gpu.output_arrays: into arrays of earlier
+    frames that nothing refers to any more, where a plane is large enough)."""
+    copied = arrays.copy
     planes: dict[str, npt.NDArray[np.generic]] = {}
     if plan.color:
         color = staging["color"][::-1]
-        planes["color"] = copied(color, np.float32 if color.dtype == np.float16 else None)
+        planes["color"] = copied(color, _FLOAT32 if color.dtype == np.float16 else None)
     for name in plan.attachments:
         plane = staging[name][::-1]
         if name in RAW_SURFACE_PLANES:
             planes[name] = plane
         elif name == "mask":
-            planes[name] = copied(plane[..., 0], np.int32)  # exact: ids are whole floats
+            planes[name] = copied(plane[..., 0], _INT32)  # exact: ids are whole floats
         elif ATTACHMENTS[name][0] == 1:
             planes[name] = copied(plane[..., 0])
         else:
@@ -185,3 +177,6 @@ def finish_planes(staging: dict[str, npt.NDArray[np.generic]], plan: OutputPlan,
     if plan.window_depth:
         planes["window_depth"] = copied(staging["window_depth"][::-1])
     return planes
+
+
+_FLOAT32, _INT32 = np.dtype(np.float32), np.dtype(np.int32)

@@ -34,21 +34,21 @@ def _render(renderer: Renderer, camera: Camera) -> dict[str, np.ndarray]:
 
 def test_an_array_is_handed_out_again_only_when_nothing_refers_to_it() -> None:
     arrays = OutputArrays()
-    first = arrays.take((128, 128), np.float32)
-    assert arrays.take((128, 128), np.float32) is not first  # ``first`` still held here
+    first = arrays.take((256, 256), np.float32)
+    assert arrays.take((256, 256), np.float32) is not first  # ``first`` still held here
     first_id = id(first)
     del first
-    again = arrays.take((128, 128), np.float32)
+    again = arrays.take((256, 256), np.float32)
     assert id(again) == first_id  # the same array, taken back
     view = again[3:9]
     del again
     # A view holds its base: the array stays out of reuse while the view lives.
-    assert arrays.take((128, 128), np.float32).base is not view.base
+    assert arrays.take((256, 256), np.float32).base is not view.base
     buffer = memoryview(view.base)
     del view
-    assert id(arrays.take((128, 128), np.float32)) != id(buffer.obj)
+    assert id(arrays.take((256, 256), np.float32)) != id(buffer.obj)
     # Another shape or type is another array.
-    assert arrays.take((128, 128), np.int32).dtype == np.int32
+    assert arrays.take((256, 256), np.int32).dtype == np.int32
 
 
 def test_small_planes_and_more_than_the_bound_are_not_kept() -> None:
@@ -69,7 +69,7 @@ def test_small_planes_and_more_than_the_bound_are_not_kept() -> None:
 @pytest.mark.parametrize("change", ["read-only", "reshaped", "retyped"])
 def test_an_array_its_last_holder_changed_is_let_go(change: str) -> None:
     arrays = OutputArrays()
-    array = arrays.take((128, 128), np.float32)
+    array = arrays.take((256, 256), np.float32)
     if change == "read-only":
         array.flags.writeable = False
     elif change == "reshaped":
@@ -78,10 +78,10 @@ def test_an_array_its_last_holder_changed_is_let_go(change: str) -> None:
         array.dtype = np.int32
     changed = id(array)
     del array
-    again = arrays.take((128, 128), np.float32)
+    again = arrays.take((256, 256), np.float32)
     assert id(again) != changed
-    assert again.flags.writeable and again.shape == (128, 128) and again.dtype == np.float32
-    assert len(arrays.held[((128, 128), np.dtype(np.float32))]) == 1 + 1  # the new one
+    assert again.flags.writeable and again.shape == (256, 256) and again.dtype == np.float32
+    assert len(arrays.held[((256, 256), np.dtype(np.float32))]) == 1 + 1  # the new one
     assert arrays.nbytes == again.nbytes
 
 
@@ -91,7 +91,7 @@ def test_a_tracer_reading_locals_does_not_make_a_held_array_free() -> None:
     import sys
 
     arrays = OutputArrays()
-    held = arrays.take((128, 128), np.float32)
+    held = arrays.take((256, 256), np.float32)
     seen: list[object] = []
 
     def tracer(frame, event, arg):  # type: ignore[no-untyped-def]
@@ -100,7 +100,7 @@ def test_a_tracer_reading_locals_does_not_make_a_held_array_free() -> None:
 
     sys.settrace(tracer)
     try:
-        again = arrays.take((128, 128), np.float32)
+        again = arrays.take((256, 256), np.float32)
     finally:
         sys.settrace(None)
     assert again is not held
