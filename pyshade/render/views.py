@@ -44,9 +44,9 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
     reading view k - 1 from a second target, False reads each view back before drawing
     the next (the same pixels either way); None (the default) pipelines where
     ``renderer.pipelines_readback`` says the driver overlaps the two (a GPU; not
-    llvmpipe or softpipe). ``atlas=N`` draws N views
-    at a time into the tiles of one target and reads them back together (not for a
-    scene with a planar mirror, whose reflection is looked up by window position).
+    llvmpipe or softpipe). ``atlas=N`` draws N views at a time into the tiles of one
+    target and reads them back together (not for a scene with a planar mirror, whose
+    reflection is looked up by window position).
     """
     cameras = scene.views() if cameras is None else tuple(cameras)
     for camera in cameras:

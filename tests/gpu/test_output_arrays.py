@@ -85,25 +85,29 @@ def test_an_array_its_last_holder_changed_is_let_go(change: str) -> None:
     assert arrays.nbytes == again.nbytes
 
 
-def test_a_tracer_reading_locals_does_not_make_a_held_array_free() -> None:
-    # The free count is the sentinel's, read in the same loop: a tracer that holds every
-    # frame's locals adds a reference to both alike.
+def test_a_tracer_reading_locals_changes_neither_a_held_nor_a_free_array() -> None:
+    # A tracer that reads each frame's locals (a debugger's) adds a reference to whatever
+    # array take() is looking at. The free count is the sentinel's, read in the same loop,
+    # so it gains that reference too: a count fixed once, without the tracer, would call
+    # every free array held (and, fixed under a tracer, a held one free).
     import sys
+
+    def tracer(frame, event, arg):  # type: ignore[no-untyped-def]
+        frame.f_locals  # noqa: B018 - read, as a debugger reads them
+        return tracer
 
     arrays = OutputArrays()
     held = arrays.take((256, 256), np.float32)
-    seen: list[object] = []
-
-    def tracer(frame, event, arg):  # type: ignore[no-untyped-def]
-        seen.append(frame.f_locals)
-        return tracer
-
+    dropped = arrays.take((256, 256), np.float32)
+    dropped_id = id(dropped)
+    del dropped
     sys.settrace(tracer)
     try:
         again = arrays.take((256, 256), np.float32)
     finally:
         sys.settrace(None)
     assert again is not held
+    assert id(again) == dropped_id  # the free one, taken back under the tracer
 
 
 def test_frames_kept_are_never_overwritten(renderer: Renderer) -> None:

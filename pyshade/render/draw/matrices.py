@@ -100,7 +100,8 @@ _MEMO_LOCK = threading.Lock()
 
 
 def forget_cameras() -> None:
-    """Empty camera_matrices' memo (for tests that time or compare its two paths)."""
+    """Empty camera_matrices' memo (for tests that compare what it computes, not what it
+    remembered)."""
     _MATRICES.clear()
 
 
