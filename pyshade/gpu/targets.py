@@ -101,6 +101,8 @@ class Targets:
             "lent_targets", _release_target, policy="keep",
             objects=lambda target: target.objects,
             nbytes=lambda _, target: plan_target_bytes(target.key), memory="render_targets"))
+        # The lent targets that came from ``cache`` (borrow), to go back there.
+        self.borrowed: dict[int, PlanTarget] = {}
 
     def get(self, key: PlanKey) -> PlanTarget:
         """The renderer's own target for ``key`` (made on first use)."""
@@ -113,8 +115,25 @@ class Targets:
         self.lent.add(id(target), target)
         return target
 
+    def borrow(self, key: PlanKey) -> PlanTarget:
+        """The renderer's own target for ``key`` (made if it has none), taken out of the
+        cache until :meth:`give_back`: a render meanwhile draws into a target of its own,
+        not into the view the borrower has drawn and not read yet. Unlike :meth:`lend`,
+        nothing is made when the cache holds one."""
+        target = self.cache.take(key)
+        if target is None:
+            target = self.create(key)
+        self.lent.add(id(target), target)
+        self.borrowed[id(target)] = target
+        return target
+
     def give_back(self, target: PlanTarget) -> None:
-        """Release a lent target."""
+        """Release a lent target; a borrowed one goes back to the cache instead, unless a
+        render made another for its key meanwhile."""
+        if self.borrowed.pop(id(target), None) is target and target.key not in self.cache \
+                and self.lent.take(id(target)) is not None:
+            self.cache.add(target.key, target)
+            return
         self.lent.discard(id(target))
 
     def create(self, key: PlanKey) -> PlanTarget:

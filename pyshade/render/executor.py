@@ -102,8 +102,10 @@ class DrawnFrame:
     plan: FramePlan
     target: PlanTarget
 
-    def planes(self) -> list[Planes]:
-        """The plan's planes, top row first, one dict per tile (per view)."""
+    def read(self) -> ReadFrame:
+        """Read the plan's planes into the target's staging arrays (the wait for the
+        frame to be drawn, then GL's copy), colour encoded by the GPU's sRGB pass where
+        the plan says; nothing is converted yet."""
         readback, target = self.plan.readback, self.target
         output = readback.output
         srgb = readback.encode_srgb and output.color
@@ -112,19 +114,45 @@ class DrawnFrame:
             # The float colour encoded by the GPU pass, as an 8-bit plane (bottom row first).
             framebuffer = target.colour_framebuffer(self.executor.draw.ctx)
             staging = {**staging, "color": self.executor.encode_pass().encode(framebuffer)}
+        return ReadFrame(self, staging)
+
+    def planes(self) -> list[Planes]:
+        """The plan's planes, top row first, one dict per tile (per view)."""
+        return self.read().planes()
+
+    def frames(self) -> list[Frame]:
+        """One Frame per view: the read planes with the outputs asked for."""
+        return self.read().frames()
+
+
+@dataclass(frozen=True, eq=False)
+class ReadFrame:
+    """A drawn frame's planes as read, bottom row first, in its target's staging arrays:
+    convert them (:meth:`planes`, :meth:`frames`) before the target is read again, which
+    overwrites them. Drawing into the target meanwhile does not: a dataset's next view is
+    drawn while this one is converted (pyshade.render.views)."""
+
+    drawn: DrawnFrame
+    staging: Planes
+
+    def planes(self) -> list[Planes]:
+        """The plan's planes, top row first, one dict per tile (per view)."""
+        readback, staging = self.drawn.plan.readback, self.staging
+        output, arrays = readback.output, self.drawn.target.outputs
         width, height = readback.tile_size
-        whole = len(readback.tiles) == 1
-        return [finish_planes(staging if whole else
-                              {name: plane[y:y + height, x:x + width]
-                               for name, plane in staging.items()}, output, target.outputs)
+        if len(readback.tiles) == 1:
+            return [finish_planes(staging, output, arrays)]
+        return [finish_planes({name: plane[y:y + height, x:x + width]
+                               for name, plane in staging.items()}, output, arrays)
                 for x, y in readback.tiles]
 
     def frames(self) -> list[Frame]:
         """One Frame per view: the read planes with the outputs asked for."""
-        readback, backend = self.plan.readback, self.executor.backend
+        plan, backend = self.drawn.plan, self.drawn.executor.backend
+        readback = plan.readback
         make = surface_frame if readback.output.surface else planned_frame
         frames = [make(planes, readback.output, view.scene, backend)
-                  for planes, view in zip(self.planes(), self.plan.views, strict=True)]
+                  for planes, view in zip(self.planes(), plan.views, strict=True)]
         # The same Frame values either way; a dataset's views are mostly linear, the
         # default, and need no copy.
         return [frame if frame.encoding == readback.encoding

@@ -19,7 +19,7 @@ from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
-from ..errors import RenderError
+from ..errors import PyshadeError, RenderError
 from ..gpu.plan_target import PlanTarget
 from ..outputs.encoding import check_encoding
 from ..plan import FramePlan, plan_atlas, plan_frame
@@ -78,12 +78,7 @@ def iter_views(renderer: Renderer, scene: Scene, cameras: Iterable[Camera] | Non
                 yield from frames.frames()
         return
     if not (renderer.pipelines_readback if pipelined is None else pipelined):
-        for camera in cameras:
-            plan = views.plan(camera)
-            with renderer.current():
-                frame = renderer.executor.execute(
-                    plan, renderer.targets.get(plan.target)).frames()[0]
-            yield frame
+        yield from _in_turn(renderer, views, cameras)
         return
     yield from _double_buffered(renderer, views, cameras)
 
@@ -123,6 +118,49 @@ class _Views:
                           [check_size(self.size or camera.size) for camera in cameras],
                           outputs=self.output, dtype=self.dtype, samples=self.samples,
                           uber=self.uber, cull_hidden_back_faces=self.cull)
+
+
+def _in_turn(renderer: Renderer, views: _Views, cameras: tuple[Camera, ...]
+             ) -> Iterator[Frame]:
+    """Each view read back before the next is drawn, the calling thread's own work for
+    the views around it done while the rasteriser draws it: view k - 1 is read, view k
+    drawn and handed to the driver (glFlush), then view k - 1's planes become its Frame
+    and are yielded (the caller's work on it runs then too) and view k + 1 is checked and
+    planned; view k is read when view k + 1 is drawn. A bad camera is refused after
+    every view before it has come out. The targets are borrowed from the renderer's
+    cache while the generator runs, so a render between two frames draws into its own,
+    not into the view not read yet."""
+    executor = renderer.executor
+    targets: dict[PlanKey, PlanTarget] = {}
+    drawn: DrawnFrame | None = None
+    plan: FramePlan | None = views.plan(cameras[0])
+    try:
+        for camera in (*cameras[1:], None):
+            with renderer.current():
+                read = None if drawn is None else drawn.read()
+                assert plan is not None
+                target = targets.get(plan.target)
+                if target is None:
+                    target = targets[plan.target] = renderer.targets.borrow(plan.target)
+                drawn = executor.execute(plan, target)
+                executor.flush()
+            if read is not None:
+                yield read.frames()[0]
+            try:
+                plan = None if camera is None else views.plan(camera)
+            except PyshadeError:  # after the view drawn, which comes out first
+                with renderer.current():
+                    read = drawn.read()
+                yield read.frames()[0]
+                raise
+        with renderer.current():
+            read = drawn.read() if drawn is not None else None
+        if read is not None:
+            yield read.frames()[0]
+    finally:
+        with renderer.current():
+            for owned in targets.values():
+                renderer.targets.give_back(owned)
 
 
 def _double_buffered(renderer: Renderer, views: _Views, cameras: tuple[Camera, ...]

@@ -235,6 +235,37 @@ def test_lent_targets_count_until_given_back(renderer: Renderer) -> None:
     assert len(renderer.targets.lent) == 0
 
 
+def test_a_borrowed_target_is_the_cached_one_and_goes_back(renderer: Renderer) -> None:
+    key = PlanKey(30, 20, "uint8", 0, ("depth",))
+    with renderer.current():
+        cached = renderer.targets.get(key)
+        held = renderer.live_objects()
+        borrowed = renderer.targets.borrow(key)
+        assert borrowed is cached and key not in renderer.targets.cache
+        assert renderer.live_objects() == held  # nothing made, nothing released
+        renderer.targets.give_back(borrowed)
+        assert renderer.targets.cache[key] is cached and len(renderer.targets.lent) == 0
+        # A render meanwhile made a target for the key: the borrowed one is released.
+        borrowed = renderer.targets.borrow(key)
+        made = renderer.targets.get(key)
+        assert made is not borrowed
+        renderer.targets.give_back(borrowed)
+        assert renderer.targets.cache[key] is made
+    assert isinstance(borrowed.framebuffer.mglo, moderngl.InvalidObject)
+    assert renderer.live_objects() == held
+    # One view at a time, iter_views borrows the renderer's own target while it runs.
+    scene = load_scene(SCENES / "spot.toml").with_size((30, 20))
+    cameras = [replace(scene.camera, name=f"c{i}") for i in range(3)]
+    renderer.render(scene)
+    own = renderer.targets.cache[PlanKey(30, 20, "uint8", 0, ())]
+    views = renderer.iter_views(scene, cameras, pipelined=False)
+    next(views)
+    assert list(renderer.targets.lent.values()) == [own]
+    views.close()  # type: ignore[attr-defined]
+    assert len(renderer.targets.lent) == 0
+    assert renderer.targets.cache[PlanKey(30, 20, "uint8", 0, ())] is own
+
+
 def test_forget_images_releases_the_texture_caches_only(renderer: Renderer) -> None:
     scene = load_scene(SCENES / "reflections.toml").with_size((32, 24))
     renderer.render(scene)

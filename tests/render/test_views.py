@@ -236,3 +236,53 @@ def test_the_whole_scene_is_checked_before_its_views(renderer: Renderer, tmp_pat
         list(renderer.iter_views(bogus))
     with pytest.raises(RenderError, match="bogus"):
         list(renderer.iter_views(scene, encoding="bogus"))  # type: ignore[arg-type]
+
+
+def test_one_view_at_a_time_plans_the_next_while_a_view_is_drawn(
+        renderer: Renderer, monkeypatch: pytest.MonkeyPatch) -> None:
+    # The calling thread's work is done while the rasteriser draws: view k - 1 comes out
+    # and view k + 1 is planned after view k is drawn and before it is read; each view
+    # is still read before the next is drawn.
+    from pyshade.render import executor, views
+
+    scene = load_scene(SCENES / "spot.toml").with_size((24, 16))
+    cameras = _orbit(scene, 4)
+    events: list[str] = []
+    execute, read = renderer.executor.execute, executor.DrawnFrame.read
+    plan = views._Views.plan
+    monkeypatch.setattr(renderer.executor, "execute", lambda p, t: (
+        events.append("draw " + p.views[0].scene.camera.name), execute(p, t))[1])
+    monkeypatch.setattr(executor.DrawnFrame, "read", lambda self: (
+        events.append("read " + self.plan.views[0].scene.camera.name), read(self))[1])
+    monkeypatch.setattr(views._Views, "plan", lambda self, camera: (
+        events.append("plan " + camera.name), plan(self, camera))[1])
+    for frame in iter_views(renderer, scene, cameras, outputs=("color", "depth"),
+                            pipelined=False):
+        events.append("out " + frame.camera)
+    assert events == [
+        "plan view0", "draw view0", "plan view1",
+        "read view0", "draw view1", "out view0", "plan view2",
+        "read view1", "draw view2", "out view1", "plan view3",
+        "read view2", "draw view3", "out view2",
+        "read view3", "out view3"]
+
+
+def test_a_render_between_two_views_leaves_the_view_in_flight_alone(
+        renderer: Renderer) -> None:
+    # View k is drawn, not read, while view k - 1 is with the caller: a render then
+    # (same size and outputs, so the same kind of target) draws into a target of its
+    # own, and the views still equal their single renders.
+    scene = load_scene(SCENES / "spot.toml").with_size((24, 16))
+    other = load_scene(SCENES / "textured.toml").with_size((24, 16))
+    cameras = _orbit(scene, 3)
+    outputs = ("color", "depth")
+    frames, between = [], []
+    for frame in iter_views(renderer, scene, cameras, outputs=outputs, pipelined=False):
+        frames.append(frame)
+        between.append(renderer.render(other, outputs=outputs))
+    for camera, frame in zip(cameras, frames, strict=True):
+        _assert_same(frame.outputs, renderer.render(scene.seen_by(camera),
+                                                    outputs=outputs).outputs)
+    for frame in between:
+        _assert_same(frame.outputs, between[0].outputs)
+    assert not np.array_equal(frames[0].outputs["color"], between[0].outputs["color"])
