@@ -78,14 +78,12 @@ class FrameExecutor:
             self.last_pass = recorded if len(plan.views) == 1 else None
         if plan.readback.resolve:
             target.resolve_samples(draw.ctx)
-        return DrawnFrame(self, plan, target)
-
-    def flush(self) -> None:
-        """Hand the frame drawn so far to the driver without waiting (glFlush): a
-        pipelined caller does, so that the GPU draws view k while the calling thread reads
-        view k - 1 and prepares view k + 1."""
+        # The frame to the rasteriser now, not when it is read: it is drawn while the
+        # caller does the rest of its work (llvmpipe rasterises a binned frame only once
+        # it is flushed; a render() loop measured 0.93x its time a view at 128 x 128).
         if self.gl_flush is not None:
             self.gl_flush()
+        return DrawnFrame(self, plan, target)
 
     def encode_pass(self) -> SrgbPass:
         """The GPU's sRGB pass (pyshade.render.srgb_pass), made on first use."""

@@ -124,12 +124,12 @@ def _in_turn(renderer: Renderer, views: _Views, cameras: tuple[Camera, ...]
              ) -> Iterator[Frame]:
     """Each view read back before the next is drawn, the calling thread's own work for
     the views around it done while the rasteriser draws it: view k - 1 is read, view k
-    drawn and handed to the driver (glFlush), then view k - 1's planes become its Frame
-    and are yielded (the caller's work on it runs then too) and view k + 1 is checked and
-    planned; view k is read when view k + 1 is drawn. A bad camera is refused after
-    every view before it has come out. The targets are borrowed from the renderer's
-    cache while the generator runs, so a render between two frames draws into its own,
-    not into the view not read yet."""
+    drawn and handed to the driver (the executor flushes it), then view k - 1's planes
+    become its Frame and are yielded (the caller's work on it runs then too) and view
+    k + 1 is checked and planned; view k is read when view k + 1 is drawn. A bad camera
+    is refused after every view before it has come out. The targets are borrowed from
+    the renderer's cache while the generator runs, so a render between two frames draws
+    into its own, not into the view not read yet."""
     executor = renderer.executor
     targets: dict[PlanKey, PlanTarget] = {}
     drawn: DrawnFrame | None = None
@@ -142,8 +142,7 @@ def _in_turn(renderer: Renderer, views: _Views, cameras: tuple[Camera, ...]
                 target = targets.get(plan.target)
                 if target is None:
                     target = targets[plan.target] = renderer.targets.borrow(plan.target)
-                drawn = executor.execute(plan, target)
-                executor.flush()
+                drawn = executor.execute(plan, target)  # and flushed to the rasteriser
             if read is not None:
                 yield read.frames()[0]
             try:
@@ -180,10 +179,9 @@ def _double_buffered(renderer: Renderer, views: _Views, cameras: tuple[Camera, .
                 if pair is None:
                     pair = pairs[plan.target] = (renderer.targets.lend(plan.target),
                                                  renderer.targets.lend(plan.target))
+                # View k goes to the GPU now (execute flushes): it is drawn while view
+                # k - 1 is read and view k + 1 prepared.
                 done, pending = pending, renderer.executor.execute(plan, pair[index % 2])
-                # View k to the rasteriser now, not when the context is next switched:
-                # it is drawn while view k - 1 is read and view k + 1 prepared.
-                renderer.executor.flush()
                 frame = None if done is None else done.frames()[0]
             if frame is not None:
                 yield frame
