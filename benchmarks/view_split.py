@@ -11,10 +11,10 @@ pass for the next view of the same scene (``RecordedPass.seen_by``, less the cam
 matrices, ``camera_matrices``; a pass recorded whole, the first view's, plays as it
 records and counts under playing), playing it (``RecordedPass.play``: clear, blocks,
 uniforms, state, less the draw call), the draw call (``VertexArray.render``: llvmpipe runs
-the vertex stage and binning in the calling thread), the frames (``DrawnFrame.frames``,
-less the readback), the readback (``Framebuffer.read_into``: the wait for the frame, then
-the copy) and the rest (the remaining Python: the loop, the context made current, the GL
-baseline, the shadow maps' check). A wrapper costs about a microsecond, far less than
+the vertex stage and binning in the calling thread), the frames (``DrawnFrame.read`` and
+``ReadFrame.frames``, less the readback), the readback (``Framebuffer.read_into``: the
+wait for the frame, then the copy) and the rest (the remaining Python: the loop, the
+context made current, the GL baseline, the shadow maps' check). A wrapper costs about a microsecond, far less than
 cProfile's slowdown of every Python call (``benchmarks/datasets.py --profile``). The whole
 loop is also timed unwrapped first: ``time.process_time`` (every thread of the process)
 beside wall and main-thread time. Each figure is the median of ``--repeats`` passes in one
@@ -49,6 +49,10 @@ STEPS = (  # (label, module, attribute): wrapped where the caller looks the name
     ("matrices", "pyshade.render.draw.surfaces", "camera_matrices"),
     ("playing", "pyshade.render.draw.surfaces", "RecordedPass.play"),
     ("draw call", "moderngl", "VertexArray.render"),
+    ("frames", "pyshade.render.executor", "DrawnFrame.read"),
+    ("frames", "pyshade.render.executor", "ReadFrame.frames"),
+    # Checkouts before the read was split from the conversion (no ReadFrame) read and
+    # convert in DrawnFrame.frames, which now calls the two above.
     ("frames", "pyshade.render.executor", "DrawnFrame.frames"),
     ("readback", "moderngl", "Framebuffer.read_into"),
 )
@@ -68,6 +72,9 @@ def wrap_steps(spent: dict[str, list[float]]) -> None:
         function = getattr(owner, name, None)
         if function is None:  # not in the checkout timed (an older one, say)
             continue
+        if attribute == "DrawnFrame.frames" and hasattr(importlib.import_module(module),
+                                                        "ReadFrame"):
+            continue  # timed as its two parts
 
         def timed(*args: Any, _function: Callable[..., Any] = function, _label: str = label,
                   **kwargs: Any) -> Any:

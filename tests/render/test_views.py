@@ -286,3 +286,17 @@ def test_a_render_between_two_views_leaves_the_view_in_flight_alone(
     for frame in between:
         _assert_same(frame.outputs, between[0].outputs)
     assert not np.array_equal(frames[0].outputs["color"], between[0].outputs["color"])
+
+
+def test_a_frame_goes_to_the_driver_before_execute_returns(
+        renderer: Renderer, monkeypatch: pytest.MonkeyPatch) -> None:
+    # llvmpipe rasterises a binned frame only once it is flushed: each frame is flushed
+    # once, when it is drawn, so the rasteriser works while the caller goes on.
+    scene = load_scene(SCENES / "spot.toml").with_size((24, 16))
+    assert renderer.executor.gl_flush is not None  # EGL and OSMesa both give glFlush
+    flushed: list[int] = []
+    monkeypatch.setattr(renderer.executor, "gl_flush", lambda: flushed.append(1))
+    renderer.render(scene)
+    assert flushed == [1]
+    list(iter_views(renderer, scene, _orbit(scene, 3), pipelined=False))
+    assert flushed == [1] * 4
