@@ -14,8 +14,9 @@ uniforms, state, less the draw call), the draw call (``VertexArray.render``: llv
 the vertex stage and binning in the calling thread), the frames (``DrawnFrame.read`` and
 ``ReadFrame.frames``, less the readback), the readback (``Framebuffer.read_into``: the
 wait for the frame, then the copy) and the rest (the remaining Python: the loop, the
-context made current, the GL baseline, the shadow maps' check). A wrapper costs about a microsecond, far less than
-cProfile's slowdown of every Python call (``benchmarks/datasets.py --profile``). The whole
+context made current, the GL baseline, the shadow maps' check). A wrapper costs about a
+microsecond, far less than cProfile's slowdown of every Python call
+(``benchmarks/datasets.py --profile``). The whole
 loop is also timed unwrapped first: ``time.process_time`` (every thread of the process)
 beside wall and main-thread time. Each figure is the median of ``--repeats`` passes in one
 process, in ms a view; run it with PYTHONPATH set to another checkout to compare code.
