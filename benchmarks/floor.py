@@ -75,8 +75,12 @@ class Floor:
 
     def __init__(self, ctx: moderngl.Context, positions: npt.NDArray[Any],
                  normals: npt.NDArray[Any], faces: npt.NDArray[Any], size: int,
-                 shading: str, planes: tuple[str, ...], material: dict[str, Any]) -> None:
-        self.ctx, self.planes = ctx, planes
+                 shading: str, planes: tuple[str, ...], material: dict[str, Any],
+                 parts: Any = None) -> None:
+        """``parts``: a pyshade.render.draw.context.DrawChunks to draw the mesh in parts,
+        flushed between (benchmarks/draw_chunks.py); None draws it in one call, as the
+        floor of benchmarks/datasets.py does."""
+        self.ctx, self.planes, self.parts = ctx, planes, parts
         vertex, fragment = _sources(shading, planes)
         self.program = ctx.program(vertex_shader=vertex, fragment_shader=fragment)
         for name in ("u_light_to", "u_ambient", "u_diffuse", "u_specular", "u_shininess"):
@@ -108,7 +112,10 @@ class Floor:
         fbo.use()
         fbo.clear(0.0, 0.0, 0.0, 1.0, depth=1.0)
         ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
-        self.vao.render(moderngl.TRIANGLES)
+        if self.parts is None:
+            self.vao.render(moderngl.TRIANGLES)
+        else:
+            self.parts.draw(self.vao, True)
         fbo.read_into(self.staging[0], components=4, attachment=0, dtype="f1")
         for k, name in enumerate(self.planes, start=1):
             fbo.read_into(self.staging[k], components=PLANES[name][1], attachment=k,

@@ -209,6 +209,22 @@ def gl_flush(backend: str) -> Callable[[], None] | None:
     return ctypes.CFUNCTYPE(None)(address) if address else None
 
 
+# Triangles per draw call of a large object on llvmpipe (pyshade.render.draw.context.DrawChunks):
+# a bare loop over an 80k-triangle sphere at 128 x 128 took 12.2 ms a view in one call and
+# 6.8 to 6.9 ms in parts of 2.5k to 5k, a 10k one 1.98 ms and 1.35 to 1.46 ms in 2 or 3
+# parts; a 4k one gained nothing from 2 parts (benchmarks/floor.py --draw-chunk).
+DRAW_CHUNK = 4096
+
+
+def draw_chunk(gl_renderer: str) -> int:
+    """Triangles per draw call a surface pass splits a large object into on this driver
+    (GL_RENDERER), flushing between the parts: 4096 on llvmpipe, which rasterises a
+    flushed part on its threads while the calling thread bins the next; 0 (one call)
+    elsewhere: a GPU's driver overlaps a whole draw with the caller by itself, and
+    softpipe rasterises on the calling thread."""
+    return DRAW_CHUNK if "llvmpipe" in gl_renderer.lower() else 0
+
+
 def pipelines_readback(gl_renderer: str) -> bool:
     """Whether reading one frame back can overlap drawing the next on this driver
     (GL_RENDERER): not on Mesa's CPU rasterisers (llvmpipe, softpipe). There

@@ -23,7 +23,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import RenderError, did_you_mean
-from ..gpu.context import get_context, gl_flush, pipelines_readback, resolve_backend
+from ..gpu.context import draw_chunk, get_context, gl_flush, pipelines_readback, resolve_backend
 from ..gpu.current import CurrentContext
 from ..gpu.gl_state import GlState
 from ..gpu.meshes import GpuMeshes
@@ -46,7 +46,7 @@ from ..scene.model import validate, validate_view
 from ..variant.report import VariantReport
 from ..variant.source import ShaderFeatures
 from ..variant.switch_table import UBER_MAX_LIGHTS
-from .draw.context import DrawContext
+from .draw.context import DrawChunkLimit, DrawChunks, DrawContext
 from .executor import FrameExecutor
 from .frame import OUTPUTS, Frame
 from .srgb_pass import SrgbPass
@@ -93,6 +93,8 @@ class Renderer:
             self.max_block_bytes = int(self.ctx.info["GL_MAX_UNIFORM_BLOCK_SIZE"])
             # iter_views' default: double-buffered readback, where the driver overlaps it.
             self.pipelines_readback = pipelines_readback(str(self.ctx.info["GL_RENDERER"]))
+            flush = gl_flush(self.backend)
+            chunks = DrawChunks(draw_chunk(str(self.ctx.info["GL_RENDERER"])), flush)
         self.caches = Registry()  # every long-lived GL object, in one named cache each
         self.gl_state = GlState(self.ctx)  # what the passes enabled (pyshade.gpu.gl_state)
         self.programs = Programs(self.ctx, self.caches, shader_root)
@@ -109,9 +111,10 @@ class Renderer:
         self.draw_context = DrawContext(
             ctx=self.ctx, gl_state=self.gl_state, programs=self.programs, meshes=self.meshes,
             textures=self.textures, blocks=self.blocks, shadow_maps=self.shadow_maps,
-            mirror_targets=self.mirror_targets, block_alignment=block_alignment)
+            mirror_targets=self.mirror_targets, block_alignment=block_alignment,
+            chunks=chunks)
         self.executor = FrameExecutor(self.draw_context, encode_passes, self.backend,
-                                      self.caches, gl_flush(self.backend))
+                                      self.caches, flush)
         # The last frame's plan: render() of the same scene from another camera (the loop
         # users coming from pyrender write) takes over its camera-free parts, as
         # iter_views does (plan_frame's again=, which checks that only the camera changed).
@@ -136,6 +139,7 @@ class Renderer:
     max_meshes = CacheLimit("meshes")  # meshes' buffers kept (least recently used evicted)
     max_targets = CacheLimit("targets")  # render targets kept (the same)
     max_textures = CacheLimit("textures")  # textures kept (the same)
+    draw_chunk = DrawChunkLimit()  # triangles per draw call of a large object (0: whole)
 
     def program(self, features: ShaderFeatures) -> moderngl.Program:
         """The compiled program for a variant, compiled on first use only."""

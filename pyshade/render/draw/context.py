@@ -9,6 +9,7 @@ draw needs, and the counters a test or a profile reads.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import moderngl
@@ -31,6 +32,53 @@ class DrawCounters:
     passes_replayed: int = 0  # main passes played again from the last view's recording
 
 
+@dataclass
+class DrawChunks:
+    """How a surface pass splits a large object's draw: into calls of at most
+    ``triangles`` triangles each (0: one call), the driver handed each part (``flush``,
+    glFlush) before the next is drawn. llvmpipe bins a draw on the calling thread and
+    rasterises only what was flushed on its own threads, so one part is rasterised while
+    the next is binned; the parts are the same triangles in the same order, which GL
+    rasterises to the same pixels. Programs that write gl_PrimitiveID (the raw surface
+    planes) are never split: it counts from 0 in each call."""
+
+    triangles: int = 0
+    flush: Callable[[], None] | None = None
+
+    def draw(self, vao: moderngl.VertexArray, splittable: bool) -> None:
+        """``vao``'s triangles, in parts where ``splittable`` and the draw is larger than
+        one part (equal parts, flushed between)."""
+        indices, most = vao.vertices, 3 * self.triangles
+        if not splittable or most <= 0 or indices <= most or self.flush is None:
+            vao.render(moderngl.TRIANGLES)
+            return
+        parts = -(-indices // most)
+        step = 3 * -(-indices // (3 * parts))
+        for first in range(0, indices, step):
+            if first:
+                self.flush()
+            vao.render(moderngl.TRIANGLES, vertices=min(step, indices - first), first=first)
+
+
+class DrawChunkLimit:
+    """A renderer's ``draw_chunk``: the most triangles one draw call of a surface pass
+    holds, a larger object split into equal parts (0: never split; see
+    :class:`DrawChunks`). The default is 4096 on llvmpipe (pyshade.gpu.context.draw_chunk),
+    0 elsewhere."""
+
+    def __get__(self, owner: object, kind: type | None = None) -> int:
+        if owner is None:
+            raise AttributeError("draw_chunk is per renderer")
+        chunks: DrawChunks = owner.draw_context.chunks  # type: ignore[attr-defined]
+        return chunks.triangles
+
+    def __set__(self, owner: object, triangles: int) -> None:
+        if isinstance(triangles, bool) or not isinstance(triangles, int) or triangles < 0:
+            raise ValueError(f"draw_chunk must be a whole number of triangles, 0 or more "
+                             f"(0: one draw call per object), got {triangles!r}")
+        owner.draw_context.chunks.triangles = triangles  # type: ignore[attr-defined]
+
+
 @dataclass(frozen=True, eq=False)
 class DrawContext:
     """The GL context and the resources a frame's passes draw with."""
@@ -46,6 +94,7 @@ class DrawContext:
     # GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT: where a bound range of a uniform buffer may start.
     block_alignment: int
     counters: DrawCounters = field(default_factory=DrawCounters)
+    chunks: DrawChunks = field(default_factory=DrawChunks)
 
     @property
     def material_stride(self) -> int:

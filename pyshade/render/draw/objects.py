@@ -86,6 +86,9 @@ class ObjectCall:
     after: tuple[tuple[moderngl.Uniform, object], ...] = ()
     obj: SceneObject | None = None
     mesh: Mesh | None = None
+    # Whether the draw may be split into parts (DrawChunks): not for a program that
+    # writes gl_PrimitiveID, the raw surface planes', which restarts in each call.
+    splittable: bool = False
 
     def play(self, draw: DrawContext, view_projection: bytes, materials: moderngl.Buffer,
              fbo: moderngl.Framebuffer, attachments: int, scene: Scene) -> None:
@@ -112,7 +115,7 @@ class ObjectCall:
             try:
                 state.switch(moderngl.CULL_FACE, True)
                 state.set_cull_face(self.cull_face)
-                vao.render(moderngl.TRIANGLES)
+                draw.chunks.draw(vao, self.splittable)
             finally:
                 state.set_cull_face(was_face)
                 state.switch(moderngl.CULL_FACE, was_on)
@@ -122,7 +125,7 @@ class ObjectCall:
         elif how == "wireframe":
             draw_wireframe(draw, vao, fbo, attachments)
         else:
-            vao.render(moderngl.TRIANGLES)
+            draw.chunks.draw(vao, self.splittable)
 
 
 def record_objects(draw: DrawContext, surface_pass: SurfacePass) -> Iterator[ObjectCall]:
@@ -160,10 +163,12 @@ def record_objects(draw: DrawContext, surface_pass: SurfacePass) -> Iterator[Obj
                 reset = writes.member("u_cull_winding")
                 if reset is not None:
                     after.append((reset, 0.0))
+        raw_planes = item.features.surface_outputs and not item.features.outputs
         yield ObjectCall(
             program, tuple(writes.values), writes.member("u_view_projection"),
             tuple(writes.textures), item.index * stride, how, vao, cull_face, tuple(after),
-            item.obj if how == "blended" else None, mesh if how == "blended" else None)
+            item.obj if how == "blended" else None, mesh if how == "blended" else None,
+            splittable=not raw_planes)
 
 
 def _set_object_uniforms(writes: UniformWrites, surface_pass: SurfacePass, draw: Draw
