@@ -83,6 +83,7 @@ class FrameExecutor:
         # it is flushed; a render() loop measured 0.93x its time a view at 128 x 128).
         if self.gl_flush is not None:
             self.gl_flush()
+            draw.chunks.queued = 0
         return DrawnFrame(self, plan, target)
 
     def encode_pass(self) -> SrgbPass:

@@ -15,7 +15,7 @@ import pytest
 from pyshade.gpu.context import DRAW_CHUNK, draw_chunk
 from pyshade.render import Renderer
 from pyshade.render.draw.context import DrawChunks
-from pyshade.scene import Camera, Light, Material, Scene, SceneObject, meshes
+from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform, meshes
 
 OUTPUTS = ("color", "depth", "mask", "normal")
 SEGMENTS = (24, 16)  # 2 x 24 x 15 = 720 triangles
@@ -102,6 +102,29 @@ def test_parts_draw_every_plane_as_one_call_does(
     assert (whole[0]["mask"] > 0).mean() > 0.2  # the ball fills a good part of the view
 
 
+def test_the_small_objects_of_a_large_scene_are_flushed_every_part(
+        renderer: Renderer, monkeypatch: pytest.MonkeyPatch) -> None:
+    # Six balls of 80 triangles, parts of at most 200: a flush before the third and the
+    # fifth (two drawn since the last flush and one more would be 240), each drawn whole.
+    ball = meshes.sphere(0.3, (8, 6))
+    material = Material(diffuse=(0.8, 0.5, 0.3), specular=(0.5, 0.5, 0.5))
+    base = _scene("phong")
+    scene = replace(base, objects=tuple(
+        SceneObject(ball, material, transform=Transform(translate=(x, 0.0, 0.0)))
+        for x in (-1.25, -0.75, -0.25, 0.25, 0.75, 1.25)))
+    monkeypatch.setattr(renderer, "draw_chunk", 0)
+    whole = renderer.render(scene, outputs=OUTPUTS).outputs
+    monkeypatch.setattr(renderer, "draw_chunk", 200)
+    renderer.render(scene, outputs=OUTPUTS)  # recorded; the next one is a replay
+    with _recorded(renderer, monkeypatch) as calls:
+        parts = renderer.render(scene, outputs=OUTPUTS).outputs
+    assert calls.draws == [(0, 240)] * 6
+    assert calls.flushes == 2 + 1  # and once as the frame is handed to the driver
+    for name in whole:
+        np.testing.assert_array_equal(parts[name], whole[name], err_msg=name)
+    assert len(np.unique(whole["mask"])) == 7  # the background and six balls
+
+
 def test_the_raw_surface_planes_are_drawn_in_one_call(renderer: Renderer,
                                                       monkeypatch: pytest.MonkeyPatch) -> None:
     # gl_PrimitiveID counts from 0 in each call: the raw planes' primitive ids (the twin
@@ -143,6 +166,8 @@ def test_parts_are_equal_whole_triangles_in_order(triangles: int, most: int,
     assert sum(count for _, count in vao.drawn) == 3 * triangles
     assert all(first % 3 == 0 and count % 3 == 0 for first, count in vao.drawn)
     assert len(flushes) == len(parts) - 1  # between the parts, not after the last
+    # The last part waits for the next flush (with no parts, nothing is counted).
+    assert chunks.queued == (vao.drawn[-1][1] if most else 0)
     unsplit = _VertexArray(3 * triangles)
     chunks.draw(unsplit, False)  # type: ignore[arg-type]
     assert unsplit.drawn == [(0, 3 * triangles)]

@@ -34,23 +34,34 @@ class DrawCounters:
 
 @dataclass
 class DrawChunks:
-    """How a surface pass splits a large object's draw: into calls of at most
-    ``triangles`` triangles each (0: one call), the driver handed each part (``flush``,
-    glFlush) before the next is drawn. llvmpipe bins a draw on the calling thread and
-    rasterises only what was flushed on its own threads, so one part is rasterised while
-    the next is binned; the parts are the same triangles in the same order, which GL
-    rasterises to the same pixels. Programs that write gl_PrimitiveID (the raw surface
-    planes) are never split: it counts from 0 in each call."""
+    """How a surface pass splits its draws: into calls of at most ``triangles`` triangles
+    between two flushes (0: one call per object, no flushes), the driver handed what was
+    drawn so far (``flush``, glFlush) before more is drawn. llvmpipe bins a draw on the
+    calling thread and rasterises only what was flushed on its own threads, so one part
+    is rasterised while the next is binned: a large object is drawn in equal parts, and
+    the small objects of a large scene are flushed every ``triangles`` or so. The parts
+    are the same triangles in the same order, which GL rasterises to the same pixels.
+    Programs that write gl_PrimitiveID (the raw surface planes) are never split: it counts
+    from 0 in each call."""
 
     triangles: int = 0
     flush: Callable[[], None] | None = None
+    queued: int = 0  # indices drawn since the last flush (the frame executor's counts too)
 
     def draw(self, vao: moderngl.VertexArray, splittable: bool) -> None:
-        """``vao``'s triangles, in parts where ``splittable`` and the draw is larger than
-        one part (equal parts, flushed between)."""
+        """``vao``'s triangles: in equal parts, flushed between, where ``splittable`` and
+        it is larger than one part; after a flush where what was drawn since the last
+        one and this would be more than one part."""
         indices, most = vao.vertices, 3 * self.triangles
-        if not splittable or most <= 0 or indices <= most or self.flush is None:
+        if not splittable or most <= 0 or self.flush is None:
             vao.render(moderngl.TRIANGLES)
+            return
+        if self.queued and self.queued + indices > most:
+            self.flush()
+            self.queued = 0
+        if indices <= most:
+            vao.render(moderngl.TRIANGLES)
+            self.queued += indices
             return
         parts = -(-indices // most)
         step = 3 * -(-indices // (3 * parts))
@@ -58,6 +69,7 @@ class DrawChunks:
             if first:
                 self.flush()
             vao.render(moderngl.TRIANGLES, vertices=min(step, indices - first), first=first)
+        self.queued = indices - first
 
 
 class DrawChunkLimit:
