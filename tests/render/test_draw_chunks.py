@@ -171,3 +171,25 @@ def test_parts_are_equal_whole_triangles_in_order(triangles: int, most: int,
     unsplit = _VertexArray(3 * triangles)
     chunks.draw(unsplit, False)  # type: ignore[arg-type]
     assert unsplit.drawn == [(0, 3 * triangles)]
+
+
+def test_shadow_maps_drawn_in_parts_shade_alike(renderer: Renderer,
+                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    # The shadow pass draws its casters in parts too: the maps, and so the shadows, are
+    # the same.
+    from pyshade.scene import load_scene
+
+    from ..conftest import SCENES
+
+    scene = load_scene(SCENES / "shadows.toml").with_size((48, 40))
+    assert sum(light.casts_shadows for light in scene.lights) >= 1
+    frames = {}
+    for triangles in (0, 8):
+        monkeypatch.setattr(renderer, "draw_chunk", triangles)
+        renderer.shadow_maps.forget_contents()  # each map drawn again, in parts or not
+        with _recorded(renderer, monkeypatch) as calls:
+            frames[triangles] = renderer.render(scene, outputs=OUTPUTS).outputs
+        frames[triangles]["draws"] = np.array(len(calls.draws))
+    assert frames[8]["draws"] > frames[0]["draws"]  # in parts, shadow pass included
+    for name in OUTPUTS:
+        np.testing.assert_array_equal(frames[8][name], frames[0][name], err_msg=name)

@@ -66,8 +66,9 @@ def _draw_depth(draw: DrawContext, program: moderngl.Program, shadow: ShadowPass
                 model, _, _ = model_matrices(caster.obj.transform, caster.obj.mesh.origin,
                                              origin)
                 _set(program, "u_model", model)
-                draw.meshes.vertex_array(draw.meshes.upload(caster.obj.mesh),
-                                         program).render(moderngl.TRIANGLES)
+                # Large casters in parts on llvmpipe, as the surface passes draw them.
+                draw.chunks.draw(draw.meshes.vertex_array(draw.meshes.upload(caster.obj.mesh),
+                                                          program), True)
 
 
 def seen_in_mirror(maps: list[ShadowMap], shadows: tuple[ShadowPass, ...],
