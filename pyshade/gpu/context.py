@@ -209,6 +209,27 @@ def gl_flush(backend: str) -> Callable[[], None] | None:
     return ctypes.CFUNCTYPE(None)(address) if address else None
 
 
+GL_PACK_INVERT_MESA = 0x8758
+
+
+def pack_invert(backend: str, extensions: set[str]) -> Callable[[bool], None] | None:
+    """``glPixelStorei(GL_PACK_INVERT_MESA, on)`` for ``backend``'s context, where its
+    driver has GL_MESA_pack_invert (Mesa's drivers, llvmpipe's too): glReadPixels then
+    hands rows over top first, so a frame's planes are read straight into the arrays it
+    hands out, with no flipped copy (pyshade.gpu.plan_target.PlanTarget.read_inverted).
+    None where the extension or the address is missing (a GPU's own driver, a host's
+    window context): planes are then read bottom row first and copied flipped."""
+    if backend not in BACKENDS or "GL_MESA_pack_invert" not in extensions:
+        return None
+    import ctypes
+
+    address = gl_function_address(backend, "glPixelStorei")
+    if not address:
+        return None
+    store = ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.c_int)(address)
+    return lambda on: store(GL_PACK_INVERT_MESA, 1 if on else 0)
+
+
 # Triangles per draw call of a large object on llvmpipe (pyshade.render.draw.context.DrawChunks):
 # a bare loop over an 80k-triangle sphere at 128 x 128 took 12.2 ms a view in one call and
 # 6.8 to 6.9 ms in parts of 2.5k to 5k, a 10k one 1.98 ms and 1.35 to 1.46 ms in 2 or 3

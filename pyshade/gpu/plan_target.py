@@ -8,6 +8,7 @@ Every conversion is a whole-plane NumPy operation; nothing loops over pixels in 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import moderngl
@@ -135,6 +136,38 @@ class PlanTarget:
             framebuffer.read_into(self.staging[name], components=components,
                                   attachment=attachment, dtype=dtype)
         return self.staging
+
+    def read_inverted(self, plan: OutputPlan, arrays: OutputArrays,
+                      pack_invert: Callable[[bool], None]) -> dict[str, npt.NDArray[np.generic]]:
+        """The plan's planes as :func:`finish_planes` hands them out, read top row first
+        (``pack_invert``: GL_MESA_pack_invert, pyshade.gpu.context.pack_invert) straight
+        into arrays of ``arrays``: no staging copy. Float16 colour is read as float32 (GL
+        widens it exactly); the mask, an R32F attachment handed out as int32, is read into
+        its staging array and cast. Not for the raw surface planes (finish_planes hands
+        those out as views of the staging arrays)."""
+        height, width = self.key.height, self.key.width
+        planes: dict[str, npt.NDArray[np.generic]] = {}
+        pack_invert(True)
+        try:
+            for name, framebuffer, attachment, components, dtype in self.planes(plan):
+                if name == "mask":
+                    staged = self.staging[name]
+                    framebuffer.read_into(staged, components=1, attachment=attachment,
+                                          dtype="f4")
+                    planes[name] = arrays.copy(staged[..., 0], _INT32)
+                    continue
+                if name == "color":
+                    dtype = "f1" if dtype == "f1" else "f4"
+                    shape: tuple[int, ...] = (height, width, 4)
+                else:
+                    shape = (height, width) if components == 1 else (height, width, components)
+                owned = arrays.take(shape, np.uint8 if dtype == "f1" else np.float32)
+                framebuffer.read_into(owned, components=components, attachment=attachment,
+                                      dtype=dtype)
+                planes[name] = owned
+        finally:
+            pack_invert(False)  # a host sharing the context reads bottom row first again
+        return planes
 
     def read(self, plan: OutputPlan) -> dict[str, npt.NDArray[np.generic]]:
         """Read the plan's planes; return top-row-first copies (:func:`finish_planes`)."""

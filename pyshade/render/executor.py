@@ -35,12 +35,16 @@ class FrameExecutor:
 
     def __init__(self, draw: DrawContext, encode_passes: Cache[str, SrgbPass],
                  backend: str, caches: Registry,
-                 flush: Callable[[], None] | None = None) -> None:
+                 flush: Callable[[], None] | None = None,
+                 pack_invert: Callable[[bool], None] | None = None) -> None:
         self.draw = draw
         self.encode_passes = encode_passes
         self.backend = backend  # named in each Frame
         self.caches = caches  # whose releases make a recorded pass stale
         self.gl_flush = flush  # the context's glFlush, where pyshade knows it
+        # GL_MESA_pack_invert's switch, where the driver has it: planes read top row first
+        # straight into the frames' arrays (PlanTarget.read_inverted).
+        self.pack_invert = pack_invert
         # The last single-view main pass as recorded: the next view of the same scene
         # plays it with its own camera's uniforms (RecordedPass.seen_by).
         self.last_pass: RecordedPass | None = None
@@ -108,6 +112,10 @@ class DrawnFrame:
         readback, target = self.plan.readback, self.target
         output = readback.output
         srgb = readback.encode_srgb and output.color
+        invert = self.executor.pack_invert
+        if invert is not None and not srgb and not output.surface \
+                and len(readback.tiles) == 1:
+            return ReadFrame(self, target.read_inverted(output, target.outputs, invert), True)
         staging = target.read_staged(replace(output, color=False) if srgb else output)
         if srgb:
             # The float colour encoded by the GPU pass, as an 8-bit plane (bottom row first).
@@ -133,9 +141,14 @@ class ReadFrame:
 
     drawn: DrawnFrame
     staging: Planes
+    # True: ``staging`` holds the one view's planes as handed out already, top row first
+    # in arrays of their own (read inverted: PlanTarget.read_inverted).
+    final: bool = False
 
     def planes(self) -> list[Planes]:
         """The plan's planes, top row first, one dict per tile (per view)."""
+        if self.final:
+            return [self.staging]
         readback, staging = self.drawn.plan.readback, self.staging
         output, arrays = readback.output, self.drawn.target.outputs
         width, height = readback.tile_size

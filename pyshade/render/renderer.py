@@ -23,7 +23,14 @@ import numpy as np
 import numpy.typing as npt
 
 from ..errors import RenderError, did_you_mean
-from ..gpu.context import draw_chunk, get_context, gl_flush, pipelines_readback, resolve_backend
+from ..gpu.context import (
+    draw_chunk,
+    get_context,
+    gl_flush,
+    pack_invert,
+    pipelines_readback,
+    resolve_backend,
+)
 from ..gpu.current import CurrentContext
 from ..gpu.gl_state import GlState
 from ..gpu.meshes import GpuMeshes
@@ -95,6 +102,7 @@ class Renderer:
             self.pipelines_readback = pipelines_readback(str(self.ctx.info["GL_RENDERER"]))
             flush = gl_flush(self.backend)
             chunks = DrawChunks(draw_chunk(str(self.ctx.info["GL_RENDERER"])), flush)
+            inverted = pack_invert(self.backend, self.ctx.extensions)
         self.caches = Registry()  # every long-lived GL object, in one named cache each
         self.gl_state = GlState(self.ctx)  # what the passes enabled (pyshade.gpu.gl_state)
         self.programs = Programs(self.ctx, self.caches, shader_root)
@@ -114,7 +122,7 @@ class Renderer:
             mirror_targets=self.mirror_targets, block_alignment=block_alignment,
             chunks=chunks)
         self.executor = FrameExecutor(self.draw_context, encode_passes, self.backend,
-                                      self.caches, flush)
+                                      self.caches, flush, inverted)
         # The last frame's plan: render() of the same scene from another camera (the loop
         # users coming from pyrender write) takes over its camera-free parts, as
         # iter_views does (plan_frame's again=, which checks that only the camera changed).

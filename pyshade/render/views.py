@@ -133,29 +133,36 @@ def _in_turn(renderer: Renderer, views: _Views, cameras: tuple[Camera, ...]
     executor = renderer.executor
     targets: dict[PlanKey, PlanTarget] = {}
     drawn: DrawnFrame | None = None
+    # A camera refused, or a view that could not be drawn: raised once the view before
+    # it has come out.
+    refused: PyshadeError | None = None
     plan: FramePlan | None = views.plan(cameras[0])
+    rest = iter(cameras[1:])
     try:
-        for camera in (*cameras[1:], None):
+        while True:
             with renderer.current():
                 read = None if drawn is None else drawn.read()
-                assert plan is not None
-                target = targets.get(plan.target)
-                if target is None:
-                    target = targets[plan.target] = renderer.targets.borrow(plan.target)
-                drawn = executor.execute(plan, target)  # and flushed to the rasteriser
+                drawn = None
+                if plan is not None and refused is None:
+                    try:
+                        target = targets.get(plan.target)
+                        if target is None:
+                            target = targets[plan.target] = renderer.targets.borrow(
+                                plan.target)
+                        drawn = executor.execute(plan, target)  # and flushed
+                    except PyshadeError as error:
+                        refused = error
             if read is not None:
                 yield read.frames()[0]
+            if refused is not None:
+                raise refused
+            if drawn is None:
+                return
+            camera = next(rest, None)
             try:
                 plan = None if camera is None else views.plan(camera)
-            except PyshadeError:  # after the view drawn, which comes out first
-                with renderer.current():
-                    read = drawn.read()
-                yield read.frames()[0]
-                raise
-        with renderer.current():
-            read = drawn.read() if drawn is not None else None
-        if read is not None:
-            yield read.frames()[0]
+            except PyshadeError as error:
+                refused = error
     finally:
         with renderer.current():
             for owned in targets.values():

@@ -19,7 +19,7 @@ from pyshade.scene import Camera, Light, Material, Scene, SceneObject, Transform
 from pyshade.variant.output_layout import RAW_SURFACE_PLANES
 
 from ..conftest import SCENES
-from ..support.gl_census import live_gl_objects
+from ..support.gl_census import highest_name, live_gl_objects
 
 
 def _rss_bytes() -> int:
@@ -50,7 +50,9 @@ def test_600_renders_after_a_warm_up_leave_gl_objects_and_memory_flat(renderer: 
         renderer.render(_scene(i))
     gc.collect()
     objects_before = renderer.live_objects()
-    census_before = live_gl_objects(renderer)
+    # One window for both censuses, with room for the names the 600 renders hand out.
+    top = highest_name(renderer) + 4096
+    census_before = live_gl_objects(renderer, top)
     rss_before = _rss_bytes()
     programs_before = len(renderer.programs.cache)
 
@@ -60,7 +62,8 @@ def test_600_renders_after_a_warm_up_leave_gl_objects_and_memory_flat(renderer: 
     gc.collect()
 
     assert renderer.live_objects() == objects_before
-    census_after = live_gl_objects(renderer)
+    assert highest_name(renderer) + 256 <= top  # the window still holds every new name
+    census_after = live_gl_objects(renderer, top)
     assert census_after == census_before  # the driver's own count: nothing leaked
     growth = _rss_bytes() - rss_before
     assert growth < 16 * 2**20, f"resident memory grew by {growth / 2**20:.1f} MiB"

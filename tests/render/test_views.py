@@ -12,6 +12,7 @@ import pytest
 from pyshade.batch import turntable
 from pyshade.errors import RenderError, SceneError
 from pyshade.gpu.context import pipelines_readback
+from pyshade.plan.outputs import PlanKey
 from pyshade.render import Renderer
 from pyshade.render.views import iter_views, save_views
 from pyshade.scene import Camera, Scene, load_scene
@@ -300,3 +301,27 @@ def test_a_frame_goes_to_the_driver_before_execute_returns(
     assert flushed == [1]
     list(iter_views(renderer, scene, _orbit(scene, 3), pipelined=False))
     assert flushed == [1] * 4
+
+
+def test_a_view_that_cannot_be_drawn_is_refused_after_the_one_before(
+        renderer: Renderer, monkeypatch: pytest.MonkeyPatch) -> None:
+    # View k - 1 is read when view k is drawn: when view k's target cannot be made, view
+    # k - 1 still comes out before the error.
+    scene = load_scene(SCENES / "spot.toml")
+    small = replace(scene.camera, name="small", size=(24, 16))
+    large = replace(scene.camera, name="large", size=(40, 30))
+    borrow = renderer.targets.borrow
+
+    def refuse_large(key: PlanKey) -> object:
+        if key.width == 40:
+            raise RenderError("could not allocate a 40x30 render target (test)")
+        return borrow(key)
+
+    monkeypatch.setattr(renderer.targets, "borrow", refuse_large)
+    seen = []
+    with pytest.raises(RenderError, match="could not allocate a 40x30"):
+        for frame in iter_views(renderer, scene, [small, small, large, small],
+                                pipelined=False):
+            seen.append(frame.camera)
+    assert seen == ["small", "small"]
+    assert len(renderer.targets.lent) == 0  # the borrowed target went back

@@ -20,16 +20,24 @@ def _function(renderer: Renderer, name: str) -> ctypes._CFuncPtr:
     return ctypes.CFUNCTYPE(ctypes.c_ubyte, ctypes.c_uint)(address)
 
 
-def live_gl_objects(renderer: Renderer) -> dict[str, int]:
-    """How many names of each kind the driver says are live objects."""
+def highest_name(renderer: Renderer) -> int:
+    """The highest name among a new buffer and the vertex arrays the renderer holds (names
+    are small integers handed out upward, per kind; vertex arrays, one per program and
+    mesh, can run ahead of buffers)."""
     with renderer.current():
         probe = renderer.ctx.buffer(reserve=4)
-        # Names are small integers handed out upward, per kind: vertex arrays (one per
-        # program and mesh) can run ahead of buffers, so start from the highest name held.
         held = [probe.glo] + [vao.glo for gpu in renderer.meshes.cache.values()
                               for vao in gpu.vertex_arrays.values()]
-        top = max(held) + 256  # slack for names freed or leaked above them
         probe.release()
+    return max(held)
+
+
+def live_gl_objects(renderer: Renderer, top: int) -> dict[str, int]:
+    """How many names of each kind below ``top`` the driver says are live objects. Two
+    censuses compared must probe the same names: with a window that grew between them,
+    objects other renderers of the context made long before (the suite's earlier tests)
+    would be counted in one and not the other."""
+    with renderer.current():
         counts = {}
         for kind in _KINDS:
             is_object = _function(renderer, f"glIs{kind}")

@@ -34,7 +34,7 @@ class DrawCounters:
 
 @dataclass
 class DrawChunks:
-    """How a surface pass splits its draws: into calls of at most ``triangles`` triangles
+    """How the passes split their draws: into calls of at most ``triangles`` triangles
     between two flushes (0: one call per object, no flushes), the driver handed what was
     drawn so far (``flush``, glFlush) before more is drawn. llvmpipe bins a draw on the
     calling thread and rasterises only what was flushed on its own threads, so one part
