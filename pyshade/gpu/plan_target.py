@@ -2,7 +2,9 @@
 
 A :class:`PlanTarget` holds the attachments of a :class:`~pyshade.plan.outputs.OutputPlan`
 and preallocated staging arrays; :meth:`PlanTarget.read` reads exactly the planned planes,
-one ``glReadPixels`` each, and hands back top-row-first copies (:func:`finish_planes`).
+one ``glReadPixels`` each, and hands back top-row-first copies (:func:`finish_planes`);
+:meth:`PlanTarget.read_inverted` reads them top row first (GL_MESA_pack_invert) straight
+into the arrays handed out, where the driver can.
 Every conversion is a whole-plane NumPy operation; nothing loops over pixels in Python.
 """
 
