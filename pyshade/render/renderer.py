@@ -290,9 +290,9 @@ class Renderer:
                    **kwargs: Any) -> Iterator[Frame]:
         """Frames of ``scene`` seen by each camera in turn, each equal to ``render`` of
         ``scene.seen_by(camera)``; what does not depend on the camera (uploaded meshes,
-        programs, materials, shadow maps) is kept, and, where the driver overlaps the two
-        (``pipelines_readback``: a GPU, not llvmpipe), view k - 1 is read back while view
-        k is drawn (double-buffered targets; pyshade.render.views)."""
+        programs, materials, shadow maps) is kept; where the driver overlaps the two
+        (``pipelines_readback``: a GPU) view k - 1 is read back while view k is drawn,
+        elsewhere view k - 1 is converted and view k + 1 planned (pyshade.render.views)."""
         from .views import iter_views
 
         return iter_views(self, scene, cameras, **kwargs)
