@@ -101,7 +101,8 @@ class Renderer:
             # iter_views' default: double-buffered readback, where the driver overlaps it.
             self.pipelines_readback = pipelines_readback(str(self.ctx.info["GL_RENDERER"]))
             flush = gl_flush(self.backend)
-            chunks = DrawChunks(draw_chunk(str(self.ctx.info["GL_RENDERER"])), flush)
+            chunks = DrawChunks(draw_chunk(str(self.ctx.info["GL_RENDERER"]))
+                                if flush is not None else 0, flush)  # no glFlush, no parts
             inverted = pack_invert(self.backend, self.ctx.extensions)
         self.caches = Registry()  # every long-lived GL object, in one named cache each
         self.gl_state = GlState(self.ctx)  # what the passes enabled (pyshade.gpu.gl_state)

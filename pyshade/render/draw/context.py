@@ -76,7 +76,8 @@ class DrawChunkLimit:
     """A renderer's ``draw_chunk``: the most triangles one draw call of a surface pass
     holds, a larger object split into equal parts (0: never split; see
     :class:`DrawChunks`). The default is 4096 on llvmpipe (pyshade.gpu.context.draw_chunk),
-    0 elsewhere."""
+    0 elsewhere and on a host's context, whose glFlush pyshade does not hold (there a
+    non-zero value draws whole all the same)."""
 
     def __get__(self, owner: object, kind: type | None = None) -> int:
         if owner is None:
