@@ -11,8 +11,8 @@ hands one out again only when nothing but it refers to it any more (``sys.getref
 a frame, a plane taken from it, any view of it (NumPy views hold their base) or any buffer
 taken through the buffer protocol (a ``memoryview``, ``torch.from_numpy``, Pillow's
 ``frombuffer``) keeps its array out of reuse. The caller overwrites the whole array before
-handing it out (:meth:`OutputArrays.copy`). Small planes (64 KiB and under) are left to
-the allocator, and a target holds at most :data:`MOST_BYTES` of arrays, so one large render leaves
+handing it out (:meth:`OutputArrays.copy`). Small planes (under 8 KiB) are left to the
+allocator, and a target holds at most :data:`MOST_BYTES` of arrays, so one large render leaves
 no large buffers behind it.
 """
 
@@ -26,10 +26,13 @@ import numpy.typing as npt
 # Arrays kept per shape and type: a frame and the one after it, with one to spare for a
 # caller that keeps the last two.
 KEPT = 3
-# Bytes: planes of this size and smaller are copied into new arrays, which the allocator's
-# free lists serve without a page fault. A 128 x 128 plane of 4-byte texels (64 KiB) is
-# one: ``astype`` into a new array took 3.5 us, the pool's take and copy 5 us.
-SMALLEST = 64 * 1024
+# Bytes: smaller planes go into new arrays, which the allocator's free lists serve. Not
+# 64 KiB ones (128 x 128, 4-byte texels): a dropped frame's two of them, freed at the top
+# of the heap, could go back to the kernel (glibc trims past 128 KiB) and be faulted in
+# again by the next view, 53 pages a view in a Phong render() loop (0.3 ms of its main
+# thread), though a new array alone measured faster (3.5 us against the pool's 5).
+# Planes under 8 KiB stay well below the trim threshold, all of a view's together.
+SMALLEST = 8 * 1024
 MOST_BYTES = 64 * 1024 * 1024  # bytes of arrays one target keeps
 
 
@@ -64,7 +67,7 @@ class OutputArrays:
                     self.nbytes -= array.nbytes
                     break
         made: npt.NDArray[np.generic] = np.empty(shape, kind)
-        if _COUNTED and made.nbytes > SMALLEST and self.nbytes + made.nbytes <= MOST_BYTES \
+        if _COUNTED and made.nbytes >= SMALLEST and self.nbytes + made.nbytes <= MOST_BYTES \
                 and (held is None or len(held) <= KEPT):
             if held is None:
                 held = self.held[key] = [np.empty(0, kind)]
@@ -78,7 +81,7 @@ class OutputArrays:
         its own), as ``plane.astype(dtype)`` makes it: one taken back, where the plane is
         large enough to be worth it."""
         kind = plane.dtype if dtype is None else dtype
-        if plane.size * kind.itemsize <= SMALLEST:
+        if plane.size * kind.itemsize < SMALLEST:
             return plane.astype(kind, order="C")
         owned = self.take(plane.shape, kind)
         np.copyto(owned, plane, casting="unsafe")  # as astype: mask ids are whole floats

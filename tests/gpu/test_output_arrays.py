@@ -10,7 +10,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyshade.gpu.output_arrays import MOST_BYTES, SMALLEST, OutputArrays
+from pyshade.gpu.output_arrays import KEPT, MOST_BYTES, SMALLEST, OutputArrays
+from pyshade.plan.outputs import PlanKey
 from pyshade.render import Renderer
 from pyshade.scene import Camera, load_scene
 
@@ -157,4 +158,22 @@ def test_a_dataset_loop_faults_no_new_memory_a_view(renderer: Renderer, loop: st
     faults = resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before
     # Each view's planes are 256 * 256 * (4 + 4 + 4 + 12) bytes = 384 pages; new arrays
     # faulted in about that many pages a view.
-    assert faults < 40 * len(cameras), faults
+    assert faults < 10 * len(cameras), faults
+
+
+def test_128_by_128_planes_are_kept_and_handed_out_again(renderer: Renderer) -> None:
+    # 128 x 128 colour and depth, 64 KiB each. Left to the allocator, the two planes a
+    # dropped frame freed at the top of the heap could go back to the kernel (glibc trims
+    # past 128 KiB) and be faulted in again by the next view: 46 to 53 pages a view in a
+    # fresh process's Phong render() loop, 0.3 ms of its main thread. (Whether it happens
+    # depends on the heap's history, so this holds the rule, not the faults.)
+    scene = load_scene(SCENES / "single_directional.toml")
+    addresses = set()
+    for camera in _cameras(8, (128, 128)):
+        frame = renderer.render(scene.seen_by(camera), outputs=("color", "depth"))
+        addresses.add(frame.outputs["depth"].__array_interface__["data"][0])
+        del frame
+    target = renderer.targets.cache[PlanKey(128, 128, "uint8", 0, ("depth",))]
+    assert ((128, 128), np.dtype(np.float32)) in target.outputs.held
+    assert ((128, 128, 4), np.dtype(np.uint8)) in target.outputs.held
+    assert len(addresses) <= KEPT  # the same few arrays, view after view
