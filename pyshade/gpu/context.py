@@ -230,10 +230,11 @@ def pack_invert(backend: str, extensions: set[str]) -> Callable[[bool], None] | 
     return lambda on: store(GL_PACK_INVERT_MESA, 1 if on else 0)
 
 
-# Triangles per draw call of a large object on llvmpipe (pyshade.render.draw.context.DrawChunks):
-# a bare loop over an 80k-triangle sphere at 128 x 128 took 12.2 ms a view in one call and
-# 6.8 to 6.9 ms in parts of 2.5k to 5k, a 10k one 1.98 ms and 1.35 to 1.46 ms in 2 or 3
-# parts; a 4k one gained nothing from 2 parts (benchmarks/floor.py --draw-chunk).
+# Triangles per draw call of a large object on llvmpipe (pyshade.render.draw.context
+# .DrawChunks): a bare loop over an 80k-triangle sphere at 128 x 128 took 12.2 ms a view in
+# one call and 6.8 to 6.9 ms in parts of 2.5k to 5k, a 10k one 1.98 ms and 1.35 to 1.46 ms
+# in 2 or 3 parts; a 4k one gained nothing from 2 parts (benchmarks/draw_chunks.py times
+# pyshade and the floor both ways).
 DRAW_CHUNK = 4096
 
 

@@ -139,15 +139,15 @@ class PlanTarget:
                                   attachment=attachment, dtype=dtype)
         return self.staging
 
-    def read_inverted(self, plan: OutputPlan, arrays: OutputArrays,
-                      pack_invert: Callable[[bool], None]) -> dict[str, npt.NDArray[np.generic]]:
+    def read_inverted(self, plan: OutputPlan, pack_invert: Callable[[bool], None]
+                      ) -> dict[str, npt.NDArray[np.generic]]:
         """The plan's planes as :func:`finish_planes` hands them out, read top row first
         (``pack_invert``: GL_MESA_pack_invert, pyshade.gpu.context.pack_invert) straight
-        into arrays of ``arrays``: no staging copy. Float16 colour is read as float32 (GL
-        widens it exactly); the mask, an R32F attachment handed out as int32, is read into
-        its staging array and cast. Not for the raw surface planes (finish_planes hands
+        into arrays of the target's ``outputs``: no staging copy. Float16 colour is read as
+        float32 (GL widens it exactly); the mask, an R32F attachment handed out as int32,
+        is read into its staging array and cast. Not for the raw surface planes (finish_planes hands
         those out as views of the staging arrays)."""
-        height, width = self.key.height, self.key.width
+        height, width, arrays = self.key.height, self.key.width, self.outputs
         planes: dict[str, npt.NDArray[np.generic]] = {}
         pack_invert(True)
         try:

@@ -106,16 +106,17 @@ class DrawnFrame:
     target: PlanTarget
 
     def read(self) -> ReadFrame:
-        """Read the plan's planes into the target's staging arrays (the wait for the
-        frame to be drawn, then GL's copy), colour encoded by the GPU's sRGB pass where
-        the plan says; nothing is converted yet."""
+        """Read the plan's planes (the wait for the frame to be drawn, then GL's copy):
+        top row first straight into the arrays the frame hands out, where the driver can
+        (PlanTarget.read_inverted); otherwise into the target's staging arrays, colour
+        encoded by the GPU's sRGB pass where the plan says, converted by the ReadFrame."""
         readback, target = self.plan.readback, self.target
         output = readback.output
         srgb = readback.encode_srgb and output.color
         invert = self.executor.pack_invert
         if invert is not None and not srgb and not output.surface \
                 and len(readback.tiles) == 1:
-            return ReadFrame(self, target.read_inverted(output, target.outputs, invert), True)
+            return ReadFrame(self, target.read_inverted(output, invert), final=True)
         staging = target.read_staged(replace(output, color=False) if srgb else output)
         if srgb:
             # The float colour encoded by the GPU pass, as an 8-bit plane (bottom row first).
@@ -134,10 +135,11 @@ class DrawnFrame:
 
 @dataclass(frozen=True, eq=False)
 class ReadFrame:
-    """A drawn frame's planes as read, bottom row first, in its target's staging arrays:
-    convert them (:meth:`planes`, :meth:`frames`) before the target is read again, which
-    overwrites them. Drawing into the target meanwhile does not: a dataset's next view is
-    drawn while this one is converted (pyshade.render.views)."""
+    """A drawn frame's planes as read: bottom row first in its target's staging arrays,
+    to be converted (:meth:`planes`, :meth:`frames`) before the target is read again,
+    which overwrites them (drawing into the target meanwhile does not: a dataset's next
+    view is drawn while this one is converted, pyshade.render.views); or, ``final``, read
+    top row first into arrays of the frame's own already."""
 
     drawn: DrawnFrame
     staging: Planes

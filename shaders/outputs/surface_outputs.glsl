@@ -3,10 +3,11 @@ surface_outputs: the data attachments a fragment stage writes besides its colour
 With PYSHADE_OUTPUT_PLAN only the outputs asked for, each at the attachment its define
 names (pyshade.plan.outputs.OutputPlan assigns them): PYSHADE_OUT_DEPTH (metric depth,
 view_depth; with PYSHADE_VERTEX_VIEW_DEPTH the stage's v_view_depth, view_depth at the
-vertices interpolated, which is the same affine function of the position), PYSHADE_OUT_NORMAL (the unit normal, safe_normalize of the interpolated
-one), PYSHADE_OUT_POSITION (world position), PYSHADE_OUT_MASK (object id + 1, a float
-that holds integers exactly to 2^24), PYSHADE_OUT_UV (texture coordinates),
-PYSHADE_OUT_ALBEDO (the unlit base colour the caller passes, surface_albedo). Without it,
+vertices interpolated, which is the same affine function of the position),
+PYSHADE_OUT_NORMAL (the unit normal, safe_normalize of the interpolated one),
+PYSHADE_OUT_POSITION (world position), PYSHADE_OUT_MASK (object id + 1, a float that holds
+integers exactly to 2^24), PYSHADE_OUT_UV (texture coordinates), PYSHADE_OUT_ALBEDO (the
+unlit base colour the caller passes, surface_albedo). Without it,
 the three raw planes tests evaluate the NumPy twin on: position and object id + 1, the
 interpolated normal and primitive id, uv and the first shadowed light's visibility.
 Background values are the attachments' clear value, 0.

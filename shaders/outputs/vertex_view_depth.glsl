@@ -14,8 +14,10 @@ Twin: pyshade.reference.image (the depth plane, from the interpolated position).
 
 #include "interface/features.glsl"
 
-#if defined(PYSHADE_OUTPUT_PLAN) && defined(PYSHADE_OUT_DEPTH) && !defined(PYSHADE_OUT_POSITION) && !defined(PYSHADE_NUM_SHADOWS)
+#if defined(PYSHADE_OUTPUT_PLAN) && defined(PYSHADE_OUT_DEPTH)
+#if !defined(PYSHADE_OUT_POSITION) && !defined(PYSHADE_NUM_SHADOWS)
 #define PYSHADE_VERTEX_VIEW_DEPTH
+#endif
 #endif
 
 #endif

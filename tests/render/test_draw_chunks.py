@@ -183,13 +183,13 @@ def test_shadow_maps_drawn_in_parts_shade_alike(renderer: Renderer,
 
     scene = load_scene(SCENES / "shadows.toml").with_size((48, 40))
     assert sum(light.casts_shadows for light in scene.lights) >= 1
-    frames = {}
+    frames, draws = {}, {}
     for triangles in (0, 8):
         monkeypatch.setattr(renderer, "draw_chunk", triangles)
         renderer.shadow_maps.forget_contents()  # each map drawn again, in parts or not
         with _recorded(renderer, monkeypatch) as calls:
             frames[triangles] = renderer.render(scene, outputs=OUTPUTS).outputs
-        frames[triangles]["draws"] = np.array(len(calls.draws))
-    assert frames[8]["draws"] > frames[0]["draws"]  # in parts, shadow pass included
+        draws[triangles] = len(calls.draws)
+    assert draws[8] > draws[0]  # in parts, shadow pass included
     for name in OUTPUTS:
         np.testing.assert_array_equal(frames[8][name], frames[0][name], err_msg=name)

@@ -46,7 +46,8 @@ class DrawChunks:
 
     triangles: int = 0
     flush: Callable[[], None] | None = None
-    queued: int = 0  # indices drawn since the last flush (the frame executor's counts too)
+    # Indices drawn since the last flush (set to 0 by the frame executor's flush too).
+    queued: int = 0
 
     def draw(self, vao: moderngl.VertexArray, splittable: bool) -> None:
         """``vao``'s triangles: in equal parts, flushed between, where ``splittable`` and
